@@ -517,7 +517,7 @@ fn render(
                 .unwrap_or_else(|| format!("/*{}*/0.0", g.var_name(*v))),
             Prec::Atom,
         ),
-        Node::Sum(c, terms) => {
+        Node::Sum(c, terms, _) => {
             let mut s = String::new();
             let c = c.get();
             if c != 0.0 {

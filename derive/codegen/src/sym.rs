@@ -38,8 +38,10 @@ pub enum Node {
     Const(Num),
     /// A variable.
     Var(Var),
-    /// `constant + Σ coefᵢ · termᵢ`: terms distinct, sorted by id, neither constants nor sums; coefs ≠ 0.
-    Sum(Num, Box<[(Num, Expr)]>),
+    /// `constant + Σ coefᵢ · termᵢ`: terms distinct, sorted by id, neither constants nor unsealed sums;
+    /// coefs ≠ 0. A *sealed* sum (the flag) is one further sums take as a single term instead of merging
+    /// its terms into theirs: an intermediate of a recursion, evaluated once (see [`Graph::seal`]).
+    Sum(Num, Box<[(Num, Expr)]>, bool),
     /// `a · b` with `a ≤ b`, neither a constant nor a scaled term.
     Mul(Expr, Expr),
     /// `sin a`.
@@ -170,7 +172,7 @@ impl Graph {
                 constant: c.get(),
                 terms: Vec::new(),
             },
-            Node::Sum(c, terms) => Linear {
+            Node::Sum(c, terms, false) => Linear {
                 constant: c.get(),
                 terms: terms.iter().map(|&(k, t)| (k.get(), t)).collect(),
             },
@@ -222,7 +224,7 @@ impl Graph {
             [(k, t)] if *k == 1.0 && lin.constant == 0.0 => *t,
             _ => {
                 let terms = lin.terms.iter().map(|&(k, t)| (Num::new(k), t)).collect();
-                self.intern(Node::Sum(Num::new(lin.constant), terms))
+                self.intern(Node::Sum(Num::new(lin.constant), terms, false))
             }
         }
     }
@@ -310,7 +312,7 @@ impl Graph {
     fn split_scale(&self, e: Expr) -> (f64, Option<Expr>) {
         match self.node(e) {
             Node::Const(c) => (c.get(), None),
-            Node::Sum(c, terms) if c.get() == 0.0 && terms.len() == 1 => {
+            Node::Sum(c, terms, false) if c.get() == 0.0 && terms.len() == 1 => {
                 (terms[0].0.get(), Some(terms[0].1))
             }
             _ => (1.0, Some(e)),
@@ -334,6 +336,20 @@ impl Graph {
                 let p = self.intern(Node::Mul(x, y));
                 self.scale(k, p)
             }
+        }
+    }
+
+    /// `e` as a sealed sum, if it is a sum of at least two parts: later sums take it as one term, so a
+    /// recursion (x_k = A x_{k−1} + b) costs one addition per step instead of re-adding every earlier term.
+    /// Cancellations across the seal are no longer found, so only intermediates that are evaluated anyway
+    /// (a recursion's velocities, accelerations, Jacobian columns) are sealed.
+    pub fn seal(&mut self, e: Expr) -> Expr {
+        match self.node(e) {
+            Node::Sum(c, terms, false) if terms.len() + usize::from(c.get() != 0.0) >= 2 => {
+                let node = Node::Sum(*c, terms.clone(), true);
+                self.intern(node)
+            }
+            _ => e,
         }
     }
 
@@ -377,13 +393,18 @@ impl Graph {
                     self.zero()
                 }
             }
-            Node::Sum(_, terms) => {
+            Node::Sum(_, terms, sealed) => {
                 let mut acc = self.zero();
                 for &(k, t) in terms.iter() {
                     let dt = self.diff(t, v);
                     acc = self.add_scaled(acc, k.get(), dt);
                 }
-                acc
+                // The derivative of a recursion's intermediate is the intermediate of the derived recursion.
+                if sealed {
+                    self.seal(acc)
+                } else {
+                    acc
+                }
             }
             Node::Mul(a, b) => {
                 let da = self.diff(a, v);
@@ -422,13 +443,17 @@ impl Graph {
         let r = match self.node(e).clone() {
             Node::Const(_) => e,
             Node::Var(v) => value.get(&v).copied().unwrap_or(e),
-            Node::Sum(c, terms) => {
+            Node::Sum(c, terms, sealed) => {
                 let mut acc = self.constant(c.get());
                 for &(k, t) in terms.iter() {
                     let st = self.substitute(t, value, memo);
                     acc = self.add_scaled(acc, k.get(), st);
                 }
-                acc
+                if sealed {
+                    self.seal(acc)
+                } else {
+                    acc
+                }
             }
             Node::Mul(a, b) => {
                 let sa = self.substitute(a, value, memo);
@@ -452,7 +477,7 @@ impl Graph {
     pub fn children(&self, e: Expr) -> Vec<Expr> {
         match self.node(e) {
             Node::Const(_) | Node::Var(_) => Vec::new(),
-            Node::Sum(_, terms) => terms.iter().map(|&(_, t)| t).collect(),
+            Node::Sum(_, terms, _) => terms.iter().map(|&(_, t)| t).collect(),
             Node::Mul(a, b) => vec![*a, *b],
             Node::Sin(a) | Node::Cos(a) => vec![*a],
         }
@@ -487,7 +512,7 @@ impl Graph {
             .map(|&e| match self.node(e) {
                 Node::Const(c) => Op::Const(c.get()),
                 Node::Var(v) => Op::Var(v.0 as usize),
-                Node::Sum(c, terms) => Op::Sum(
+                Node::Sum(c, terms, _) => Op::Sum(
                     c.get(),
                     terms.iter().map(|&(k, t)| (k.get(), slot[&t])).collect(),
                 ),
@@ -512,7 +537,7 @@ impl Graph {
             }
             match node {
                 Node::Const(_) | Node::Var(_) => {}
-                Node::Sum(c, terms) => {
+                Node::Sum(c, terms, _) => {
                     let n = terms.len() + usize::from(c.get() != 0.0);
                     count.adds += n.saturating_sub(1);
                     count.muls += terms.iter().filter(|(k, _)| k.get().abs() != 1.0).count();
@@ -669,5 +694,50 @@ mod tests {
         let z = g.substitute(e, &HashMap::from([(vp, zero)]), &mut memo);
         assert!(g.is_zero(z));
         let _ = vx;
+    }
+
+    #[test]
+    fn sealed_sums_are_one_term() {
+        let mut g = Graph::new();
+        let (vx, x) = g.var("x");
+        let (_, y) = g.var("y");
+        let (_, z) = g.var("z");
+        let xy = g.add(x, y);
+        let sealed = g.seal(xy);
+        assert_ne!(sealed, xy);
+        assert_eq!(g.seal(sealed), sealed, "sealing is idempotent");
+        assert_eq!(g.seal(x), x, "a single term is not a sum");
+        // Added to z, the sealed sum is one term: one addition, not two.
+        let flat = g.add(xy, z);
+        let kept = g.add(sealed, z);
+        assert_eq!(g.op_count(&[flat]).adds, 2);
+        assert_eq!(g.op_count(&[kept]).adds, 2, "its own addition plus one");
+        let twice = g.add(kept, z);
+        let flat_twice = g.add(flat, z);
+        assert_eq!(g.children(twice).len(), 2);
+        assert_eq!(g.children(flat_twice).len(), 3);
+        // No cancellation across the seal, but the value is the same.
+        let back = g.sub(sealed, xy);
+        assert!(!g.is_zero(back));
+        let tape = g.tape(&[back, kept, flat]);
+        let out = tape.eval(&[0.3, -1.1, 2.5]);
+        assert_eq!(out[0], 0.0);
+        assert_eq!(out[1], out[2]);
+        // Derivatives and substitutions of a sealed sum are sealed.
+        let sq = g.mul(x, x);
+        let s2 = g.add(sq, y);
+        let s2 = g.seal(s2);
+        let d = g.diff(s2, vx);
+        assert_eq!(g.tape(&[d]).eval(&[0.3, 0.0, 0.0]), vec![0.6]);
+        let (_, w) = g.var("w");
+        let xw = g.mul(x, w);
+        let s3 = g.add(xw, y);
+        let s3 = g.seal(s3);
+        let d3 = g.diff(s3, vx);
+        assert_eq!(d3, w, "a single surviving term needs no seal");
+        let two = g.constant(2.0);
+        let mut memo = HashMap::new();
+        let sub = g.substitute(s2, &HashMap::from([(vx, two)]), &mut memo);
+        assert!(matches!(g.node(sub), Node::Sum(_, _, true)));
     }
 }
