@@ -7,12 +7,16 @@
 //! kind give C (2.35) from ∂M/∂q at fixed φ, and F = Σ ∂M/∂φ1ᵢ φ2ᵢ (2.43). Because everything is linear
 //! in φ, the regressor columns are exact derivatives of τ = M a + C v + F v + g by each parameter (3.7).
 //! C and τ are built from body-frame Newton–Euler terms that equal the Christoffel form exactly (see the
-//! comment at their construction, and [`christoffel_coriolis`], the literal (2.35) that the tests compare).
+//! comment at their construction, and [`christoffel_coriolis`], the literal (2.35) that the tests compare),
+//! or by the unrolled recursion of [`recursive`]. Every term is derived in several exact forms and the one
+//! with the fewest operations is emitted: the forms differ only in how much arithmetic they share.
 
 use std::collections::HashMap;
 
 use crate::chain::{Chain, Motion};
 use crate::sym::{Expr, Graph, OpCount, Var};
+
+mod recursive;
 
 /// Options of a derivation.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -32,15 +36,17 @@ impl Default for Options {
     }
 }
 
-/// Two exact forms of C and of the regressor's τ, equal as functions (tested), different in cost.
+/// Exact forms of C and of the regressor's τ, equal as functions (tested), different in cost.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Formulation {
     /// The literal Christoffel symbols of (2.35), differentiating M: compact for short chains (the NSK
     /// arm's C is the thesis' four terms), but its cost grows like n⁵.
     Christoffel,
-    /// The body-frame Newton–Euler form, O(n³).
+    /// The body-frame Newton–Euler form with expanded body Jacobians, O(n³).
     NewtonEuler,
-    /// Whichever is cheaper, term by term; Christoffel is tried up to [`CHRISTOFFEL_MAX_DOF`] joints.
+    /// C and the regressor's τ by the unrolled recursions of [`recursive`], O(n³) and O(n²).
+    Recursive,
+    /// Whichever is cheapest, term by term; Christoffel is tried up to [`CHRISTOFFEL_MAX_DOF`] joints.
     Auto,
 }
 
@@ -99,6 +105,9 @@ pub struct SymbolicModel {
     pub y1: Vec<Expr>,
     /// Y2(q, v), row-major n×P1.
     pub y2: Vec<Expr>,
+    /// Every exact form of M(q, φ0, φ1) that was derived (row-major, φ0 not folded); `mass_matrix` is the
+    /// cheapest. Kept so that the tests can check that they agree.
+    pub mass_matrix_forms: Vec<Vec<Expr>>,
 }
 
 impl SymbolicModel {
@@ -296,6 +305,7 @@ fn composite_mass_matrix(
     params: &[BodyParams],
     local_r: &[Mat3],
     local_p: &[Vec3],
+    seal: bool,
 ) -> Vec<Expr> {
     let n = chain.joints.len();
     let zero = b.g.zero();
@@ -323,6 +333,15 @@ fn composite_mass_matrix(
             },
             Some(child) => {
                 let moved = child.transformed(b, &local_r[k + 1], &local_p[k + 1]);
+                let moved = if seal {
+                    BodyParams {
+                        m: moved.m,
+                        h: moved.h.map(|e| b.g.seal(e)),
+                        i: moved.i.map(|r| r.map(|e| b.g.seal(e))),
+                    }
+                } else {
+                    moved
+                };
                 BodyParams {
                     m: b.g.add(own.m, moved.m),
                     h: b.add3(&own.h, &moved.h),
@@ -342,6 +361,9 @@ fn composite_mass_matrix(
                 w: b.add3(&rn, &pf),
                 v: rf,
             };
+            if seal {
+                force = force.sealed(b);
+            }
             let e = axis[j].dot(b, &force);
             m[j * n + k] = e;
             m[k * n + j] = e;
@@ -632,31 +654,38 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
             m_full[j * n + i] = acc;
         }
     }
-    // The same M by the composite-rigid-body recursion, O(n²): often fewer operations. Keep the cheaper
-    // (after the constant parameters are folded in); both are exact.
-    let m_jacobian = m_full.clone();
-    let m_crba = composite_mass_matrix(&mut b, chain, &params, &local_r, &local_p);
+    // The same M by the composite-rigid-body recursion, O(n²), plain and with its composite inertias and
+    // forces sealed (each step then costs a fixed number of operations, but sums no longer cancel across
+    // steps): often fewer operations. Keep the cheapest (after the constant parameters are folded in); all
+    // are exact, and C, F and the Christoffel regressor are tried from each.
+    let m_forms: Vec<Vec<Expr>> = vec![
+        m_full.clone(),
+        composite_mass_matrix(&mut b, chain, &params, &local_r, &local_p, false),
+        composite_mass_matrix(&mut b, chain, &params, &local_r, &local_p, true),
+    ];
+    let cost = |g: &Graph, es: &[Expr]| {
+        let k = g.op_count(es);
+        k.adds + k.muls + k.trig
+    };
+    let cheapest = |g: &Graph, forms: &[Vec<Expr>]| -> usize {
+        let costs: Vec<usize> = forms.iter().map(|f| cost(g, f)).collect();
+        (0..forms.len()).min_by_key(|&k| costs[k]).unwrap_or(0)
+    };
     {
         let values: HashMap<Var, Expr> = phi0_all
             .iter()
             .map(|p| (p.var, b.g.constant(p.value)))
             .collect();
         let mut memo = HashMap::new();
-        let jac: Vec<Expr> = m_full
+        let folded: Vec<Vec<Expr>> = m_forms
             .iter()
-            .map(|&e| b.g.substitute(e, &values, &mut memo))
+            .map(|m| {
+                m.iter()
+                    .map(|&e| b.g.substitute(e, &values, &mut memo))
+                    .collect()
+            })
             .collect();
-        let crba: Vec<Expr> = m_crba
-            .iter()
-            .map(|&e| b.g.substitute(e, &values, &mut memo))
-            .collect();
-        let cost = |g: &Graph, es: &[Expr]| {
-            let k = g.op_count(es);
-            k.adds + k.muls + k.trig
-        };
-        if cost(&b.g, &crba) < cost(&b.g, &jac) {
-            m_full = m_crba.clone();
-        }
+        m_full = m_forms[cheapest(&b.g, &folded)].clone();
     }
 
     // Potential energy V = −Σ gᵀ (m p + R h) and g = ∂V/∂q (E21: with a plus sign in (2.33)).
@@ -686,17 +715,8 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         f
     };
     let mass_rate_general = {
-        let a = mass_rate_of(&mut b, &m_jacobian);
-        let c = mass_rate_of(&mut b, &m_crba);
-        let cost = |g: &Graph, es: &[Expr]| {
-            let k = g.op_count(es);
-            k.adds + k.muls + k.trig
-        };
-        if cost(&b.g, &c) < cost(&b.g, &a) {
-            c
-        } else {
-            a
-        }
+        let forms: Vec<Vec<Expr>> = m_forms.iter().map(|m| mass_rate_of(&mut b, m)).collect();
+        forms[cheapest(&b.g, &forms)].clone()
     };
 
     // The rate of each body's parameters, İ_b: its φ1-part with φ1 replaced by φ2 (and φ0 by 0), so that
@@ -813,12 +833,30 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         columns(&mut b, &tau, &phi1_all),
         columns(&mut b, &tau, &phi2_all),
     );
+    // The same τ by the unrolled recursion.
+    let links = recursive::links(&mut b, chain, &q_e);
+    let tau_rec = recursive::regressor_torque(
+        &mut b,
+        &links,
+        &params,
+        &rates,
+        &qd_e,
+        &v_e,
+        &a_e,
+        options.gravity,
+    );
+    let coriolis_rec = recursive::coriolis(&mut b, &links, &params, &qd_e);
+    let rec = (
+        columns(&mut b, &tau_rec, &phi0_all),
+        columns(&mut b, &tau_rec, &phi1_all),
+        columns(&mut b, &tau_rec, &phi2_all),
+    );
     // The Christoffel form, and τ = M a + C v + F v + g with it.
     // With each form of M (they differ in shape, so their derivatives do too).
     let christoffel: Vec<(Vec<Expr>, ColumnSets)> = match options.formulation {
-        Formulation::NewtonEuler => Vec::new(),
+        Formulation::NewtonEuler | Formulation::Recursive => Vec::new(),
         Formulation::Auto if n > CHRISTOFFEL_MAX_DOF => Vec::new(),
-        _ => [m_jacobian.clone(), m_crba.clone()]
+        _ => m_forms
             .iter()
             .map(|m| {
                 let c = christoffel_coriolis(&mut b.g, m, &q, &qd);
@@ -881,12 +919,27 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         row_major(&ne.2, &keep1),
         row_major(&ne.3, &keep1),
     );
-    // Each term in the cheaper of the two forms (or the one asked for).
+    let all = |a: &[Expr], b: &[Expr], c: &[Expr]| {
+        a.iter().chain(b).chain(c).copied().collect::<Vec<_>>()
+    };
+    {
+        let (z0, z1, z2) = (
+            row_major(&rec.0, &keep0),
+            row_major(&rec.1, &keep1),
+            row_major(&rec.2, &keep1),
+        );
+        let force = options.formulation == Formulation::Recursive;
+        let auto = options.formulation == Formulation::Auto;
+        let c_folded = fold(&mut b.g, &coriolis_rec);
+        if force || (auto && cost(&b.g, &c_folded) < cost(&b.g, &coriolis)) {
+            coriolis = c_folded;
+        }
+        if force || (auto && cost(&b.g, &all(&z0, &z1, &z2)) < cost(&b.g, &all(&y0, &y1, &y2))) {
+            (y0, y1, y2) = (z0, z1, z2);
+        }
+    }
+    // Each term in the cheapest form (or the one asked for).
     for (k, (c, (c0, c1, c2))) in christoffel.into_iter().enumerate() {
-        let cost = |g: &Graph, es: &[Expr]| {
-            let k = g.op_count(es);
-            k.adds + k.muls + k.trig
-        };
         // Asked for the Christoffel form: the first candidate replaces Newton–Euler regardless.
         let force = options.formulation == Formulation::Christoffel && k == 0;
         let c_folded = fold(&mut b.g, &c);
@@ -898,9 +951,6 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
             row_major(&c1, &keep1),
             row_major(&c2, &keep1),
         );
-        let all = |a: &[Expr], b: &[Expr], c: &[Expr]| {
-            a.iter().chain(b).chain(c).copied().collect::<Vec<_>>()
-        };
         if force || cost(&b.g, &all(&z0, &z1, &z2)) < cost(&b.g, &all(&y0, &y1, &y2)) {
             (y0, y1, y2) = (z0, z1, z2);
         }
@@ -931,6 +981,7 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         y0,
         y1,
         y2,
+        mass_matrix_forms: m_forms,
         graph: b.g,
     }
 }
@@ -977,14 +1028,24 @@ fn nonzero_columns(g: &Graph, cols: &[Vec<Expr>], state: &[Var]) -> Vec<bool> {
 mod tests {
     use super::*;
 
-    /// The two formulations are equal as functions on every robot in robots/: C, and the regressor.
+    /// The annotated robots of robots/: (file name, text).
+    fn robots() -> Vec<(String, String)> {
+        ["nsk_two_link.urdf", "pouring_arm.urdf", "lift_leaker.urdf"]
+            .iter()
+            .map(|urdf| {
+                let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                    .join("../../robots")
+                    .join(urdf);
+                (urdf.to_string(), std::fs::read_to_string(path).unwrap())
+            })
+            .collect()
+    }
+
+    /// The formulations are equal as functions on every robot in robots/: C, and the regressor.
     #[test]
-    fn newton_euler_equals_christoffel_symbols() {
-        for urdf in ["nsk_two_link.urdf", "pouring_arm.urdf", "lift_leaker.urdf"] {
-            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("../../robots")
-                .join(urdf);
-            let text = std::fs::read_to_string(path).unwrap();
+    fn newton_euler_and_recursion_equal_christoffel_symbols() {
+        for (urdf, text) in robots() {
+            let urdf = urdf.as_str();
             let with = |formulation| {
                 crate::load(
                     urdf,
@@ -996,14 +1057,17 @@ mod tests {
                 )
                 .unwrap()
             };
-            let (ne, ch) = (
+            let (ne, ch, rec) = (
                 with(Formulation::NewtonEuler),
                 with(Formulation::Christoffel),
+                with(Formulation::Recursive),
             );
             assert_eq!(ne.y0.len(), ch.y0.len());
-            let (te, tc) = (
+            assert_eq!(rec.y0.len(), ch.y0.len());
+            let (te, tc, tr) = (
                 crate::eval::Evaluator::new(&ne),
                 crate::eval::Evaluator::new(&ch),
+                crate::eval::Evaluator::new(&rec),
             );
             let mut rng = crate::SplitMix64::new(9);
             for _ in 0..50 {
@@ -1017,16 +1081,64 @@ mod tests {
                     phi1: v(ne.phi1.len()),
                     phi2: v(ne.phi2.len()),
                 };
-                let (x, y) = (te.eval(&state).unwrap(), tc.eval(&state).unwrap());
+                let (x, y, z) = (
+                    te.eval(&state).unwrap(),
+                    tc.eval(&state).unwrap(),
+                    tr.eval(&state).unwrap(),
+                );
                 for (what, a, b) in [
                     ("C", &x.coriolis, &y.coriolis),
                     ("Y0", &x.y0, &y.y0),
                     ("Y1", &x.y1, &y.y1),
                     ("Y2", &x.y2, &y.y2),
+                    ("recursive C", &z.coriolis, &y.coriolis),
+                    ("recursive Y0", &z.y0, &y.y0),
+                    ("recursive Y1", &z.y1, &y.y1),
+                    ("recursive Y2", &z.y2, &y.y2),
                 ] {
                     let scale = b.iter().fold(1.0f64, |s, z| s.max(z.abs()));
                     for (p, r) in a.iter().zip(b) {
                         assert!((p - r).abs() <= 1e-12 * scale, "{urdf} {what}: {p} vs {r}");
+                    }
+                }
+            }
+        }
+    }
+
+    /// The forms of M (Jacobians, composite rigid bodies plain and sealed) are equal as functions of q and
+    /// of every parameter.
+    #[test]
+    fn mass_matrix_forms_agree() {
+        for (urdf, text) in robots() {
+            let urdf = urdf.as_str();
+            let model = crate::load(urdf, &text, &Options::default()).unwrap();
+            assert_eq!(model.mass_matrix_forms.len(), 3);
+            let tapes: Vec<_> = model
+                .mass_matrix_forms
+                .iter()
+                .map(|m| model.graph.tape(m))
+                .collect();
+            let inputs: Vec<Var> = model
+                .q
+                .iter()
+                .copied()
+                .chain(model.phi0_all.iter().map(|p| p.var))
+                .chain(model.phi1.iter().map(|p| p.var))
+                .collect();
+            let mut rng = crate::SplitMix64::new(17);
+            let mut vars = vec![0.0; model.graph.var_count()];
+            for _ in 0..50 {
+                for v in &inputs {
+                    vars[v.0 as usize] = rng.uniform(-2.0, 2.0);
+                }
+                let reference = tapes[0].eval(&vars);
+                let scale = reference.iter().fold(1.0f64, |s, z| s.max(z.abs()));
+                for (k, tape) in tapes.iter().enumerate().skip(1) {
+                    for (p, r) in tape.eval(&vars).iter().zip(&reference) {
+                        assert!(
+                            (p - r).abs() <= 1e-12 * scale,
+                            "{urdf} M form {k}: {p} vs {r}"
+                        );
                     }
                 }
             }

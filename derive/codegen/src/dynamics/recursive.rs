@@ -1,0 +1,209 @@
+//! The regressor's τ by an unrolled recursion over the chain: the structure of the recursive Newton–Euler
+//! algorithm, in the Slotine–Li polar form, specialised to one URDF at build time.
+//!
+//! Velocities, accelerations and Jacobian columns are carried from each body to its child by the local
+//! transform alone (a constant rotation, the joint's rotation, a constant offset), and each is *sealed*
+//! ([`crate::sym::Graph::seal`]) so that the next step treats it as one term: a step then costs a fixed
+//! number of operations, where the expanded body Jacobians of the explicit form cost O(n) per body. With
+//! body twists V_b(x) = J_b x and body spatial inertias I_b (chapter 2's M = Σ_b J_bᵀ I_b J_b),
+//!
+//! - V_k(x) = X_k V_{k−1}(x) + S_k x_k, for x = q̇ and x = v;
+//! - α_k = X_k α_{k−1} + S_k a_k + ½ (V_k(q̇) × S_k v_k + V_k(v) × S_k q̇_k), α_{−1} = (0, −g): the polar
+//!   (symmetric bilinear) form of Featherstone's A_k = X_k A_{k−1} + S_k q̈_k + V_k × S_k q̇_k, which is
+//!   J_b a + ½ (J̇_b(q̇) v + J̇_b(v) q̇) minus gravity;
+//! - f_b = I_b α_b + ½ (V_b(q̇) ×* I_b V_b(v) + V_b(v) ×* I_b V_b(q̇)) + İ_b V_b(v);
+//! - τ_i = Σ_{b ≥ i} J_{b,i} · f_b with J_{i,i} = S_i and J_{b,i} = X_b J_{b−1,i},
+//!
+//! which is τ = M a + C(q, q̇) v + F v + g with the Christoffel C of (2.35) and F of (2.43) (3.7): the same
+//! body forces as the explicit Newton–Euler form of [`super::derive`], tested equal to it and to the
+//! literal Christoffel form.
+
+use super::{BodyParams, Builder, Mat3, Twist, Vec3};
+
+use crate::chain::{Chain, Motion};
+use crate::sym::Expr;
+
+/// Joint k as a map of motion vectors from frame k−1 (the parent's, or the root's) into frame k.
+pub(super) struct Link {
+    /// Constant rotation of the joint frame in the parent frame.
+    origin: Mat3,
+    /// The joint's rotation about its axis (revolute joints).
+    rotation: Option<Mat3>,
+    /// Origin of frame k in the parent frame (prismatic joints: including the travel along the axis).
+    offset: Vec3,
+    /// The joint's motion subspace S_k, in frame k.
+    pub(super) axis: Twist,
+}
+
+/// The links of a chain, with `q` the joint coordinates.
+pub(super) fn links(b: &mut Builder, chain: &Chain, q: &[Expr]) -> Vec<Link> {
+    chain
+        .joints
+        .iter()
+        .zip(q)
+        .map(|(joint, &qk)| {
+            let origin = b.cmat(joint.origin.r);
+            let po = b.cvec(joint.origin.p);
+            let axis = b.cvec(joint.axis);
+            let zero = [b.g.zero(); 3];
+            match joint.motion {
+                Motion::Revolute => Link {
+                    origin,
+                    rotation: Some(b.rotation(joint.axis, qk)),
+                    offset: po,
+                    axis: Twist { w: axis, v: zero },
+                },
+                Motion::Prismatic => {
+                    let in_parent = crate::chain::mat_vec(&joint.origin.r, &joint.axis);
+                    let shift = in_parent.map(|x| b.g.scale(x, qk));
+                    Link {
+                        origin,
+                        rotation: None,
+                        offset: b.add3(&po, &shift),
+                        axis: Twist { w: zero, v: axis },
+                    }
+                }
+            }
+        })
+        .collect()
+}
+
+impl Link {
+    /// X_k x: a motion vector of frame k−1 in frame k, ω' = Rᵀ ω, v' = Rᵀ (v + ω × p), R = R_origin R_joint.
+    fn to_child(&self, b: &mut Builder, x: &Twist) -> Twist {
+        let wp = b.cross(&x.w, &self.offset);
+        let v = b.add3(&x.v, &wp);
+        // The constant rotation first (free when it permutes axes, as most URDFs' do), sealed, then the
+        // joint's, so that the latter multiplies single terms.
+        let w0 = b.mat_t_vec(&self.origin, &x.w);
+        let v0 = b.mat_t_vec(&self.origin, &v);
+        let moved = Twist { w: w0, v: v0 }.sealed(b);
+        match &self.rotation {
+            Some(r) => {
+                let w = b.mat_t_vec(r, &moved.w);
+                let v = b.mat_t_vec(r, &moved.v);
+                Twist { w, v }.sealed(b)
+            }
+            None => moved,
+        }
+    }
+}
+
+impl Twist {
+    /// The twist with its components sealed.
+    pub(super) fn sealed(&self, b: &mut Builder) -> Twist {
+        Twist {
+            w: self.w.map(|e| b.g.seal(e)),
+            v: self.v.map(|e| b.g.seal(e)),
+        }
+    }
+}
+
+/// τ = M a + C(q, q̇) v + F v + g, linear in the parameters held by `params` (and `rates`, their rates).
+#[allow(clippy::too_many_arguments)]
+pub(super) fn regressor_torque(
+    b: &mut Builder,
+    links: &[Link],
+    params: &[BodyParams],
+    rates: &[BodyParams],
+    qd: &[Expr],
+    v: &[Expr],
+    a: &[Expr],
+    gravity: [f64; 3],
+) -> Vec<Expr> {
+    let n = links.len();
+    let mut tau = vec![b.g.zero(); n];
+    let zero = Twist::zero(b);
+    let g = b.cvec(gravity);
+    let (mut vq, mut vv) = (zero, zero);
+    let mut alpha = Twist {
+        w: zero.w,
+        v: g.map(|e| b.g.neg(e)),
+    };
+    // jac[i] = J_{k,i} for the current body k.
+    let mut jac: Vec<Twist> = Vec::with_capacity(n);
+    for (k, link) in links.iter().enumerate() {
+        for col in jac.iter_mut() {
+            *col = link.to_child(b, col);
+        }
+        jac.push(link.axis);
+        let s = link.axis;
+        let sq = s.scale(b, qd[k]);
+        let sv = s.scale(b, v[k]);
+        let sa = s.scale(b, a[k]);
+        let moved = link.to_child(b, &vq);
+        vq = moved.add(b, &sq).sealed(b);
+        let moved = link.to_child(b, &vv);
+        vv = moved.add(b, &sv).sealed(b);
+        let moved = link.to_child(b, &alpha);
+        let c1 = vq.cross(b, &sv);
+        let c2 = vv.cross(b, &sq);
+        let polar = c1.add(b, &c2).scale_const(b, 0.5);
+        alpha = moved.add(b, &sa).add(b, &polar).sealed(b);
+
+        let p = &params[k];
+        let ivq = p.apply(b, &vq);
+        let ivv = p.apply(b, &vv);
+        let inertial = p.apply(b, &alpha);
+        let c1 = vq.cross_force(b, &ivv);
+        let c2 = vv.cross_force(b, &ivq);
+        let cc = c1.add(b, &c2).scale_const(b, 0.5);
+        let rate = rates[k].apply(b, &vv);
+        let force = inertial.add(b, &cc).add(b, &rate);
+        for (i, col) in jac.iter().enumerate() {
+            let proj = col.dot(b, &force);
+            tau[i] = b.g.add(tau[i], proj);
+        }
+    }
+    tau
+}
+
+/// The Christoffel C(q, q̇) of (2.35) in the polar Newton–Euler form of [`super::derive`] (column j is
+/// Σ_b J_bᵀ ½ [I_b (J_{b,j} × (V_b − 2 P_{b,j})) + V_b ×* I_b J_{b,j} + J_{b,j} ×* I_b V_b] with
+/// P_{b,j} = Σ_{i<j} J_{b,i} q̇_i), with J_{b,j}, V_b and P_{b,j} carried down the chain by the recursion
+/// instead of expanded: P_{b,j} is body j−1's velocity moved into frame b. Row-major n×n.
+pub(super) fn coriolis(
+    b: &mut Builder,
+    links: &[Link],
+    params: &[BodyParams],
+    qd: &[Expr],
+) -> Vec<Expr> {
+    let n = links.len();
+    let mut c = vec![b.g.zero(); n * n];
+    let zero = Twist::zero(b);
+    let mut vq = zero;
+    let mut jac: Vec<Twist> = Vec::with_capacity(n);
+    // prefix[j] = P_{k,j} for the current body k.
+    let mut prefix: Vec<Twist> = Vec::with_capacity(n);
+    for (k, link) in links.iter().enumerate() {
+        for col in jac.iter_mut() {
+            *col = link.to_child(b, col);
+        }
+        for p in prefix.iter_mut() {
+            *p = link.to_child(b, p);
+        }
+        jac.push(link.axis);
+        let moved = link.to_child(b, &vq);
+        prefix.push(moved);
+        let sq = link.axis.scale(b, qd[k]);
+        vq = moved.add(b, &sq).sealed(b);
+        let p = &params[k];
+        let ivq = p.apply(b, &vq);
+        for j in 0..=k {
+            let cj = jac[j];
+            let two_p = prefix[j].scale_const(b, 2.0);
+            let d = vq.sub(b, &two_p).sealed(b);
+            let gamma = cj.cross(b, &d);
+            let ig = p.apply(b, &gamma);
+            let ij = p.apply(b, &cj);
+            let t1 = vq.cross_force(b, &ij);
+            let t2 = cj.cross_force(b, &ivq);
+            let sum = ig.add(b, &t1).add(b, &t2);
+            for i in 0..=k {
+                let proj = jac[i].dot(b, &sum);
+                c[i * n + j] = b.g.add_scaled(c[i * n + j], 0.5, proj);
+            }
+        }
+    }
+    c
+}
