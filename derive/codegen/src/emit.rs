@@ -69,7 +69,7 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> String {
         "mass_matrix",
         &[inputs_q.clone(), inputs_phi1.clone()],
         &format!("::tvdyn::Matrix<{n}, {n}>"),
-        &[Output::Matrix(mat(n, n), &model.mass_matrix)],
+        &[Output::Matrix(mat(n, n), n, &model.mass_matrix)],
         |parts| parts[0].clone(),
     );
     out += "/// C(q, q̇, φ1) from Christoffel symbols of the first kind (2.35).\n";
@@ -79,7 +79,7 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> String {
         "coriolis",
         &[inputs_q.clone(), inputs_qd.clone(), inputs_phi1.clone()],
         &format!("::tvdyn::Matrix<{n}, {n}>"),
-        &[Output::Matrix(mat(n, n), &model.coriolis)],
+        &[Output::Matrix(mat(n, n), n, &model.coriolis)],
         |parts| parts[0].clone(),
     );
     out += "/// F(q, φ2) = Σ ∂M/∂φ1ᵢ φ2ᵢ (2.43).\n";
@@ -89,7 +89,7 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> String {
         "mass_rate_term",
         &[inputs_q.clone(), inputs_phi2.clone()],
         &format!("::tvdyn::Matrix<{n}, {n}>"),
-        &[Output::Matrix(mat(n, n), &model.mass_rate_term)],
+        &[Output::Matrix(mat(n, n), n, &model.mass_rate_term)],
         |parts| parts[0].clone(),
     );
     out += "/// g(q, φ1) = ∂V/∂q.\n";
@@ -101,6 +101,7 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> String {
         &format!("::tvdyn::Vector<{n}>"),
         &[Output::Matrix(
             format!("::tvdyn::Vector::<{n}>"),
+            n,
             &model.gravity_term,
         )],
         |parts| parts[0].clone(),
@@ -118,9 +119,9 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> String {
         ],
         &format!("::tvdyn::Regressor<{n}, {p0}, {p1}>"),
         &[
-            Output::Matrix(mat(n, p0), &model.y0),
-            Output::Matrix(mat(n, p1), &model.y1),
-            Output::Matrix(mat(n, p1), &model.y2),
+            Output::Matrix(mat(n, p0), n, &model.y0),
+            Output::Matrix(mat(n, p1), n, &model.y1),
+            Output::Matrix(mat(n, p1), n, &model.y2),
         ],
         |parts| {
             format!(
@@ -150,10 +151,10 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> String {
             &[inputs_q, inputs_qd, inputs_phi1, inputs_phi2],
             &format!("::tvdyn::Terms<{n}>"),
             &[
-                Output::Matrix(mat(n, n), &model.mass_matrix),
-                Output::Matrix(mat(n, n), &model.coriolis),
-                Output::Matrix(mat(n, n), &model.mass_rate_term),
-                Output::Matrix(format!("::tvdyn::Vector::<{n}>"), &model.gravity_term),
+                Output::Matrix(mat(n, n), n, &model.mass_matrix),
+                Output::Matrix(mat(n, n), n, &model.coriolis),
+                Output::Matrix(mat(n, n), n, &model.mass_rate_term),
+                Output::Matrix(format!("::tvdyn::Vector::<{n}>"), n, &model.gravity_term),
             ],
             |parts| {
                 format!(
@@ -313,8 +314,8 @@ pub const MAX_SHARED_TERMS_OPS: usize = 30_000;
 const MAX_LETS: usize = 400;
 
 enum Output<'a> {
-    /// A matrix (or vector) constructor and its entries, row-major.
-    Matrix(String, &'a [Expr]),
+    /// A matrix (or vector) constructor, its number of rows and its entries, row-major.
+    Matrix(String, usize, &'a [Expr]),
 }
 
 /// How tightly an expression binds, for parenthesising.
@@ -336,7 +337,7 @@ fn function(
 ) -> String {
     let roots: Vec<Expr> = outputs
         .iter()
-        .flat_map(|Output::Matrix(_, es)| es.iter().copied())
+        .flat_map(|Output::Matrix(_, _, es)| es.iter().copied())
         .collect();
     let reach = g.reachable(&roots);
     // Uses of each node by other reachable nodes and by the outputs.
@@ -462,16 +463,14 @@ fn function(
     body += &temporaries;
     let parts: Vec<String> = outputs
         .iter()
-        .map(|Output::Matrix(ctor, es)| {
-            let entries: Vec<String> = es
-                .iter()
-                .map(|&e| render(g, names, &bound, e, false).0)
+        .map(|&Output::Matrix(ref ctor, rows, es)| {
+            // In nalgebra's storage order, column-major, so that the entries are moved, not transposed.
+            let cols = es.len().checked_div(rows).unwrap_or(0);
+            let entries: Vec<String> = (0..cols)
+                .flat_map(|j| (0..rows).map(move |i| es[i * cols + j]))
+                .map(|e| render(g, names, &bound, e, false).0)
                 .collect();
-            if ctor.starts_with("::tvdyn::Vector") {
-                format!("{ctor}::from_column_slice(&[{}])", entries.join(", "))
-            } else {
-                format!("{ctor}::from_row_slice(&[{}])", entries.join(", "))
-            }
+            format!("{ctor}::from_column_slice(&[{}])", entries.join(", "))
         })
         .collect();
     let _ = writeln!(body, "{}", assemble(&parts));
