@@ -417,7 +417,14 @@ pub fn christoffel_coriolis(g: &mut Graph, m: &[Expr], q: &[Var], qd: &[Var]) ->
     let n = q.len();
     let dm: Vec<Vec<Expr>> = q
         .iter()
-        .map(|&qi| m.iter().map(|&e| g.diff(e, qi)).collect())
+        .map(|&qi| {
+            m.iter()
+                .map(|&e| {
+                    let d = g.diff(e, qi);
+                    g.seal(d)
+                })
+                .collect()
+        })
         .collect();
     let mut c = vec![g.zero(); n * n];
     for k in 0..n {
