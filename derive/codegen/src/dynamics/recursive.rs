@@ -19,7 +19,6 @@
 //! literal Christoffel form.
 
 use super::{BodyParams, Builder, Mat3, Twist, Vec3};
-
 use crate::chain::{Chain, Motion};
 use crate::sym::Expr;
 
