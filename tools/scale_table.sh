@@ -21,6 +21,10 @@ if [ "${1:-}" != "--no-build" ]; then
           panda_arm=tests/fixtures/reference/panda_arm.urdf panda_payload=tests/fixtures/reference/panda_payload.urdf)
   tools/build_cost.sh --profiles "release dev" "${specs[@]}" | tee "$OUT/build.txt"
 fi
-python3 tools/benchmarks_md.py scale "$OUT/scale.txt" "$OUT/build.txt" > "$OUT/scale.md"
+{
+  echo "Commit $(git rev-parse --short HEAD), $(date -u +%Y-%m-%d). Generation time, lines and operations from \`cargo run --release --example scale_report\` (expansion: median of 3 runs; operations: adds / muls / sin+cos, a \`sin_cos\` pair counts 2; \"all together\" counts shared subexpressions once); build times from \`tools/build_cost.sh\` as in section 3 (one run each, sequential; load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)). Chains n ≤ 8 take longer to generate than n = 9 because the generator also tries the Christoffel form of C and of the regressor (from each of the three forms of M) up to 8 joints and keeps the cheapest."
+  echo
+  python3 tools/benchmarks_md.py scale "$OUT/scale.txt" "$OUT/build.txt"
+} > "$OUT/scale.md"
 python3 tools/benchmarks_md.py splice BENCHMARKS.md scale "$OUT/scale.md"
 echo "table: $OUT/scale.md"
