@@ -360,7 +360,7 @@ pub fn check(urdf: &Urdf) -> Result<Checked<'_>, Diagnostics> {
                 a.pos,
                 format!("link \"{}\" is annotated <time_varying> but has no <inertial>: give its nominal mass, centre of mass and inertia", a.link),
             ),
-            Some(i) if !(i.mass > 0.0) && i.mass.is_finite() => sink.error(
+            Some(i) if i.mass.is_finite() && i.mass <= 0.0 => sink.error(
                 a.pos,
                 format!("link \"{}\" is annotated <time_varying> but its nominal mass is {}; expected a positive mass", a.link, i.mass),
             ),
