@@ -32,7 +32,7 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> String {
     };
     let _ = write!(
         out,
-        "impl ::tvdyn::Model<{n}, {p0}, {p1}> for {type_name} {{\n\
+        "{LINT_ALLOWS}impl ::tvdyn::Model<{n}, {p0}, {p1}> for {type_name} {{\n\
          const ROBOT: &'static str = {robot:?};\n\
          const JOINT_NAMES: [&'static str; {n}] = [{joints}];\n\
          const PHI0_NAMES: [&'static str; {p0}] = [{phi0_names}];\n\
@@ -211,7 +211,7 @@ fn emit_base(model: &SymbolicModel, type_name: &str) -> String {
         .collect::<Vec<_>>()
         .join(", ");
     format!(
-        "impl ::tvdyn::BaseParameters<{n}, {p0}, {pb}> for {type_name} {{\n\
+        "{LINT_ALLOWS}impl ::tvdyn::BaseParameters<{n}, {p0}, {pb}> for {type_name} {{\n\
          const BASE_NAMES: [&'static str; {pb}] = [{names}];\n\
          const BASE_COLUMNS: [usize; {pb}] = [{columns}];\n\
          const BASE_MAP: [[f64; {p0}]; {pb}] = [{rows}];\n\
@@ -317,6 +317,13 @@ enum Output<'a> {
     /// A matrix (or vector) constructor, its number of rows and its entries, row-major.
     Matrix(String, usize, &'a [Expr]),
 }
+
+/// Attributes of every generated impl. The code is machine-written straight-line arithmetic: clippy's style
+/// lints have nothing to say to its reader, and its deny-by-default `approx_constant` would reject a URDF
+/// whose numbers happen to be close to π/4 or 1/√2 (the UR5's payload flange), failing `cargo clippy` in the
+/// user's crate on code they did not write.
+const LINT_ALLOWS: &str =
+    "#[automatically_derived]\n#[allow(clippy::all, clippy::pedantic, clippy::nursery)]\n";
 
 /// How tightly an expression binds, for parenthesising.
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
