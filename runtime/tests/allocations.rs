@@ -129,6 +129,19 @@ fn control_steps_and_simulator_steps_allocate_nothing() {
     let gamma = Vector::<2>::new(2.0, 1.0);
     let (kd, lambda) = (diag(12.0, 1.0), diag(150.0, 40.0));
     let limit = Vector::<2>::new(245.0, 39.2);
+    // Section 4.4's adaptive robust law (Case 3), the base of three of the variants below.
+    let case3 = || {
+        AdaptiveRobust::new(
+            nominal,
+            kd,
+            lambda,
+            2.0,
+            0.08,
+            gamma,
+            RegressorNorm::TimeVarying,
+            TS,
+        )
+    };
     let mut results: Vec<(&str, usize, f64)> = Vec::with_capacity(32);
 
     let mut pd = Pd::new(diag(15.0, 8.0), lambda);
@@ -167,18 +180,9 @@ fn control_steps_and_simulator_steps_allocate_nothing() {
         ("adaptive robust thm 3.2", AdaptiveRobustForm::Theorem32),
         ("adaptive robust sec 4.4", AdaptiveRobustForm::Section44),
     ] {
-        let mut c = AdaptiveRobust::new(
-            nominal,
-            kd,
-            lambda,
-            2.0,
-            0.08,
-            gamma,
-            RegressorNorm::TimeVarying,
-            TS,
-        )
-        .with_form(form)
-        .with_projection(Vector::zeros(), Vector::<2>::new(50.0, 25.0));
+        let mut c = case3()
+            .with_form(form)
+            .with_projection(Vector::zeros(), Vector::<2>::new(50.0, 25.0));
         let (n, s) = steps(&mut c);
         results.push((name, n, s));
     }
@@ -221,19 +225,7 @@ fn control_steps_and_simulator_steps_allocate_nothing() {
     );
     let (n, s) = steps(&mut order3);
     results.push(("polynomial adaptive K=4", n, s));
-    let mut sat = Saturate::new(
-        AdaptiveRobust::new(
-            nominal,
-            kd,
-            lambda,
-            2.0,
-            0.08,
-            gamma,
-            RegressorNorm::TimeVarying,
-            TS,
-        ),
-        limit,
-    );
+    let mut sat = Saturate::new(case3(), limit);
     let (n, s) = steps(&mut sat);
     results.push(("saturated adaptive robust", n, s));
     let mut boxed: Box<dyn Controller<2>> = Box::new(ComputedTorque::new(nominal, kd, lambda));
@@ -253,16 +245,7 @@ fn control_steps_and_simulator_steps_allocate_nothing() {
     });
     let plant = Plant::new(Nsk, schedule).with_coulomb(Vector::<2>::new(7.84, 2.94), 0.01);
     let mut sim = Simulator::new(plant, TS, 2, reference(0.0).q).with_sensing(Sensing::rig(limit));
-    let mut case3 = AdaptiveRobust::new(
-        nominal,
-        kd,
-        lambda,
-        2.0,
-        0.08,
-        gamma,
-        RegressorNorm::TimeVarying,
-        TS,
-    );
+    let mut case3 = case3();
     let mut log: Vec<Sample<2, 2>> = Vec::with_capacity(STEPS);
     let mut est = [0.0; 4];
     let n = allocations_in(|| {
