@@ -3,20 +3,11 @@
 //! sidecar `.expected` (the same message as the library and the derive), print nothing on stdout, and exit
 //! with status 1. The library half is the workspace's `tests/bad_input.rs`.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Output;
 
-fn workspace() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn tvdyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tvdyn"))
-        .args(args)
-        .current_dir(workspace())
-        .output()
-        .unwrap()
-}
+mod common;
+use common::{tvdyn, workspace};
 
 /// A path to `p` relative to the workspace (the CLI refuses absolute paths, as the derive does).
 fn relative(p: &Path) -> String {

@@ -1,21 +1,9 @@
 //! The `tvdyn` command (issue 2, must-show 5).
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
 use serde_json::Value;
 
-fn workspace() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn tvdyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tvdyn"))
-        .args(args)
-        .current_dir(workspace())
-        .output()
-        .unwrap()
-}
+mod common;
+use common::{tvdyn, workspace};
 
 #[test]
 fn generate_prints_the_generated_rust() {

@@ -2,19 +2,11 @@
 //! has its own hash seeds and allocation addresses, so any dependence on them shows), and that code is the
 //! pinned snapshot of `tests/snapshots/`.
 
-use std::path::PathBuf;
-use std::process::Command;
-
-fn workspace() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+mod common;
+use common::{tvdyn, workspace};
 
 fn generate(urdf: &str) -> Vec<u8> {
-    let out = Command::new(env!("CARGO_BIN_EXE_tvdyn"))
-        .args(["generate", urdf])
-        .current_dir(workspace())
-        .output()
-        .unwrap();
+    let out = tvdyn(&["generate", urdf]);
     assert!(
         out.status.success(),
         "{urdf}: {}",
