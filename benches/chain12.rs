@@ -2,12 +2,12 @@
 //! payload): each term, the regressor and all of them for one state (`cargo bench --bench chain12`). A bench
 //! target of its own because its release build takes minutes on a 2-core machine (see BENCHMARKS.md).
 
-mod common;
+use tvdyn_benches as common;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 
 #[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
-#[tvdyn(urdf = "tests/fixtures/chains/chain12.urdf")]
+#[tvdyn(urdf = "../tests/fixtures/chains/chain12.urdf")]
 struct Chain12;
 
 fn chain12(c: &mut Criterion) {

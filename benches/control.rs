@@ -1,5 +1,5 @@
 //! One step of each controller on the NSK arm (`cargo bench --bench control`), built as in
-//! `src/experiment.rs` with the gains of section 4.4: PD, computed torque, robust with each compensator
+//! `tvdyn_examples::experiment` with the gains of section 4.4: PD, computed torque, robust with each compensator
 //! (discontinuous, saturation, smooth), adaptive robust, polynomial adaptive, integral saturation.
 //!
 //! Inputs change every step: t = kTs, the reference of the experiment at t, and a measurement that is the
@@ -15,9 +15,9 @@ use tvdyn::control::{
     Measurement, NominalModel, Pd, PolynomialAdaptive, Reference, RegressorNorm, Robust,
 };
 use tvdyn::{Matrix, Model, Vector};
+use tvdyn_examples::experiment::{gains, reference, TS};
 use tvdyn_robots::NskTwoLink;
-use tvdyn_suite::experiment::{gains, reference, TS};
-use tvdyn_suite::properties::Rng;
+use tvdyn_tests::properties::Rng;
 
 const WRAP: usize = 4096;
 

@@ -3,16 +3,16 @@
 //! dynamics`). The 12-joint chain is in `benches/chain12.rs` (its release build takes minutes).
 //! `tools/bench_anchor.sh` puts the same terms side by side with Pinocchio.
 
-mod common;
+use tvdyn_benches as common;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 
 #[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
-#[tvdyn(urdf = "tests/fixtures/reference/ur5.urdf")]
+#[tvdyn(urdf = "../tests/fixtures/reference/ur5.urdf")]
 struct Ur5;
 
 #[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
-#[tvdyn(urdf = "tests/fixtures/reference/panda_arm.urdf")]
+#[tvdyn(urdf = "../tests/fixtures/reference/panda_arm.urdf")]
 struct Panda;
 
 fn dynamics(c: &mut Criterion) {

@@ -1,6 +1,7 @@
 //! The thesis experiment (section 4.4, chapter 5) in simulation on the NSK arm.
 //!
-//! `cargo run --release --example thesis_experiment [-- --out <dir>] [--json <path>]`
+//! `cargo run --release --example thesis_experiment [-- --out <dir>] [--json <path>] [--sensitivity]`
+//! (by default it writes under `$CARGO_TARGET_DIR/thesis_experiment`, or the workspace's `target/`)
 //!
 //! Runs the five controllers of section 4.4, pumping water in and out, with the rig's sensing and actuation
 //! (resolver, backward-difference velocity, torque limits, DAC) and bearing friction; prints the table,
@@ -10,14 +11,14 @@ use plotters::prelude::*;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use tvdyn_suite::experiment::{self, Case, Options, Run};
+use tvdyn_examples::experiment::{self, Case, Options, Run};
 
 /// The plant model: generated at build time from `robots/nsk_two_link.urdf` (φ1 = [vessel.m, vessel.izz]).
 /// `tvdyn_robots::thesis::NskThesis` (the hand-derived chapter-4 model) can be put here instead.
 type Nsk = tvdyn_robots::NskTwoLink;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let mut out = PathBuf::from("target/thesis_experiment");
+    let mut out = default_out();
     let mut json: Option<PathBuf> = None;
     let mut sensitivity = false;
     let mut args = std::env::args().skip(1);
@@ -131,6 +132,18 @@ fn print_sensitivity() -> Result<(), Box<dyn std::error::Error>> {
         println!();
     }
     Ok(())
+}
+
+/// `thesis_experiment/` under the target directory: `$CARGO_TARGET_DIR` when it is set, else the workspace's
+/// `target/`.
+fn default_out() -> PathBuf {
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| {
+            let examples = Path::new(env!("CARGO_MANIFEST_DIR"));
+            examples.parent().unwrap_or(examples).join("target")
+        });
+    target.join("thesis_experiment")
 }
 
 fn print_table(runs: &[Run]) {

@@ -4,14 +4,14 @@
 use tvdyn::{Model, Vector};
 use tvdyn_codegen::eval::{Evaluator, State};
 use tvdyn_robots::{LiftLeaker, NskTwoLink, PouringArm};
-use tvdyn_suite::properties::Rng;
+use tvdyn_tests::properties::Rng;
 
 fn compare<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
     model: &M,
     urdf: &str,
     seed: u64,
 ) {
-    let path = format!("{}/robots/{urdf}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!("{}/../robots/{urdf}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap();
     let options = tvdyn_codegen::Options {
         gravity: M::GRAVITY,
@@ -105,7 +105,7 @@ fn compiled_lift_leaker_equals_symbolic_evaluation() {
 /// The annotation keeps each file a valid URDF for other tools: urdf-rs parses every robot.
 #[test]
 fn annotated_urdfs_parse_with_urdf_rs() {
-    let dir = format!("{}/robots", env!("CARGO_MANIFEST_DIR"));
+    let dir = format!("{}/../robots", env!("CARGO_MANIFEST_DIR"));
     let mut seen = 0;
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();

@@ -1,7 +1,7 @@
 //! Property tests, seeded, on every robot in `robots/` (issue 2, must-show 3).
 
 use tvdyn_robots::{LiftLeaker, NskTwoLink, PouringArm};
-use tvdyn_suite::properties::check_model;
+use tvdyn_tests::properties::check_model;
 
 #[test]
 fn nsk_two_link_properties() {

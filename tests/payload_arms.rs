@@ -4,22 +4,22 @@
 //! with the payload's parameters at zero they are the plain arms.
 
 use tvdyn::{Model, Vector};
-use tvdyn_suite::properties::{assert_close, check_model, max_abs, Rng};
+use tvdyn_tests::properties::{assert_close, check_model, max_abs, Rng};
 
 #[derive(Debug, tvdyn::Model)]
-#[tvdyn(urdf = "tests/fixtures/reference/ur5_payload.urdf")]
+#[tvdyn(urdf = "fixtures/reference/ur5_payload.urdf")]
 struct Ur5Payload;
 
 #[derive(Debug, tvdyn::Model)]
-#[tvdyn(urdf = "tests/fixtures/reference/ur5.urdf")]
+#[tvdyn(urdf = "fixtures/reference/ur5.urdf")]
 struct Ur5;
 
 #[derive(Debug, tvdyn::Model)]
-#[tvdyn(urdf = "tests/fixtures/reference/panda_payload.urdf")]
+#[tvdyn(urdf = "fixtures/reference/panda_payload.urdf")]
 struct PandaPayload;
 
 #[derive(Debug, tvdyn::Model)]
-#[tvdyn(urdf = "tests/fixtures/reference/panda_arm.urdf")]
+#[tvdyn(urdf = "fixtures/reference/panda_arm.urdf")]
 struct Panda;
 
 fn same_as_plain<

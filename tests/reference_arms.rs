@@ -3,21 +3,18 @@
 
 use serde_json::Value;
 use tvdyn::{BaseParameters, Matrix, Model, Vector};
-use tvdyn_suite::properties::Rng;
+use tvdyn_tests::properties::Rng;
 
 #[derive(Debug, tvdyn::Model)]
-#[tvdyn(urdf = "tests/fixtures/reference/ur5.urdf")]
+#[tvdyn(urdf = "fixtures/reference/ur5.urdf")]
 struct Ur5;
 
 #[derive(Debug, tvdyn::Model)]
-#[tvdyn(urdf = "tests/fixtures/reference/panda_arm.urdf")]
+#[tvdyn(urdf = "fixtures/reference/panda_arm.urdf")]
 struct Panda;
 
 fn reference(name: &str) -> Value {
-    let path = format!(
-        "{}/tests/fixtures/reference/{name}",
-        env!("CARGO_MANIFEST_DIR")
-    );
+    let path = format!("{}/fixtures/reference/{name}", env!("CARGO_MANIFEST_DIR"));
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
@@ -216,7 +213,7 @@ fn check_eval<const N: usize, const P0: usize, M: Model<N, P0, 0>>(
         .iter()
         .map(|s| serde_json::json!({"q": s["q"], "qd": s["qd"], "v": s["qd"], "a": s["qdd"]}))
         .collect();
-    let dir = std::path::Path::new("target/tvdyn-eval-test");
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"));
     std::fs::create_dir_all(dir).unwrap();
     let path = dir.join(json);
     std::fs::write(&path, serde_json::json!({ "states": states }).to_string()).unwrap();
@@ -259,14 +256,14 @@ fn check_eval<const N: usize, const P0: usize, M: Model<N, P0, 0>>(
 
 #[test]
 fn ur5_eval_agrees_with_compiled_code() {
-    check_eval(&Ur5, "tests/fixtures/reference/ur5.urdf", "ur5.json");
+    check_eval(&Ur5, "fixtures/reference/ur5.urdf", "ur5.json");
 }
 
 #[test]
 fn panda_eval_agrees_with_compiled_code() {
     check_eval(
         &Panda,
-        "tests/fixtures/reference/panda_arm.urdf",
+        "fixtures/reference/panda_arm.urdf",
         "panda_arm.json",
     );
 }

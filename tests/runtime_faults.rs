@@ -11,8 +11,8 @@ use tvdyn::control::{
 };
 use tvdyn::sim::{Constant, FnSchedule, Plant, Sensing, SimError, Simulator};
 use tvdyn::{Matrix, Model, Vector};
+use tvdyn_examples::experiment::{reference, Payload, Scenario};
 use tvdyn_robots::NskTwoLink;
-use tvdyn_suite::experiment::{reference, Payload, Scenario};
 
 const TS: f64 = 0.002;
 

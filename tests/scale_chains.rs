@@ -1,8 +1,8 @@
 //! Scale: generated chains of n = 2 … 12 joints (3-D, axes alternating, one annotated link) generate,
 //! compile and pass the property tests of the generator for every n (issue 4, must-show 4).
 
-use tvdyn_suite::properties::check_model;
-use tvdyn_suite::synthetic::chain_urdf;
+use tvdyn_tests::properties::check_model;
+use tvdyn_tests::synthetic::chain_urdf;
 
 macro_rules! chains {
     ($($name:ident $n:literal $path:literal $test:ident),* $(,)?) => {
@@ -20,17 +20,17 @@ macro_rules! chains {
 }
 
 chains!(
-    Chain2 2 "tests/fixtures/chains/chain2.urdf" chain2_properties,
-    Chain3 3 "tests/fixtures/chains/chain3.urdf" chain3_properties,
-    Chain4 4 "tests/fixtures/chains/chain4.urdf" chain4_properties,
-    Chain5 5 "tests/fixtures/chains/chain5.urdf" chain5_properties,
-    Chain6 6 "tests/fixtures/chains/chain6.urdf" chain6_properties,
-    Chain7 7 "tests/fixtures/chains/chain7.urdf" chain7_properties,
-    Chain8 8 "tests/fixtures/chains/chain8.urdf" chain8_properties,
-    Chain9 9 "tests/fixtures/chains/chain9.urdf" chain9_properties,
-    Chain10 10 "tests/fixtures/chains/chain10.urdf" chain10_properties,
-    Chain11 11 "tests/fixtures/chains/chain11.urdf" chain11_properties,
-    Chain12 12 "tests/fixtures/chains/chain12.urdf" chain12_properties,
+    Chain2 2 "fixtures/chains/chain2.urdf" chain2_properties,
+    Chain3 3 "fixtures/chains/chain3.urdf" chain3_properties,
+    Chain4 4 "fixtures/chains/chain4.urdf" chain4_properties,
+    Chain5 5 "fixtures/chains/chain5.urdf" chain5_properties,
+    Chain6 6 "fixtures/chains/chain6.urdf" chain6_properties,
+    Chain7 7 "fixtures/chains/chain7.urdf" chain7_properties,
+    Chain8 8 "fixtures/chains/chain8.urdf" chain8_properties,
+    Chain9 9 "fixtures/chains/chain9.urdf" chain9_properties,
+    Chain10 10 "fixtures/chains/chain10.urdf" chain10_properties,
+    Chain11 11 "fixtures/chains/chain11.urdf" chain11_properties,
+    Chain12 12 "fixtures/chains/chain12.urdf" chain12_properties,
 );
 
 /// The fixtures are what `chain_urdf` writes (regenerate with TVDYN_BLESS=1).
@@ -38,7 +38,7 @@ chains!(
 fn chain_fixtures_are_up_to_date() {
     for n in 2..=12 {
         let path = format!(
-            "{}/tests/fixtures/chains/chain{n}.urdf",
+            "{}/fixtures/chains/chain{n}.urdf",
             env!("CARGO_MANIFEST_DIR")
         );
         let text = chain_urdf(n);

@@ -7,8 +7,8 @@ use tvdyn::control::{
 };
 use tvdyn::sim::{Constant, FnSchedule, Plant, Schedule, SimError, Simulator};
 use tvdyn::{Matrix, Model, Vector};
+use tvdyn_examples::experiment::reference;
 use tvdyn_robots::thesis::NskThesis;
-use tvdyn_suite::experiment::reference;
 
 const R: f64 = 0.0508;
 
@@ -345,7 +345,7 @@ fn theorem_3_2_stays_bounded() {
     // Section 4.4's gains (K_D = diag(12, 1), Γ = diag(2, 1), k_r = 2, ε = 0.08, Λ = diag(150, 40)) with the
     // vessel unknown to the controller and the payload of the experiment. The (3.15) bound makes the law's
     // in-layer gain ρ2/ε grow with ‖Y‖²: sampled at 2 ms it diverges without actuator limits (see
-    // docs/experiment.md), so the theorem is checked closer to continuous time, at Ts = 0.1 ms.
+    // the README's thesis-experiment section), so the theorem is checked closer to continuous time, at Ts = 0.1 ms.
     let ts = 0.0001;
     let per_cycle = 20000;
     let gamma = Vector::<2>::new(2.0, 1.0);
@@ -367,7 +367,7 @@ fn theorem_3_2_stays_bounded() {
 fn theorem_3_4_stays_bounded() {
     // The same gains, K_I = diag(12, 1), t_ε = 2 s. After t_ε the law is linear in e_v with the gain
     // (ρ̂_f/k_r + ρ2)/ε, uncapped outside the layer: a sampled loop is stable only for
-    // Ts ≲ 2 M ε / ρ2 ≈ 5e-5 s here (docs/experiment.md), so this runs at Ts = 20 µs.
+    // Ts ≲ 2 M ε / ρ2 ≈ 5e-5 s here (README: the thesis experiment), so this runs at Ts = 20 µs.
     let ts = 0.00002;
     let per_cycle = 100_000;
     let gamma = Vector::<2>::new(2.0, 1.0);

@@ -25,8 +25,8 @@ mkdir -p "$OUT"
 PIN=$PIN_ANCHOR/bench/bench_native
 
 (cd "$REPO" && CARGO_TARGET_DIR=$TARGET/anchor-native RUSTFLAGS="-C target-cpu=native" \
-  cargo build --release --example anchor_timing)
-OURS=$TARGET/anchor-native/release/examples/anchor_timing
+  cargo build --release -p tvdyn-benches --bin anchor_timing)
+OURS=$TARGET/anchor-native/release/anchor_timing
 
 declare -A URDF=(
   [nsk]=robots/nsk_two_link.urdf

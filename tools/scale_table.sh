@@ -2,7 +2,7 @@
 # Issue 4 point 4's table and issue 6 point 4's build cost, into BENCHMARKS.md.
 #
 # usage: tools/scale_table.sh [--no-build]
-#   1. `cargo run --release --example scale_report`: generation time, lines, op counts for the chains
+#   1. `cargo run --release -p tvdyn-benches --bin scale_report`: generation time, lines, op counts for the chains
 #      n = 2..12, the NSK arm, the UR5, the Panda and the Panda with a payload;
 #   2. tools/build_cost.sh (release and dev) for each of them, sequentially (chain12 alone takes minutes and
 #      3+ GB; run nothing else heavy meanwhile). With --no-build, reuses $OUT/build.txt.
@@ -13,7 +13,7 @@ TARGET=${CARGO_TARGET_DIR:-$REPO/target}
 OUT=${OUT:-$TARGET/scale_table}
 mkdir -p "$OUT"
 cd "$REPO"
-cargo run --release -q --example scale_report | tee "$OUT/scale.txt"
+cargo run --release -q -p tvdyn-benches --bin scale_report | tee "$OUT/scale.txt"
 if [ "${1:-}" != "--no-build" ]; then
   specs=()
   for n in $(seq 2 12); do specs+=("chain$n=tests/fixtures/chains/chain$n.urdf"); done
@@ -22,7 +22,7 @@ if [ "${1:-}" != "--no-build" ]; then
   tools/build_cost.sh --profiles "release dev" "${specs[@]}" | tee "$OUT/build.txt"
 fi
 {
-  echo "Commit $(git rev-parse --short HEAD), $(date -u +%Y-%m-%d). Generation time, lines and operations from \`cargo run --release --example scale_report\` (expansion: median of 3 runs; operations: adds / muls / sin+cos, a \`sin_cos\` pair counts 2; \"all together\" counts shared subexpressions once); build times from \`tools/build_cost.sh\` as in section 3 (one run each, sequential; load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)). Chains n ≤ 8 take longer to generate than n = 9 because the generator also tries the Christoffel form of C and of the regressor (from each of the three forms of M) up to 8 joints and keeps the cheapest."
+  echo "Commit $(git rev-parse --short HEAD), $(date -u +%Y-%m-%d). Generation time, lines and operations from \`cargo run --release -p tvdyn-benches --bin scale_report\` (expansion: median of 3 runs; operations: adds / muls / sin+cos, a \`sin_cos\` pair counts 2; \"all together\" counts shared subexpressions once); build times from \`tools/build_cost.sh\` as in section 3 (one run each, sequential; load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)). Chains n ≤ 8 take longer to generate than n = 9 because the generator also tries the Christoffel form of C and of the regressor (from each of the three forms of M) up to 8 joints and keeps the cheapest."
   echo
   python3 tools/benchmarks_md.py scale "$OUT/scale.txt" "$OUT/build.txt"
 } > "$OUT/scale.md"

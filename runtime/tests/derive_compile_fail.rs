@@ -19,9 +19,14 @@ fn package() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The workspace root, where the corpus is.
+/// The workspace root.
 fn workspace() -> PathBuf {
     package().join("..")
+}
+
+/// The codegen crate, whose `tests/bad_urdf/` is the corpus (paths in it are relative to that crate).
+fn corpus_crate() -> PathBuf {
+    workspace().join("codegen")
 }
 
 /// The target directory, as cargo (and so trybuild) sees it.
@@ -53,7 +58,10 @@ fn link_corpus() {
     let tests = project.join("tests");
     std::fs::create_dir_all(&tests).unwrap();
     let link = tests.join("bad_urdf");
-    let corpus = workspace().join("tests/bad_urdf").canonicalize().unwrap();
+    let corpus = corpus_crate()
+        .join("tests/bad_urdf")
+        .canonicalize()
+        .unwrap();
     if std::fs::read_link(&link).is_ok_and(|t| t == corpus) {
         return;
     }
@@ -93,7 +101,7 @@ fn derive_errors_point_at_the_attribute() {
 #[test]
 fn derive_messages_are_the_library_messages() {
     let dir = package().join("tests/compile_fail");
-    let paths = std::fs::read_to_string(workspace().join("tests/bad_urdf/paths.tsv")).unwrap();
+    let paths = std::fs::read_to_string(corpus_crate().join("tests/bad_urdf/paths.tsv")).unwrap();
     let mut n = 0;
     for entry in std::fs::read_dir(&dir).unwrap() {
         let rs = entry.unwrap().path();
@@ -107,7 +115,7 @@ fn derive_messages_are_the_library_messages() {
             .and_then(|s| s.split('"').next())
             .unwrap_or_else(|| panic!("{}: no urdf = \"...\"", rs.display()));
         let expected =
-            match std::fs::read_to_string(workspace().join(urdf).with_extension("expected")) {
+            match std::fs::read_to_string(corpus_crate().join(urdf).with_extension("expected")) {
                 Ok(e) if urdf.ends_with(".urdf") && !urdf.starts_with('/') => {
                     e.trim_end().to_string()
                 }

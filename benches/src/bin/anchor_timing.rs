@@ -1,0 +1,131 @@
+//! Timing of the generated code in the format of the Pinocchio anchor's `bench_native`
+//! (`../shared/tools/pinocchio/bench.cpp`), so that `tools/bench_anchor.sh` can alternate the two in one run
+//! and compare like with like.
+//!
+//! `cargo run --release -p tvdyn-benches --bin anchor_timing -- [--robot nsk|ur5|panda|all] [--calls N] [--batch B]
+//! [--warmup W]`
+//!
+//! Method (the harness's): 256 random states (θ = π·U(−1, 1), q̇ = 2·U, q̈ = 5·U, and for the NSK arm's
+//! time-varying parameters φ1 = nominal·(1 + 0.5·U), φ2 = U), cycled through in the timed loop; every input
+//! passes through `black_box` and every output is consumed by `black_box`. Batches of B calls are timed; each
+//! prints `RESULT label=.. fn=.. dof=.. median_ns=.. min_ns=.. p90_ns=.. calls=..` with ns per call over the
+//! batches. Functions: `M` (full symmetric matrix; Pinocchio's crba fills only the upper triangle), `C`, `F`,
+//! `g`, `Y` (the split regressor Y0, Y1, Y2 with q̇ = v), `M+C+g+Y` (four separate calls, as the harness
+//! does), `M+C+F+g+Y` (`terms()` + `regressor()`, what a controller step evaluates) and, as a yardstick for
+//! the NSK arm, `sin_cos` (one `f64::sin_cos` on the same cycling inputs).
+
+use std::hint::black_box;
+use std::time::Instant;
+use tvdyn::Model;
+use tvdyn_benches::{states, K};
+use tvdyn_tests::properties::Rng;
+
+#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+#[tvdyn(urdf = "../tests/fixtures/reference/ur5.urdf")]
+struct Ur5;
+
+#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+#[tvdyn(urdf = "../tests/fixtures/reference/panda_arm.urdf")]
+struct Panda;
+
+struct Opts {
+    calls: usize,
+    batch: usize,
+    warmup: usize,
+}
+
+fn bench<S, F: FnMut(&S)>(label: &str, name: &str, dof: usize, o: &Opts, st: &[S], mut f: F) {
+    for i in 0..o.warmup {
+        f(black_box(&st[i % K]));
+    }
+    let nb = (o.calls / o.batch).max(1);
+    let mut per = Vec::with_capacity(nb);
+    let mut k = 0;
+    for _ in 0..nb {
+        let t0 = Instant::now();
+        for _ in 0..o.batch {
+            f(black_box(&st[k % K]));
+            k += 1;
+        }
+        per.push(t0.elapsed().as_nanos() as f64 / o.batch as f64);
+    }
+    per.sort_by(f64::total_cmp);
+    println!(
+        "RESULT label={label} fn={name} dof={dof} median_ns={:.1} min_ns={:.1} p90_ns={:.1} calls={}",
+        per[nb / 2],
+        per[0],
+        per[nb * 9 / 10],
+        nb * o.batch
+    );
+}
+
+fn run<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
+    model: &M,
+    label: &str,
+    o: &Opts,
+    rng: &mut Rng,
+) {
+    let st = states::<N, P0, P1, M>(rng);
+    let m = black_box(model);
+    bench(label, "M", N, o, &st, |s| {
+        black_box(m.mass_matrix(&s.q, &s.phi1));
+    });
+    bench(label, "C", N, o, &st, |s| {
+        black_box(m.coriolis(&s.q, &s.qd, &s.phi1));
+    });
+    bench(label, "F", N, o, &st, |s| {
+        black_box(m.mass_rate_term(&s.q, &s.phi2));
+    });
+    bench(label, "g", N, o, &st, |s| {
+        black_box(m.gravity(&s.q, &s.phi1));
+    });
+    bench(label, "Y", N, o, &st, |s| {
+        black_box(m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+    });
+    bench(label, "M+C+g+Y", N, o, &st, |s| {
+        black_box(m.mass_matrix(&s.q, &s.phi1));
+        black_box(m.coriolis(&s.q, &s.qd, &s.phi1));
+        black_box(m.gravity(&s.q, &s.phi1));
+        black_box(m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+    });
+    bench(label, "M+C+F+g+Y", N, o, &st, |s| {
+        black_box(m.terms(&s.q, &s.qd, &s.phi1, &s.phi2));
+        black_box(m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+    });
+    if N == 2 {
+        // The yardstick of the NSK target: one sin_cos on the same cycling joint angles.
+        bench(label, "sin_cos", N, o, &st, |s| {
+            black_box(s.q[N - 1].sin_cos());
+        });
+    }
+}
+
+fn main() {
+    let mut robot = String::from("all");
+    let mut o = Opts {
+        calls: 100_000,
+        batch: 1000,
+        warmup: 20_000,
+    };
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        let mut value = || args.next().expect("missing value");
+        match a.as_str() {
+            "--robot" => robot = value(),
+            "--calls" => o.calls = value().parse().expect("--calls N"),
+            "--batch" => o.batch = value().parse().expect("--batch B"),
+            "--warmup" => o.warmup = value().parse().expect("--warmup W"),
+            other => panic!("unknown argument {other}"),
+        }
+    }
+    let mut rng = Rng::new(12345);
+    if robot == "nsk" || robot == "all" {
+        run(&tvdyn_robots::NskTwoLink, "nsk", &o, &mut rng);
+    }
+    if robot == "ur5" || robot == "all" {
+        run(&Ur5, "ur5", &o, &mut rng);
+    }
+    if robot == "panda" || robot == "all" {
+        run(&Panda, "panda", &o, &mut rng);
+    }
+}

@@ -1,0 +1,253 @@
+//! Everything URDF allows for a serial arm is modelled exactly or refused by name (issue 4, must-show 2).
+//! Each case is a fixture in tests/fixtures/urdf_cases, compared with an equivalent plain URDF.
+
+use tvdyn_codegen::eval::{Evaluation, Evaluator, State};
+use tvdyn_codegen::SplitMix64;
+use tvdyn_codegen::{Options, SymbolicModel};
+
+fn fixture(name: &str) -> String {
+    std::fs::read_to_string(format!(
+        "{}/tests/fixtures/urdf_cases/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap()
+}
+
+fn load(label: &str, text: &str) -> SymbolicModel {
+    tvdyn_codegen::load(label, text, &Options::default()).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn code(label: &str, text: &str) -> String {
+    tvdyn_codegen::emit::emit_impl(&load(label, text), "Case")
+}
+
+/// Every term of two models at the same random states, to 1e-12 relative.
+fn same_numbers(a: &SymbolicModel, b: &SymbolicModel, what: &str) {
+    assert_eq!(a.dof(), b.dof());
+    assert_eq!(a.phi1.len(), b.phi1.len());
+    let (ea, eb) = (Evaluator::new(a), Evaluator::new(b));
+    let mut rng = SplitMix64::new(42);
+    let n = a.dof();
+    for _ in 0..50 {
+        let mut v = || (0..n).map(|_| rng.uniform(-2.0, 2.0)).collect::<Vec<f64>>();
+        let state = State {
+            q: v(),
+            qd: v(),
+            v: v(),
+            a: v(),
+            phi1: vec![],
+            phi2: vec![],
+        };
+        let x: Evaluation = ea.eval(&state).unwrap();
+        let y: Evaluation = eb.eval(&state).unwrap();
+        for (term, p, r) in [
+            ("M", &x.mass_matrix, &y.mass_matrix),
+            ("C", &x.coriolis, &y.coriolis),
+            ("g", &x.gravity, &y.gravity),
+            ("tau", &x.tau, &y.tau),
+        ] {
+            let scale = r.iter().fold(1e-9f64, |s, z| s.max(z.abs()));
+            for (u, w) in p.iter().zip(r) {
+                assert!((u - w).abs() <= 1e-12 * scale, "{what}: {term} {u} vs {w}");
+            }
+        }
+    }
+}
+
+#[test]
+fn continuous_joint_is_one_angle_like_revolute() {
+    // Pinocchio stores a continuous joint as (cos, sin); the dynamics in one angle is that of a revolute.
+    assert_eq!(
+        code("a", &fixture("continuous.urdf")),
+        code("a", &fixture("revolute.urdf"))
+    );
+}
+
+#[test]
+fn joint_limits_and_dynamics_tags_do_not_enter_the_model() {
+    assert_eq!(
+        code("a", &fixture("other_limits.urdf")),
+        code("a", &fixture("revolute.urdf"))
+    );
+}
+
+#[test]
+fn axis_is_normalised() {
+    assert_eq!(
+        code("a", &fixture("axis_not_unit.urdf")),
+        code("a", &fixture("revolute.urdf"))
+    );
+}
+
+/// R = Rz(y) Ry(p) Rx(r), written out here independently of the generator.
+fn rpy(r: f64, p: f64, y: f64) -> [[f64; 3]; 3] {
+    let rx = [
+        [1.0, 0.0, 0.0],
+        [0.0, r.cos(), -r.sin()],
+        [0.0, r.sin(), r.cos()],
+    ];
+    let ry = [
+        [p.cos(), 0.0, p.sin()],
+        [0.0, 1.0, 0.0],
+        [-p.sin(), 0.0, p.cos()],
+    ];
+    let rz = [
+        [y.cos(), -y.sin(), 0.0],
+        [y.sin(), y.cos(), 0.0],
+        [0.0, 0.0, 1.0],
+    ];
+    mul(&rz, &mul(&ry, &rx))
+}
+
+fn mul(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    let mut o = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            o[i][j] = (0..3).map(|k| a[i][k] * b[k][j]).sum();
+        }
+    }
+    o
+}
+
+fn transpose(a: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    let mut o = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            o[i][j] = a[j][i];
+        }
+    }
+    o
+}
+
+fn inertia_attrs(i: &[[f64; 3]; 3]) -> String {
+    format!(
+        "ixx=\"{:e}\" ixy=\"{:e}\" ixz=\"{:e}\" iyy=\"{:e}\" iyz=\"{:e}\" izz=\"{:e}\"",
+        i[0][0], i[0][1], i[0][2], i[1][1], i[1][2], i[2][2]
+    )
+}
+
+#[test]
+fn inertial_rpy_rotates_the_tensor() {
+    let text = fixture("inertial_rpy.urdf");
+    let r = rpy(0.4, -0.3, 0.8);
+    let diag = [[0.01, 0.0, 0.0], [0.0, 0.02, 0.0], [0.0, 0.0, 0.025]];
+    let rotated = mul(&mul(&r, &diag), &transpose(&r));
+    let plain = text.replace("rpy=\"0.4 -0.3 0.8\"", "rpy=\"0 0 0\"").replace(
+        "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.025\"/></inertial>\n</link>",
+        "X",
+    );
+    let plain = plain.replacen(
+        "<inertial><origin xyz=\"0.1 0 0\" rpy=\"0 0 0\"/><mass value=\"2\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.025\"/>",
+        &format!("<inertial><origin xyz=\"0.1 0 0\" rpy=\"0 0 0\"/><mass value=\"2\"/><inertia {}/>", inertia_attrs(&rotated)),
+        1,
+    );
+    assert_ne!(plain, text);
+    same_numbers(&load("rpy", &text), &load("plain", &plain), "inertial rpy");
+}
+
+#[test]
+fn links_without_inertial_and_zero_mass_links_contribute_nothing() {
+    let text = fixture("no_inertial_zero_mass.urdf");
+    let model = load("z", &text);
+    assert_eq!(model.dof(), 3);
+    let start = text.find("  <joint name=\"tcp_joint\"").unwrap();
+    let end = text.find("</robot>").unwrap();
+    let without = format!("{}{}", &text[..start], &text[end..]);
+    assert_eq!(code("z", &text), code("z", &without));
+}
+
+#[test]
+fn fixed_chains_are_lumped() {
+    let text = fixture("fixed_chain.urdf");
+    // The lumped equivalent, computed here: each element's mass, centre and inertia in link b's frame,
+    // combined with the parallel-axis theorem into one <inertial> about the common centre.
+    let identity = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let r_flange = rpy(0.0, 0.0, 0.5);
+    let r_sensor = mul(&r_flange, &rpy(0.7, 0.0, 0.0));
+    let p_flange = [0.2, 0.0, 0.0];
+    let add = |a: [f64; 3], b: [f64; 3]| [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+    let rot = |r: &[[f64; 3]; 3], v: [f64; 3]| {
+        [0, 1, 2].map(|i| (0..3).map(|k| r[i][k] * v[k]).sum::<f64>())
+    };
+    let p_sensor = add(p_flange, rot(&r_flange, [0.02, 0.0, 0.0]));
+    let p_tool = add(p_sensor, rot(&r_sensor, [0.05, 0.0, 0.01]));
+    let d = |a, b, c| [[a, 0.0, 0.0], [0.0, b, 0.0], [0.0, 0.0, c]];
+    // (mass, centre in b, rotation of the inertia frame in b, inertia about the centre)
+    let ixy = [[0.01, 0.001, 0.0], [0.001, 0.02, 0.0], [0.0, 0.0, 0.025]];
+    let elements = [
+        (1.5, [0.1, 0.02, 0.03], identity, ixy),
+        (
+            0.4,
+            add(p_flange, rot(&r_flange, [0.01, 0.0, 0.0])),
+            r_flange,
+            d(0.001, 0.001, 0.0015),
+        ),
+        (
+            0.3,
+            add(p_sensor, rot(&r_sensor, [0.0, 0.01, 0.0])),
+            mul(&r_sensor, &rpy(0.0, 0.2, 0.0)),
+            d(0.0004, 0.0005, 0.0006),
+        ),
+        (
+            0.8,
+            add(p_tool, rot(&r_sensor, [0.03, 0.0, 0.0])),
+            r_sensor,
+            d(0.002, 0.003, 0.003),
+        ),
+    ];
+    let mass: f64 = elements.iter().map(|e| e.0).sum();
+    let com = [0, 1, 2].map(|k| elements.iter().map(|e| e.0 * e.1[k]).sum::<f64>() / mass);
+    let mut total = [[0.0; 3]; 3];
+    for (m, c, r, i) in elements {
+        let ib = mul(&mul(&r, &i), &transpose(&r));
+        let dv = [c[0] - com[0], c[1] - com[1], c[2] - com[2]];
+        let dd = dv.iter().map(|x| x * x).sum::<f64>();
+        for a in 0..3 {
+            for b in 0..3 {
+                total[a][b] += ib[a][b] + m * (if a == b { dd } else { 0.0 } - dv[a] * dv[b]);
+            }
+        }
+    }
+    let start = text.find("  <link name=\"b\">").unwrap();
+    let end = text.find("</robot>").unwrap();
+    let lumped = format!(
+        "{}  <link name=\"b\"><inertial><origin xyz=\"{:e} {:e} {:e}\"/><mass value=\"{mass:e}\"/><inertia {}/></inertial></link>\n{}",
+        &text[..start],
+        com[0],
+        com[1],
+        com[2],
+        inertia_attrs(&total),
+        &text[end..]
+    );
+    same_numbers(
+        &load("chain", &text),
+        &load("lumped", &lumped),
+        "fixed chain",
+    );
+}
+
+#[test]
+fn mimic_joints_are_refused_at_their_line() {
+    let e =
+        tvdyn_codegen::load("mimic.urdf", &fixture("mimic.urdf"), &Options::default()).unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("mimic.urdf:7:5: joint \"j2\" has <mimic>"),
+        "{e}"
+    );
+}
+
+#[test]
+fn moving_branches_are_refused_at_their_line() {
+    let e = tvdyn_codegen::load(
+        "moving_branch.urdf",
+        &fixture("moving_branch.urdf"),
+        &Options::default(),
+    )
+    .unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("moving_branch.urdf:8:3: moving branch at link \"a\": joint \"right\""),
+        "{e}"
+    );
+}

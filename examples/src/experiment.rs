@@ -1,0 +1,494 @@
+//! The thesis experiment of section 4.4 and chapter 5, re-created in simulation.
+//!
+//! Plant: the NSK two-link arm (any [`Model<2, P0, 2>`] with φ1 = [m_p, I_p], φ2 = [ṁ_p, İ_p]) carrying the
+//! vessel of section 4.1 while water is pumped in or out. Five controllers with the gains of section 4.4;
+//! what the thesis leaves out is chosen as documented on each item (the README's section on the thesis experiment has the set-up table and the results).
+
+use tvdyn::control::{
+    AdaptiveRobust, ComputedTorque, Controller, IntegralSaturation, NominalModel, Pd,
+    PolynomialAdaptive, Reference, RegressorNorm,
+};
+use tvdyn::sim::{Plant, Schedule, Sensing, SimError, Simulator};
+use tvdyn::{Matrix, Model, Vector};
+
+/// Sample period Ts = 2 ms (chapter 5).
+pub const TS: f64 = 0.002;
+/// Trajectory period, 2 s (chapter 5).
+pub const PERIOD: f64 = 2.0;
+/// Cycles per run (chapter 5: eight).
+pub const CYCLES: usize = 8;
+/// Samples per trajectory period (pau8.c: TRAJPT = 1000).
+pub const SAMPLES_PER_CYCLE: usize = 1000;
+/// RK4 sub-steps per sample.
+pub const SUBSTEPS: usize = 2;
+
+/// Vessel (caps, mount) mass m_p1, kg (Table 4.2).
+pub const VESSEL_MASS: f64 = 1.814;
+/// Vessel inertia I_p1, kg·m² (Table 4.2 as printed).
+pub const VESSEL_INERTIA: f64 = 0.0023;
+/// Water in a full vessel, kg (16-inch column, 4-inch ID).
+pub const WATER_FULL: f64 = 3.289;
+/// Water radius R, m.
+pub const WATER_RADIUS: f64 = 0.0508;
+/// Flow rate stated by the thesis, kg/s.
+pub const FLOW_RATE: f64 = 0.206;
+/// Motor torque limits, N·m (Table 4.1).
+pub const TORQUE_LIMIT: [f64; 2] = [245.0, 39.2];
+/// Bearing friction, N·m (Table 4.1).
+pub const BEARING_FRICTION: [f64; 2] = [7.84, 2.94];
+/// Velocity scale of the smoothed Coulomb friction f_c tanh(q̇ / v_f), rad/s.
+pub const FRICTION_VELOCITY: f64 = 0.01;
+
+/// Trajectory amplitudes A, rad (proposal of the notes; the thesis' Fig. 4.2 is lost).
+pub const AMPLITUDE: [f64; 2] = [1.0, 1.5];
+
+/// The reference (proposal): `q_d = q0 + A (1 − cos ωt)² / 4`, ω = 2π / 2 s, q0 = 0. Starts and ends each
+/// cycle at rest with zero acceleration.
+pub fn reference(t: f64) -> Reference<2> {
+    let w = core::f64::consts::TAU / PERIOD;
+    let (s, c) = (w * t).sin_cos();
+    let c2 = (2.0 * w * t).cos();
+    let a = Vector::<2>::from(AMPLITUDE);
+    Reference {
+        q: a * ((1.0 - c) * (1.0 - c) / 4.0),
+        qd: a * (w * (1.0 - c) * s / 2.0),
+        qdd: a * (w * w * (c - c2) / 2.0),
+    }
+}
+
+/// Pumping water in or out.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scenario {
+    /// 0 → 3.289 kg.
+    PumpIn,
+    /// 3.289 → 0 kg.
+    PumpOut,
+}
+
+impl Scenario {
+    /// Both, in the order of the table.
+    pub const ALL: [Scenario; 2] = [Scenario::PumpIn, Scenario::PumpOut];
+
+    /// Name in the JSON table.
+    pub fn name(self) -> &'static str {
+        match self {
+            Scenario::PumpIn => "pump_in",
+            Scenario::PumpOut => "pump_out",
+        }
+    }
+}
+
+/// The payload schedule: `m_p = 1.814 + m_w`, `I_p = 0.0023 + ½ m_w R²`, `İ_p = ½ ṁ_p R²`, with m_w(t)
+/// rising from 0 (pump in) or falling from 3.289 kg (pump out) at the flow rate until full or empty.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Payload {
+    /// Direction.
+    pub scenario: Scenario,
+    /// Flow rate, kg/s.
+    pub rate: f64,
+}
+
+impl Payload {
+    /// Water mass and its rate at t.
+    pub fn water(&self, t: f64) -> (f64, f64) {
+        let t = t.max(0.0);
+        match self.scenario {
+            Scenario::PumpIn => {
+                let m = self.rate * t;
+                if m < WATER_FULL {
+                    (m, self.rate)
+                } else {
+                    (WATER_FULL, 0.0)
+                }
+            }
+            Scenario::PumpOut => {
+                let m = WATER_FULL - self.rate * t;
+                if m > 0.0 {
+                    (m, -self.rate)
+                } else {
+                    (0.0, 0.0)
+                }
+            }
+        }
+    }
+}
+
+impl Schedule<2> for Payload {
+    fn at(&self, t: f64) -> (Vector<2>, Vector<2>) {
+        let (mw, mwd) = self.water(t);
+        let r2 = WATER_RADIUS * WATER_RADIUS;
+        (
+            Vector::<2>::new(VESSEL_MASS + mw, VESSEL_INERTIA + 0.5 * mw * r2),
+            Vector::<2>::new(mwd, 0.5 * mwd * r2),
+        )
+    }
+}
+
+/// The five cases of section 4.4.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Case {
+    /// Case 1: PD (4.15).
+    Pd,
+    /// Case 2: "computed torque" (4.16).
+    ComputedTorque,
+    /// Case 3: adaptive robust (Theorem 3.2 form).
+    AdaptiveRobust,
+    /// Case 4: adaptive with constant flow rate (4.20)–(4.23).
+    Adaptive,
+    /// Case 5: integral-saturation adaptive robust (Theorem 3.4 / (4.24)).
+    IntegralSaturation,
+}
+
+impl Case {
+    /// All five, in the thesis' order.
+    pub const ALL: [Case; 5] = [
+        Case::Pd,
+        Case::ComputedTorque,
+        Case::AdaptiveRobust,
+        Case::Adaptive,
+        Case::IntegralSaturation,
+    ];
+
+    /// Name in the JSON table.
+    pub fn name(self) -> &'static str {
+        match self {
+            Case::Pd => "pd",
+            Case::ComputedTorque => "computed_torque",
+            Case::AdaptiveRobust => "adaptive_robust",
+            Case::Adaptive => "adaptive",
+            Case::IntegralSaturation => "integral_saturation",
+        }
+    }
+
+    /// Names of the logged estimates.
+    pub fn estimate_names(self) -> &'static [&'static str] {
+        match self {
+            Case::Pd | Case::ComputedTorque => &[],
+            Case::AdaptiveRobust | Case::IntegralSaturation => &["rho1_1", "rho1_2"],
+            Case::Adaptive => &["k0_m", "k0_I", "k1_m", "k1_I"],
+        }
+    }
+}
+
+fn diag(a: f64, b: f64) -> Matrix<2, 2> {
+    Matrix::<2, 2>::new(a, 0.0, 0.0, b)
+}
+
+/// The gains (section 4.4, and the documented choices for what it leaves out).
+pub mod gains {
+    /// Case 1: K_D = diag(15, 8), Λ = diag(150, 40) (section 4.4).
+    pub const PD: ([f64; 2], [f64; 2]) = ([15.0, 8.0], [150.0, 40.0]);
+    /// Case 2: K_D = diag(22, 14), Λ = diag(150, 40) (section 4.4).
+    pub const COMPUTED_TORQUE: ([f64; 2], [f64; 2]) = ([22.0, 14.0], [150.0, 40.0]);
+    /// Case 3: K_D = diag(12, 1) (section 4.4); Λ is not stated: **choice** Λ = diag(150, 40), the Λ of
+    /// Cases 1–2.
+    pub const ADAPTIVE_ROBUST: ([f64; 2], [f64; 2]) = ([12.0, 1.0], [150.0, 40.0]);
+    /// Cases 3 and 5: Γ = diag(2, 1) (per joint), k_r = 2, ε = 0.08 (section 4.4; ε assumed for Case 5).
+    pub const GAMMA: [f64; 2] = [2.0, 1.0];
+    /// k_r of Cases 3 and 5.
+    pub const KR: f64 = 2.0;
+    /// Boundary layer ε of Cases 3 and 5.
+    pub const EPS: f64 = 0.08;
+    /// Case 4: K_D and Λ are not in the text: pau8.c's K_D = diag(15, 8), Λ = diag(50, 20).
+    pub const ADAPTIVE: ([f64; 2], [f64; 2]) = ([15.0, 8.0], [50.0, 20.0]);
+    /// Case 4: Γ1 (for k̂0) = diag(0.045, 0.0014), Γ2 (for k̂1) = diag(0.045, 0.025) (section 4.4).
+    pub const ADAPTIVE_GAMMA: ([f64; 2], [f64; 2]) = ([0.045, 0.0014], [0.045, 0.025]);
+    /// Case 5: t_ε = 10 s (section 4.4).
+    pub const T_EPS: f64 = 10.0;
+    /// Case 5: K_I is not given: **choice** K_I = K_D of the inner law, diag(12, 1).
+    pub const KI: [f64; 2] = [12.0, 1.0];
+    /// Nominal model of Cases 2–5 (pau8.c): m_p = I_p = 0, ṁ_p = 0.01, İ_p = 0.001 — the vessel is unknown.
+    pub const NOMINAL_PHI1: [f64; 2] = [0.0, 0.0];
+    /// Nominal rates of Cases 2–5 (pau8.c).
+    pub const NOMINAL_PHI2: [f64; 2] = [0.01, 0.001];
+}
+
+/// Options of a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options {
+    /// Resolver, backward-difference velocity, torque limits, DAC (section 4.1).
+    pub rig_sensing: bool,
+    /// Coulomb bearing friction (Table 4.1) as an unmodelled disturbance.
+    pub friction: bool,
+    /// Flow rate, kg/s.
+    pub flow_rate: f64,
+    /// Number of trajectory cycles.
+    pub cycles: usize,
+    /// RK4 sub-steps per sample.
+    pub substeps: usize,
+}
+
+impl Default for Options {
+    /// The experiment as specified: rig sensing and friction on, 0.206 kg/s, 8 cycles.
+    fn default() -> Self {
+        Self {
+            rig_sensing: true,
+            friction: true,
+            flow_rate: FLOW_RATE,
+            cycles: CYCLES,
+            substeps: SUBSTEPS,
+        }
+    }
+}
+
+/// One logged sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Row {
+    /// Time, s.
+    pub t: f64,
+    /// True tracking error e = q − q_d, rad.
+    pub e: [f64; 2],
+    /// Reference q_d, rad.
+    pub q_ref: [f64; 2],
+    /// Commanded torque, N·m.
+    pub tau_command: [f64; 2],
+    /// Applied torque (after limits and DAC), N·m.
+    pub tau: [f64; 2],
+    /// True m_p, I_p.
+    pub phi1: [f64; 2],
+    /// Controller estimates (see [`Case::estimate_names`]), unused entries 0.
+    pub estimates: [f64; 4],
+}
+
+/// Summary of a run, as in the JSON table.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Metrics {
+    /// Controller name.
+    pub controller: &'static str,
+    /// Scenario name.
+    pub scenario: &'static str,
+    /// RMS of e_i over the run, rad.
+    pub rms_e: [f64; 2],
+    /// max |e_i| over the run, rad.
+    pub max_e: [f64; 2],
+    /// RMS of e_i over the last cycle, rad.
+    pub last_cycle_rms_e: [f64; 2],
+    /// max |e_i| over the last cycle, rad.
+    pub last_cycle_max_e: [f64; 2],
+    /// max |τ_i| applied over the run, N·m.
+    pub peak_torque: [f64; 2],
+    /// Fraction of the samples at which the commanded |τ_i| reached the motor limit.
+    pub saturated_fraction: [f64; 2],
+    /// RMS of e_i in each cycle, rad.
+    pub cycle_rms_e: Vec<[f64; 2]>,
+    /// Estimates at the end of the run.
+    pub final_estimates: Vec<f64>,
+}
+
+/// A finished run: its log and its metrics.
+#[derive(Clone, Debug)]
+pub struct Run {
+    /// Controller.
+    pub case: Case,
+    /// Scenario.
+    pub scenario: Scenario,
+    /// One row per sample.
+    pub rows: Vec<Row>,
+    /// Summary.
+    pub metrics: Metrics,
+}
+
+/// Builds the controller of a case for the model (nominal model: φ0 of the model, φ1, φ2 of pau8.c).
+fn simulate<M, C, const P0: usize>(
+    model: M,
+    mut controller: C,
+    case: Case,
+    scenario: Scenario,
+    opts: &Options,
+) -> Result<Run, SimError>
+where
+    M: Model<2, P0, 2> + Copy,
+    C: Controller<2>,
+{
+    let payload = Payload {
+        scenario,
+        rate: opts.flow_rate,
+    };
+    let mut plant = Plant::new(model, payload);
+    if opts.friction {
+        plant = plant.with_coulomb(Vector::<2>::from(BEARING_FRICTION), FRICTION_VELOCITY);
+    }
+    let sensing = if opts.rig_sensing {
+        Sensing::rig(Vector::<2>::from(TORQUE_LIMIT))
+    } else {
+        Sensing::ideal()
+    };
+    let q0 = reference(0.0).q;
+    let mut sim = Simulator::new(plant, TS, opts.substeps, q0).with_sensing(sensing);
+    let steps = opts.cycles * SAMPLES_PER_CYCLE;
+    let mut rows = Vec::with_capacity(steps);
+    sim.run(&mut controller, reference, steps, |s, c| {
+        let mut est = [0.0; 4];
+        c.estimates(&mut est);
+        let e = s.q - s.reference.q;
+        rows.push(Row {
+            t: s.t,
+            e: [e[0], e[1]],
+            q_ref: [s.reference.q[0], s.reference.q[1]],
+            tau_command: [s.tau_command[0], s.tau_command[1]],
+            tau: [s.tau_applied[0], s.tau_applied[1]],
+            phi1: [s.phi1[0], s.phi1[1]],
+            estimates: est,
+        });
+    })?;
+    let mut est = [0.0; 4];
+    let n_est = controller.estimates(&mut est);
+    let metrics = metrics(case, scenario, &rows, &est[..n_est]);
+    Ok(Run {
+        case,
+        scenario,
+        rows,
+        metrics,
+    })
+}
+
+/// RMS and max of |e_i| over rows.
+fn error_stats(rows: &[Row]) -> ([f64; 2], [f64; 2]) {
+    let mut sq = [0.0; 2];
+    let mut mx = [0.0f64; 2];
+    for r in rows {
+        for i in 0..2 {
+            sq[i] += r.e[i] * r.e[i];
+            mx[i] = mx[i].max(r.e[i].abs());
+        }
+    }
+    let n = rows.len().max(1) as f64;
+    ([(sq[0] / n).sqrt(), (sq[1] / n).sqrt()], mx)
+}
+
+/// The summary of a log.
+pub fn metrics(case: Case, scenario: Scenario, rows: &[Row], estimates: &[f64]) -> Metrics {
+    let (rms_e, max_e) = error_stats(rows);
+    let last = &rows[rows.len().saturating_sub(SAMPLES_PER_CYCLE)..];
+    let (last_cycle_rms_e, last_cycle_max_e) = error_stats(last);
+    let mut peak_torque = [0.0f64; 2];
+    for r in rows {
+        for (peak, tau) in peak_torque.iter_mut().zip(r.tau) {
+            *peak = peak.max(tau.abs());
+        }
+    }
+    let mut saturated = [0usize; 2];
+    for r in rows {
+        for i in 0..2 {
+            if r.tau_command[i].abs() >= TORQUE_LIMIT[i] {
+                saturated[i] += 1;
+            }
+        }
+    }
+    let n = rows.len().max(1) as f64;
+    let saturated_fraction = [saturated[0] as f64 / n, saturated[1] as f64 / n];
+    let cycle_rms_e = rows
+        .chunks(SAMPLES_PER_CYCLE)
+        .map(|c| error_stats(c).0)
+        .collect();
+    Metrics {
+        controller: case.name(),
+        scenario: scenario.name(),
+        rms_e,
+        max_e,
+        last_cycle_rms_e,
+        last_cycle_max_e,
+        peak_torque,
+        saturated_fraction,
+        cycle_rms_e,
+        final_estimates: estimates.to_vec(),
+    }
+}
+
+/// Runs one case in one scenario on `model`.
+pub fn run_case<M, const P0: usize>(
+    model: M,
+    case: Case,
+    scenario: Scenario,
+    opts: &Options,
+) -> Result<Run, SimError>
+where
+    M: Model<2, P0, 2> + Copy,
+{
+    let nominal = NominalModel::new(
+        model,
+        model.phi0(),
+        Vector::<2>::from(gains::NOMINAL_PHI1),
+        Vector::<2>::from(gains::NOMINAL_PHI2),
+    );
+    let gamma = Vector::<2>::from(gains::GAMMA);
+    match case {
+        Case::Pd => {
+            let (k, l) = gains::PD;
+            simulate(
+                model,
+                Pd::new(diag(k[0], k[1]), diag(l[0], l[1])),
+                case,
+                scenario,
+                opts,
+            )
+        }
+        Case::ComputedTorque => {
+            let (k, l) = gains::COMPUTED_TORQUE;
+            let c = ComputedTorque::new(nominal, diag(k[0], k[1]), diag(l[0], l[1]));
+            simulate(model, c, case, scenario, opts)
+        }
+        Case::AdaptiveRobust => {
+            let (k, l) = gains::ADAPTIVE_ROBUST;
+            let c = AdaptiveRobust::new(
+                nominal,
+                diag(k[0], k[1]),
+                diag(l[0], l[1]),
+                gains::KR,
+                gains::EPS,
+                gamma,
+                RegressorNorm::TimeVarying,
+                TS,
+            );
+            simulate(model, c, case, scenario, opts)
+        }
+        Case::Adaptive => {
+            let (k, l) = gains::ADAPTIVE;
+            let (g0, g1) = gains::ADAPTIVE_GAMMA;
+            let c = PolynomialAdaptive::<_, 2, P0, 2, 2>::new(
+                nominal,
+                diag(k[0], k[1]),
+                diag(l[0], l[1]),
+                [diag(g0[0], g0[1]), diag(g1[0], g1[1])],
+                TS,
+            );
+            simulate(model, c, case, scenario, opts)
+        }
+        Case::IntegralSaturation => {
+            let (k, l) = gains::ADAPTIVE_ROBUST;
+            let c = IntegralSaturation::new(
+                nominal,
+                diag(k[0], k[1]),
+                diag(l[0], l[1]),
+                diag(gains::KI[0], gains::KI[1]),
+                gains::KR,
+                gains::EPS,
+                gains::T_EPS,
+                gamma,
+                RegressorNorm::TimeVarying,
+                TS,
+            );
+            simulate(model, c, case, scenario, opts)
+        }
+    }
+}
+
+/// All five cases in both scenarios, in table order.
+pub fn run_all<M, const P0: usize>(model: M, opts: &Options) -> Result<Vec<Run>, SimError>
+where
+    M: Model<2, P0, 2> + Copy,
+{
+    let mut runs = Vec::with_capacity(10);
+    for case in Case::ALL {
+        for scenario in Scenario::ALL {
+            runs.push(run_case(model, case, scenario, opts)?);
+        }
+    }
+    Ok(runs)
+}
+
+/// The JSON table `{"runs": [...]}`.
+pub fn table_json(runs: &[Run]) -> serde_json::Value {
+    let list: Vec<&Metrics> = runs.iter().map(|r| &r.metrics).collect();
+    serde_json::json!({ "runs": list })
+}

@@ -1,0 +1,7 @@
+//! The worked examples of tvdyn, as a library that their binaries and tests share.
+//!
+//! [`experiment`] re-creates the thesis experiment of section 4.4 and chapter 5 on the NSK arm;
+//! `examples/thesis_experiment.rs` runs it, prints the table and writes the plots, and `tests/experiment.rs`
+//! checks chapter 5's findings against it.
+
+pub mod experiment;

@@ -1,0 +1,6 @@
+//! Test support shared by the cross-crate integration tests and the benchmarks: seeded inputs, the property
+//! checks every generated model must pass ([`properties`]), and the synthetic chains of the scale tests
+//! ([`synthetic`]).
+
+pub mod properties;
+pub mod synthetic;
