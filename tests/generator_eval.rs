@@ -61,28 +61,33 @@ fn compare<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>
             }
         };
         let m = model.mass_matrix(&q, &phi1);
-        same(row_major(&|i, j| m[(i, j)], N, N), &e.mass_matrix, "M");
+        same(row_major(&|i, j| m[(i, j)], N, N), &e["M"], "M");
         let c = model.coriolis(&q, &qd, &phi1);
-        same(row_major(&|i, j| c[(i, j)], N, N), &e.coriolis, "C");
+        same(row_major(&|i, j| c[(i, j)], N, N), &e["C"], "C");
         let f = model.mass_rate_term(&q, &phi2);
-        same(row_major(&|i, j| f[(i, j)], N, N), &e.mass_rate_term, "F");
+        same(row_major(&|i, j| f[(i, j)], N, N), &e["F"], "F");
         same(
             model.gravity(&q, &phi1).iter().copied().collect(),
-            &e.gravity,
+            &e["g"],
             "g",
         );
         let y = model.regressor(&q, &qd, &v, &a);
-        same(row_major(&|i, j| y.y0[(i, j)], N, P0), &e.y0, "Y0");
-        same(row_major(&|i, j| y.y1[(i, j)], N, P1), &e.y1, "Y1");
-        same(row_major(&|i, j| y.y2[(i, j)], N, P1), &e.y2, "Y2");
+        same(row_major(&|i, j| y.y0[(i, j)], N, P0), &e["Y0"], "Y0");
+        same(row_major(&|i, j| y.y1[(i, j)], N, P1), &e["Y1"], "Y1");
+        same(row_major(&|i, j| y.y2[(i, j)], N, P1), &e["Y2"], "Y2");
         same(
             model
                 .inverse_dynamics(&q, &qd, &v, &a, &phi1, &phi2)
                 .iter()
                 .copied()
                 .collect(),
-            &e.tau,
+            &e["tau"],
             "tau",
+        );
+        same(
+            vec![model.kinetic_energy(&q, &qd, &phi1)],
+            &e["kinetic_energy"],
+            "T",
         );
     }
 }

@@ -5,6 +5,7 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 use serde_json::{json, Value};
 use tvdyn_codegen::eval::{Evaluator, State};
+use tvdyn_codegen::terms::{Shape, Sizes, TERMS};
 use tvdyn_codegen::Options;
 
 #[derive(Deserialize)]
@@ -53,6 +54,7 @@ pub fn run(urdf_path: &str, urdf: &str, states_path: &str, input: &str) -> Resul
     let annotated = tvdyn_codegen::annotated_links(urdf_path, urdf).map_err(|e| e.to_string())?;
     let evaluator = Evaluator::new(&model);
     let n = model.dof();
+    let sizes = model.sizes();
     let mut results = Vec::with_capacity(input.states.len());
     for (k, s) in input.states.iter().enumerate() {
         let at = format!("{states_path}: states[{k}]");
@@ -128,26 +130,19 @@ pub fn run(urdf_path: &str, urdf: &str, states_path: &str, input: &str) -> Resul
             phi2: phi2.clone(),
         };
         let e = evaluator.eval(&state).map_err(|e| format!("{at}: {e}"))?;
-        let rows = |xs: &[f64], cols: usize| -> Value {
-            Value::Array(
-                (0..n)
-                    .map(|i| json!(xs[i * cols..(i + 1) * cols].to_vec()))
-                    .collect(),
-            )
-        };
-        results.push(json!({
-            "M": rows(&e.mass_matrix, n),
-            "C": rows(&e.coriolis, n),
-            "F": rows(&e.mass_rate_term, n),
-            "g": e.gravity,
-            "tau": e.tau,
-            "Y0": rows(&e.y0, model.phi0.len()),
-            "Y1": rows(&e.y1, model.phi1.len()),
-            "Y2": rows(&e.y2, model.phi2.len()),
-            "phi0": model.phi0.iter().map(|p| p.value).collect::<Vec<_>>(),
-            "phi1": phi1,
-            "phi2": phi2,
-        }));
+        let mut result = serde_json::Map::new();
+        for spec in &TERMS {
+            for block in spec.blocks {
+                result.insert(block.key.into(), shaped(&e[block.key], block.shape, &sizes));
+            }
+        }
+        result.insert(
+            "phi0".into(),
+            json!(model.phi0.iter().map(|p| p.value).collect::<Vec<_>>()),
+        );
+        result.insert("phi1".into(), json!(phi1));
+        result.insert("phi2".into(), json!(phi2));
+        results.push(Value::Object(result));
     }
     let names = |ps: &[tvdyn_codegen::dynamics::Parameter]| {
         ps.iter().map(|p| p.name.clone()).collect::<Vec<_>>()
@@ -164,4 +159,20 @@ pub fn run(urdf_path: &str, urdf: &str, states_path: &str, input: &str) -> Resul
         "{}\n",
         serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
     ))
+}
+
+/// A block's entries (row-major) as JSON: a number, an array, or an array of rows.
+fn shaped(xs: &[f64], shape: Shape, sizes: &Sizes) -> Value {
+    match shape {
+        Shape::Scalar => json!(xs[0]),
+        Shape::Vector(_) => json!(xs),
+        Shape::Matrix(..) => {
+            let (rows, cols) = shape.rows_cols(sizes);
+            Value::Array(
+                (0..rows)
+                    .map(|i| json!(xs[i * cols..(i + 1) * cols].to_vec()))
+                    .collect(),
+            )
+        }
+    }
 }

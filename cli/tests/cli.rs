@@ -128,6 +128,14 @@ fn eval_prints_every_term_as_json() {
         assert!((tau - num(&r["tau"][i])).abs() < 1e-12);
         assert!((ytau - num(&r["tau"][i])).abs() < 1e-12);
     }
+    // kinetic_energy = ½ q̇ᵀ M q̇.
+    let qd = [0.5, -0.7];
+    let t: f64 = (0..2)
+        .flat_map(|i| (0..2).map(move |j| (i, j)))
+        .map(|(i, j)| 0.5 * qd[i] * num(&r["M"][i][j]) * qd[j])
+        .sum();
+    assert!((num(&r["kinetic_energy"]) - t).abs() < 1e-12 * t.abs());
+    assert_eq!(num(&json["results"][1]["kinetic_energy"]), 0.0);
     // Omitted links take the URDF values with zero rate.
     assert_eq!(
         json["results"][1]["phi1"],

@@ -6,8 +6,8 @@
 //! pivoting, and express the dependent columns D as Y0_D = Y0_B K (least squares, exact up to rounding).
 //! Then Y0 φ0 = Y0_B (φ0_B + K φ0_D): φ0_base = [1 | K] φ0 (columns reordered), Y0_base = Y0_B.
 
-use crate::dynamics::SymbolicModel;
-use crate::eval::{Evaluator, State};
+use crate::dynamics::Parameter;
+use crate::sym::{Expr, Graph, Var};
 
 /// The base parameters of a model.
 #[derive(Clone, Debug, PartialEq)]
@@ -28,29 +28,33 @@ const SAMPLES: usize = 40;
 /// Relative tolerance on the pivots of R for a column to count as independent.
 const RANK_TOL: f64 = 1e-9;
 
-/// Computes the base parameters of `model`.
-pub fn base_parameters(model: &SymbolicModel) -> BaseParameters {
-    let n = model.dof();
-    let p0 = model.phi0.len();
+/// The base parameters of a regressor: `y0` is Y0 (n×P0, row-major) on `graph`, a function of the state
+/// variables `[q, q̇, v, a]`; `phi0` names its columns and holds their values.
+pub fn base_parameters(
+    graph: &Graph,
+    state: [&[Var]; 4],
+    y0: &[Expr],
+    phi0: &[Parameter],
+) -> BaseParameters {
+    let n = state[0].len();
+    let p0 = phi0.len();
     let rows = SAMPLES * n;
     // W, rows × p0, column-major.
     let mut w = vec![0.0; rows * p0];
-    let evaluator = Evaluator::new(model);
+    let tape = graph.tape(y0);
+    let mut vars = vec![0.0; graph.var_count()];
     let mut rng = crate::SplitMix64::new(0xba5e);
     for s in 0..SAMPLES {
-        let mut v = |r: f64| (0..n).map(|_| rng.uniform(-r, r)).collect::<Vec<_>>();
-        let state = State {
-            q: v(3.0),
-            qd: v(2.0),
-            v: v(2.0),
-            a: v(5.0),
-            phi1: vec![0.0; model.phi1.len()],
-            phi2: vec![0.0; model.phi2.len()],
-        };
-        let e = evaluator.eval(&state).expect("sizes match");
+        // q, q̇, v, a within ±3, ±2, ±2, ±5.
+        for (vs, r) in state.iter().zip([3.0, 2.0, 2.0, 5.0]) {
+            for v in vs.iter() {
+                vars[v.0 as usize] = rng.uniform(-r, r);
+            }
+        }
+        let y = tape.eval(&vars);
         for i in 0..n {
             for c in 0..p0 {
-                w[c * rows + s * n + i] = e.y0[i * p0 + c];
+                w[c * rows + s * n + i] = y[i * p0 + c];
             }
         }
     }
@@ -127,7 +131,7 @@ pub fn base_parameters(model: &SymbolicModel) -> BaseParameters {
                 if x == 0.0 {
                     continue;
                 }
-                let name = &model.phi0[c].name;
+                let name = &phi0[c].name;
                 if s.is_empty() {
                     s = if x == 1.0 {
                         name.clone()
@@ -147,7 +151,7 @@ pub fn base_parameters(model: &SymbolicModel) -> BaseParameters {
         .collect();
     let values = map
         .iter()
-        .map(|row| row.iter().zip(&model.phi0).map(|(x, p)| x * p.value).sum())
+        .map(|row| row.iter().zip(phi0).map(|(x, p)| x * p.value).sum())
         .collect();
     BaseParameters {
         columns: independent,

@@ -5,9 +5,12 @@
 //! frame's origin, which are linear and so simply add up). Annotated links are the exception: they stay
 //! separate elements of their body, with a fixed centre of mass and their own time-varying mass and/or
 //! inertia, so that the model can take those as inputs.
+//!
+//! Building the chain refuses nothing: [`crate::check`] has refused everything that cannot be modelled,
+//! including annotations on links that never move, and its magnitude rule keeps every composed pose and
+//! lumped parameter finite.
 
 use crate::check::Checked;
-use crate::diag::{Diagnostics, Sink};
 use crate::urdf::{JointKind, Origin};
 
 /// A rigid transform: `x_parent = r · x_child + p`.
@@ -231,9 +234,8 @@ enum Attach {
 }
 
 /// Builds the chain of a checked URDF.
-pub fn build(checked: &Checked<'_>) -> Result<Chain, Diagnostics> {
+pub fn build(checked: &Checked<'_>) -> Chain {
     let urdf = checked.urdf;
-    let mut sink = Sink::new(urdf.file.clone());
     let mut chain = Chain {
         robot: urdf.robot.clone(),
         joints: Vec::new(),
@@ -277,20 +279,9 @@ pub fn build(checked: &Checked<'_>) -> Result<Chain, Diagnostics> {
                 (Some(chain.bodies.len() - 1), Pose::IDENTITY)
             }
         };
-        match body {
-            Some(b) => add_link(checked, &mut chain.bodies[b], l, &pose),
-            None => {
-                if let (Some(k), true) = (checked.annotation[l], l != checked.root) {
-                    let a = &urdf.annotations[k];
-                    sink.error(
-                        a.pos,
-                        format!(
-                            "link \"{}\" is annotated <time_varying> but is fixed to the root link: it never moves, so its mass does not enter the dynamics",
-                            a.link
-                        ),
-                    );
-                }
-            }
+        // A link fixed to the root never moves and does not enter the dynamics.
+        if let Some(b) = body {
+            add_link(checked, &mut chain.bodies[b], l, &pose);
         }
         for &j in checked.child_joints[l].iter().rev() {
             let joint = &urdf.joints[j];
@@ -304,50 +295,27 @@ pub fn build(checked: &Checked<'_>) -> Result<Chain, Diagnostics> {
             stack.push((child, next));
         }
     }
-    // Every input was finite (check), but sums and products of huge ones overflow: refuse rather than emit
-    // an infinite or NaN constant.
-    for (joint, body) in chain.joints.iter().zip(&chain.bodies) {
+    debug_assert!(
+        chain.bodies.iter().all(Body::is_finite),
+        "check::MAX_MAGNITUDE keeps every lumped parameter finite"
+    );
+    chain
+}
+
+impl Body {
+    /// Whether every parameter is finite (what [`crate::check::MAX_MAGNITUDE`] guarantees).
+    fn is_finite(&self) -> bool {
         let finite = |xs: &[f64]| xs.iter().all(|x| x.is_finite());
-        let origin_ok = finite(&joint.origin.p)
-            && joint.origin.r.iter().all(|row| finite(row))
-            && finite(&joint.axis);
-        let params_ok = finite(&[body.constant.m])
-            && finite(&body.constant.h)
-            && finite(&body.constant.i)
-            && body.varying.iter().all(|e| {
+        finite(&[self.constant.m])
+            && finite(&self.constant.h)
+            && finite(&self.constant.i)
+            && self.varying.iter().all(|e| {
                 finite(&e.com)
                     && e.frame.iter().all(|row| finite(row))
                     && finite(e.mass.as_slice())
                     && e.inertia.iter().all(|i| finite(i))
-            });
-        if !origin_ok {
-            let pos = urdf
-                .joints
-                .iter()
-                .find(|j| j.name == joint.name)
-                .map_or(urdf.robot_pos, |j| j.pos);
-            sink.error(
-                pos,
-                format!(
-                    "joint \"{}\": its frame, composed with the fixed joints before it, overflows a double; check the units of the origins",
-                    joint.name
-                ),
-            );
-        } else if !params_ok {
-            let pos = checked
-                .link_index
-                .get(body.name.as_str())
-                .map_or(urdf.robot_pos, |&l| urdf.links[l].pos);
-            sink.error(
-                pos,
-                format!(
-                    "link \"{}\": the inertial parameters of its body overflow a double; check the units of the masses, inertias and origins",
-                    body.name
-                ),
-            );
-        }
+            })
     }
-    sink.finish(chain)
 }
 
 /// Adds link `l`, whose frame is at `pose` in the body frame, to `body`.
@@ -431,7 +399,7 @@ mod tests {
             );
             let urdf = crate::urdf::parse("r.urdf", &text).unwrap();
             let checked = crate::check::check(&urdf).unwrap();
-            let chain = build(&checked).unwrap();
+            let chain = build(&checked);
             assert_eq!(chain.joints[0].axis, unit, "{axis}");
         }
     }

@@ -81,7 +81,8 @@ fn try_expand(input: TokenStream, manifest_dir: &Path) -> syn::Result<TokenStrea
         .map_err(|e| syn::Error::new(urdf.span(), e.to_string()))?;
     let model = crate::load(&path, &text, &options)
         .map_err(|e| syn::Error::new(urdf.span(), e.to_string()))?;
-    let code = crate::emit::emit_impl(&model, &item.ident.to_string());
+    let code = crate::emit_code(&path, &model, &item.ident.to_string())
+        .map_err(|e| syn::Error::new(urdf.span(), e.to_string()))?;
     let implementation: TokenStream = code.parse().map_err(|e| {
         syn::Error::new(
             urdf.span(),

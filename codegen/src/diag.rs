@@ -49,19 +49,27 @@ impl Diagnostics {
     }
 }
 
-/// Collects diagnostics for one file.
+/// Collects the diagnostics of one file, so that a stage reports every error it finds, not just the first.
+///
+/// A collector must be consumed by [`Errors::finish`] (at the end of a stage) or [`Errors::fail`] (when the
+/// stage cannot go on): dropping it unconsumed would lose what it holds. Like serde_derive's `Ctxt`, it
+/// panics when dropped unconsumed in a debug build, so that a path that forgets to report is caught by the
+/// first test that takes it, whatever the input.
 #[derive(Debug)]
-pub struct Sink {
+#[must_use = "report the errors with `finish()` or `fail()`"]
+pub struct Errors {
     file: String,
     errors: Vec<Diagnostic>,
+    consumed: bool,
 }
 
-impl Sink {
-    /// A sink for `file`.
+impl Errors {
+    /// A collector for `file`.
     pub fn new(file: impl Into<String>) -> Self {
-        Sink {
+        Errors {
             file: file.into(),
             errors: Vec::new(),
+            consumed: false,
         }
     }
 
@@ -84,14 +92,76 @@ impl Sink {
         self.errors.is_empty()
     }
 
-    /// `Ok(value)` if nothing was recorded, else every error sorted by position.
-    pub fn finish<T>(mut self, value: T) -> Result<T, Diagnostics> {
+    /// The end of a stage: `Ok` if nothing was recorded, else every error sorted by position.
+    pub fn finish(mut self) -> Result<(), Diagnostics> {
+        self.consumed = true;
         if self.errors.is_empty() {
-            Ok(value)
+            Ok(())
         } else {
-            self.errors.sort_by_key(|d| d.pos);
-            self.errors.dedup();
-            Err(Diagnostics(self.errors))
+            Err(self.take())
         }
+    }
+
+    /// A stage that cannot go on: every error recorded so far, sorted by position. Called after recording
+    /// at least one; should none have been, the result says so as an internal error rather than being empty.
+    pub fn fail(mut self) -> Diagnostics {
+        self.consumed = true;
+        if self.errors.is_empty() {
+            self.error(
+                Pos { line: 1, col: 1 },
+                "internal error: a stage failed without saying why; please report it",
+            );
+        }
+        self.take()
+    }
+
+    fn take(&mut self) -> Diagnostics {
+        let mut errors = std::mem::take(&mut self.errors);
+        errors.sort_by_key(|d| d.pos);
+        errors.dedup();
+        Diagnostics(errors)
+    }
+}
+
+impl Drop for Errors {
+    fn drop(&mut self) {
+        if cfg!(debug_assertions) && !self.consumed && !std::thread::panicking() {
+            panic!(
+                "an error collector for {} was dropped without finish() or fail(); {} error(s) would be lost",
+                self.file,
+                self.errors.len()
+            );
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn errors_come_sorted_and_once() {
+        let mut e = Errors::new("a.urdf");
+        e.error(Pos { line: 3, col: 1 }, "late");
+        e.error(Pos { line: 1, col: 2 }, "early");
+        e.error(Pos { line: 3, col: 1 }, "late");
+        let d = e.finish().unwrap_err();
+        assert_eq!(d.to_string(), "a.urdf:1:2: early\na.urdf:3:1: late");
+        assert!(Errors::new("b.urdf").finish().is_ok());
+    }
+
+    #[test]
+    #[cfg(debug_assertions)]
+    #[should_panic(expected = "dropped without finish() or fail()")]
+    fn a_collector_dropped_unreported_panics_in_debug() {
+        let mut e = Errors::new("a.urdf");
+        e.error(Pos { line: 1, col: 1 }, "lost");
+        drop(e);
+    }
+
+    #[test]
+    fn fail_without_an_error_is_an_internal_error() {
+        let d = Errors::new("a.urdf").fail();
+        assert!(d.first().message.starts_with("internal error"), "{d}");
     }
 }

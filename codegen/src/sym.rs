@@ -39,9 +39,16 @@ pub enum Node {
     /// A variable.
     Var(Var),
     /// `constant + Σ coefᵢ · termᵢ`: terms distinct, sorted by id, neither constants nor unsealed sums;
-    /// coefs ≠ 0. A *sealed* sum (the flag) is one further sums take as a single term instead of merging
-    /// its terms into theirs: an intermediate of a recursion, evaluated once (see [`Graph::seal`]).
-    Sum(Num, Box<[(Num, Expr)]>, bool),
+    /// coefs ≠ 0. A *sealed* sum is one further sums take as a single term instead of merging its terms
+    /// into theirs: an intermediate of a recursion, evaluated once (see [`Graph::seal`]).
+    Sum {
+        /// The constant c0.
+        constant: Num,
+        /// The terms (coefᵢ, termᵢ).
+        terms: Box<[(Num, Expr)]>,
+        /// Whether later sums take this one as a single term.
+        sealed: bool,
+    },
     /// `a · b` with `a ≤ b`, neither a constant nor a scaled term.
     Mul(Expr, Expr),
     /// `sin a`.
@@ -172,8 +179,12 @@ impl Graph {
                 constant: c.get(),
                 terms: Vec::new(),
             },
-            Node::Sum(c, terms, false) => Linear {
-                constant: c.get(),
+            Node::Sum {
+                constant,
+                terms,
+                sealed: false,
+            } => Linear {
+                constant: constant.get(),
                 terms: terms.iter().map(|&(k, t)| (k.get(), t)).collect(),
             },
             _ => Linear {
@@ -224,7 +235,11 @@ impl Graph {
             [(k, t)] if *k == 1.0 && lin.constant == 0.0 => *t,
             _ => {
                 let terms = lin.terms.iter().map(|&(k, t)| (Num::new(k), t)).collect();
-                self.intern(Node::Sum(Num::new(lin.constant), terms, false))
+                self.intern(Node::Sum {
+                    constant: Num::new(lin.constant),
+                    terms,
+                    sealed: false,
+                })
             }
         }
     }
@@ -312,9 +327,11 @@ impl Graph {
     fn split_scale(&self, e: Expr) -> (f64, Option<Expr>) {
         match self.node(e) {
             Node::Const(c) => (c.get(), None),
-            Node::Sum(c, terms, false) if c.get() == 0.0 && terms.len() == 1 => {
-                (terms[0].0.get(), Some(terms[0].1))
-            }
+            Node::Sum {
+                constant,
+                terms,
+                sealed: false,
+            } if constant.get() == 0.0 && terms.len() == 1 => (terms[0].0.get(), Some(terms[0].1)),
             _ => (1.0, Some(e)),
         }
     }
@@ -345,8 +362,16 @@ impl Graph {
     /// (a recursion's velocities, accelerations, Jacobian columns) are sealed.
     pub fn seal(&mut self, e: Expr) -> Expr {
         match self.node(e) {
-            Node::Sum(c, terms, false) if terms.len() + usize::from(c.get() != 0.0) >= 2 => {
-                let node = Node::Sum(*c, terms.clone(), true);
+            Node::Sum {
+                constant,
+                terms,
+                sealed: false,
+            } if terms.len() + usize::from(constant.get() != 0.0) >= 2 => {
+                let node = Node::Sum {
+                    constant: *constant,
+                    terms: terms.clone(),
+                    sealed: true,
+                };
                 self.intern(node)
             }
             _ => e,
@@ -393,18 +418,10 @@ impl Graph {
                     self.zero()
                 }
             }
-            Node::Sum(_, terms, sealed) => {
-                let mut acc = self.zero();
-                for &(k, t) in terms.iter() {
-                    let dt = self.diff(t, v);
-                    acc = self.add_scaled(acc, k.get(), dt);
-                }
-                // The derivative of a recursion's intermediate is the intermediate of the derived recursion.
-                if sealed {
-                    self.seal(acc)
-                } else {
-                    acc
-                }
+            // The derivative of a recursion's intermediate is the intermediate of the derived recursion:
+            // `map_sum` keeps the seal.
+            Node::Sum { terms, sealed, .. } => {
+                self.map_sum(0.0, &terms, sealed, &mut |g, t| g.diff(t, v))
             }
             Node::Mul(a, b) => {
                 let da = self.diff(a, v);
@@ -440,44 +457,67 @@ impl Graph {
         if let Some(&r) = memo.get(&e) {
             return r;
         }
-        let r = match self.node(e).clone() {
-            Node::Const(_) => e,
-            Node::Var(v) => value.get(&v).copied().unwrap_or(e),
-            Node::Sum(c, terms, sealed) => {
-                let mut acc = self.constant(c.get());
-                for &(k, t) in terms.iter() {
-                    let st = self.substitute(t, value, memo);
-                    acc = self.add_scaled(acc, k.get(), st);
-                }
-                if sealed {
-                    self.seal(acc)
-                } else {
-                    acc
-                }
-            }
-            Node::Mul(a, b) => {
-                let sa = self.substitute(a, value, memo);
-                let sb = self.substitute(b, value, memo);
-                self.mul(sa, sb)
-            }
-            Node::Sin(a) => {
-                let sa = self.substitute(a, value, memo);
-                self.sin(sa)
-            }
-            Node::Cos(a) => {
-                let sa = self.substitute(a, value, memo);
-                self.cos(sa)
-            }
+        let r = match self.node(e) {
+            Node::Var(v) => value.get(v).copied().unwrap_or(e),
+            _ => self.rebuild(e, &mut |g, child| g.substitute(child, value, memo)),
         };
         memo.insert(e, r);
         r
+    }
+
+    /// The node of `e` built again from its children mapped by `child` (a sealed sum stays sealed;
+    /// constants and variables are returned as they are). Children are mapped in order, each just before it
+    /// is combined, so that the graph grows in the same order whatever the map.
+    pub fn rebuild(&mut self, e: Expr, child: &mut dyn FnMut(&mut Graph, Expr) -> Expr) -> Expr {
+        match self.node(e).clone() {
+            Node::Const(_) | Node::Var(_) => e,
+            Node::Sum {
+                constant,
+                terms,
+                sealed,
+            } => self.map_sum(constant.get(), &terms, sealed, child),
+            Node::Mul(a, b) => {
+                let x = child(self, a);
+                let y = child(self, b);
+                self.mul(x, y)
+            }
+            Node::Sin(a) => {
+                let x = child(self, a);
+                self.sin(x)
+            }
+            Node::Cos(a) => {
+                let x = child(self, a);
+                self.cos(x)
+            }
+        }
+    }
+
+    /// `constant + Σ kᵢ · f(tᵢ)`, sealed if `sealed`: the sum of [`rebuild`](Self::rebuild) and of a
+    /// derivative.
+    fn map_sum(
+        &mut self,
+        constant: f64,
+        terms: &[(Num, Expr)],
+        sealed: bool,
+        f: &mut dyn FnMut(&mut Graph, Expr) -> Expr,
+    ) -> Expr {
+        let mut acc = self.constant(constant);
+        for &(k, t) in terms {
+            let ft = f(self, t);
+            acc = self.add_scaled(acc, k.get(), ft);
+        }
+        if sealed {
+            self.seal(acc)
+        } else {
+            acc
+        }
     }
 
     /// Children of a node.
     pub fn children(&self, e: Expr) -> Vec<Expr> {
         match self.node(e) {
             Node::Const(_) | Node::Var(_) => Vec::new(),
-            Node::Sum(_, terms, _) => terms.iter().map(|&(_, t)| t).collect(),
+            Node::Sum { terms, .. } => terms.iter().map(|&(_, t)| t).collect(),
             Node::Mul(a, b) => vec![*a, *b],
             Node::Sin(a) | Node::Cos(a) => vec![*a],
         }
@@ -512,8 +552,10 @@ impl Graph {
             .map(|&e| match self.node(e) {
                 Node::Const(c) => Op::Const(c.get()),
                 Node::Var(v) => Op::Var(v.0 as usize),
-                Node::Sum(c, terms, _) => Op::Sum(
-                    c.get(),
+                Node::Sum {
+                    constant, terms, ..
+                } => Op::Sum(
+                    constant.get(),
                     terms.iter().map(|&(k, t)| (k.get(), slot[&t])).collect(),
                 ),
                 Node::Mul(a, b) => Op::Mul(slot[a], slot[b]),
@@ -537,8 +579,10 @@ impl Graph {
             }
             match node {
                 Node::Const(_) | Node::Var(_) => {}
-                Node::Sum(c, terms, _) => {
-                    let n = terms.len() + usize::from(c.get() != 0.0);
+                Node::Sum {
+                    constant, terms, ..
+                } => {
+                    let n = terms.len() + usize::from(constant.get() != 0.0);
                     count.adds += n.saturating_sub(1);
                     count.muls += terms.iter().filter(|(k, _)| k.get().abs() != 1.0).count();
                 }
@@ -738,6 +782,6 @@ mod tests {
         let two = g.constant(2.0);
         let mut memo = HashMap::new();
         let sub = g.substitute(s2, &HashMap::from([(vx, two)]), &mut memo);
-        assert!(matches!(g.node(sub), Node::Sum(_, _, true)));
+        assert!(matches!(g.node(sub), Node::Sum { sealed: true, .. }));
     }
 }

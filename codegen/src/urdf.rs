@@ -8,7 +8,7 @@
 //! `<time_varying mass="true" inertia="true"/>` inside `<link>`, or `<time_varying link="name" .../>`
 //! directly inside `<robot>`. Other tools ignore unknown elements, so the file stays a valid URDF.
 
-use crate::diag::{Diagnostics, Pos, Sink};
+use crate::diag::{Diagnostics, Errors, Pos};
 
 /// A parsed URDF.
 #[derive(Clone, Debug, PartialEq)]
@@ -139,22 +139,22 @@ pub const MAX_BYTES: usize = 4 << 20;
 
 /// Parses URDF text; `file` names it in messages.
 pub fn parse(file: &str, text: &str) -> Result<Urdf, Diagnostics> {
-    let mut sink = Sink::new(file);
+    let mut errors = Errors::new(file);
     if text.len() > MAX_BYTES {
-        sink.error(
+        errors.error(
             Pos { line: 1, col: 1 },
             format!("file is {} bytes; the limit is {MAX_BYTES}", text.len()),
         );
-        return sink.finish(empty(file));
+        return Err(errors.fail());
     }
     // roxmltree recurses once per level of nesting: a deep enough file would overflow the stack (of rustc,
     // in the derive). A URDF nests a handful of levels.
     if let Some(offset) = scan_tags(text, MAX_DEPTH).too_deep {
-        sink.error(
+        errors.error(
             pos_of_offset(text, offset),
             format!("elements nested more than {MAX_DEPTH} deep; a URDF needs a few levels"),
         );
-        return sink.finish(empty(file));
+        return Err(errors.fail());
     }
     let options = roxmltree::ParsingOptions {
         allow_dtd: false,
@@ -164,24 +164,14 @@ pub fn parse(file: &str, text: &str) -> Result<Urdf, Diagnostics> {
         Ok(doc) => doc,
         Err(e) => {
             let (pos, message) = xml_error(text, &e);
-            sink.error(pos, message);
-            return sink.finish(empty(file));
+            errors.error(pos, message);
+            return Err(errors.fail());
         }
     };
-    let mut parser = Parser { doc: &doc, sink };
+    let mut parser = Parser { doc: &doc, errors };
     let urdf = parser.robot(file);
-    parser.sink.finish(urdf)
-}
-
-fn empty(file: &str) -> Urdf {
-    Urdf {
-        file: file.to_string(),
-        robot: String::new(),
-        robot_pos: Pos::default(),
-        links: Vec::new(),
-        joints: Vec::new(),
-        annotations: Vec::new(),
-    }
+    parser.errors.finish()?;
+    Ok(urdf)
 }
 
 /// The position and message of an XML error. roxmltree places some errors at 1:1 (a DTD, the end of the
@@ -403,7 +393,7 @@ fn attribute_pos(doc: &roxmltree::Document<'_>, node: XmlNode<'_, '_>, name: &st
 
 struct Parser<'a, 'input> {
     doc: &'a roxmltree::Document<'input>,
-    sink: Sink,
+    errors: Errors,
 }
 
 type XmlNode<'a, 'input> = roxmltree::Node<'a, 'input>;
@@ -423,10 +413,16 @@ impl<'a, 'input> Parser<'a, 'input> {
 
     fn robot(&mut self, file: &str) -> Urdf {
         let root = self.doc.root_element();
-        let mut urdf = empty(file);
-        urdf.robot_pos = self.pos(root);
+        let mut urdf = Urdf {
+            file: file.to_string(),
+            robot: String::new(),
+            robot_pos: self.pos(root),
+            links: Vec::new(),
+            joints: Vec::new(),
+            annotations: Vec::new(),
+        };
         if root.tag_name().name() != "robot" {
-            self.sink.error(
+            self.errors.error(
                 urdf.robot_pos,
                 format!(
                     "expected the root element <robot>, found <{}>",
@@ -438,7 +434,7 @@ impl<'a, 'input> Parser<'a, 'input> {
         match root.attribute("name") {
             Some(name) if !name.trim().is_empty() => urdf.robot = name.to_string(),
             _ => self
-                .sink
+                .errors
                 .error(urdf.robot_pos, "<robot> has no name attribute"),
         }
         for child in root.children().filter(|n| n.is_element()) {
@@ -462,7 +458,7 @@ impl<'a, 'input> Parser<'a, 'input> {
                                 urdf.annotations.push(a);
                             }
                         }
-                        None => self.sink.error(
+                        None => self.errors.error(
                             pos,
                             "<time_varying> directly inside <robot> needs a link attribute naming the annotated link",
                         ),
@@ -470,7 +466,7 @@ impl<'a, 'input> Parser<'a, 'input> {
                 }
                 "robot" => {
                     let pos = self.pos(child);
-                    self.sink.error(
+                    self.errors.error(
                         pos,
                         "a second <robot> element inside <robot>; a URDF describes one robot",
                     );
@@ -489,7 +485,7 @@ impl<'a, 'input> Parser<'a, 'input> {
         for a in node.attributes() {
             if a.namespace().is_none() && !allowed.contains(&a.name()) {
                 let p = self.attr_pos(node, a.name());
-                self.sink.error(
+                self.errors.error(
                     p,
                     format!(
                         "{what} has an unknown attribute \"{}\"; expected {}",
@@ -506,12 +502,13 @@ impl<'a, 'input> Parser<'a, 'input> {
             Some(name) if !name.trim().is_empty() => Some(name.to_string()),
             Some(_) => {
                 let pos = self.pos(node);
-                self.sink.error(pos, format!("<{what}> has an empty name"));
+                self.errors
+                    .error(pos, format!("<{what}> has an empty name"));
                 None
             }
             None => {
                 let pos = self.pos(node);
-                self.sink
+                self.errors
                     .error(pos, format!("<{what}> has no name attribute"));
                 None
             }
@@ -528,7 +525,7 @@ impl<'a, 'input> Parser<'a, 'input> {
                 "inertial" => {
                     if inertial.is_some() {
                         let p = self.pos(child);
-                        self.sink
+                        self.errors
                             .error(p, format!("link \"{name}\" has a second <inertial>"));
                     } else {
                         inertial = self.inertial(&name, child);
@@ -538,7 +535,7 @@ impl<'a, 'input> Parser<'a, 'input> {
                     let target = child.attribute("link").unwrap_or(&name).to_string();
                     if target != name {
                         let p = self.attr_pos(child, "link");
-                        self.sink.error(
+                        self.errors.error(
                             p,
                             format!(
                                 "<time_varying link=\"{target}\"> inside link \"{name}\": inside a link the \
@@ -552,7 +549,7 @@ impl<'a, 'input> Parser<'a, 'input> {
                 // A common slip that would silently leave the link massless.
                 tag @ ("mass" | "inertia") => {
                     let p = self.pos(child);
-                    self.sink.error(
+                    self.errors.error(
                         p,
                         format!(
                             "<{tag}> directly inside link \"{name}\"; it belongs inside <inertial>"
@@ -578,7 +575,7 @@ impl<'a, 'input> Parser<'a, 'input> {
         for a in node.attributes() {
             if !matches!(a.name(), "mass" | "inertia" | "link") {
                 let p = self.attr_pos(node, a.name());
-                self.sink.error(
+                self.errors.error(
                     p,
                     format!(
                         "<time_varying> of link \"{link}\" has an unknown attribute \"{}\"; expected mass and/or inertia",
@@ -589,14 +586,14 @@ impl<'a, 'input> Parser<'a, 'input> {
             }
         }
         let doc = self.doc;
-        let flag = |key: &str, sink: &mut Sink| -> Option<bool> {
+        let flag = |key: &str, errors: &mut Errors| -> Option<bool> {
             match node.attribute(key) {
                 None => Some(false),
                 Some("true") => Some(true),
                 Some("false") => Some(false),
                 Some(other) => {
                     let p = attribute_pos(doc, node, key);
-                    sink.error(
+                    errors.error(
                         p,
                         format!("<time_varying> of link \"{link}\": {key}=\"{other}\", expected \"true\" or \"false\""),
                     );
@@ -604,8 +601,8 @@ impl<'a, 'input> Parser<'a, 'input> {
                 }
             }
         };
-        let mass = flag("mass", &mut self.sink);
-        let inertia = flag("inertia", &mut self.sink);
+        let mass = flag("mass", &mut self.errors);
+        let inertia = flag("inertia", &mut self.errors);
         match (mass, inertia) {
             (Some(mass), Some(inertia)) if ok => Some(Annotation {
                 link,
@@ -627,7 +624,7 @@ impl<'a, 'input> Parser<'a, 'input> {
         let pos = self.attr_pos(node, key);
         let parts: Vec<&str> = text.split_whitespace().collect();
         if parts.len() != K {
-            self.sink.error(
+            self.errors.error(
                 pos,
                 format!(
                     "{what}: {key}=\"{text}\" has {} numbers, expected {K}",
@@ -641,7 +638,7 @@ impl<'a, 'input> Parser<'a, 'input> {
             match p.parse::<f64>() {
                 // "1e400" reads as infinity: say so, rather than report an infinity nobody wrote.
                 Ok(x) if !x.is_finite() && !is_non_finite_word(p) => {
-                    self.sink.error(
+                    self.errors.error(
                         pos,
                         format!(
                             "{what}: {key}=\"{text}\": \"{p}\" is out of the range of a double"
@@ -651,7 +648,7 @@ impl<'a, 'input> Parser<'a, 'input> {
                 }
                 Ok(x) => *o = x,
                 Err(_) => {
-                    self.sink.error(
+                    self.errors.error(
                         pos,
                         format!("{what}: {key}=\"{text}\": \"{p}\" is not a number"),
                     );
@@ -665,7 +662,7 @@ impl<'a, 'input> Parser<'a, 'input> {
     fn number(&mut self, node: XmlNode<'a, 'input>, key: &str, what: &str) -> Option<f64> {
         if node.attribute(key).is_none() {
             let pos = self.pos(node);
-            self.sink
+            self.errors
                 .error(pos, format!("{what} has no {key} attribute"));
             return None;
         }
@@ -683,7 +680,8 @@ impl<'a, 'input> Parser<'a, 'input> {
             .collect();
         if let Some(extra) = nodes.get(1) {
             let p = self.pos(*extra);
-            self.sink.error(p, format!("{what} has a second <origin>"));
+            self.errors
+                .error(p, format!("{what} has a second <origin>"));
         }
         if let Some(&node) = nodes.first() {
             origin.pos = self.pos(node);
@@ -708,7 +706,7 @@ impl<'a, 'input> Parser<'a, 'input> {
         for tag in ["mass", "inertia"] {
             if let Some(second) = node.children().filter(|n| n.has_tag_name(tag)).nth(1) {
                 let p = self.pos(second);
-                self.sink
+                self.errors
                     .error(p, format!("the <inertial> of {what} has a second <{tag}>"));
             }
         }
@@ -728,7 +726,7 @@ impl<'a, 'input> Parser<'a, 'input> {
                 self.attr_pos(m, "value"),
             ),
             None => {
-                self.sink
+                self.errors
                     .error(pos, format!("the <inertial> of {what} has no <mass>"));
                 return None;
             }
@@ -753,7 +751,7 @@ impl<'a, 'input> Parser<'a, 'input> {
                 (out, self.pos(i))
             }
             None => {
-                self.sink
+                self.errors
                     .error(pos, format!("the <inertial> of {what} has no <inertia>"));
                 return None;
             }
@@ -781,7 +779,7 @@ impl<'a, 'input> Parser<'a, 'input> {
             Some("planar") => JointKind::Planar,
             Some(other) => {
                 let p = self.attr_pos(node, "type");
-                self.sink.error(
+                self.errors.error(
                     p,
                     format!(
                         "{what} has type \"{other}\", expected revolute, continuous, prismatic, fixed, floating or planar"
@@ -790,7 +788,7 @@ impl<'a, 'input> Parser<'a, 'input> {
                 return None;
             }
             None => {
-                self.sink
+                self.errors
                     .error(pos, format!("{what} has no type attribute"));
                 return None;
             }
@@ -800,7 +798,7 @@ impl<'a, 'input> Parser<'a, 'input> {
         let origin = self.origin(node, &what);
         if let Some(second) = node.children().filter(|n| n.has_tag_name("axis")).nth(1) {
             let p = self.pos(second);
-            self.sink.error(p, format!("{what} has a second <axis>"));
+            self.errors.error(p, format!("{what} has a second <axis>"));
         }
         let axis = match node.children().find(|n| n.has_tag_name("axis")) {
             Some(a) => {
@@ -812,7 +810,7 @@ impl<'a, 'input> Parser<'a, 'input> {
                         p,
                     ),
                     None => {
-                        self.sink
+                        self.errors
                             .error(p, format!("<axis> of {what} has no xyz attribute"));
                         return None;
                     }
@@ -846,19 +844,19 @@ impl<'a, 'input> Parser<'a, 'input> {
         match elements.as_slice() {
             [] => {
                 let p = self.pos(node);
-                self.sink.error(p, format!("{what} has no <{tag}>"));
+                self.errors.error(p, format!("{what} has no <{tag}>"));
                 None
             }
             [e, rest @ ..] => {
                 if let Some(extra) = rest.first() {
                     let p = self.pos(*extra);
-                    self.sink.error(p, format!("{what} has a second <{tag}>"));
+                    self.errors.error(p, format!("{what} has a second <{tag}>"));
                 }
                 let p = self.pos(*e);
                 match e.attribute("link") {
                     Some(l) if !l.trim().is_empty() => Some((l.to_string(), p)),
                     _ => {
-                        self.sink
+                        self.errors
                             .error(p, format!("<{tag}> of {what} has no link attribute"));
                         None
                     }

@@ -18,7 +18,7 @@ fn load(label: &str, text: &str) -> SymbolicModel {
 }
 
 fn code(label: &str, text: &str) -> String {
-    tvdyn_codegen::emit::emit_impl(&load(label, text), "Case")
+    tvdyn_codegen::emit_code(label, &load(label, text), "Case").unwrap()
 }
 
 /// Every term of two models at the same random states, to 1e-12 relative.
@@ -40,12 +40,8 @@ fn same_numbers(a: &SymbolicModel, b: &SymbolicModel, what: &str) {
         };
         let x: Evaluation = ea.eval(&state).unwrap();
         let y: Evaluation = eb.eval(&state).unwrap();
-        for (term, p, r) in [
-            ("M", &x.mass_matrix, &y.mass_matrix),
-            ("C", &x.coriolis, &y.coriolis),
-            ("g", &x.gravity, &y.gravity),
-            ("tau", &x.tau, &y.tau),
-        ] {
+        for term in ["M", "C", "g", "tau", "kinetic_energy"] {
+            let (p, r) = (&x[term], &y[term]);
             let scale = r.iter().fold(1e-9f64, |s, z| s.max(z.abs()));
             for (u, w) in p.iter().zip(r) {
                 assert!((u - w).abs() <= 1e-12 * scale, "{what}: {term} {u} vs {w}");

@@ -84,6 +84,12 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
         a: &Vector<N>,
     ) -> Regressor<N, P0, P1>;
 
+    /// Kinetic energy T(q, q̇, φ1) = ½ q̇ᵀ M(q, φ1) q̇ (2.23). Generated models compute it in whichever exact
+    /// form is cheapest (often from the body twists, without forming M); this default forms M.
+    fn kinetic_energy(&self, q: &Vector<N>, qd: &Vector<N>, phi1: &Vector<P1>) -> f64 {
+        0.5 * qd.dot(&(self.mass_matrix(q, phi1) * qd))
+    }
+
     /// φ0 as a vector.
     fn phi0(&self) -> Vector<P0> {
         Vector::from(Self::PHI0)

@@ -174,6 +174,15 @@ pub fn check_model<const N: usize, const P0: usize, const P1: usize, M: Model<N,
             scale,
             "Y0 φ0 + Y1 φ1 + Y2 φ2 vs M a + C v + F v + g",
         );
+        // (2.23): the generated kinetic energy, in whatever form it was derived, is ½ q̇ᵀ M q̇.
+        let t_want = 0.5 * (qd.transpose() * m * qd)[0];
+        let t_got = model.kinetic_energy(&q, &qd, &phi1);
+        assert!(
+            (t_got - t_want).abs() <= 1e-12 * t_want.abs().max(1e-12),
+            "T = {t_got} vs ½ q̇ᵀ M q̇ = {t_want} at q = {q}, q̇ = {qd}"
+        );
+        assert!(t_got > 0.0, "T ≤ 0 at q̇ = {qd} ≠ 0");
+
         // `terms` agrees with the separate methods.
         assert_eq!(t.mass_matrix, model.mass_matrix(&q, &phi1_any));
         assert_eq!(t.coriolis, model.coriolis(&q, &qd, &phi1_any));

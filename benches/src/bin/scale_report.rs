@@ -8,12 +8,13 @@
 //! `expand_ms` is what the derive does inside rustc (parse, check, symbolic derivation, emission of the
 //! token text; median of 3 runs), `generate_ms` is `tvdyn_codegen::generate` (the same plus prettyplease, what
 //! `tvdyn generate` prints), `lines` the lines of that formatted output, and the op counts are adds, muls and
-//! sin/cos per term (M, C, F, g, Y = Y0, Y1, Y2) and for all of them together (shared subexpressions counted
+//! sin/cos per term (M, C, F, g, Y = Y0, Y1, Y2) and for M, C, F, g and Y together (shared subexpressions counted
 //! once: what `terms()` + `regressor()` evaluate at most). The compile-time column of BENCHMARKS.md comes from
 //! tools/build_cost.sh.
 
 use std::time::Instant;
-use tvdyn_codegen::{emit, Options};
+use tvdyn_codegen::terms::{Term, BUNDLES};
+use tvdyn_codegen::Options;
 
 fn median_ms(mut f: impl FnMut()) -> f64 {
     let mut t: Vec<f64> = (0..3)
@@ -55,7 +56,7 @@ fn main() {
         let model = tvdyn_codegen::load(path, &text, &options).unwrap_or_else(|e| panic!("{e}"));
         let expand_ms = median_ms(|| {
             let m = tvdyn_codegen::load(path, &text, &options).unwrap();
-            std::hint::black_box(emit::emit_impl(&m, "Robot"));
+            std::hint::black_box(tvdyn_codegen::emit_code(path, &m, "Robot").unwrap());
         });
         let mut code = String::new();
         let generate_ms = median_ms(|| {
@@ -76,19 +77,9 @@ fn main() {
         for (term, c) in model.op_counts() {
             line += &format!(" {term}={}+/{}*/{}t", c.adds, c.muls, c.trig);
         }
-        let all: Vec<_> = [
-            &model.mass_matrix,
-            &model.coriolis,
-            &model.mass_rate_term,
-            &model.gravity_term,
-            &model.y0,
-            &model.y1,
-            &model.y2,
-        ]
-        .into_iter()
-        .flatten()
-        .copied()
-        .collect();
+        // What a control step evaluates: `terms()` (the first bundle's members) and `regressor()`.
+        let step = BUNDLES[0].members.iter().chain([&Term::Regressor]);
+        let all: Vec<_> = step.flat_map(|t| model.exprs(*t)).collect();
         let c = model.graph.op_count(&all);
         line += &format!(" all={}+/{}*/{}t", c.adds, c.muls, c.trig);
         println!("{line}");

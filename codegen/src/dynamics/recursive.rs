@@ -15,10 +15,10 @@
 //! - τ_i = Σ_{b ≥ i} J_{b,i} · f_b with J_{i,i} = S_i and J_{b,i} = X_b J_{b−1,i},
 //!
 //! which is τ = M a + C(q, q̇) v + F v + g with the Christoffel C of (2.35) and F of (2.43) (3.7): the same
-//! body forces as the explicit Newton–Euler form of [`super::derive`], tested equal to it and to the
+//! body forces as the explicit Newton–Euler form of [`super::newton_euler`], tested equal to it and to the
 //! literal Christoffel form.
 
-use super::{BodyParams, Builder, Mat3, Twist, Vec3};
+use super::spatial::{BodyParams, Builder, Mat3, Twist, Vec3};
 use crate::chain::{Chain, Motion};
 use crate::sym::Expr;
 
@@ -88,16 +88,6 @@ impl Link {
     }
 }
 
-impl Twist {
-    /// The twist with its components sealed.
-    pub(super) fn sealed(&self, b: &mut Builder) -> Twist {
-        Twist {
-            w: self.w.map(|e| b.g.seal(e)),
-            v: self.v.map(|e| b.g.seal(e)),
-        }
-    }
-}
-
 /// τ = M a + C(q, q̇) v + F v + g, linear in the parameters held by `params` (and `rates`, their rates).
 #[allow(clippy::too_many_arguments)]
 pub(super) fn regressor_torque(
@@ -157,7 +147,7 @@ pub(super) fn regressor_torque(
     tau
 }
 
-/// The Christoffel C(q, q̇) of (2.35) in the polar Newton–Euler form of [`super::derive`] (column j is
+/// The Christoffel C(q, q̇) of (2.35) in the polar Newton–Euler form of [`super::newton_euler`] (column j is
 /// Σ_b J_bᵀ ½ [I_b (J_{b,j} × (V_b − 2 P_{b,j})) + V_b ×* I_b J_{b,j} + J_{b,j} ×* I_b V_b] with
 /// P_{b,j} = Σ_{i<j} J_{b,i} q̇_i), with J_{b,j}, V_b and P_{b,j} carried down the chain by the recursion
 /// instead of expanded: P_{b,j} is body j−1's velocity moved into frame b. Row-major n×n.
@@ -205,4 +195,25 @@ pub(super) fn coriolis(
         }
     }
     c
+}
+
+/// T = ½ Σ_b V_bᵀ I_b V_b (2.23), with the body twists V_b = X_b V_{b−1} + S_b q̇_b carried down the chain:
+/// O(n), where ½ q̇ᵀ M q̇ needs M.
+pub(super) fn kinetic_energy(
+    b: &mut Builder,
+    links: &[Link],
+    params: &[BodyParams],
+    qd: &[Expr],
+) -> Expr {
+    let mut v = Twist::zero(b);
+    let mut t = b.g.zero();
+    for (k, link) in links.iter().enumerate() {
+        let moved = link.to_child(b, &v);
+        let s = link.axis.scale(b, qd[k]);
+        v = moved.add(b, &s).sealed(b);
+        let iv = params[k].apply(b, &v);
+        let e = v.dot(b, &iv);
+        t = b.g.add_scaled(t, 0.5, e);
+    }
+    t
 }

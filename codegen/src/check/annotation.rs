@@ -1,0 +1,107 @@
+//! The rules of `<time_varying>` annotations: they name existing links, once each, that carry mass and move.
+
+use std::collections::HashMap;
+
+use super::Tree;
+use crate::diag::{Errors, Pos};
+use crate::urdf::{JointKind, Urdf};
+
+/// Each annotation names an existing link, at most once, marks something as varying, and its link has a
+/// nominal mass and centre of mass (a varying mass needs both; zero mass has neither) and is not the fixed
+/// root (`root`, when the tree has exactly one), whose mass never moves. Returns, for each link, the index of
+/// its annotation.
+pub(super) fn check_annotations(
+    urdf: &Urdf,
+    link_index: &HashMap<&str, usize>,
+    root: Option<usize>,
+    errors: &mut Errors,
+) -> Vec<Option<usize>> {
+    let mut annotation: Vec<Option<usize>> = vec![None; urdf.links.len()];
+    for (k, a) in urdf.annotations.iter().enumerate() {
+        let Some(&l) = link_index.get(a.link.as_str()) else {
+            errors.error(
+                a.pos,
+                format!("<time_varying> names an unknown link \"{}\"", a.link),
+            );
+            continue;
+        };
+        if let Some(first) = annotation[l] {
+            let p: Pos = urdf.annotations[first].pos;
+            errors.error(
+                a.pos,
+                format!(
+                    "link \"{}\" is annotated <time_varying> twice (first at {}:{})",
+                    a.link, p.line, p.col
+                ),
+            );
+            continue;
+        }
+        annotation[l] = Some(k);
+        if !a.mass && !a.inertia {
+            errors.error(
+                a.pos,
+                format!("<time_varying> of link \"{}\" marks neither mass nor inertia as varying; remove it or set one to \"true\"", a.link),
+            );
+        }
+        match &urdf.links[l].inertial {
+            None => errors.error(
+                a.pos,
+                format!("link \"{}\" is annotated <time_varying> but has no <inertial>: give its nominal mass, centre of mass and inertia", a.link),
+            ),
+            Some(i) if i.mass.is_finite() && i.mass <= 0.0 => errors.error(
+                a.pos,
+                format!("link \"{}\" is annotated <time_varying> but its nominal mass is {}; expected a positive mass", a.link, i.mass),
+            ),
+            _ => {}
+        }
+        if root == Some(l) {
+            errors.error(
+                a.pos,
+                format!(
+                    "link \"{}\" is the fixed root: its mass never moves, so it cannot vary",
+                    a.link
+                ),
+            );
+        }
+    }
+    annotation
+}
+
+/// An annotated link hangs from a moving joint somewhere between it and the root: one fixed to the root
+/// through fixed joints only never moves, so its mass does not enter the dynamics and annotating it is a
+/// mistake (the root itself is refused by [`check_annotations`]).
+pub(super) fn check_annotated_links_move(
+    urdf: &Urdf,
+    link_index: &HashMap<&str, usize>,
+    tree: &Tree,
+    annotation: &[Option<usize>],
+    root: usize,
+    errors: &mut Errors,
+) {
+    for (l, a) in annotation.iter().enumerate() {
+        let Some(k) = *a else { continue };
+        if l == root {
+            continue;
+        }
+        let mut link = l;
+        let mut moves = false;
+        while let Some(j) = tree.parent_joint[link] {
+            let joint = &urdf.joints[j];
+            if joint.kind != JointKind::Fixed {
+                moves = true;
+                break;
+            }
+            link = link_index[joint.parent.0.as_str()];
+        }
+        if !moves {
+            let a = &urdf.annotations[k];
+            errors.error(
+                a.pos,
+                format!(
+                    "link \"{}\" is annotated <time_varying> but is fixed to the root link: it never moves, so its mass does not enter the dynamics",
+                    a.link
+                ),
+            );
+        }
+    }
+}

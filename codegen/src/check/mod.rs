@@ -1,0 +1,243 @@
+//! Checks: every rule a URDF must satisfy to be modelled exactly, each a small `check_*` function that says
+//! what the rule is and why. [`check`] runs them in turn and collects every violation before failing. What
+//! passes is a tree whose moving joints form one serial chain, with physical inertial data and annotations
+//! on links that move, that [`crate::chain`] turns into bodies without any further check: every refusal of
+//! the generator is here.
+//!
+//! - [`tree`]: names, joints, the root, reachability, the serial chain, the number of joints;
+//! - [`inertial`]: origins and inertial data (finite, of a robot's size, physical);
+//! - [`annotation`]: the `<time_varying>` annotations.
+
+mod annotation;
+mod inertial;
+mod tree;
+
+use std::collections::HashMap;
+
+use crate::diag::{Diagnostics, Errors};
+use crate::urdf::Urdf;
+
+pub use inertial::symmetric_eigenvalues;
+
+/// Most moving joints accepted. The symbolic Lagrangian grows like n⁴ and the generated code with it; past
+/// this the build would take minutes, so the input is refused up front instead of hanging rustc.
+pub const MAX_DOF: usize = 24;
+
+/// Largest magnitude accepted for a length, an angle, a mass or a moment of inertia. URDF is in SI units: a
+/// value beyond 10⁶ m, rad, kg or kg·m² is a unit error or a typo, and the model multiplies several of them
+/// (m·l²·l², …), which would overflow to an infinite or NaN constant in the generated code. With every
+/// input within it, whatever a chain composes stays finite: a rotation is orthonormal, so the composed
+/// translations of the ≤ 4 MB a URDF may hold (about 10⁴ links) stay below 10¹¹ m, lumped masses below 10¹¹
+/// kg and inertias below 10³³ kg·m², and the model's products of them far below the range of a double.
+pub const MAX_MAGNITUDE: f64 = 1e6;
+
+/// A URDF that passed every check, with its tree resolved.
+#[derive(Debug)]
+pub struct Checked<'a> {
+    /// The input.
+    pub urdf: &'a Urdf,
+    /// Index of the root link.
+    pub root: usize,
+    /// For each link, the index of the joint whose child it is (None for the root).
+    pub parent_joint: Vec<Option<usize>>,
+    /// For each link, the joints whose parent it is, in file order.
+    pub child_joints: Vec<Vec<usize>>,
+    /// Link index by name.
+    pub link_index: HashMap<&'a str, usize>,
+    /// For each link, its annotation (index into `urdf.annotations`).
+    pub annotation: Vec<Option<usize>>,
+}
+
+/// The tree of links and joints as far as the joints could be resolved.
+#[derive(Debug)]
+struct Tree {
+    /// For each link, the joint whose child it is.
+    parent_joint: Vec<Option<usize>>,
+    /// For each link, the joints whose parent it is, in file order.
+    child_joints: Vec<Vec<usize>>,
+}
+
+/// Runs every check.
+pub fn check(urdf: &Urdf) -> Result<Checked<'_>, Diagnostics> {
+    let mut errors = Errors::new(urdf.file.clone());
+    let link_index = tree::check_unique_names(urdf, &mut errors);
+    if !tree::check_has_links(urdf, &mut errors) {
+        return Err(errors.fail());
+    }
+    let tree = tree::check_joints_connect_links(urdf, &link_index, &mut errors);
+    for joint in &urdf.joints {
+        tree::check_joint_kind(joint, &mut errors);
+        tree::check_axis(joint, &mut errors);
+        inertial::check_origin(
+            &mut errors,
+            &joint.origin,
+            &format!("joint \"{}\"", joint.name),
+        );
+    }
+    let roots = tree::check_one_root(urdf, &link_index, &tree, &mut errors);
+    let root = roots.first().copied().unwrap_or(0);
+    let single_root = roots.len() == 1;
+    if single_root {
+        tree::check_reachable(urdf, &link_index, &tree, root, &mut errors);
+    }
+    // The chain's shape is only meaningful for a tree.
+    if errors.is_ok() {
+        tree::check_serial(urdf, &link_index, &tree, root, &mut errors);
+        tree::check_joint_count(urdf, &mut errors);
+    }
+    for link in &urdf.links {
+        if let Some(inertial) = &link.inertial {
+            inertial::check_inertial(&mut errors, &link.name, inertial);
+        }
+    }
+    let annotation =
+        annotation::check_annotations(urdf, &link_index, single_root.then_some(root), &mut errors);
+    // Where an annotated link hangs is only meaningful once the tree is sound.
+    if errors.is_ok() {
+        annotation::check_annotated_links_move(
+            urdf,
+            &link_index,
+            &tree,
+            &annotation,
+            root,
+            &mut errors,
+        );
+    }
+    errors.finish()?;
+    Ok(Checked {
+        urdf,
+        root,
+        parent_joint: tree.parent_joint,
+        child_joints: tree.child_joints,
+        link_index,
+        annotation,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn errors(body: &str) -> String {
+        let text = format!("<robot name=\"r\">\n{body}\n</robot>");
+        let urdf = crate::urdf::parse("r.urdf", &text).unwrap();
+        match check(&urdf) {
+            Ok(_) => String::new(),
+            Err(e) => e.to_string(),
+        }
+    }
+
+    const INERTIAL: &str = r#"<inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>"#;
+
+    fn joint(name: &str, kind: &str, parent: &str, child: &str) -> String {
+        format!(
+            r#"<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/><axis xyz="0 0 1"/></joint>"#
+        )
+    }
+
+    #[test]
+    fn each_rule_names_the_element() {
+        let l = |n: &str| format!(r#"<link name="{n}">{INERTIAL}</link>"#);
+        let ok = format!("{}{}{}", l("a"), l("b"), joint("j", "revolute", "a", "b"));
+        assert_eq!(errors(&ok), "");
+        let cases: Vec<(String, &str)> = vec![
+            (
+                format!("{}{}{}", l("a"), l("a"), joint("j", "revolute", "a", "a")),
+                "link \"a\" is defined twice",
+            ),
+            (
+                format!("{}{}{}", l("a"), l("b"), joint("j", "revolute", "a", "c")),
+                "unknown child link \"c\"",
+            ),
+            (
+                format!("{}{}{}", l("a"), l("b"), l("c")) + &joint("j", "revolute", "a", "b"),
+                "second root",
+            ),
+            (
+                format!(
+                    "{}{}{}{}",
+                    l("a"),
+                    l("b"),
+                    joint("j", "revolute", "a", "b"),
+                    joint("k", "revolute", "b", "a")
+                ),
+                "no root link",
+            ),
+            (
+                format!(
+                    "{}{}{}{}{}",
+                    l("a"),
+                    l("b"),
+                    l("c"),
+                    joint("j", "revolute", "a", "b"),
+                    joint("k", "prismatic", "a", "c")
+                ),
+                "moving branch at link \"a\"",
+            ),
+            (
+                format!("{}{}{}", l("a"), l("b"), joint("j", "floating", "a", "b")),
+                "joint \"j\" is floating",
+            ),
+            (
+                format!(
+                    "{}{}{}",
+                    l("a"),
+                    l("b"),
+                    joint("j", "revolute", "a", "b").replace("0 0 1", "0 0 0")
+                ),
+                "a zero axis",
+            ),
+            (
+                format!(
+                    "{}{}{}",
+                    l("a"),
+                    r#"<link name="b"><inertial><mass value="-1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>"#,
+                    joint("j", "revolute", "a", "b")
+                ),
+                "<mass> of link \"b\" is -1",
+            ),
+            (
+                format!(
+                    "{}{}{}",
+                    l("a"),
+                    r#"<link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="3"/></inertial></link>"#,
+                    joint("j", "revolute", "a", "b")
+                ),
+                "violates the triangle inequality",
+            ),
+            (
+                format!(
+                    "{}{}{}",
+                    l("a"),
+                    r#"<link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="2" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>"#,
+                    joint("j", "revolute", "a", "b")
+                ),
+                "not positive semi-definite",
+            ),
+            (
+                format!(
+                    "{}{}{}{}",
+                    l("a"),
+                    l("b"),
+                    joint("j", "revolute", "a", "b"),
+                    r#"<time_varying link="zz" mass="true"/>"#
+                ),
+                "names an unknown link \"zz\"",
+            ),
+            (
+                format!(
+                    "{}{}{}",
+                    l("a"),
+                    r#"<link name="b"><time_varying mass="true"/></link>"#,
+                    joint("j", "revolute", "a", "b")
+                ),
+                "has no <inertial>",
+            ),
+        ];
+        for (body, want) in cases {
+            let e = errors(&body);
+            assert!(e.starts_with("r.urdf:"), "{e}");
+            assert!(e.contains(want), "{want:?} not in {e:?}");
+        }
+    }
+}

@@ -1,0 +1,711 @@
+//! The symbolic model: the Lagrangian dynamics of a serial chain with time-varying masses (chapter 2).
+//!
+//! Each body's inertial parameters are linear expressions in symbolic parameters ([`params`]): its 10
+//! constant standard parameters (φ0 candidates) plus the masses and inertias of its annotated elements (φ1).
+//! From the chain's [`kinematics`] the kinetic energy gives M(q, φ) (2.22) ([`mass_matrix`]), the potential
+//! energy gives g = ∂V/∂q (2.24) ([`energy`]), the Christoffel symbols of the first kind give C (2.35) from
+//! ∂M/∂q at fixed φ ([`christoffel`]), and F = Σ ∂M/∂φ1ᵢ φ2ᵢ (2.43). Because everything is linear in φ, the
+//! regressor columns are exact derivatives of τ = M a + C v + F v + g by each parameter (3.7).
+//!
+//! Every term is derived in several exact forms — M by Jacobians or composite rigid bodies; C and τ by the
+//! literal Christoffel symbols, by body-frame Newton–Euler terms ([`newton_euler`]) or by an unrolled
+//! recursion ([`recursive`]) — and [`select`] keeps the one with the fewest operations, recording the choice.
+//! The terms delivered are the rows of [`crate::terms`].
+
+mod christoffel;
+mod energy;
+mod kinematics;
+mod mass_matrix;
+mod newton_euler;
+mod params;
+mod recursive;
+pub mod select;
+mod spatial;
+
+use std::collections::HashMap;
+
+use crate::base::BaseParameters;
+use crate::chain::Chain;
+use crate::sym::{Expr, Graph, OpCount, Var};
+use crate::terms::{Emit, Input, Sizes, Term, TERMS};
+use kinematics::Kinematics;
+use params::Parameters;
+pub use params::{Parameter, INERTIA_FIELDS};
+use select::{cheapest, Candidate, Choice, Form, MassForm};
+use spatial::Builder;
+
+pub use christoffel::coriolis as christoffel_coriolis;
+
+/// Options of a derivation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options {
+    /// Gravity in the root frame, m/s².
+    pub gravity: [f64; 3],
+    /// How C and the regressor are formed.
+    pub formulation: Formulation,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            gravity: [0.0, 0.0, -9.81],
+            formulation: Formulation::Auto,
+        }
+    }
+}
+
+/// Exact forms of C and of the regressor's τ, equal as functions (tested), different in cost.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Formulation {
+    /// The literal Christoffel symbols of (2.35), differentiating M: compact for short chains (the NSK
+    /// arm's C is the thesis' four terms), but its cost grows like n⁵.
+    Christoffel,
+    /// The body-frame Newton–Euler form with expanded body Jacobians, O(n³).
+    NewtonEuler,
+    /// C and the regressor's τ by the unrolled recursions of [`recursive`], O(n³) and O(n²).
+    Recursive,
+    /// Whichever is cheapest, term by term; Christoffel is tried up to [`CHRISTOFFEL_MAX_DOF`] joints.
+    Auto,
+}
+
+impl Formulation {
+    /// Whether this formulation weighs a candidate of `form` for C and the regressor.
+    fn admits(self, form: Form) -> bool {
+        match self {
+            Formulation::Auto => true,
+            Formulation::NewtonEuler => form == Form::NewtonEuler,
+            Formulation::Recursive => form == Form::Recursion,
+            Formulation::Christoffel => matches!(form, Form::Christoffel(_)),
+        }
+    }
+}
+
+/// Largest chain for which [`Formulation::Auto`] also derives the Christoffel form.
+pub const CHRISTOFFEL_MAX_DOF: usize = 8;
+
+/// The derived model.
+#[derive(Debug)]
+pub struct SymbolicModel {
+    /// The expression graph that holds every term.
+    pub graph: Graph,
+    /// `<robot name>`.
+    pub robot: String,
+    /// Joint names in chain order.
+    pub joints: Vec<String>,
+    /// Joint coordinates q.
+    pub q: Vec<Var>,
+    /// Joint velocities q̇.
+    pub qd: Vec<Var>,
+    /// Reference velocity v of the regressor.
+    pub v: Vec<Var>,
+    /// Reference acceleration a of the regressor.
+    pub a: Vec<Var>,
+    /// Constant parameters whose regressor column is not identically zero.
+    pub phi0: Vec<Parameter>,
+    /// Every constant standard parameter, kept or not (their values are folded into M, C, g).
+    pub phi0_all: Vec<Parameter>,
+    /// Time-varying parameters whose regressor column is not identically zero.
+    pub phi1: Vec<Parameter>,
+    /// Their rates, in the same order.
+    pub phi2: Vec<Parameter>,
+    /// Gravity used.
+    pub gravity: [f64; 3],
+    /// Each term of [`crate::terms::TERMS`], φ0 folded in: its blocks, each row-major.
+    outputs: HashMap<Term, Vec<Vec<Expr>>>,
+    /// The form each term was derived in, and what it was weighed against.
+    pub forms: Vec<Choice>,
+    /// Every exact form of M(q, φ0, φ1) that was derived (row-major, φ0 not folded), in the order of
+    /// [`MassForm::ALL`]. Kept so that the tests can check that they agree.
+    pub mass_matrix_forms: Vec<Vec<Expr>>,
+    /// The identifiable combinations of φ0.
+    pub base: BaseParameters,
+}
+
+impl SymbolicModel {
+    /// Degrees of freedom.
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// The sizes N, P0, P1.
+    pub fn sizes(&self) -> Sizes {
+        Sizes {
+            n: self.dof(),
+            p0: self.phi0.len(),
+            p1: self.phi1.len(),
+        }
+    }
+
+    /// The blocks of a term, each row-major.
+    pub fn blocks(&self, term: Term) -> &[Vec<Expr>] {
+        &self.outputs[&term]
+    }
+
+    /// Every entry of a term, block after block.
+    pub fn exprs(&self, term: Term) -> Vec<Expr> {
+        self.blocks(term).iter().flatten().copied().collect()
+    }
+
+    /// The variables of an input, in order.
+    pub fn input_vars(&self, input: Input) -> Vec<Var> {
+        match input {
+            Input::Q => self.q.clone(),
+            Input::Qd => self.qd.clone(),
+            Input::V => self.v.clone(),
+            Input::A => self.a.clone(),
+            Input::Phi1 => self.phi1.iter().map(|p| p.var).collect(),
+            Input::Phi2 => self.phi2.iter().map(|p| p.var).collect(),
+        }
+    }
+
+    /// Arithmetic needed by each term the generated code implements, by its symbol.
+    pub fn op_counts(&self) -> Vec<(&'static str, OpCount)> {
+        TERMS
+            .iter()
+            .filter(|s| s.emit == Emit::Method)
+            .map(|s| (s.symbol, self.graph.op_count(&self.exprs(s.term))))
+            .collect()
+    }
+
+    /// Arithmetic needed by every term the generated code implements, shared subexpressions counted once.
+    pub fn op_count_all(&self) -> OpCount {
+        let all: Vec<Expr> = TERMS
+            .iter()
+            .filter(|s| s.emit == Emit::Method)
+            .flat_map(|s| self.exprs(s.term))
+            .collect();
+        self.graph.op_count(&all)
+    }
+}
+
+/// Regressor columns of φ0, φ1 and φ2 (one `Vec` of n entries per parameter).
+struct Columns {
+    phi0: Vec<Vec<Expr>>,
+    phi1: Vec<Vec<Expr>>,
+    phi2: Vec<Vec<Expr>>,
+}
+
+impl Columns {
+    /// The columns ∂τ/∂φ of τ, which is linear in φ.
+    fn of(b: &mut Builder, tau: &[Expr], params: &Parameters) -> Columns {
+        let mut columns = |ps: &[Parameter]| -> Vec<Vec<Expr>> {
+            ps.iter()
+                .map(|p| tau.iter().map(|&t| b.g.diff(t, p.var)).collect())
+                .collect()
+        };
+        Columns {
+            phi0: columns(&params.phi0),
+            phi1: columns(&params.phi1),
+            phi2: columns(&params.phi2),
+        }
+    }
+
+    /// Y0, Y1, Y2 row-major (n rows), of the kept columns, one after the other.
+    fn regressor(&self, n: usize, keep0: &[bool], keep1: &[bool]) -> Vec<Expr> {
+        let row_major = |cols: &[Vec<Expr>], keep: &[bool]| -> Vec<Expr> {
+            let kept: Vec<&Vec<Expr>> = cols
+                .iter()
+                .zip(keep)
+                .filter(|(_, &k)| k)
+                .map(|(c, _)| c)
+                .collect();
+            (0..n)
+                .flat_map(|i| kept.iter().map(move |c| c[i]))
+                .collect()
+        };
+        let mut y = row_major(&self.phi0, keep0);
+        y.extend(row_major(&self.phi1, keep1));
+        y.extend(row_major(&self.phi2, keep1));
+        y
+    }
+}
+
+/// The joint state as variables: q, q̇, v, a, one a joint.
+struct State {
+    q: Vec<Var>,
+    qd: Vec<Var>,
+    v: Vec<Var>,
+    a: Vec<Var>,
+    q_e: Vec<Expr>,
+    qd_e: Vec<Expr>,
+    v_e: Vec<Expr>,
+    a_e: Vec<Expr>,
+}
+
+impl State {
+    fn new(b: &mut Builder, chain: &Chain) -> State {
+        let mut vars = |prefix: &str| -> (Vec<Var>, Vec<Expr>) {
+            chain
+                .joints
+                .iter()
+                .map(|j| b.g.var(format!("{prefix}{}", j.name)))
+                .unzip()
+        };
+        let (q, q_e) = vars("q:");
+        let (qd, qd_e) = vars("qd:");
+        let (v, v_e) = vars("v:");
+        let (a, a_e) = vars("a:");
+        State {
+            q,
+            qd,
+            v,
+            a,
+            q_e,
+            qd_e,
+            v_e,
+            a_e,
+        }
+    }
+
+    /// Every state variable (what the nonzero-column test samples).
+    fn all(&self) -> Vec<Var> {
+        self.q
+            .iter()
+            .chain(&self.qd)
+            .chain(&self.v)
+            .chain(&self.a)
+            .copied()
+            .collect()
+    }
+}
+
+/// φ0 folded into expressions by substitution, with one memo for the whole derivation's folds.
+struct Fold {
+    values: HashMap<Var, Expr>,
+    memo: HashMap<Expr, Expr>,
+}
+
+impl Fold {
+    fn new(b: &mut Builder, params: &Parameters) -> Fold {
+        Fold {
+            values: params.constant_values(b),
+            memo: HashMap::new(),
+        }
+    }
+
+    fn apply(&mut self, g: &mut Graph, es: &[Expr]) -> Vec<Expr> {
+        es.iter()
+            .map(|&e| g.substitute(e, &self.values, &mut self.memo))
+            .collect()
+    }
+}
+
+/// The candidates of C and of the regressor that are derived from the Newton–Euler terms, the recursion and
+/// (for short chains) the Christoffel symbols of each form of M; C's still hold φ0, the regressor's columns
+/// are free of it.
+struct Candidates {
+    coriolis: Vec<(Form, Vec<Expr>)>,
+    columns: Vec<(Form, Columns)>,
+}
+
+/// Derives the symbolic model of a chain.
+pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
+    let n = chain.joints.len();
+    let mut b = Builder { g: Graph::new() };
+    let state = State::new(&mut b, chain);
+    let params = Parameters::new(&mut b, chain);
+    let kin = Kinematics::new(&mut b, chain, &state.q_e);
+    let mut forms = Vec::new();
+
+    // M in each form, weighed with φ0 folded in.
+    let m_forms = vec![
+        mass_matrix::jacobians(&mut b, &params.bodies, &kin),
+        mass_matrix::composite(
+            &mut b,
+            chain,
+            &params.bodies,
+            &kin.local_r,
+            &kin.local_p,
+            false,
+        ),
+        mass_matrix::composite(
+            &mut b,
+            chain,
+            &params.bodies,
+            &kin.local_r,
+            &kin.local_p,
+            true,
+        ),
+    ];
+    let m_index = {
+        let mut fold = Fold::new(&mut b, &params);
+        let candidates = MassForm::ALL
+            .iter()
+            .zip(&m_forms)
+            .map(|(&f, m)| Candidate::new(Form::Mass(f), fold.apply(&mut b.g, m)))
+            .collect();
+        let (kept, choice) = cheapest(&b.g, Term::MassMatrix, candidates);
+        forms.push(choice);
+        MassForm::ALL
+            .iter()
+            .position(|&f| Form::Mass(f) == kept.form)
+            .expect("a form of M")
+    };
+    let m_full = m_forms[m_index].clone();
+
+    // g = ∂V/∂q.
+    let grav = b.cvec(options.gravity);
+    let potential = energy::potential(&mut b, &params.bodies, &kin, &grav);
+    let gravity_general = energy::gravity(&mut b, potential, &state.q);
+
+    // F from whichever form of M gives the cheaper F (F holds no φ0).
+    let mass_rate_general = {
+        let candidates = MassForm::ALL
+            .iter()
+            .zip(&m_forms)
+            .map(|(&f, m)| {
+                let exprs = mass_matrix::mass_rate_term(&mut b, m, &params.phi1, &params.phi2);
+                Candidate::new(Form::MassRate(f), exprs)
+            })
+            .collect();
+        let (kept, choice) = cheapest(&b.g, Term::MassRateTerm, candidates);
+        forms.push(choice);
+        kept.exprs
+    };
+
+    let derived = candidates_of_c_and_tau(
+        &mut b,
+        chain,
+        options,
+        &state,
+        &params,
+        &kin,
+        &m_forms,
+        &mass_rate_general,
+        &gravity_general,
+        &grav,
+    );
+    // Drop parameters whose column is identically zero: structurally, or (trigonometric identities the
+    // graph does not apply) at every one of many random states.
+    let newton_euler = &derived.columns[0].1;
+    let keep0 = nonzero_columns(&b.g, &newton_euler.phi0, &state.all());
+    let keep1 = nonzero_columns(&b.g, &newton_euler.phi1, &state.all());
+
+    // Fold the constant parameters into M, C, F, g, and keep the cheapest C and regressor.
+    let mut fold = Fold::new(&mut b, &params);
+    let mass_matrix = fold.apply(&mut b.g, &m_full);
+    let mut coriolis = Vec::with_capacity(derived.coriolis.len());
+    coriolis.push({
+        let (form, c) = &derived.coriolis[0];
+        Candidate::new(*form, fold.apply(&mut b.g, c))
+    });
+    let mass_rate_term = fold.apply(&mut b.g, &mass_rate_general);
+    let gravity_term = fold.apply(&mut b.g, &gravity_general);
+    for (form, c) in &derived.coriolis[1..] {
+        coriolis.push(Candidate::new(*form, fold.apply(&mut b.g, c)));
+    }
+    coriolis.retain(|c| options.formulation.admits(c.form));
+    let (coriolis, choice) = cheapest(&b.g, Term::Coriolis, coriolis);
+    forms.push(choice);
+    let regressor = derived
+        .columns
+        .iter()
+        .filter(|(form, _)| options.formulation.admits(*form))
+        .map(|(form, cols)| Candidate::new(*form, cols.regressor(n, &keep0, &keep1)))
+        .collect();
+    let (regressor, choice) = cheapest(&b.g, Term::Regressor, regressor);
+    forms.push(choice);
+
+    let pick = |ps: &[Parameter], keep: &[bool]| -> Vec<Parameter> {
+        ps.iter()
+            .zip(keep)
+            .filter(|(_, &k)| k)
+            .map(|(p, _)| p.clone())
+            .collect()
+    };
+    let (phi0, phi1) = (pick(&params.phi0, &keep0), pick(&params.phi1, &keep1));
+    let phi2 = pick(&params.phi2, &keep1);
+    let (p0, p1) = (phi0.len(), phi1.len());
+    let y = regressor.exprs;
+    let y_blocks = vec![
+        y[..n * p0].to_vec(),
+        y[n * p0..n * (p0 + p1)].to_vec(),
+        y[n * (p0 + p1)..].to_vec(),
+    ];
+
+    // The terms added since: derived from the others, so that the graph of the earlier ones (and the code
+    // generated from it) does not change.
+    let links = recursive::links(&mut b, chain, &state.q_e);
+    let kinetic = {
+        let twists = recursive::kinetic_energy(&mut b, &links, &params.bodies, &state.qd_e);
+        let twists = fold.apply(&mut b.g, &[twists]);
+        let quadratic = energy::kinetic(&mut b, &mass_matrix, &state.qd_e);
+        let candidates = vec![
+            Candidate::new(Form::QuadraticForm, vec![quadratic]),
+            Candidate::new(Form::BodyTwists, twists),
+        ];
+        let (kept, choice) = cheapest(&b.g, Term::KineticEnergy, candidates);
+        forms.push(choice);
+        kept.exprs
+    };
+    let tau = christoffel::torque(
+        &mut b.g,
+        &mass_matrix,
+        &coriolis.exprs,
+        &mass_rate_term,
+        &gravity_term,
+        &state.a_e,
+        &state.v_e,
+    );
+
+    let base = crate::base::base_parameters(
+        &b.g,
+        [&state.q, &state.qd, &state.v, &state.a],
+        &y_blocks[0],
+        &phi0,
+    );
+    let outputs = HashMap::from([
+        (Term::MassMatrix, vec![mass_matrix]),
+        (Term::Coriolis, vec![coriolis.exprs]),
+        (Term::MassRateTerm, vec![mass_rate_term]),
+        (Term::Gravity, vec![gravity_term]),
+        (Term::Regressor, y_blocks),
+        (Term::KineticEnergy, vec![kinetic]),
+        (Term::InverseDynamics, vec![tau]),
+    ]);
+    debug_assert!(TERMS.iter().all(|s| outputs.contains_key(&s.term)));
+    SymbolicModel {
+        robot: chain.robot.clone(),
+        joints: chain.joints.iter().map(|j| j.name.clone()).collect(),
+        q: state.q,
+        qd: state.qd,
+        v: state.v,
+        a: state.a,
+        phi0,
+        phi1,
+        phi2,
+        phi0_all: params.phi0,
+        gravity: options.gravity,
+        outputs,
+        forms,
+        mass_matrix_forms: m_forms,
+        base,
+        graph: b.g,
+    }
+}
+
+/// C (with φ0) and the regressor's columns in every form the formulation may weigh: Newton–Euler first, then
+/// the recursion, then (for chains of at most [`CHRISTOFFEL_MAX_DOF`] joints, or when asked for) the
+/// Christoffel symbols of each form of M, with τ = M a + C v + F v + g built from that M, the (unfolded) F
+/// and g.
+#[allow(clippy::too_many_arguments)]
+fn candidates_of_c_and_tau(
+    b: &mut Builder,
+    chain: &Chain,
+    options: &Options,
+    state: &State,
+    params: &Parameters,
+    kin: &Kinematics,
+    m_forms: &[Vec<Expr>],
+    mass_rate: &[Expr],
+    gravity: &[Expr],
+    grav: &spatial::Vec3,
+) -> Candidates {
+    let n = chain.joints.len();
+    let rates = params.rates(b);
+    let (c_ne, tau_ne) = newton_euler::coriolis_and_torque(
+        b,
+        &params.bodies,
+        &rates,
+        kin,
+        &state.qd_e,
+        &state.v_e,
+        &state.a_e,
+        grav,
+    );
+    let mut candidates = Candidates {
+        coriolis: vec![(Form::NewtonEuler, c_ne)],
+        columns: vec![(Form::NewtonEuler, Columns::of(b, &tau_ne, params))],
+    };
+    let links = recursive::links(b, chain, &state.q_e);
+    let tau_rec = recursive::regressor_torque(
+        b,
+        &links,
+        &params.bodies,
+        &rates,
+        &state.qd_e,
+        &state.v_e,
+        &state.a_e,
+        options.gravity,
+    );
+    let c_rec = recursive::coriolis(b, &links, &params.bodies, &state.qd_e);
+    candidates
+        .columns
+        .push((Form::Recursion, Columns::of(b, &tau_rec, params)));
+    candidates.coriolis.push((Form::Recursion, c_rec));
+    let christoffel = match options.formulation {
+        Formulation::NewtonEuler | Formulation::Recursive => false,
+        Formulation::Auto => n <= CHRISTOFFEL_MAX_DOF,
+        Formulation::Christoffel => true,
+    };
+    if christoffel {
+        for (&f, m) in MassForm::ALL.iter().zip(m_forms) {
+            let c = christoffel::coriolis(&mut b.g, m, &state.q, &state.qd);
+            let tau =
+                christoffel::torque(&mut b.g, m, &c, mass_rate, gravity, &state.a_e, &state.v_e);
+            candidates
+                .columns
+                .push((Form::Christoffel(f), Columns::of(b, &tau, params)));
+            candidates.coriolis.push((Form::Christoffel(f), c));
+        }
+    }
+    candidates
+}
+
+fn nonzero_columns(g: &Graph, cols: &[Vec<Expr>], state: &[Var]) -> Vec<bool> {
+    const SAMPLES: usize = 12;
+    let mut keep: Vec<bool> = cols
+        .iter()
+        .map(|c| c.iter().any(|&e| !g.is_zero(e)))
+        .collect();
+    let outputs: Vec<Expr> = cols.iter().flatten().copied().collect();
+    if outputs.is_empty() {
+        return keep;
+    }
+    let tape = g.tape(&outputs);
+    let mut rng = crate::SplitMix64::new(0x7664_796e);
+    let mut max_abs = vec![0.0f64; cols.len()];
+    let mut vars = vec![0.0; g.var_count()];
+    for _ in 0..SAMPLES {
+        for &v in state {
+            vars[v.0 as usize] = rng.uniform(-2.0, 2.0);
+        }
+        let out = tape.eval(&vars);
+        let mut k = 0;
+        for (c, col) in cols.iter().enumerate() {
+            for _ in col {
+                max_abs[c] = max_abs[c].max(out[k].abs());
+                k += 1;
+            }
+        }
+    }
+    let scale = max_abs.iter().copied().fold(0.0, f64::max);
+    for (c, m) in max_abs.iter().enumerate() {
+        if *m <= 1e-13 * scale {
+            keep[c] = false;
+        }
+    }
+    keep
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The annotated robots of robots/: (file name, text).
+    fn robots() -> Vec<(String, String)> {
+        ["nsk_two_link.urdf", "pouring_arm.urdf", "lift_leaker.urdf"]
+            .iter()
+            .map(|urdf| {
+                let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                    .join("../robots")
+                    .join(urdf);
+                (urdf.to_string(), std::fs::read_to_string(path).unwrap())
+            })
+            .collect()
+    }
+
+    /// The formulations are equal as functions on every robot in robots/: C, and the regressor.
+    #[test]
+    fn newton_euler_and_recursion_equal_christoffel_symbols() {
+        for (urdf, text) in robots() {
+            let urdf = urdf.as_str();
+            let with = |formulation| {
+                crate::load(
+                    urdf,
+                    &text,
+                    &Options {
+                        formulation,
+                        ..Options::default()
+                    },
+                )
+                .unwrap()
+            };
+            let (ne, ch, rec) = (
+                with(Formulation::NewtonEuler),
+                with(Formulation::Christoffel),
+                with(Formulation::Recursive),
+            );
+            assert_eq!(ne.phi0.len(), ch.phi0.len());
+            assert_eq!(rec.phi0.len(), ch.phi0.len());
+            let (te, tc, tr) = (
+                crate::eval::Evaluator::new(&ne),
+                crate::eval::Evaluator::new(&ch),
+                crate::eval::Evaluator::new(&rec),
+            );
+            let mut rng = crate::SplitMix64::new(9);
+            for _ in 0..50 {
+                let n = ne.dof();
+                let mut v = |k: usize| (0..k).map(|_| rng.uniform(-2.0, 2.0)).collect::<Vec<f64>>();
+                let state = crate::eval::State {
+                    q: v(n),
+                    qd: v(n),
+                    v: v(n),
+                    a: v(n),
+                    phi1: v(ne.phi1.len()),
+                    phi2: v(ne.phi2.len()),
+                };
+                let (x, y, z) = (
+                    te.eval(&state).unwrap(),
+                    tc.eval(&state).unwrap(),
+                    tr.eval(&state).unwrap(),
+                );
+                for (what, a, b) in [
+                    ("C", &x["C"], &y["C"]),
+                    ("Y0", &x["Y0"], &y["Y0"]),
+                    ("Y1", &x["Y1"], &y["Y1"]),
+                    ("Y2", &x["Y2"], &y["Y2"]),
+                    ("recursive C", &z["C"], &y["C"]),
+                    ("recursive Y0", &z["Y0"], &y["Y0"]),
+                    ("recursive Y1", &z["Y1"], &y["Y1"]),
+                    ("recursive Y2", &z["Y2"], &y["Y2"]),
+                ] {
+                    let scale = b.iter().fold(1.0f64, |s, z| s.max(z.abs()));
+                    for (p, r) in a.iter().zip(b) {
+                        assert!((p - r).abs() <= 1e-12 * scale, "{urdf} {what}: {p} vs {r}");
+                    }
+                }
+            }
+        }
+    }
+
+    /// The forms of M (Jacobians, composite rigid bodies plain and sealed) are equal as functions of q and
+    /// of every parameter.
+    #[test]
+    fn mass_matrix_forms_agree() {
+        for (urdf, text) in robots() {
+            let urdf = urdf.as_str();
+            let model = crate::load(urdf, &text, &Options::default()).unwrap();
+            assert_eq!(model.mass_matrix_forms.len(), 3);
+            let tapes: Vec<_> = model
+                .mass_matrix_forms
+                .iter()
+                .map(|m| model.graph.tape(m))
+                .collect();
+            let inputs: Vec<Var> = model
+                .q
+                .iter()
+                .copied()
+                .chain(model.phi0_all.iter().map(|p| p.var))
+                .chain(model.phi1.iter().map(|p| p.var))
+                .collect();
+            let mut rng = crate::SplitMix64::new(17);
+            let mut vars = vec![0.0; model.graph.var_count()];
+            for _ in 0..50 {
+                for v in &inputs {
+                    vars[v.0 as usize] = rng.uniform(-2.0, 2.0);
+                }
+                let reference = tapes[0].eval(&vars);
+                let scale = reference.iter().fold(1.0f64, |s, z| s.max(z.abs()));
+                for (k, tape) in tapes.iter().enumerate().skip(1) {
+                    for (p, r) in tape.eval(&vars).iter().zip(&reference) {
+                        assert!(
+                            (p - r).abs() <= 1e-12 * scale,
+                            "{urdf} M form {k}: {p} vs {r}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,289 @@
+//! The emitter: the symbolic model as straight-line Rust implementing `tvdyn::Model` and
+//! `tvdyn::BaseParameters`.
+//!
+//! One method per row of [`crate::terms::TERMS`] that the generated code implements, and per bundle of
+//! [`crate::terms::BUNDLES`] small enough to share its members' arithmetic. Each method is first scheduled
+//! ([`plan`]: the inputs it reads, sin/cos pairs of joint angles, subexpressions used more than once bound to
+//! temporaries) and then printed ([`rust`]). The output is deterministic: nodes are visited in id order.
+
+pub mod plan;
+pub mod rust;
+
+use std::collections::HashSet;
+
+use crate::dynamics::SymbolicModel;
+use crate::sym::{Expr, Var};
+use crate::terms::{Bundle, Emit, Input, Returns, Shape, Sizes, Spec, BUNDLES, TERMS};
+use plan::Plan;
+use rust::{function, literal, Arg, Names};
+
+pub use rust::EmitError;
+
+/// Attributes of every generated impl. The code is machine-written straight-line arithmetic: clippy's style
+/// lints have nothing to say to its reader, and its deny-by-default `approx_constant` would reject a URDF
+/// whose numbers happen to be close to π/4 or 1/√2 (the UR5's payload flange), failing `cargo clippy` in the
+/// user's crate on code they did not write.
+const LINT_ALLOWS: &str =
+    "#[automatically_derived]\n#[allow(clippy::all, clippy::pedantic, clippy::nursery)]\n";
+
+/// Rust code of `impl tvdyn::Model` and `impl tvdyn::BaseParameters` for `type_name`, unformatted (see
+/// [`crate::format`]).
+pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> Result<String, EmitError> {
+    let emitter = Emitter::new(model);
+    let mut out = emitter.model_header(type_name);
+    for spec in TERMS.iter().filter(|s| s.emit == Emit::Method) {
+        out += &emitter.term(spec)?;
+    }
+    for bundle in &BUNDLES {
+        out += &emitter.bundle(bundle)?;
+    }
+    out += "}\n";
+    out += &emitter.base_impl(type_name);
+    Ok(out)
+}
+
+/// What every method of one model shares.
+struct Emitter<'m> {
+    model: &'m SymbolicModel,
+    names: Names,
+    sizes: Sizes,
+    /// The joint coordinates, whose sines and cosines are paired.
+    joints: HashSet<Var>,
+}
+
+impl<'m> Emitter<'m> {
+    fn new(model: &'m SymbolicModel) -> Self {
+        Emitter {
+            model,
+            names: Names::new(model),
+            sizes: model.sizes(),
+            joints: model.q.iter().copied().collect(),
+        }
+    }
+
+    /// `impl ::tvdyn::Model<N, P0, P1> for T {` and its constants.
+    fn model_header(&self, type_name: &str) -> String {
+        let m = self.model;
+        let Sizes { n, p0, p1 } = self.sizes;
+        let strs = |xs: Vec<&str>| {
+            xs.iter()
+                .map(|s| format!("{s:?}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        format!(
+            "{LINT_ALLOWS}impl ::tvdyn::Model<{n}, {p0}, {p1}> for {type_name} {{\n\
+             const ROBOT: &'static str = {robot:?};\n\
+             const JOINT_NAMES: [&'static str; {n}] = [{joints}];\n\
+             const PHI0_NAMES: [&'static str; {p0}] = [{phi0_names}];\n\
+             const PHI1_NAMES: [&'static str; {p1}] = [{phi1_names}];\n\
+             const PHI2_NAMES: [&'static str; {p1}] = [{phi2_names}];\n\
+             const PHI0: [f64; {p0}] = [{phi0}];\n\
+             const PHI1_NOMINAL: [f64; {p1}] = [{phi1}];\n\
+             const GRAVITY: [f64; 3] = [{gravity}];\n",
+            robot = m.robot,
+            joints = strs(m.joints.iter().map(String::as_str).collect()),
+            phi0_names = strs(m.phi0.iter().map(|p| p.name.as_str()).collect()),
+            phi1_names = strs(m.phi1.iter().map(|p| p.name.as_str()).collect()),
+            phi2_names = strs(m.phi2.iter().map(|p| p.name.as_str()).collect()),
+            phi0 = literals(m.phi0.iter().map(|p| p.value)),
+            phi1 = literals(m.phi1.iter().map(|p| p.value)),
+            gravity = literals(m.gravity),
+        )
+    }
+
+    /// The method of one term.
+    fn term(&self, spec: &Spec) -> Result<String, EmitError> {
+        let blocks: Vec<(Shape, &[Expr])> = spec
+            .blocks
+            .iter()
+            .zip(self.model.blocks(spec.term))
+            .map(|(b, es)| (b.shape, es.as_slice()))
+            .collect();
+        let ret = self.return_type(spec.returns, spec.blocks[0].shape);
+        let fields: Vec<&str> = spec.blocks.iter().map(|b| b.field).collect();
+        let code = self.method(
+            spec.method,
+            spec.inputs,
+            &blocks,
+            &ret,
+            spec.returns,
+            &fields,
+        )?;
+        Ok(format!("/// {}\n{code}", spec.doc))
+    }
+
+    /// The method of a bundle, if its members are small enough to share one function.
+    fn bundle(&self, bundle: &Bundle) -> Result<String, EmitError> {
+        let together: Vec<Expr> = bundle
+            .members
+            .iter()
+            .flat_map(|t| self.model.exprs(*t))
+            .collect();
+        let ops = self.model.graph.op_count(&together);
+        if ops.adds + ops.muls > bundle.max_ops {
+            return Ok(String::new());
+        }
+        let mut blocks: Vec<(Shape, &[Expr])> = Vec::new();
+        let mut fields = Vec::new();
+        for term in bundle.members {
+            let spec = term.spec();
+            for (b, es) in spec.blocks.iter().zip(self.model.blocks(*term)) {
+                blocks.push((b.shape, es.as_slice()));
+                fields.push(b.field);
+            }
+        }
+        let ret = self.return_type(bundle.returns, blocks[0].0);
+        let code = self.method(
+            bundle.method,
+            &bundle.inputs(),
+            &blocks,
+            &ret,
+            bundle.returns,
+            &fields,
+        )?;
+        Ok(format!("/// {}\n{code}", bundle.doc))
+    }
+
+    /// `fn name(&self, inputs…) -> ret` computing `blocks` and returning them as `returns` says.
+    fn method(
+        &self,
+        name: &str,
+        inputs: &[Input],
+        blocks: &[(Shape, &[Expr])],
+        ret: &str,
+        returns: Returns,
+        fields: &[&str],
+    ) -> Result<String, EmitError> {
+        let rows: Vec<(usize, &[Expr])> = blocks
+            .iter()
+            .map(|&(shape, es)| (shape.rows_cols(&self.sizes).0, es))
+            .collect();
+        let plan = Plan::new(&self.model.graph, &rows, &self.joints);
+        let vars: Vec<Vec<Var>> = inputs.iter().map(|&i| self.model.input_vars(i)).collect();
+        let args: Vec<Arg<'_>> = inputs
+            .iter()
+            .zip(&vars)
+            .map(|(&input, vars)| Arg {
+                name: input.arg(),
+                ty: format!("&::tvdyn::Vector<{}>", self.sizes.of(input.dim())),
+                vars,
+            })
+            .collect();
+        let shapes: Vec<Shape> = blocks.iter().map(|(s, _)| *s).collect();
+        function(
+            &self.model.graph,
+            &self.names,
+            &plan,
+            name,
+            &args,
+            ret,
+            |parts| {
+                let values: Vec<String> = parts
+                    .iter()
+                    .zip(&shapes)
+                    .map(|(entries, shape)| self.value(*shape, entries))
+                    .collect();
+                match returns {
+                    Returns::Block => values[0].clone(),
+                    Returns::Struct { path, .. } => {
+                        let fields: Vec<String> = fields
+                            .iter()
+                            .zip(&values)
+                            .map(|(f, v)| format!("{f}: {v}"))
+                            .collect();
+                        format!("{path} {{ {} }}", fields.join(", "))
+                    }
+                }
+            },
+        )
+    }
+
+    /// The Rust type of a method's result.
+    fn return_type(&self, returns: Returns, first: Shape) -> String {
+        match returns {
+            Returns::Block => self.shape_type(first),
+            Returns::Struct { path, generics } => {
+                let args: Vec<String> = generics
+                    .iter()
+                    .map(|d| self.sizes.of(*d).to_string())
+                    .collect();
+                format!("{path}<{}>", args.join(", "))
+            }
+        }
+    }
+
+    fn shape_type(&self, shape: Shape) -> String {
+        match shape {
+            Shape::Scalar => "f64".into(),
+            Shape::Vector(d) => format!("::tvdyn::Vector<{}>", self.sizes.of(d)),
+            Shape::Matrix(r, c) => {
+                format!(
+                    "::tvdyn::Matrix<{}, {}>",
+                    self.sizes.of(r),
+                    self.sizes.of(c)
+                )
+            }
+        }
+    }
+
+    /// A block's value from its printed entries (in storage order).
+    fn value(&self, shape: Shape, entries: &str) -> String {
+        match shape {
+            Shape::Scalar => entries.to_string(),
+            Shape::Vector(d) => format!(
+                "::tvdyn::Vector::<{}>::from_column_slice(&[{entries}])",
+                self.sizes.of(d)
+            ),
+            Shape::Matrix(r, c) => format!(
+                "::tvdyn::Matrix::<{}, {}>::from_column_slice(&[{entries}])",
+                self.sizes.of(r),
+                self.sizes.of(c)
+            ),
+        }
+    }
+
+    /// `impl tvdyn::BaseParameters` (see [`crate::base`]).
+    fn base_impl(&self, type_name: &str) -> String {
+        let base = &self.model.base;
+        let Sizes { n, p0, p1 } = self.sizes;
+        let pb = base.columns.len();
+        let names = base
+            .names
+            .iter()
+            .map(|s| format!("{s:?}"))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let columns = base
+            .columns
+            .iter()
+            .map(|c| c.to_string())
+            .collect::<Vec<_>>()
+            .join(", ");
+        let rows = base
+            .map
+            .iter()
+            .map(|row| format!("[{}]", literals(row.iter().copied())))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let values = literals(base.values.iter().copied());
+        format!(
+            "{LINT_ALLOWS}impl ::tvdyn::BaseParameters<{n}, {p0}, {pb}> for {type_name} {{\n\
+             const BASE_NAMES: [&'static str; {pb}] = [{names}];\n\
+             const BASE_COLUMNS: [usize; {pb}] = [{columns}];\n\
+             const BASE_MAP: [[f64; {p0}]; {pb}] = [{rows}];\n\
+             const PHI0_BASE: [f64; {pb}] = [{values}];\n\
+             /// The independent columns of Y0.\n\
+             fn base_regressor(&self, q: &::tvdyn::Vector<{n}>, qd: &::tvdyn::Vector<{n}>, v: &::tvdyn::Vector<{n}>, a: &::tvdyn::Vector<{n}>) -> ::tvdyn::Matrix<{n}, {pb}> {{\n\
+             let y0 = <Self as ::tvdyn::Model<{n}, {p0}, {p1}>>::regressor(self, q, qd, v, a).y0;\n\
+             ::tvdyn::Matrix::<{n}, {pb}>::from_fn(|i, k| y0[(i, <Self as ::tvdyn::BaseParameters<{n}, {p0}, {pb}>>::BASE_COLUMNS[k])])\n\
+             }}\n\
+             }}\n"
+        )
+    }
+}
+
+/// Round-tripping literals, comma-separated.
+fn literals(xs: impl IntoIterator<Item = f64>) -> String {
+    xs.into_iter().map(literal).collect::<Vec<_>>().join(", ")
+}

@@ -1,0 +1,174 @@
+//! The schedule of one generated function, independent of the language it is printed in: which inputs it
+//! reads, which sines and cosines of joint angles it computes as pairs, which subexpressions it binds to
+//! temporaries and in what order, and the entries of its output blocks.
+//!
+//! Nodes are visited in id order, in which children come before their parents: a temporary is bound after
+//! everything it uses, and the schedule is deterministic.
+
+use std::collections::{HashMap, HashSet};
+
+use crate::sym::{Expr, Graph, Node, Var};
+
+/// Most temporaries of one function bound as separate locals; past it they go into one array (see
+/// [`Plan::array`]).
+const MAX_LETS: usize = 400;
+
+/// Inline depth past which a subexpression is bound to a temporary even if it is used once, so that no
+/// printed expression nests deeper.
+const MAX_DEPTH: u32 = 6;
+
+/// Sine and cosine of a joint angle, computed together where both are needed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Trig {
+    /// The joint coordinate.
+    pub var: Var,
+    /// Its sine, if used.
+    pub sin: Option<Expr>,
+    /// Its cosine, if used.
+    pub cos: Option<Expr>,
+}
+
+/// The schedule of one function.
+#[derive(Clone, Debug)]
+pub struct Plan {
+    /// The variables the function reads (a subset of its inputs').
+    pub used_vars: HashSet<Var>,
+    /// Sines and cosines of joint angles, in the order they are computed.
+    pub trig: Vec<Trig>,
+    /// Subexpressions bound to temporaries, in evaluation order.
+    pub temporaries: Vec<Expr>,
+    /// Whether the temporaries go into one array rather than separate locals. Each local opens a lexical
+    /// scope, and rustc's debug-info emission recurses once per nested scope: past a few thousand it
+    /// overflows its stack.
+    pub array: bool,
+    /// The output blocks: each block's entries in storage order (column-major).
+    pub blocks: Vec<Vec<Expr>>,
+}
+
+impl Plan {
+    /// The plan of a function returning `blocks`, each given row-major with its number of rows; `joints`
+    /// are the joint coordinates, whose sines and cosines are computed as pairs.
+    pub fn new(g: &Graph, blocks: &[(usize, &[Expr])], joints: &HashSet<Var>) -> Plan {
+        let roots: Vec<Expr> = blocks
+            .iter()
+            .flat_map(|(_, es)| es.iter().copied())
+            .collect();
+        let reach = g.reachable(&roots);
+        let uses = use_counts(g, &reach, &roots);
+        let used_vars: HashSet<Var> = reachable(&reach)
+            .filter_map(|e| match g.node(e) {
+                Node::Var(v) => Some(*v),
+                _ => None,
+            })
+            .collect();
+        let trig = trig_pairs(g, &reach, joints);
+        let mut bound: HashSet<Expr> = trig
+            .iter()
+            .flat_map(|t| t.sin.into_iter().chain(t.cos))
+            .collect();
+        let shared = reachable(&reach)
+            .filter(|e| uses[e.index()] >= 2 && !is_leaf(g, *e))
+            .count();
+        let temporaries = temporaries(g, &reach, &uses, &mut bound);
+        Plan {
+            used_vars,
+            trig,
+            temporaries,
+            array: shared > MAX_LETS,
+            blocks: blocks
+                .iter()
+                .map(|&(rows, es)| column_major(rows, es))
+                .collect(),
+        }
+    }
+}
+
+/// The reachable nodes, in id order.
+fn reachable(reach: &[bool]) -> impl Iterator<Item = Expr> + '_ {
+    reach
+        .iter()
+        .enumerate()
+        .filter(|(_, &r)| r)
+        .map(|(i, _)| Expr::from_index(i))
+}
+
+fn is_leaf(g: &Graph, e: Expr) -> bool {
+    matches!(g.node(e), Node::Const(_) | Node::Var(_))
+}
+
+/// Uses of each node by other reachable nodes and by the outputs (an output counts twice: it is always
+/// bound once).
+fn use_counts(g: &Graph, reach: &[bool], roots: &[Expr]) -> Vec<u32> {
+    let mut uses = vec![0u32; g.len()];
+    for e in reachable(reach) {
+        for c in g.children(e) {
+            uses[c.index()] += 1;
+        }
+    }
+    for &e in roots {
+        uses[e.index()] += 2;
+    }
+    uses
+}
+
+/// The sines and cosines of joint coordinates that are reachable, each coordinate once, paired.
+fn trig_pairs(g: &Graph, reach: &[bool], joints: &HashSet<Var>) -> Vec<Trig> {
+    let mut done: HashSet<Var> = HashSet::new();
+    let mut out = Vec::new();
+    for e in reachable(reach) {
+        let (Node::Sin(arg) | Node::Cos(arg)) = g.node(e) else {
+            continue;
+        };
+        let Node::Var(v) = g.node(*arg) else {
+            continue;
+        };
+        if !joints.contains(v) || !done.insert(*v) {
+            continue;
+        }
+        let live = |node: Node| g.lookup(&node).filter(|x| reach[x.index()]);
+        out.push(Trig {
+            var: *v,
+            sin: live(Node::Sin(*arg)),
+            cos: live(Node::Cos(*arg)),
+        });
+    }
+    out
+}
+
+/// The nodes to bind: every one used at least twice, and any whose inline depth would exceed [`MAX_DEPTH`].
+fn temporaries(g: &Graph, reach: &[bool], uses: &[u32], bound: &mut HashSet<Expr>) -> Vec<Expr> {
+    let mut depth = vec![0u32; g.len()];
+    let mut out = Vec::new();
+    for e in reachable(reach) {
+        if bound.contains(&e) || is_leaf(g, e) {
+            continue;
+        }
+        let i = e.index();
+        // Inline depth of this node if it were not bound.
+        depth[i] = 1 + g
+            .children(e)
+            .iter()
+            .filter(|c| !bound.contains(c))
+            .map(|c| depth[c.index()])
+            .max()
+            .unwrap_or(0);
+        if uses[i] >= 2 || depth[i] > MAX_DEPTH {
+            out.push(e);
+            bound.insert(e);
+            depth[i] = 0;
+        }
+    }
+    out
+}
+
+/// Row-major `es` with `rows` rows, in column-major order (nalgebra's storage, so that the entries are
+/// moved into the matrix rather than transposed).
+fn column_major(rows: usize, es: &[Expr]) -> Vec<Expr> {
+    let cols = es.len().checked_div(rows).unwrap_or(0);
+    (0..cols)
+        .flat_map(|j| (0..rows).map(move |i| es[i * cols + j]))
+        .collect()
+}
+
+/// The names of the nodes the printer must not inline: what the plan binds, by the printer's names.
+pub type Bindings = HashMap<Expr, String>;

@@ -1,0 +1,323 @@
+//! The Rust printer of a [`Plan`]: identifiers for the inputs and temporaries, literals that round-trip, and
+//! expressions printed in exactly the order and grouping in which [`crate::sym::Tape`] evaluates them, so
+//! that the compiled code and the library's own evaluation agree to the bit.
+
+use std::collections::HashMap;
+use std::fmt::{self, Write as _};
+
+use super::plan::{Bindings, Plan};
+use crate::dynamics::{Parameter, SymbolicModel};
+use crate::sym::{Expr, Graph, Node, Var};
+
+/// An inconsistency between a plan and the model it was made from: a bug of the generator, reported as an
+/// internal error rather than printed as code that computes something else.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct EmitError {
+    /// The function being printed.
+    pub function: String,
+    /// The variable without a binding.
+    pub var: String,
+}
+
+impl fmt::Display for EmitError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "variable `{}` has no binding in the generated `{}`",
+            self.var, self.function
+        )
+    }
+}
+
+/// Identifiers for the variables of a model.
+#[derive(Debug)]
+pub struct Names {
+    by_var: HashMap<Var, String>,
+    /// For a joint coordinate: the joint's identifier stem, for naming its sine and cosine.
+    stem: HashMap<Var, String>,
+}
+
+impl Names {
+    /// `q_elbow`, `qd_elbow`, `v_elbow`, `a_elbow` for a joint, `p_m_vessel`, `p_izz_dot_vessel` for a
+    /// time-varying parameter and its rate; made unique in that order.
+    pub fn new(model: &SymbolicModel) -> Self {
+        let mut used = std::collections::HashSet::new();
+        let mut unique = |base: String| -> String {
+            let mut name = base.clone();
+            let mut k = 2;
+            while !used.insert(name.clone()) {
+                name = format!("{base}_{k}");
+                k += 1;
+            }
+            name
+        };
+        let mut by_var = HashMap::new();
+        let mut stem = HashMap::new();
+        for (j, joint) in model.joints.iter().enumerate() {
+            let s = unique(ident(joint));
+            by_var.insert(model.q[j], format!("q_{s}"));
+            by_var.insert(model.qd[j], format!("qd_{s}"));
+            by_var.insert(model.v[j], format!("v_{s}"));
+            by_var.insert(model.a[j], format!("a_{s}"));
+            stem.insert(model.q[j], s);
+        }
+        let param = |p: &Parameter| {
+            // "vessel.m" → "m_vessel", "vessel.izz_dot" → "izz_dot_vessel".
+            match p.name.rsplit_once('.') {
+                Some((link, field)) => format!("{field}_{}", ident(link)),
+                None => ident(&p.name),
+            }
+        };
+        for p in model.phi1.iter().chain(&model.phi2) {
+            by_var.insert(p.var, unique(format!("p_{}", param(p))));
+        }
+        Names { by_var, stem }
+    }
+}
+
+/// A snake-case identifier from a URDF name.
+pub fn ident(name: &str) -> String {
+    let mut s: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if s.is_empty() || s.starts_with(|c: char| c.is_ascii_digit()) {
+        s.insert(0, 'j');
+    }
+    s
+}
+
+/// A Rust f64 literal that round-trips.
+pub fn literal(x: f64) -> String {
+    // The checks keep non-finite numbers out of the model; should one get through, it still compiles.
+    if x.is_nan() {
+        return "f64::NAN".into();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 {
+            "f64::INFINITY".into()
+        } else {
+            "f64::NEG_INFINITY".into()
+        };
+    }
+    let s = format!("{x:?}");
+    if s.contains(['.', 'e', 'E']) {
+        s
+    } else {
+        format!("{s}.0")
+    }
+}
+
+/// A function's argument: its name, its Rust type and the variables it holds.
+#[derive(Debug)]
+pub struct Arg<'a> {
+    /// Name.
+    pub name: &'static str,
+    /// Type.
+    pub ty: String,
+    /// The variable of each entry.
+    pub vars: &'a [Var],
+}
+
+/// Temporaries below this count make a function small enough to inline into its callers; larger ones would
+/// only multiply code and compile time.
+const MAX_INLINE_TEMPORARIES: usize = 64;
+
+/// `fn name(&self, args) -> ret { … }` for `plan`; `assemble` builds the returned value from the printed
+/// output blocks.
+pub fn function(
+    g: &Graph,
+    names: &Names,
+    plan: &Plan,
+    name: &str,
+    args: &[Arg<'_>],
+    ret: &str,
+    assemble: impl Fn(&[String]) -> String,
+) -> Result<String, EmitError> {
+    let printer = Printer {
+        g,
+        names,
+        function: name,
+    };
+    let mut body = String::new();
+    let mut params = vec!["&self".to_string()];
+    for arg in args {
+        let any = arg.vars.iter().any(|v| plan.used_vars.contains(v));
+        params.push(format!(
+            "{}{}: {}",
+            if any { "" } else { "_" },
+            arg.name,
+            arg.ty
+        ));
+        for (k, v) in arg.vars.iter().enumerate() {
+            if plan.used_vars.contains(v) {
+                let _ = writeln!(body, "let {} = {}[{k}];", printer.var(*v)?, arg.name);
+            }
+        }
+    }
+    let mut bound: Bindings = HashMap::new();
+    for t in &plan.trig {
+        let q = printer.var(t.var)?;
+        let stem = &names.stem[&t.var];
+        let (s_name, c_name) = (format!("s_{stem}"), format!("c_{stem}"));
+        match (t.sin, t.cos) {
+            (Some(s), Some(c)) => {
+                let _ = writeln!(body, "let ({s_name}, {c_name}) = {q}.sin_cos();");
+                bound.insert(s, s_name);
+                bound.insert(c, c_name);
+            }
+            (Some(s), None) => {
+                let _ = writeln!(body, "let {s_name} = {q}.sin();");
+                bound.insert(s, s_name);
+            }
+            (None, Some(c)) => {
+                let _ = writeln!(body, "let {c_name} = {q}.cos();");
+                bound.insert(c, c_name);
+            }
+            (None, None) => {}
+        }
+    }
+    if plan.array {
+        let _ = writeln!(body, "let mut t = [0.0f64; {}];", plan.temporaries.len());
+    }
+    for (k, &e) in plan.temporaries.iter().enumerate() {
+        let (text, _) = printer.render(&bound, e, true)?;
+        let name = if plan.array {
+            let _ = writeln!(body, "t[{k}] = {text};");
+            format!("t[{k}]")
+        } else {
+            let _ = writeln!(body, "let t{k} = {text};");
+            format!("t{k}")
+        };
+        bound.insert(e, name);
+    }
+    let parts = plan
+        .blocks
+        .iter()
+        .map(|es| {
+            es.iter()
+                .map(|&e| printer.render(&bound, e, false).map(|(s, _)| s))
+                .collect::<Result<Vec<_>, _>>()
+                .map(|entries| entries.join(", "))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let _ = writeln!(body, "{}", assemble(&parts));
+    Ok(format!(
+        "{}fn {name}({}) -> {ret} {{\n{body}}}\n",
+        if plan.temporaries.len() < MAX_INLINE_TEMPORARIES {
+            "#[inline]\n"
+        } else {
+            ""
+        },
+        params.join(", ")
+    ))
+}
+
+/// How tightly an expression binds, for parenthesising.
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Prec {
+    Sum,
+    Mul,
+    Atom,
+}
+
+struct Printer<'a> {
+    g: &'a Graph,
+    names: &'a Names,
+    function: &'a str,
+}
+
+impl Printer<'_> {
+    /// The identifier of a variable; one without a binding is an internal error.
+    fn var(&self, v: Var) -> Result<String, EmitError> {
+        self.names.by_var.get(&v).cloned().ok_or_else(|| EmitError {
+            function: self.function.to_string(),
+            var: self.g.var_name(v).to_string(),
+        })
+    }
+
+    /// Renders `e`; `top` is true when `e` itself is being bound (so it is not replaced by its own name).
+    fn render(&self, bound: &Bindings, e: Expr, top: bool) -> Result<(String, Prec), EmitError> {
+        if !top {
+            if let Some(name) = bound.get(&e) {
+                return Ok((name.clone(), Prec::Atom));
+            }
+        }
+        Ok(match self.g.node(e) {
+            Node::Const(c) => {
+                let x = c.get();
+                (literal(x), if x < 0.0 { Prec::Sum } else { Prec::Atom })
+            }
+            Node::Var(v) => (self.var(*v)?, Prec::Atom),
+            Node::Sum {
+                constant, terms, ..
+            } => (self.sum(bound, constant.get(), terms)?, Prec::Sum),
+            Node::Mul(a, b) => {
+                let (x, xp) = self.render(bound, *a, false)?;
+                let (y, yp) = self.render(bound, *b, false)?;
+                let x = if xp == Prec::Sum { format!("({x})") } else { x };
+                let y = if yp == Prec::Atom {
+                    y
+                } else {
+                    format!("({y})")
+                };
+                (format!("{x} * {y}"), Prec::Mul)
+            }
+            Node::Sin(a) => (format!("{}.sin()", self.atom(bound, *a)?), Prec::Atom),
+            Node::Cos(a) => (format!("{}.cos()", self.atom(bound, *a)?), Prec::Atom),
+        })
+    }
+
+    /// `e` rendered as a method receiver.
+    fn atom(&self, bound: &Bindings, e: Expr) -> Result<String, EmitError> {
+        let (x, xp) = self.render(bound, e, false)?;
+        Ok(if xp == Prec::Atom {
+            x
+        } else {
+            format!("({x})")
+        })
+    }
+
+    /// `c + Σ kᵢ tᵢ`, left to right as the tape adds.
+    fn sum(
+        &self,
+        bound: &Bindings,
+        c: f64,
+        terms: &[(crate::sym::Num, Expr)],
+    ) -> Result<String, EmitError> {
+        let mut s = String::new();
+        if c != 0.0 {
+            s += &literal(c);
+        }
+        for (k, &(coef, t)) in terms.iter().enumerate() {
+            let coef = coef.get();
+            let (ts, tp) = self.render(bound, t, false)?;
+            let mag = coef.abs();
+            // `k * (a * b)`: the product is formed first, as the tape does.
+            let term = match (mag == 1.0, tp) {
+                (true, Prec::Sum) => format!("({ts})"),
+                (true, _) => ts,
+                (false, Prec::Atom) => format!("{} * {ts}", literal(mag)),
+                (false, _) => format!("{} * ({ts})", literal(mag)),
+            };
+            s = if s.is_empty() && k == 0 {
+                if coef < 0.0 {
+                    format!("-{term}")
+                } else {
+                    term
+                }
+            } else if coef < 0.0 {
+                format!("{s} - {term}")
+            } else {
+                format!("{s} + {term}")
+            };
+        }
+        Ok(s)
+    }
+}

@@ -1,0 +1,379 @@
+//! The output terms of a model: one row a term, with its name, its documentation and equation, its inputs
+//! and the shape of its output. The table drives everything downstream of the derivation: the terms the
+//! derivation must deliver, the methods the emitter writes, the evaluator's outputs, the operation counts of
+//! the `@generated` header and the fields of `tvdyn eval`'s JSON. A new term is its derivation plus a row
+//! here (and, when the generated code implements it, its method on the runtime's `Model` trait).
+
+use std::fmt;
+
+/// An input of a term: the arguments of the generated methods, in this order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Input {
+    /// Joint coordinates q.
+    Q,
+    /// Joint velocities q̇.
+    Qd,
+    /// The regressor's reference velocity v.
+    V,
+    /// The regressor's reference acceleration a.
+    A,
+    /// The time-varying parameters φ1.
+    Phi1,
+    /// Their rates φ2.
+    Phi2,
+}
+
+impl Input {
+    /// Every input, in argument order.
+    pub const ALL: [Input; 6] = [
+        Input::Q,
+        Input::Qd,
+        Input::V,
+        Input::A,
+        Input::Phi1,
+        Input::Phi2,
+    ];
+
+    /// The argument's name in the generated methods (and the field of a `tvdyn eval` state).
+    pub fn arg(self) -> &'static str {
+        match self {
+            Input::Q => "q",
+            Input::Qd => "qd",
+            Input::V => "v",
+            Input::A => "a",
+            Input::Phi1 => "phi1",
+            Input::Phi2 => "phi2",
+        }
+    }
+
+    /// Its length.
+    pub fn dim(self) -> Dim {
+        match self {
+            Input::Q | Input::Qd | Input::V | Input::A => Dim::N,
+            Input::Phi1 | Input::Phi2 => Dim::P1,
+        }
+    }
+}
+
+/// A size of a model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dim {
+    /// Joints.
+    N,
+    /// Constant parameters φ0.
+    P0,
+    /// Time-varying parameters φ1 (and their rates φ2).
+    P1,
+}
+
+/// The sizes of a model, to resolve a [`Dim`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Sizes {
+    /// Joints.
+    pub n: usize,
+    /// Constant parameters.
+    pub p0: usize,
+    /// Time-varying parameters.
+    pub p1: usize,
+}
+
+impl Sizes {
+    /// The value of `d`.
+    pub fn of(&self, d: Dim) -> usize {
+        match d {
+            Dim::N => self.n,
+            Dim::P0 => self.p0,
+            Dim::P1 => self.p1,
+        }
+    }
+}
+
+/// The shape of one block of a term's output.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shape {
+    /// A number.
+    Scalar,
+    /// A column vector.
+    Vector(Dim),
+    /// A matrix: rows, columns.
+    Matrix(Dim, Dim),
+}
+
+impl Shape {
+    /// Rows and columns.
+    pub fn rows_cols(&self, sizes: &Sizes) -> (usize, usize) {
+        match *self {
+            Shape::Scalar => (1, 1),
+            Shape::Vector(d) => (sizes.of(d), 1),
+            Shape::Matrix(r, c) => (sizes.of(r), sizes.of(c)),
+        }
+    }
+
+    /// Number of entries.
+    pub fn len(&self, sizes: &Sizes) -> usize {
+        let (r, c) = self.rows_cols(sizes);
+        r * c
+    }
+}
+
+/// One block of a term's output: entries row-major.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Block {
+    /// Its key in `tvdyn eval`'s JSON and in an evaluation.
+    pub key: &'static str,
+    /// Its field in the runtime's structs (`Regressor`, `Terms`).
+    pub field: &'static str,
+    /// Its shape.
+    pub shape: Shape,
+}
+
+/// How a method returns its blocks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Returns {
+    /// The single block, as a number, vector or matrix.
+    Block,
+    /// A struct of the runtime whose fields are the blocks' `field`s, with these generic sizes.
+    Struct {
+        /// Its path.
+        path: &'static str,
+        /// Its const generic arguments.
+        generics: &'static [Dim],
+    },
+}
+
+/// Whether the generated impl writes a term's method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Emit {
+    /// It does.
+    Method,
+    /// The trait computes it from other terms by a default method; the evaluator still evaluates it.
+    TraitDefault,
+}
+
+/// A term.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Term {
+    /// M(q, φ1) (2.22).
+    MassMatrix,
+    /// C(q, q̇, φ1) (2.35).
+    Coriolis,
+    /// F(q, φ2) (2.43).
+    MassRateTerm,
+    /// g(q, φ1).
+    Gravity,
+    /// Y0, Y1, Y2 (3.7).
+    Regressor,
+    /// T(q, q̇, φ1) = ½ q̇ᵀ M q̇ (2.23).
+    KineticEnergy,
+    /// τ = M a + C v + F v + g.
+    InverseDynamics,
+}
+
+/// A row of the table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Spec {
+    /// The term.
+    pub term: Term,
+    /// The method's name on `tvdyn::Model`.
+    pub method: &'static str,
+    /// Its symbol in the header's operation counts.
+    pub symbol: &'static str,
+    /// The generated method's documentation, with its equation.
+    pub doc: &'static str,
+    /// Its arguments.
+    pub inputs: &'static [Input],
+    /// Its output.
+    pub blocks: &'static [Block],
+    /// How the method returns it.
+    pub returns: Returns,
+    /// Whether the generated impl writes the method.
+    pub emit: Emit,
+}
+
+const fn block(key: &'static str, field: &'static str, shape: Shape) -> Block {
+    Block { key, field, shape }
+}
+
+const NN: Shape = Shape::Matrix(Dim::N, Dim::N);
+
+/// The table, in the order the generated impl writes the methods.
+pub const TERMS: [Spec; 7] = [
+    Spec {
+        term: Term::MassMatrix,
+        method: "mass_matrix",
+        symbol: "M",
+        doc: "M(q, φ1) (2.22).",
+        inputs: &[Input::Q, Input::Phi1],
+        blocks: &[block("M", "mass_matrix", NN)],
+        returns: Returns::Block,
+        emit: Emit::Method,
+    },
+    Spec {
+        term: Term::Coriolis,
+        method: "coriolis",
+        symbol: "C",
+        doc: "C(q, q̇, φ1) from Christoffel symbols of the first kind (2.35).",
+        inputs: &[Input::Q, Input::Qd, Input::Phi1],
+        blocks: &[block("C", "coriolis", NN)],
+        returns: Returns::Block,
+        emit: Emit::Method,
+    },
+    Spec {
+        term: Term::MassRateTerm,
+        method: "mass_rate_term",
+        symbol: "F",
+        doc: "F(q, φ2) = Σ ∂M/∂φ1ᵢ φ2ᵢ (2.43).",
+        inputs: &[Input::Q, Input::Phi2],
+        blocks: &[block("F", "mass_rate_term", NN)],
+        returns: Returns::Block,
+        emit: Emit::Method,
+    },
+    Spec {
+        term: Term::Gravity,
+        method: "gravity",
+        symbol: "g",
+        doc: "g(q, φ1) = ∂V/∂q.",
+        inputs: &[Input::Q, Input::Phi1],
+        blocks: &[block("g", "gravity", Shape::Vector(Dim::N))],
+        returns: Returns::Block,
+        emit: Emit::Method,
+    },
+    Spec {
+        term: Term::Regressor,
+        method: "regressor",
+        symbol: "Y",
+        doc: "Y0, Y1, Y2 of M a + C v + F v + g = Y0 φ0 + Y1 φ1 + Y2 φ2 (3.7).",
+        inputs: &[Input::Q, Input::Qd, Input::V, Input::A],
+        blocks: &[
+            block("Y0", "y0", Shape::Matrix(Dim::N, Dim::P0)),
+            block("Y1", "y1", Shape::Matrix(Dim::N, Dim::P1)),
+            block("Y2", "y2", Shape::Matrix(Dim::N, Dim::P1)),
+        ],
+        returns: Returns::Struct {
+            path: "::tvdyn::Regressor",
+            generics: &[Dim::N, Dim::P0, Dim::P1],
+        },
+        emit: Emit::Method,
+    },
+    Spec {
+        term: Term::KineticEnergy,
+        method: "kinetic_energy",
+        symbol: "T",
+        doc: "T(q, q̇, φ1) = ½ q̇ᵀ M q̇ (2.23).",
+        inputs: &[Input::Q, Input::Qd, Input::Phi1],
+        blocks: &[block("kinetic_energy", "kinetic_energy", Shape::Scalar)],
+        returns: Returns::Block,
+        emit: Emit::Method,
+    },
+    Spec {
+        term: Term::InverseDynamics,
+        method: "inverse_dynamics",
+        symbol: "τ",
+        doc: "τ = M a + C v + F v + g (2.44), generalised as in the regressor.",
+        inputs: &[
+            Input::Q,
+            Input::Qd,
+            Input::V,
+            Input::A,
+            Input::Phi1,
+            Input::Phi2,
+        ],
+        blocks: &[block("tau", "tau", Shape::Vector(Dim::N))],
+        returns: Returns::Block,
+        emit: Emit::TraitDefault,
+    },
+];
+
+impl Term {
+    /// Its row.
+    pub fn spec(self) -> &'static Spec {
+        TERMS
+            .iter()
+            .find(|s| s.term == self)
+            .expect("every term has a row")
+    }
+}
+
+impl fmt::Display for Term {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.spec().method)
+    }
+}
+
+/// A method that computes several terms at once, sharing their subexpressions, and returns them in a struct
+/// of the runtime whose fields are the members' blocks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Bundle {
+    /// The method's name on `tvdyn::Model`.
+    pub method: &'static str,
+    /// Its documentation.
+    pub doc: &'static str,
+    /// The terms, in field order.
+    pub members: &'static [Term],
+    /// The struct it returns.
+    pub returns: Returns,
+    /// Largest number of operations (additions and multiplications) of the members together for which the
+    /// bundle is emitted: past it, one function would repeat the bulk of the code for little gain, and the
+    /// trait's default (the separate calls) serves.
+    pub max_ops: usize,
+}
+
+/// The bundles.
+pub const BUNDLES: [Bundle; 1] = [Bundle {
+    method: "terms",
+    doc: "M, C, F and g together, sharing their common subexpressions.",
+    members: &[
+        Term::MassMatrix,
+        Term::Coriolis,
+        Term::MassRateTerm,
+        Term::Gravity,
+    ],
+    returns: Returns::Struct {
+        path: "::tvdyn::Terms",
+        generics: &[Dim::N],
+    },
+    max_ops: 30_000,
+}];
+
+impl Bundle {
+    /// The inputs of its members, in argument order.
+    pub fn inputs(&self) -> Vec<Input> {
+        Input::ALL
+            .into_iter()
+            .filter(|i| self.members.iter().any(|m| m.spec().inputs.contains(i)))
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_are_consistent() {
+        let mut keys = Vec::new();
+        for spec in &TERMS {
+            assert_eq!(spec.term.spec(), spec);
+            // Inputs in argument order, so that every method takes them the same way.
+            assert!(
+                spec.inputs.windows(2).all(|w| w[0] < w[1]),
+                "{}",
+                spec.method
+            );
+            assert!(!spec.blocks.is_empty());
+            if spec.returns == Returns::Block {
+                assert_eq!(spec.blocks.len(), 1, "{}", spec.method);
+            }
+            keys.extend(spec.blocks.iter().map(|b| b.key));
+        }
+        let n = keys.len();
+        keys.sort_unstable();
+        keys.dedup();
+        assert_eq!(keys.len(), n, "block keys are unique");
+        let terms = &BUNDLES[0];
+        assert_eq!(
+            terms.inputs(),
+            vec![Input::Q, Input::Qd, Input::Phi1, Input::Phi2]
+        );
+    }
+}
