@@ -11,8 +11,9 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use tvdyn::control::{
-    AdaptiveRobust, BoundingFunction, Compensator, ComputedTorque, Controller, IntegralSaturation,
-    Measurement, NominalModel, Pd, PolynomialAdaptive, Reference, RegressorNorm, Robust,
+    AdaptiveRobust, AdaptiveRobustGains, BoundingFunction, Compensator, ComputedTorque, Controller,
+    Gains, InnerLaw, IntegralSaturation, IntegralSaturationGains, Measurement, NominalModel, Pd,
+    PolynomialAdaptive, Reference, RegressorNorm, Robust,
 };
 use tvdyn::{Matrix, Model, Vector};
 use tvdyn_examples::experiment::{gains, reference, TS};
@@ -20,10 +21,6 @@ use tvdyn_robots::NskTwoLink;
 use tvdyn_tests::properties::Rng;
 
 const WRAP: usize = 4096;
-
-fn diag(k: [f64; 2]) -> Matrix<2, 2> {
-    Matrix::<2, 2>::new(k[0], 0.0, 0.0, k[1])
-}
 
 struct Inputs {
     t: Vec<f64>,
@@ -72,14 +69,26 @@ fn control(c: &mut Criterion) {
         Vector::<2>::from(gains::NOMINAL_PHI1),
         Vector::<2>::from(gains::NOMINAL_PHI2),
     );
-    let gamma = Vector::<2>::from(gains::GAMMA);
+    let law = |(kd, lambda): ([f64; 2], [f64; 2])| {
+        InnerLaw::new(nominal, Gains::diagonal(kd, lambda)).unwrap()
+    };
+    let adaptive = AdaptiveRobustGains {
+        kr: gains::KR,
+        eps: gains::EPS,
+        gamma: Vector::<2>::from(gains::GAMMA),
+        norm: RegressorNorm::TimeVarying,
+    };
     let inp = inputs();
-    let (k, l) = gains::PD;
-    step(c, "control/pd", Pd::new(diag(k), diag(l)), &inp);
-    let (k, l) = gains::COMPUTED_TORQUE;
-    let ct = ComputedTorque::new(nominal, diag(k), diag(l));
+    let (kd, lambda) = gains::PD;
+    step(
+        c,
+        "control/pd",
+        Pd::new(Gains::diagonal(kd, lambda)).unwrap(),
+        &inp,
+    );
+    let ct = ComputedTorque::new(law(gains::COMPUTED_TORQUE));
     step(c, "control/computed_torque", ct, &inp);
-    let (k, l) = gains::ADAPTIVE_ROBUST;
+    let case3 = law(gains::ADAPTIVE_ROBUST);
     let bound = BoundingFunction::Regressor {
         kr: gains::KR,
         norm: RegressorNorm::TimeVarying,
@@ -95,42 +104,20 @@ fn control(c: &mut Criterion) {
             Compensator::Smooth { a: 10.0, b: 1.0 },
         ),
     ] {
-        let r = Robust::new(nominal, diag(k), diag(l), comp, bound);
-        step(c, name, r, &inp);
+        step(c, name, Robust::new(case3, comp, bound).unwrap(), &inp);
     }
-    let ar = AdaptiveRobust::new(
-        nominal,
-        diag(k),
-        diag(l),
-        gains::KR,
-        gains::EPS,
-        gamma,
-        RegressorNorm::TimeVarying,
-        TS,
-    );
+    let ar = AdaptiveRobust::new(case3, adaptive, TS).unwrap();
     step(c, "control/adaptive_robust", ar, &inp);
-    let (ka, la) = gains::ADAPTIVE;
     let (g0, g1) = gains::ADAPTIVE_GAMMA;
-    let pa = PolynomialAdaptive::<_, 2, 5, 2, 2>::new(
-        nominal,
-        diag(ka),
-        diag(la),
-        [diag(g0), diag(g1)],
-        TS,
-    );
+    let gamma = [Vector::<2>::from(g0), Vector::<2>::from(g1)];
+    let pa = PolynomialAdaptive::<_, 2, 5, 2, 2>::new(law(gains::ADAPTIVE), gamma, TS).unwrap();
     step(c, "control/polynomial_adaptive", pa, &inp);
-    let is = IntegralSaturation::new(
-        nominal,
-        diag(k),
-        diag(l),
-        diag(gains::KI),
-        gains::KR,
-        gains::EPS,
-        gains::T_EPS,
-        gamma,
-        RegressorNorm::TimeVarying,
-        TS,
-    );
+    let is_gains = IntegralSaturationGains {
+        adaptive,
+        ki: Matrix::from_diagonal(&Vector::<2>::from(gains::KI)),
+        t_eps: gains::T_EPS,
+    };
+    let is = IntegralSaturation::new(case3, is_gains, TS).unwrap();
     step(c, "control/integral_saturation", is, &inp);
 }
 

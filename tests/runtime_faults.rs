@@ -5,9 +5,10 @@
 //! runs are fast.)
 
 use tvdyn::control::{
-    AdaptiveRobust, AdaptiveRobustForm, BoundingFunction, Compensator, ComputedTorque,
-    ControlError, Controller, IntegralSaturation, Measurement, NominalModel, Pd,
-    PolynomialAdaptive, Reference, RegressorNorm, Robust, Saturate,
+    AdaptiveRobust, AdaptiveRobustForm, AdaptiveRobustGains, BoundingFunction, Compensator,
+    ComputedTorque, ControlError, Controller, Gains, InnerLaw, IntegralSaturation,
+    IntegralSaturationGains, Measurement, NominalModel, Pd, PolynomialAdaptive, Reference,
+    RegressorNorm, Robust, Saturate,
 };
 use tvdyn::sim::{Constant, FnSchedule, Plant, Sensing, SimError, Simulator};
 use tvdyn::{Matrix, Model, Vector};
@@ -30,24 +31,50 @@ fn nominal() -> NominalModel<NskTwoLink, 5, 2> {
     )
 }
 
+/// The inner law on the nominal model of Cases 2–5 with K_D = diag(kd), Λ = diag(lambda).
+fn law(kd: [f64; 2], lambda: [f64; 2]) -> InnerLaw<NskTwoLink, 2, 5, 2> {
+    InnerLaw::new(nominal(), Gains::diagonal(kd, lambda)).unwrap()
+}
+
+/// Section 4.4's bound-estimate gains.
+fn bound() -> AdaptiveRobustGains<2> {
+    AdaptiveRobustGains {
+        kr: 2.0,
+        eps: 0.08,
+        gamma: Vector::<2>::new(2.0, 1.0),
+        norm: RegressorNorm::TimeVarying,
+    }
+}
+
+/// Case 4: Theorem 3.3 with K = 2 and the gains of section 4.4.
+fn case_4() -> PolynomialAdaptive<NskTwoLink, 2, 5, 2, 2> {
+    PolynomialAdaptive::new(
+        law([15.0, 8.0], [50.0, 20.0]),
+        [
+            Vector::<2>::new(0.045, 0.0014),
+            Vector::<2>::new(0.045, 0.025),
+        ],
+        TS,
+    )
+    .unwrap()
+}
+
 /// Every controller type and variant, each with a name, with the gains of section 4.4 where it has them.
 fn every_controller() -> Vec<(String, Box<dyn Controller<2>>)> {
-    let n = nominal();
-    let gamma = Vector::<2>::new(2.0, 1.0);
+    let (case3, case4) = (
+        law([12.0, 1.0], [150.0, 40.0]),
+        law([15.0, 8.0], [50.0, 20.0]),
+    );
+    let pd = Gains::diagonal([15.0, 8.0], [150.0, 40.0]);
     let mut v: Vec<(String, Box<dyn Controller<2>>)> = vec![
-        (
-            "pd".into(),
-            Box::new(Pd::new(diag(15.0, 8.0), diag(150.0, 40.0))),
-        ),
+        ("pd".into(), Box::new(Pd::new(pd).unwrap())),
         (
             "computed torque".into(),
-            Box::new(ComputedTorque::new(n, diag(22.0, 14.0), diag(150.0, 40.0))),
+            Box::new(ComputedTorque::new(law([22.0, 14.0], [150.0, 40.0]))),
         ),
         (
             "computed torque with F".into(),
-            Box::new(
-                ComputedTorque::new(n, diag(22.0, 14.0), diag(150.0, 40.0)).with_mass_rate(true),
-            ),
+            Box::new(ComputedTorque::new(law([22.0, 14.0], [150.0, 40.0])).with_mass_rate(true)),
         ),
     ];
     let compensators = [
@@ -70,7 +97,7 @@ fn every_controller() -> Vec<(String, Box<dyn Controller<2>>)> {
         for b in bounds {
             v.push((
                 format!("robust {c:?} {b:?}"),
-                Box::new(Robust::new(n, diag(12.0, 1.0), diag(150.0, 40.0), c, b)),
+                Box::new(Robust::new(case3, c, b).unwrap()),
             ));
         }
     }
@@ -78,87 +105,59 @@ fn every_controller() -> Vec<(String, Box<dyn Controller<2>>)> {
         v.push((
             format!("adaptive robust {form:?}"),
             Box::new(
-                AdaptiveRobust::new(
-                    n,
-                    diag(12.0, 1.0),
-                    diag(150.0, 40.0),
-                    2.0,
-                    0.08,
-                    gamma,
-                    RegressorNorm::TimeVarying,
-                    TS,
-                )
-                .with_form(form)
-                .with_projection(Vector::zeros(), Vector::<2>::new(50.0, 25.0)),
+                AdaptiveRobust::new(case3, bound(), TS)
+                    .unwrap()
+                    .with_form(form)
+                    .with_projection(Vector::zeros(), Vector::<2>::new(50.0, 25.0))
+                    .unwrap(),
             ),
         ));
     }
     // t_ε = 0.01 s: the fault steps below fall on both sides of the switch
+    let gains = IntegralSaturationGains {
+        adaptive: bound(),
+        ki: diag(12.0, 1.0),
+        t_eps: 0.01,
+    };
     v.push((
         "integral saturation".into(),
-        Box::new(IntegralSaturation::new(
-            n,
-            diag(12.0, 1.0),
-            diag(150.0, 40.0),
-            diag(12.0, 1.0),
-            2.0,
-            0.08,
-            0.01,
-            gamma,
-            RegressorNorm::TimeVarying,
-            TS,
-        )),
+        Box::new(IntegralSaturation::new(case3, gains, TS).unwrap()),
     ));
     v.push((
         "polynomial adaptive K=1".into(),
-        Box::new(PolynomialAdaptive::<_, 2, 5, 2, 1>::new(
-            n,
-            diag(15.0, 8.0),
-            diag(50.0, 20.0),
-            [diag(0.045, 0.0014)],
-            TS,
-        )),
+        Box::new(
+            PolynomialAdaptive::<_, 2, 5, 2, 1>::new(case4, [Vector::<2>::new(0.045, 0.0014)], TS)
+                .unwrap(),
+        ),
     ));
     v.push((
         "polynomial adaptive K=2 (case 4)".into(),
-        Box::new(PolynomialAdaptive::<_, 2, 5, 2, 2>::new(
-            n,
-            diag(15.0, 8.0),
-            diag(50.0, 20.0),
-            [diag(0.045, 0.0014), diag(0.045, 0.025)],
-            TS,
-        )),
+        Box::new(case_4()),
     ));
     v.push((
         "polynomial adaptive K=3 projected".into(),
         Box::new(
             PolynomialAdaptive::<_, 2, 5, 2, 3>::new(
-                n,
-                diag(15.0, 8.0),
-                diag(50.0, 20.0),
-                [diag(0.045, 0.0014), diag(0.045, 0.025), diag(0.01, 0.01)],
+                case4,
+                [
+                    Vector::<2>::new(0.045, 0.0014),
+                    Vector::<2>::new(0.045, 0.025),
+                    Vector::<2>::new(0.01, 0.01),
+                ],
                 TS,
             )
-            .with_projection([Vector::repeat(-10.0); 3], [Vector::repeat(10.0); 3]),
+            .unwrap()
+            .with_projection([Vector::repeat(-10.0); 3], [Vector::repeat(10.0); 3])
+            .unwrap(),
         ),
     ));
     v.push((
         "saturated case 4".into(),
-        Box::new(Saturate::new(
-            PolynomialAdaptive::<_, 2, 5, 2, 2>::new(
-                n,
-                diag(15.0, 8.0),
-                diag(50.0, 20.0),
-                [diag(0.045, 0.0014), diag(0.045, 0.025)],
-                TS,
-            ),
-            Vector::<2>::new(245.0, 39.2),
-        )),
+        Box::new(Saturate::new(case_4(), Vector::<2>::new(245.0, 39.2))),
     ));
     v
 }
 
-/// A measurement off the reference, so that every law (and every update) is active.
 fn measurement(t: f64) -> Measurement<2> {
     let r = reference(t);
     Measurement {
@@ -230,13 +229,7 @@ fn every_controller_refuses_a_nan_or_infinity_in_time_measurement_or_reference_a
 
 #[test]
 fn a_nan_torque_limit_is_refused_and_leaves_the_inner_controller_untouched() {
-    let inner = PolynomialAdaptive::<_, 2, 5, 2, 2>::new(
-        nominal(),
-        diag(15.0, 8.0),
-        diag(50.0, 20.0),
-        [diag(0.045, 0.0014), diag(0.045, 0.025)],
-        TS,
-    );
+    let inner = case_4();
     let mut c = Saturate::new(inner, Vector::<2>::new(245.0, f64::NAN));
     assert_eq!(
         c.step(0.0, &measurement(0.0), &reference(0.0)),
@@ -288,7 +281,7 @@ fn the_simulator_refuses_a_non_finite_initial_state_with_every_sensing() {
                 let mut qd0 = Vector::<2>::zeros();
                 qd0[joint] = bad;
                 let mut sim = rig_sim(sensing).with_velocity(qd0);
-                let mut pd = Pd::new(diag(15.0, 8.0), diag(150.0, 40.0));
+                let mut pd = Pd::new(Gains::diagonal([15.0, 8.0], [150.0, 40.0])).unwrap();
                 assert_eq!(
                     sim.step(&mut pd, &reference(0.0)).unwrap_err(),
                     SimError::NonFinite { t: 0.0 }
@@ -333,7 +326,7 @@ fn a_nan_from_the_schedule_is_reported_at_its_time() {
         )
     });
     let mut sim = Simulator::new(Plant::new(NskTwoLink, schedule), TS, 2, reference(0.0).q);
-    let mut pd = Pd::new(diag(15.0, 8.0), diag(150.0, 40.0));
+    let mut pd = Pd::new(Gains::diagonal([15.0, 8.0], [150.0, 40.0])).unwrap();
     assert_eq!(
         sim.step(&mut pd, &reference(0.0)).unwrap_err(),
         SimError::NonFiniteSchedule { t: 0.0 }
@@ -407,7 +400,7 @@ fn the_simulator_refuses_a_nan_torque_and_unusable_sensing() {
     for sensing in [nan_limit, zero_dac] {
         assert!(!sensing.is_valid());
         let mut sim = rig_sim(sensing);
-        let mut pd = Pd::new(diag(15.0, 8.0), diag(150.0, 40.0));
+        let mut pd = Pd::new(Gains::diagonal([15.0, 8.0], [150.0, 40.0])).unwrap();
         let err = sim.step(&mut pd, &reference(0.0)).unwrap_err();
         assert_eq!(err, SimError::InvalidSensing);
         assert!(err.to_string().starts_with("invalid sensing"));
@@ -504,7 +497,7 @@ fn a_vessel_mass_going_negative_makes_m_indefinite_and_is_reported_when_it_does(
     });
     let plant = Plant::new(NskTwoLink, schedule);
     let mut sim = Simulator::new(plant, TS, 2, reference(0.0).q);
-    let mut pd = Pd::new(diag(15.0, 8.0), diag(150.0, 40.0));
+    let mut pd = Pd::new(Gains::diagonal([15.0, 8.0], [150.0, 40.0])).unwrap();
     let mut last_q = reference(0.0).q;
     let err = sim
         .run(&mut pd, reference, 5000, |s, _| last_q = s.q)
@@ -547,10 +540,35 @@ fn a_vessel_mass_going_negative_makes_m_indefinite_and_is_reported_when_it_does(
     );
 }
 
+/// `τ = K e_v` with K = diag(2000, 500), Λ = diag(150, 40): the sign that makes a loop diverge.
+#[derive(Debug)]
+struct PositiveFeedback;
+
+impl Controller<2> for PositiveFeedback {
+    fn step(
+        &mut self,
+        _t: f64,
+        m: &Measurement<2>,
+        r: &Reference<2>,
+    ) -> Result<Vector<2>, ControlError> {
+        let lambda = diag(150.0, 40.0);
+        let e_v = (m.qd - r.qd) + lambda * (m.q - r.q);
+        let tau = diag(2000.0, 500.0) * e_v;
+        if tau.iter().all(|x| x.is_finite()) {
+            Ok(tau)
+        } else {
+            Err(ControlError::NonFiniteTorque)
+        }
+    }
+
+    fn reset(&mut self) {}
+}
+
 #[test]
 fn a_diverging_loop_is_reported_at_the_speed_limit_and_a_non_finite_one_without_it() {
-    // positive feedback: PD with negative gains pushes the arm away from the reference
-    let mut runaway = Pd::new(diag(-2000.0, -500.0), diag(150.0, 40.0));
+    // positive feedback pushes the arm away from the reference (PD refuses such gains: this is PD's law
+    // with K_D = −diag(2000, 500) written out)
+    let mut runaway = PositiveFeedback;
     let mut sim = rig_sim(Sensing::ideal());
     sim.max_speed = 50.0;
     let mut top = 0.0f64;

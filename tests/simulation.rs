@@ -2,8 +2,9 @@
 //! (exact model structure, no sensor effects).
 
 use tvdyn::control::{
-    AdaptiveRobust, BoundingFunction, Compensator, ControlError, Controller, IntegralSaturation,
-    Measurement, NominalModel, PolynomialAdaptive, Reference, RegressorNorm, Robust,
+    AdaptiveRobust, AdaptiveRobustGains, BoundingFunction, Compensator, ControlError, Controller,
+    Gains, InnerLaw, IntegralSaturation, IntegralSaturationGains, Measurement, NominalModel,
+    PolynomialAdaptive, Reference, RegressorNorm, Robust,
 };
 use tvdyn::sim::{Constant, FnSchedule, Plant, Schedule, SimError, Simulator};
 use tvdyn::{Matrix, Model, Vector};
@@ -85,6 +86,25 @@ fn blind() -> NominalModel<NskThesis, 3, 2> {
         Vector::zeros(),
         Vector::zeros(),
     )
+}
+
+/// The inner law on `nominal` with K_D = diag(kd), Λ = diag(lambda).
+fn law(
+    nominal: NominalModel<NskThesis, 3, 2>,
+    kd: [f64; 2],
+    lambda: [f64; 2],
+) -> InnerLaw<NskThesis, 2, 3, 2> {
+    InnerLaw::new(nominal, Gains::diagonal(kd, lambda)).unwrap()
+}
+
+/// Section 4.4's bound-estimate gains: k_r = 2, ε = 0.08, Γ = diag(2, 1), ρ2 over [Y1 Y2].
+fn section_4_4_bound() -> AdaptiveRobustGains<2> {
+    AdaptiveRobustGains {
+        kr: 2.0,
+        eps: 0.08,
+        gamma: Vector::<2>::new(2.0, 1.0),
+        norm: RegressorNorm::TimeVarying,
+    }
 }
 
 /// A smooth open-loop torque (ignores the measurement).
@@ -193,12 +213,11 @@ fn a_diverging_state_is_an_error() {
 #[test]
 fn a_controller_error_stops_the_run() {
     let mut c = PolynomialAdaptive::<_, 2, 3, 2, 1>::new(
-        blind(),
-        diag(1.0, 1.0),
-        diag(1.0, 1.0),
-        [diag(1.0, 1.0)],
+        law(blind(), [1.0, 1.0], [1.0, 1.0]),
+        [Vector::<2>::new(1.0, 1.0)],
         0.002,
-    );
+    )
+    .unwrap();
     let mut sim = Simulator::new(
         Plant::new(NskThesis, Constant(Vector::<2>::new(1.814, 0.0023))),
         0.002,
@@ -226,9 +245,10 @@ fn theorem_3_3_drives_the_error_to_zero_and_the_estimates_settle() {
     let ts = 0.001;
     let per_cycle = 2000;
     let cycles = 10;
-    let g = [diag(0.2, 0.02), diag(0.2, 0.02)];
+    let g = [Vector::<2>::new(0.2, 0.02), Vector::<2>::new(0.2, 0.02)];
     let mut c =
-        PolynomialAdaptive::<_, 2, 3, 2, 2>::new(blind(), diag(15.0, 8.0), diag(50.0, 20.0), g, ts);
+        PolynomialAdaptive::<_, 2, 3, 2, 2>::new(law(blind(), [15.0, 8.0], [50.0, 20.0]), g, ts)
+            .unwrap();
     let log = run(linear_payload(0.206), &mut c, ts, cycles).unwrap();
     let rms = cycle_rms(&log, per_cycle);
     assert!(
@@ -270,12 +290,11 @@ fn saturation_compensator_ultimate_bound_shrinks_with_eps() {
             c2: 0.0,
         };
         let mut c = Robust::new(
-            nom,
-            diag(12.0, 1.0),
-            diag(50.0, 20.0),
+            law(nom, [12.0, 1.0], [50.0, 20.0]),
             Compensator::Saturation { eps },
             bound,
-        );
+        )
+        .unwrap();
         let log = run(truth, &mut c, ts, 3).unwrap();
         bounds.push(*cycle_max(&log, per_cycle).last().unwrap());
     }
@@ -301,12 +320,11 @@ fn smooth_compensator_error_decreases_with_time() {
         c2: 0.0,
     };
     let mut c = Robust::new(
-        nom,
-        diag(12.0, 1.0),
-        diag(50.0, 20.0),
+        law(nom, [12.0, 1.0], [50.0, 20.0]),
         Compensator::Smooth { a: 1.0, b: 2.0 },
         bound,
-    );
+    )
+    .unwrap();
     let log = run(Constant(Vector::<2>::new(2.5, 0.0035)), &mut c, ts, 8).unwrap();
     let rms = cycle_rms(&log, 2000);
     for w in rms.windows(2) {
@@ -348,17 +366,12 @@ fn theorem_3_2_stays_bounded() {
     // the README's thesis-experiment section), so the theorem is checked closer to continuous time, at Ts = 0.1 ms.
     let ts = 0.0001;
     let per_cycle = 20000;
-    let gamma = Vector::<2>::new(2.0, 1.0);
     let mut ar = AdaptiveRobust::new(
-        blind(),
-        diag(12.0, 1.0),
-        diag(150.0, 40.0),
-        2.0,
-        0.08,
-        gamma,
-        RegressorNorm::TimeVarying,
+        law(blind(), [12.0, 1.0], [150.0, 40.0]),
+        section_4_4_bound(),
         ts,
-    );
+    )
+    .unwrap();
     let log = run(linear_payload(0.206), &mut ar, ts, 3).unwrap();
     assert_bounded(&log, per_cycle, "theorem 3.2");
 }
@@ -370,19 +383,13 @@ fn theorem_3_4_stays_bounded() {
     // Ts ≲ 2 M ε / ρ2 ≈ 5e-5 s here (README: the thesis experiment), so this runs at Ts = 20 µs.
     let ts = 0.00002;
     let per_cycle = 100_000;
-    let gamma = Vector::<2>::new(2.0, 1.0);
-    let mut is = IntegralSaturation::new(
-        blind(),
-        diag(12.0, 1.0),
-        diag(150.0, 40.0),
-        diag(12.0, 1.0),
-        2.0,
-        0.08,
-        2.0,
-        gamma,
-        RegressorNorm::TimeVarying,
-        ts,
-    );
+    let gains = IntegralSaturationGains {
+        adaptive: section_4_4_bound(),
+        ki: diag(12.0, 1.0),
+        t_eps: 2.0,
+    };
+    let mut is =
+        IntegralSaturation::new(law(blind(), [12.0, 1.0], [150.0, 40.0]), gains, ts).unwrap();
     let log = run(linear_payload(0.206), &mut is, ts, 2).unwrap();
     assert_bounded(&log, per_cycle, "theorem 3.4");
     // after t_ε the bound estimate is frozen at ρ̂_f

@@ -194,93 +194,107 @@ const fn block(key: &'static str, field: &'static str, shape: Shape) -> Block {
     Block { key, field, shape }
 }
 
+/// A row whose method the generated code implements, returning its one block as it is.
+const fn method(
+    term: Term,
+    method: &'static str,
+    symbol: &'static str,
+    doc: &'static str,
+    inputs: &'static [Input],
+    blocks: &'static [Block],
+) -> Spec {
+    Spec {
+        term,
+        method,
+        symbol,
+        doc,
+        inputs,
+        blocks,
+        returns: Returns::Block,
+        emit: Emit::Method,
+    }
+}
+
 const NN: Shape = Shape::Matrix(Dim::N, Dim::N);
+const STATE: &[Input] = &[Input::Q, Input::Qd, Input::Phi1];
 
 /// The table, in the order the generated impl writes the methods.
 pub const TERMS: [Spec; 7] = [
+    method(
+        Term::MassMatrix,
+        "mass_matrix",
+        "M",
+        "M(q, φ1) (2.22).",
+        &[Input::Q, Input::Phi1],
+        &[block("M", "mass_matrix", NN)],
+    ),
+    method(
+        Term::Coriolis,
+        "coriolis",
+        "C",
+        "C(q, q̇, φ1) from Christoffel symbols of the first kind (2.35).",
+        STATE,
+        &[block("C", "coriolis", NN)],
+    ),
+    method(
+        Term::MassRateTerm,
+        "mass_rate_term",
+        "F",
+        "F(q, φ2) = Σ ∂M/∂φ1ᵢ φ2ᵢ (2.43).",
+        &[Input::Q, Input::Phi2],
+        &[block("F", "mass_rate_term", NN)],
+    ),
+    method(
+        Term::Gravity,
+        "gravity",
+        "g",
+        "g(q, φ1) = ∂V/∂q.",
+        &[Input::Q, Input::Phi1],
+        &[block("g", "gravity", Shape::Vector(Dim::N))],
+    ),
     Spec {
-        term: Term::MassMatrix,
-        method: "mass_matrix",
-        symbol: "M",
-        doc: "M(q, φ1) (2.22).",
-        inputs: &[Input::Q, Input::Phi1],
-        blocks: &[block("M", "mass_matrix", NN)],
-        returns: Returns::Block,
-        emit: Emit::Method,
-    },
-    Spec {
-        term: Term::Coriolis,
-        method: "coriolis",
-        symbol: "C",
-        doc: "C(q, q̇, φ1) from Christoffel symbols of the first kind (2.35).",
-        inputs: &[Input::Q, Input::Qd, Input::Phi1],
-        blocks: &[block("C", "coriolis", NN)],
-        returns: Returns::Block,
-        emit: Emit::Method,
-    },
-    Spec {
-        term: Term::MassRateTerm,
-        method: "mass_rate_term",
-        symbol: "F",
-        doc: "F(q, φ2) = Σ ∂M/∂φ1ᵢ φ2ᵢ (2.43).",
-        inputs: &[Input::Q, Input::Phi2],
-        blocks: &[block("F", "mass_rate_term", NN)],
-        returns: Returns::Block,
-        emit: Emit::Method,
-    },
-    Spec {
-        term: Term::Gravity,
-        method: "gravity",
-        symbol: "g",
-        doc: "g(q, φ1) = ∂V/∂q.",
-        inputs: &[Input::Q, Input::Phi1],
-        blocks: &[block("g", "gravity", Shape::Vector(Dim::N))],
-        returns: Returns::Block,
-        emit: Emit::Method,
-    },
-    Spec {
-        term: Term::Regressor,
-        method: "regressor",
-        symbol: "Y",
-        doc: "Y0, Y1, Y2 of M a + C v + F v + g = Y0 φ0 + Y1 φ1 + Y2 φ2 (3.7).",
-        inputs: &[Input::Q, Input::Qd, Input::V, Input::A],
-        blocks: &[
-            block("Y0", "y0", Shape::Matrix(Dim::N, Dim::P0)),
-            block("Y1", "y1", Shape::Matrix(Dim::N, Dim::P1)),
-            block("Y2", "y2", Shape::Matrix(Dim::N, Dim::P1)),
-        ],
         returns: Returns::Struct {
             path: "::tvdyn::Regressor",
             generics: &[Dim::N, Dim::P0, Dim::P1],
         },
-        emit: Emit::Method,
+        ..method(
+            Term::Regressor,
+            "regressor",
+            "Y",
+            "Y0, Y1, Y2 of M a + C v + F v + g = Y0 φ0 + Y1 φ1 + Y2 φ2 (3.7).",
+            &[Input::Q, Input::Qd, Input::V, Input::A],
+            &[
+                block("Y0", "y0", Shape::Matrix(Dim::N, Dim::P0)),
+                block("Y1", "y1", Shape::Matrix(Dim::N, Dim::P1)),
+                block("Y2", "y2", Shape::Matrix(Dim::N, Dim::P1)),
+            ],
+        )
     },
+    method(
+        Term::KineticEnergy,
+        "kinetic_energy",
+        "T",
+        "T(q, q̇, φ1) = ½ q̇ᵀ M q̇ (2.23).",
+        STATE,
+        &[block("kinetic_energy", "kinetic_energy", Shape::Scalar)],
+    ),
     Spec {
-        term: Term::KineticEnergy,
-        method: "kinetic_energy",
-        symbol: "T",
-        doc: "T(q, q̇, φ1) = ½ q̇ᵀ M q̇ (2.23).",
-        inputs: &[Input::Q, Input::Qd, Input::Phi1],
-        blocks: &[block("kinetic_energy", "kinetic_energy", Shape::Scalar)],
-        returns: Returns::Block,
-        emit: Emit::Method,
-    },
-    Spec {
-        term: Term::InverseDynamics,
-        method: "inverse_dynamics",
-        symbol: "τ",
-        doc: "τ = M a + C v + F v + g (2.44), generalised as in the regressor.",
-        inputs: &[
-            Input::Q,
-            Input::Qd,
-            Input::V,
-            Input::A,
-            Input::Phi1,
-            Input::Phi2,
-        ],
-        blocks: &[block("tau", "tau", Shape::Vector(Dim::N))],
-        returns: Returns::Block,
         emit: Emit::TraitDefault,
+        ..method(
+            Term::InverseDynamics,
+            "inverse_dynamics",
+            "τ",
+            "τ = M a + C v + F v + g (2.44), generalised as in the regressor.",
+            &[
+                Input::Q,
+                Input::Qd,
+                Input::V,
+                Input::A,
+                Input::Phi1,
+                Input::Phi2,
+            ],
+            &[block("tau", "tau", Shape::Vector(Dim::N))],
+        )
     },
 ];
 

@@ -4,9 +4,11 @@
 //! vessel of section 4.1 while water is pumped in or out. Five controllers with the gains of section 4.4;
 //! what the thesis leaves out is chosen as documented on each item (the README's section on the thesis experiment has the set-up table and the results).
 
+use core::fmt;
 use tvdyn::control::{
-    AdaptiveRobust, ComputedTorque, Controller, IntegralSaturation, NominalModel, Pd,
-    PolynomialAdaptive, Reference, RegressorNorm,
+    AdaptiveRobust, AdaptiveRobustGains, ComputedTorque, Controller, GainError, Gains, InnerLaw,
+    IntegralSaturation, IntegralSaturationGains, NominalModel, Pd, PolynomialAdaptive, Reference,
+    RegressorNorm,
 };
 use tvdyn::sim::{Plant, Schedule, Sensing, SimError, Simulator};
 use tvdyn::{Matrix, Model, Vector};
@@ -174,6 +176,38 @@ fn diag(a: f64, b: f64) -> Matrix<2, 2> {
     Matrix::<2, 2>::new(a, 0.0, 0.0, b)
 }
 
+/// Why a run did not finish.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Error {
+    /// A controller refused its gains.
+    Gain(GainError),
+    /// The simulation stopped.
+    Simulation(SimError),
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::Gain(e) => write!(f, "{e}"),
+            Error::Simulation(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+impl From<GainError> for Error {
+    fn from(e: GainError) -> Self {
+        Error::Gain(e)
+    }
+}
+
+impl From<SimError> for Error {
+    fn from(e: SimError) -> Self {
+        Error::Simulation(e)
+    }
+}
+
 /// The gains (section 4.4, and the documented choices for what it leaves out).
 pub mod gains {
     /// Case 1: K_D = diag(15, 8), Λ = diag(150, 40) (section 4.4).
@@ -295,7 +329,7 @@ fn simulate<M, C, const P0: usize>(
     case: Case,
     scenario: Scenario,
     opts: &Options,
-) -> Result<Run, SimError>
+) -> Result<Run, Error>
 where
     M: Model<2, P0, 2> + Copy,
     C: Controller<2>,
@@ -401,7 +435,7 @@ pub fn run_case<M, const P0: usize>(
     case: Case,
     scenario: Scenario,
     opts: &Options,
-) -> Result<Run, SimError>
+) -> Result<Run, Error>
 where
     M: Model<2, P0, 2> + Copy,
 {
@@ -411,70 +445,53 @@ where
         Vector::<2>::from(gains::NOMINAL_PHI1),
         Vector::<2>::from(gains::NOMINAL_PHI2),
     );
-    let gamma = Vector::<2>::from(gains::GAMMA);
+    let law =
+        |(kd, lambda): ([f64; 2], [f64; 2])| InnerLaw::new(nominal, Gains::diagonal(kd, lambda));
+    let bound = AdaptiveRobustGains {
+        kr: gains::KR,
+        eps: gains::EPS,
+        gamma: Vector::<2>::from(gains::GAMMA),
+        norm: RegressorNorm::TimeVarying,
+    };
     match case {
         Case::Pd => {
-            let (k, l) = gains::PD;
+            let (kd, lambda) = gains::PD;
             simulate(
                 model,
-                Pd::new(diag(k[0], k[1]), diag(l[0], l[1])),
+                Pd::new(Gains::diagonal(kd, lambda))?,
                 case,
                 scenario,
                 opts,
             )
         }
         Case::ComputedTorque => {
-            let (k, l) = gains::COMPUTED_TORQUE;
-            let c = ComputedTorque::new(nominal, diag(k[0], k[1]), diag(l[0], l[1]));
+            let c = ComputedTorque::new(law(gains::COMPUTED_TORQUE)?);
             simulate(model, c, case, scenario, opts)
         }
         Case::AdaptiveRobust => {
-            let (k, l) = gains::ADAPTIVE_ROBUST;
-            let c = AdaptiveRobust::new(
-                nominal,
-                diag(k[0], k[1]),
-                diag(l[0], l[1]),
-                gains::KR,
-                gains::EPS,
-                gamma,
-                RegressorNorm::TimeVarying,
-                TS,
-            );
+            let c = AdaptiveRobust::new(law(gains::ADAPTIVE_ROBUST)?, bound, TS)?;
             simulate(model, c, case, scenario, opts)
         }
         Case::Adaptive => {
-            let (k, l) = gains::ADAPTIVE;
             let (g0, g1) = gains::ADAPTIVE_GAMMA;
-            let c = PolynomialAdaptive::<_, 2, P0, 2, 2>::new(
-                nominal,
-                diag(k[0], k[1]),
-                diag(l[0], l[1]),
-                [diag(g0[0], g0[1]), diag(g1[0], g1[1])],
-                TS,
-            );
+            let gamma = [Vector::<2>::from(g0), Vector::<2>::from(g1)];
+            let c = PolynomialAdaptive::<_, 2, P0, 2, 2>::new(law(gains::ADAPTIVE)?, gamma, TS)?;
             simulate(model, c, case, scenario, opts)
         }
         Case::IntegralSaturation => {
-            let (k, l) = gains::ADAPTIVE_ROBUST;
-            let c = IntegralSaturation::new(
-                nominal,
-                diag(k[0], k[1]),
-                diag(l[0], l[1]),
-                diag(gains::KI[0], gains::KI[1]),
-                gains::KR,
-                gains::EPS,
-                gains::T_EPS,
-                gamma,
-                RegressorNorm::TimeVarying,
-                TS,
-            );
+            let g = IntegralSaturationGains {
+                adaptive: bound,
+                ki: diag(gains::KI[0], gains::KI[1]),
+                t_eps: gains::T_EPS,
+            };
+            let c = IntegralSaturation::new(law(gains::ADAPTIVE_ROBUST)?, g, TS)?;
             simulate(model, c, case, scenario, opts)
         }
     }
 }
 
 /// All five cases in both scenarios, in table order.
-pub fn run_all<M, const P0: usize>(model: M, opts: &Options) -> Result<Vec<Run>, SimError>
+pub fn run_all<M, const P0: usize>(model: M, opts: &Options) -> Result<Vec<Run>, Error>
 where
     M: Model<2, P0, 2> + Copy,
 {

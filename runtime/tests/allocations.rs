@@ -14,12 +14,12 @@ use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use tvdyn::control::{
-    AdaptiveRobust, AdaptiveRobustForm, BoundingFunction, Compensator, ComputedTorque, Controller,
-    IntegralSaturation, Measurement, NominalModel, Pd, PolynomialAdaptive, Reference,
-    RegressorNorm, Robust, Saturate,
+    AdaptiveRobust, AdaptiveRobustForm, AdaptiveRobustGains, BoundingFunction, Compensator,
+    ComputedTorque, Controller, Gains, InnerLaw, IntegralSaturation, IntegralSaturationGains,
+    Measurement, NominalModel, Pd, PolynomialAdaptive, Reference, RegressorNorm, Robust, Saturate,
 };
 use tvdyn::sim::{FnSchedule, Plant, Sample, Sensing, Simulator};
-use tvdyn::{Matrix, Model, Vector};
+use tvdyn::{Model, Vector};
 
 /// Counts allocations (alloc, alloc_zeroed, realloc) made on a thread whose flag is on.
 struct Counting;
@@ -79,10 +79,6 @@ struct Nsk;
 const TS: f64 = 0.002;
 const STEPS: usize = 10_000;
 
-fn diag(a: f64, b: f64) -> Matrix<2, 2> {
-    Matrix::<2, 2>::new(a, 0.0, 0.0, b)
-}
-
 fn reference(t: f64) -> Reference<2> {
     let w = core::f64::consts::TAU / 2.0;
     let (s, c) = (w * t).sin_cos();
@@ -126,28 +122,25 @@ fn control_steps_and_simulator_steps_allocate_nothing() {
         Vector::<2>::zeros(),
         Vector::<2>::new(0.01, 0.001),
     );
-    let gamma = Vector::<2>::new(2.0, 1.0);
-    let (kd, lambda) = (diag(12.0, 1.0), diag(150.0, 40.0));
+    let law = |kd: [f64; 2], lambda: [f64; 2]| {
+        InnerLaw::new(nominal, Gains::diagonal(kd, lambda)).unwrap()
+    };
+    let case3_law = law([12.0, 1.0], [150.0, 40.0]);
+    let bound = AdaptiveRobustGains {
+        kr: 2.0,
+        eps: 0.08,
+        gamma: Vector::<2>::new(2.0, 1.0),
+        norm: RegressorNorm::TimeVarying,
+    };
     let limit = Vector::<2>::new(245.0, 39.2);
     // Section 4.4's adaptive robust law (Case 3), the base of three of the variants below.
-    let case3 = || {
-        AdaptiveRobust::new(
-            nominal,
-            kd,
-            lambda,
-            2.0,
-            0.08,
-            gamma,
-            RegressorNorm::TimeVarying,
-            TS,
-        )
-    };
+    let case3 = || AdaptiveRobust::new(case3_law, bound, TS).unwrap();
     let mut results: Vec<(&str, usize, f64)> = Vec::with_capacity(32);
 
-    let mut pd = Pd::new(diag(15.0, 8.0), lambda);
+    let mut pd = Pd::new(Gains::diagonal([15.0, 8.0], [150.0, 40.0])).unwrap();
     let (n, s) = steps(&mut pd);
     results.push(("pd", n, s));
-    let mut ct = ComputedTorque::new(nominal, diag(22.0, 14.0), lambda).with_mass_rate(true);
+    let mut ct = ComputedTorque::new(law([22.0, 14.0], [150.0, 40.0])).with_mass_rate(true);
     let (n, s) = steps(&mut ct);
     results.push(("computed torque", n, s));
     for (name, compensator) in [
@@ -159,21 +152,20 @@ fn control_steps_and_simulator_steps_allocate_nothing() {
             kr: 2.0,
             norm: RegressorNorm::Full,
         };
-        let mut c = Robust::new(nominal, kd, lambda, compensator, bound);
+        let mut c = Robust::new(case3_law, compensator, bound).unwrap();
         let (n, s) = steps(&mut c);
         results.push((name, n, s));
     }
     let mut poly_bound = Robust::new(
-        nominal,
-        kd,
-        lambda,
+        case3_law,
         Compensator::Saturation { eps: 0.08 },
         BoundingFunction::Polynomial {
             c0: 1.0,
             c1: 2.0,
             c2: 0.5,
         },
-    );
+    )
+    .unwrap();
     let (n, s) = steps(&mut poly_bound);
     results.push(("robust polynomial bound", n, s));
     for (name, form) in [
@@ -182,53 +174,52 @@ fn control_steps_and_simulator_steps_allocate_nothing() {
     ] {
         let mut c = case3()
             .with_form(form)
-            .with_projection(Vector::zeros(), Vector::<2>::new(50.0, 25.0));
+            .with_projection(Vector::zeros(), Vector::<2>::new(50.0, 25.0))
+            .unwrap();
         let (n, s) = steps(&mut c);
         results.push((name, n, s));
     }
     // t_ε = 10 s: both phases of Theorem 3.4 within the 20 s of steps
-    let mut is = IntegralSaturation::new(
-        nominal,
-        kd,
-        lambda,
-        kd,
-        2.0,
-        0.08,
-        10.0,
-        gamma,
-        RegressorNorm::TimeVarying,
-        TS,
-    )
-    .with_projection(Vector::zeros(), Vector::<2>::new(50.0, 25.0));
+    let is_gains = IntegralSaturationGains {
+        adaptive: bound,
+        ki: case3_law.gains().kd,
+        t_eps: 10.0,
+    };
+    let mut is = IntegralSaturation::new(case3_law, is_gains, TS)
+        .unwrap()
+        .with_projection(Vector::zeros(), Vector::<2>::new(50.0, 25.0))
+        .unwrap();
     let (n, s) = steps(&mut is);
     results.push(("integral saturation", n, s));
     assert!(is.integral().norm() > 0.0, "the integral phase ran");
     let mut case4 = PolynomialAdaptive::<_, 2, 5, 2, 2>::new(
-        nominal,
-        diag(15.0, 8.0),
-        diag(50.0, 20.0),
-        [diag(0.045, 0.0014), diag(0.045, 0.025)],
+        law([15.0, 8.0], [50.0, 20.0]),
+        [
+            Vector::<2>::new(0.045, 0.0014),
+            Vector::<2>::new(0.045, 0.025),
+        ],
         TS,
     )
+    .unwrap()
     .with_projection(
         [Vector::<2>::new(0.0, 0.0), Vector::<2>::new(-0.5, -0.005)],
         [Vector::<2>::new(6.0, 0.02), Vector::<2>::new(0.5, 0.005)],
-    );
+    )
+    .unwrap();
     let (n, s) = steps(&mut case4);
     results.push(("polynomial adaptive (case 4)", n, s));
     let mut order3 = PolynomialAdaptive::<_, 2, 5, 2, 4>::new(
-        nominal,
-        diag(15.0, 8.0),
-        diag(50.0, 20.0),
-        [diag(0.01, 0.001); 4],
+        law([15.0, 8.0], [50.0, 20.0]),
+        [Vector::<2>::new(0.01, 0.001); 4],
         TS,
-    );
+    )
+    .unwrap();
     let (n, s) = steps(&mut order3);
     results.push(("polynomial adaptive K=4", n, s));
     let mut sat = Saturate::new(case3(), limit);
     let (n, s) = steps(&mut sat);
     results.push(("saturated adaptive robust", n, s));
-    let mut boxed: Box<dyn Controller<2>> = Box::new(ComputedTorque::new(nominal, kd, lambda));
+    let mut boxed: Box<dyn Controller<2>> = Box::new(ComputedTorque::new(case3_law));
     let (n, s) = steps(&mut boxed);
     results.push(("boxed computed torque", n, s));
 

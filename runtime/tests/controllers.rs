@@ -12,9 +12,10 @@
 //! −K_D e_v = (−3, 5).
 
 use tvdyn::control::{
-    AdaptiveRobust, AdaptiveRobustForm, BoundingFunction, Compensator, ComputedTorque,
-    ControlError, Controller, IntegralSaturation, Measurement, NominalModel, Pd,
-    PolynomialAdaptive, Reference, RegressorNorm, Robust, Saturate,
+    AdaptiveRobust, AdaptiveRobustForm, AdaptiveRobustGains, BoundingFunction, Compensator,
+    ComputedTorque, ControlError, Controller, Gains, InnerLaw, IntegralSaturation,
+    IntegralSaturationGains, Measurement, NominalModel, Pd, PolynomialAdaptive, Reference,
+    RegressorNorm, Robust, Saturate,
 };
 use tvdyn::{Matrix, Model, Regressor, Vector};
 
@@ -65,11 +66,21 @@ fn nominal() -> NominalModel<Toy, 2, 1> {
         Vector::<1>::new(0.5),
     )
 }
-fn kd() -> Matrix<2, 2> {
-    Matrix::<2, 2>::new(10.0, 0.0, 0.0, 5.0)
+/// K_D = diag(10, 5), Λ = diag(2, 4).
+fn gains() -> Gains<2> {
+    Gains::diagonal([10.0, 5.0], [2.0, 4.0])
 }
-fn lambda() -> Matrix<2, 2> {
-    Matrix::<2, 2>::new(2.0, 0.0, 0.0, 4.0)
+fn law() -> InnerLaw<Toy, 2, 2, 1> {
+    InnerLaw::new(nominal(), gains()).unwrap()
+}
+/// k_r, ε, Γ = diag(γ) and the norm of ρ2.
+fn bound(kr: f64, eps: f64, gamma: [f64; 2]) -> AdaptiveRobustGains<2> {
+    AdaptiveRobustGains {
+        kr,
+        eps,
+        gamma: Vector::<2>::from(gamma),
+        norm: RegressorNorm::TimeVarying,
+    }
 }
 fn meas() -> Measurement<2> {
     Measurement {
@@ -107,14 +118,17 @@ fn assert_close(got: Vector<2>, want: [f64; 2]) {
 #[test]
 fn pd_is_minus_kd_ev() {
     // (4.15), E26: τ = −K_D e_v = (−10·0.3, −5·(−1)).
-    let tau = Pd::new(kd(), lambda()).step(0.0, &meas(), &refr()).unwrap();
+    let tau = Pd::new(gains())
+        .unwrap()
+        .step(0.0, &meas(), &refr())
+        .unwrap();
     assert_close(tau, [-3.0, 5.0]);
 }
 
 #[test]
 fn computed_torque_leaves_out_f() {
     // (4.16): M̂ζ̈ + Ĉζ̇ − K_D e_v = (2.4 − 3, −0.5 + 5).
-    let mut c = ComputedTorque::new(nominal(), kd(), lambda());
+    let mut c = ComputedTorque::new(law());
     assert_close(c.step(0.0, &meas(), &refr()).unwrap(), [-0.6, 4.5]);
     // with F̂ζ̇ it is the inner law (3.10).
     let mut c = c.with_mass_rate(true);
@@ -155,21 +169,22 @@ fn robust_bounding_functions() {
         ),
     ] {
         // (3.19) discontinuous
-        let mut c = Robust::new(nominal(), kd(), lambda(), Compensator::Discontinuous, bound);
+        let robust = |compensator| Robust::new(law(), compensator, bound).unwrap();
+        let mut c = robust(Compensator::Discontinuous);
         let tau = c.step(0.0, &meas(), &refr()).unwrap();
         assert_close(tau, [TAU0[0] - EV[0] / n * rho, TAU0[1] - EV[1] / n * rho]);
         // (3.20) outside the layer (ε = 0.5 < ‖e_v‖) = discontinuous; inside (ε = 2): −(e_v/ε)ρ
-        c.compensator = Compensator::Saturation { eps: 0.5 };
+        let mut c = robust(Compensator::Saturation { eps: 0.5 });
         let tau = c.step(0.0, &meas(), &refr()).unwrap();
         assert_close(tau, [TAU0[0] - EV[0] / n * rho, TAU0[1] - EV[1] / n * rho]);
-        c.compensator = Compensator::Saturation { eps: 2.0 };
+        let mut c = robust(Compensator::Saturation { eps: 2.0 });
         let tau = c.step(0.0, &meas(), &refr()).unwrap();
         assert_close(
             tau,
             [TAU0[0] - EV[0] / 2.0 * rho, TAU0[1] - EV[1] / 2.0 * rho],
         );
         // (3.21) at t = 2 with a = 1, b = 0.5: −ρ tanh(2 e_v)
-        c.compensator = Compensator::Smooth { a: 1.0, b: 0.5 };
+        let mut c = robust(Compensator::Smooth { a: 1.0, b: 0.5 });
         let tau = c.step(2.0, &meas(), &refr()).unwrap();
         assert_close(
             tau,
@@ -181,16 +196,15 @@ fn robust_bounding_functions() {
     }
     // discontinuous at e_v = 0 gives τ1 = 0: on the reference with q̇ = q̇_d.
     let mut c = Robust::new(
-        nominal(),
-        kd(),
-        lambda(),
+        law(),
         Compensator::Discontinuous,
         BoundingFunction::Polynomial {
             c0: 5.0,
             c1: 0.0,
             c2: 0.0,
         },
-    );
+    )
+    .unwrap();
     let r = refr();
     let tau = c.step(0.0, &Measurement { q: r.q, qd: r.qd }, &r).unwrap();
     // ζ̇ = q̇_d = (0.2, 0.3), ζ̈ = q̈_d: M̂q̈_d + F̂q̇_d = (3·1 + 0.5·0.2, 2.5·(−1) + 0.5·0.3)
@@ -202,17 +216,13 @@ fn adaptive_robust_theorem_3_2() {
     let rho2 = 0.5 * (0.64 + 0.04 + 1.21); // (k_r/4)‖[Y1 Y2]‖², k_r = 2
     let n = ev_norm();
     let (ts, gamma) = (0.01, [2.0, 1.0]);
-    let mut c = AdaptiveRobust::new(
-        nominal(),
-        kd(),
-        lambda(),
-        2.0,
-        0.5,
-        Vector::<2>::new(2.0, 1.0),
-        RegressorNorm::TimeVarying,
-        ts,
-    )
-    .with_initial_bound(Vector::<2>::new(0.4, 0.2));
+    let with_eps = |eps| {
+        AdaptiveRobust::new(law(), bound(2.0, eps, gamma), ts)
+            .unwrap()
+            .with_initial_bound(Vector::<2>::new(0.4, 0.2))
+            .unwrap()
+    };
+    let mut c = with_eps(0.5);
     // (3.23) outside the layer: −(e_v,i/‖e_v‖)(ρ̂1,i/k_r + ρ2)
     let tau = c.step(0.0, &meas(), &refr()).unwrap();
     assert_close(
@@ -240,8 +250,8 @@ fn adaptive_robust_theorem_3_2() {
     ];
     assert_close(c.rho1(), rho1);
     // inside the layer (ε = 2): −(e_v/ε)(ρ̂1/k_r + ρ2), and ρ̂1 is frozen.
-    c.eps = 2.0;
     let before = c.rho1();
+    let mut c = with_eps(2.0).with_initial_bound(before).unwrap();
     let tau = c.step(0.004, &meas(), &refr()).unwrap();
     assert_close(
         tau,
@@ -255,6 +265,10 @@ fn adaptive_robust_theorem_3_2() {
     assert_eq!(c.estimates(&mut est), 2);
     assert_close(Vector::<2>::new(est[0], est[1]), rho1);
     c.reset();
+    assert_close(c.rho1(), rho1);
+    let mut c = with_eps(0.5);
+    c.step(0.0, &meas(), &refr()).unwrap();
+    c.reset();
     assert_close(c.rho1(), [0.4, 0.2]);
 }
 
@@ -265,18 +279,14 @@ fn adaptive_robust_section_4_4_variant() {
     let en = 0.05f64.sqrt();
     let n = ev_norm();
     let ts = 0.01;
-    let mut c = AdaptiveRobust::new(
-        nominal(),
-        kd(),
-        lambda(),
-        2.0,
-        0.08,
-        Vector::<2>::new(2.0, 1.0),
-        RegressorNorm::TimeVarying,
-        ts,
-    )
-    .with_form(AdaptiveRobustForm::Section44)
-    .with_initial_bound(Vector::<2>::new(0.4, 0.2));
+    let with_eps = |eps, rho1| {
+        AdaptiveRobust::new(law(), bound(2.0, eps, [2.0, 1.0]), ts)
+            .unwrap()
+            .with_form(AdaptiveRobustForm::Section44)
+            .with_initial_bound(rho1)
+            .unwrap()
+    };
+    let mut c = with_eps(0.08, Vector::<2>::new(0.4, 0.2));
     let tau = c.step(0.0, &meas(), &refr()).unwrap();
     assert_close(
         tau,
@@ -288,7 +298,7 @@ fn adaptive_robust_section_4_4_variant() {
     let rho1 = [0.4 + 2.0 / 4.0 * n * ts, 0.2 + 1.0 / 4.0 * n * ts];
     assert_close(c.rho1(), rho1);
     // inside ‖e‖ < ε = 0.5: −(e/ε)ρ2 (no ρ̂1), and ρ̂1 still grows.
-    c.eps = 0.5;
+    let mut c = with_eps(0.5, c.rho1());
     let tau = c.step(0.002, &meas(), &refr()).unwrap();
     assert_close(
         tau,
@@ -303,18 +313,12 @@ fn integral_saturation_theorem_3_4() {
     let n = ev_norm();
     let ts = 0.01;
     let ki = Matrix::<2, 2>::new(3.0, 0.0, 0.0, 7.0);
-    let mut c = IntegralSaturation::new(
-        nominal(),
-        kd(),
-        lambda(),
+    let g = IntegralSaturationGains {
+        adaptive: bound(2.0, 0.5, [2.0, 1.0]),
         ki,
-        2.0,
-        0.5,
-        1.0,
-        Vector::<2>::new(2.0, 1.0),
-        RegressorNorm::TimeVarying,
-        ts,
-    );
+        t_eps: 1.0,
+    };
+    let mut c = IntegralSaturation::new(law(), g, ts).unwrap();
     // t ≤ t_ε: −(e_v/‖e_v‖)(ρ̂1/k_r + ρ2) with ρ̂1 = 0, then ρ̂1 = (Γ/k_r)‖e_v‖ Ts (outside the layer).
     let tau = c.step(0.5, &meas(), &refr()).unwrap();
     assert_close(
@@ -349,11 +353,11 @@ fn integral_saturation_theorem_3_4() {
 fn polynomial_adaptive_theorem_3_3() {
     let ts = 0.01;
     let gamma = [
-        Matrix::<1, 1>::new(0.1),
-        Matrix::<1, 1>::new(0.2),
-        Matrix::<1, 1>::new(0.3),
+        Vector::<1>::new(0.1),
+        Vector::<1>::new(0.2),
+        Vector::<1>::new(0.3),
     ];
-    let mut c = PolynomialAdaptive::new(nominal(), kd(), lambda(), gamma, ts);
+    let mut c = PolynomialAdaptive::new(law(), gamma, ts).unwrap();
     // k̂ = 0: (3.33) is the inner law (3.10).
     let t = 2.0;
     assert_close(c.step(t, &meas(), &refr()).unwrap(), TAU0);
@@ -387,56 +391,41 @@ fn polynomial_adaptive_theorem_3_3() {
 
 #[test]
 fn saturate_clips_per_joint() {
-    let mut c = Saturate::new(Pd::new(kd(), lambda()), Vector::<2>::new(1.0, 10.0));
+    let mut c = Saturate::new(Pd::new(gains()).unwrap(), Vector::<2>::new(1.0, 10.0));
     assert_close(c.step(0.0, &meas(), &refr()).unwrap(), [-1.0, 5.0]);
 }
 
 #[test]
 fn non_finite_inputs_are_errors_not_nan_torques() {
     let ts = 0.01;
-    let gamma = Vector::<2>::new(1.0, 1.0);
     let mut ctrls: Vec<Box<dyn Controller<2>>> = vec![
-        Box::new(Pd::new(kd(), lambda())),
-        Box::new(ComputedTorque::new(nominal(), kd(), lambda())),
-        Box::new(Robust::new(
-            nominal(),
-            kd(),
-            lambda(),
-            Compensator::Saturation { eps: 0.1 },
-            BoundingFunction::Regressor {
-                kr: 2.0,
-                norm: RegressorNorm::Full,
-            },
-        )),
-        Box::new(AdaptiveRobust::new(
-            nominal(),
-            kd(),
-            lambda(),
-            2.0,
-            0.1,
-            gamma,
-            RegressorNorm::TimeVarying,
-            ts,
-        )),
-        Box::new(IntegralSaturation::new(
-            nominal(),
-            kd(),
-            lambda(),
-            kd(),
-            2.0,
-            0.1,
-            0.0,
-            gamma,
-            RegressorNorm::TimeVarying,
-            ts,
-        )),
-        Box::new(PolynomialAdaptive::new(
-            nominal(),
-            kd(),
-            lambda(),
-            [Matrix::<1, 1>::new(1.0); 2],
-            ts,
-        )),
+        Box::new(Pd::new(gains()).unwrap()),
+        Box::new(ComputedTorque::new(law())),
+        Box::new(
+            Robust::new(
+                law(),
+                Compensator::Saturation { eps: 0.1 },
+                BoundingFunction::Regressor {
+                    kr: 2.0,
+                    norm: RegressorNorm::Full,
+                },
+            )
+            .unwrap(),
+        ),
+        Box::new(AdaptiveRobust::new(law(), bound(2.0, 0.1, [1.0, 1.0]), ts).unwrap()),
+        Box::new(
+            IntegralSaturation::new(
+                law(),
+                IntegralSaturationGains {
+                    adaptive: bound(2.0, 0.1, [1.0, 1.0]),
+                    ki: gains().kd,
+                    t_eps: 0.0,
+                },
+                ts,
+            )
+            .unwrap(),
+        ),
+        Box::new(PolynomialAdaptive::new(law(), [Vector::<1>::new(1.0); 2], ts).unwrap()),
     ];
     for c in ctrls.iter_mut() {
         let good = c.step(0.0, &meas(), &refr()).unwrap();
@@ -465,15 +454,147 @@ fn non_finite_inputs_are_errors_not_nan_torques() {
         Vector::<1>::new(f64::MAX),
         Vector::<1>::zeros(),
     );
-    let mut c = ComputedTorque::new(huge, kd(), lambda());
+    let huge = InnerLaw::new(huge, gains()).unwrap();
+    let mut c = ComputedTorque::new(huge);
     assert_eq!(
         c.step(0.0, &meas(), &refr()),
         Err(ControlError::NonFiniteTorque)
     );
-    let mut c = PolynomialAdaptive::new(huge, kd(), lambda(), [Matrix::<1, 1>::new(1.0); 2], ts);
+    let mut c = PolynomialAdaptive::new(huge, [Vector::<1>::new(1.0); 2], ts).unwrap();
     assert_eq!(
         c.step(0.0, &meas(), &refr()),
         Err(ControlError::NonFiniteTorque)
     );
     assert_eq!(c.coefficients()[0][0], 0.0);
+}
+
+/// Gains that break a precondition of their theorem are refused when the controller is built, naming the
+/// gain: ε ≤ 0 (which gives 0·∞ = NaN at e_v = 0), K_D or Λ not positive definite, a non-positive
+/// adaptation gain or sample period, a projection box that is empty or holds a NaN.
+#[test]
+fn constructors_refuse_inadmissible_gains_by_name() {
+    let ts = 0.01;
+    let refused = |r: Result<(), tvdyn::control::GainError>, gain: &str| {
+        let e = r.expect_err(gain);
+        assert_eq!(e.gain, gain, "{e}");
+        assert!(
+            e.to_string().starts_with(&format!("invalid gain {gain}: ")),
+            "{e}"
+        );
+    };
+    let indefinite = Gains::diagonal([10.0, -5.0], [2.0, 4.0]);
+    refused(Pd::new(indefinite).map(drop), "kd");
+    refused(
+        Pd::new(Gains::diagonal([10.0, 5.0], [2.0, 0.0])).map(drop),
+        "lambda",
+    );
+    refused(InnerLaw::new(nominal(), indefinite).map(drop), "kd");
+    let nan_nominal = NominalModel::new(
+        Toy,
+        Vector::<2>::new(1.0, f64::NAN),
+        Vector::<1>::new(2.0),
+        Vector::<1>::zeros(),
+    );
+    refused(InnerLaw::new(nan_nominal, gains()).map(drop), "nominal");
+    for eps in [0.0, -0.1, f64::NAN] {
+        refused(
+            AdaptiveRobust::new(law(), bound(2.0, eps, [2.0, 1.0]), ts).map(drop),
+            "eps",
+        );
+        refused(
+            Robust::new(
+                law(),
+                Compensator::Saturation { eps },
+                BoundingFunction::Regressor {
+                    kr: 2.0,
+                    norm: RegressorNorm::Full,
+                },
+            )
+            .map(drop),
+            "eps",
+        );
+        let g = IntegralSaturationGains {
+            adaptive: bound(2.0, eps, [2.0, 1.0]),
+            ki: gains().kd,
+            t_eps: 1.0,
+        };
+        refused(IntegralSaturation::new(law(), g, ts).map(drop), "eps");
+    }
+    refused(
+        AdaptiveRobust::new(law(), bound(0.0, 0.1, [2.0, 1.0]), ts).map(drop),
+        "kr",
+    );
+    refused(
+        AdaptiveRobust::new(law(), bound(2.0, 0.1, [2.0, 0.0]), ts).map(drop),
+        "gamma",
+    );
+    refused(
+        AdaptiveRobust::new(law(), bound(2.0, 0.1, [2.0, 1.0]), 0.0).map(drop),
+        "ts",
+    );
+    let g = IntegralSaturationGains {
+        adaptive: bound(2.0, 0.1, [2.0, 1.0]),
+        ki: -gains().kd,
+        t_eps: 1.0,
+    };
+    refused(IntegralSaturation::new(law(), g, ts).map(drop), "ki");
+    let g = IntegralSaturationGains {
+        adaptive: bound(2.0, 0.1, [2.0, 1.0]),
+        ki: gains().kd,
+        t_eps: -1.0,
+    };
+    refused(IntegralSaturation::new(law(), g, ts).map(drop), "t_eps");
+    refused(
+        PolynomialAdaptive::new(law(), [Vector::<1>::new(1.0), Vector::<1>::new(-1.0)], ts)
+            .map(drop),
+        "gamma",
+    );
+    refused(
+        Robust::new(
+            law(),
+            Compensator::Smooth { a: 0.0, b: 1.0 },
+            BoundingFunction::Regressor {
+                kr: 2.0,
+                norm: RegressorNorm::Full,
+            },
+        )
+        .map(drop),
+        "a",
+    );
+    refused(
+        Robust::new(
+            law(),
+            Compensator::Discontinuous,
+            BoundingFunction::Polynomial {
+                c0: -1.0,
+                c1: 0.0,
+                c2: 0.0,
+            },
+        )
+        .map(drop),
+        "c0",
+    );
+    // Projection boxes: empty, NaN, or a negative lower face for a bound estimate.
+    let ar = AdaptiveRobust::new(law(), bound(2.0, 0.1, [2.0, 1.0]), ts).unwrap();
+    refused(
+        ar.with_projection(Vector::<2>::new(1.0, 0.0), Vector::<2>::new(0.5, 1.0))
+            .map(drop),
+        "projection",
+    );
+    refused(
+        ar.with_projection(Vector::<2>::new(-1.0, 0.0), Vector::<2>::new(0.5, 1.0))
+            .map(drop),
+        "projection",
+    );
+    let poly = PolynomialAdaptive::new(law(), [Vector::<1>::new(1.0); 2], ts).unwrap();
+    refused(
+        poly.with_projection([Vector::<1>::new(f64::NAN); 2], [Vector::<1>::new(1.0); 2])
+            .map(drop),
+        "projection",
+    );
+    refused(
+        poly.with_initial_coefficients([Vector::<1>::new(f64::INFINITY); 2])
+            .map(drop),
+        "initial",
+    );
 }

@@ -12,11 +12,12 @@
 //! a second there.
 
 use tvdyn::control::{
-    AdaptiveRobust, ControlError, Controller, IntegralSaturation, Measurement, NominalModel,
-    PolynomialAdaptive, Reference, RegressorNorm,
+    AdaptiveRobust, AdaptiveRobustGains, ControlError, Controller, Gains, InnerLaw,
+    IntegralSaturation, IntegralSaturationGains, Measurement, NominalModel, PolynomialAdaptive,
+    Reference, RegressorNorm,
 };
 use tvdyn::sim::{Plant, Schedule, Sensing, SimError, Simulator};
-use tvdyn::{Matrix, Model, Vector};
+use tvdyn::{Model, Vector};
 
 /// The NSK two-link arm with its vessel (φ1 = [m_p, I_p]).
 #[derive(Clone, Copy, Debug, Default, tvdyn::Model)]
@@ -138,10 +139,6 @@ impl<C: Controller<2>> Controller<2> for Noisy<C> {
     }
 }
 
-fn diag(a: f64, b: f64) -> Matrix<2, 2> {
-    Matrix::<2, 2>::new(a, 0.0, 0.0, b)
-}
-
 /// The nominal model of Cases 2–5 (pau8.c): φ0 of the model, m_p = I_p = 0, ṁ_p = 0.01, İ_p = 0.001.
 fn nominal() -> NominalModel<Nsk, 5, 2> {
     NominalModel::new(
@@ -155,42 +152,43 @@ fn nominal() -> NominalModel<Nsk, 5, 2> {
 /// Case 4 (4.20)–(4.23): Theorem 3.3 with K = 2, the gains of section 4.4 / pau8.c.
 fn case_4() -> PolynomialAdaptive<Nsk, 2, 5, 2, 2> {
     PolynomialAdaptive::new(
-        nominal(),
-        diag(15.0, 8.0),
-        diag(50.0, 20.0),
-        [diag(0.045, 0.0014), diag(0.045, 0.025)],
+        InnerLaw::new(nominal(), Gains::diagonal([15.0, 8.0], [50.0, 20.0])).unwrap(),
+        [
+            Vector::<2>::new(0.045, 0.0014),
+            Vector::<2>::new(0.045, 0.025),
+        ],
         TS,
     )
+    .unwrap()
+}
+
+/// The inner law and bound-estimate gains of Cases 3 and 5 (section 4.4).
+fn case_3_law() -> (InnerLaw<Nsk, 2, 5, 2>, AdaptiveRobustGains<2>) {
+    let law = InnerLaw::new(nominal(), Gains::diagonal([12.0, 1.0], [150.0, 40.0])).unwrap();
+    let bound = AdaptiveRobustGains {
+        kr: 2.0,
+        eps: 0.08,
+        gamma: Vector::<2>::new(2.0, 1.0),
+        norm: RegressorNorm::TimeVarying,
+    };
+    (law, bound)
 }
 
 /// Case 3: Theorem 3.2 with the gains of section 4.4.
 fn case_3() -> AdaptiveRobust<Nsk, 2, 5, 2> {
-    AdaptiveRobust::new(
-        nominal(),
-        diag(12.0, 1.0),
-        diag(150.0, 40.0),
-        2.0,
-        0.08,
-        Vector::<2>::new(2.0, 1.0),
-        RegressorNorm::TimeVarying,
-        TS,
-    )
+    let (law, bound) = case_3_law();
+    AdaptiveRobust::new(law, bound, TS).unwrap()
 }
 
 /// Case 5: Theorem 3.4 with the gains of section 4.4, t_ε = 10 s.
 fn case_5() -> IntegralSaturation<Nsk, 2, 5, 2> {
-    IntegralSaturation::new(
-        nominal(),
-        diag(12.0, 1.0),
-        diag(150.0, 40.0),
-        diag(12.0, 1.0),
-        2.0,
-        0.08,
-        10.0,
-        Vector::<2>::new(2.0, 1.0),
-        RegressorNorm::TimeVarying,
-        TS,
-    )
+    let (law, adaptive) = case_3_law();
+    let gains = IntegralSaturationGains {
+        adaptive,
+        ki: law.gains().kd,
+        t_eps: 10.0,
+    };
+    IntegralSaturation::new(law, gains, TS).unwrap()
 }
 
 /// What a run saw: per estimate, its smallest and largest value over every sample, and the largest
@@ -243,7 +241,7 @@ fn case_4_coefficients_stay_in_their_box_under_noise_for_1000_s_and_leave_it_wit
     let flat = |b: &[Vector<2>; 2]| vec![b[0][0], b[0][1], b[1][0], b[1][1]];
     let (lo, hi) = (flat(&lower), flat(&upper));
 
-    let projected = run(case_4().with_projection(lower, upper), 4).unwrap();
+    let projected = run(case_4().with_projection(lower, upper).unwrap(), 4).unwrap();
     eprintln!("case 4, projected: {projected:?}");
     assert!(
         inside(&projected, &lo, &hi),
@@ -279,7 +277,7 @@ fn case_3_bound_estimate_stays_in_its_box_under_noise_for_1000_s_and_grows_witho
     // ρ̂1 only grows (3.24); the noise keeps ‖e_v‖ above ε, so without a box it grows for ever.
     let lower = Vector::<2>::zeros();
     let upper = Vector::<2>::new(50.0, 25.0);
-    let projected = run(case_3().with_projection(lower, upper), 2).unwrap();
+    let projected = run(case_3().with_projection(lower, upper).unwrap(), 2).unwrap();
     eprintln!("case 3, projected: {projected:?}");
     assert!(inside(&projected, lower.as_slice(), upper.as_slice()));
     assert_eq!(projected.hi, vec![50.0, 25.0], "the box is active");
@@ -295,7 +293,7 @@ fn case_5_bound_estimate_stays_in_its_box_under_noise_for_1000_s() {
     // ρ̂1 adapts until t_ε = 10 s and is then frozen (3.35): the box caps the frozen value too.
     let lower = Vector::<2>::zeros();
     let upper = Vector::<2>::new(2.0, 1.0);
-    let projected = run(case_5().with_projection(lower, upper), 2).unwrap();
+    let projected = run(case_5().with_projection(lower, upper).unwrap(), 2).unwrap();
     eprintln!("case 5, projected: {projected:?}");
     assert!(inside(&projected, lower.as_slice(), upper.as_slice()));
     assert_eq!(projected.hi, vec![2.0, 1.0], "the box is active");
@@ -309,12 +307,14 @@ fn case_5_bound_estimate_stays_in_its_box_under_noise_for_1000_s() {
 fn projection_clips_the_initial_estimates_and_reset_returns_to_them() {
     let lower = [Vector::<2>::new(0.5, 0.0), Vector::<2>::new(-0.1, -0.1)];
     let upper = [Vector::<2>::new(1.0, 0.01), Vector::<2>::new(0.1, 0.1)];
-    let mut c = case_4().with_projection(lower, upper);
+    let mut c = case_4().with_projection(lower, upper).unwrap();
     // k̂0(0) = 0 is below the box: it starts on the face
     assert_eq!(c.coefficients()[0], Vector::<2>::new(0.5, 0.0));
     let c2 = case_4()
         .with_projection(lower, upper)
-        .with_initial_coefficients([Vector::<2>::new(9.0, 9.0), Vector::<2>::new(-9.0, 0.05)]);
+        .unwrap()
+        .with_initial_coefficients([Vector::<2>::new(9.0, 9.0), Vector::<2>::new(-9.0, 0.05)])
+        .unwrap();
     assert_eq!(
         *c2.coefficients(),
         [Vector::<2>::new(1.0, 0.01), Vector::<2>::new(-0.1, 0.05)]
@@ -336,14 +336,18 @@ fn projection_clips_the_initial_estimates_and_reset_returns_to_them() {
 
     let mut r = case_3()
         .with_initial_bound(Vector::<2>::new(3.0, 3.0))
-        .with_projection(Vector::<2>::new(0.0, 0.0), Vector::<2>::new(1.0, 2.0));
+        .unwrap()
+        .with_projection(Vector::<2>::new(0.0, 0.0), Vector::<2>::new(1.0, 2.0))
+        .unwrap();
     assert_eq!(r.rho1(), Vector::<2>::new(1.0, 2.0));
     r.step(0.0, &m, &reference(0.5)).unwrap();
     assert_eq!(r.rho1(), Vector::<2>::new(1.0, 2.0));
     r.reset();
     assert_eq!(r.rho1(), Vector::<2>::new(1.0, 2.0));
 
-    let mut s = case_5().with_projection(Vector::<2>::new(0.25, 0.5), Vector::<2>::new(1.0, 1.0));
+    let mut s = case_5()
+        .with_projection(Vector::<2>::new(0.25, 0.5), Vector::<2>::new(1.0, 1.0))
+        .unwrap();
     assert_eq!(s.rho1(), Vector::<2>::new(0.25, 0.5));
     s.step(0.0, &m, &reference(0.5)).unwrap();
     s.reset();
@@ -355,16 +359,16 @@ fn projection_does_not_hide_a_non_finite_update() {
     // clipping a NaN with f64::max/min would turn it into a face; the law must still refuse it
     let huge = NominalModel::new(Nsk, Nsk.phi0(), Vector::<2>::zeros(), Vector::<2>::zeros());
     let mut c = PolynomialAdaptive::<_, 2, 5, 2, 2>::new(
-        huge,
-        diag(15.0, 8.0),
-        diag(50.0, 20.0),
-        [diag(f64::MAX, f64::MAX), diag(f64::MAX, f64::MAX)],
+        InnerLaw::new(huge, Gains::diagonal([15.0, 8.0], [50.0, 20.0])).unwrap(),
+        [Vector::<2>::repeat(f64::MAX); 2],
         TS,
     )
+    .unwrap()
     .with_projection(
         [Vector::<2>::repeat(-1.0), Vector::<2>::repeat(-1.0)],
         [Vector::<2>::repeat(1.0), Vector::<2>::repeat(1.0)],
-    );
+    )
+    .unwrap();
     let m = Measurement {
         q: Vector::<2>::new(0.3, -0.2),
         qd: Vector::<2>::new(10.0, -20.0),
@@ -377,16 +381,25 @@ fn projection_does_not_hide_a_non_finite_update() {
 }
 
 #[test]
-#[should_panic(expected = "projection box needs lower <= upper")]
 fn an_empty_box_is_refused() {
-    let _ = case_3().with_projection(Vector::<2>::new(2.0, 0.0), Vector::<2>::new(1.0, 1.0));
+    let e = case_3()
+        .with_projection(Vector::<2>::new(2.0, 0.0), Vector::<2>::new(1.0, 1.0))
+        .unwrap_err();
+    assert_eq!(e.gain, "projection");
+    assert!(e.reason.starts_with("the box needs lower <= upper"), "{e}");
 }
 
 #[test]
-#[should_panic(expected = "projection box needs lower <= upper and no nan")]
 fn a_nan_face_is_refused() {
-    let _ = case_4().with_projection(
-        [Vector::<2>::new(f64::NAN, 0.0), Vector::<2>::zeros()],
-        [Vector::<2>::repeat(1.0); 2],
+    let e = case_4()
+        .with_projection(
+            [Vector::<2>::new(f64::NAN, 0.0), Vector::<2>::zeros()],
+            [Vector::<2>::repeat(1.0); 2],
+        )
+        .unwrap_err();
+    assert!(
+        e.reason
+            .starts_with("the box needs lower <= upper and no nan"),
+        "{e}"
     );
 }

@@ -1,38 +1,36 @@
 //! Cases 1 and 2 of section 4.4, and a torque-limit wrapper.
 
 use super::{
-    check_inputs, check_torque, clamp_symmetric, sliding_regressor, ControlError, Controller,
-    Measurement, NominalModel, Reference, SlidingVariables,
+    check_inputs, check_torque, clamp_symmetric, ControlError, Controller, GainError, Gains,
+    InnerLaw, Measurement, Reference, SlidingVariables, Torque,
 };
-use crate::{Matrix, Model, Vector};
+use crate::{Model, Vector};
 
 /// Case 1, PD control (4.15) with the sign of erratum E26: `τ = −K_D e_v = −K_D (ė + Λe)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pd<const N: usize> {
-    /// Gain K_D.
-    pub kd: Matrix<N, N>,
-    /// Λ of (3.9).
-    pub lambda: Matrix<N, N>,
+    gains: Gains<N>,
 }
 
 impl<const N: usize> Pd<N> {
-    /// PD with gains K_D and Λ.
-    pub fn new(kd: Matrix<N, N>, lambda: Matrix<N, N>) -> Self {
-        Self { kd, lambda }
+    /// PD with gains K_D and Λ, both positive definite.
+    pub fn new(gains: Gains<N>) -> Result<Self, GainError> {
+        gains.check()?;
+        Ok(Self { gains })
+    }
+
+    /// K_D and Λ.
+    pub fn gains(&self) -> &Gains<N> {
+        &self.gains
     }
 }
 
 impl<const N: usize> Controller<N> for Pd<N> {
     /// (4.15): `τ = −K_D e_v`.
-    fn step(
-        &mut self,
-        t: f64,
-        m: &Measurement<N>,
-        r: &Reference<N>,
-    ) -> Result<Vector<N>, ControlError> {
+    fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
         check_inputs(t, m, r)?;
-        let s = SlidingVariables::new(&self.lambda, m, r);
-        check_torque(-(self.kd * s.e_v))
+        let s = SlidingVariables::new(&self.gains.lambda, m, r);
+        check_torque(-(self.gains.kd * s.e_v))
     }
 
     fn reset(&mut self) {}
@@ -46,25 +44,17 @@ impl<const N: usize> Controller<N> for Pd<N> {
 /// (3.10) (with τ1 = 0).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ComputedTorque<M, const N: usize, const P0: usize, const P1: usize> {
-    /// Nominal model.
-    pub nominal: NominalModel<M, P0, P1>,
-    /// Gain K_D.
-    pub kd: Matrix<N, N>,
-    /// Λ of (3.9).
-    pub lambda: Matrix<N, N>,
-    /// Whether F̂ζ̇ = Y2φ̂2 is included (false for (4.16)).
-    pub mass_rate: bool,
+    law: InnerLaw<M, N, P0, P1>,
+    mass_rate: bool,
 }
 
 impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize>
     ComputedTorque<M, N, P0, P1>
 {
-    /// (4.16) on the nominal model, without F̂.
-    pub fn new(nominal: NominalModel<M, P0, P1>, kd: Matrix<N, N>, lambda: Matrix<N, N>) -> Self {
+    /// (4.16) with `law`'s nominal model and gains, without F̂.
+    pub fn new(law: InnerLaw<M, N, P0, P1>) -> Self {
         Self {
-            nominal,
-            kd,
-            lambda,
+            law,
             mass_rate: false,
         }
     }
@@ -74,25 +64,26 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize>
         self.mass_rate = on;
         self
     }
+
+    /// The inner law.
+    pub fn law(&self) -> &InnerLaw<M, N, P0, P1> {
+        &self.law
+    }
 }
 
 impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Controller<N>
     for ComputedTorque<M, N, P0, P1>
 {
     /// (4.16): `τ = Y0φ̂0 + Y1φ̂1 (+ Y2φ̂2) − K_D e_v`.
-    fn step(
-        &mut self,
-        t: f64,
-        m: &Measurement<N>,
-        r: &Reference<N>,
-    ) -> Result<Vector<N>, ControlError> {
-        let n = &self.nominal;
-        let (s, y) = sliding_regressor::<M, N, P0, P1>(&n.model, &self.lambda, t, m, r)?;
-        let mut tau = y.y0 * n.phi0 + y.y1 * n.phi1 - self.kd * s.e_v;
-        if self.mass_rate {
-            tau += y.y2 * n.phi2;
-        }
-        check_torque(tau)
+    fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
+        let (s, y) = self.law.prepare(t, m, r)?;
+        let nominal = self.law.nominal();
+        let phi2 = if self.mass_rate {
+            nominal.phi2
+        } else {
+            Vector::zeros()
+        };
+        check_torque(self.law.torque_with(&s, &y, &nominal.phi1, &phi2))
     }
 
     fn reset(&mut self) {}
@@ -116,12 +107,7 @@ impl<C, const N: usize> Saturate<C, N> {
 }
 
 impl<C: Controller<N>, const N: usize> Controller<N> for Saturate<C, N> {
-    fn step(
-        &mut self,
-        t: f64,
-        m: &Measurement<N>,
-        r: &Reference<N>,
-    ) -> Result<Vector<N>, ControlError> {
+    fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
         if self.limit.iter().any(|l| l.is_nan()) {
             return Err(ControlError::InvalidLimit);
         }

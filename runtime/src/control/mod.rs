@@ -7,35 +7,45 @@
 //! evaluated at t_k.
 //!
 //! Common definitions (3.9): `e = q − q_d`, `ζ̇ = q̇_d − Λe`, `ζ̈ = q̈_d − Λė`, `e_v = q̇ − ζ̇ = ė + Λe`, with
-//! ė = q̇ − q̇_d from the measured velocity. The inner law
-//! `M̂ζ̈ + Ĉζ̇ + F̂ζ̇ + ĝ = Y0φ̂0 + Y1φ̂1 + Y2φ̂2` is computed with the model's regressor
-//! `Y = regressor(q, q̇, ζ̇, ζ̈)` and the nominal parameters of a [`NominalModel`].
+//! ė = q̇ − q̇_d from the measured velocity. Every model-based controller is built on one [`InnerLaw`]: the
+//! nominal model and the [`Gains`] K_D and Λ of
+//! `τ0 = M̂ζ̈ + Ĉζ̇ + F̂ζ̇ + ĝ − K_D e_v = Y0φ̂0 + Y1φ̂1 + Y2φ̂2 − K_D e_v` (3.10), computed with the model's
+//! regressor `Y = regressor(q, q̇, ζ̇, ζ̈)`.
+//!
+//! Gains are named, not positional, and checked when a controller is built: a gain that breaks a
+//! precondition of its theorem (K_D or Λ not positive definite, ε ≤ 0, a non-positive adaptation gain, a
+//! sample period that is not positive, anything non-finite) is a [`GainError`] naming it. Adaptation gains
+//! Γ follow one convention throughout: Γ is diagonal and given by its diagonal, a vector, so that the
+//! projection below is the projection in the metric of the theorems' Lyapunov functions.
 //!
 //! A controller fed a non-finite input returns [`ControlError::NonFiniteInput`]; if its law produces a
 //! non-finite torque or state it returns [`ControlError::NonFiniteTorque`] and leaves its state untouched.
 //! It never returns a NaN torque.
 //!
-//! The adaptive controllers ([`AdaptiveRobust`], [`IntegralSaturation`], [`PolynomialAdaptive`]) accept an
-//! optional box for their estimates (`with_projection(lower, upper)`): the standard projection
-//! modification of adaptive control. After each Euler step of the update law the estimate is clipped into
-//! the box, i.e. replaced by its projection onto it. For a box and a diagonal adaptation gain Γ that clip is
-//! the projection in the metric ½ θ̃ᵀΓ⁻¹θ̃ of the Lyapunov function of the theorem; projecting onto a convex
-//! set that holds the true value never moves the estimate away from it (‖P(θ̂) − θ‖_Γ⁻¹ ≤ ‖θ̂ − θ‖_Γ⁻¹), so
-//! the decrease of V shown in the proofs of Theorems 3.2–3.4 is kept, while noise and unmodelled effects
-//! can no longer make the estimates drift without bound.
+//! Every adaptive controller ([`AdaptiveRobust`], [`IntegralSaturation`], [`PolynomialAdaptive`]) takes its
+//! initial estimates (`with_initial_*`) and an optional box for them (`with_projection(lower, upper)`): the
+//! standard projection modification of adaptive control. After each Euler step of the update law the
+//! estimate is clipped into the box, i.e. replaced by its projection onto it. For a box and a diagonal Γ
+//! that clip is the projection in the metric ½ θ̃ᵀΓ⁻¹θ̃ of the Lyapunov function of the theorem;
+//! projecting onto a convex set that holds the true value never moves the estimate away from it
+//! (‖P(θ̂) − θ‖_Γ⁻¹ ≤ ‖θ̂ − θ‖_Γ⁻¹), so the decrease of V shown in the proofs of Theorems 3.2–3.4 is kept,
+//! while noise and unmodelled effects can no longer make the estimates drift without bound.
 
 mod adaptive;
 mod basic;
+mod estimate;
+mod law;
 mod robust;
 
 pub use adaptive::PolynomialAdaptive;
 pub use basic::{ComputedTorque, Pd, Saturate};
+pub use law::{Gains, InnerLaw};
 pub use robust::{
-    AdaptiveRobust, AdaptiveRobustForm, BoundingFunction, Compensator, IntegralSaturation,
-    RegressorNorm, Robust,
+    AdaptiveRobust, AdaptiveRobustForm, AdaptiveRobustGains, BoundingFunction, Compensator,
+    IntegralSaturation, IntegralSaturationGains, RegressorNorm, Robust,
 };
 
-use crate::{Matrix, Model, Regressor, Vector};
+use crate::{Matrix, Model, Vector};
 use core::fmt;
 
 /// Reference trajectory at one instant: q_d, q̇_d, q̈_d.
@@ -86,15 +96,90 @@ impl fmt::Display for ControlError {
 
 impl std::error::Error for ControlError {}
 
+/// A gain that breaks a precondition of its law, refused when the controller is built.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GainError {
+    /// The gain, as the gain structs name it (`kd`, `eps`, `gamma[1]`, …).
+    pub gain: &'static str,
+    /// What is required and what was given.
+    pub reason: String,
+}
+
+impl GainError {
+    pub(crate) fn new(gain: &'static str, reason: impl Into<String>) -> Self {
+        GainError {
+            gain,
+            reason: reason.into(),
+        }
+    }
+}
+
+impl fmt::Display for GainError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "invalid gain {}: {}", self.gain, self.reason)
+    }
+}
+
+impl std::error::Error for GainError {}
+
+/// `x > 0` and finite, or an error naming `gain`.
+pub(crate) fn check_positive(gain: &'static str, x: f64) -> Result<(), GainError> {
+    if x.is_finite() && x > 0.0 {
+        Ok(())
+    } else {
+        Err(GainError::new(
+            gain,
+            format!("expected a finite value > 0, got {x}"),
+        ))
+    }
+}
+
+/// Every entry of `x` finite and > 0 (a diagonal positive definite gain), or an error naming `gain`.
+pub(crate) fn check_positive_diagonal<const R: usize>(
+    gain: &'static str,
+    x: &Vector<R>,
+) -> Result<(), GainError> {
+    match x.iter().position(|v| !(v.is_finite() && *v > 0.0)) {
+        None => Ok(()),
+        Some(i) => Err(GainError::new(
+            gain,
+            format!(
+                "expected every diagonal entry finite and > 0 (Γ positive definite), got {} at {i}",
+                x[i]
+            ),
+        )),
+    }
+}
+
+/// `m` finite with a positive definite symmetric part (xᵀ M x > 0 for every x ≠ 0), or an error naming
+/// `gain`.
+pub(crate) fn check_positive_definite<const R: usize>(
+    gain: &'static str,
+    m: &Matrix<R, R>,
+) -> Result<(), GainError> {
+    if !all_finite(m) {
+        return Err(GainError::new(
+            gain,
+            format!("expected finite entries, got {m}"),
+        ));
+    }
+    let symmetric = (m + m.transpose()) * 0.5;
+    if symmetric.cholesky().is_none() {
+        return Err(GainError::new(
+            gain,
+            format!("expected a positive definite matrix, got {m}"),
+        ));
+    }
+    Ok(())
+}
+
+/// What a controller step returns: the torque, or why there is none.
+pub type Torque<const N: usize> = Result<Vector<N>, ControlError>;
+
 /// A discrete-time controller stepped once per sample period.
 pub trait Controller<const N: usize> {
     /// One sample: the torque to hold until the next sample.
-    fn step(
-        &mut self,
-        t: f64,
-        m: &Measurement<N>,
-        r: &Reference<N>,
-    ) -> Result<Vector<N>, ControlError>;
+    fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N>;
 
     /// Back to the initial state (estimates and integrals).
     fn reset(&mut self);
@@ -109,12 +194,7 @@ pub trait Controller<const N: usize> {
 
 /// A boxed controller (e.g. `Box<dyn Controller<N>>`) is a controller: so it can be wrapped ([`Saturate`]).
 impl<C: Controller<N> + ?Sized, const N: usize> Controller<N> for Box<C> {
-    fn step(
-        &mut self,
-        t: f64,
-        m: &Measurement<N>,
-        r: &Reference<N>,
-    ) -> Result<Vector<N>, ControlError> {
+    fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
         (**self).step(t, m, r)
     }
 
@@ -228,25 +308,6 @@ pub(crate) fn check_torque<const N: usize>(tau: Vector<N>) -> Result<Vector<N>, 
     }
 }
 
-/// Each entry of `x` clipped into `[lower_i, upper_i]`: the projection onto the box (NaN-free inputs).
-pub(crate) fn clip<const R: usize>(
-    x: &Vector<R>,
-    lower: &Vector<R>,
-    upper: &Vector<R>,
-) -> Vector<R> {
-    Vector::<R>::from_fn(|i, _| x[i].max(lower[i]).min(upper[i]))
-}
-
-/// Checks a projection box: no NaN and `lower ≤ upper` entry-wise (infinite faces allowed).
-pub(crate) fn assert_box<const R: usize>(lower: &Vector<R>, upper: &Vector<R>) {
-    for (lo, hi) in lower.iter().zip(upper.iter()) {
-        assert!(
-            lo <= hi,
-            "projection box needs lower <= upper and no nan, got [{lo}, {hi}]"
-        );
-    }
-}
-
 /// `x` clamped to `[−|l|, |l|]`; `None` if `l` is NaN.
 pub(crate) fn clamp_symmetric(x: f64, l: f64) -> Option<f64> {
     let l = l.abs();
@@ -259,27 +320,6 @@ pub(crate) fn clamp_symmetric(x: f64, l: f64) -> Option<f64> {
 
 pub(crate) fn all_finite<const R: usize, const C: usize>(x: &Matrix<R, C>) -> bool {
     x.iter().all(|v| v.is_finite())
-}
-
-/// The inner feed-forward `Y0φ̂0 + Y1φ̂1 + Y2φ̂2` (= M̂ζ̈ + Ĉζ̇ + F̂ζ̇ + ĝ, (3.10) without −K_D e_v).
-/// The start of every model-based step: the inputs checked, the error variables (3.9), and the regressor
-/// at (q, q̇, ζ̇, ζ̈), whose Y0 φ̂0 + Y1 φ̂1 + Y2 φ̂2 is the inner law's M̂ζ̈ + Ĉζ̇ + F̂ζ̇ + ĝ (3.10).
-pub(crate) fn sliding_regressor<
-    M: Model<N, P0, P1>,
-    const N: usize,
-    const P0: usize,
-    const P1: usize,
->(
-    model: &M,
-    lambda: &Matrix<N, N>,
-    t: f64,
-    m: &Measurement<N>,
-    r: &Reference<N>,
-) -> Result<(SlidingVariables<N>, Regressor<N, P0, P1>), ControlError> {
-    check_inputs(t, m, r)?;
-    let s = SlidingVariables::new(lambda, m, r);
-    let y = model.regressor(&m.q, &m.qd, &s.zeta_d, &s.zeta_dd);
-    Ok((s, y))
 }
 
 #[cfg(test)]
@@ -308,5 +348,24 @@ mod tests {
         // e_v = ė + Λe = (0.2 + 0.2, −0.1 − 0.6) = (0.4, −0.7) = q̇ − ζ̇
         assert!((s.e_v - Vector::<2>::new(0.4, -0.7)).norm() < 1e-15);
         assert!((s.e_v - (m.qd - s.zeta_d)).norm() < 1e-15);
+    }
+
+    #[test]
+    fn gain_checks_name_the_gain() {
+        assert!(check_positive("eps", 0.08).is_ok());
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            let e = check_positive("eps", bad).unwrap_err();
+            assert_eq!(e.gain, "eps");
+            assert!(e
+                .to_string()
+                .starts_with("invalid gain eps: expected a finite value > 0"));
+        }
+        let e = check_positive_diagonal("gamma", &Vector::<2>::new(1.0, 0.0)).unwrap_err();
+        assert!(e.reason.contains("got 0 at 1"), "{e}");
+        let indefinite = Matrix::<2, 2>::new(1.0, 0.0, 0.0, -1.0);
+        assert!(check_positive_definite("kd", &indefinite).is_err());
+        // Only the symmetric part matters for xᵀ K x > 0.
+        let skewed = Matrix::<2, 2>::new(1.0, 5.0, -5.0, 1.0);
+        assert!(check_positive_definite("kd", &skewed).is_ok());
     }
 }

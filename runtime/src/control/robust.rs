@@ -1,9 +1,10 @@
 //! Robust (3.3.1–3.3.2), adaptive robust (Theorem 3.2, and (4.17)–(4.19)) and integral-saturation adaptive
 //! robust (Theorem 3.4) control.
 
+use super::estimate::Estimates;
 use super::{
-    all_finite, assert_box, check_torque, clip, sliding_regressor, ControlError, Controller,
-    Measurement, NominalModel, Reference, SlidingVariables,
+    check_positive, check_positive_definite, check_positive_diagonal, check_torque, ControlError,
+    Controller, GainError, InnerLaw, Measurement, Reference, SlidingVariables, Torque,
 };
 use crate::{Matrix, Model, Regressor, Vector};
 
@@ -52,6 +53,24 @@ pub enum BoundingFunction {
 }
 
 impl BoundingFunction {
+    /// Coefficients that make ρ a bound: k_r > 0, ς0, ς1, ς2 ≥ 0, all finite.
+    fn check(&self) -> Result<(), GainError> {
+        match *self {
+            BoundingFunction::Polynomial { c0, c1, c2 } => {
+                for (name, c) in [("c0", c0), ("c1", c1), ("c2", c2)] {
+                    if !(c.is_finite() && c >= 0.0) {
+                        return Err(GainError::new(
+                            name,
+                            format!("expected a finite coefficient >= 0 of the bounding function, got {c}"),
+                        ));
+                    }
+                }
+                Ok(())
+            }
+            BoundingFunction::Regressor { kr, .. } => check_positive("kr", kr),
+        }
+    }
+
     /// ρ at one sample.
     pub fn evaluate<const N: usize, const P0: usize, const P1: usize>(
         &self,
@@ -89,6 +108,18 @@ pub enum Compensator {
 }
 
 impl Compensator {
+    /// A boundary layer ε > 0 (ε = 0 would divide 0 by 0 at e_v = 0) and a, b > 0, as (3.20)–(3.21) ask.
+    fn check(&self) -> Result<(), GainError> {
+        match *self {
+            Compensator::Discontinuous => Ok(()),
+            Compensator::Saturation { eps } => check_positive("eps", eps),
+            Compensator::Smooth { a, b } => {
+                check_positive("a", a)?;
+                check_positive("b", b)
+            }
+        }
+    }
+
     /// τ1 for the bound ρ at time t.
     pub fn torque<const N: usize>(&self, t: f64, e_v: &Vector<N>, rho: f64) -> Vector<N> {
         match *self {
@@ -109,38 +140,30 @@ fn unit_or_zero<const N: usize>(x: &Vector<N>) -> Vector<N> {
     }
 }
 
-/// Robust control (3.3.1–3.3.2): inner law (3.10) `τ0 = Y0φ̂0 + Y1φ̂1 + Y2φ̂2 − K_D e_v` on the nominal model,
-/// plus the outer law τ1 of a [`Compensator`] with a [`BoundingFunction`].
+/// Robust control (3.3.1–3.3.2): the inner law (3.10) `τ0 = Y0φ̂0 + Y1φ̂1 + Y2φ̂2 − K_D e_v` on the nominal
+/// model, plus the outer law τ1 of a [`Compensator`] with a [`BoundingFunction`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Robust<M, const N: usize, const P0: usize, const P1: usize> {
-    /// Nominal model.
-    pub nominal: NominalModel<M, P0, P1>,
-    /// K_D.
-    pub kd: Matrix<N, N>,
-    /// Λ.
-    pub lambda: Matrix<N, N>,
-    /// Outer law.
-    pub compensator: Compensator,
-    /// ρ(·).
-    pub bound: BoundingFunction,
+    law: InnerLaw<M, N, P0, P1>,
+    compensator: Compensator,
+    bound: BoundingFunction,
 }
 
 impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Robust<M, N, P0, P1> {
-    /// Robust controller `τ = τ0 + τ1` (3.10), (3.19)–(3.21).
+    /// Robust controller `τ = τ0 + τ1` (3.10), (3.19)–(3.21); refused if the compensator's or the bound's
+    /// coefficients are not admissible.
     pub fn new(
-        nominal: NominalModel<M, P0, P1>,
-        kd: Matrix<N, N>,
-        lambda: Matrix<N, N>,
+        law: InnerLaw<M, N, P0, P1>,
         compensator: Compensator,
         bound: BoundingFunction,
-    ) -> Self {
-        Self {
-            nominal,
-            kd,
-            lambda,
+    ) -> Result<Self, GainError> {
+        compensator.check()?;
+        bound.check()?;
+        Ok(Self {
+            law,
             compensator,
             bound,
-        }
+        })
     }
 }
 
@@ -148,16 +171,10 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Cont
     for Robust<M, N, P0, P1>
 {
     /// (3.10) + (3.19) / (3.20) / (3.21).
-    fn step(
-        &mut self,
-        t: f64,
-        m: &Measurement<N>,
-        r: &Reference<N>,
-    ) -> Result<Vector<N>, ControlError> {
-        let n = &self.nominal;
-        let (s, y) = sliding_regressor::<M, N, P0, P1>(&n.model, &self.lambda, t, m, r)?;
+    fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
+        let (s, y) = self.law.prepare(t, m, r)?;
         let rho = self.bound.evaluate(&s, &y);
-        let tau0 = y.torque(&n.phi0, &n.phi1, &n.phi2) - self.kd * s.e_v;
+        let tau0 = self.law.torque(&s, &y);
         check_torque(tau0 + self.compensator.torque(t, &s.e_v, rho))
     }
 
@@ -175,6 +192,27 @@ pub enum AdaptiveRobustForm {
     Section44,
 }
 
+/// The gains of the bound estimate of Theorem 3.2 (and of the first phase of Theorem 3.4).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AdaptiveRobustGains<const N: usize> {
+    /// k_r > 0 of (3.15).
+    pub kr: f64,
+    /// Boundary layer ε > 0.
+    pub eps: f64,
+    /// Adaptation gains γ_i > 0, Γ = diag(γ): one bound estimate per joint.
+    pub gamma: Vector<N>,
+    /// Columns of Y in ρ2.
+    pub norm: RegressorNorm,
+}
+
+impl<const N: usize> AdaptiveRobustGains<N> {
+    fn check(&self) -> Result<(), GainError> {
+        check_positive("kr", self.kr)?;
+        check_positive("eps", self.eps)?;
+        check_positive_diagonal("gamma", &self.gamma)
+    }
+}
+
 /// Adaptive robust control, Theorem 3.2: inner law (3.10) plus the outer law (3.23) with the bound estimate
 /// (3.24); or, as an option, the variant (4.17)–(4.19) section 4.4 ran ([`AdaptiveRobustForm::Section44`]).
 ///
@@ -183,85 +221,81 @@ pub enum AdaptiveRobustForm {
 /// theorem. ρ2 uses the Frobenius norm of the columns chosen by [`RegressorNorm`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AdaptiveRobust<M, const N: usize, const P0: usize, const P1: usize> {
-    /// Nominal model.
-    pub nominal: NominalModel<M, P0, P1>,
-    /// K_D.
-    pub kd: Matrix<N, N>,
-    /// Λ.
-    pub lambda: Matrix<N, N>,
-    /// k_r > 0 of (3.15).
-    pub kr: f64,
-    /// Boundary layer ε > 0.
-    pub eps: f64,
-    /// Adaptation gains γ_i (Γ = diag(γ)).
-    pub gamma: Vector<N>,
-    /// Columns of Y in ρ2.
-    pub norm: RegressorNorm,
-    /// Which law.
-    pub form: AdaptiveRobustForm,
-    /// Sample period Ts (Euler step of (3.24)).
-    pub ts: f64,
+    law: InnerLaw<M, N, P0, P1>,
+    gains: AdaptiveRobustGains<N>,
+    form: AdaptiveRobustForm,
+    bound: BoundEstimate<N>,
+}
+
+/// What the bound-estimating laws of Theorems 3.2 and 3.4 keep: the estimate ρ̂1 (with its initial value and
+/// box) and the sample period Ts of its Euler steps.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct BoundEstimate<const N: usize> {
+    rho1: Estimates<N, 1>,
+    ts: f64,
+}
+
+impl<const N: usize> BoundEstimate<N> {
+    /// ρ̂1(0) = 0, stepped every `ts` > 0.
+    fn new(ts: f64) -> Result<Self, GainError> {
+        check_positive("ts", ts)?;
+        Ok(BoundEstimate {
+            rho1: Estimates::zero(),
+            ts,
+        })
+    }
+
+    /// ρ̂1 kept in `[lower, upper]`, `0 ≤ lower` (it bounds a norm).
+    fn project(&mut self, lower: Vector<N>, upper: Vector<N>) -> Result<(), GainError> {
+        self.rho1.set_projection([lower], [upper], true)
+    }
+
     /// ρ̂1(0).
-    pub rho1_initial: Vector<N>,
-    /// Box [lower, upper] that ρ̂1 is projected into after each update (none by default).
-    pub projection: Option<(Vector<N>, Vector<N>)>,
-    rho1: Vector<N>,
+    fn start_at(&mut self, rho1: Vector<N>) -> Result<(), GainError> {
+        self.rho1.set_initial([rho1])
+    }
+
+    fn value(&self) -> Vector<N> {
+        self.rho1.value()[0]
+    }
+
+    /// One Euler step of ρ̂1' = `rate`.
+    fn advance(&mut self, rate: Vector<N>) -> Result<(), ControlError> {
+        self.rho1.advance([self.value() + rate * self.ts])
+    }
 }
 
 impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize>
     AdaptiveRobust<M, N, P0, P1>
 {
-    /// Theorem 3.2 with ρ̂1(0) = 0.
-    #[allow(clippy::too_many_arguments)]
+    /// Theorem 3.2 with ρ̂1(0) = 0 and sample period `ts`.
     pub fn new(
-        nominal: NominalModel<M, P0, P1>,
-        kd: Matrix<N, N>,
-        lambda: Matrix<N, N>,
-        kr: f64,
-        eps: f64,
-        gamma: Vector<N>,
-        norm: RegressorNorm,
+        law: InnerLaw<M, N, P0, P1>,
+        gains: AdaptiveRobustGains<N>,
         ts: f64,
-    ) -> Self {
-        Self {
-            nominal,
-            kd,
-            lambda,
-            kr,
-            eps,
-            gamma,
-            norm,
+    ) -> Result<Self, GainError> {
+        gains.check()?;
+        Ok(Self {
+            law,
+            gains,
             form: AdaptiveRobustForm::Theorem32,
-            ts,
-            rho1_initial: Vector::zeros(),
-            projection: None,
-            rho1: Vector::zeros(),
-        }
+            bound: BoundEstimate::new(ts)?,
+        })
     }
 
     /// Keeps ρ̂1 in the box `[lower, upper]` (entry-wise, `0 ≤ lower ≤ upper`; an infinite upper face is
     /// allowed): the projection modification of (3.24) / (4.19). After each Euler step ρ̂1 is clipped into
     /// the box (also ρ̂1(0)). With Γ diagonal this is the projection in the metric of the ρ̃ part of the
     /// Lyapunov function of Theorem 3.2, so as long as the true bound ρ1 lies in the box the decrease of V
-    /// is kept (see the [module documentation](super)).
-    ///
-    /// # Panics
-    ///
-    /// If a face is NaN, `lower > upper` or `lower < 0` (ρ̂1 bounds a norm).
-    pub fn with_projection(mut self, lower: Vector<N>, upper: Vector<N>) -> Self {
-        assert_bound_box(&lower, &upper);
-        self.projection = Some((lower, upper));
-        self.rho1_initial = self.project(&self.rho1_initial);
-        self.rho1 = self.project(&self.rho1);
-        self
-    }
-
-    /// ρ clipped into the projection box (unchanged without one).
-    fn project(&self, rho: &Vector<N>) -> Vector<N> {
-        match &self.projection {
-            Some((lo, hi)) => clip(rho, lo, hi),
-            None => *rho,
-        }
+    /// is kept (see the [module documentation](super)). Refused if a face is NaN, `lower > upper` or
+    /// `lower < 0` (ρ̂1 bounds a norm).
+    pub fn with_projection(
+        mut self,
+        lower: Vector<N>,
+        upper: Vector<N>,
+    ) -> Result<Self, GainError> {
+        self.bound.project(lower, upper)?;
+        Ok(self)
     }
 
     /// Selects the law.
@@ -271,43 +305,30 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize>
     }
 
     /// Sets ρ̂1(0) (and the current estimate), projected into the box if one is set.
-    pub fn with_initial_bound(mut self, rho1: Vector<N>) -> Self {
-        let rho1 = self.project(&rho1);
-        self.rho1_initial = rho1;
-        self.rho1 = rho1;
-        self
+    pub fn with_initial_bound(mut self, rho1: Vector<N>) -> Result<Self, GainError> {
+        self.bound.start_at(rho1)?;
+        Ok(self)
     }
 
     /// Current ρ̂1.
     pub fn rho1(&self) -> Vector<N> {
-        self.rho1
+        self.bound.value()
     }
-}
 
-impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Controller<N>
-    for AdaptiveRobust<M, N, P0, P1>
-{
-    /// (3.10) + (3.23), update (3.24); or (4.17) + (4.18), update (4.19).
-    fn step(
-        &mut self,
-        t: f64,
-        m: &Measurement<N>,
-        r: &Reference<N>,
-    ) -> Result<Vector<N>, ControlError> {
-        let n = &self.nominal;
-        let (s, y) = sliding_regressor::<M, N, P0, P1>(&n.model, &self.lambda, t, m, r)?;
-        let tau0 = y.torque(&n.phi0, &n.phi1, &n.phi2) - self.kd * s.e_v;
+    /// τ1 and the rate of ρ̂1 of the selected law.
+    fn outer(&self, s: &SlidingVariables<N>, y: &Regressor<N, P0, P1>) -> (Vector<N>, Vector<N>) {
+        let g = &self.gains;
+        let rho1 = self.rho1();
         let ev_norm = s.e_v.norm();
-        let (tau1, rate) = match self.form {
+        match self.form {
             AdaptiveRobustForm::Theorem32 => {
                 // (3.23), (3.24)
-                let rho2 = 0.25 * self.kr * self.norm.squared(&y);
-                let scale = ev_norm.max(self.eps);
-                let tau1 = Vector::<N>::from_fn(|i, _| {
-                    -(s.e_v[i] / scale) * (self.rho1[i] / self.kr + rho2)
-                });
-                let rate = if ev_norm > self.eps {
-                    self.gamma * (ev_norm / self.kr)
+                let rho2 = 0.25 * g.kr * g.norm.squared(y);
+                let scale = ev_norm.max(g.eps);
+                let tau1 =
+                    Vector::<N>::from_fn(|i, _| -(s.e_v[i] / scale) * (rho1[i] / g.kr + rho2));
+                let rate = if ev_norm > g.eps {
+                    g.gamma * (ev_norm / g.kr)
                 } else {
                     Vector::zeros()
                 };
@@ -315,35 +336,63 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Cont
             }
             AdaptiveRobustForm::Section44 => {
                 // (4.18), (4.19)
-                let rho2 = self.norm.squared(&y);
+                let rho2 = g.norm.squared(y);
                 let e_norm = s.e.norm();
-                let tau1 = if e_norm >= self.eps {
-                    Vector::<N>::from_fn(|i, _| {
-                        -(s.e[i] / e_norm) * (self.rho1[i] / self.kr + rho2)
-                    })
+                let tau1 = if e_norm >= g.eps {
+                    Vector::<N>::from_fn(|i, _| -(s.e[i] / e_norm) * (rho1[i] / g.kr + rho2))
                 } else {
-                    s.e * (-rho2 / self.eps)
+                    s.e * (-rho2 / g.eps)
                 };
-                (tau1, self.gamma * (ev_norm / (self.kr * self.kr)))
+                (tau1, g.gamma * (ev_norm / (g.kr * g.kr)))
             }
-        };
-        let tau = check_torque(tau0 + tau1)?;
-        let next = self.rho1 + rate * self.ts;
-        if !all_finite(&next) {
-            return Err(ControlError::NonFiniteTorque);
         }
-        self.rho1 = self.project(&next);
+    }
+}
+
+impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Controller<N>
+    for AdaptiveRobust<M, N, P0, P1>
+{
+    /// (3.10) + (3.23), update (3.24); or (4.17) + (4.18), update (4.19).
+    fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
+        let (s, y) = self.law.prepare(t, m, r)?;
+        let tau0 = self.law.torque(&s, &y);
+        let (tau1, rate) = self.outer(&s, &y);
+        let tau = check_torque(tau0 + tau1)?;
+        self.bound.advance(rate)?;
         Ok(tau)
     }
 
     fn reset(&mut self) {
-        self.rho1 = self.rho1_initial;
+        self.bound.rho1.reset();
     }
 
     fn estimates(&self, out: &mut [f64]) -> usize {
-        let k = N.min(out.len());
-        out[..k].copy_from_slice(&self.rho1.as_slice()[..k]);
-        k
+        self.bound.rho1.write(out)
+    }
+}
+
+/// The gains of Theorem 3.4: those of the bound estimate before t_ε, the integral gain after.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IntegralSaturationGains<const N: usize> {
+    /// k_r, ε, Γ and the norm of ρ2, as in [`AdaptiveRobust`].
+    pub adaptive: AdaptiveRobustGains<N>,
+    /// K_I, integral gain after t_ε, positive definite.
+    pub ki: Matrix<N, N>,
+    /// Switching time t_ε ≥ 0.
+    pub t_eps: f64,
+}
+
+impl<const N: usize> IntegralSaturationGains<N> {
+    fn check(&self) -> Result<(), GainError> {
+        self.adaptive.check()?;
+        check_positive_definite("ki", &self.ki)?;
+        if !(self.t_eps.is_finite() && self.t_eps >= 0.0) {
+            return Err(GainError::new(
+                "t_eps",
+                format!("expected a finite switching time >= 0, got {}", self.t_eps),
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -358,29 +407,9 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Cont
 /// advanced by explicit Euler after the torque of the step is computed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IntegralSaturation<M, const N: usize, const P0: usize, const P1: usize> {
-    /// Nominal model.
-    pub nominal: NominalModel<M, P0, P1>,
-    /// K_D.
-    pub kd: Matrix<N, N>,
-    /// Λ.
-    pub lambda: Matrix<N, N>,
-    /// K_I, integral gain after t_ε.
-    pub ki: Matrix<N, N>,
-    /// k_r > 0.
-    pub kr: f64,
-    /// Boundary layer ε > 0.
-    pub eps: f64,
-    /// Switching time t_ε.
-    pub t_eps: f64,
-    /// Adaptation gains γ_i.
-    pub gamma: Vector<N>,
-    /// Columns of Y in ρ2.
-    pub norm: RegressorNorm,
-    /// Sample period Ts.
-    pub ts: f64,
-    /// Box [lower, upper] that ρ̂1 is projected into after each update before t_ε (none by default).
-    pub projection: Option<(Vector<N>, Vector<N>)>,
-    rho1: Vector<N>,
+    law: InnerLaw<M, N, P0, P1>,
+    gains: IntegralSaturationGains<N>,
+    bound: BoundEstimate<N>,
     rho_f: Option<Vector<N>>,
     integral: Vector<N>,
 }
@@ -388,64 +417,45 @@ pub struct IntegralSaturation<M, const N: usize, const P0: usize, const P1: usiz
 impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize>
     IntegralSaturation<M, N, P0, P1>
 {
-    /// Theorem 3.4 with ρ̂1(0) = 0.
-    #[allow(clippy::too_many_arguments)]
+    /// Theorem 3.4 with ρ̂1(0) = 0 and sample period `ts`.
     pub fn new(
-        nominal: NominalModel<M, P0, P1>,
-        kd: Matrix<N, N>,
-        lambda: Matrix<N, N>,
-        ki: Matrix<N, N>,
-        kr: f64,
-        eps: f64,
-        t_eps: f64,
-        gamma: Vector<N>,
-        norm: RegressorNorm,
+        law: InnerLaw<M, N, P0, P1>,
+        gains: IntegralSaturationGains<N>,
         ts: f64,
-    ) -> Self {
-        Self {
-            nominal,
-            kd,
-            lambda,
-            ki,
-            kr,
-            eps,
-            t_eps,
-            gamma,
-            norm,
-            ts,
-            projection: None,
-            rho1: Vector::zeros(),
+    ) -> Result<Self, GainError> {
+        gains.check()?;
+        Ok(Self {
+            law,
+            gains,
+            bound: BoundEstimate::new(ts)?,
             rho_f: None,
             integral: Vector::zeros(),
-        }
+        })
     }
 
     /// Keeps ρ̂1 in the box `[lower, upper]` (entry-wise, `0 ≤ lower ≤ upper`; an infinite upper face is
     /// allowed): the projection modification of (3.36). After each Euler step before t_ε, ρ̂1 is clipped
     /// into the box, so the frozen ρ̂_f = ρ̂1(t_ε) is in it too. With Γ diagonal this is the projection in
-    /// the metric of the Lyapunov function of Theorem 3.4 (see the [module documentation](super)).
-    ///
-    /// # Panics
-    ///
-    /// If a face is NaN, `lower > upper` or `lower < 0`.
-    pub fn with_projection(mut self, lower: Vector<N>, upper: Vector<N>) -> Self {
-        assert_bound_box(&lower, &upper);
-        self.projection = Some((lower, upper));
-        self.rho1 = clip(&self.rho1, &lower, &upper);
-        self
+    /// the metric of the Lyapunov function of Theorem 3.4 (see the [module documentation](super)). Refused
+    /// if a face is NaN, `lower > upper` or `lower < 0`.
+    pub fn with_projection(
+        mut self,
+        lower: Vector<N>,
+        upper: Vector<N>,
+    ) -> Result<Self, GainError> {
+        self.bound.project(lower, upper)?;
+        Ok(self)
     }
 
-    /// The initial ρ̂1(0) = 0, projected into the box if one is set.
-    fn rho1_initial(&self) -> Vector<N> {
-        match &self.projection {
-            Some((lo, hi)) => clip(&Vector::zeros(), lo, hi),
-            None => Vector::zeros(),
-        }
+    /// Sets ρ̂1(0) (and the current estimate), projected into the box if one is set.
+    pub fn with_initial_bound(mut self, rho1: Vector<N>) -> Result<Self, GainError> {
+        self.bound.start_at(rho1)?;
+        Ok(self)
     }
 
     /// Current bound estimate (ρ̂1 before t_ε, ρ̂_f after).
     pub fn rho1(&self) -> Vector<N> {
-        self.rho_f.unwrap_or(self.rho1)
+        self.rho_f.unwrap_or(self.bound.value())
     }
 
     /// ∫_{t_ε}^t e_v dt.
@@ -458,40 +468,28 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Cont
     for IntegralSaturation<M, N, P0, P1>
 {
     /// (3.10) + (3.35), update (3.36).
-    fn step(
-        &mut self,
-        t: f64,
-        m: &Measurement<N>,
-        r: &Reference<N>,
-    ) -> Result<Vector<N>, ControlError> {
-        let n = &self.nominal;
-        let (s, y) = sliding_regressor::<M, N, P0, P1>(&n.model, &self.lambda, t, m, r)?;
-        let tau0 = y.torque(&n.phi0, &n.phi1, &n.phi2) - self.kd * s.e_v;
-        let rho2 = 0.25 * self.kr * self.norm.squared(&y);
+    fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
+        let (s, y) = self.law.prepare(t, m, r)?;
+        let tau0 = self.law.torque(&s, &y);
+        let g = &self.gains.adaptive;
+        let rho2 = 0.25 * g.kr * g.norm.squared(&y);
         let ev_norm = s.e_v.norm();
-        if t <= self.t_eps {
+        if t <= self.gains.t_eps {
+            let rho1 = self.bound.value();
             let u = unit_or_zero(&s.e_v);
-            let tau1 = Vector::<N>::from_fn(|i, _| -u[i] * (self.rho1[i] / self.kr + rho2));
+            let tau1 = Vector::<N>::from_fn(|i, _| -u[i] * (rho1[i] / g.kr + rho2));
             let tau = check_torque(tau0 + tau1)?;
-            if ev_norm > self.eps {
-                let next = self.rho1 + self.gamma * (ev_norm / self.kr * self.ts);
-                if !all_finite(&next) {
-                    return Err(ControlError::NonFiniteTorque);
-                }
-                self.rho1 = match &self.projection {
-                    Some((lo, hi)) => clip(&next, lo, hi),
-                    None => next,
-                };
+            if ev_norm > g.eps {
+                self.bound.advance(g.gamma * (ev_norm / g.kr))?;
             }
             Ok(tau)
         } else {
-            let rho_f = self.rho_f.unwrap_or(self.rho1);
-            let tau1 =
-                Vector::<N>::from_fn(|i, _| -(s.e_v[i] / self.eps) * (rho_f[i] / self.kr + rho2))
-                    - self.ki * self.integral;
+            let rho_f = self.rho_f.unwrap_or(self.bound.value());
+            let tau1 = Vector::<N>::from_fn(|i, _| -(s.e_v[i] / g.eps) * (rho_f[i] / g.kr + rho2))
+                - self.gains.ki * self.integral;
             let tau = check_torque(tau0 + tau1)?;
-            let next = self.integral + s.e_v * self.ts;
-            if !all_finite(&next) {
+            let next = self.integral + s.e_v * self.bound.ts;
+            if !super::all_finite(&next) {
                 return Err(ControlError::NonFiniteTorque);
             }
             self.rho_f = Some(rho_f);
@@ -501,7 +499,7 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Cont
     }
 
     fn reset(&mut self) {
-        self.rho1 = self.rho1_initial();
+        self.bound.rho1.reset();
         self.rho_f = None;
         self.integral = Vector::zeros();
     }
@@ -512,14 +510,4 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Cont
         out[..k].copy_from_slice(&rho.as_slice()[..k]);
         k
     }
-}
-
-/// A box for a bound estimate ρ̂1: a valid box (see `assert_box`) whose lower face is non-negative, since
-/// ρ̂1 bounds a norm.
-fn assert_bound_box<const N: usize>(lower: &Vector<N>, upper: &Vector<N>) {
-    assert_box(lower, upper);
-    assert!(
-        lower.iter().all(|l| *l >= 0.0),
-        "the bound estimate is non-negative: lower must be >= 0"
-    );
 }

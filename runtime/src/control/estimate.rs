@@ -1,0 +1,122 @@
+//! The state every adaptive controller keeps: K estimates of R entries each, their initial values, and the
+//! optional box of the projection modification (see the [module documentation](super)).
+
+use super::{all_finite, ControlError, GainError};
+use crate::Vector;
+
+/// Estimates θ̂ (K vectors of R entries), reset to their initial values and kept in a box if one is set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Estimates<const R: usize, const K: usize> {
+    value: [Vector<R>; K],
+    initial: [Vector<R>; K],
+    projection: Option<([Vector<R>; K], [Vector<R>; K])>,
+}
+
+impl<const R: usize, const K: usize> Estimates<R, K> {
+    /// Zero estimates, no box.
+    pub(crate) fn zero() -> Self {
+        let zero = [Vector::<R>::zeros(); K];
+        Estimates {
+            value: zero,
+            initial: zero,
+            projection: None,
+        }
+    }
+
+    /// The current estimates.
+    pub(crate) fn value(&self) -> &[Vector<R>; K] {
+        &self.value
+    }
+
+    /// Sets the initial (and current) estimates, projected into the box if one is set; refused if not
+    /// finite.
+    pub(crate) fn set_initial(&mut self, initial: [Vector<R>; K]) -> Result<(), GainError> {
+        if !initial.iter().all(all_finite) {
+            return Err(GainError::new(
+                "initial",
+                "expected finite initial estimates",
+            ));
+        }
+        let initial = self.project(initial);
+        self.initial = initial;
+        self.value = initial;
+        Ok(())
+    }
+
+    /// Sets the box `[lower, upper]` (entry-wise; infinite faces allowed) and projects the initial and
+    /// current estimates into it. Refused if a face is NaN or `lower > upper` somewhere, or — for a bound
+    /// estimate, `non_negative` — if a lower face is negative (a bound of a norm is ≥ 0).
+    pub(crate) fn set_projection(
+        &mut self,
+        lower: [Vector<R>; K],
+        upper: [Vector<R>; K],
+        non_negative: bool,
+    ) -> Result<(), GainError> {
+        for (j, (lo, hi)) in lower.iter().zip(&upper).enumerate() {
+            for i in 0..R {
+                if lo[i].is_nan() || hi[i].is_nan() || lo[i] > hi[i] {
+                    return Err(GainError::new(
+                        "projection",
+                        format!(
+                            "the box needs lower <= upper and no nan, got [{}, {}] at estimate {j}, entry {i}",
+                            lo[i], hi[i]
+                        ),
+                    ));
+                }
+                if non_negative && lo[i] < 0.0 {
+                    return Err(GainError::new(
+                        "projection",
+                        format!(
+                            "the bound estimate is non-negative: lower must be >= 0, got {} at entry {i}",
+                            lo[i]
+                        ),
+                    ));
+                }
+            }
+        }
+        self.projection = Some((lower, upper));
+        self.initial = self.project(self.initial);
+        self.value = self.project(self.value);
+        Ok(())
+    }
+
+    /// Estimates clipped into the box (unchanged without one).
+    fn project(&self, mut x: [Vector<R>; K]) -> [Vector<R>; K] {
+        if let Some((lower, upper)) = &self.projection {
+            for ((xj, lo), hi) in x.iter_mut().zip(lower).zip(upper) {
+                *xj = Vector::<R>::from_fn(|i, _| xj[i].max(lo[i]).min(hi[i]));
+            }
+        }
+        x
+    }
+
+    /// The Euler step to `next`, projected into the box; a non-finite `next` is refused and leaves the
+    /// estimates as they were (the projection must not hide it).
+    pub(crate) fn advance(&mut self, next: [Vector<R>; K]) -> Result<(), ControlError> {
+        if !next.iter().all(all_finite) {
+            return Err(ControlError::NonFiniteTorque);
+        }
+        self.value = self.project(next);
+        Ok(())
+    }
+
+    /// Back to the initial estimates.
+    pub(crate) fn reset(&mut self) {
+        self.value = self.initial;
+    }
+
+    /// Writes the estimates into `out`, estimate after estimate; returns how many it wrote.
+    pub(crate) fn write(&self, out: &mut [f64]) -> usize {
+        let mut w = 0;
+        for x in &self.value {
+            for v in x.iter() {
+                if w == out.len() {
+                    return w;
+                }
+                out[w] = *v;
+                w += 1;
+            }
+        }
+        w
+    }
+}

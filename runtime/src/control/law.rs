@@ -1,0 +1,103 @@
+//! The inner law (3.10) that every model-based controller shares, and its gains.
+
+use super::{
+    all_finite, check_inputs, check_positive_definite, ControlError, GainError, Measurement,
+    NominalModel, Reference, SlidingVariables,
+};
+use crate::{Matrix, Model, Regressor, Vector};
+
+/// The gains of the inner law (3.10) and of PD (4.15): K_D and the Λ of the error variables (3.9), both
+/// positive definite.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gains<const N: usize> {
+    /// K_D.
+    pub kd: Matrix<N, N>,
+    /// Λ of (3.9).
+    pub lambda: Matrix<N, N>,
+}
+
+impl<const N: usize> Gains<N> {
+    /// K_D = diag(kd), Λ = diag(lambda).
+    pub fn diagonal(kd: [f64; N], lambda: [f64; N]) -> Self {
+        Gains {
+            kd: Matrix::from_diagonal(&Vector::from(kd)),
+            lambda: Matrix::from_diagonal(&Vector::from(lambda)),
+        }
+    }
+
+    /// K_D and Λ positive definite (3.9), (3.10): with either indefinite, e_v → 0 no longer drives e to 0,
+    /// or V no longer decreases.
+    pub(crate) fn check(&self) -> Result<(), GainError> {
+        check_positive_definite("kd", &self.kd)?;
+        check_positive_definite("lambda", &self.lambda)
+    }
+}
+
+/// The inner law (3.10) on a nominal model:
+/// `τ0 = M̂ζ̈ + Ĉζ̇ + F̂ζ̇ + ĝ − K_D e_v = Y0φ̂0 + Y1φ̂1 + Y2φ̂2 − K_D e_v`, with `Y = regressor(q, q̇, ζ̇, ζ̈)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InnerLaw<M, const N: usize, const P0: usize, const P1: usize> {
+    nominal: NominalModel<M, P0, P1>,
+    gains: Gains<N>,
+}
+
+impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> InnerLaw<M, N, P0, P1> {
+    /// The law on `nominal` with `gains`; refused if a gain is not positive definite or a nominal
+    /// parameter is not finite.
+    pub fn new(nominal: NominalModel<M, P0, P1>, gains: Gains<N>) -> Result<Self, GainError> {
+        gains.check()?;
+        let finite =
+            all_finite(&nominal.phi0) && all_finite(&nominal.phi1) && all_finite(&nominal.phi2);
+        if !finite {
+            return Err(GainError::new(
+                "nominal",
+                "expected finite nominal parameters φ̂0, φ̂1, φ̂2",
+            ));
+        }
+        Ok(InnerLaw { nominal, gains })
+    }
+
+    /// The nominal model.
+    pub fn nominal(&self) -> &NominalModel<M, P0, P1> {
+        &self.nominal
+    }
+
+    /// K_D and Λ.
+    pub fn gains(&self) -> &Gains<N> {
+        &self.gains
+    }
+
+    /// The start of every step: the inputs checked, the error variables (3.9), and the regressor at
+    /// (q, q̇, ζ̇, ζ̈).
+    pub fn prepare(
+        &self,
+        t: f64,
+        m: &Measurement<N>,
+        r: &Reference<N>,
+    ) -> Result<(SlidingVariables<N>, Regressor<N, P0, P1>), ControlError> {
+        check_inputs(t, m, r)?;
+        let s = SlidingVariables::new(&self.gains.lambda, m, r);
+        let y = self
+            .nominal
+            .model
+            .regressor(&m.q, &m.qd, &s.zeta_d, &s.zeta_dd);
+        Ok((s, y))
+    }
+
+    /// (3.10) with the time-varying parameters `phi1`, `phi2` (an adaptive estimate, or the nominal ones):
+    /// `Y0φ̂0 + Y1φ1 + Y2φ2 − K_D e_v`.
+    pub fn torque_with(
+        &self,
+        s: &SlidingVariables<N>,
+        y: &Regressor<N, P0, P1>,
+        phi1: &Vector<P1>,
+        phi2: &Vector<P1>,
+    ) -> Vector<N> {
+        y.torque(&self.nominal.phi0, phi1, phi2) - self.gains.kd * s.e_v
+    }
+
+    /// (3.10) on the nominal model.
+    pub fn torque(&self, s: &SlidingVariables<N>, y: &Regressor<N, P0, P1>) -> Vector<N> {
+        self.torque_with(s, y, &self.nominal.phi1, &self.nominal.phi2)
+    }
+}
