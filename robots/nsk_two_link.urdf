@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   The NSK two-link direct-drive SCARA arm of the thesis (Tables 4.1-4.3) carrying the water vessel of
-  Table 4.2 at the tip of link 2. SI units. Modelling choices (see shared/notes/nsk-model-and-errata.md):
+  Table 4.2 at the tip of link 2. SI units. Modelling choices (the errata are docs/errata.md):
 
   * The arm moves in the horizontal plane: both joints turn about z, and gravity (0, 0, -9.81) does not enter
     the dynamics (g = 0).

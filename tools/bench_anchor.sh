@@ -18,6 +18,12 @@ ROUNDS=${ROUNDS:-5}
 CALLS=${CALLS:-100000}
 TARGET=${CARGO_TARGET_DIR:-$REPO/target}
 OUT=${OUT:-$TARGET/bench_anchor}
+. "$REPO/tools/require.sh"
+require_cmd cargo "to build the generated code's timing binary"
+require_cmd python3 "to create Pinocchio's venv and write the tables"
+require_cmd g++ "to build Pinocchio's timing harness"
+require_dir "$PIN_TOOLS" "the Pinocchio anchor tools (setup.sh, build_bench.sh, bench.cpp)" \
+  "they are the shared tools beside this repository (../shared/tools/pinocchio); set PIN_TOOLS to where they are"
 mkdir -p "$OUT"
 
 [ -x "$PIN_ANCHOR/venv/bin/python" ] || bash "$PIN_TOOLS/setup.sh"

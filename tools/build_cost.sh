@@ -15,6 +15,9 @@ REPO=$(cd "$(dirname "$0")/.." && pwd)
 WORK=${WORK:-/tmp/tvdyn-buildcost}
 PROFILES="release"
 if [ "${1:-}" = "--profiles" ]; then PROFILES=$2; shift 2; fi
+. "$REPO/tools/require.sh"
+require_cmd cargo "to build the crates"
+[ -x /usr/bin/time ] || { echo "$(basename "$0"): needs /usr/bin/time (GNU time, Debian package \`time\`) for wall time and peak memory" >&2; exit 2; }
 export CARGO_TARGET_DIR=$WORK/target
 mkdir -p "$WORK"
 for spec in "$@"; do

@@ -11,6 +11,9 @@ set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
 TARGET=${CARGO_TARGET_DIR:-$REPO/target}
 OUT=${OUT:-$TARGET/scale_table}
+. "$REPO/tools/require.sh"
+require_cmd cargo "to run the scale report"
+require_cmd python3 "to write the table"
 mkdir -p "$OUT"
 cd "$REPO"
 cargo run --release -q -p tvdyn-benches --bin scale_report | tee "$OUT/scale.txt"

@@ -1,5 +1,5 @@
 //! The NSK two-link arm as chapter 4 of the thesis derives it by hand, with the errata of
-//! `shared/notes/nsk-model-and-errata.md` corrected. It is written independently of the generator, so that the
+//! `docs/errata.md` corrected. It is written independently of the generator, so that the
 //! model generated from `robots/nsk_two_link.urdf` can be checked against it.
 //!
 //! Parameters: φ0 = [p1 p2 p3] (Table 4.4), φ1 = [m_p I_p], φ2 = [ṁ_p İ_p] (4.7).

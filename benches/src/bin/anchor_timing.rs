@@ -1,6 +1,6 @@
-//! Timing of the generated code in the format of the Pinocchio anchor's `bench_native`
-//! (`../shared/tools/pinocchio/bench.cpp`), so that `tools/bench_anchor.sh` can alternate the two in one run
-//! and compare like with like.
+//! Timing of the generated code in the format of `bench_native`, the Pinocchio harness of the shared
+//! anchor tools that `tools/bench_anchor.sh` builds and runs, so that the script can alternate the two in
+//! one run and compare like with like.
 //!
 //! `cargo run --release -p tvdyn-benches --bin anchor_timing -- [--robot nsk|ur5|panda|all] [--calls N] [--batch B]
 //! [--warmup W]`
