@@ -12,9 +12,8 @@ pub struct Pos {
     pub col: u32,
 }
 
-/// One error in an input.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("{file}:{}:{}: {message}", pos.line, pos.col)]
+/// One error in an input, displayed as `file:line:col: message`.
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Diagnostic {
     /// The file, as the user named it.
     pub file: String,
@@ -23,6 +22,18 @@ pub struct Diagnostic {
     /// What is wrong: lowercase, naming the element.
     pub message: String,
 }
+
+impl fmt::Display for Diagnostic {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{}:{}:{}: {}",
+            self.file, self.pos.line, self.pos.col, self.message
+        )
+    }
+}
+
+impl std::error::Error for Diagnostic {}
 
 /// All errors found in an input, in the order of the file.
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -285,7 +285,7 @@ pub struct Row {
 }
 
 /// Summary of a run, as in the JSON table.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Metrics {
     /// Controller name.
     pub controller: &'static str,
@@ -506,6 +506,24 @@ where
 
 /// The JSON table `{"runs": [...]}`.
 pub fn table_json(runs: &[Run]) -> serde_json::Value {
-    let list: Vec<&Metrics> = runs.iter().map(|r| &r.metrics).collect();
+    let list: Vec<serde_json::Value> = runs.iter().map(|r| r.metrics.to_json()).collect();
     serde_json::json!({ "runs": list })
+}
+
+impl Metrics {
+    /// One run of the JSON table: every field under its own name.
+    pub fn to_json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "controller": self.controller,
+            "scenario": self.scenario,
+            "rms_e": self.rms_e,
+            "max_e": self.max_e,
+            "last_cycle_rms_e": self.last_cycle_rms_e,
+            "last_cycle_max_e": self.last_cycle_max_e,
+            "peak_torque": self.peak_torque,
+            "saturated_fraction": self.saturated_fraction,
+            "cycle_rms_e": self.cycle_rms_e,
+            "final_estimates": self.final_estimates,
+        })
+    }
 }
