@@ -2,7 +2,7 @@
 //! payload): each term, the regressor and all of them for one state (`cargo bench --bench chain12`). A bench
 //! target of its own because its release build takes minutes on a 2-core machine (see BENCHMARKS.md).
 
-use tvdyn_benches as common;
+mod terms;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 
@@ -11,7 +11,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 struct Chain12;
 
 fn chain12(c: &mut Criterion) {
-    common::terms(&mut c.benchmark_group("chain12"), &Chain12);
+    terms::terms(&mut c.benchmark_group("chain12"), &Chain12);
 }
 
 criterion_group!(benches, chain12);

@@ -3,7 +3,7 @@
 //! dynamics`). The 12-joint chain is in `benches/chain12.rs` (its release build takes minutes).
 //! `tools/bench_anchor.sh` puts the same terms side by side with Pinocchio.
 
-use tvdyn_benches as common;
+mod terms;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 
@@ -16,9 +16,9 @@ struct Ur5;
 struct Panda;
 
 fn dynamics(c: &mut Criterion) {
-    common::terms(&mut c.benchmark_group("nsk"), &tvdyn_robots::NskTwoLink);
-    common::terms(&mut c.benchmark_group("ur5"), &Ur5);
-    common::terms(&mut c.benchmark_group("panda"), &Panda);
+    terms::terms(&mut c.benchmark_group("nsk"), &tvdyn_robots::NskTwoLink);
+    terms::terms(&mut c.benchmark_group("ur5"), &Ur5);
+    terms::terms(&mut c.benchmark_group("panda"), &Panda);
 }
 
 criterion_group!(benches, dynamics);

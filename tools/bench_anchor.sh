@@ -56,7 +56,7 @@ for round in $(seq 1 "$ROUNDS"); do
 done
 
 {
-  echo "Measured $(date -u +%Y-%m-%d) by \`tools/bench_anchor.sh\` (ROUNDS=$ROUNDS, CALLS=$CALLS per function and round; batches of 1000 calls)."
+  echo "Measured $(date -u +%Y-%m-%d) at commit $(git -C "$REPO" rev-parse --short HEAD) by \`tools/bench_anchor.sh\` (ROUNDS=$ROUNDS, CALLS=$CALLS per function and round; batches of 1000 calls)."
   echo
   echo "- machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(grep -m1 flags /proc/cpuinfo | grep -o 'avx512f' | head -1 | sed 's/avx512f/AVX-512/') $(free -g | awk '/Mem/ {print $2 " GB"}'), load average at the start of the run: $(cut -d' ' -f1-3 /proc/loadavg)"
   echo "- tvdyn: $(rustc --version), profile release (opt-level 3, the workspace's settings), RUSTFLAGS=\"-C target-cpu=native\""

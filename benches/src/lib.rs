@@ -1,8 +1,7 @@
-//! Shared by the dynamics benchmarks and the timing binary: 256 random states cycled through, so that no input is
-//! constant, and one benchmark per term.
+//! Shared by the dynamics benchmarks and the timing binary: 256 random states cycled through, so that no input
+//! is constant. (The criterion groups of the benchmarks are in `benches/terms.rs`, so that the timing binary
+//! of the side-by-side run builds without criterion.)
 
-use criterion::{measurement::WallTime, BenchmarkGroup};
-use std::hint::black_box;
 use tvdyn::{Model, Vector};
 use tvdyn_tests::properties::Rng;
 
@@ -31,57 +30,4 @@ pub fn states<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, 
             phi2: Vector::<P1>::from_fn(|_, _| rng.uniform(-1.0, 1.0)),
         })
         .collect()
-}
-
-/// One benchmark per term, the regressor, and all of them for one state (`terms()` + `regressor()`).
-pub fn terms<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
-    g: &mut BenchmarkGroup<'_, WallTime>,
-    model: &M,
-) {
-    let st = states::<N, P0, P1, M>(&mut Rng::new(12345));
-    let m = black_box(model);
-    let mut i = 0usize;
-    let mut next = move || {
-        i = (i + 1) % K;
-        i
-    };
-    g.bench_function("M", |b| {
-        b.iter(|| {
-            let s = black_box(&st[next()]);
-            m.mass_matrix(&s.q, &s.phi1)
-        })
-    });
-    g.bench_function("C", |b| {
-        b.iter(|| {
-            let s = black_box(&st[next()]);
-            m.coriolis(&s.q, &s.qd, &s.phi1)
-        })
-    });
-    g.bench_function("F", |b| {
-        b.iter(|| {
-            let s = black_box(&st[next()]);
-            m.mass_rate_term(&s.q, &s.phi2)
-        })
-    });
-    g.bench_function("g", |b| {
-        b.iter(|| {
-            let s = black_box(&st[next()]);
-            m.gravity(&s.q, &s.phi1)
-        })
-    });
-    g.bench_function("Y", |b| {
-        b.iter(|| {
-            let s = black_box(&st[next()]);
-            m.regressor(&s.q, &s.qd, &s.qd, &s.qdd)
-        })
-    });
-    g.bench_function("all", |b| {
-        b.iter(|| {
-            let s = black_box(&st[next()]);
-            (
-                m.terms(&s.q, &s.qd, &s.phi1, &s.phi2),
-                m.regressor(&s.q, &s.qd, &s.qd, &s.qdd),
-            )
-        })
-    });
 }
