@@ -6,14 +6,7 @@
 mod terms;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-
-#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
-#[tvdyn(urdf = "../tests/fixtures/reference/ur5.urdf")]
-struct Ur5;
-
-#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
-#[tvdyn(urdf = "../tests/fixtures/reference/panda_arm.urdf")]
-struct Panda;
+use tvdyn_benches::{Panda, Ur5};
 
 fn dynamics(c: &mut Criterion) {
     terms::terms(&mut c.benchmark_group("nsk"), &tvdyn_robots::NskTwoLink);

@@ -5,6 +5,17 @@
 use tvdyn::{Model, Vector};
 use tvdyn_tests::properties::Rng;
 
+/// The UR5 of the reference set, unmodified.
+#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+#[tvdyn(urdf = "../tests/fixtures/reference/ur5.urdf")]
+pub struct Ur5;
+
+/// The Panda arm of the reference set (its fingers fixed).
+#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+#[tvdyn(urdf = "../tests/fixtures/reference/panda_arm.urdf")]
+pub struct Panda;
+
+/// States cycled through.
 pub const K: usize = 256;
 
 #[derive(Clone, Copy, Debug)]

@@ -17,16 +17,8 @@
 use std::hint::black_box;
 use std::time::Instant;
 use tvdyn::Model;
-use tvdyn_benches::{states, K};
+use tvdyn_benches::{states, Panda, Ur5, K};
 use tvdyn_tests::properties::Rng;
-
-#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
-#[tvdyn(urdf = "../tests/fixtures/reference/ur5.urdf")]
-struct Ur5;
-
-#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
-#[tvdyn(urdf = "../tests/fixtures/reference/panda_arm.urdf")]
-struct Panda;
 
 struct Opts {
     calls: usize,
