@@ -247,3 +247,13 @@ fn moving_branches_are_refused_at_their_line() {
         "{e}"
     );
 }
+
+/// Elements of other XML namespaces (`<sim:link>`, `<drake:joint>`, `<sim:origin>`, `<sim:mass>`,
+/// `<sim:time_varying>`) are tool extensions, not URDF: ignored, the model is the plain one.
+#[test]
+fn elements_of_other_namespaces_are_ignored() {
+    assert_eq!(
+        code("a", &fixture("namespaced.urdf")),
+        code("a", &fixture("revolute.urdf"))
+    );
+}

@@ -95,8 +95,40 @@ pub(super) fn check_inertial(errors: &mut Errors, link: &str, inertial: &Inertia
         }
         return;
     }
-    // The inertia tensor about the centre of mass is positive semi-definite, and its principal moments
-    // satisfy the triangle inequality (each ≤ the sum of the other two), as for any distribution of mass.
+    match tensor_problem(inertial.inertia) {
+        Some(TensorProblem::NotPositiveSemiDefinite(eig)) => errors.error(
+            inertial.inertia_pos,
+            format!(
+                "<inertia> of link \"{link}\" is not positive semi-definite: principal moments {:.6e}, {:.6e}, {:.6e}",
+                eig[0], eig[1], eig[2]
+            ),
+        ),
+        Some(TensorProblem::Triangle(eig)) => errors.error(
+            inertial.inertia_pos,
+            format!(
+                "<inertia> of link \"{link}\" violates the triangle inequality: principal moments {:.6e} + {:.6e} < {:.6e}",
+                eig[0], eig[1], eig[2]
+            ),
+        ),
+        None => {}
+    }
+}
+
+/// What makes a (finite) inertia tensor impossible for a body, with its principal moments, ascending.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TensorProblem {
+    /// A negative principal moment.
+    NotPositiveSemiDefinite([f64; 3]),
+    /// One principal moment larger than the sum of the other two.
+    Triangle([f64; 3]),
+}
+
+/// The inertia tensor about the centre of mass (xx, xy, xz, yy, yz, zz, finite) is positive semi-definite
+/// and its principal moments satisfy the triangle inequality (each ≤ the sum of the other two), as for any
+/// distribution of mass; `None` if it is so (to 1e-9 of its largest entry).
+pub fn tensor_problem(inertia: [f64; 6]) -> Option<TensorProblem> {
+    let [ixx, ixy, ixz, iyy, iyz, izz] = inertia;
+    let scale = inertia.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let tol = 1e-9 * scale.max(f64::MIN_POSITIVE);
     // Eigenvalues of the tensor scaled to entries ≤ 1, so that the squares in the rotations cannot overflow.
     let unit = if scale > 0.0 { scale } else { 1.0 };
@@ -108,21 +140,11 @@ pub(super) fn check_inertial(errors: &mut Errors, link: &str, inertial: &Inertia
     ])
     .map(|l| l * unit);
     if eig.iter().any(|&l| l < -tol) {
-        errors.error(
-            inertial.inertia_pos,
-            format!(
-                "<inertia> of link \"{link}\" is not positive semi-definite: principal moments {:.6e}, {:.6e}, {:.6e}",
-                eig[0], eig[1], eig[2]
-            ),
-        );
+        Some(TensorProblem::NotPositiveSemiDefinite(eig))
     } else if eig[0] + eig[1] < eig[2] - tol {
-        errors.error(
-            inertial.inertia_pos,
-            format!(
-                "<inertia> of link \"{link}\" violates the triangle inequality: principal moments {:.6e} + {:.6e} < {:.6e}",
-                eig[0], eig[1], eig[2]
-            ),
-        );
+        Some(TensorProblem::Triangle(eig))
+    } else {
+        None
     }
 }
 

@@ -17,7 +17,7 @@ use std::collections::HashMap;
 use crate::diag::{Diagnostics, Errors};
 use crate::urdf::Urdf;
 
-pub use inertial::symmetric_eigenvalues;
+pub use inertial::{symmetric_eigenvalues, tensor_problem, TensorProblem};
 
 /// Most moving joints accepted. The symbolic Lagrangian grows like n⁴ and the generated code with it; past
 /// this the build would take minutes, so the input is refused up front instead of hanging rustc.

@@ -1,0 +1,331 @@
+//! URDF input: the XML text parsed into an internal model that remembers where each piece came from.
+//!
+//! Parsing is lenient about meaning (a negative mass or a NaN is recorded as written; [`crate::check`]
+//! judges it) and strict about form (a value that is not a number, a missing required attribute). Every
+//! error is collected before failing.
+//!
+//! The one extension to URDF is the annotation of a link whose mass and inertia change in time:
+//! `<time_varying mass="true" inertia="true"/>` inside `<link>`, or `<time_varying link="name" .../>`
+//! directly inside `<robot>`. Other tools ignore unknown elements, so the file stays a valid URDF; for the
+//! same reason a misspelt or misplaced element that would silently drop data is refused, naming the near
+//! miss ([`near_miss`]), while elements of other XML namespaces (tool extensions) are ignored.
+//!
+//! Positions cost a binary search ([`xml::LineIndex`]), so parsing is linear in the size of the file.
+
+mod near_miss;
+mod parser;
+mod xml;
+
+use crate::diag::{Diagnostics, Errors, Pos};
+use parser::Parser;
+use xml::LineIndex;
+
+pub use xml::pos_of_offset;
+
+/// A parsed URDF.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Urdf {
+    /// The file name used in messages.
+    pub file: String,
+    /// `<robot name>`.
+    pub robot: String,
+    /// Where `<robot>` starts.
+    pub robot_pos: Pos,
+    /// The links, in file order.
+    pub links: Vec<Link>,
+    /// The joints, in file order.
+    pub joints: Vec<Joint>,
+    /// The time-varying annotations, in file order.
+    pub annotations: Vec<Annotation>,
+}
+
+/// `<link>`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Link {
+    /// `name`.
+    pub name: String,
+    /// Where it starts.
+    pub pos: Pos,
+    /// `<inertial>`, if any.
+    pub inertial: Option<Inertial>,
+}
+
+/// `<inertial>`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Inertial {
+    /// Where it starts.
+    pub pos: Pos,
+    /// `<origin>`: the centre of mass and the frame of the inertia tensor, in the link frame.
+    pub origin: Origin,
+    /// `<mass value>`.
+    pub mass: f64,
+    /// Where `<mass>` is (or `<inertial>` if it is missing).
+    pub mass_pos: Pos,
+    /// `<inertia>`: ixx, ixy, ixz, iyy, iyz, izz about the centre of mass.
+    pub inertia: [f64; 6],
+    /// Where `<inertia>` is (or `<inertial>` if it is missing).
+    pub inertia_pos: Pos,
+}
+
+/// `<origin xyz rpy>`; identity if absent.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Origin {
+    /// Translation.
+    pub xyz: [f64; 3],
+    /// Roll, pitch, yaw (fixed axes x, y, z).
+    pub rpy: [f64; 3],
+    /// Where it is (or its parent element if absent).
+    pub pos: Pos,
+}
+
+/// The `type` of a joint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointKind {
+    /// `revolute`.
+    Revolute,
+    /// `continuous`.
+    Continuous,
+    /// `prismatic`.
+    Prismatic,
+    /// `fixed`.
+    Fixed,
+    /// `floating`.
+    Floating,
+    /// `planar`.
+    Planar,
+}
+
+impl JointKind {
+    /// The URDF spelling.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            JointKind::Revolute => "revolute",
+            JointKind::Continuous => "continuous",
+            JointKind::Prismatic => "prismatic",
+            JointKind::Fixed => "fixed",
+            JointKind::Floating => "floating",
+            JointKind::Planar => "planar",
+        }
+    }
+}
+
+/// `<joint>`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    /// `name`.
+    pub name: String,
+    /// Where it starts.
+    pub pos: Pos,
+    /// `type`.
+    pub kind: JointKind,
+    /// `<parent link>` and where it is.
+    pub parent: (String, Pos),
+    /// `<child link>` and where it is.
+    pub child: (String, Pos),
+    /// `<origin>`: the joint frame in the parent link frame.
+    pub origin: Origin,
+    /// `<axis xyz>` as written (default 1 0 0) and where it is.
+    pub axis: ([f64; 3], Pos),
+    /// Where `<mimic>` is, if present.
+    pub mimic: Option<Pos>,
+}
+
+/// `<time_varying>`: the link's mass and/or inertia tensor (about its fixed centre of mass) vary in time.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Annotation {
+    /// The annotated link.
+    pub link: String,
+    /// Where the annotation is.
+    pub pos: Pos,
+    /// `mass`.
+    pub mass: bool,
+    /// `inertia`.
+    pub inertia: bool,
+}
+
+/// Deepest nesting of elements accepted.
+pub const MAX_DEPTH: usize = 256;
+
+/// Largest URDF accepted, in bytes: far above any real arm, and small enough that parsing stays quick.
+pub const MAX_BYTES: usize = 4 << 20;
+
+/// Parses URDF text; `file` names it in messages.
+pub fn parse(file: &str, text: &str) -> Result<Urdf, Diagnostics> {
+    let mut errors = Errors::new(file);
+    if text.len() > MAX_BYTES {
+        errors.error(
+            Pos { line: 1, col: 1 },
+            format!("file is {} bytes; the limit is {MAX_BYTES}", text.len()),
+        );
+        return Err(errors.fail());
+    }
+    // roxmltree recurses once per level of nesting: a deep enough file would overflow the stack (of rustc,
+    // in the derive). A URDF nests a handful of levels.
+    if let Some(offset) = xml::scan_tags(text, MAX_DEPTH).too_deep {
+        errors.error(
+            pos_of_offset(text, offset),
+            format!("elements nested more than {MAX_DEPTH} deep; a URDF needs a few levels"),
+        );
+        return Err(errors.fail());
+    }
+    let doc = match roxmltree::Document::parse_with_options(text, xml::parsing_options()) {
+        Ok(doc) => doc,
+        Err(e) => {
+            let (pos, message) = xml::xml_error(text, &e);
+            errors.error(pos, message);
+            return Err(errors.fail());
+        }
+    };
+    let mut parser = Parser {
+        doc: &doc,
+        lines: LineIndex::new(text),
+        errors,
+    };
+    let urdf = parser.robot(file);
+    parser.errors.finish()?;
+    Ok(urdf)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TWO: &str = r#"<?xml version="1.0"?>
+<robot name="two">
+  <link name="base"/>
+  <link name="a">
+    <inertial><origin xyz="0.1 0 0" rpy="0 0 0.5"/><mass value="2"/>
+      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
+    <time_varying mass="true" inertia="false"/>
+  </link>
+  <joint name="j" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>"#;
+
+    #[test]
+    fn parses_with_positions() {
+        let u = parse("two.urdf", TWO).unwrap();
+        assert_eq!(u.robot, "two");
+        assert_eq!(u.links.len(), 2);
+        let a = &u.links[1];
+        assert_eq!(a.pos, Pos { line: 4, col: 3 });
+        let i = a.inertial.as_ref().unwrap();
+        assert_eq!(i.mass, 2.0);
+        assert_eq!(i.origin.rpy, [0.0, 0.0, 0.5]);
+        assert_eq!(
+            u.annotations,
+            vec![Annotation {
+                link: "a".into(),
+                pos: Pos { line: 7, col: 5 },
+                mass: true,
+                inertia: false
+            }]
+        );
+        assert_eq!(u.joints[0].axis.0, [0.0, 0.0, 1.0]);
+        assert_eq!(u.joints[0].kind, JointKind::Revolute);
+    }
+
+    #[test]
+    fn malformed_xml_names_position() {
+        let e = parse(
+            "bad.urdf",
+            "<robot name=\"x\">\n  <link name=\"a\">\n</robot>",
+        )
+        .unwrap_err();
+        let msg = e.to_string();
+        assert!(msg.starts_with("bad.urdf:3:"), "{msg}");
+        assert!(msg.contains("malformed xml"), "{msg}");
+    }
+
+    #[test]
+    fn deep_nesting_is_refused_before_the_xml_parser_recurses() {
+        let d = 100_000;
+        let text = format!(
+            "<robot name=\"r\">\n{}{}</robot>",
+            "<a>".repeat(d),
+            "</a>".repeat(d)
+        );
+        let e = parse("deep.urdf", &text).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            format!("deep.urdf:2:{}: elements nested more than {MAX_DEPTH} deep; a URDF needs a few levels", 3 * MAX_DEPTH - 2)
+        );
+        // Tags inside a comment or CDATA do not count.
+        let text = format!(
+            "<robot name=\"r\"><!-- {} --><![CDATA[{}]]><link name=\"a\"/></robot>",
+            "<b>".repeat(d),
+            "<c>".repeat(d)
+        );
+        assert!(parse("ok.urdf", &text).is_ok());
+    }
+
+    #[test]
+    fn a_file_past_the_node_limit_says_which_limit_at_a_real_position() {
+        // 2 nodes (a text run and an element) every 5 bytes: well-formed, within the size limit, past the
+        // node limit.
+        let pairs = 600_000;
+        let text = format!("<robot name=\"r\">{}</robot>", "x<a/>".repeat(pairs));
+        assert!(text.len() < MAX_BYTES);
+        let e = parse("big.urdf", &text).unwrap_err();
+        let d = e.first();
+        assert!(
+            d.message
+                .contains(&format!("more than {} XML nodes", xml::NODES_LIMIT)),
+            "{d}"
+        );
+        // The document node and <robot> come first, then text/element pairs: the node past the limit
+        // starts 5 bytes a pair into the text.
+        let n = xml::NODES_LIMIT as usize;
+        let col = 16 + (n - 2) / 2 * 5 + 1 + n % 2;
+        assert_eq!(
+            d.pos,
+            Pos {
+                line: 1,
+                col: col as u32
+            },
+            "{d}"
+        );
+    }
+
+    #[test]
+    fn positions_are_those_of_a_scan_from_the_start() {
+        // Multi-byte characters, long lines and many lines: the line index agrees with a plain count.
+        let mut text = String::new();
+        for i in 0..3000 {
+            text += &format!("<!-- é{i} ü -->{}\n", "x".repeat(i % 1500));
+        }
+        let index = xml::LineIndex::new(&text);
+        for offset in (0..text.len()).step_by(997).chain([text.len()]) {
+            let mut o = offset;
+            while !text.is_char_boundary(o) {
+                o -= 1;
+            }
+            let before = &text[..o];
+            let line = before.matches('\n').count() + 1;
+            let col = before[before.rfind('\n').map_or(0, |i| i + 1)..]
+                .chars()
+                .count()
+                + 1;
+            assert_eq!(
+                index.pos(offset),
+                Pos {
+                    line: line as u32,
+                    col: col as u32
+                },
+                "{offset}"
+            );
+        }
+    }
+
+    #[test]
+    fn collects_every_error() {
+        let text = r#"<robot name="x"><link name="a"><inertial><mass value="heavy"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+<joint name="j" type="screw"><parent link="a"/><child link="b"/></joint>
+<link name="b"><time_varying mass="yes"/></link></robot>"#;
+        let e = parse("x.urdf", text).unwrap_err();
+        assert_eq!(e.0.len(), 3, "{e}");
+        assert!(e.0[0].message.contains("\"heavy\" is not a number"));
+        assert!(e.0[1].message.contains("type \"screw\""));
+        assert!(e.0[2].message.contains("mass=\"yes\""));
+    }
+}

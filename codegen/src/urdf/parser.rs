@@ -1,0 +1,648 @@
+//! The elements of a URDF, one method each, with the position of every piece.
+
+use super::near_miss::near_miss;
+use super::xml::{is_non_finite_word, LineIndex};
+use super::{Annotation, Inertial, Joint, JointKind, Link, Origin, Urdf};
+use crate::diag::{Errors, Pos};
+
+/// Where `node` is, for a message: `joint "j"`, `the <inertial> of link "a"`, `<visual>`.
+fn place_of(node: XmlNode<'_, '_>) -> String {
+    let parent = node.parent_element();
+    let owner = node
+        .ancestors()
+        .skip(1)
+        .find(|a| matches!(a.tag_name().name(), "link" | "joint") && a.attribute("name").is_some());
+    let named = |e: XmlNode<'_, '_>| {
+        format!(
+            "{} \"{}\"",
+            e.tag_name().name(),
+            e.attribute("name").unwrap_or_default()
+        )
+    };
+    match (parent, owner) {
+        (Some(p), Some(o)) if p == o => named(o),
+        (Some(p), Some(o)) => format!("the <{}> of {}", p.tag_name().name(), named(o)),
+        (Some(p), None) => format!("<{}>", p.tag_name().name()),
+        (None, _) => "the document".to_string(),
+    }
+}
+
+/// The parse of one document into [`Urdf`], collecting every error.
+pub(super) struct Parser<'a, 'input> {
+    pub(super) doc: &'a roxmltree::Document<'input>,
+    pub(super) lines: LineIndex<'input>,
+    pub(super) errors: Errors,
+}
+
+type XmlNode<'a, 'input> = roxmltree::Node<'a, 'input>;
+
+/// The elements a URDF reader reads inside each element, and ours, `<time_varying>`.
+const ROBOT_CHILDREN: &[&str] = &[
+    "link",
+    "joint",
+    "material",
+    "transmission",
+    "gazebo",
+    "time_varying",
+];
+const LINK_CHILDREN: &[&str] = &["inertial", "visual", "collision", "time_varying"];
+const INERTIAL_CHILDREN: &[&str] = &["origin", "mass", "inertia"];
+const JOINT_CHILDREN: &[&str] = &[
+    "parent",
+    "child",
+    "origin",
+    "axis",
+    "limit",
+    "dynamics",
+    "calibration",
+    "mimic",
+    "safety_controller",
+];
+
+impl<'a, 'input> Parser<'a, 'input> {
+    fn pos(&self, node: XmlNode<'a, 'input>) -> Pos {
+        self.lines.pos(node.range().start)
+    }
+
+    /// Where attribute `name` of `node` starts (or the node, if it has no such attribute).
+    fn attr_pos(&self, node: XmlNode<'a, 'input>, name: &str) -> Pos {
+        let at = node
+            .attributes()
+            .find(|a| a.name() == name)
+            .map_or(node.range().start, |a| a.range().start);
+        self.lines.pos(at)
+    }
+
+    /// The child elements of `node` in the URDF's namespace (the root's, none in practice): an element of
+    /// another namespace (`<sim:link>`, `<drake:joint>`) is a tool's extension, not URDF, and is ignored.
+    fn elements(&self, node: XmlNode<'a, 'input>) -> impl Iterator<Item = XmlNode<'a, 'input>> {
+        let ns = self.doc.root_element().tag_name().namespace();
+        node.children()
+            .filter(move |n| n.is_element() && n.tag_name().namespace() == ns)
+    }
+
+    /// The child elements of `node` named `tag`, in the URDF's namespace.
+    fn named(
+        &self,
+        node: XmlNode<'a, 'input>,
+        tag: &'static str,
+    ) -> impl Iterator<Item = XmlNode<'a, 'input>> {
+        self.elements(node)
+            .filter(move |n| n.tag_name().name() == tag)
+    }
+
+    /// Refuses the children of `node` that are near misses of the elements a reader reads there (`known`),
+    /// which would otherwise be ignored and drop what they hold; `what` names `node` in the message. Returns
+    /// the elements that were nearly given, so that the caller does not also report them missing.
+    fn near_misses(
+        &mut self,
+        node: XmlNode<'a, 'input>,
+        known: &[&'static str],
+        what: &str,
+    ) -> Vec<&'static str> {
+        self.near_misses_except(node, known, &[], what)
+    }
+
+    /// [`Self::near_misses`], leaving alone the children named in `except` (reported otherwise).
+    fn near_misses_except(
+        &mut self,
+        node: XmlNode<'a, 'input>,
+        known: &[&'static str],
+        except: &[&str],
+        what: &str,
+    ) -> Vec<&'static str> {
+        let mut meant = Vec::new();
+        let slips: Vec<(XmlNode<'a, 'input>, &'static str)> = self
+            .elements(node)
+            .filter(|c| !except.contains(&c.tag_name().name()))
+            .filter_map(|c| near_miss(c.tag_name().name(), known).map(|k| (c, k)))
+            .collect();
+        for (child, k) in slips {
+            let p = self.pos(child);
+            let found = child.tag_name().name();
+            self.errors.error(
+                p,
+                format!("{what} has an element <{found}>, which URDF readers ignore; did you mean <{k}>?"),
+            );
+            meant.push(k);
+        }
+        meant
+    }
+
+    /// `<time_varying>` (or a near miss of it) anywhere but directly inside `<link>` or `<robot>` is ignored
+    /// by every reader, and the link it was meant for would silently keep its nominal mass.
+    fn misplaced_annotations(&mut self) {
+        let root = self.doc.root_element();
+        let ns = root.tag_name().namespace();
+        let misplaced: Vec<XmlNode<'a, 'input>> = root
+            .descendants()
+            .filter(|n| n.is_element() && n.tag_name().namespace() == ns)
+            .filter(|n| {
+                let name = n.tag_name().name();
+                name == "time_varying" || near_miss(name, &["time_varying"]).is_some()
+            })
+            .filter(|n| {
+                let parent = n.parent_element().map(|p| p.tag_name().name());
+                !matches!(parent, Some("link" | "robot")) && *n != root
+            })
+            .collect();
+        for node in misplaced {
+            let p = self.pos(node);
+            let found = node.tag_name().name();
+            let message = format!(
+                "<{found}> inside {} is ignored there; did you mean <time_varying> inside <link>?",
+                place_of(node)
+            );
+            self.errors.error(p, message);
+        }
+    }
+
+    pub(super) fn robot(&mut self, file: &str) -> Urdf {
+        let root = self.doc.root_element();
+        let mut urdf = Urdf {
+            file: file.to_string(),
+            robot: String::new(),
+            robot_pos: self.pos(root),
+            links: Vec::new(),
+            joints: Vec::new(),
+            annotations: Vec::new(),
+        };
+        if root.tag_name().name() != "robot" {
+            self.errors.error(
+                urdf.robot_pos,
+                format!(
+                    "expected the root element <robot>, found <{}>",
+                    root.tag_name().name()
+                ),
+            );
+            return urdf;
+        }
+        match root.attribute("name") {
+            Some(name) if !name.trim().is_empty() => urdf.robot = name.to_string(),
+            _ => self
+                .errors
+                .error(urdf.robot_pos, "<robot> has no name attribute"),
+        }
+        self.near_misses(root, ROBOT_CHILDREN, "<robot>");
+        self.misplaced_annotations();
+        let children: Vec<_> = self.elements(root).collect();
+        for child in children {
+            match child.tag_name().name() {
+                "link" => {
+                    if let Some((link, annotations)) = self.link(child) {
+                        urdf.links.push(link);
+                        urdf.annotations.extend(annotations);
+                    }
+                }
+                "joint" => {
+                    if let Some(joint) = self.joint(child) {
+                        urdf.joints.push(joint);
+                    }
+                }
+                "time_varying" => {
+                    let pos = self.pos(child);
+                    match child.attribute("link") {
+                        Some(link) => {
+                            if let Some(a) = self.annotation(child, link.to_string()) {
+                                urdf.annotations.push(a);
+                            }
+                        }
+                        None => self.errors.error(
+                            pos,
+                            "<time_varying> directly inside <robot> needs a link attribute naming the annotated link",
+                        ),
+                    }
+                }
+                "robot" => {
+                    let pos = self.pos(child);
+                    self.errors.error(
+                        pos,
+                        "a second <robot> element inside <robot>; a URDF describes one robot",
+                    );
+                }
+                // <material>, <transmission>, <gazebo>, ...: not dynamics.
+                _ => {}
+            }
+        }
+        urdf
+    }
+
+    /// Refuses attributes other than `allowed` on an element whose data enter the model: a misspelt `rpy`
+    /// or `izz` would otherwise be silently replaced by its default. Namespaced attributes (tool
+    /// extensions) are left alone.
+    fn known_attributes(&mut self, node: XmlNode<'a, 'input>, allowed: &[&str], what: &str) {
+        for a in node.attributes() {
+            if a.namespace().is_none() && !allowed.contains(&a.name()) {
+                let p = self.attr_pos(node, a.name());
+                self.errors.error(
+                    p,
+                    format!(
+                        "{what} has an unknown attribute \"{}\"; expected {}",
+                        a.name(),
+                        allowed.join(", ")
+                    ),
+                );
+            }
+        }
+    }
+
+    fn name(&mut self, node: XmlNode<'a, 'input>, what: &str) -> Option<String> {
+        match node.attribute("name") {
+            Some(name) if !name.trim().is_empty() => Some(name.to_string()),
+            Some(_) => {
+                let pos = self.pos(node);
+                self.errors
+                    .error(pos, format!("<{what}> has an empty name"));
+                None
+            }
+            None => {
+                let pos = self.pos(node);
+                self.errors
+                    .error(pos, format!("<{what}> has no name attribute"));
+                None
+            }
+        }
+    }
+
+    fn link(&mut self, node: XmlNode<'a, 'input>) -> Option<(Link, Vec<Annotation>)> {
+        let name = self.name(node, "link")?;
+        let pos = self.pos(node);
+        let mut inertial = None;
+        let mut annotations = Vec::new();
+        // <mass> and <inertia> directly inside a link have a message of their own.
+        self.near_misses_except(
+            node,
+            LINK_CHILDREN,
+            &["mass", "inertia"],
+            &format!("link \"{name}\""),
+        );
+        let children: Vec<_> = self.elements(node).collect();
+        for child in children {
+            match child.tag_name().name() {
+                "inertial" => {
+                    if inertial.is_some() {
+                        let p = self.pos(child);
+                        self.errors
+                            .error(p, format!("link \"{name}\" has a second <inertial>"));
+                    } else {
+                        inertial = self.inertial(&name, child);
+                    }
+                }
+                "time_varying" => {
+                    let target = child.attribute("link").unwrap_or(&name).to_string();
+                    if target != name {
+                        let p = self.attr_pos(child, "link");
+                        self.errors.error(
+                            p,
+                            format!(
+                                "<time_varying link=\"{target}\"> inside link \"{name}\": inside a link the \
+                                 annotation applies to that link; omit the attribute"
+                            ),
+                        );
+                        continue;
+                    }
+                    annotations.extend(self.annotation(child, name.clone()));
+                }
+                // A common slip that would silently leave the link massless.
+                tag @ ("mass" | "inertia") => {
+                    let p = self.pos(child);
+                    self.errors.error(
+                        p,
+                        format!(
+                            "<{tag}> directly inside link \"{name}\"; it belongs inside <inertial>"
+                        ),
+                    );
+                }
+                _ => {}
+            }
+        }
+        Some((
+            Link {
+                name,
+                pos,
+                inertial,
+            },
+            annotations,
+        ))
+    }
+
+    fn annotation(&mut self, node: XmlNode<'a, 'input>, link: String) -> Option<Annotation> {
+        let pos = self.pos(node);
+        let mut ok = true;
+        // Its settings are attributes: a child element would be silently ignored.
+        let children: Vec<_> = node.children().filter(|n| n.is_element()).collect();
+        for child in children {
+            let p = self.pos(child);
+            self.errors.error(
+                p,
+                format!(
+                    "<time_varying> of link \"{link}\" has a child element <{}>, which nothing reads; its settings are attributes (mass=\"true\", inertia=\"true\")",
+                    child.tag_name().name()
+                ),
+            );
+            ok = false;
+        }
+        for a in node.attributes() {
+            if !matches!(a.name(), "mass" | "inertia" | "link") {
+                let p = self.attr_pos(node, a.name());
+                self.errors.error(
+                    p,
+                    format!(
+                        "<time_varying> of link \"{link}\" has an unknown attribute \"{}\"; expected mass and/or inertia",
+                        a.name()
+                    ),
+                );
+                ok = false;
+            }
+        }
+        let lines = &self.lines;
+        let flag = |key: &str, errors: &mut Errors| -> Option<bool> {
+            match node.attribute(key) {
+                None => Some(false),
+                Some("true") => Some(true),
+                Some("false") => Some(false),
+                Some(other) => {
+                    let at = node
+                        .attributes()
+                        .find(|a| a.name() == key)
+                        .map_or(node.range().start, |a| a.range().start);
+                    let p = lines.pos(at);
+                    errors.error(
+                        p,
+                        format!("<time_varying> of link \"{link}\": {key}=\"{other}\", expected \"true\" or \"false\""),
+                    );
+                    None
+                }
+            }
+        };
+        let mass = flag("mass", &mut self.errors);
+        let inertia = flag("inertia", &mut self.errors);
+        match (mass, inertia) {
+            (Some(mass), Some(inertia)) if ok => Some(Annotation {
+                link,
+                pos,
+                mass,
+                inertia,
+            }),
+            _ => None,
+        }
+    }
+
+    fn numbers<const K: usize>(
+        &mut self,
+        node: XmlNode<'a, 'input>,
+        key: &str,
+        what: &str,
+    ) -> Option<[f64; K]> {
+        let text = node.attribute(key)?;
+        let pos = self.attr_pos(node, key);
+        let parts: Vec<&str> = text.split_whitespace().collect();
+        if parts.len() != K {
+            self.errors.error(
+                pos,
+                format!(
+                    "{what}: {key}=\"{text}\" has {} numbers, expected {K}",
+                    parts.len()
+                ),
+            );
+            return None;
+        }
+        let mut out = [0.0; K];
+        for (o, p) in out.iter_mut().zip(&parts) {
+            match p.parse::<f64>() {
+                // "1e400" reads as infinity: say so, rather than report an infinity nobody wrote.
+                Ok(x) if !x.is_finite() && !is_non_finite_word(p) => {
+                    self.errors.error(
+                        pos,
+                        format!(
+                            "{what}: {key}=\"{text}\": \"{p}\" is out of the range of a double"
+                        ),
+                    );
+                    return None;
+                }
+                Ok(x) => *o = x,
+                Err(_) => {
+                    self.errors.error(
+                        pos,
+                        format!("{what}: {key}=\"{text}\": \"{p}\" is not a number"),
+                    );
+                    return None;
+                }
+            }
+        }
+        Some(out)
+    }
+
+    fn number(&mut self, node: XmlNode<'a, 'input>, key: &str, what: &str) -> Option<f64> {
+        if node.attribute(key).is_none() {
+            let pos = self.pos(node);
+            self.errors
+                .error(pos, format!("{what} has no {key} attribute"));
+            return None;
+        }
+        self.numbers::<1>(node, key, what).map(|[x]| x)
+    }
+
+    fn origin(&mut self, parent: XmlNode<'a, 'input>, what: &str) -> Origin {
+        let mut origin = Origin {
+            pos: self.pos(parent),
+            ..Origin::default()
+        };
+        let nodes: Vec<_> = self.named(parent, "origin").collect();
+        if let Some(extra) = nodes.get(1) {
+            let p = self.pos(*extra);
+            self.errors
+                .error(p, format!("{what} has a second <origin>"));
+        }
+        if let Some(&node) = nodes.first() {
+            origin.pos = self.pos(node);
+            let label = format!("<origin> of {what}");
+            self.known_attributes(node, &["xyz", "rpy"], &label);
+            if let Some(xyz) = self.numbers::<3>(node, "xyz", &label) {
+                origin.xyz = xyz;
+            }
+            if let Some(rpy) = self.numbers::<3>(node, "rpy", &label) {
+                origin.rpy = rpy;
+            }
+        }
+        origin
+    }
+
+    fn inertial(&mut self, link: &str, node: XmlNode<'a, 'input>) -> Option<Inertial> {
+        let pos = self.pos(node);
+        let what = format!("link \"{link}\"");
+        let origin = self.origin(node, &format!("the <inertial> of {what}"));
+        let meant = self.near_misses(
+            node,
+            INERTIAL_CHILDREN,
+            &format!("the <inertial> of {what}"),
+        );
+        let mass_node = self.named(node, "mass").next();
+        let inertia_node = self.named(node, "inertia").next();
+        for tag in ["mass", "inertia"] {
+            if let Some(second) = self.named(node, tag).nth(1) {
+                let p = self.pos(second);
+                self.errors
+                    .error(p, format!("the <inertial> of {what} has a second <{tag}>"));
+            }
+        }
+        if let Some(m) = mass_node {
+            self.known_attributes(m, &["value"], &format!("<mass> of {what}"));
+        }
+        if let Some(i) = inertia_node {
+            self.known_attributes(
+                i,
+                &["ixx", "ixy", "ixz", "iyy", "iyz", "izz"],
+                &format!("<inertia> of {what}"),
+            );
+        }
+        let (mass, mass_pos) = match mass_node {
+            Some(m) => (
+                self.number(m, "value", &format!("<mass> of {what}"))?,
+                self.attr_pos(m, "value"),
+            ),
+            None => {
+                if !meant.contains(&"mass") {
+                    self.errors
+                        .error(pos, format!("the <inertial> of {what} has no <mass>"));
+                }
+                return None;
+            }
+        };
+        let (inertia, inertia_pos) = match inertia_node {
+            Some(i) => {
+                let label = format!("<inertia> of {what}");
+                let mut out = [0.0; 6];
+                let mut ok = true;
+                for (k, key) in ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"]
+                    .iter()
+                    .enumerate()
+                {
+                    match self.number(i, key, &label) {
+                        Some(x) => out[k] = x,
+                        None => ok = false,
+                    }
+                }
+                if !ok {
+                    return None;
+                }
+                (out, self.pos(i))
+            }
+            None => {
+                if !meant.contains(&"inertia") {
+                    self.errors
+                        .error(pos, format!("the <inertial> of {what} has no <inertia>"));
+                }
+                return None;
+            }
+        };
+        Some(Inertial {
+            pos,
+            origin,
+            mass,
+            mass_pos,
+            inertia,
+            inertia_pos,
+        })
+    }
+
+    fn joint(&mut self, node: XmlNode<'a, 'input>) -> Option<Joint> {
+        let name = self.name(node, "joint")?;
+        let pos = self.pos(node);
+        let what = format!("joint \"{name}\"");
+        let kind = match node.attribute("type") {
+            Some("revolute") => JointKind::Revolute,
+            Some("continuous") => JointKind::Continuous,
+            Some("prismatic") => JointKind::Prismatic,
+            Some("fixed") => JointKind::Fixed,
+            Some("floating") => JointKind::Floating,
+            Some("planar") => JointKind::Planar,
+            Some(other) => {
+                let p = self.attr_pos(node, "type");
+                self.errors.error(
+                    p,
+                    format!(
+                        "{what} has type \"{other}\", expected revolute, continuous, prismatic, fixed, floating or planar"
+                    ),
+                );
+                return None;
+            }
+            None => {
+                self.errors
+                    .error(pos, format!("{what} has no type attribute"));
+                return None;
+            }
+        };
+        let meant = self.near_misses(node, JOINT_CHILDREN, &what);
+        let parent = self.link_ref(node, "parent", &what, &meant);
+        let child = self.link_ref(node, "child", &what, &meant);
+        let origin = self.origin(node, &what);
+        if let Some(second) = self.named(node, "axis").nth(1) {
+            let p = self.pos(second);
+            self.errors.error(p, format!("{what} has a second <axis>"));
+        }
+        let axis = match self.named(node, "axis").next() {
+            Some(a) => {
+                let p = self.pos(a);
+                self.known_attributes(a, &["xyz"], &format!("<axis> of {what}"));
+                match a.attribute("xyz") {
+                    Some(_) => (
+                        self.numbers::<3>(a, "xyz", &format!("<axis> of {what}"))?,
+                        p,
+                    ),
+                    None => {
+                        self.errors
+                            .error(p, format!("<axis> of {what} has no xyz attribute"));
+                        return None;
+                    }
+                }
+            }
+            None => ([1.0, 0.0, 0.0], pos),
+        };
+        let mimic = self.named(node, "mimic").next().map(|m| self.pos(m));
+        Some(Joint {
+            name,
+            pos,
+            kind,
+            parent: parent?,
+            child: child?,
+            origin,
+            axis,
+            mimic,
+        })
+    }
+
+    fn link_ref(
+        &mut self,
+        node: XmlNode<'a, 'input>,
+        tag: &'static str,
+        what: &str,
+        meant: &[&str],
+    ) -> Option<(String, Pos)> {
+        let elements: Vec<_> = self.named(node, tag).collect();
+        match elements.as_slice() {
+            [] => {
+                if !meant.contains(&tag) {
+                    let p = self.pos(node);
+                    self.errors.error(p, format!("{what} has no <{tag}>"));
+                }
+                None
+            }
+            [e, rest @ ..] => {
+                if let Some(extra) = rest.first() {
+                    let p = self.pos(*extra);
+                    self.errors.error(p, format!("{what} has a second <{tag}>"));
+                }
+                let p = self.pos(*e);
+                match e.attribute("link") {
+                    Some(l) if !l.trim().is_empty() => Some((l.to_string(), p)),
+                    _ => {
+                        self.errors
+                            .error(p, format!("<{tag}> of {what} has no link attribute"));
+                        None
+                    }
+                }
+            }
+        }
+    }
+}
