@@ -221,7 +221,7 @@ fn check_eval<const N: usize, const P0: usize, M: Model<N, P0, 0>>(
         .iter()
         .map(|s| s.to_string())
         .collect();
-    let out: Value = serde_json::from_str(&tvdyn_cli::run(&args).unwrap()).unwrap();
+    let out: Value = serde_json::from_str(&tvdyn_cli::run_to_string(&args).unwrap()).unwrap();
     assert_eq!(out["dof"], N);
     assert_eq!(out["phi0_names"].as_array().unwrap().len(), P0);
     let none = Vector::<0>::zeros();

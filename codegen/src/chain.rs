@@ -211,6 +211,17 @@ pub struct Body {
     pub varying: Vec<TimeVaryingElement>,
 }
 
+/// Where a URDF link is: lumped into a body for the dynamics, never for the kinematics.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// The link.
+    pub link: String,
+    /// The body it moves with, or `None` for the root and the links fixed to it.
+    pub body: Option<usize>,
+    /// The link frame in the body frame (or, without a body, in the root frame).
+    pub pose: Pose,
+}
+
 /// A serial chain.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Chain {
@@ -220,6 +231,8 @@ pub struct Chain {
     pub joints: Vec<ChainJoint>,
     /// The bodies.
     pub bodies: Vec<Body>,
+    /// Every link of the URDF, in file order.
+    pub frames: Vec<Frame>,
 }
 
 /// Where a link visited by [`build`] hangs.
@@ -240,7 +253,9 @@ pub fn build(checked: &Checked<'_>) -> Chain {
         robot: urdf.robot.clone(),
         joints: Vec::new(),
         bodies: Vec::new(),
+        frames: Vec::with_capacity(urdf.links.len()),
     };
+    let mut frames: Vec<Option<Frame>> = vec![None; urdf.links.len()];
     // Depth first. The tree is serial in its moving joints, so a moving joint is popped only after the one
     // before it in the chain: bodies are numbered in chain order.
     let mut stack: Vec<(usize, Attach)> = vec![(checked.root, Attach::Root(Pose::IDENTITY))];
@@ -283,6 +298,11 @@ pub fn build(checked: &Checked<'_>) -> Chain {
         if let Some(b) = body {
             add_link(checked, &mut chain.bodies[b], l, &pose);
         }
+        frames[l] = Some(Frame {
+            link: urdf.links[l].name.clone(),
+            body,
+            pose,
+        });
         for &j in checked.child_joints[l].iter().rev() {
             let joint = &urdf.joints[j];
             let child = checked.link_index[joint.child.0.as_str()];
@@ -295,6 +315,9 @@ pub fn build(checked: &Checked<'_>) -> Chain {
             stack.push((child, next));
         }
     }
+    // check: every link is reachable from the root.
+    chain.frames = frames.into_iter().flatten().collect();
+    debug_assert_eq!(chain.frames.len(), urdf.links.len());
     debug_assert!(
         chain.bodies.iter().all(Body::is_finite),
         "check::MAX_MAGNITUDE keeps every lumped parameter finite"

@@ -89,12 +89,29 @@ impl Errors {
         &self.file
     }
 
-    /// Records an error at `pos`.
+    /// Records an error at `pos`. A message is one line: control characters it quotes from the input (a
+    /// name with a newline) are escaped.
     pub fn error(&mut self, pos: Pos, message: impl Into<String>) {
+        let message: String = message.into();
+        let message = if message.chars().any(char::is_control) {
+            message
+                .chars()
+                .flat_map(|c| {
+                    let escaped: Vec<char> = if c.is_control() {
+                        c.escape_default().collect()
+                    } else {
+                        vec![c]
+                    };
+                    escaped
+                })
+                .collect()
+        } else {
+            message
+        };
         self.errors.push(Diagnostic {
             file: self.file.clone(),
             pos,
-            message: message.into(),
+            message,
         });
     }
 

@@ -401,6 +401,15 @@ fn has_non_finite_literal(tokens: proc_macro2::TokenStream) -> bool {
     })
 }
 
+/// Whether the token stream has one of the identifiers `names` anywhere (literals and comments aside).
+fn has_ident(tokens: proc_macro2::TokenStream, names: &[&str]) -> bool {
+    tokens.into_iter().any(|t| match t {
+        proc_macro2::TokenTree::Ident(i) => names.iter().any(|n| i == n),
+        proc_macro2::TokenTree::Group(g) => has_ident(g.stream(), names),
+        _ => false,
+    })
+}
+
 /// Inputs run, and those that generated code, by every test of this binary (printed with `--nocapture`).
 static RAN: AtomicUsize = AtomicUsize::new(0);
 static GENERATED: AtomicUsize = AtomicUsize::new(0);
@@ -589,4 +598,103 @@ fn mutations_change_the_text() {
     let duplicated = apply(base, &Mutation::DuplicateElement { which: 5 });
     assert!(elements(&duplicated).len() > els);
     assert!(tvdyn_codegen::generate(FILE, base, "R", &Options::default()).is_ok());
+}
+
+/// Characters of hostile names: what could end a comment or a string, break a line, or look like code.
+const NAME_CHARS: &[char] = &[
+    'a', 'Z', '0', '_', '-', ' ', '.', '/', '\\', '"', '\'', '*', '{', '}', '(', ')', ';', '#',
+    '!', '\n', '\r', '\t', '\u{2028}', '\u{2029}', '\u{85}', 'é', '中', '\u{feff}', '&', '<', '>',
+    '=',
+];
+
+/// A name from `NAME_CHARS`, or code to inject.
+fn hostile_name() -> impl Strategy<Value = String> {
+    prop_oneof![
+        3 => prop::collection::vec(prop::sample::select(NAME_CHARS), 1..24)
+            .prop_map(|cs| cs.into_iter().collect::<String>()),
+        1 => prop::sample::select(vec![
+            "self".to_string(),
+            "Self".to_string(),
+            "fn".to_string(),
+            "\nfn injected() {}\n".to_string(),
+            "*/ fn injected() {} /*".to_string(),
+            "\"; fn injected() {} //".to_string(),
+            "x\r\nuse std::process::exit;".to_string(),
+        ]),
+    ]
+}
+
+/// `s` escaped for an XML attribute value (every character XML allows there).
+fn xml_escaped(s: &str) -> String {
+    s.chars()
+        .map(|c| match c {
+            '&' => "&amp;".to_string(),
+            '<' => "&lt;".to_string(),
+            '>' => "&gt;".to_string(),
+            '"' => "&quot;".to_string(),
+            '\n' | '\r' | '\t' => format!("&#{};", c as u32),
+            c => c.to_string(),
+        })
+        .collect()
+}
+
+/// A two-joint arm with an annotated payload whose robot, link and joint names are `names`
+/// (robot, base, upper, fore, tool, shoulder, elbow, mount).
+fn named_robot(names: &[String]) -> String {
+    let n: Vec<String> = names.iter().map(|s| xml_escaped(s)).collect();
+    let inertial = r#"<inertial><origin xyz="0.1 0 0"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.02"/></inertial>"#;
+    format!(
+        r#"<robot name="{}">
+<link name="{}"/>
+<link name="{}">{inertial}</link>
+<link name="{}">{inertial}</link>
+<link name="{}">{inertial}<time_varying mass="true" inertia="true"/></link>
+<joint name="{}" type="revolute"><parent link="{1}"/><child link="{2}"/><axis xyz="0 0 1"/></joint>
+<joint name="{}" type="revolute"><parent link="{2}"/><child link="{3}"/><origin xyz="0.3 0 0"/><axis xyz="0 1 0"/></joint>
+<joint name="{}" type="fixed"><parent link="{3}"/><child link="{4}"/><origin xyz="0.2 0 0"/></joint>
+</robot>
+"#,
+        n[0], n[1], n[2], n[3], n[4], n[5], n[6], n[7]
+    )
+}
+
+/// Names reach the generated code escaped or as validated identifiers: whatever the names, the output
+/// parses as Rust, none of its lines is a line of a name, and nothing injected appears; the same property
+/// as the other campaigns holds too. (`tests/hostile_names.rs` of the tests crate compiles a sample.)
+#[test]
+fn hostile_names_never_reach_the_code_raw() {
+    quiet_panics_in_properties();
+    let mut runner = runner(200, 3);
+    let strategy = prop::collection::vec(hostile_name(), 8);
+    let result = runner.run(&strategy, |names| {
+        let text = named_robot(&names);
+        property(&text).map_err(TestCaseError::fail)?;
+        let Ok(code) = tvdyn_codegen::generate(FILE, &text, "Named", &Options::default()) else {
+            return Ok(()); // refused (duplicate names, a name XML does not allow): positioned, as checked
+        };
+        syn::parse_file(&code)
+            .map_err(|e| TestCaseError::fail(format!("does not parse: {e}\n{code}")))?;
+        // Injected code would show as identifiers (in names it only reaches string literals and comments).
+        let tokens: proc_macro2::TokenStream = code
+            .parse()
+            .map_err(|e| TestCaseError::fail(format!("{e}")))?;
+        if has_ident(tokens, &["injected", "exit"]) {
+            return Err(TestCaseError::fail(format!(
+                "injected code in the output:\n{code}"
+            )));
+        }
+        for name in &names {
+            for line in name.lines().map(str::trim).filter(|l| l.len() >= 3) {
+                if code.lines().any(|l| l.trim() == line) {
+                    return Err(TestCaseError::fail(format!(
+                        "the name line {line:?} is a line of the output"
+                    )));
+                }
+            }
+        }
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{e}");
+    }
 }

@@ -119,6 +119,8 @@ pub struct SymbolicModel {
     pub mass_matrix_forms: Vec<Vec<Expr>>,
     /// The identifiable combinations of φ0.
     pub base: BaseParameters,
+    /// The chain the model was derived from: its links, bodies and time-varying elements.
+    pub chain: Chain,
 }
 
 impl SymbolicModel {
@@ -156,6 +158,11 @@ impl SymbolicModel {
             Input::Phi1 => self.phi1.iter().map(|p| p.var).collect(),
             Input::Phi2 => self.phi2.iter().map(|p| p.var).collect(),
         }
+    }
+
+    /// The time-varying elements: each annotated link with whether its mass and its inertia vary.
+    pub fn varying_links(&self) -> impl Iterator<Item = &crate::chain::TimeVaryingElement> {
+        self.chain.bodies.iter().flat_map(|b| &b.varying)
     }
 
     /// Arithmetic needed by each term the generated code implements, by its symbol.
@@ -480,6 +487,7 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         forms,
         mass_matrix_forms: m_forms,
         base,
+        chain: chain.clone(),
         graph: b.g,
     }
 }

@@ -30,7 +30,8 @@ const LINT_ALLOWS: &str =
 /// [`crate::format`]).
 pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> Result<String, EmitError> {
     let emitter = Emitter::new(model);
-    let mut out = emitter.model_header(type_name);
+    let mut out = emitter.inherent_impl(type_name);
+    out += &emitter.model_header(type_name);
     for spec in TERMS.iter().filter(|s| s.emit == Emit::Method) {
         out += &emitter.term(spec)?;
     }
@@ -61,31 +62,55 @@ impl<'m> Emitter<'m> {
         }
     }
 
-    /// `impl ::tvdyn::Model<N, P0, P1> for T {` and its constants.
+    /// `impl T { … }`: the sizes and names as constants of the type itself, so that a user can write
+    /// `Vector<{ Arm::P1 }>` or `Arm::PHI1_NAMES` without knowing the numbers or naming the trait.
+    fn inherent_impl(&self, type_name: &str) -> String {
+        let m = self.model;
+        let Sizes { n, p0, p1 } = self.sizes;
+        let pb = m.base.columns.len();
+        format!(
+            "impl {type_name} {{\n\
+             /// Joints: the length of q.\n\
+             pub const N: usize = {n};\n\
+             /// Constant parameters φ0.\n\
+             pub const P0: usize = {p0};\n\
+             /// Time-varying parameters φ1, and their rates φ2.\n\
+             pub const P1: usize = {p1};\n\
+             /// Base parameters, the identifiable combinations of φ0.\n\
+             pub const PB: usize = {pb};\n\
+             /// `<robot name>` of the URDF.\n\
+             pub const ROBOT: &'static str = {robot:?};\n\
+             /// The joints, in chain order from the root (the order of q).\n\
+             pub const JOINT_NAMES: [&'static str; {n}] = [{joints}];\n\
+             /// φ0, `body.field`.\n\
+             pub const PHI0_NAMES: [&'static str; {p0}] = [{phi0_names}];\n\
+             /// φ1, `link.field`.\n\
+             pub const PHI1_NAMES: [&'static str; {p1}] = [{phi1_names}];\n\
+             /// φ2, `link.field_dot`.\n\
+             pub const PHI2_NAMES: [&'static str; {p1}] = [{phi2_names}];\n\
+             }}\n",
+            robot = m.robot,
+            joints = strs(m.joints.iter().map(String::as_str)),
+            phi0_names = strs(m.phi0.iter().map(|p| p.name.as_str())),
+            phi1_names = strs(m.phi1.iter().map(|p| p.name.as_str())),
+            phi2_names = strs(m.phi2.iter().map(|p| p.name.as_str())),
+        )
+    }
+
+    /// `impl ::tvdyn::Model<N, P0, P1> for T {` and its constants (the names those of the type itself).
     fn model_header(&self, type_name: &str) -> String {
         let m = self.model;
         let Sizes { n, p0, p1 } = self.sizes;
-        let strs = |xs: Vec<&str>| {
-            xs.iter()
-                .map(|s| format!("{s:?}"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
         format!(
             "{LINT_ALLOWS}impl ::tvdyn::Model<{n}, {p0}, {p1}> for {type_name} {{\n\
-             const ROBOT: &'static str = {robot:?};\n\
-             const JOINT_NAMES: [&'static str; {n}] = [{joints}];\n\
-             const PHI0_NAMES: [&'static str; {p0}] = [{phi0_names}];\n\
-             const PHI1_NAMES: [&'static str; {p1}] = [{phi1_names}];\n\
-             const PHI2_NAMES: [&'static str; {p1}] = [{phi2_names}];\n\
+             const ROBOT: &'static str = Self::ROBOT;\n\
+             const JOINT_NAMES: [&'static str; {n}] = Self::JOINT_NAMES;\n\
+             const PHI0_NAMES: [&'static str; {p0}] = Self::PHI0_NAMES;\n\
+             const PHI1_NAMES: [&'static str; {p1}] = Self::PHI1_NAMES;\n\
+             const PHI2_NAMES: [&'static str; {p1}] = Self::PHI2_NAMES;\n\
              const PHI0: [f64; {p0}] = [{phi0}];\n\
              const PHI1_NOMINAL: [f64; {p1}] = [{phi1}];\n\
              const GRAVITY: [f64; 3] = [{gravity}];\n",
-            robot = m.robot,
-            joints = strs(m.joints.iter().map(String::as_str).collect()),
-            phi0_names = strs(m.phi0.iter().map(|p| p.name.as_str()).collect()),
-            phi1_names = strs(m.phi1.iter().map(|p| p.name.as_str()).collect()),
-            phi2_names = strs(m.phi2.iter().map(|p| p.name.as_str()).collect()),
             phi0 = literals(m.phi0.iter().map(|p| p.value)),
             phi1 = literals(m.phi1.iter().map(|p| p.value)),
             gravity = literals(m.gravity),
@@ -281,6 +306,14 @@ impl<'m> Emitter<'m> {
              }}\n"
         )
     }
+}
+
+/// Rust string literals, comma-separated.
+fn strs<'s>(xs: impl IntoIterator<Item = &'s str>) -> String {
+    xs.into_iter()
+        .map(|s| format!("{s:?}"))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// Round-tripping literals, comma-separated.

@@ -75,18 +75,21 @@ impl Names {
     }
 }
 
-/// A snake-case identifier from a URDF name.
+/// A snake-case identifier from a URDF name: ASCII letters lowercased, digits kept, every run of anything
+/// else one `_` between words (never leading, trailing or doubled, which rustc's `non_snake_case` lint
+/// would flag in the user's crate), and a letter in front of a leading digit.
 pub fn ident(name: &str) -> String {
-    let mut s: String = name
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() {
-                c.to_ascii_lowercase()
-            } else {
-                '_'
-            }
-        })
-        .collect();
+    let mut s = String::with_capacity(name.len());
+    for c in name.chars() {
+        if c.is_ascii_alphanumeric() {
+            s.push(c.to_ascii_lowercase());
+        } else if !s.is_empty() && !s.ends_with('_') {
+            s.push('_');
+        }
+    }
+    if s.ends_with('_') {
+        s.pop();
+    }
     if s.is_empty() || s.starts_with(|c: char| c.is_ascii_digit()) {
         s.insert(0, 'j');
     }
@@ -319,5 +322,27 @@ impl Printer<'_> {
             };
         }
         Ok(s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::ident;
+
+    #[test]
+    fn identifiers_are_snake_case_whatever_the_name() {
+        assert_eq!(ident("shoulder_pan_joint"), "shoulder_pan_joint");
+        assert_eq!(ident("Panda-Joint 1"), "panda_joint_1");
+        assert_eq!(ident("__a\n\"*/b__"), "a_b");
+        assert_eq!(ident("2nd"), "j2nd");
+        assert_eq!(ident("中\u{2028}"), "j");
+        for name in ["x__y", "_x", "x_", "a  b", "A.B", "é-é"] {
+            let s = ident(name);
+            assert!(
+                !s.contains("__") && !s.starts_with('_') && !s.ends_with('_'),
+                "{name:?} → {s:?}"
+            );
+            assert!(!s.chars().any(|c| c.is_ascii_uppercase()), "{s}");
+        }
     }
 }
