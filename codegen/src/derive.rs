@@ -16,85 +16,193 @@ use syn::spanned::Spanned;
 use crate::Options;
 
 /// Expands the derive on `input`; `manifest_dir` is the deriving crate's `CARGO_MANIFEST_DIR`, against
-/// which the URDF path is resolved. Every error becomes a `compile_error!` at the attribute.
+/// which the URDF path is resolved. Every error becomes a `compile_error!` at the attribute; an error in the
+/// URDF comes with a stand-in implementation of the traits, so that it is the only error the user sees
+/// (the code that uses the model type-checks against the stand-in instead of failing once per use).
 pub fn expand(input: TokenStream, manifest_dir: &Path) -> TokenStream {
-    match try_expand(input, manifest_dir) {
+    let request = match Request::parse(input) {
+        Ok(r) => r,
+        Err(e) => return e.to_compile_error(),
+    };
+    match request.expand(manifest_dir) {
         Ok(tokens) => tokens,
-        Err(e) => e.to_compile_error(),
+        Err(failure) => request.stand_in(failure),
     }
 }
 
-fn try_expand(input: TokenStream, manifest_dir: &Path) -> syn::Result<TokenStream> {
-    let item: syn::DeriveInput = syn::parse2(input)?;
-    match &item.data {
-        syn::Data::Struct(s) if matches!(s.fields, syn::Fields::Unit) => {}
-        _ => {
-            return Err(syn::Error::new(
-                item.ident.span(),
-                "#[derive(tvdyn::Model)] expects a unit struct: `struct Arm;`",
-            ))
+/// What the attribute asks for.
+struct Request {
+    ident: syn::Ident,
+    urdf: syn::LitStr,
+    options: Options,
+}
+
+/// Why the URDF gave no model: the message, and the file if it could be read (so that rustc rebuilds
+/// when it is fixed).
+struct Failure {
+    message: String,
+    read: Option<std::path::PathBuf>,
+}
+
+impl Request {
+    fn parse(input: TokenStream) -> syn::Result<Request> {
+        let item: syn::DeriveInput = syn::parse2(input)?;
+        match &item.data {
+            syn::Data::Struct(s) if matches!(s.fields, syn::Fields::Unit) => {}
+            _ => {
+                return Err(syn::Error::new(
+                    item.ident.span(),
+                    "#[derive(tvdyn::Model)] expects a unit struct: `struct Arm;`",
+                ))
+            }
         }
-    }
-    if !item.generics.params.is_empty() {
-        return Err(syn::Error::new(
-            item.generics.span(),
-            "#[derive(tvdyn::Model)] does not take generic parameters",
-        ));
-    }
-    let attr = item
-        .attrs
-        .iter()
-        .find(|a| a.path().is_ident("tvdyn"))
-        .ok_or_else(|| {
-            syn::Error::new(
-                item.ident.span(),
-                "missing #[tvdyn(urdf = \"path/to/robot.urdf\")]",
-            )
+        if !item.generics.params.is_empty() {
+            return Err(syn::Error::new(
+                item.generics.span(),
+                "#[derive(tvdyn::Model)] does not take generic parameters",
+            ));
+        }
+        let attr = item
+            .attrs
+            .iter()
+            .find(|a| a.path().is_ident("tvdyn"))
+            .ok_or_else(|| {
+                syn::Error::new(
+                    item.ident.span(),
+                    "missing #[tvdyn(urdf = \"path/to/robot.urdf\")]",
+                )
+            })?;
+        let mut urdf: Option<syn::LitStr> = None;
+        let mut options = Options::default();
+        attr.parse_nested_meta(|meta| {
+            if meta.path.is_ident("urdf") {
+                urdf = Some(meta.value()?.parse()?);
+                Ok(())
+            } else if meta.path.is_ident("gravity") {
+                let array: syn::ExprArray = meta.value()?.parse()?;
+                let values: Vec<f64> =
+                    array.elems.iter().map(number).collect::<syn::Result<_>>()?;
+                match values.as_slice() {
+                    [x, y, z] => options.gravity = [*x, *y, *z],
+                    _ => {
+                        return Err(syn::Error::new(
+                            array.span(),
+                            "gravity = [gx, gy, gz] takes three numbers",
+                        ))
+                    }
+                }
+                Ok(())
+            } else {
+                Err(meta
+                    .error("unknown key: expected `urdf = \"...\"` or `gravity = [gx, gy, gz]`"))
+            }
         })?;
-    let mut urdf: Option<syn::LitStr> = None;
-    let mut options = Options::default();
-    attr.parse_nested_meta(|meta| {
-        if meta.path.is_ident("urdf") {
-            urdf = Some(meta.value()?.parse()?);
-            Ok(())
-        } else if meta.path.is_ident("gravity") {
-            let array: syn::ExprArray = meta.value()?.parse()?;
-            let values: Vec<f64> = array.elems.iter().map(number).collect::<syn::Result<_>>()?;
-            match values.as_slice() {
-                [x, y, z] => options.gravity = [*x, *y, *z],
-                _ => {
-                    return Err(syn::Error::new(
-                        array.span(),
-                        "gravity = [gx, gy, gz] takes three numbers",
-                    ))
+        let urdf = urdf.ok_or_else(|| {
+            syn::Error::new(attr.span(), "missing `urdf = \"path/to/robot.urdf\"`")
+        })?;
+        Ok(Request {
+            ident: item.ident,
+            urdf,
+            options,
+        })
+    }
+
+    /// The implementation generated from the URDF.
+    fn expand(&self, manifest_dir: &Path) -> Result<TokenStream, Failure> {
+        let path = self.urdf.value();
+        let (full, text) = crate::read_urdf(manifest_dir, &path).map_err(|e| Failure {
+            message: e.to_string(),
+            read: None,
+        })?;
+        let failed = |message: String| Failure {
+            message,
+            read: Some(full.clone()),
+        };
+        let model = crate::load(&path, &text, &self.options).map_err(|e| failed(e.to_string()))?;
+        let code = crate::emit_code(&path, &model, &self.ident.to_string())
+            .map_err(|e| failed(e.to_string()))?;
+        let implementation: TokenStream = code.parse().map_err(|e| {
+            failed(format!(
+                "{path}:1:1: internal error: generated code does not lex ({e})"
+            ))
+        })?;
+        let full = full.to_string_lossy().into_owned();
+        Ok(quote! {
+            // Makes rustc rebuild when the URDF changes.
+            const _: &[u8] = include_bytes!(#full);
+            #implementation
+        })
+    }
+
+    /// The error as a `compile_error!` at the attribute, and the traits implemented for sizes whose value
+    /// is that error: rustc reports the error once and takes every use of the model as checked.
+    fn stand_in(&self, failure: Failure) -> TokenStream {
+        let span = self.urdf.span();
+        let message = failure.message;
+        let ty = &self.ident;
+        let size = quote::format_ident!("__TVDYN_SIZES_OF_{}", ty);
+        let tracked = failure.read.map(|full| {
+            let full = full.to_string_lossy().into_owned();
+            quote! { const _: &[u8] = include_bytes!(#full); }
+        });
+        let e = quote! { #size };
+        quote::quote_spanned! {span=>
+            #tracked
+            #[allow(non_upper_case_globals)]
+            #[doc(hidden)]
+            const #size: usize = ::core::compile_error!(#message);
+            #[allow(dead_code)]
+            impl #ty {
+                pub const N: usize = #e;
+                pub const P0: usize = #e;
+                pub const P1: usize = #e;
+                pub const PB: usize = #e;
+                pub const ROBOT: &'static str = "";
+                pub const JOINT_NAMES: [&'static str; #e] = [""; #e];
+                pub const PHI0_NAMES: [&'static str; #e] = [""; #e];
+                pub const PHI1_NAMES: [&'static str; #e] = [""; #e];
+                pub const PHI2_NAMES: [&'static str; #e] = [""; #e];
+            }
+            #[automatically_derived]
+            #[allow(unused_variables, clippy::all)]
+            impl ::tvdyn::Model<#e, #e, #e> for #ty {
+                const ROBOT: &'static str = "";
+                const JOINT_NAMES: [&'static str; #e] = [""; #e];
+                const PHI0_NAMES: [&'static str; #e] = [""; #e];
+                const PHI1_NAMES: [&'static str; #e] = [""; #e];
+                const PHI2_NAMES: [&'static str; #e] = [""; #e];
+                const PHI0: [f64; #e] = [0.0; #e];
+                const PHI1_NOMINAL: [f64; #e] = [0.0; #e];
+                const GRAVITY: [f64; 3] = [0.0; 3];
+                fn mass_matrix(&self, q: &::tvdyn::Vector<#e>, phi1: &::tvdyn::Vector<#e>) -> ::tvdyn::Matrix<#e, #e> {
+                    loop {}
+                }
+                fn coriolis(&self, q: &::tvdyn::Vector<#e>, qd: &::tvdyn::Vector<#e>, phi1: &::tvdyn::Vector<#e>) -> ::tvdyn::Matrix<#e, #e> {
+                    loop {}
+                }
+                fn mass_rate_term(&self, q: &::tvdyn::Vector<#e>, phi2: &::tvdyn::Vector<#e>) -> ::tvdyn::Matrix<#e, #e> {
+                    loop {}
+                }
+                fn gravity(&self, q: &::tvdyn::Vector<#e>, phi1: &::tvdyn::Vector<#e>) -> ::tvdyn::Vector<#e> {
+                    loop {}
+                }
+                fn regressor(&self, q: &::tvdyn::Vector<#e>, qd: &::tvdyn::Vector<#e>, v: &::tvdyn::Vector<#e>, a: &::tvdyn::Vector<#e>) -> ::tvdyn::Regressor<#e, #e, #e> {
+                    loop {}
                 }
             }
-            Ok(())
-        } else {
-            Err(meta.error("unknown key: expected `urdf = \"...\"` or `gravity = [gx, gy, gz]`"))
+            #[automatically_derived]
+            #[allow(unused_variables, clippy::all)]
+            impl ::tvdyn::BaseParameters<#e, #e, #e> for #ty {
+                const BASE_NAMES: [&'static str; #e] = [""; #e];
+                const BASE_COLUMNS: [usize; #e] = [0; #e];
+                const BASE_MAP: [[f64; #e]; #e] = [[0.0; #e]; #e];
+                const PHI0_BASE: [f64; #e] = [0.0; #e];
+                fn base_regressor(&self, q: &::tvdyn::Vector<#e>, qd: &::tvdyn::Vector<#e>, v: &::tvdyn::Vector<#e>, a: &::tvdyn::Vector<#e>) -> ::tvdyn::Matrix<#e, #e> {
+                    loop {}
+                }
+            }
         }
-    })?;
-    let urdf = urdf
-        .ok_or_else(|| syn::Error::new(attr.span(), "missing `urdf = \"path/to/robot.urdf\"`"))?;
-    let path = urdf.value();
-    let (full, text) = crate::read_urdf(manifest_dir, &path)
-        .map_err(|e| syn::Error::new(urdf.span(), e.to_string()))?;
-    let model = crate::load(&path, &text, &options)
-        .map_err(|e| syn::Error::new(urdf.span(), e.to_string()))?;
-    let code = crate::emit_code(&path, &model, &item.ident.to_string())
-        .map_err(|e| syn::Error::new(urdf.span(), e.to_string()))?;
-    let implementation: TokenStream = code.parse().map_err(|e| {
-        syn::Error::new(
-            urdf.span(),
-            format!("{path}:1:1: internal error: generated code does not lex ({e})"),
-        )
-    })?;
-    let full = full.to_string_lossy().into_owned();
-    Ok(quote! {
-        // Makes rustc rebuild when the URDF changes.
-        const _: &[u8] = include_bytes!(#full);
-        #implementation
-    })
+    }
 }
 
 fn number(e: &syn::Expr) -> syn::Result<f64> {
@@ -163,8 +271,11 @@ mod tests {
         ];
         for (input, want) in cases {
             let out = expand(input, &robots()).to_string();
-            assert!(out.starts_with(":: core :: compile_error !"), "{out}");
+            assert!(out.contains(":: core :: compile_error !"), "{out}");
             assert!(out.contains(want), "{want:?} not in {out}");
+            // Only the URDF's errors come with the stand-in impl; the attribute's are errors alone.
+            let urdf_error = want.contains(".urdf:") || want.starts_with(".:");
+            assert_eq!(out.contains("impl :: tvdyn :: Model"), urdf_error, "{out}");
         }
     }
 
