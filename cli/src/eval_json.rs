@@ -1,12 +1,23 @@
 //! `tvdyn eval`: the derived model evaluated at the states of a JSON file.
+//!
+//! A state is held to the same rules as the URDF: masses finite and ≥ 0, inertias finite, positive
+//! semi-definite and obeying the triangle inequality, every magnitude within [`MAX_MAGNITUDE`], links that
+//! exist and are annotated; what breaks a rule is refused as `file: states[i].links.<name>.<field>: what is
+//! wrong`, before anything is printed. The output is written as it is computed, one state at a time, so
+//! that memory stays bounded however many states there are; no non-finite number is ever printed.
 
 use std::collections::BTreeMap;
+use std::io::Write;
 
 use serde::Deserialize;
 use serde_json::{json, Value};
+use tvdyn_codegen::check::{tensor_problem, TensorProblem, MAX_MAGNITUDE};
+use tvdyn_codegen::dynamics::INERTIA_FIELDS;
 use tvdyn_codegen::eval::{Evaluator, State};
 use tvdyn_codegen::terms::{Shape, Sizes, TERMS};
-use tvdyn_codegen::Options;
+use tvdyn_codegen::{Options, SymbolicModel};
+
+use crate::CliError;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -37,128 +48,256 @@ struct LinkValues {
     inertia_rate: Option<[f64; 6]>,
 }
 
-const INERTIA_FIELDS: [&str; 6] = ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"];
-
-/// Evaluates; `urdf_path`/`states_path` name the files in messages.
-pub fn run(urdf_path: &str, urdf: &str, states_path: &str, input: &str) -> Result<String, String> {
-    let input: Input = serde_json::from_str(input).map_err(|e| format!("{states_path}: {e}"))?;
+/// Evaluates `input` (the states file's bytes); `urdf_path`/`states_path` name the files in messages.
+pub fn run(
+    urdf_path: &str,
+    urdf: &str,
+    states_path: &str,
+    input: &[u8],
+    out: &mut dyn Write,
+) -> Result<(), CliError> {
+    let fail = |message: String| CliError::Input(format!("{states_path}: {message}"));
+    let text = decode(input).map_err(fail)?;
+    let input: Input = serde_json::from_str(text).map_err(|e| fail(e.to_string()))?;
     let mut options = Options::default();
     if let Some(g) = input.gravity {
         // Finite, and within what any planet's surface (or a test rig) exerts: 1e308 would overflow later.
         if !g.iter().all(|x| x.is_finite() && x.abs() <= 1e4) {
-            return Err(format!("{states_path}: gravity {g:?}: expected three finite components of at most 1e4 m/s²"));
+            return Err(fail(format!(
+                "gravity {g:?}: expected three finite components of at most 1e4 m/s²"
+            )));
         }
         options.gravity = g;
     }
-    let model = tvdyn_codegen::load(urdf_path, urdf, &options).map_err(|e| e.to_string())?;
-    let annotated = tvdyn_codegen::annotated_links(urdf_path, urdf).map_err(|e| e.to_string())?;
-    let evaluator = Evaluator::new(&model);
+    let model = tvdyn_codegen::load(urdf_path, urdf, &options)
+        .map_err(|e| CliError::Input(e.to_string()))?;
+    let states: Vec<State> = input
+        .states
+        .iter()
+        .enumerate()
+        .map(|(k, s)| state(&model, urdf_path, s).map_err(|e| fail(format!("states[{k}]{e}"))))
+        .collect::<Result<_, _>>()?;
+    write_results(&model, &states, out, states_path)
+}
+
+/// The text of the states file: UTF-8, with or without a byte-order mark.
+fn decode(input: &[u8]) -> Result<&str, String> {
+    let input = input.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(input);
+    std::str::from_utf8(input).map_err(|e| {
+        let at = e.valid_up_to();
+        format!(
+            "not valid UTF-8: byte 0x{:02X} at offset {at}; save the file as UTF-8",
+            input[at]
+        )
+    })
+}
+
+/// A state of the file checked and completed (what is omitted takes the URDF value and zero rate); an
+/// error is the path below `states[i]` and what is wrong.
+fn state(model: &SymbolicModel, urdf_path: &str, s: &InputState) -> Result<State, String> {
     let n = model.dof();
-    let sizes = model.sizes();
-    let mut results = Vec::with_capacity(input.states.len());
-    for (k, s) in input.states.iter().enumerate() {
-        let at = format!("{states_path}: states[{k}]");
-        let values =
-            s.q.iter()
-                .chain(&s.qd)
-                .chain(s.v.iter().flatten())
-                .chain(s.a.iter().flatten());
-        if let Some(x) = values.clone().find(|x| !x.is_finite()) {
-            return Err(format!("{at}: {x} is not a finite number"));
-        }
-        let mut phi1: Vec<f64> = model.phi1.iter().map(|p| p.value).collect();
-        let mut phi2 = vec![0.0; model.phi2.len()];
-        for (link, vals) in &s.links {
-            let Some((mass_varies, inertia_varies)) = annotated.get(link) else {
-                return Err(format!(
-                    "{at}: link \"{link}\" is not annotated <time_varying> in {urdf_path}"
-                ));
-            };
-            let set =
-                |field: &str, value: f64, rate: bool, phi1: &mut Vec<f64>, phi2: &mut Vec<f64>| {
-                    let name = format!("{link}.{field}");
-                    if let Some(i) = model.phi1.iter().position(|p| p.name == name) {
-                        if rate {
-                            phi2[i] = value;
-                        } else {
-                            phi1[i] = value;
-                        }
-                    }
-                };
-            let finite = |x: f64, what: &str| -> Result<f64, String> {
-                if x.is_finite() {
-                    Ok(x)
-                } else {
-                    Err(format!(
-                        "{at}: link \"{link}\" {what} is {x}, not a finite number"
-                    ))
-                }
-            };
-            for (value, rate, what) in [
-                (vals.mass, false, "mass"),
-                (vals.mass_rate, true, "mass_rate"),
-            ] {
-                if let Some(x) = value {
-                    if !mass_varies {
-                        return Err(format!(
-                            "{at}: link \"{link}\" {what}: its mass is not annotated time-varying"
-                        ));
-                    }
-                    set("m", finite(x, what)?, rate, &mut phi1, &mut phi2);
-                }
-            }
-            for (value, rate, what) in [
-                (vals.inertia, false, "inertia"),
-                (vals.inertia_rate, true, "inertia_rate"),
-            ] {
-                if let Some(xs) = value {
-                    if !inertia_varies {
-                        return Err(format!("{at}: link \"{link}\" {what}: its inertia is not annotated time-varying"));
-                    }
-                    for (field, x) in INERTIA_FIELDS.iter().zip(xs) {
-                        set(field, finite(x, what)?, rate, &mut phi1, &mut phi2);
-                    }
-                }
-            }
-        }
-        let state = State {
-            q: s.q.clone(),
-            qd: s.qd.clone(),
-            v: s.v.clone().unwrap_or_else(|| vec![0.0; n]),
-            a: s.a.clone().unwrap_or_else(|| vec![0.0; n]),
-            phi1: phi1.clone(),
-            phi2: phi2.clone(),
+    let joints = model.joints.join(", ");
+    let vector = |name: &str, xs: Option<&Vec<f64>>| -> Result<Vec<f64>, String> {
+        let Some(xs) = xs else {
+            return Ok(vec![0.0; n]);
         };
-        let e = evaluator.eval(&state).map_err(|e| format!("{at}: {e}"))?;
+        if xs.len() != n {
+            return Err(format!(
+                ".{name}: {} values, expected {n} (one per joint: {joints})",
+                xs.len()
+            ));
+        }
+        for (j, x) in xs.iter().enumerate() {
+            check_magnitude(*x).map_err(|why| format!(".{name}[{j}]: {why}"))?;
+        }
+        Ok(xs.clone())
+    };
+    let mut phi1: Vec<f64> = model.phi1.iter().map(|p| p.value).collect();
+    let mut phi2 = vec![0.0; model.phi2.len()];
+    for (link, values) in &s.links {
+        link_values(model, urdf_path, link, values, &mut phi1, &mut phi2)
+            .map_err(|e| format!(".links.{link}{e}"))?;
+    }
+    Ok(State {
+        q: vector("q", Some(&s.q))?,
+        qd: vector("qd", Some(&s.qd))?,
+        v: vector("v", s.v.as_ref())?,
+        a: vector("a", s.a.as_ref())?,
+        phi1,
+        phi2,
+    })
+}
+
+/// A number of a state: finite and within [`MAX_MAGNITUDE`], as the URDF's are.
+fn check_magnitude(x: f64) -> Result<(), String> {
+    if !x.is_finite() {
+        Err(format!("{x} is not a finite number"))
+    } else if x.abs() > MAX_MAGNITUDE {
+        Err(format!(
+            "{x:e} is beyond {MAX_MAGNITUDE:e} in magnitude; expected a value of a robot's size in SI units"
+        ))
+    } else {
+        Ok(())
+    }
+}
+
+/// The values of one annotated link written into φ1 and φ2, each checked as the URDF's are.
+fn link_values(
+    model: &SymbolicModel,
+    urdf_path: &str,
+    link: &str,
+    v: &LinkValues,
+    phi1: &mut [f64],
+    phi2: &mut [f64],
+) -> Result<(), String> {
+    let Some(element) = model.varying_links().find(|e| e.link == link) else {
+        return Err(if model.chain.frames.iter().any(|f| f.link == link) {
+            format!(": link \"{link}\" is not annotated <time_varying> in {urdf_path}")
+        } else {
+            format!(": {urdf_path} has no link \"{link}\"")
+        });
+    };
+    let mut set = |field: &str, value: f64, rate: bool| {
+        let name = format!("{link}.{field}");
+        if let Some(i) = model.phi1.iter().position(|p| p.name == name) {
+            if rate {
+                phi2[i] = value;
+            } else {
+                phi1[i] = value;
+            }
+        }
+    };
+    let not_varying = |field: &str, what: &str| {
+        format!(
+            ".{field}: the {what} of link \"{link}\" is not annotated time-varying in {urdf_path}"
+        )
+    };
+    if let Some(m) = v.mass {
+        if element.mass.is_none() {
+            return Err(not_varying("mass", "mass"));
+        }
+        check_magnitude(m).map_err(|why| format!(".mass: {why}"))?;
+        if m < 0.0 {
+            return Err(format!(".mass: {m} is negative; expected a mass ≥ 0"));
+        }
+        set("m", m, false);
+    }
+    if let Some(r) = v.mass_rate {
+        if element.mass.is_none() {
+            return Err(not_varying("mass_rate", "mass"));
+        }
+        check_magnitude(r).map_err(|why| format!(".mass_rate: {why}"))?;
+        set("m", r, true);
+    }
+    if let Some(i) = v.inertia {
+        if element.inertia.is_none() {
+            return Err(not_varying("inertia", "inertia"));
+        }
+        check_inertia(&i).map_err(|why| format!(".inertia: {why}"))?;
+        let massless = v.mass.or(element.mass) == Some(0.0);
+        if massless && i.iter().any(|x| *x != 0.0) {
+            return Err(
+                ": zero mass but a non-zero inertia; a massless body has no inertia".into(),
+            );
+        }
+        for (field, x) in INERTIA_FIELDS.iter().zip(i) {
+            set(field, x, false);
+        }
+    }
+    if let Some(r) = v.inertia_rate {
+        if element.inertia.is_none() {
+            return Err(not_varying("inertia_rate", "inertia"));
+        }
+        for (k, x) in r.iter().enumerate() {
+            check_magnitude(*x).map_err(|why| format!(".inertia_rate[{k}]: {why}"))?;
+        }
+        for (field, x) in INERTIA_FIELDS.iter().zip(r) {
+            set(field, x, true);
+        }
+    }
+    Ok(())
+}
+
+/// An inertia about the centre of mass, [ixx, ixy, ixz, iyy, iyz, izz]: as the URDF's `<inertia>`.
+fn check_inertia(i: &[f64; 6]) -> Result<(), String> {
+    for (k, x) in i.iter().enumerate() {
+        check_magnitude(*x).map_err(|why| format!("[{k}] {why}"))?;
+    }
+    match tensor_problem(*i) {
+        Some(TensorProblem::NotPositiveSemiDefinite(e)) => Err(format!(
+            "{i:?} is not positive semi-definite: principal moments {:.6e}, {:.6e}, {:.6e}",
+            e[0], e[1], e[2]
+        )),
+        Some(TensorProblem::Triangle(e)) => Err(format!(
+            "{i:?} violates the triangle inequality: principal moments {:.6e} + {:.6e} < {:.6e}",
+            e[0], e[1], e[2]
+        )),
+        None => Ok(()),
+    }
+}
+
+/// Writes `{"dof": …, "joints": …, …, "results": [...]}`, pretty-printed, one result at a time.
+fn write_results(
+    model: &SymbolicModel,
+    states: &[State],
+    out: &mut dyn Write,
+    states_path: &str,
+) -> Result<(), CliError> {
+    let names = |ps: &[tvdyn_codegen::dynamics::Parameter]| {
+        ps.iter().map(|p| p.name.clone()).collect::<Vec<_>>()
+    };
+    let header = json!({
+        "dof": model.dof(),
+        "joints": model.joints,
+        "phi0_names": names(&model.phi0),
+        "phi1_names": names(&model.phi1),
+        "phi2_names": names(&model.phi2),
+    });
+    let header = pretty(&header);
+    // Every key of the header sorts before "results": the object stays in key order.
+    let open = header.strip_suffix("\n}").expect("an object");
+    let mut out = std::io::BufWriter::new(out);
+    write!(out, "{open},\n  \"results\": [")?;
+    let evaluator = Evaluator::new(model);
+    let sizes = model.sizes();
+    for (k, state) in states.iter().enumerate() {
+        let e = evaluator
+            .eval(state)
+            .map_err(|e| CliError::Input(format!("{states_path}: states[{k}]: {e}")))?;
         let mut result = serde_json::Map::new();
         for spec in &TERMS {
             for block in spec.blocks {
-                result.insert(block.key.into(), shaped(&e[block.key], block.shape, &sizes));
+                let values = &e[block.key];
+                if let Some(i) = values.iter().position(|x| !x.is_finite()) {
+                    return Err(CliError::Input(format!(
+                        "{states_path}: states[{k}]: the model overflows at this state ({}[{i}] is {})",
+                        block.key, values[i]
+                    )));
+                }
+                result.insert(block.key.into(), shaped(values, block.shape, &sizes));
             }
         }
         result.insert(
             "phi0".into(),
             json!(model.phi0.iter().map(|p| p.value).collect::<Vec<_>>()),
         );
-        result.insert("phi1".into(), json!(phi1));
-        result.insert("phi2".into(), json!(phi2));
-        results.push(Value::Object(result));
+        result.insert("phi1".into(), json!(state.phi1));
+        result.insert("phi2".into(), json!(state.phi2));
+        let text = pretty(&Value::Object(result));
+        write!(out, "{}\n    ", if k == 0 { "" } else { "," })?;
+        write!(out, "{}", text.replace('\n', "\n    "))?;
     }
-    let names = |ps: &[tvdyn_codegen::dynamics::Parameter]| {
-        ps.iter().map(|p| p.name.clone()).collect::<Vec<_>>()
-    };
-    let out = json!({
-        "dof": n,
-        "joints": model.joints,
-        "phi0_names": names(&model.phi0),
-        "phi1_names": names(&model.phi1),
-        "phi2_names": names(&model.phi2),
-        "results": results,
-    });
-    Ok(format!(
-        "{}\n",
-        serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
-    ))
+    write!(
+        out,
+        "{}]\n}}\n",
+        if states.is_empty() { "" } else { "\n  " }
+    )?;
+    out.flush()?;
+    Ok(())
+}
+
+fn pretty(v: &Value) -> String {
+    serde_json::to_string_pretty(v).expect("a Value always serialises")
 }
 
 /// A block's entries (row-major) as JSON: a number, an array, or an array of rows.
@@ -174,5 +313,30 @@ fn shaped(xs: &[f64], shape: Shape, sizes: &Sizes) -> Value {
                     .collect(),
             )
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Streaming writes what serialising the whole object at once would.
+    #[test]
+    fn streamed_output_is_the_pretty_json_of_the_whole() {
+        let urdf = include_str!("../../robots/nsk_two_link.urdf");
+        let input = br#"{"states": [{"q": [0.1, 0.2], "qd": [0.3, 0.4]}, {"q": [0, 1], "qd": [1, 0], "a": [1, 2]}]}"#;
+        let mut out = Vec::new();
+        run("nsk.urdf", urdf, "s.json", input, &mut out).unwrap();
+        let text = String::from_utf8(out).unwrap();
+        let whole: Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(text, format!("{}\n", pretty(&whole)));
+        assert_eq!(whole["results"].as_array().unwrap().len(), 2);
+        let mut out = Vec::new();
+        run("nsk.urdf", urdf, "s.json", br#"{"states": []}"#, &mut out).unwrap();
+        let text = String::from_utf8(out).unwrap();
+        assert_eq!(
+            text,
+            format!("{}\n", pretty(&serde_json::from_str(&text).unwrap()))
+        );
     }
 }

@@ -1,60 +1,156 @@
-//! The `tvdyn` command as a library: [`run`] takes the arguments and returns what the command prints, so
-//! that tests can call exactly what the binary does.
+//! The `tvdyn` command as a library: [`run`] takes the arguments and writes what the command prints, so that
+//! tests can call exactly what the binary does.
 //!
 //! ```text
-//! tvdyn generate <urdf> [--type <Name>] [--gravity gx,gy,gz]
-//! tvdyn eval <urdf> <states.json>
+//! tvdyn generate <URDF> [--type <NAME>] [--gravity <GX,GY,GZ>]
+//! tvdyn eval <URDF> <STATES>
 //! ```
-//! Errors go to stderr as `file:line:col: message`, with exit status 1.
+//! Input errors go to stderr as `file:line:col: message` (URDF) or `file: states[i]…: message` (states), with
+//! exit status 1; usage errors name the bad argument, with status 2.
 
 pub mod eval_json;
 
+use std::io::Write;
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand};
 use tvdyn_codegen::Options;
 
-const USAGE: &str = "usage: tvdyn generate <urdf> [--type <Name>] [--gravity gx,gy,gz]\n       tvdyn eval <urdf> <states.json>";
+/// Print the Rust generated from an annotated URDF, or evaluate its model without compiling anything.
+#[derive(Debug, Parser)]
+#[command(name = "tvdyn", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
 
-/// Runs `tvdyn <args>`: Ok(stdout) or Err(the message for stderr, exit status 1).
-pub fn run(args: &[String]) -> Result<String, String> {
-    match args.first().map(String::as_str) {
-        Some("generate") => {
-            let path = args.get(1).ok_or(USAGE)?;
-            let mut type_name = None;
-            let mut options = Options::default();
-            let mut rest = args[2..].iter();
-            while let Some(flag) = rest.next() {
-                match flag.as_str() {
-                    "--type" => type_name = Some(rest.next().ok_or("--type needs a name")?.clone()),
-                    "--gravity" => {
-                        options.gravity =
-                            parse_gravity(rest.next().ok_or("--gravity needs gx,gy,gz")?)?
-                    }
-                    other => return Err(format!("unknown option {other}\n{USAGE}")),
-                }
-            }
-            let text = read_urdf(path)?;
-            let name = match type_name {
-                Some(n) => n,
-                None => {
-                    let urdf =
-                        tvdyn_codegen::urdf::parse(path, &text).map_err(|e| e.to_string())?;
-                    tvdyn_codegen::type_name(&urdf.robot)
-                }
-            };
-            tvdyn_codegen::generate(path, &text, &name, &options).map_err(|e| e.to_string())
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Print the generated `impl tvdyn::Model` (formatted Rust) for an annotated URDF.
+    Generate {
+        /// The URDF (a path as you would give it to any command; the derive's paths are relative to the
+        /// crate, the CLI's to where it runs, or absolute).
+        urdf: PathBuf,
+        /// The type the impls are for (default: the robot's name in CamelCase).
+        #[arg(long = "type", value_name = "NAME")]
+        type_name: Option<String>,
+        /// Gravity in the root frame, m/s² (default 0,0,-9.81).
+        #[arg(long, value_name = "GX,GY,GZ", value_parser = parse_gravity, allow_hyphen_values = true)]
+        gravity: Option<[f64; 3]>,
+    },
+    /// Evaluate every term of the model at the states of a JSON file and print them as JSON.
+    Eval {
+        /// The URDF.
+        urdf: PathBuf,
+        /// The states: `{"gravity": [..], "states": [{"q": [..], "qd": [..], …}]}` (see the README).
+        states: PathBuf,
+    },
+}
+
+/// Why the command failed: an input error (status 1) or a usage error (status 2).
+#[derive(Debug)]
+pub enum CliError {
+    /// A URDF or states file that cannot be used; the message names the file and the place.
+    Input(String),
+    /// The arguments; clap's message names the bad one (or it is `--help` / `--version`, printed as
+    /// asked, with status 0).
+    Usage(clap::Error),
+    /// Writing the output failed.
+    Output(std::io::Error),
+}
+
+impl CliError {
+    /// The exit status.
+    pub fn status(&self) -> u8 {
+        match self {
+            CliError::Input(_) | CliError::Output(_) => 1,
+            CliError::Usage(e) if e.use_stderr() => 2,
+            CliError::Usage(_) => 0,
         }
-        Some("eval") => {
-            let (path, states) = match (args.get(1), args.get(2)) {
-                (Some(p), Some(s)) if args.len() == 3 => (p, s),
-                _ => return Err(USAGE.to_string()),
-            };
-            let text = read_urdf(path)?;
-            let input = std::fs::read_to_string(states)
-                .map_err(|e| format!("{states}: cannot read: {e}"))?;
-            eval_json::run(path, &text, states, &input)
-        }
-        Some("--help" | "-h" | "help") => Ok(format!("{USAGE}\n")),
-        _ => Err(USAGE.to_string()),
     }
+}
+
+impl std::fmt::Display for CliError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CliError::Input(m) => f.write_str(m),
+            CliError::Usage(e) => write!(f, "{}", e.render()),
+            CliError::Output(e) => write!(f, "cannot write the output: {e}"),
+        }
+    }
+}
+
+impl From<std::io::Error> for CliError {
+    fn from(e: std::io::Error) -> Self {
+        CliError::Output(e)
+    }
+}
+
+/// Runs `tvdyn <args>` (without the program name), writing its output to `out`.
+pub fn run(args: &[String], out: &mut dyn Write) -> Result<(), CliError> {
+    let cli = Cli::try_parse_from(std::iter::once("tvdyn".to_string()).chain(args.iter().cloned()))
+        .map_err(CliError::Usage)?;
+    match cli.command {
+        Command::Generate {
+            urdf,
+            type_name,
+            gravity,
+        } => {
+            let options = Options {
+                gravity: gravity.unwrap_or(Options::default().gravity),
+                ..Options::default()
+            };
+            if let Some(name) = &type_name {
+                check_type_name(name)?;
+            }
+            let (label, text) = read_urdf(&urdf)?;
+            let model = tvdyn_codegen::load(&label, &text, &options)
+                .map_err(|e| CliError::Input(e.to_string()))?;
+            let name = type_name.unwrap_or_else(|| tvdyn_codegen::type_name(&model.robot));
+            let code = tvdyn_codegen::generate_for(&label, &model, &name)
+                .map_err(|e| CliError::Input(e.to_string()))?;
+            out.write_all(code.as_bytes())?;
+            Ok(())
+        }
+        Command::Eval { urdf, states } => {
+            let (label, text) = read_urdf(&urdf)?;
+            let states_label = states.display().to_string();
+            let input = std::fs::read(&states).map_err(|e| {
+                CliError::Input(format!("{states_label}: cannot read: {}", io_reason(&e)))
+            })?;
+            eval_json::run(&label, &text, &states_label, &input, out)
+        }
+    }
+}
+
+/// [`run`] with the output collected: `Ok(stdout)` or `Err(the message for stderr)`.
+pub fn run_to_string(args: &[String]) -> Result<String, String> {
+    let mut out = Vec::new();
+    run(args, &mut out).map_err(|e| e.to_string())?;
+    String::from_utf8(out).map_err(|e| e.to_string())
+}
+
+/// `--type` must name a type: a Rust identifier that is not a keyword.
+fn check_type_name(name: &str) -> Result<(), CliError> {
+    if tvdyn_codegen::is_type_name(name) {
+        Ok(())
+    } else {
+        let why = if identifier_shaped(name) {
+            "it is a Rust keyword"
+        } else {
+            "it is not a Rust identifier"
+        };
+        Err(CliError::Input(format!(
+            "--type {name:?}: {why}; expected a type name such as Arm"
+        )))
+    }
+}
+
+/// Whether `name` is spelled like an identifier (so that, refused as one, it is a keyword).
+fn identifier_shaped(name: &str) -> bool {
+    let mut chars = name.chars();
+    chars.next().is_some_and(|c| c.is_alphabetic() || c == '_')
+        && chars.all(|c| c.is_alphanumeric() || c == '_')
 }
 
 fn parse_gravity(s: &str) -> Result<[f64; 3], String> {
@@ -62,18 +158,30 @@ fn parse_gravity(s: &str) -> Result<[f64; 3], String> {
         .split(',')
         .map(|p| p.trim().parse::<f64>())
         .collect::<Result<_, _>>()
-        .map_err(|e| format!("--gravity {s}: {e}"))?;
+        .map_err(|e| format!("{s}: {e}; expected three numbers gx,gy,gz"))?;
     match parts.as_slice() {
-        [x, y, z] if parts.iter().all(|v| v.is_finite()) => Ok([*x, *y, *z]),
+        [x, y, z] if parts.iter().all(|v| v.is_finite() && v.abs() <= 1e4) => Ok([*x, *y, *z]),
         _ => Err(format!(
-            "--gravity {s}: expected three finite numbers gx,gy,gz"
+            "{s}: expected three finite numbers gx,gy,gz of at most 1e4 m/s²"
         )),
     }
 }
 
-/// Reads a URDF, with the same messages as the derive for a path that cannot be used.
-fn read_urdf(path: &str) -> Result<String, String> {
-    tvdyn_codegen::read_urdf(std::path::Path::new("."), path)
-        .map(|(_, text)| text)
-        .map_err(|e| e.to_string())
+/// Reads a URDF from any path, relative to the working directory or absolute: `(label, text)`, the label
+/// being the path as given, for messages.
+fn read_urdf(path: &std::path::Path) -> Result<(String, String), CliError> {
+    let label = path.display().to_string();
+    let dir = std::path::Path::new(".");
+    tvdyn_codegen::read_urdf_anywhere(dir, &label)
+        .map(|(_, text)| (label, text))
+        .map_err(|e| CliError::Input(e.to_string()))
+}
+
+fn io_reason(e: &std::io::Error) -> String {
+    match e.kind() {
+        std::io::ErrorKind::NotFound => "no such file".into(),
+        std::io::ErrorKind::PermissionDenied => "permission denied".into(),
+        std::io::ErrorKind::IsADirectory => "it is a directory".into(),
+        _ => e.to_string().to_lowercase(),
+    }
 }

@@ -1,23 +1,35 @@
 //! `tvdyn`: print the Rust generated from an annotated URDF, or evaluate its model without compiling.
 //!
 //! ```text
-//! tvdyn generate <urdf> [--type <Name>] [--gravity gx,gy,gz]
-//! tvdyn eval <urdf> <states.json>
+//! tvdyn generate <URDF> [--type <NAME>] [--gravity <GX,GY,GZ>]
+//! tvdyn eval <URDF> <STATES>
+//! tvdyn --help | --version
 //! ```
-//! Errors go to stderr as `file:line:col: message`, with exit status 1.
+//! Input errors go to stderr with exit status 1, usage errors with status 2.
 
+use std::io::Write;
 use std::process::ExitCode;
+
+use tvdyn_cli::CliError;
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    match tvdyn_cli::run(&args) {
-        Ok(out) => {
-            print!("{out}");
+    let stdout = std::io::stdout();
+    let mut out = stdout.lock();
+    let result = tvdyn_cli::run(&args, &mut out).and_then(|()| out.flush().map_err(CliError::from));
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        // A reader that stopped reading (`tvdyn generate … | head`) is not an error of ours.
+        Err(CliError::Output(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(CliError::Usage(e)) if !e.use_stderr() => {
+            // --help, --version: what was asked for, on stdout.
+            let _ = write!(out, "{}", e.render());
             ExitCode::SUCCESS
         }
-        Err(message) => {
-            eprintln!("{message}");
-            ExitCode::from(1)
+        Err(e) => {
+            let message = e.to_string();
+            eprintln!("{}", message.trim_end());
+            ExitCode::from(e.status())
         }
     }
 }

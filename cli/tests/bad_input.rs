@@ -40,7 +40,11 @@ fn cases() -> Vec<(String, String)> {
     let paths = std::fs::read_to_string(dir.join("paths.tsv")).unwrap();
     for line in paths.lines() {
         let (p, e) = line.split_once('\t').unwrap();
-        cases.push((p.to_string(), e.to_string()));
+        // An absolute path is refused by the derive only (its paths are relative to the crate); the CLI
+        // reads it (cli/tests/cli.rs).
+        if !std::path::Path::new(p).is_absolute() {
+            cases.push((p.to_string(), e.to_string()));
+        }
     }
     cases
 }
