@@ -9,6 +9,7 @@
 use std::collections::BTreeMap;
 use std::io::Write;
 
+use serde::de::{self, DeserializeSeed, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde::Deserialize;
 use serde_json::{json, Value};
 use tvdyn_codegen::check::{tensor_problem, TensorProblem, MAX_MAGNITUDE};
@@ -18,13 +19,6 @@ use tvdyn_codegen::terms::{Shape, Sizes, TERMS};
 use tvdyn_codegen::{Options, SymbolicModel};
 
 use crate::CliError;
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct Input {
-    gravity: Option<[f64; 3]>,
-    states: Vec<InputState>,
-}
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -49,6 +43,10 @@ struct LinkValues {
 }
 
 /// Evaluates `input` (the states file's bytes); `urdf_path`/`states_path` name the files in messages.
+///
+/// The states are walked three times, each time holding one state at most: for the gravity (which the
+/// model needs, wherever it stands in the object), to check every state before anything is printed, and to
+/// evaluate and print them. Memory is the input's bytes plus one state, however many states there are.
 pub fn run(
     urdf_path: &str,
     urdf: &str,
@@ -58,9 +56,9 @@ pub fn run(
 ) -> Result<(), CliError> {
     let fail = |message: String| CliError::Input(format!("{states_path}: {message}"));
     let text = decode(input).map_err(fail)?;
-    let input: Input = serde_json::from_str(text).map_err(|e| fail(e.to_string()))?;
+    let gravity = walk_states(text, states_path, &mut |_, _| Ok(()))?;
     let mut options = Options::default();
-    if let Some(g) = input.gravity {
+    if let Some(g) = gravity {
         // Finite, and within what any planet's surface (or a test rig) exerts: 1e308 would overflow later.
         if !g.iter().all(|x| x.is_finite() && x.abs() <= 1e4) {
             return Err(fail(format!(
@@ -71,13 +69,119 @@ pub fn run(
     }
     let model = tvdyn_codegen::load(urdf_path, urdf, &options)
         .map_err(|e| CliError::Input(e.to_string()))?;
-    let states: Vec<State> = input
-        .states
-        .iter()
-        .enumerate()
-        .map(|(k, s)| state(&model, urdf_path, s).map_err(|e| fail(format!("states[{k}]{e}"))))
-        .collect::<Result<_, _>>()?;
-    write_results(&model, &states, out, states_path)
+    let checked = |k: usize, s: &InputState| {
+        state(&model, urdf_path, s).map_err(|e| fail(format!("states[{k}]{e}")))
+    };
+    walk_states(text, states_path, &mut |k, s| checked(k, &s).map(drop))?;
+    let mut results = Results::start(&model, out, states_path)?;
+    walk_states(text, states_path, &mut |k, s| {
+        results.write(k, &checked(k, &s)?)
+    })?;
+    results.finish()
+}
+
+/// Calls `each` on the states of the file in order, deserialising one at a time; returns the gravity.
+/// `each`'s error stops the walk and is returned as it is; the file's own errors name `states_path`.
+fn walk_states(
+    text: &str,
+    states_path: &str,
+    each: &mut dyn FnMut(usize, InputState) -> Result<(), CliError>,
+) -> Result<Option<[f64; 3]>, CliError> {
+    let mut stopped = None;
+    let mut de = serde_json::Deserializer::from_str(text);
+    let walked = FileSeed {
+        each,
+        stopped: &mut stopped,
+    }
+    .deserialize(&mut de)
+    .and_then(|gravity| de.end().map(|()| gravity));
+    match (stopped, walked) {
+        (Some(e), _) => Err(e),
+        (None, Ok(gravity)) => Ok(gravity),
+        (None, Err(e)) => Err(CliError::Input(format!("{states_path}: {e}"))),
+    }
+}
+
+/// The file's object: `gravity` kept, each of `states` handed to `each` as it is read.
+struct FileSeed<'a, 'f> {
+    each: &'a mut dyn FnMut(usize, InputState) -> Result<(), CliError>,
+    stopped: &'f mut Option<CliError>,
+}
+
+impl<'de> DeserializeSeed<'de> for FileSeed<'_, '_> {
+    type Value = Option<[f64; 3]>;
+
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<Self::Value, D::Error> {
+        d.deserialize_map(self)
+    }
+}
+
+impl<'de> Visitor<'de> for FileSeed<'_, '_> {
+    type Value = Option<[f64; 3]>;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("an object with `states` and optionally `gravity`")
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Self::Value, A::Error> {
+        const FIELDS: &[&str] = &["gravity", "states"];
+        let (mut gravity, mut states) = (None, false);
+        while let Some(key) = map.next_key::<String>()? {
+            match key.as_str() {
+                "gravity" if gravity.is_some() => {
+                    return Err(de::Error::duplicate_field("gravity"))
+                }
+                "gravity" => gravity = Some(map.next_value::<Option<[f64; 3]>>()?),
+                "states" if states => return Err(de::Error::duplicate_field("states")),
+                "states" => {
+                    states = true;
+                    map.next_value_seed(StatesSeed {
+                        each: &mut *self.each,
+                        stopped: &mut *self.stopped,
+                    })?;
+                }
+                other => return Err(de::Error::unknown_field(other, FIELDS)),
+            }
+        }
+        if !states {
+            return Err(de::Error::missing_field("states"));
+        }
+        Ok(gravity.flatten())
+    }
+}
+
+/// The `states` array, each element deserialised and handed on before the next is read.
+struct StatesSeed<'a, 'f> {
+    each: &'a mut dyn FnMut(usize, InputState) -> Result<(), CliError>,
+    stopped: &'f mut Option<CliError>,
+}
+
+impl<'de> DeserializeSeed<'de> for StatesSeed<'_, '_> {
+    type Value = ();
+
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<(), D::Error> {
+        d.deserialize_seq(self)
+    }
+}
+
+impl<'de> Visitor<'de> for StatesSeed<'_, '_> {
+    type Value = ();
+
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("an array of states")
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<(), A::Error> {
+        let mut k = 0;
+        while let Some(state) = seq.next_element::<InputState>()? {
+            if let Err(e) = (self.each)(k, state) {
+                *self.stopped = Some(e);
+                return Err(de::Error::custom("stopped by the caller"));
+            }
+            k += 1;
+        }
+        Ok(())
+    }
 }
 
 /// The text of the states file: UTF-8, with or without a byte-order mark.
@@ -237,63 +341,83 @@ fn check_inertia(i: &[f64; 6]) -> Result<(), String> {
 }
 
 /// Writes `{"dof": …, "joints": …, …, "results": [...]}`, pretty-printed, one result at a time.
-fn write_results(
-    model: &SymbolicModel,
-    states: &[State],
-    out: &mut dyn Write,
-    states_path: &str,
-) -> Result<(), CliError> {
-    let names = |ps: &[tvdyn_codegen::dynamics::Parameter]| {
-        ps.iter().map(|p| p.name.clone()).collect::<Vec<_>>()
-    };
-    let header = json!({
-        "dof": model.dof(),
-        "joints": model.joints,
-        "phi0_names": names(&model.phi0),
-        "phi1_names": names(&model.phi1),
-        "phi2_names": names(&model.phi2),
-    });
-    let header = pretty(&header);
-    // Every key of the header sorts before "results": the object stays in key order.
-    let open = header.strip_suffix("\n}").expect("an object");
-    let mut out = std::io::BufWriter::new(out);
-    write!(out, "{open},\n  \"results\": [")?;
-    let evaluator = Evaluator::new(model);
-    let sizes = model.sizes();
-    for (k, state) in states.iter().enumerate() {
-        let e = evaluator
-            .eval(state)
-            .map_err(|e| CliError::Input(format!("{states_path}: states[{k}]: {e}")))?;
+/// The output, written as it is computed: the header's keys, then `results`, one state at a time.
+struct Results<'m, 'o> {
+    model: &'m SymbolicModel,
+    evaluator: Evaluator<'m>,
+    sizes: Sizes,
+    out: std::io::BufWriter<&'o mut dyn Write>,
+    states_path: &'m str,
+    written: usize,
+}
+
+impl<'m, 'o> Results<'m, 'o> {
+    /// Writes the header and opens `results`.
+    fn start(
+        model: &'m SymbolicModel,
+        out: &'o mut dyn Write,
+        states_path: &'m str,
+    ) -> Result<Self, CliError> {
+        let names = |ps: &[tvdyn_codegen::dynamics::Parameter]| {
+            ps.iter().map(|p| p.name.clone()).collect::<Vec<_>>()
+        };
+        let header = pretty(&json!({
+            "dof": model.dof(),
+            "joints": model.joints,
+            "phi0_names": names(&model.phi0),
+            "phi1_names": names(&model.phi1),
+            "phi2_names": names(&model.phi2),
+        }));
+        // Every key of the header sorts before "results": the object stays in key order.
+        let open = header.strip_suffix("\n}").expect("an object");
+        let mut out = std::io::BufWriter::new(out);
+        write!(out, "{open},\n  \"results\": [")?;
+        Ok(Results {
+            model,
+            evaluator: Evaluator::new(model),
+            sizes: model.sizes(),
+            out,
+            states_path,
+            written: 0,
+        })
+    }
+
+    /// Evaluates state `k` and writes its terms; a term that overflows is an error, never a `null`.
+    fn write(&mut self, k: usize, state: &State) -> Result<(), CliError> {
+        let at =
+            |what: String| CliError::Input(format!("{}: states[{k}]: {what}", self.states_path));
+        let e = self.evaluator.eval(state).map_err(|e| at(e.to_string()))?;
         let mut result = serde_json::Map::new();
         for spec in &TERMS {
             for block in spec.blocks {
                 let values = &e[block.key];
                 if let Some(i) = values.iter().position(|x| !x.is_finite()) {
-                    return Err(CliError::Input(format!(
-                        "{states_path}: states[{k}]: the model overflows at this state ({}[{i}] is {})",
+                    return Err(at(format!(
+                        "the model overflows at this state ({}[{i}] is {})",
                         block.key, values[i]
                     )));
                 }
-                result.insert(block.key.into(), shaped(values, block.shape, &sizes));
+                result.insert(block.key.into(), shaped(values, block.shape, &self.sizes));
             }
         }
-        result.insert(
-            "phi0".into(),
-            json!(model.phi0.iter().map(|p| p.value).collect::<Vec<_>>()),
-        );
+        let phi0: Vec<f64> = self.model.phi0.iter().map(|p| p.value).collect();
+        result.insert("phi0".into(), json!(phi0));
         result.insert("phi1".into(), json!(state.phi1));
         result.insert("phi2".into(), json!(state.phi2));
         let text = pretty(&Value::Object(result));
-        write!(out, "{}\n    ", if k == 0 { "" } else { "," })?;
-        write!(out, "{}", text.replace('\n', "\n    "))?;
+        let sep = if self.written == 0 { "" } else { "," };
+        write!(self.out, "{sep}\n    {}", text.replace('\n', "\n    "))?;
+        self.written += 1;
+        Ok(())
     }
-    write!(
-        out,
-        "{}]\n}}\n",
-        if states.is_empty() { "" } else { "\n  " }
-    )?;
-    out.flush()?;
-    Ok(())
+
+    /// Closes `results` and the object.
+    fn finish(mut self) -> Result<(), CliError> {
+        let close = if self.written == 0 { "" } else { "\n  " };
+        write!(self.out, "{close}]\n}}\n")?;
+        self.out.flush()?;
+        Ok(())
+    }
 }
 
 fn pretty(v: &Value) -> String {

@@ -139,3 +139,58 @@ fn the_largest_admissible_state_prints_finite_numbers() {
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(!text.contains("null"), "a non-finite number was printed");
 }
+
+/// The states are read one at a time, so the file's shape is checked as it is walked: the object's keys in
+/// any order, the gravity after the states included, and what is not the schema refused with its place.
+#[test]
+fn the_file_is_walked_in_any_key_order_and_its_schema_kept() {
+    let run = |name: &str, body: &str| {
+        let path = states_file(name, body.as_bytes());
+        let out = tvdyn(&["eval", "robots/nsk_two_link.urdf", &path]);
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+    };
+    let first = run(
+        "gravity_first.json",
+        &format!(r#"{{"gravity": [0, -1.62, 0], "states": [{{{Q}}}]}}"#),
+    );
+    let last = run(
+        "gravity_last.json",
+        &format!(r#"{{"states": [{{{Q}}}], "gravity": [0, -1.62, 0]}}"#),
+    );
+    let earth = run("earth.json", &format!(r#"{{"states": [{{{Q}}}]}}"#));
+    assert_eq!(first, last);
+    assert_ne!(
+        first["results"][0]["g"], earth["results"][0]["g"],
+        "the gravity was used"
+    );
+    refused(
+        "no_states.json",
+        r#"{"gravity": [0, 0, -9.81]}"#,
+        "missing field `states` at line 1 column 26",
+    );
+    refused(
+        "twice.json",
+        r#"{"states": [], "states": []}"#,
+        "duplicate field `states` at line 1 column 23",
+    );
+    refused(
+        "unknown_key.json",
+        r#"{"state": []}"#,
+        "unknown field `state`, expected `gravity` or `states` at line 1 column 8",
+    );
+    refused(
+        "unknown_state_key.json",
+        &format!(r#"{{"states": [{{{Q}}}, {{{Q}, "qdd": [0, 0]}}]}}"#),
+        "unknown field `qdd`, expected one of `q`, `qd`, `v`, `a`, `links` at line 1 column 90",
+    );
+    refused(
+        "trailing.json",
+        r#"{"states": []} []"#,
+        "trailing characters at line 1 column 16",
+    );
+}
