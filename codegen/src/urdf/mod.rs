@@ -146,8 +146,10 @@ pub struct Annotation {
 /// Deepest nesting of elements accepted.
 pub const MAX_DEPTH: usize = 256;
 
-/// Largest URDF accepted, in bytes: far above any real arm, and small enough that parsing stays quick.
-pub const MAX_BYTES: usize = 4 << 20;
+/// Largest URDF accepted, in bytes: four times the largest CAD export we have seen (4 MB, 13,000 parts to
+/// lump, parsed and generated in about a third of a second), and small enough that the derive cannot stall
+/// rustc; a file of typical URDF reaches [`xml::NODES_LIMIT`] at about this size too.
+pub const MAX_BYTES: usize = 16 << 20;
 
 /// Parses URDF text; `file` names it in messages.
 pub fn parse(file: &str, text: &str) -> Result<Urdf, Diagnostics> {
@@ -155,7 +157,11 @@ pub fn parse(file: &str, text: &str) -> Result<Urdf, Diagnostics> {
     if text.len() > MAX_BYTES {
         errors.error(
             Pos { line: 1, col: 1 },
-            format!("file is {} bytes; the limit is {MAX_BYTES}", text.len()),
+            format!(
+                "the file is {} bytes; the limit is {} MiB ({MAX_BYTES} bytes)",
+                text.len(),
+                MAX_BYTES >> 20
+            ),
         );
         return Err(errors.fail());
     }
@@ -284,6 +290,22 @@ mod tests {
                 col: col as u32
             },
             "{d}"
+        );
+    }
+
+    #[test]
+    fn a_file_past_the_size_limit_says_so_before_parsing() {
+        let text = format!(
+            "<robot name=\"r\"><!-- {} --></robot>",
+            " ".repeat(MAX_BYTES)
+        );
+        let e = parse("huge.urdf", &text).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "huge.urdf:1:1: the file is {} bytes; the limit is 16 MiB (16777216 bytes)",
+                text.len()
+            )
         );
     }
 
