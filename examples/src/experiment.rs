@@ -322,6 +322,13 @@ pub struct Run {
     pub metrics: Metrics,
 }
 
+impl Run {
+    /// `controller_scenario`, the name of the run's files.
+    pub fn stem(&self) -> String {
+        format!("{}_{}", self.case.name(), self.scenario.name())
+    }
+}
+
 /// Builds the controller of a case for the model (nominal model: φ0 of the model, φ1, φ2 of pau8.c).
 fn simulate<M, C, const P0: usize>(
     model: M,

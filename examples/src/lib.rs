@@ -2,6 +2,7 @@
 //!
 //! [`experiment`] re-creates the thesis experiment of section 4.4 and chapter 5 on the NSK arm;
 //! `examples/thesis_experiment.rs` runs it, prints the table and writes the plots, and `tests/experiment.rs`
-//! checks chapter 5's findings against it.
+//! checks chapter 5's findings against it; [`plot`] draws its figures.
 
 pub mod experiment;
+pub mod plot;

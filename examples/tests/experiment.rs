@@ -170,3 +170,90 @@ fn adaptive_robust_bound_estimates_stay_bounded() {
         assert!(after.into_iter().all(|r| r.estimates[..2] == first[..2]));
     }
 }
+
+/// Every text of the written SVG plots (titles, legends, tick labels) lies off the data: no point of a
+/// series falls inside a text's box. Before the legends had a band of their own, the comparison plot's
+/// legend sat on the link-2 errors.
+#[test]
+fn no_text_of_a_plot_covers_its_data() {
+    let dir = std::env::temp_dir().join(format!("tvdyn-plots-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    tvdyn_examples::plot::plot_comparison(&dir, runs()).unwrap();
+    for run in runs() {
+        tvdyn_examples::plot::plot_run(&dir, run).unwrap();
+    }
+    let mut plots = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let svg = std::fs::read_to_string(&path).unwrap();
+        let boxes = svg_text_boxes(&svg);
+        let series = svg_series(&svg);
+        assert!(
+            !boxes.is_empty() && !series.is_empty(),
+            "{}",
+            path.display()
+        );
+        for (text, [x0, y0, x1, y1]) in &boxes {
+            let covered = series
+                .iter()
+                .flatten()
+                .find(|&&(x, y)| x > *x0 && x < *x1 && y > *y0 && y < *y1);
+            assert!(
+                covered.is_none(),
+                "{}: the text {text:?} at [{x0}, {y0}]–[{x1}, {y1}] covers the data point {covered:?}",
+                path.display()
+            );
+        }
+        plots += 1;
+    }
+    assert_eq!(plots, runs().len() + 1);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The value of attribute `name` in the tag `tag`.
+fn attribute<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
+    let at = tag.find(&format!(" {name}=\""))? + name.len() + 3;
+    tag[at..].split('"').next()
+}
+
+/// The unrotated texts of an SVG with their boxes [x0, y0, x1, y1]: the glyphs are at most a font size
+/// high and 0.6 of it wide (sans-serif averages about 0.5), below the `y` that `dy="0.76em"` anchors.
+fn svg_text_boxes(svg: &str) -> Vec<(String, [f64; 4])> {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            let (tag, rest) = t.split_once('>')?;
+            if tag.contains("transform") {
+                return None; // the rotated y-axis descriptions, left of the charts
+            }
+            let text = rest.split("</text>").next()?.trim().to_string();
+            let num = |name| attribute(tag, name)?.parse::<f64>().ok();
+            let (x, y, size) = (num("x")?, num("y")?, num("font-size")?);
+            let width = 0.6 * size * text.chars().count() as f64;
+            let x0 = match attribute(tag, "text-anchor") {
+                Some("middle") => x - width / 2.0,
+                Some("end") => x - width,
+                _ => x,
+            };
+            Some((text, [x0, y, x0 + width, y + size]))
+        })
+        .collect()
+}
+
+/// The data series of an SVG: the polylines of more than a few points (grid lines have two).
+fn svg_series(svg: &str) -> Vec<Vec<(f64, f64)>> {
+    svg.split("<polyline")
+        .skip(1)
+        .filter_map(|p| {
+            let points = attribute(p.split('>').next()?, "points")?;
+            let xy: Vec<(f64, f64)> = points
+                .split_whitespace()
+                .filter_map(|pt| {
+                    let (x, y) = pt.split_once(',')?;
+                    Some((x.parse().ok()?, y.parse().ok()?))
+                })
+                .collect();
+            (xy.len() > 10).then_some(xy)
+        })
+        .collect()
+}

@@ -1,0 +1,210 @@
+//! The experiment's SVG plots (in the spirit of Figs. 5.1–5.13), written with plotters.
+//!
+//! Each panel has its title and legend in a band of its own above the chart ([`legend_layout`]), so that a
+//! legend never covers the data (`tests/plots.rs` checks the written SVG).
+
+use std::path::Path;
+
+use plotters::prelude::*;
+
+use crate::experiment::{self, Case, Run};
+
+/// A plot written, or why not.
+pub type PlotResult = Result<(), Box<dyn std::error::Error>>;
+
+/// Colours of a panel's series, in order.
+const COLORS: [RGBColor; 5] = [BLUE, RED, GREEN, MAGENTA, BLACK];
+
+/// Where a panel's legend entries go: one row after another in a band above the chart, wrapping at
+/// `width`; returns each entry's top-left corner and the band's height. The legend never covers the data
+/// because it is not drawn on the chart at all.
+pub fn legend_layout(names: &[&str], width: i32) -> (Vec<(i32, i32)>, u32) {
+    const LEFT: i32 = 60;
+    const TITLE: i32 = 24;
+    const ROW: i32 = 18;
+    let (mut x, mut y) = (LEFT, TITLE);
+    let mut at = Vec::with_capacity(names.len());
+    for name in names {
+        // a 15-px line, a gap, the label (≈ 7 px a character at 13 px) and a gap before the next entry
+        let w = 15 + 5 + 7 * name.chars().count() as i32 + 20;
+        if x + w > width && x > LEFT {
+            (x, y) = (LEFT, y + ROW);
+        }
+        at.push((x, y));
+        x += w;
+    }
+    (at, (y + ROW + 4) as u32)
+}
+
+/// One panel: its title and legend in a band on top, the series of (t, y) below.
+fn panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+    y_label: &str,
+    t_end: f64,
+    series: &[(&str, Vec<(f64, f64)>)],
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let names: Vec<&str> = series.iter().map(|(name, _)| *name).collect();
+    let (entries, band) = legend_layout(&names, area.dim_in_pixel().0 as i32);
+    let (header, body) = area.split_vertically(band);
+    header.draw(&Text::new(title, (60, 4), ("sans-serif", 16)))?;
+    for (i, (&(x, y), name)) in entries.iter().zip(&names).enumerate() {
+        let color = COLORS[i % COLORS.len()];
+        header.draw(&PathElement::new(
+            vec![(x, y + 7), (x + 15, y + 7)],
+            color.stroke_width(2),
+        ))?;
+        header.draw(&Text::new(*name, (x + 20, y), ("sans-serif", 13)))?;
+    }
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (_, s) in series {
+        for &(_, y) in s {
+            lo = lo.min(y);
+            hi = hi.max(y);
+        }
+    }
+    if !(lo.is_finite() && hi.is_finite()) {
+        lo = -1.0;
+        hi = 1.0;
+    }
+    let pad = ((hi - lo) * 0.05).max(1e-9);
+    let mut chart = ChartBuilder::on(&body)
+        .margin(8)
+        .x_label_area_size(30)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..t_end, (lo - pad)..(hi + pad))?;
+    chart
+        .configure_mesh()
+        .x_desc("t [s]")
+        .y_desc(y_label)
+        .light_line_style(WHITE)
+        .draw()?;
+    for (i, (_, s)) in series.iter().enumerate() {
+        let color = COLORS[i % COLORS.len()];
+        chart.draw_series(LineSeries::new(s.iter().copied(), color.stroke_width(1)))?;
+    }
+    Ok(())
+}
+
+/// Every `step`-th row (keeps the SVG files small).
+fn decimate(run: &Run, f: impl Fn(&experiment::Row) -> f64) -> Vec<(f64, f64)> {
+    run.rows.iter().step_by(4).map(|r| (r.t, f(r))).collect()
+}
+
+/// Figs. 5.1–5.13: errors, torques and (for adaptive cases) the estimates of one run.
+pub fn plot_run(dir: &Path, run: &Run) -> PlotResult {
+    let path = dir.join(format!("{}.svg", run.stem()));
+    let n_est = run.case.estimate_names().len();
+    let rows = if n_est > 0 { 3 } else { 2 };
+    let root = SVGBackend::new(&path, (1000, 300 * rows as u32)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let areas = root.split_evenly((rows, 2));
+    let t_end = run.rows.last().map_or(1.0, |r| r.t);
+    let title = format!("{} / {}", run.case.name(), run.scenario.name());
+    panel(
+        &areas[0],
+        &format!("{title}: e1"),
+        "e1 [rad]",
+        t_end,
+        &[("e1", decimate(run, |r| r.e[0]))],
+    )?;
+    panel(
+        &areas[1],
+        &format!("{title}: e2"),
+        "e2 [rad]",
+        t_end,
+        &[("e2", decimate(run, |r| r.e[1]))],
+    )?;
+    panel(
+        &areas[2],
+        "torque 1",
+        "τ1 [N·m]",
+        t_end,
+        &[("τ1", decimate(run, |r| r.tau[0]))],
+    )?;
+    panel(
+        &areas[3],
+        "torque 2",
+        "τ2 [N·m]",
+        t_end,
+        &[("τ2", decimate(run, |r| r.tau[1]))],
+    )?;
+    if n_est > 0 {
+        let names = run.case.estimate_names();
+        match run.case {
+            Case::Adaptive => {
+                // φ̂1(t) − φ̂1,nom = k̂0 + k̂1 t against the truth m_p, I_p (deviation from the nominal 0).
+                panel(
+                    &areas[4],
+                    "m_p: true and estimated (k̂0 + k̂1 t)",
+                    "kg",
+                    t_end,
+                    &[
+                        ("m_p true", decimate(run, |r| r.phi1[0])),
+                        (
+                            "m̂_p",
+                            decimate(run, |r| r.estimates[0] + r.estimates[2] * r.t),
+                        ),
+                        ("k̂1 (m)", decimate(run, |r| r.estimates[2])),
+                    ],
+                )?;
+                panel(
+                    &areas[5],
+                    "I_p: true and estimated (k̂0 + k̂1 t)",
+                    "kg·m²",
+                    t_end,
+                    &[
+                        ("I_p true", decimate(run, |r| r.phi1[1])),
+                        (
+                            "Î_p",
+                            decimate(run, |r| r.estimates[1] + r.estimates[3] * r.t),
+                        ),
+                    ],
+                )?;
+            }
+            _ => {
+                panel(
+                    &areas[4],
+                    names[0],
+                    "ρ̂1",
+                    t_end,
+                    &[(names[0], decimate(run, |r| r.estimates[0]))],
+                )?;
+                panel(
+                    &areas[5],
+                    names[1],
+                    "ρ̂1",
+                    t_end,
+                    &[(names[1], decimate(run, |r| r.estimates[1]))],
+                )?;
+            }
+        }
+    }
+    root.present()?;
+    Ok(())
+}
+
+/// Link-2 error of all five controllers, pumping in and pumping out (the plot shown in the README).
+pub fn plot_comparison(dir: &Path, runs: &[Run]) -> PlotResult {
+    let path = dir.join("link2_error_all.svg");
+    let root = SVGBackend::new(&path, (1000, 700)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let areas = root.split_evenly((2, 1));
+    for (area, scenario) in areas.iter().zip(experiment::Scenario::ALL) {
+        let series: Vec<(&str, Vec<(f64, f64)>)> = runs
+            .iter()
+            .filter(|r| r.scenario == scenario)
+            .map(|r| (r.case.name(), decimate(r, |row| row.e[1])))
+            .collect();
+        let t_end = runs[0].rows.last().map_or(1.0, |r| r.t);
+        panel(
+            area,
+            &format!("link-2 tracking error, {}", scenario.name()),
+            "e2 [rad]",
+            t_end,
+            &series,
+        )?;
+    }
+    root.present()?;
+    Ok(())
+}
