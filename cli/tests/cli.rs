@@ -278,3 +278,70 @@ fn a_closed_pipe_is_not_an_error() {
     assert!(out.status.success(), "status {:?}: {err}", out.status);
     assert!(!err.contains("panicked"), "{err}");
 }
+
+/// The README's states example (its JSON block and `docs/states.json`, which its command evaluates) runs,
+/// and what the README says of the output holds: the keys, one result per state, the defaults.
+#[test]
+fn the_readme_states_example_evaluates_as_documented() {
+    let readme = std::fs::read_to_string(workspace().join("README.md")).unwrap();
+    let block = readme
+        .split("```json\n")
+        .nth(1)
+        .and_then(|rest| rest.split("```").next())
+        .expect("a json block in the README");
+    let file = std::fs::read_to_string(workspace().join("docs/states.json")).unwrap();
+    let block: Value = serde_json::from_str(block).unwrap();
+    let file: Value = serde_json::from_str(&file).unwrap();
+    assert_eq!(
+        block["states"][0], file["states"][0],
+        "the README shows the file's first state"
+    );
+    assert!(readme.contains("eval robots/nsk_two_link.urdf docs/states.json"));
+    let out = tvdyn(&["eval", "robots/nsk_two_link.urdf", "docs/states.json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let keys: Vec<&str> = json
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(String::as_str)
+        .collect();
+    assert_eq!(
+        keys,
+        [
+            "dof",
+            "joints",
+            "phi0_names",
+            "phi1_names",
+            "phi2_names",
+            "results"
+        ]
+    );
+    let results = json["results"].as_array().unwrap();
+    assert_eq!(results.len(), 2);
+    for key in [
+        "M",
+        "C",
+        "F",
+        "g",
+        "tau",
+        "Y0",
+        "Y1",
+        "Y2",
+        "kinetic_energy",
+        "phi0",
+        "phi1",
+        "phi2",
+    ] {
+        assert!(results[0].get(key).is_some(), "{key}");
+    }
+    // The second state gives only q and qd: the URDF's vessel, zero rates, zero v and a, so τ = g = 0
+    // (the arm is horizontal).
+    assert_eq!(results[1]["phi1"], serde_json::json!([1.814, 0.0023]));
+    assert_eq!(results[1]["phi2"], serde_json::json!([0.0, 0.0]));
+    assert_eq!(results[1]["tau"], serde_json::json!([0.0, 0.0]));
+}

@@ -23,3 +23,9 @@ pub struct PouringArm;
 #[derive(Clone, Copy, Debug, Default, tvdyn::Model)]
 #[tvdyn(urdf = "lift_leaker.urdf")]
 pub struct LiftLeaker;
+
+/// The README's Rust blocks, compiled and run as doctests of this crate (whose directory holds the URDF
+/// they derive from), so that what a newcomer copies works as written.
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+pub struct ReadmeDoctests;
