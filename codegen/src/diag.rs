@@ -89,25 +89,10 @@ impl Errors {
         &self.file
     }
 
-    /// Records an error at `pos`. A message is one line: control characters it quotes from the input (a
-    /// name with a newline) are escaped.
+    /// Records an error at `pos`. A message is one line: what it quotes from the input (a name with a
+    /// newline) is escaped by [`one_line`].
     pub fn error(&mut self, pos: Pos, message: impl Into<String>) {
-        let message: String = message.into();
-        let message = if message.chars().any(char::is_control) {
-            message
-                .chars()
-                .flat_map(|c| {
-                    let escaped: Vec<char> = if c.is_control() {
-                        c.escape_default().collect()
-                    } else {
-                        vec![c]
-                    };
-                    escaped
-                })
-                .collect()
-        } else {
-            message
-        };
+        let message = one_line(&message.into());
         self.errors.push(Diagnostic {
             file: self.file.clone(),
             pos,
@@ -161,6 +146,29 @@ impl Drop for Errors {
             );
         }
     }
+}
+
+/// `s` on one line: control characters (a newline would end a message, or a `//` comment of generated code
+/// and make the rest code) and the Unicode line and paragraph separators escaped as in a Rust string
+/// literal, everything else as it is.
+pub fn one_line(s: &str) -> String {
+    if !s.chars().any(breaks_line) {
+        return s.to_string();
+    }
+    s.chars()
+        .flat_map(|c| {
+            let escaped: Vec<char> = if breaks_line(c) {
+                c.escape_default().collect()
+            } else {
+                vec![c]
+            };
+            escaped
+        })
+        .collect()
+}
+
+fn breaks_line(c: char) -> bool {
+    c.is_control() || c == '\u{2028}' || c == '\u{2029}'
 }
 
 #[cfg(test)]

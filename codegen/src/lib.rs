@@ -137,20 +137,9 @@ pub fn is_type_name(name: &str) -> bool {
     syn::parse_str::<syn::Ident>(name).is_ok()
 }
 
-/// `s` for a line comment of the generated code: control characters (a newline would end the comment and
-/// make the rest code) and the Unicode line and paragraph separators escaped as in a Rust string literal,
-/// everything else as it is.
+/// `s` for a line comment of the generated code: on one line ([`diag::one_line`]).
 pub fn comment_text(s: &str) -> String {
-    s.chars()
-        .flat_map(|c| {
-            let escaped: Vec<char> = if c.is_control() || c == '\u{2028}' || c == '\u{2029}' {
-                c.escape_default().collect()
-            } else {
-                vec![c]
-            };
-            escaped
-        })
-        .collect()
+    diag::one_line(s)
 }
 
 /// A small deterministic generator (SplitMix64) for the numeric checks the generator makes.

@@ -116,18 +116,8 @@ pub(super) fn xml_error(text: &str, e: &roxmltree::Error) -> (Pos, String) {
         ),
         _ => (
             at(e.pos()),
-            // roxmltree quotes the offending character as is: a newline would break the one-line message.
-            strip_position(&format!("malformed xml: {e}"))
-                .chars()
-                .flat_map(|c| {
-                    let escaped: Vec<char> = if c.is_control() {
-                        c.escape_default().collect()
-                    } else {
-                        vec![c]
-                    };
-                    escaped
-                })
-                .collect(),
+            // roxmltree quotes the offending character as is; `Errors::error` keeps the message on one line.
+            strip_position(&format!("malformed xml: {e}")),
         ),
     }
 }
