@@ -327,7 +327,31 @@ impl Printer<'_> {
 
 #[cfg(test)]
 mod tests {
-    use super::ident;
+    use super::{function, ident, EmitError, Names};
+    use crate::emit::plan::Plan;
+
+    /// A variable the model does not bind (a bug of the generator) is an internal error naming the
+    /// function and the variable, never printed as a stand-in value.
+    #[test]
+    fn an_unbound_variable_is_an_error_not_code() {
+        let urdf = include_str!("../../../robots/nsk_two_link.urdf");
+        let mut model = crate::load("nsk.urdf", urdf, &Default::default()).unwrap();
+        let names = Names::new(&model);
+        let (_, stray) = model.graph.var("stray");
+        let q = model.graph.var_expr(model.q[0]);
+        let e = model.graph.mul(stray, q);
+        let plan = Plan::new(&model.graph, &[(1, &[e][..])], &Default::default());
+        let printed = function(&model.graph, &names, &plan, "gravity", &[], "f64", |p| {
+            p[0].clone()
+        });
+        assert_eq!(
+            printed,
+            Err(EmitError {
+                function: "gravity".into(),
+                var: "stray".into()
+            })
+        );
+    }
 
     #[test]
     fn identifiers_are_snake_case_whatever_the_name() {
