@@ -13,38 +13,54 @@ pub mod eval_json;
 use std::io::Write;
 use std::path::PathBuf;
 
-use clap::{Parser, Subcommand};
+use clap::{value_parser, Arg, ArgMatches, Command};
 use tvdyn_codegen::Options;
 
-/// Print the Rust generated from an annotated URDF, or evaluate its model without compiling anything.
-#[derive(Debug, Parser)]
-#[command(name = "tvdyn", version, about, long_about = None)]
-pub struct Cli {
-    #[command(subcommand)]
-    command: Command,
-}
-
-#[derive(Debug, Subcommand)]
-enum Command {
-    /// Print the generated `impl tvdyn::Model` (formatted Rust) for an annotated URDF.
-    Generate {
-        /// The URDF (a path as you would give it to any command; the derive's paths are relative to the
-        /// crate, the CLI's to where it runs, or absolute).
-        urdf: PathBuf,
-        /// The type the impls are for (default: the robot's name in CamelCase).
-        #[arg(long = "type", value_name = "NAME")]
-        type_name: Option<String>,
-        /// Gravity in the root frame, m/s² (default 0,0,-9.81).
-        #[arg(long, value_name = "GX,GY,GZ", value_parser = parse_gravity, allow_hyphen_values = true)]
-        gravity: Option<[f64; 3]>,
-    },
-    /// Evaluate every term of the model at the states of a JSON file and print them as JSON.
-    Eval {
-        /// The URDF.
-        urdf: PathBuf,
-        /// The states: `{"gravity": [..], "states": [{"q": [..], "qd": [..], …}]}` (see the README).
-        states: PathBuf,
-    },
+/// The command line, on clap's builder (its derive would compile a second `syn` for a dozen lines).
+pub fn command() -> Command {
+    let urdf = || {
+        Arg::new("urdf")
+            .value_name("URDF")
+            .required(true)
+            .value_parser(value_parser!(PathBuf))
+            .help("The annotated URDF: relative to the working directory, or absolute")
+    };
+    Command::new("tvdyn")
+        .version(env!("CARGO_PKG_VERSION"))
+        .about(env!("CARGO_PKG_DESCRIPTION"))
+        .subcommand_required(true)
+        .arg_required_else_help(true)
+        .subcommand(
+            Command::new("generate")
+                .about("Print the generated `impl tvdyn::Model` (formatted Rust) for an annotated URDF")
+                .arg(urdf())
+                .arg(
+                    Arg::new("type")
+                        .long("type")
+                        .value_name("NAME")
+                        .help("The type the impls are for (default: the robot's name in CamelCase)"),
+                )
+                .arg(
+                    Arg::new("gravity")
+                        .long("gravity")
+                        .value_name("GX,GY,GZ")
+                        .allow_hyphen_values(true)
+                        .value_parser(parse_gravity)
+                        .help("Gravity in the root frame, m/s² (default 0,0,-9.81)"),
+                ),
+        )
+        .subcommand(
+            Command::new("eval")
+                .about("Evaluate every term of the model at the states of a JSON file and print them as JSON")
+                .arg(urdf())
+                .arg(
+                    Arg::new("states")
+                        .value_name("STATES")
+                        .required(true)
+                        .value_parser(value_parser!(PathBuf))
+                        .help("The states: `{\"gravity\": [..], \"states\": [{\"q\": [..], \"qd\": [..], …}]}` (see the README)"),
+                ),
+        )
 }
 
 /// Why the command failed: an input error (status 1) or a usage error (status 2).
@@ -88,39 +104,54 @@ impl From<std::io::Error> for CliError {
 
 /// Runs `tvdyn <args>` (without the program name), writing its output to `out`.
 pub fn run(args: &[String], out: &mut dyn Write) -> Result<(), CliError> {
-    let cli = Cli::try_parse_from(std::iter::once("tvdyn".to_string()).chain(args.iter().cloned()))
+    let matches = command()
+        .try_get_matches_from(std::iter::once("tvdyn".to_string()).chain(args.iter().cloned()))
         .map_err(CliError::Usage)?;
-    match cli.command {
-        Command::Generate {
-            urdf,
-            type_name,
-            gravity,
-        } => {
-            let options = Options {
-                gravity: gravity.unwrap_or(Options::default().gravity),
-                ..Options::default()
-            };
-            if let Some(name) = &type_name {
-                check_type_name(name)?;
-            }
-            let (label, text) = read_urdf(&urdf)?;
-            let model = tvdyn_codegen::load(&label, &text, &options)
-                .map_err(|e| CliError::Input(e.to_string()))?;
-            let name = type_name.unwrap_or_else(|| tvdyn_codegen::type_name(&model.robot));
-            let code = tvdyn_codegen::generate_for(&label, &model, &name)
-                .map_err(|e| CliError::Input(e.to_string()))?;
-            out.write_all(code.as_bytes())?;
-            Ok(())
-        }
-        Command::Eval { urdf, states } => {
-            let (label, text) = read_urdf(&urdf)?;
-            let states_label = states.display().to_string();
-            let input = std::fs::read(&states).map_err(|e| {
-                CliError::Input(format!("{states_label}: cannot read: {}", io_reason(&e)))
-            })?;
-            eval_json::run(&label, &text, &states_label, &input, out)
-        }
+    match matches.subcommand() {
+        Some(("generate", m)) => generate(m, out),
+        Some(("eval", m)) => eval(m, out),
+        _ => unreachable!("clap requires one of the subcommands"),
     }
+}
+
+/// `tvdyn generate`.
+fn generate(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
+    let options = Options {
+        gravity: m
+            .get_one::<[f64; 3]>("gravity")
+            .copied()
+            .unwrap_or(Options::default().gravity),
+        ..Options::default()
+    };
+    let type_name = m.get_one::<String>("type");
+    if let Some(name) = type_name {
+        check_type_name(name)?;
+    }
+    let (label, text) = read_urdf(path(m, "urdf"))?;
+    let model =
+        tvdyn_codegen::load(&label, &text, &options).map_err(|e| CliError::Input(e.to_string()))?;
+    let name = type_name
+        .cloned()
+        .unwrap_or_else(|| tvdyn_codegen::type_name(&model.robot));
+    let code = tvdyn_codegen::generate_for(&label, &model, &name)
+        .map_err(|e| CliError::Input(e.to_string()))?;
+    out.write_all(code.as_bytes())?;
+    Ok(())
+}
+
+/// `tvdyn eval`.
+fn eval(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
+    let (label, text) = read_urdf(path(m, "urdf"))?;
+    let states = path(m, "states");
+    let states_label = states.display().to_string();
+    let input = std::fs::read(states)
+        .map_err(|e| CliError::Input(format!("{states_label}: cannot read: {}", io_reason(&e))))?;
+    eval_json::run(&label, &text, &states_label, &input, out)
+}
+
+/// A required path argument.
+fn path<'m>(m: &'m ArgMatches, id: &str) -> &'m PathBuf {
+    m.get_one::<PathBuf>(id).expect("clap requires it")
 }
 
 /// [`run`] with the output collected: `Ok(stdout)` or `Err(the message for stderr)`.
