@@ -390,6 +390,91 @@ fn polynomial_adaptive_theorem_3_3() {
 }
 
 #[test]
+fn polynomial_adaptive_carries_the_nominal_rates_in_k1() {
+    // nominal φ̂1 = 2, φ̂2 = 0.5: moved into k̂1(0) = 0.5 with φ̂2,nom = 0, so that φ̂2 = dφ̂1/dt.
+    let ts = 0.01;
+    let gamma = [Vector::<1>::new(0.1), Vector::<1>::new(0.2)];
+    let before = PolynomialAdaptive::new(law(), gamma, ts).unwrap();
+    let mut c = before.with_nominal_rates_in_k1().unwrap();
+    assert_eq!(c.coefficients()[1][0], 0.5);
+    // φ̂1(t) = 2 + k̂0 + k̂1 t, φ̂2 = k̂1: at t = 2 that is (3, 0.5), where the old form gave (2, 0.5).
+    assert_eq!(
+        before.parameters(2.0),
+        (Vector::<1>::new(2.0), Vector::<1>::new(0.5))
+    );
+    assert_eq!(
+        c.parameters(2.0),
+        (Vector::<1>::new(3.0), Vector::<1>::new(0.5))
+    );
+    // at t = 0 the torque is the inner law's, as before the move
+    assert_close(c.clone().step(0.0, &meas(), &refr()).unwrap(), TAU0);
+    // at t = 2: (J1 + 3)·0.8 − 3, (J2 + 3)·(−0.2) + 0.5·1.1 + 5
+    let tau = c.step(2.0, &meas(), &refr()).unwrap();
+    assert_close(tau, [4.0 * 0.8 - 3.0, 3.5 * -0.2 + 0.55 + 5.0]);
+    // reset returns to k̂1(0) = 0.5
+    c.reset();
+    assert_eq!(c.coefficients()[1][0], 0.5);
+    // without nominal rates it changes nothing
+    let plain = InnerLaw::new(
+        NominalModel::new(
+            Toy,
+            Vector::<2>::new(1.0, 0.5),
+            Vector::<1>::new(2.0),
+            Vector::<1>::zeros(),
+        ),
+        gains(),
+    )
+    .unwrap();
+    let c = PolynomialAdaptive::new(plain, gamma, ts).unwrap();
+    let moved = c.with_nominal_rates_in_k1().unwrap();
+    assert_eq!(moved.coefficients(), c.coefficients());
+    assert_eq!(moved.parameters(2.0), c.parameters(2.0));
+}
+
+#[test]
+fn polynomial_adaptive_sigma_modification_leaks_toward_the_initial_estimates() {
+    // k̂j' = −Γj (Wjᵀ e_v + σ (k̂j − k̂j(0))), σ = 0.5, from k̂(0) = (0.3, −0.4), at t = 2:
+    // W0ᵀe_v = Y1ᵀe_v = 0.44, W1ᵀe_v = (Y1 t + Y2)ᵀ e_v = 0.88 − 1.1 = −0.22.
+    let (ts, sigma, t) = (0.01, 0.5, 2.0);
+    let gamma = [Vector::<1>::new(0.1), Vector::<1>::new(0.2)];
+    let start = [Vector::<1>::new(0.3), Vector::<1>::new(-0.4)];
+    let mut c = PolynomialAdaptive::new(law(), gamma, ts)
+        .unwrap()
+        .with_initial_coefficients(start)
+        .unwrap()
+        .with_sigma_modification(sigma)
+        .unwrap();
+    // first step: k̂ = k̂(0), nothing to leak
+    c.step(t, &meas(), &refr()).unwrap();
+    let k0 = 0.3 - 0.1 * 0.44 * ts;
+    let k1 = -0.4 + 0.2 * 0.22 * ts;
+    let k = c.coefficients();
+    assert!(
+        (k[0][0] - k0).abs() < 1e-15 && (k[1][0] - k1).abs() < 1e-15,
+        "{k:?}"
+    );
+    // second step: the leak σ (k̂ − k̂(0)) joins the gradient
+    c.step(t, &meas(), &refr()).unwrap();
+    let k0 = k0 - 0.1 * (0.44 + sigma * (k0 - 0.3)) * ts;
+    let k1 = k1 - 0.2 * (-0.22 + sigma * (k1 + 0.4)) * ts;
+    let k = c.coefficients();
+    assert!(
+        (k[0][0] - k0).abs() < 1e-15 && (k[1][0] - k1).abs() < 1e-15,
+        "{k:?}"
+    );
+    // σ = 0 is the law as printed
+    let mut plain = PolynomialAdaptive::new(law(), gamma, ts).unwrap();
+    let mut zero = plain.with_sigma_modification(0.0).unwrap();
+    for _ in 0..3 {
+        assert_eq!(
+            plain.step(t, &meas(), &refr()),
+            zero.step(t, &meas(), &refr())
+        );
+    }
+    assert_eq!(plain.coefficients(), zero.coefficients());
+}
+
+#[test]
 fn saturate_clips_per_joint() {
     let mut c = Saturate::new(Pd::new(gains()).unwrap(), Vector::<2>::new(1.0, 10.0));
     assert_close(c.step(0.0, &meas(), &refr()).unwrap(), [-1.0, 5.0]);
@@ -596,5 +681,85 @@ fn constructors_refuse_inadmissible_gains_by_name() {
         poly.with_initial_coefficients([Vector::<1>::new(f64::INFINITY); 2])
             .map(drop),
         "initial",
+    );
+}
+
+/// The rest of the preconditions, each refused by name with what was expected and what was given: the
+/// sample period of every adaptive law, the smooth compensator's b, the bounding function's ς1, ς2 and k_r,
+/// a NaN switching time, no coefficient at all, a σ of the σ-modification that is negative or not finite,
+/// and nominal rates that an order-0 law has no k̂1 to carry.
+#[test]
+fn constructors_refuse_the_remaining_preconditions_by_name() {
+    let refused = |r: Result<(), tvdyn::control::GainError>, gain: &str, says: &str| {
+        let e = r.expect_err(gain);
+        assert_eq!(e.gain, gain, "{e}");
+        assert!(
+            e.to_string()
+                .starts_with(&format!("invalid gain {gain}: expected "))
+                && e.reason.contains(says),
+            "{e}"
+        );
+    };
+    let g1 = [Vector::<1>::new(1.0); 2];
+    for ts in [0.0, -0.002, f64::NAN, f64::INFINITY] {
+        refused(
+            PolynomialAdaptive::new(law(), g1, ts).map(drop),
+            "ts",
+            "got",
+        );
+        let g = IntegralSaturationGains {
+            adaptive: bound(2.0, 0.1, [2.0, 1.0]),
+            ki: gains().kd,
+            t_eps: 1.0,
+        };
+        refused(IntegralSaturation::new(law(), g, ts).map(drop), "ts", "got");
+    }
+    let regressor = BoundingFunction::Regressor {
+        kr: -2.0,
+        norm: RegressorNorm::Full,
+    };
+    refused(
+        Robust::new(law(), Compensator::Discontinuous, regressor).map(drop),
+        "kr",
+        "got -2",
+    );
+    let smooth = Compensator::Smooth { a: 1.0, b: -1.0 };
+    let poly = |c0, c1, c2| BoundingFunction::Polynomial { c0, c1, c2 };
+    refused(
+        Robust::new(law(), smooth, poly(1.0, 0.0, 0.0)).map(drop),
+        "b",
+        "got -1",
+    );
+    for (c1, c2, gain) in [(-1.0, 0.0, "c1"), (0.0, f64::NAN, "c2")] {
+        refused(
+            Robust::new(law(), Compensator::Discontinuous, poly(1.0, c1, c2)).map(drop),
+            gain,
+            "got",
+        );
+    }
+    let g = IntegralSaturationGains {
+        adaptive: bound(2.0, 0.1, [2.0, 1.0]),
+        ki: gains().kd,
+        t_eps: f64::NAN,
+    };
+    refused(
+        IntegralSaturation::new(law(), g, 0.01).map(drop),
+        "t_eps",
+        "got NaN",
+    );
+    refused(
+        PolynomialAdaptive::<_, 2, 2, 1, 0>::new(law(), [], 0.01).map(drop),
+        "gamma",
+        "got K = 0",
+    );
+    let c = PolynomialAdaptive::new(law(), g1, 0.01).unwrap();
+    for sigma in [-0.1, f64::NAN, f64::INFINITY] {
+        refused(c.with_sigma_modification(sigma).map(drop), "sigma", "got");
+    }
+    let order_0 = PolynomialAdaptive::new(law(), [Vector::<1>::new(1.0)], 0.01).unwrap();
+    refused(
+        order_0.with_nominal_rates_in_k1().map(drop),
+        "nominal",
+        "got K = 1",
     );
 }

@@ -3,15 +3,15 @@
 use super::estimate::Estimates;
 use super::{
     check_positive, check_positive_diagonal, check_torque, Controller, GainError, InnerLaw,
-    Measurement, Reference, Torque,
+    Measurement, NominalModel, Reference, Torque,
 };
 use crate::{Model, Vector};
 
 /// Adaptive control of Theorem 3.3 with `K = n + 1` polynomial coefficients.
 ///
-/// The time-varying parameters are modelled as deviations from the nominal model (3.32):
-/// `φ1 = φ̂1,nom + k0 + k1 t + … + kn tⁿ`, `φ2 = φ̂2,nom + k1 + 2 k2 t + … + n kn tⁿ⁻¹`, so that
-/// `Y1φ1 + Y2φ2 = Y1φ̂1,nom + Y2φ̂2,nom + Y1 k0 + Σ_{j≥1} (Y1 t + j Y2) tʲ⁻¹ kj` (3.30, with E11, E23).
+/// The time-varying parameters are polynomials in time (3.32), as deviations from the nominal model:
+/// `φ1 = φ̂1,nom + k0 + k1 t + … + kn tⁿ` and `φ2 = φ̇1 = k1 + 2 k2 t + … + n kn tⁿ⁻¹`, so that
+/// `Y1φ1 + Y2φ2 = Y1φ̂1,nom + Y1 k0 + Σ_{j≥1} (Y1 t + j Y2) tʲ⁻¹ kj` (3.30, with E11, E23).
 ///
 /// Control law (3.33): `τ = Y0φ̂0 + Y1φ̂1(t) + Y2φ̂2(t) − K_D e_v`, with φ̂1(t) = φ̂1,nom + Σ k̂j tʲ and
 /// φ̂2(t) = φ̂2,nom + Σ j k̂j tʲ⁻¹. Adaptation (3.34), errata E11/E23 fixed:
@@ -19,7 +19,14 @@ use crate::{Model, Vector};
 /// diagonal. `K = 2` (order 1) is the constant-flow Case 4 of section 4.4, (4.20)–(4.23).
 ///
 /// With [`PolynomialAdaptive::with_projection`] each k̂j is kept in a box after every update (the
-/// projection modification, see the [module documentation](super)).
+/// projection modification, see the [module documentation](super)); with
+/// [`PolynomialAdaptive::with_sigma_modification`] the update leaks toward k̂(0) (the σ-modification).
+///
+/// **The parametrisation needs φ̂2,nom = 0.** The truth of (3.32) has φ2 = φ̇1, while the estimates give
+/// φ̂2 = φ̂2,nom + dφ̂1/dt: with nominal rates φ̂2,nom ≠ 0 no coefficients k make φ̃ ≡ 0, and
+/// V̇ = −e_vᵀ(K_D + ½F)e_v of the proof keeps a term e_vᵀ Y2 φ̂2,nom that no adaptation removes. A nominal
+/// model with rates (section 4.4's ṁ_p = 0.01, İ_p = 0.001) is therefore carried by k̂1(0) instead:
+/// [`PolynomialAdaptive::with_nominal_rates_in_k1`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PolynomialAdaptive<M, const N: usize, const P0: usize, const P1: usize, const K: usize> {
     law: InnerLaw<M, N, P0, P1>,
@@ -28,12 +35,16 @@ pub struct PolynomialAdaptive<M, const N: usize, const P0: usize, const P1: usiz
     /// Sample period Ts.
     ts: f64,
     k: Estimates<P1, K>,
+    /// σ ≥ 0 of the σ-modification (0: the gradient law (3.34) as printed).
+    sigma: f64,
 }
 
 impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, const K: usize>
     PolynomialAdaptive<M, N, P0, P1, K>
 {
-    /// Theorem 3.3 with k̂j(0) = 0, Γj = diag(`gamma[j]`) (entries > 0) and sample period `ts`.
+    /// Theorem 3.3 with k̂j(0) = 0, Γj = diag(`gamma[j]`) (entries > 0) and sample period `ts`. The nominal
+    /// φ̂2 of `law` should be 0 (see the type's documentation and
+    /// [`PolynomialAdaptive::with_nominal_rates_in_k1`]).
     pub fn new(
         law: InnerLaw<M, N, P0, P1>,
         gamma: [Vector<P1>; K],
@@ -42,7 +53,7 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, cons
         if K == 0 {
             return Err(GainError::new(
                 "gamma",
-                "at least the coefficient k0 is needed (K ≥ 1)",
+                "expected at least the coefficient k0 (K >= 1), got K = 0",
             ));
         }
         for g in &gamma {
@@ -54,7 +65,61 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, cons
             gamma,
             ts,
             k: Estimates::zero(),
+            sigma: 0.0,
         })
+    }
+
+    /// Moves the nominal rates φ̂2,nom of the law into k̂1(0) and sets φ̂2,nom = 0, so that
+    /// φ̂2(t) = dφ̂1/dt for every k̂ and the true coefficients of (3.32) exist (see the type's
+    /// documentation). The torque at t = 0 is unchanged (φ̂2(0) = k̂1(0)); later, φ̂1(t) grows with the
+    /// nominal rates until the adaptation corrects them. Call it after
+    /// [`PolynomialAdaptive::with_initial_coefficients`]: it adds the rates to k̂1(0). A no-op without
+    /// nominal rates; refused for K = 1 with nominal rates (no k̂1 to carry them).
+    pub fn with_nominal_rates_in_k1(mut self) -> Result<Self, GainError>
+    where
+        M: Clone,
+    {
+        let nominal = self.law.nominal();
+        let rates = nominal.phi2;
+        if rates.iter().all(|r| *r == 0.0) {
+            return Ok(self);
+        }
+        if K < 2 {
+            return Err(GainError::new(
+                "nominal",
+                format!(
+                    "expected K >= 2 coefficients to carry the nominal rates φ̂2 in k̂1, got K = {K}"
+                ),
+            ));
+        }
+        let without_rates = NominalModel::new(
+            nominal.model.clone(),
+            nominal.phi0,
+            nominal.phi1,
+            Vector::zeros(),
+        );
+        self.law = InnerLaw::new(without_rates, *self.law.gains())?;
+        let mut k = *self.k.initial();
+        k[1] += rates;
+        self.k.set_initial(k)?;
+        Ok(self)
+    }
+
+    /// The σ-modification of the adaptation (3.34): `k̂j' = −Γj (Wjᵀ e_v + σ (k̂j − k̂j(0)))`, with
+    /// W0 = Y1, Wj = (Y1 t + j Y2) tʲ⁻¹. Along the closed loop of Theorem 3.3,
+    /// `V̇ = −e_vᵀ(K_D + ½F)e_v − σ Σ k̃jᵀ(k̂j − k̂j(0)) ≤ −e_vᵀ(K_D + ½F)e_v − ½σ‖k̃‖² + ½σ‖k − k̂(0)‖²`:
+    /// the estimates stay bounded under a bounded disturbance (unmodelled friction, quantisation), at the
+    /// price of a bias toward k̂(0), so that e no longer tends to 0 exactly. σ = 0 is the law as printed.
+    /// Refused unless σ is finite and >= 0.
+    pub fn with_sigma_modification(mut self, sigma: f64) -> Result<Self, GainError> {
+        if !(sigma.is_finite() && sigma >= 0.0) {
+            return Err(GainError::new(
+                "sigma",
+                format!("expected a finite value >= 0, got {sigma}"),
+            ));
+        }
+        self.sigma = sigma;
+        Ok(self)
     }
 
     /// Keeps each coefficient k̂j in the box `[lower[j], upper[j]]` (entry-wise; infinite faces allowed):
@@ -98,24 +163,30 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, cons
         }
         (phi1, phi2)
     }
+
+    /// k̂j' of (3.34) for `w_ev` = Wjᵀ e_v, with the σ-modification: `−Γj (Wjᵀ e_v + σ (k̂j − k̂j(0)))`.
+    fn rate(&self, j: usize, w_ev: Vector<P1>) -> Vector<P1> {
+        let leak = (self.k.value()[j] - self.k.initial()[j]) * self.sigma;
+        -self.gamma[j].component_mul(&(w_ev + leak))
+    }
 }
 
 impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, const K: usize>
     Controller<N> for PolynomialAdaptive<M, N, P0, P1, K>
 {
-    /// (3.33) with the adaptation (3.34).
+    /// (3.33) with the adaptation (3.34) (σ-modified if set).
     fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
         let (s, y) = self.law.prepare(t, m, r)?;
         let (phi1, phi2) = self.parameters(t);
         let tau = check_torque(self.law.torque_with(&s, &y, &phi1, &phi2))?;
         let mut next = *self.k.value();
-        // j = 0: k̂0' = −Γ0 Y1ᵀ e_v
-        next[0] -= self.gamma[0].component_mul(&(y.y1.transpose() * s.e_v)) * self.ts;
-        // j ≥ 1: k̂j' = −Γj ((Y1 t + j Y2) t^(j−1))ᵀ e_v
+        // j = 0: W0 = Y1
+        next[0] += self.rate(0, y.y1.transpose() * s.e_v) * self.ts;
+        // j ≥ 1: Wj = (Y1 t + j Y2) t^(j−1)
         let mut tj1 = 1.0;
-        for (j, (kj, gj)) in next.iter_mut().zip(&self.gamma).enumerate().skip(1) {
+        for j in 1..K {
             let w = (y.y1 * t + y.y2 * j as f64) * tj1;
-            *kj -= gj.component_mul(&(w.transpose() * s.e_v)) * self.ts;
+            next[j] += self.rate(j, w.transpose() * s.e_v) * self.ts;
             tj1 *= t;
         }
         // the projection modification: clip after the Euler step (a no-op without a box)

@@ -28,6 +28,11 @@ impl<const R: usize, const K: usize> Estimates<R, K> {
         &self.value
     }
 
+    /// The initial estimates (what [`Estimates::reset`] returns to).
+    pub(crate) fn initial(&self) -> &[Vector<R>; K] {
+        &self.initial
+    }
+
     /// Sets the initial (and current) estimates, projected into the box if one is set; refused if not
     /// finite.
     pub(crate) fn set_initial(&mut self, initial: [Vector<R>; K]) -> Result<(), GainError> {
