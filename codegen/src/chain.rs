@@ -90,6 +90,15 @@ pub fn mat_vec(a: &[[f64; 3]; 3], v: &[f64; 3]) -> [f64; 3] {
     [0, 1, 2].map(|i| (0..3).map(|k| a[i][k] * v[k]).sum())
 }
 
+/// `a × b`.
+pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
 fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
@@ -198,6 +207,45 @@ pub struct TimeVaryingElement {
     pub com: [f64; 3],
     /// Rotation from the URDF's inertial frame to the body frame.
     pub frame: [[f64; 3]; 3],
+    /// How its matter joins and leaves it.
+    pub flux: Flux,
+}
+
+/// How the matter of a time-varying element crosses its boundary (see [`crate::urdf::FluxKind`]), in the
+/// body frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Flux {
+    /// At rest in the world: the thesis' F term.
+    AtRest,
+    /// Moving with the body: no F term, no force.
+    Comoving,
+    /// Through `port` with `velocity` relative to the body, both in the body frame: no F term, and the
+    /// thrust ṁ u at the port.
+    Jet {
+        /// The point where the matter crosses, m.
+        port: [f64; 3],
+        /// Its velocity relative to the body, m/s.
+        velocity: [f64; 3],
+    },
+}
+
+impl Flux {
+    /// The flux of annotation `a`, whose link frame is at `pose` in the body frame.
+    fn of(a: &crate::urdf::Annotation, pose: &Pose) -> Flux {
+        use crate::urdf::FluxKind;
+        match a.flux.0 {
+            FluxKind::AtRest => Flux::AtRest,
+            FluxKind::Comoving => Flux::Comoving,
+            // check: a jet has a port and a velocity.
+            FluxKind::Jet => Flux::Jet {
+                port: add(
+                    mat_vec(&pose.r, &a.port.map_or([0.0; 3], |(p, _)| p)),
+                    pose.p,
+                ),
+                velocity: mat_vec(&pose.r, &a.velocity.map_or([0.0; 3], |(v, _)| v)),
+            },
+        }
+    }
 }
 
 /// A rigid body of the chain: everything that moves with one joint.
@@ -380,6 +428,7 @@ fn add_link(checked: &Checked<'_>, body: &mut Body, l: usize, pose: &Pose) {
                 inertia: a.inertia.then_some(inertial.inertia),
                 com,
                 frame: r,
+                flux: Flux::of(a, pose),
             });
         }
     }

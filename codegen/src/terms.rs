@@ -146,6 +146,9 @@ pub enum Returns {
 pub enum Emit {
     /// It does.
     Method,
+    /// It does unless the term is identically zero for the robot, where the trait's default (zero) serves
+    /// at no cost.
+    UnlessZero,
     /// The trait computes it from other terms by a default method; the evaluator still evaluates it.
     TraitDefault,
 }
@@ -165,8 +168,10 @@ pub enum Term {
     Regressor,
     /// T(q, q̇, φ1) = ½ q̇ᵀ M q̇ (2.23).
     KineticEnergy,
-    /// τ = M a + C v + F v + g.
+    /// τ = M a + C v + F v + g − Q.
     InverseDynamics,
+    /// Q(q, φ2) = Σ ṁ J_portᵀ R u, the jets' thrust.
+    FluxForce,
 }
 
 /// A row of the table.
@@ -219,7 +224,7 @@ const NN: Shape = Shape::Matrix(Dim::N, Dim::N);
 const STATE: &[Input] = &[Input::Q, Input::Qd, Input::Phi1];
 
 /// The table, in the order the generated impl writes the methods.
-pub const TERMS: [Spec; 7] = [
+pub const TERMS: [Spec; 8] = [
     method(
         Term::MassMatrix,
         "mass_matrix",
@@ -240,7 +245,7 @@ pub const TERMS: [Spec; 7] = [
         Term::MassRateTerm,
         "mass_rate_term",
         "F",
-        "F(q, φ2) = Σ ∂M/∂φ1ᵢ φ2ᵢ (2.43).",
+        "F(q, φ2) = Σ ∂M/∂φ1ᵢ φ2ᵢ (2.43) over the links whose matter joins and leaves at rest.",
         &[Input::Q, Input::Phi2],
         &[block("F", "mass_rate_term", NN)],
     ),
@@ -261,13 +266,24 @@ pub const TERMS: [Spec; 7] = [
             Term::Regressor,
             "regressor",
             "Y",
-            "Y0, Y1, Y2 of M a + C v + F v + g = Y0 φ0 + Y1 φ1 + Y2 φ2 (3.7).",
+            "Y0, Y1, Y2 of M a + C v + F v + g − Q = Y0 φ0 + Y1 φ1 + Y2 φ2 (3.7).",
             &[Input::Q, Input::Qd, Input::V, Input::A],
             &[
                 block("Y0", "y0", Shape::Matrix(Dim::N, Dim::P0)),
                 block("Y1", "y1", Shape::Matrix(Dim::N, Dim::P1)),
                 block("Y2", "y2", Shape::Matrix(Dim::N, Dim::P1)),
             ],
+        )
+    },
+    Spec {
+        emit: Emit::UnlessZero,
+        ..method(
+            Term::FluxForce,
+            "flux_force",
+            "Q",
+            "Q(q, φ2) = Σ ṁ J_portᵀ R u: the thrust of matter crossing a link's boundary with a velocity u relative to it (the generalised Meshchersky equation).",
+            &[Input::Q, Input::Phi2],
+            &[block("Q", "flux_force", Shape::Vector(Dim::N))],
         )
     },
     method(
@@ -284,7 +300,7 @@ pub const TERMS: [Spec; 7] = [
             Term::InverseDynamics,
             "inverse_dynamics",
             "τ",
-            "τ = M a + C v + F v + g (2.44), generalised as in the regressor.",
+            "τ = M a + C v + F v + g − Q (2.44), generalised as in the regressor.",
             &[
                 Input::Q,
                 Input::Qd,

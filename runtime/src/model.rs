@@ -67,14 +67,24 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
     /// fixed mass; Ṁ − 2C − F is skew-symmetric (2.47).
     fn coriolis(&self, q: &Vector<N>, qd: &Vector<N>, phi1: &Vector<P1>) -> Matrix<N, N>;
 
-    /// Mass-rate term F(q, φ2) = Σ ∂M/∂φ1ᵢ · φ2ᵢ (2.43). M is linear in φ1, so F is M's φ1-part evaluated
-    /// at the rates.
+    /// Mass-rate term F(q, φ2) = Σ ∂M/∂φ1ᵢ · φ2ᵢ (2.43) over the parameters of the links whose matter joins
+    /// and leaves at rest in the world (`flux="at_rest"`, the default and the thesis' case). M is linear in
+    /// φ1, so F is M's φ1-part evaluated at the rates. Matter that moves with its link (`comoving`, `jet`)
+    /// carries its momentum away, which cancels that link's part of F.
     fn mass_rate_term(&self, q: &Vector<N>, phi2: &Vector<P1>) -> Matrix<N, N>;
 
     /// Gravity g(q, φ1) = ∂V/∂q (2.24).
     fn gravity(&self, q: &Vector<N>, phi1: &Vector<P1>) -> Vector<N>;
 
-    /// Split Slotine–Li regressor (3.7): `M a + C(q, q̇) v + F v + g = Y0 φ0 + Y1 φ1 + Y2 φ2` for any
+    /// Flux force Q(q, φ2) = Σ ṁ J_portᵀ R u: the thrust of the jets, links annotated
+    /// `flux="jet" port=".." velocity=".."` whose matter crosses the boundary at a port with a velocity u
+    /// relative to the link (the generalised Meshchersky equation). It enters the dynamics as
+    /// `M q̈ + C q̇ + F q̇ + g = τ + Q`. Generated for robots with a jet; zero (this default, free) otherwise.
+    fn flux_force(&self, _q: &Vector<N>, _phi2: &Vector<P1>) -> Vector<N> {
+        Vector::zeros()
+    }
+
+    /// Split Slotine–Li regressor (3.7): `M a + C(q, q̇) v + F v + g − Q = Y0 φ0 + Y1 φ1 + Y2 φ2` for any
     /// q, q̇ and reference velocity v and acceleration a (with v = ζ̇, a = ζ̈ these are the a_ij of (4.14)).
     fn regressor(
         &self,
@@ -116,7 +126,7 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
         }
     }
 
-    /// Inverse dynamics (2.44) generalised as in the regressor: `M a + C(q, q̇) v + F v + g`.
+    /// Inverse dynamics (2.44) generalised as in the regressor: `M a + C(q, q̇) v + F v + g − Q`.
     fn inverse_dynamics(
         &self,
         q: &Vector<N>,
@@ -128,6 +138,7 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
     ) -> Vector<N> {
         let t = self.terms(q, qd, phi1, phi2);
         t.mass_matrix * a + t.coriolis * v + t.mass_rate_term * v + t.gravity
+            - self.flux_force(q, phi2)
     }
 }
 

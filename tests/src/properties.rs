@@ -75,15 +75,34 @@ fn dm_dq<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
     (at(-2.0 * h) - at(2.0 * h) + (at(h) - at(-h)) * 8.0) / (12.0 * h)
 }
 
+/// What [`check_model`] found out about the flux of each time-varying parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FluxFound<const P1: usize> {
+    /// Whether φ2ᵢ enters F: `F(eᵢ) = ∂M/∂φ1ᵢ` (matter at rest in the world), else `F(eᵢ) = 0` (comoving or
+    /// jet: the matter carries its momentum).
+    pub in_f: [bool; P1],
+    /// Whether φ2ᵢ pushes: `Q(eᵢ) ≠ 0` (the mass rate of a jet).
+    pub in_q: [bool; P1],
+}
+
 /// Runs every property on `samples` seeded random states. `q_range` bounds |q| (radians or metres).
+///
+/// F_all = Σ ∂M/∂φ1ᵢ φ2ᵢ over every parameter is M(q, φ2) − M(q, 0) (M is affine in φ1): the identities of
+/// Ṁ hold with it, whatever the flux; the model's F is its part over the parameters whose matter joins and
+/// leaves at rest, which this finds out parameter by parameter (and returns, with the jets).
 pub fn check_model<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
     model: &M,
     seed: u64,
     samples: usize,
     q_range: f64,
-) {
+) -> FluxFound<P1> {
     let mut rng = Rng::new(seed);
     let mut f_seen = 0.0f64;
+    let mut found = FluxFound {
+        in_f: [false; P1],
+        in_q: [false; P1],
+    };
+    let mut out_of_f = [false; P1];
     for _ in 0..samples {
         let q: Vector<N> = rng.vector(q_range);
         let qd: Vector<N> = rng.vector(2.0);
@@ -102,37 +121,65 @@ pub fn check_model<const N: usize, const P0: usize, const P1: usize, M: Model<N,
         let x: Vector<N> = rng.vector(1.0);
         assert!((x.transpose() * m * x)[0] > 0.0, "xᵀ M x ≤ 0 at q = {q}");
 
-        // F is linear: M(q, φ2) − M(q, 0) (M is affine in φ1).
-        let f = model.mass_rate_term(&q, &phi2);
+        // F_all is linear: M(q, φ2) − M(q, 0). F is linear too, and per parameter either ∂M/∂φ1ᵢ or 0.
         let zero = Vector::<P1>::zeros();
-        let f_lin = model.mass_matrix(&q, &phi2) - model.mass_matrix(&q, &zero);
-        assert_close(&f, &f_lin, 1e-12, max_abs(&m), "F vs M(q, φ2) − M(q, 0)");
-        f_seen = f_seen.max(max_abs(&f));
+        let m0 = model.mass_matrix(&q, &zero);
+        let f_all = model.mass_matrix(&q, &phi2) - m0;
+        f_seen = f_seen.max(max_abs(&f_all));
+        let f = model.mass_rate_term(&q, &phi2);
+        let mut f_sum = Matrix::<N, N>::zeros();
+        let mut q_sum = Vector::<N>::zeros();
+        for i in 0..P1 {
+            // The i-th rate alone, at a unit value (F, Q are linear) and at its value in φ2.
+            let unit = Vector::<P1>::from_fn(|r, _| if r == i { 1.0 } else { 0.0 });
+            let (fi, di) = (
+                model.mass_rate_term(&q, &unit),
+                model.mass_matrix(&q, &unit) - m0,
+            );
+            if max_abs(&fi) > 0.0 {
+                assert_close(
+                    &fi,
+                    &di,
+                    1e-12,
+                    max_abs(&m).max(max_abs(&di)),
+                    "F(eᵢ) vs ∂M/∂φ1ᵢ",
+                );
+                found.in_f[i] = true;
+            } else if max_abs(&di) > 1e-9 * max_abs(&m) {
+                out_of_f[i] = true;
+            }
+            found.in_q[i] |= model.flux_force(&q, &unit).amax() > 0.0;
+            f_sum += fi * phi2[i];
+            q_sum += model.flux_force(&q, &unit) * phi2[i];
+        }
+        assert_close(&f, &f_sum, 1e-12, max_abs(&m), "F vs Σ F(eᵢ)");
+        let flux = model.flux_force(&q, &phi2);
+        assert_close(&flux, &q_sum, 1e-12, flux.amax().max(1e-12), "Q vs Σ Q(eᵢ)");
 
-        // Property 3 (2.47): Ṁ − 2C − F skew, with Ṁ differentiated along q(t) = q + q̇ t + ½ a t²,
+        // Property 3 (2.47): Ṁ − 2C − F_all skew, with Ṁ differentiated along q(t) = q + q̇ t + ½ a t²,
         // φ1(t) = φ1 + φ2 t.
         let c = model.coriolis(&q, &qd, &phi1);
         let h = 1e-3;
         let m_at =
             |t: f64| model.mass_matrix(&(q + qd * t + a * (0.5 * t * t)), &(phi1 + phi2 * t));
         let m_dot = (m_at(-2.0 * h) - m_at(2.0 * h) + (m_at(h) - m_at(-h)) * 8.0) / (12.0 * h);
-        let n = m_dot - c * 2.0 - f;
+        let n = m_dot - c * 2.0 - f_all;
         let scale = max_abs(&m_dot).max(max_abs(&c)).max(1e-3);
         assert_close(
             &(n + n.transpose()),
             &Matrix::<N, N>::zeros(),
             1e-7,
             scale,
-            "Ṁ − 2C − F + (·)ᵀ",
+            "Ṁ − 2C − F_all + (·)ᵀ",
         );
-        // ... and with the masses changing, the classical Ṁ − 2C is not skew: its symmetric part is F.
+        // ... and with the masses changing, the classical Ṁ − 2C is not skew: its symmetric part is F_all.
         let classical = m_dot - c * 2.0;
         assert_close(
             &((classical + classical.transpose()) * 0.5),
-            &f,
+            &f_all,
             1e-7,
             scale,
-            "sym(Ṁ − 2C) vs F",
+            "sym(Ṁ − 2C) vs F_all",
         );
 
         // C q̇ against the Lagrangian by finite differences of M at fixed mass:
@@ -163,16 +210,26 @@ pub fn check_model<const N: usize, const P0: usize, const P1: usize, M: Model<N,
         let y = model.regressor(&q, &qd, &v, &a);
         let lhs = y.torque(&model.phi0(), &phi1_any, &phi2);
         let t = model.terms(&q, &qd, &phi1_any, &phi2);
-        let rhs = t.mass_matrix * a + t.coriolis * v + t.mass_rate_term * v + t.gravity;
+        let flux = model.flux_force(&q, &phi2);
+        let rhs = t.mass_matrix * a + t.coriolis * v + t.mass_rate_term * v + t.gravity - flux;
         let scale = max_abs(&t.mass_matrix) * a.amax()
             + (max_abs(&t.coriolis) + max_abs(&t.mass_rate_term)) * v.amax()
-            + t.gravity.amax();
+            + t.gravity.amax()
+            + flux.amax();
         assert_close(
             &lhs,
             &rhs,
             1e-12,
             scale,
-            "Y0 φ0 + Y1 φ1 + Y2 φ2 vs M a + C v + F v + g",
+            "Y0 φ0 + Y1 φ1 + Y2 φ2 vs M a + C v + F v + g − Q",
+        );
+        let tau = model.inverse_dynamics(&q, &qd, &v, &a, &phi1_any, &phi2);
+        assert_close(
+            &tau,
+            &rhs,
+            1e-12,
+            scale,
+            "inverse_dynamics vs M a + C v + F v + g − Q",
         );
         // (2.23): the generated kinetic energy, in whatever form it was derived, is ½ q̇ᵀ M q̇.
         let t_want = 0.5 * (qd.transpose() * m * qd)[0];
@@ -190,6 +247,13 @@ pub fn check_model<const N: usize, const P0: usize, const P1: usize, M: Model<N,
     }
     assert!(
         P1 == 0 || f_seen > 0.0,
-        "F never differed from zero: the time-varying parameters have no effect"
+        "F_all never differed from zero: the time-varying parameters have no effect"
     );
+    for i in 0..P1 {
+        assert!(
+            !(found.in_f[i] && out_of_f[i]),
+            "φ2[{i}] entered F at some states and not at others"
+        );
+    }
+    found
 }

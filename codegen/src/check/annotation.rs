@@ -1,10 +1,11 @@
-//! The rules of `<time_varying>` annotations: they name existing links, once each, that carry mass and move.
+//! The rules of `<time_varying>` annotations: they name existing links, once each, that carry mass and move,
+//! and say how the matter crosses the link's boundary in a way the model can use.
 
 use std::collections::HashMap;
 
-use super::Tree;
+use super::{Tree, MAX_MAGNITUDE};
 use crate::diag::{Errors, Pos};
-use crate::urdf::{JointKind, Urdf};
+use crate::urdf::{Annotation, FluxKind, JointKind, Urdf};
 
 /// Each annotation names an existing link, at most once, marks something as varying, and its link has a
 /// nominal mass and centre of mass (a varying mass needs both; zero mass has neither) and is not the fixed
@@ -37,6 +38,7 @@ pub(super) fn check_annotations(
             continue;
         }
         annotation[l] = Some(k);
+        check_flux(a, errors);
         if !a.mass && !a.inertia {
             errors.error(
                 a.pos,
@@ -102,6 +104,52 @@ pub(super) fn check_annotated_links_move(
                     a.link
                 ),
             );
+        }
+    }
+}
+
+/// A jet is a mass flow through a point with a velocity: it needs `port` and `velocity`, both finite and of
+/// a robot's size, and a varying mass (its thrust is ṁ u). The other fluxes have no port: a `port` or
+/// `velocity` beside them would be silently ignored, so it is refused.
+fn check_flux(a: &Annotation, errors: &mut Errors) {
+    let (kind, at) = a.flux;
+    let link = &a.link;
+    let attributes = [("port", &a.port, "m"), ("velocity", &a.velocity, "m/s")];
+    if kind != FluxKind::Jet {
+        for (key, value, _) in attributes {
+            if let Some((_, pos)) = value {
+                errors.error(
+                    *pos,
+                    format!(
+                        "<time_varying> of link \"{link}\": {key} is read only with flux=\"jet\", and this flux is \"{}\"",
+                        kind.as_str()
+                    ),
+                );
+            }
+        }
+        return;
+    }
+    if !a.mass {
+        errors.error(
+            at,
+            format!("<time_varying> of link \"{link}\": flux=\"jet\" needs mass=\"true\": a jet's thrust is the mass rate times its velocity"),
+        );
+    }
+    for (key, value, unit) in attributes {
+        match value {
+            None => errors.error(
+                at,
+                format!("<time_varying> of link \"{link}\": flux=\"jet\" needs {key}=\"x y z\" (in the link frame, {unit})"),
+            ),
+            Some((v, pos)) if !v.iter().all(|x| x.is_finite()) => errors.error(
+                *pos,
+                format!("<time_varying> of link \"{link}\": {key}={v:?}: every value must be finite"),
+            ),
+            Some((v, pos)) if v.iter().any(|x| x.abs() > MAX_MAGNITUDE) => errors.error(
+                *pos,
+                format!("<time_varying> of link \"{link}\": {key}={v:?}: expected values of at most {MAX_MAGNITUDE:e} in magnitude ({unit})"),
+            ),
+            Some(_) => {}
         }
     }
 }

@@ -96,15 +96,8 @@ pub(super) fn composite(
         let mut force = c.apply(b, &axis[k]);
         m[k * n + k] = axis[k].dot(b, &force);
         for j in (0..k).rev() {
-            // The force in frame j + 1 expressed in frame j: n' = R n + p × R f, f' = R f.
-            let (r, p) = (&local_r[j + 1], &local_p[j + 1]);
-            let rf = b.mat_vec(r, &force.v);
-            let rn = b.mat_vec(r, &force.w);
-            let pf = b.cross(p, &rf);
-            force = Twist {
-                w: b.add3(&rn, &pf),
-                v: rf,
-            };
+            // The force in frame j + 1 expressed in frame j.
+            force = force.force_to_parent(b, &local_r[j + 1], &local_p[j + 1]);
             if seal {
                 force = force.sealed(b);
             }

@@ -14,6 +14,7 @@
 
 mod christoffel;
 mod energy;
+mod flux;
 mod kinematics;
 mod mass_matrix;
 mod newton_euler;
@@ -165,22 +166,30 @@ impl SymbolicModel {
         self.chain.bodies.iter().flat_map(|b| &b.varying)
     }
 
+    /// Whether the generated impl writes the method of `spec` for this robot.
+    pub fn emits(&self, spec: &crate::terms::Spec) -> bool {
+        match spec.emit {
+            Emit::Method => true,
+            Emit::UnlessZero => !self.exprs(spec.term).iter().all(|&e| self.graph.is_zero(e)),
+            Emit::TraitDefault => false,
+        }
+    }
+
+    /// The rows whose methods the generated impl writes for this robot, in table order.
+    pub fn emitted(&self) -> impl Iterator<Item = &'static crate::terms::Spec> + '_ {
+        TERMS.iter().filter(|s| self.emits(s))
+    }
+
     /// Arithmetic needed by each term the generated code implements, by its symbol.
     pub fn op_counts(&self) -> Vec<(&'static str, OpCount)> {
-        TERMS
-            .iter()
-            .filter(|s| s.emit == Emit::Method)
+        self.emitted()
             .map(|s| (s.symbol, self.graph.op_count(&self.exprs(s.term))))
             .collect()
     }
 
     /// Arithmetic needed by every term the generated code implements, shared subexpressions counted once.
     pub fn op_count_all(&self) -> OpCount {
-        let all: Vec<Expr> = TERMS
-            .iter()
-            .filter(|s| s.emit == Emit::Method)
-            .flat_map(|s| self.exprs(s.term))
-            .collect();
+        let all: Vec<Expr> = self.emitted().flat_map(|s| self.exprs(s.term)).collect();
         self.graph.op_count(&all)
     }
 }
@@ -355,13 +364,15 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
     let potential = energy::potential(&mut b, &params.bodies, &kin, &grav);
     let gravity_general = energy::gravity(&mut b, potential, &state.q);
 
-    // F from whichever form of M gives the cheaper F (F holds no φ0).
+    // F from whichever form of M gives the cheaper F (F holds no φ0), over the elements whose matter
+    // joins and leaves at rest.
+    let (at_rest1, at_rest2) = params.at_rest_pairs();
     let mass_rate_general = {
         let candidates = MassForm::ALL
             .iter()
             .zip(&m_forms)
             .map(|(&f, m)| {
-                let exprs = mass_matrix::mass_rate_term(&mut b, m, &params.phi1, &params.phi2);
+                let exprs = mass_matrix::mass_rate_term(&mut b, m, &at_rest1, &at_rest2);
                 Candidate::new(Form::MassRate(f), exprs)
             })
             .collect();
@@ -370,7 +381,7 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         kept.exprs
     };
 
-    let derived = candidates_of_c_and_tau(
+    let mut derived = candidates_of_c_and_tau(
         &mut b,
         chain,
         options,
@@ -382,11 +393,33 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         &gravity_general,
         &grav,
     );
+    // The jets' thrust Q, linear in φ2: M a + C v + F v + g − Q = Y φ, so each jet's ṁ column of Y2 loses
+    // its thrust per unit ṁ. Nothing is built for a robot without jets.
+    let jets = flux::jets(&mut b, chain, &params, &kin);
+    for (_, columns) in &mut derived.columns {
+        for jet in &jets {
+            let k = params
+                .phi2
+                .iter()
+                .position(|p| p.var == jet.rate)
+                .expect("a jet's rate is a φ2");
+            for (y, &u) in columns.phi2[k].iter_mut().zip(&jet.unit) {
+                *y = b.g.sub(*y, u);
+            }
+        }
+    }
     // Drop parameters whose column is identically zero: structurally, or (trigonometric identities the
     // graph does not apply) at every one of many random states.
     let newton_euler = &derived.columns[0].1;
     let keep0 = nonzero_columns(&b.g, &newton_euler.phi0, &state.all());
-    let keep1 = nonzero_columns(&b.g, &newton_euler.phi1, &state.all());
+    let mut keep1 = nonzero_columns(&b.g, &newton_euler.phi1, &state.all());
+    if !jets.is_empty() {
+        // A jet's mass may not enter M (a point mass on a joint axis) and still push through its rate.
+        let thrust = nonzero_columns(&b.g, &newton_euler.phi2, &state.all());
+        for (k, t) in keep1.iter_mut().zip(thrust) {
+            *k |= t;
+        }
+    }
 
     // Fold the constant parameters into M, C, F, g, and keep the cheapest C and regressor.
     let mut fold = Fold::new(&mut b, &params);
@@ -445,7 +478,8 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         forms.push(choice);
         kept.exprs
     };
-    let tau = christoffel::torque(
+    let flux_force = flux::flux_force(&mut b, &jets, n);
+    let tau: Vec<Expr> = christoffel::torque(
         &mut b.g,
         &mass_matrix,
         &coriolis.exprs,
@@ -453,7 +487,11 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         &gravity_term,
         &state.a_e,
         &state.v_e,
-    );
+    )
+    .into_iter()
+    .zip(&flux_force)
+    .map(|(t, &q)| b.g.sub(t, q))
+    .collect();
 
     let base = crate::base::base_parameters(
         &b.g,
@@ -468,6 +506,7 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         (Term::Gravity, vec![gravity_term]),
         (Term::Regressor, y_blocks),
         (Term::KineticEnergy, vec![kinetic]),
+        (Term::FluxForce, vec![flux_force]),
         (Term::InverseDynamics, vec![tau]),
     ]);
     debug_assert!(TERMS.iter().all(|s| outputs.contains_key(&s.term)));

@@ -5,7 +5,7 @@
 use std::collections::HashMap;
 
 use super::spatial::{BodyParams, Builder};
-use crate::chain::{Chain, TimeVaryingElement};
+use crate::chain::{Chain, Flux, TimeVaryingElement};
 use crate::sym::{Expr, Var};
 
 /// Pinocchio's order of a body's standard parameters, about the body frame's origin.
@@ -34,6 +34,9 @@ pub(super) struct Parameters {
     pub(super) phi1: Vec<Parameter>,
     /// Their rates, in the same order.
     pub(super) phi2: Vec<Parameter>,
+    /// Whether each φ1 belongs to an element whose matter joins and leaves at rest in the world, the only
+    /// flux whose rate enters F (see [`crate::chain::Flux`]).
+    pub(super) at_rest: Vec<bool>,
     /// Each body's mass, first moment and inertia, linear in φ0 and φ1.
     pub(super) bodies: Vec<BodyParams>,
 }
@@ -45,17 +48,20 @@ impl Parameters {
             phi0: Vec::new(),
             phi1: Vec::new(),
             phi2: Vec::new(),
+            at_rest: Vec::new(),
             bodies: Vec::with_capacity(chain.bodies.len()),
         };
         for body in &chain.bodies {
             let mut p = params.constant_part(b, body);
             for el in &body.varying {
+                let at_rest = el.flux == Flux::AtRest;
                 if let Some(m0) = el.mass {
                     params.add_varying_mass(b, &mut p, el, m0);
                 }
                 if let Some(i0) = el.inertia {
                     params.add_varying_inertia(b, &mut p, el, i0);
                 }
+                params.at_rest.resize(params.phi1.len(), at_rest);
             }
             params.bodies.push(p);
         }
@@ -169,14 +175,18 @@ impl Parameters {
     }
 
     /// The rate of each body's parameters, İ_b: its φ1-part with φ1 replaced by φ2 (and φ0 by 0), so that
-    /// F v = Σ_b J_bᵀ İ_b J_b v.
+    /// F v = Σ_b J_bᵀ İ_b J_b v; only the at-rest elements' rates count, as in [`Parameters::at_rest_pairs`].
     pub(super) fn rates(&self, b: &mut Builder) -> Vec<BodyParams> {
         let mut rate_of: HashMap<Var, Expr> = HashMap::new();
         for p in &self.phi0 {
             rate_of.insert(p.var, b.g.zero());
         }
-        for (p1, p2) in self.phi1.iter().zip(&self.phi2) {
-            let r = b.g.var_expr(p2.var);
+        for ((p1, p2), &at_rest) in self.phi1.iter().zip(&self.phi2).zip(&self.at_rest) {
+            let r = if at_rest {
+                b.g.var_expr(p2.var)
+            } else {
+                b.g.zero()
+            };
             rate_of.insert(p1.var, r);
         }
         let mut memo = HashMap::new();
@@ -189,5 +199,25 @@ impl Parameters {
                     .map(|row| row.map(|e| b.g.substitute(e, &rate_of, &mut memo))),
             })
             .collect()
+    }
+
+    /// The pairs (φ1ᵢ, φ2ᵢ) of the elements whose matter joins and leaves at rest: F = Σ ∂M/∂φ1ᵢ φ2ᵢ over
+    /// them. Matter that moves with its link carries its momentum along, which cancels the link's F term
+    /// (the generalised Meshchersky equation); a jet adds its thrust instead (`flux_force`).
+    pub(super) fn at_rest_pairs(&self) -> (Vec<Parameter>, Vec<Parameter>) {
+        let kept = |ps: &[Parameter]| -> Vec<Parameter> {
+            ps.iter()
+                .zip(&self.at_rest)
+                .filter(|(_, &r)| r)
+                .map(|(p, _)| p.clone())
+                .collect()
+        };
+        (kept(&self.phi1), kept(&self.phi2))
+    }
+
+    /// The rate of `link`'s varying mass, if it varies.
+    pub(super) fn mass_rate_of(&self, link: &str) -> Option<&Parameter> {
+        let name = format!("{link}.m_dot");
+        self.phi2.iter().find(|p| p.name == name)
     }
 }

@@ -204,6 +204,18 @@ impl Twist {
         b.g.add(x, y)
     }
 
+    /// A force (n, f) given in a child frame, expressed in the parent frame in which the child frame has
+    /// rotation `r` and origin `p`: n' = R n + p × R f, f' = R f.
+    pub(super) fn force_to_parent(&self, b: &mut Builder, r: &Mat3, p: &Vec3) -> Twist {
+        let rf = b.mat_vec(r, &self.v);
+        let rn = b.mat_vec(r, &self.w);
+        let pf = b.cross(p, &rf);
+        Twist {
+            w: b.add3(&rn, &pf),
+            v: rf,
+        }
+    }
+
     /// The twist with its components sealed.
     pub(super) fn sealed(&self, b: &mut Builder) -> Twist {
         Twist {

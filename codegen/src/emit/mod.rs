@@ -13,7 +13,7 @@ use std::collections::HashSet;
 
 use crate::dynamics::SymbolicModel;
 use crate::sym::{Expr, Var};
-use crate::terms::{Bundle, Emit, Input, Returns, Shape, Sizes, Spec, BUNDLES, TERMS};
+use crate::terms::{Bundle, Input, Returns, Shape, Sizes, Spec, BUNDLES};
 use plan::Plan;
 use rust::{function, literal, Arg, Names};
 
@@ -32,7 +32,7 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> Result<String, EmitE
     let emitter = Emitter::new(model);
     let mut out = emitter.inherent_impl(type_name);
     out += &emitter.model_header(type_name);
-    for spec in TERMS.iter().filter(|s| s.emit == Emit::Method) {
+    for spec in model.emitted() {
         out += &emitter.term(spec)?;
     }
     for bundle in &BUNDLES {

@@ -141,6 +141,44 @@ pub struct Annotation {
     pub mass: bool,
     /// `inertia`.
     pub inertia: bool,
+    /// `flux`: how the matter joins and leaves the link (default `at_rest`), and where it says so.
+    pub flux: (FluxKind, Pos),
+    /// `port="x y z"`: where a jet crosses the link's boundary, in the link frame, m; and where it is.
+    pub port: Option<([f64; 3], Pos)>,
+    /// `velocity="ux uy uz"`: the jet's velocity relative to the link, in the link frame, m/s.
+    pub velocity: Option<([f64; 3], Pos)>,
+}
+
+/// `flux="…"` of an annotation: how the matter that changes a link's mass joins and leaves it. Lagrange's
+/// equations with m(t) in the kinetic energy (the thesis) hold for matter that joins or leaves at rest in the
+/// world; the generalised Meshchersky equation adds Σ ṁ (∂r/∂q)ᵀ w for matter crossing with absolute
+/// velocity w, which cancels a comoving link's mass-rate term and adds a jet's thrust.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FluxKind {
+    /// `at_rest`: the matter is at rest in the world as it joins or leaves (a vessel filled from a fixed hose,
+    /// drained into a fixed tank). The thesis' model, and the default.
+    AtRest,
+    /// `comoving`: it joins or leaves moving with the link (a leak, a drip): no force.
+    Comoving,
+    /// `jet`: it crosses at `port` with `velocity` relative to the link (a spout, a nozzle): a thrust.
+    Jet,
+}
+
+impl FluxKind {
+    /// Every kind, by its attribute value.
+    pub const ALL: [(&'static str, FluxKind); 3] = [
+        ("at_rest", FluxKind::AtRest),
+        ("comoving", FluxKind::Comoving),
+        ("jet", FluxKind::Jet),
+    ];
+
+    /// Its attribute value.
+    pub fn as_str(self) -> &'static str {
+        FluxKind::ALL
+            .iter()
+            .find(|(_, k)| *k == self)
+            .map_or("at_rest", |(s, _)| s)
+    }
 }
 
 /// Deepest nesting of elements accepted.
@@ -224,7 +262,10 @@ mod tests {
                 link: "a".into(),
                 pos: Pos { line: 7, col: 5 },
                 mass: true,
-                inertia: false
+                inertia: false,
+                flux: (FluxKind::AtRest, Pos { line: 7, col: 5 }),
+                port: None,
+                velocity: None,
             }]
         );
         assert_eq!(u.joints[0].axis.0, [0.0, 0.0, 1.0]);

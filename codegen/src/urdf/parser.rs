@@ -2,7 +2,7 @@
 
 use super::near_miss::near_miss;
 use super::xml::{is_non_finite_word, LineIndex};
-use super::{Annotation, Inertial, Joint, JointKind, Link, Origin, Urdf};
+use super::{Annotation, FluxKind, Inertial, Joint, JointKind, Link, Origin, Urdf};
 use crate::diag::{Errors, Pos};
 
 /// Where `node` is, for a message: `joint "j"`, `the <inertial> of link "a"`, `<visual>`.
@@ -46,6 +46,8 @@ const ROBOT_CHILDREN: &[&str] = &[
     "time_varying",
 ];
 const LINK_CHILDREN: &[&str] = &["inertial", "visual", "collision", "time_varying"];
+/// The attributes of `<time_varying>` (`link` only directly inside `<robot>`).
+const ANNOTATION_ATTRIBUTES: &[&str] = &["mass", "inertia", "flux", "port", "velocity", "link"];
 const INERTIAL_CHILDREN: &[&str] = &["origin", "mass", "inertia"];
 const JOINT_CHILDREN: &[&str] = &[
     "parent",
@@ -343,12 +345,16 @@ impl<'a, 'input> Parser<'a, 'input> {
             ok = false;
         }
         for a in node.attributes() {
-            if !matches!(a.name(), "mass" | "inertia" | "link") {
+            if !ANNOTATION_ATTRIBUTES.contains(&a.name()) {
                 let p = self.attr_pos(node, a.name());
+                let hint = match near_miss(a.name(), ANNOTATION_ATTRIBUTES) {
+                    Some(meant) => format!("did you mean {meant}?"),
+                    None => "expected mass, inertia, flux, port or velocity".into(),
+                };
                 self.errors.error(
                     p,
                     format!(
-                        "<time_varying> of link \"{link}\" has an unknown attribute \"{}\"; expected mass and/or inertia",
+                        "<time_varying> of link \"{link}\" has an unknown attribute \"{}\"; {hint}",
                         a.name()
                     ),
                 );
@@ -377,15 +383,54 @@ impl<'a, 'input> Parser<'a, 'input> {
         };
         let mass = flag("mass", &mut self.errors);
         let inertia = flag("inertia", &mut self.errors);
-        match (mass, inertia) {
-            (Some(mass), Some(inertia)) if ok => Some(Annotation {
-                link,
-                pos,
-                mass,
-                inertia,
-            }),
+        let flux = self.flux(node, &link);
+        let what = format!("<time_varying> of link \"{link}\"");
+        let mut located = |key: &str| -> Result<Option<([f64; 3], Pos)>, ()> {
+            node.attribute(key)
+                .map(|_| {
+                    let at = self.attr_pos(node, key);
+                    self.numbers::<3>(node, key, &what)
+                        .map(|v| (v, at))
+                        .ok_or(())
+                })
+                .transpose()
+        };
+        let (port, velocity) = (located("port"), located("velocity"));
+        match (mass, inertia, flux, port, velocity) {
+            (Some(mass), Some(inertia), Some(flux), Ok(port), Ok(velocity)) if ok => {
+                Some(Annotation {
+                    link,
+                    pos,
+                    mass,
+                    inertia,
+                    flux,
+                    port,
+                    velocity,
+                })
+            }
             _ => None,
         }
+    }
+
+    /// `flux="at_rest|comoving|jet"` (default `at_rest`) and where it is.
+    fn flux(&mut self, node: XmlNode<'a, 'input>, link: &str) -> Option<(FluxKind, Pos)> {
+        let Some(value) = node.attribute("flux") else {
+            return Some((FluxKind::AtRest, self.pos(node)));
+        };
+        let at = self.attr_pos(node, "flux");
+        if let Some(&(_, kind)) = FluxKind::ALL.iter().find(|(name, _)| *name == value) {
+            return Some((kind, at));
+        }
+        let names: Vec<&'static str> = FluxKind::ALL.iter().map(|(name, _)| *name).collect();
+        let hint = match near_miss(value, &names) {
+            Some(meant) => format!("; did you mean \"{meant}\"?"),
+            None => String::new(),
+        };
+        self.errors.error(
+            at,
+            format!("<time_varying> of link \"{link}\": flux=\"{value}\", expected \"at_rest\", \"comoving\" or \"jet\"{hint}"),
+        );
+        None
     }
 
     fn numbers<const K: usize>(

@@ -34,7 +34,8 @@ impl<const N: usize> Gains<N> {
 }
 
 /// The inner law (3.10) on a nominal model:
-/// `τ0 = M̂ζ̈ + Ĉζ̇ + F̂ζ̇ + ĝ − K_D e_v = Y0φ̂0 + Y1φ̂1 + Y2φ̂2 − K_D e_v`, with `Y = regressor(q, q̇, ζ̇, ζ̈)`.
+/// `τ0 = M̂ζ̈ + Ĉζ̇ + F̂ζ̇ + ĝ − Q̂ − K_D e_v = Y0φ̂0 + Y1φ̂1 + Y2φ̂2 − K_D e_v`, with
+/// `Y = regressor(q, q̇, ζ̇, ζ̈)` (the jets' thrust Q̂ is in Y2's columns).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct InnerLaw<M, const N: usize, const P0: usize, const P1: usize> {
     nominal: NominalModel<M, P0, P1>,

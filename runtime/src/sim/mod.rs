@@ -134,7 +134,7 @@ impl<M, S, const N: usize> Plant<M, S, N> {
         self
     }
 
-    /// Forward dynamics (2.44): `q̈ = M⁻¹(τ − C q̇ − F q̇ − g − τ_f)`, by Cholesky.
+    /// Forward dynamics (2.44): `q̈ = M⁻¹(τ + Q − C q̇ − F q̇ − g − τ_f)`, by Cholesky.
     pub fn acceleration<const P0: usize, const P1: usize>(
         &self,
         t: f64,
@@ -152,7 +152,12 @@ impl<M, S, const N: usize> Plant<M, S, N> {
         }
         let terms = self.model.terms(q, qd, &phi1, &phi2);
         let friction = self.friction(qd);
-        let rhs = tau - terms.coriolis * qd - terms.mass_rate_term * qd - terms.gravity - friction;
+        let flux = self.model.flux_force(q, &phi2);
+        let rhs = tau + flux
+            - terms.coriolis * qd
+            - terms.mass_rate_term * qd
+            - terms.gravity
+            - friction;
         // a NaN in M would otherwise be reported by Cholesky as "not positive definite"
         if !(finite(&terms.mass_matrix) && finite(&rhs)) {
             return Err(SimError::NonFinite { t });
