@@ -4,13 +4,14 @@
 //! (by default it writes under `$CARGO_TARGET_DIR/thesis_experiment`, or the workspace's `target/`)
 //!
 //! Runs the five controllers of section 4.4, pumping water in and out, with the rig's sensing and actuation
-//! (resolver, backward-difference velocity, torque limits, DAC) and bearing friction; prints the table,
-//! writes it as JSON, and writes the time series as CSV and SVG plots in the spirit of Figs. 5.1–5.13.
+//! (resolver, backward-difference velocity, torque limits, DAC) and bearing friction, and then the labelled
+//! variants of issue 16 (`experiment::Variant`); prints the table, writes it as JSON, and writes the time
+//! series as CSV and SVG plots in the spirit of Figs. 5.1–5.13.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use tvdyn_examples::experiment::{self, Case, Options, Run};
+use tvdyn_examples::experiment::{self, Case, Label, Options, Run, Scenario, Variant};
 use tvdyn_examples::plot;
 
 /// The plant model: generated at build time from `robots/nsk_two_link.urdf` (φ1 = [vessel.m, vessel.izz]).
@@ -58,10 +59,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         &json,
         serde_json::to_string_pretty(&experiment::table_json(&runs))?,
     )?;
-    for run in &runs {
-        write_csv(&out, run)?;
-        plot::plot_run(&out, run)?;
-    }
+    write_runs(&out, &runs)?;
     plot::plot_comparison(&out, &runs)?;
     println!(
         "wrote {} and CSV/SVG files under {}",
@@ -70,6 +68,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     if sensitivity {
         print_sensitivity()?;
+        print_sigma_sweep()?;
     }
     Ok(())
 }
@@ -119,14 +118,47 @@ fn print_sensitivity() -> Result<(), Box<dyn std::error::Error>> {
     for case in Case::ALL {
         print!("{:<20}", case.name());
         for (_, opts) in &variants {
-            let cell = |s| match experiment::run_case(Nsk::default(), case, s, opts) {
-                Ok(r) => format!("{:.2e}", r.metrics.last_cycle_rms_e[1]),
-                Err(_) => "diverged".to_string(),
+            let cell = |scenario| {
+                let label = Label {
+                    case,
+                    scenario,
+                    variant: Variant::AsSpecified,
+                };
+                match experiment::run_case(Nsk::default(), label, opts) {
+                    Ok(r) => format!("{:.2e}", r.metrics.last_cycle_rms_e[1]),
+                    Err(_) => "diverged".to_string(),
+                }
             };
             print!(
                 " | {:>10}/{:<10}",
-                cell(experiment::Scenario::PumpIn),
-                cell(experiment::Scenario::PumpOut)
+                cell(Scenario::PumpIn),
+                cell(Scenario::PumpOut)
+            );
+        }
+        println!();
+    }
+    Ok(())
+}
+
+/// Case 4 with the σ-modification over a half-decade sweep of σ: last-cycle RMS and max e2 per scenario
+/// (how [`experiment::gains::SIGMA`] was chosen).
+fn print_sigma_sweep() -> Result<(), Box<dyn std::error::Error>> {
+    println!("\nCase 4, σ-modification: last-cycle RMS e2 / max e2 [rad], pump_in | pump_out");
+    let setup = Variant::SigmaModification.setup();
+    for sigma in [0.0, 30.0, 100.0, 300.0, 1000.0] {
+        print!("σ = {sigma:<6}");
+        for scenario in Scenario::ALL {
+            let label = Label {
+                case: Case::Adaptive,
+                scenario,
+                variant: Variant::SigmaModification,
+            };
+            let sweep = experiment::Setup { sigma, ..setup };
+            let m =
+                experiment::run_setup(Nsk::default(), label, &sweep, &Options::default())?.metrics;
+            print!(
+                " | {:.2e} / {:.2e}",
+                m.last_cycle_rms_e[1], m.last_cycle_max_e[1]
             );
         }
         println!();
@@ -148,9 +180,10 @@ fn default_out() -> PathBuf {
 
 fn print_table(runs: &[Run]) {
     println!(
-        "{:<20} {:<9} | {:>9} {:>9} | {:>9} {:>9} | {:>9} {:>9} | {:>9} {:>9} | {:>7} {:>7}",
+        "{:<20} {:<9} {:<20} | {:>9} {:>9} | {:>9} {:>9} | {:>9} {:>9} | {:>9} {:>9} | {:>7} {:>7} | {:>5}",
         "controller",
         "scenario",
+        "variant",
         "rms e1",
         "rms e2",
         "max e1",
@@ -160,15 +193,17 @@ fn print_table(runs: &[Run]) {
         "last max1",
         "last max2",
         "peak τ1",
-        "peak τ2"
+        "peak τ2",
+        "sat.2"
     );
-    println!("{}", "-".repeat(140));
+    println!("{}", "-".repeat(170));
     for r in runs {
         let m = &r.metrics;
         println!(
-            "{:<20} {:<9} | {:>9.2e} {:>9.2e} | {:>9.2e} {:>9.2e} | {:>9.2e} {:>9.2e} | {:>9.2e} {:>9.2e} | {:>7.2} {:>7.2}",
+            "{:<20} {:<9} {:<20} | {:>9.2e} {:>9.2e} | {:>9.2e} {:>9.2e} | {:>9.2e} {:>9.2e} | {:>9.2e} {:>9.2e} | {:>7.2} {:>7.2} | {:>5.2}",
             m.controller,
             m.scenario,
+            m.variant,
             m.rms_e[0],
             m.rms_e[1],
             m.max_e[0],
@@ -178,10 +213,36 @@ fn print_table(runs: &[Run]) {
             m.last_cycle_max_e[0],
             m.last_cycle_max_e[1],
             m.peak_torque[0],
-            m.peak_torque[1]
+            m.peak_torque[1],
+            m.saturated_fraction[1]
         );
     }
-    println!("(errors in rad, torques in N·m; \"last\" = the 8th cycle)");
+    println!(
+        "(errors in rad, torques in N·m; \"last\" = the 8th cycle; \"sat.2\" = fraction of samples with τ2 at its limit)"
+    );
+}
+
+/// Each run's CSV and SVG files, on two threads (formatting the numbers is most of the example's time).
+fn write_runs(dir: &Path, runs: &[Run]) -> Result<(), String> {
+    let half = runs.len().div_ceil(2).max(1);
+    std::thread::scope(|scope| {
+        let writers: Vec<_> = runs
+            .chunks(half)
+            .map(|chunk| {
+                scope.spawn(move || -> Result<(), String> {
+                    for run in chunk {
+                        write_csv(dir, run).map_err(|e| format!("{}.csv: {e}", run.stem()))?;
+                        plot::plot_run(dir, run).map_err(|e| format!("{}.svg: {e}", run.stem()))?;
+                    }
+                    Ok(())
+                })
+            })
+            .collect();
+        writers.into_iter().try_for_each(|w| {
+            w.join()
+                .unwrap_or_else(|_| Err("a writer thread panicked".to_string()))
+        })
+    })
 }
 
 fn write_csv(dir: &Path, run: &Run) -> std::io::Result<()> {

@@ -2,8 +2,11 @@
 //!
 //! Plant: the NSK two-link arm (any [`Model<2, P0, 2>`] with φ1 = [m_p, I_p], φ2 = [ṁ_p, İ_p]) carrying the
 //! vessel of section 4.1 while water is pumped in or out. Five controllers with the gains of section 4.4;
-//! what the thesis leaves out is chosen as documented on each item (the README's section on the thesis experiment has the set-up table and the results).
+//! what the thesis leaves out is chosen as documented on each item (the README's section on the thesis
+//! experiment has the set-up table and the results). Besides the runs as specified, labelled [`Variant`]s
+//! each change one thing (issue 16): a row of the table [`Variant::setup`] says what.
 
+use crate::wrappers::{DifferencedError, FrictionFeedforward};
 use core::fmt;
 use tvdyn::control::{
     AdaptiveRobust, AdaptiveRobustGains, ComputedTorque, Controller, GainError, Gains, InnerLaw,
@@ -172,6 +175,95 @@ impl Case {
     }
 }
 
+/// A labelled variant of the experiment (issue 16). Each changes one thing from the runs as specified,
+/// which come first in the table; [`Variant::setup`] is the table of what.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variant {
+    /// Section 4.4 as specified (with Case 4's parametrisation of Theorem 3.3).
+    AsSpecified,
+    /// Case 4 with the adaptation gains of pau8.c ([`gains::PAU8_GAMMA`]) instead of the text's.
+    Pau8Gains,
+    /// Every controller plus the friction feed-forward f_c tanh(q̇_d / v_f) ([`FrictionFeedforward`]).
+    FrictionFeedforward,
+    /// Case 4 with ė by differencing the error, as pau8.c computes it ([`DifferencedError`]).
+    Pau8ErrorRate,
+    /// Case 4 with the σ-modification of its adaptation ([`gains::SIGMA`]).
+    SigmaModification,
+}
+
+/// What a [`Variant`] runs and changes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Setup {
+    /// The controllers it runs (each in every [`Scenario`]).
+    pub cases: &'static [Case],
+    /// Case 4's Γ0 (k̂0) and Γ1 (k̂1) diagonals.
+    pub adaptive_gamma: ([f64; 2], [f64; 2]),
+    /// σ of Case 4's σ-modification (0: the gradient law as printed).
+    pub sigma: f64,
+    /// Adds f_c tanh(q̇_d / v_f) with the plant's friction levels and velocity scale to every torque.
+    pub friction_feedforward: bool,
+    /// Feeds ė = (e_k − e_{k−1}) / Ts instead of the measured q̇ − q̇_d(t_k).
+    pub differenced_error: bool,
+}
+
+/// The runs as specified: every controller, section 4.4's gains, nothing added.
+const AS_SPECIFIED: Setup = Setup {
+    cases: &Case::ALL,
+    adaptive_gamma: gains::ADAPTIVE_GAMMA,
+    sigma: 0.0,
+    friction_feedforward: false,
+    differenced_error: false,
+};
+
+impl Variant {
+    /// All of them, in the order of the table (the runs as specified first).
+    pub const ALL: [Variant; 5] = [
+        Variant::AsSpecified,
+        Variant::Pau8Gains,
+        Variant::FrictionFeedforward,
+        Variant::Pau8ErrorRate,
+        Variant::SigmaModification,
+    ];
+
+    /// Name in the JSON table.
+    pub fn name(self) -> &'static str {
+        match self {
+            Variant::AsSpecified => "as_specified",
+            Variant::Pau8Gains => "pau8_gains",
+            Variant::FrictionFeedforward => "friction_feedforward",
+            Variant::Pau8ErrorRate => "pau8_error_rate",
+            Variant::SigmaModification => "sigma_modification",
+        }
+    }
+
+    /// The table of variants: what each one runs and changes.
+    pub fn setup(self) -> Setup {
+        let case_4 = &[Case::Adaptive];
+        match self {
+            Variant::AsSpecified => AS_SPECIFIED,
+            Variant::Pau8Gains => Setup {
+                cases: case_4,
+                adaptive_gamma: gains::PAU8_GAMMA,
+                ..AS_SPECIFIED
+            },
+            Variant::FrictionFeedforward => Setup {
+                friction_feedforward: true,
+                ..AS_SPECIFIED
+            },
+            Variant::Pau8ErrorRate => Setup {
+                cases: case_4,
+                differenced_error: true,
+                ..AS_SPECIFIED
+            },
+            Variant::SigmaModification => Setup {
+                cases: case_4,
+                sigma: gains::SIGMA,
+                ..AS_SPECIFIED
+            },
+        }
+    }
+}
+
 fn diag(a: f64, b: f64) -> Matrix<2, 2> {
     Matrix::<2, 2>::new(a, 0.0, 0.0, b)
 }
@@ -227,13 +319,23 @@ pub mod gains {
     pub const ADAPTIVE: ([f64; 2], [f64; 2]) = ([15.0, 8.0], [50.0, 20.0]);
     /// Case 4: Γ1 (for k̂0) = diag(0.045, 0.0014), Γ2 (for k̂1) = diag(0.045, 0.025) (section 4.4).
     pub const ADAPTIVE_GAMMA: ([f64; 2], [f64; 2]) = ([0.045, 0.0014], [0.045, 0.025]);
+    /// Case 4 as pau8.c runs it (E30): `k3_adp = 0.05`, `k4_adp = 0.003` for k̂0 (m, I) and
+    /// `k1_adp = 0.05`, `k2_adp = 0.003` for k̂1 (m, I).
+    pub const PAU8_GAMMA: ([f64; 2], [f64; 2]) = ([0.05, 0.003], [0.05, 0.003]);
+    /// σ of the σ-modification variant of Case 4, `k̂j' = −Γj (Wjᵀ e_v + σ (k̂j − k̂j(0)))`: a **choice**
+    /// (the thesis has no robustness modification), from the half-decade sweep 30 … 1000 that
+    /// `thesis_experiment --sensitivity` prints: the smallest σ after which the link-2 error no longer
+    /// blows up late in either scenario.
+    pub const SIGMA: f64 = 300.0;
     /// Case 5: t_ε = 10 s (section 4.4).
     pub const T_EPS: f64 = 10.0;
     /// Case 5: K_I is not given: **choice** K_I = K_D of the inner law, diag(12, 1).
     pub const KI: [f64; 2] = [12.0, 1.0];
     /// Nominal model of Cases 2–5 (pau8.c): m_p = I_p = 0, ṁ_p = 0.01, İ_p = 0.001 — the vessel is unknown.
     pub const NOMINAL_PHI1: [f64; 2] = [0.0, 0.0];
-    /// Nominal rates of Cases 2–5 (pau8.c).
+    /// Nominal rates of Cases 2–5 (pau8.c). Case 4 carries them in k̂1(0), with φ̂2,nom = 0, so that
+    /// φ̂2 = dφ̂1/dt as Theorem 3.3's parametrisation needs
+    /// (`PolynomialAdaptive::with_nominal_rates_in_k1`).
     pub const NOMINAL_PHI2: [f64; 2] = [0.01, 0.001];
 }
 
@@ -291,6 +393,8 @@ pub struct Metrics {
     pub controller: &'static str,
     /// Scenario name.
     pub scenario: &'static str,
+    /// Variant name ([`Variant::name`]).
+    pub variant: &'static str,
     /// RMS of e_i over the run, rad.
     pub rms_e: [f64; 2],
     /// max |e_i| over the run, rad.
@@ -316,6 +420,8 @@ pub struct Run {
     pub case: Case,
     /// Scenario.
     pub scenario: Scenario,
+    /// Variant.
+    pub variant: Variant,
     /// One row per sample.
     pub rows: Vec<Row>,
     /// Summary.
@@ -323,18 +429,32 @@ pub struct Run {
 }
 
 impl Run {
-    /// `controller_scenario`, the name of the run's files.
+    /// The name of the run's files: `controller_scenario` as specified, `controller_scenario_variant` for a
+    /// variant.
     pub fn stem(&self) -> String {
-        format!("{}_{}", self.case.name(), self.scenario.name())
+        match self.variant {
+            Variant::AsSpecified => format!("{}_{}", self.case.name(), self.scenario.name()),
+            v => format!("{}_{}_{}", self.case.name(), self.scenario.name(), v.name()),
+        }
     }
 }
 
-/// Builds the controller of a case for the model (nominal model: φ0 of the model, φ1, φ2 of pau8.c).
+/// Which run: controller, scenario, variant.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Label {
+    /// Controller.
+    pub case: Case,
+    /// Scenario.
+    pub scenario: Scenario,
+    /// Variant.
+    pub variant: Variant,
+}
+
+/// Runs `controller` on the plant of `label`'s scenario with the options' sensing, friction and flow rate.
 fn simulate<M, C, const P0: usize>(
     model: M,
     mut controller: C,
-    case: Case,
-    scenario: Scenario,
+    label: Label,
     opts: &Options,
 ) -> Result<Run, Error>
 where
@@ -342,7 +462,7 @@ where
     C: Controller<2>,
 {
     let payload = Payload {
-        scenario,
+        scenario: label.scenario,
         rate: opts.flow_rate,
     };
     let mut plant = Plant::new(model, payload);
@@ -374,10 +494,11 @@ where
     })?;
     let mut est = [0.0; 4];
     let n_est = controller.estimates(&mut est);
-    let metrics = metrics(case, scenario, &rows, &est[..n_est]);
+    let metrics = metrics(label, &rows, &est[..n_est]);
     Ok(Run {
-        case,
-        scenario,
+        case: label.case,
+        scenario: label.scenario,
+        variant: label.variant,
         rows,
         metrics,
     })
@@ -398,7 +519,7 @@ fn error_stats(rows: &[Row]) -> ([f64; 2], [f64; 2]) {
 }
 
 /// The summary of a log.
-pub fn metrics(case: Case, scenario: Scenario, rows: &[Row], estimates: &[f64]) -> Metrics {
+pub fn metrics(label: Label, rows: &[Row], estimates: &[f64]) -> Metrics {
     let (rms_e, max_e) = error_stats(rows);
     let last = &rows[rows.len().saturating_sub(SAMPLES_PER_CYCLE)..];
     let (last_cycle_rms_e, last_cycle_max_e) = error_stats(last);
@@ -423,8 +544,9 @@ pub fn metrics(case: Case, scenario: Scenario, rows: &[Row], estimates: &[f64]) 
         .map(|c| error_stats(c).0)
         .collect();
     Metrics {
-        controller: case.name(),
-        scenario: scenario.name(),
+        controller: label.case.name(),
+        scenario: label.scenario.name(),
+        variant: label.variant.name(),
         rms_e,
         max_e,
         last_cycle_rms_e,
@@ -436,15 +558,15 @@ pub fn metrics(case: Case, scenario: Scenario, rows: &[Row], estimates: &[f64]) 
     }
 }
 
-/// Runs one case in one scenario on `model`.
-pub fn run_case<M, const P0: usize>(
+/// The controller of `case` as `setup` builds it, on the nominal model of Cases 2–5 (φ0 of the model, φ1
+/// and φ2 of pau8.c; Case 4 carries the rates in k̂1(0)).
+fn controller<M, const P0: usize>(
     model: M,
     case: Case,
-    scenario: Scenario,
-    opts: &Options,
-) -> Result<Run, Error>
+    setup: &Setup,
+) -> Result<Box<dyn Controller<2>>, Error>
 where
-    M: Model<2, P0, 2> + Copy,
+    M: Model<2, P0, 2> + Copy + 'static,
 {
     let nominal = NominalModel::new(
         model,
@@ -460,53 +582,118 @@ where
         gamma: Vector::<2>::from(gains::GAMMA),
         norm: RegressorNorm::TimeVarying,
     };
-    match case {
+    Ok(match case {
         Case::Pd => {
             let (kd, lambda) = gains::PD;
-            simulate(
-                model,
-                Pd::new(Gains::diagonal(kd, lambda))?,
-                case,
-                scenario,
-                opts,
-            )
+            Box::new(Pd::new(Gains::diagonal(kd, lambda))?)
         }
-        Case::ComputedTorque => {
-            let c = ComputedTorque::new(law(gains::COMPUTED_TORQUE)?);
-            simulate(model, c, case, scenario, opts)
-        }
-        Case::AdaptiveRobust => {
-            let c = AdaptiveRobust::new(law(gains::ADAPTIVE_ROBUST)?, bound, TS)?;
-            simulate(model, c, case, scenario, opts)
-        }
-        Case::Adaptive => {
-            let (g0, g1) = gains::ADAPTIVE_GAMMA;
-            let gamma = [Vector::<2>::from(g0), Vector::<2>::from(g1)];
-            let c = PolynomialAdaptive::<_, 2, P0, 2, 2>::new(law(gains::ADAPTIVE)?, gamma, TS)?;
-            simulate(model, c, case, scenario, opts)
-        }
+        Case::ComputedTorque => Box::new(ComputedTorque::new(law(gains::COMPUTED_TORQUE)?)),
+        Case::AdaptiveRobust => Box::new(AdaptiveRobust::new(
+            law(gains::ADAPTIVE_ROBUST)?,
+            bound,
+            TS,
+        )?),
+        Case::Adaptive => Box::new(case_4(law(gains::ADAPTIVE)?, setup)?),
         Case::IntegralSaturation => {
             let g = IntegralSaturationGains {
                 adaptive: bound,
                 ki: diag(gains::KI[0], gains::KI[1]),
                 t_eps: gains::T_EPS,
             };
-            let c = IntegralSaturation::new(law(gains::ADAPTIVE_ROBUST)?, g, TS)?;
-            simulate(model, c, case, scenario, opts)
+            Box::new(IntegralSaturation::new(
+                law(gains::ADAPTIVE_ROBUST)?,
+                g,
+                TS,
+            )?)
         }
-    }
+    })
 }
 
-/// All five cases in both scenarios, in table order.
-pub fn run_all<M, const P0: usize>(model: M, opts: &Options) -> Result<Vec<Run>, Error>
+/// Case 4, (4.20)–(4.23): Theorem 3.3 with K = 2 and the setup's Γ and σ; the nominal rates are carried in
+/// k̂1(0) with φ̂2,nom = 0, so that φ̂2 = dφ̂1/dt and true coefficients exist.
+fn case_4<M, const P0: usize>(
+    law: InnerLaw<M, 2, P0, 2>,
+    setup: &Setup,
+) -> Result<PolynomialAdaptive<M, 2, P0, 2, 2>, GainError>
 where
     M: Model<2, P0, 2> + Copy,
 {
-    let mut runs = Vec::with_capacity(10);
-    for case in Case::ALL {
+    let (g0, g1) = setup.adaptive_gamma;
+    let gamma = [Vector::<2>::from(g0), Vector::<2>::from(g1)];
+    PolynomialAdaptive::new(law, gamma, TS)?
+        .with_nominal_rates_in_k1()?
+        .with_sigma_modification(setup.sigma)
+}
+
+/// `base` with what `setup` adds around it.
+fn wrapped(base: Box<dyn Controller<2>>, setup: &Setup) -> Result<Box<dyn Controller<2>>, Error> {
+    let c = if setup.differenced_error {
+        Box::new(DifferencedError::new(base, TS)?)
+    } else {
+        base
+    };
+    Ok(if setup.friction_feedforward {
+        let level = Vector::<2>::from(BEARING_FRICTION);
+        Box::new(FrictionFeedforward::new(c, level, FRICTION_VELOCITY)?)
+    } else {
+        c
+    })
+}
+
+/// Runs one controller in one scenario, as one variant has it, on `model`.
+pub fn run_case<M, const P0: usize>(model: M, label: Label, opts: &Options) -> Result<Run, Error>
+where
+    M: Model<2, P0, 2> + Copy + 'static,
+{
+    run_setup(model, label, &label.variant.setup(), opts)
+}
+
+/// Runs one controller in one scenario as `setup` builds it (a row of the variants' table, or one made up
+/// for a sensitivity study; `setup.cases` is not consulted), labelled `label`.
+pub fn run_setup<M, const P0: usize>(
+    model: M,
+    label: Label,
+    setup: &Setup,
+    opts: &Options,
+) -> Result<Run, Error>
+where
+    M: Model<2, P0, 2> + Copy + 'static,
+{
+    let c = wrapped(controller(model, label.case, setup)?, setup)?;
+    simulate(model, c, label, opts)
+}
+
+/// Every run of one variant: its controllers, each in every scenario, in table order.
+pub fn run_variant<M, const P0: usize>(
+    model: M,
+    variant: Variant,
+    opts: &Options,
+) -> Result<Vec<Run>, Error>
+where
+    M: Model<2, P0, 2> + Copy + 'static,
+{
+    let mut runs = Vec::new();
+    for &case in variant.setup().cases {
         for scenario in Scenario::ALL {
-            runs.push(run_case(model, case, scenario, opts)?);
+            let label = Label {
+                case,
+                scenario,
+                variant,
+            };
+            runs.push(run_case(model, label, opts)?);
         }
+    }
+    Ok(runs)
+}
+
+/// Every run of every variant, in table order: the runs as specified first.
+pub fn run_all<M, const P0: usize>(model: M, opts: &Options) -> Result<Vec<Run>, Error>
+where
+    M: Model<2, P0, 2> + Copy + 'static,
+{
+    let mut runs = Vec::new();
+    for variant in Variant::ALL {
+        runs.extend(run_variant(model, variant, opts)?);
     }
     Ok(runs)
 }
@@ -523,6 +710,7 @@ impl Metrics {
         serde_json::json!({
             "controller": self.controller,
             "scenario": self.scenario,
+            "variant": self.variant,
             "rms_e": self.rms_e,
             "max_e": self.max_e,
             "last_cycle_rms_e": self.last_cycle_rms_e,

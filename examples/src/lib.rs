@@ -2,7 +2,9 @@
 //!
 //! [`experiment`] re-creates the thesis experiment of section 4.4 and chapter 5 on the NSK arm;
 //! `examples/thesis_experiment.rs` runs it, prints the table and writes the plots, and `tests/experiment.rs`
-//! checks chapter 5's findings against it; [`plot`] draws its figures.
+//! checks chapter 5's findings against it; [`plot`] draws its figures; [`wrappers`] holds the controllers
+//! around controllers that some of its variants use.
 
 pub mod experiment;
 pub mod plot;
+pub mod wrappers;

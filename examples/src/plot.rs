@@ -7,7 +7,7 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use crate::experiment::{self, Case, Run};
+use crate::experiment::{self, Case, Run, Variant};
 
 /// A plot written, or why not.
 pub type PlotResult = Result<(), Box<dyn std::error::Error>>;
@@ -37,14 +37,14 @@ pub fn legend_layout(names: &[&str], width: i32) -> (Vec<(i32, i32)>, u32) {
 }
 
 /// One panel: its title and legend in a band on top, the series of (t, y) below.
-fn panel<DB: DrawingBackend>(
+fn panel<DB: DrawingBackend, S: AsRef<str>>(
     area: &DrawingArea<DB, plotters::coord::Shift>,
     title: &str,
     y_label: &str,
     t_end: f64,
-    series: &[(&str, Vec<(f64, f64)>)],
+    series: &[(S, Vec<(f64, f64)>)],
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    let names: Vec<&str> = series.iter().map(|(name, _)| *name).collect();
+    let names: Vec<&str> = series.iter().map(|(name, _)| name.as_ref()).collect();
     let (entries, band) = legend_layout(&names, area.dim_in_pixel().0 as i32);
     let (header, body) = area.split_vertically(band);
     header.draw(&Text::new(title, (60, 4), ("sans-serif", 16)))?;
@@ -100,7 +100,15 @@ pub fn plot_run(dir: &Path, run: &Run) -> PlotResult {
     root.fill(&WHITE)?;
     let areas = root.split_evenly((rows, 2));
     let t_end = run.rows.last().map_or(1.0, |r| r.t);
-    let title = format!("{} / {}", run.case.name(), run.scenario.name());
+    let title = match run.variant {
+        Variant::AsSpecified => format!("{} / {}", run.case.name(), run.scenario.name()),
+        v => format!(
+            "{} / {} / {}",
+            run.case.name(),
+            run.scenario.name(),
+            v.name()
+        ),
+    };
     panel(
         &areas[0],
         &format!("{title}: e1"),
@@ -184,26 +192,62 @@ pub fn plot_run(dir: &Path, run: &Run) -> PlotResult {
     Ok(())
 }
 
-/// Link-2 error of all five controllers, pumping in and pumping out (the plot shown in the README).
+/// The link-2 error of each variant's runs, pumping in and pumping out: `link2_error_all.svg` for the runs
+/// as specified (the plot shown in the README), `link2_error_<variant>.svg` for every other variant in
+/// `runs`. A variant of fewer than all controllers is shown beside the as-specified runs of its controllers.
 pub fn plot_comparison(dir: &Path, runs: &[Run]) -> PlotResult {
-    let path = dir.join("link2_error_all.svg");
-    let root = SVGBackend::new(&path, (1000, 700)).into_drawing_area();
+    for variant in Variant::ALL {
+        let cases = variant.setup().cases;
+        let beside = cases.len() < Case::ALL.len();
+        let shown: Vec<&Run> = runs
+            .iter()
+            .filter(|r| {
+                r.variant == variant
+                    || (beside && r.variant == Variant::AsSpecified && cases.contains(&r.case))
+            })
+            .collect();
+        if !shown.iter().any(|r| r.variant == variant) {
+            continue;
+        }
+        let file = match variant {
+            Variant::AsSpecified => "all",
+            v => v.name(),
+        };
+        let path = dir.join(format!("link2_error_{file}.svg"));
+        plot_link2_error(&path, &shown, beside)?;
+    }
+    Ok(())
+}
+
+/// One figure of the link-2 errors of `runs`, a panel per scenario; `by_variant` names each series by
+/// controller and variant.
+fn plot_link2_error(path: &Path, runs: &[&Run], by_variant: bool) -> PlotResult {
+    let root = SVGBackend::new(path, (1000, 700)).into_drawing_area();
     root.fill(&WHITE)?;
     let areas = root.split_evenly((2, 1));
+    let variant = runs
+        .iter()
+        .map(|r| r.variant)
+        .find(|v| *v != Variant::AsSpecified);
     for (area, scenario) in areas.iter().zip(experiment::Scenario::ALL) {
-        let series: Vec<(&str, Vec<(f64, f64)>)> = runs
+        let series: Vec<(String, Vec<(f64, f64)>)> = runs
             .iter()
             .filter(|r| r.scenario == scenario)
-            .map(|r| (r.case.name(), decimate(r, |row| row.e[1])))
+            .map(|r| {
+                let name = if by_variant {
+                    format!("{} ({})", r.case.name(), r.variant.name())
+                } else {
+                    r.case.name().to_string()
+                };
+                (name, decimate(r, |row| row.e[1]))
+            })
             .collect();
         let t_end = runs[0].rows.last().map_or(1.0, |r| r.t);
-        panel(
-            area,
-            &format!("link-2 tracking error, {}", scenario.name()),
-            "e2 [rad]",
-            t_end,
-            &series,
-        )?;
+        let title = match variant {
+            Some(v) => format!("link-2 tracking error, {}, {}", scenario.name(), v.name()),
+            None => format!("link-2 tracking error, {}", scenario.name()),
+        };
+        panel(area, &title, "e2 [rad]", t_end, &series)?;
     }
     root.present()?;
     Ok(())

@@ -1,9 +1,13 @@
 //! Must-show 3: the simulated experiment (section 4.4 gains, rig sensing and actuation, bearing friction,
-//! on the NSK model generated from its URDF) against chapter 5's qualitative findings. Findings that do not
-//! reproduce are kept as `#[ignore]`d tests with the reason; the numbers are in the README's section on the thesis experiment.
+//! on the NSK model generated from its URDF) against chapter 5's qualitative findings, as specified and in
+//! each labelled variant of issue 16. Each finding the README's section on the thesis experiment claims for
+//! a variant is a test here; a chapter-5 finding that does not reproduce in a variant is kept as an
+//! `#[ignore]`d test with the reason. No figure is hard-coded: every test compares runs with runs.
 
 use std::sync::OnceLock;
-use tvdyn_examples::experiment::{self, Case, Options, Run, Scenario, SAMPLES_PER_CYCLE};
+use tvdyn_examples::experiment::{
+    self, Case, Error, Label, Options, Run, Scenario, Variant, SAMPLES_PER_CYCLE,
+};
 use tvdyn_robots::NskTwoLink;
 
 fn runs() -> &'static [Run] {
@@ -11,11 +15,25 @@ fn runs() -> &'static [Run] {
     RUNS.get_or_init(|| experiment::run_all(NskTwoLink, &Options::default()).unwrap())
 }
 
-fn get(case: Case, scenario: Scenario) -> &'static Run {
+fn get(variant: Variant, case: Case, scenario: Scenario) -> &'static Run {
     runs()
         .iter()
-        .find(|r| r.case == case && r.scenario == scenario)
+        .find(|r| r.variant == variant && r.case == case && r.scenario == scenario)
         .unwrap()
+}
+
+fn spec(case: Case, scenario: Scenario) -> &'static Run {
+    get(Variant::AsSpecified, case, scenario)
+}
+
+/// Case 4 as specified but with `opts` (the sensitivity runs).
+fn case_4_with(scenario: Scenario, opts: &Options) -> Result<Run, Error> {
+    let label = Label {
+        case: Case::Adaptive,
+        scenario,
+        variant: Variant::AsSpecified,
+    };
+    experiment::run_case(NskTwoLink, label, opts)
 }
 
 /// RMS of e2 over the last two cycles.
@@ -25,95 +43,240 @@ fn last_cycles_e2(run: &Run) -> f64 {
     ((c[n - 1][1].powi(2) + c[n - 2][1].powi(2)) / 2.0).sqrt()
 }
 
+/// RMS of e2 over the last cycle.
+fn last_e2(run: &Run) -> f64 {
+    run.metrics.last_cycle_rms_e[1]
+}
+
+/// The variants that run every controller, so that controllers compare within them.
+fn every_controller_variants() -> impl Iterator<Item = Variant> {
+    Variant::ALL
+        .into_iter()
+        .filter(|v| v.setup().cases == Case::ALL)
+}
+
 #[test]
 fn table_has_every_run_in_the_json_form() {
     let v = experiment::table_json(runs());
     let list = v["runs"].as_array().unwrap();
-    assert_eq!(list.len(), 10);
+    let expected: usize = Variant::ALL
+        .iter()
+        .map(|v| v.setup().cases.len() * Scenario::ALL.len())
+        .sum();
+    assert_eq!(list.len(), expected);
+    assert_eq!(runs().len(), expected);
+    // the runs as specified come first, in the order they always had
+    let mut first = list.iter();
     for case in Case::ALL {
         for scenario in Scenario::ALL {
-            let r = list
-                .iter()
-                .find(|r| r["controller"] == case.name() && r["scenario"] == scenario.name())
-                .unwrap();
-            for key in [
-                "rms_e",
-                "max_e",
-                "last_cycle_rms_e",
-                "last_cycle_max_e",
-                "peak_torque",
-            ] {
-                let a = r[key].as_array().unwrap();
-                assert_eq!(a.len(), 2, "{key}");
-                assert!(a
-                    .iter()
-                    .all(|x| x.as_f64().unwrap().is_finite() && x.as_f64().unwrap() >= 0.0));
-            }
-            // every run tracks (no divergence) and respects the motor limits
-            let m = &get(case, scenario).metrics;
-            assert!(m.max_e[0] < 0.5 && m.max_e[1] < 0.5, "{m:?}");
-            assert!(
-                m.peak_torque[0] <= 245.0 && m.peak_torque[1] <= 39.2,
-                "{m:?}"
-            );
+            let r = first.next().unwrap();
+            assert_eq!(r["controller"], case.name());
+            assert_eq!(r["scenario"], scenario.name());
+            assert_eq!(r["variant"], "as_specified");
         }
     }
-    assert_eq!(runs()[0].rows.len(), experiment::CYCLES * SAMPLES_PER_CYCLE);
+    // an external interface: the keys it always had, plus "variant", and no other
+    let mut keys = vec![
+        "controller",
+        "cycle_rms_e",
+        "final_estimates",
+        "last_cycle_max_e",
+        "last_cycle_rms_e",
+        "max_e",
+        "peak_torque",
+        "rms_e",
+        "saturated_fraction",
+        "scenario",
+        "variant",
+    ];
+    keys.sort_unstable();
+    for (r, run) in list.iter().zip(runs()) {
+        let mut got: Vec<&str> = r.as_object().unwrap().keys().map(String::as_str).collect();
+        got.sort_unstable();
+        assert_eq!(got, keys);
+        assert_eq!(r["variant"], run.variant.name());
+        for key in [
+            "rms_e",
+            "max_e",
+            "last_cycle_rms_e",
+            "last_cycle_max_e",
+            "peak_torque",
+        ] {
+            let a = r[key].as_array().unwrap();
+            assert_eq!(a.len(), 2, "{key}");
+            assert!(a
+                .iter()
+                .all(|x| x.as_f64().unwrap().is_finite() && x.as_f64().unwrap() >= 0.0));
+        }
+        assert_eq!(
+            r["cycle_rms_e"].as_array().unwrap().len(),
+            experiment::CYCLES
+        );
+        // every run tracks (no divergence) and respects the motor limits
+        let m = &run.metrics;
+        assert!(m.max_e[0] < 0.5 && m.max_e[1] < 0.5, "{m:?}");
+        assert!(
+            m.peak_torque[0] <= 245.0 && m.peak_torque[1] <= 39.2,
+            "{m:?}"
+        );
+        assert_eq!(run.rows.len(), experiment::CYCLES * SAMPLES_PER_CYCLE);
+    }
 }
 
 #[test]
 fn computed_torque_beats_pd_on_link_2() {
-    for s in Scenario::ALL {
-        let (pd, ct) = (
-            &get(Case::Pd, s).metrics,
-            &get(Case::ComputedTorque, s).metrics,
-        );
-        assert!(
-            ct.rms_e[1] < pd.rms_e[1],
-            "{s:?}: ct {} pd {}",
-            ct.rms_e[1],
-            pd.rms_e[1]
-        );
-        assert!(ct.last_cycle_rms_e[1] < pd.last_cycle_rms_e[1], "{s:?}");
-    }
-}
-
-#[test]
-fn adaptive_robust_beats_pd_and_computed_torque_on_link_2_over_the_last_cycles() {
-    for s in Scenario::ALL {
-        let ar = last_cycles_e2(get(Case::AdaptiveRobust, s));
-        let pd = last_cycles_e2(get(Case::Pd, s));
-        let ct = last_cycles_e2(get(Case::ComputedTorque, s));
-        assert!(
-            ar < pd && ar < ct,
-            "{s:?}: adaptive robust {ar}, pd {pd}, computed torque {ct}"
-        );
-    }
-}
-
-#[test]
-#[ignore = "does not reproduce: with the section-4.4 Γ and rig sensing, Case 4's estimates drift late in the \
-            run and its last-cycle link-2 error exceeds PD's (README: the thesis experiment)"]
-fn adaptive_beats_pd_and_computed_torque_on_link_2_over_the_last_cycles() {
-    for s in Scenario::ALL {
-        let ad = last_cycles_e2(get(Case::Adaptive, s));
-        let pd = last_cycles_e2(get(Case::Pd, s));
-        let ct = last_cycles_e2(get(Case::ComputedTorque, s));
-        assert!(
-            ad < pd && ad < ct,
-            "{s:?}: adaptive {ad}, pd {pd}, computed torque {ct}"
-        );
+    for v in every_controller_variants() {
+        for s in Scenario::ALL {
+            let pd = &get(v, Case::Pd, s).metrics;
+            let ct = &get(v, Case::ComputedTorque, s).metrics;
+            assert!(
+                ct.rms_e[1] < pd.rms_e[1],
+                "{v:?} {s:?}: ct {} pd {}",
+                ct.rms_e[1],
+                pd.rms_e[1]
+            );
+            assert!(
+                ct.last_cycle_rms_e[1] < pd.last_cycle_rms_e[1],
+                "{v:?} {s:?}"
+            );
+        }
     }
 }
 
 #[test]
 fn pumping_in_degrades_pd_and_computed_torque_on_link_2_more_than_pumping_out() {
-    for case in [Case::Pd, Case::ComputedTorque] {
-        let inn = get(case, Scenario::PumpIn).metrics.last_cycle_rms_e[1];
-        let out = get(case, Scenario::PumpOut).metrics.last_cycle_rms_e[1];
+    for v in every_controller_variants() {
+        for case in [Case::Pd, Case::ComputedTorque] {
+            let inn = last_e2(get(v, case, Scenario::PumpIn));
+            let out = last_e2(get(v, case, Scenario::PumpOut));
+            assert!(
+                inn > out,
+                "{v:?} {case:?}: last-cycle e2 RMS pumping in {inn}, out {out}"
+            );
+        }
+    }
+}
+
+/// PD's link-1 error is the same every cycle (Fig. 5.1/5.2): its RMS over the run is the same pumping in
+/// and out, to 1%.
+#[test]
+fn pd_link_1_error_does_not_depend_on_the_payload() {
+    let inn = spec(Case::Pd, Scenario::PumpIn).metrics.rms_e[0];
+    let out = spec(Case::Pd, Scenario::PumpOut).metrics.rms_e[0];
+    assert!((inn - out).abs() < 0.01 * inn, "{inn} {out}");
+}
+
+/// `case` beats PD and computed torque on link 2 over the last two cycles of `variant`, in both scenarios.
+fn assert_beats_pd_and_computed_torque(case: Case, variant: Variant) {
+    for s in Scenario::ALL {
+        let [c, pd, ct] =
+            [case, Case::Pd, Case::ComputedTorque].map(|c| last_cycles_e2(get(variant, c, s)));
         assert!(
-            inn > out,
-            "{case:?}: last-cycle e2 RMS pumping in {inn}, out {out}"
+            c < pd && c < ct,
+            "{variant:?} {s:?}: {case:?} {c}, pd {pd}, computed torque {ct}"
+        );
+    }
+}
+
+#[test]
+fn adaptive_robust_beats_pd_and_computed_torque_on_link_2_over_the_last_cycles() {
+    for v in every_controller_variants() {
+        assert_beats_pd_and_computed_torque(Case::AdaptiveRobust, v);
+    }
+}
+
+/// Cases 3 and 5 hold the link-2 motor at its limit for more than half of the samples (bang-bang
+/// chatter), with or without the friction feed-forward; no other run does for more than 5%.
+#[test]
+fn adaptive_robust_and_integral_saturation_chatter_on_link_2() {
+    for r in runs() {
+        let sat = r.metrics.saturated_fraction[1];
+        if matches!(r.case, Case::AdaptiveRobust | Case::IntegralSaturation) {
+            assert!(sat > 0.5, "{}: {sat}", r.stem());
+        } else {
+            assert!(sat < 0.05, "{}: {sat}", r.stem());
+        }
+    }
+}
+
+/// With ideal sensing and no torque limits, Cases 3 and 5 diverge at Ts = 2 ms: on the rig, the actuator
+/// limits are what keep them bounded.
+#[test]
+fn adaptive_robust_and_integral_saturation_diverge_without_the_rig_limits() {
+    let ideal = Options {
+        rig_sensing: false,
+        ..Options::default()
+    };
+    for case in [Case::AdaptiveRobust, Case::IntegralSaturation] {
+        let label = Label {
+            case,
+            scenario: Scenario::PumpIn,
+            variant: Variant::AsSpecified,
+        };
+        let err = experiment::run_case(NskTwoLink, label, &ideal).unwrap_err();
+        assert!(
+            matches!(err, Error::Simulation(tvdyn::sim::SimError::Diverged { t }) if t < 0.5),
+            "{case:?}: {err}"
+        );
+    }
+}
+
+#[test]
+#[ignore = "does not reproduce as specified: with the section-4.4 Γ, unmodelled friction and rig sensing, \
+            Case 4's estimates drift late in the run and its last-cycle link-2 error exceeds PD's (README: \
+            the thesis experiment)"]
+fn adaptive_beats_pd_and_computed_torque_on_link_2_over_the_last_cycles() {
+    assert_beats_pd_and_computed_torque(Case::Adaptive, Variant::AsSpecified);
+}
+
+#[test]
+fn with_the_friction_feedforward_adaptive_beats_pd_and_computed_torque_on_link_2() {
+    assert_beats_pd_and_computed_torque(Case::Adaptive, Variant::FrictionFeedforward);
+}
+
+/// Chapter 5's conclusion, "adaptive robust and pure adaptive are the best": with the friction compensated
+/// for every controller, Cases 4 and 3 have the two smallest last-cycle link-2 errors, in that order.
+#[test]
+fn with_the_friction_feedforward_adaptive_and_adaptive_robust_are_the_best_on_link_2() {
+    let v = Variant::FrictionFeedforward;
+    for s in Scenario::ALL {
+        let mut ranked: Vec<(f64, Case)> = Case::ALL
+            .iter()
+            .map(|&c| (last_e2(get(v, c, s)), c))
+            .collect();
+        ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
+        assert_eq!(
+            [ranked[0].1, ranked[1].1],
+            [Case::Adaptive, Case::AdaptiveRobust],
+            "{s:?}: {ranked:?}"
+        );
+    }
+}
+
+/// Friction, not sampling, separates the simulation from the thesis: without the rig's sensing but with
+/// the friction, Case 4's last-cycle e2 stays 3× above what it is without the friction; the friction
+/// feed-forward, with the rig's sensing on, brings it within 10% of the frictionless figure.
+#[test]
+fn friction_not_sensing_is_what_makes_case_4_drift() {
+    let no_sensing = Options {
+        rig_sensing: false,
+        ..Options::default()
+    };
+    let no_friction = Options {
+        friction: false,
+        ..Options::default()
+    };
+    for s in Scenario::ALL {
+        let with_friction = last_e2(&case_4_with(s, &no_sensing).unwrap());
+        let frictionless = last_e2(&case_4_with(s, &no_friction).unwrap());
+        let compensated = last_e2(get(Variant::FrictionFeedforward, Case::Adaptive, s));
+        assert!(
+            with_friction > 3.0 * frictionless,
+            "{s:?}: ideal sensing {with_friction}, no friction {frictionless}"
+        );
+        assert!(
+            (compensated - frictionless).abs() < 0.1 * frictionless,
+            "{s:?}: feed-forward {compensated}, no friction {frictionless}"
         );
     }
 }
@@ -130,44 +293,181 @@ fn assert_estimates_settle(run: &Run) {
         let drift = (rows[end].estimates[i] - rows[end - SAMPLES_PER_CYCLE].estimates[i]).abs();
         assert!(
             drift < 0.1 * largest,
-            "{:?} {:?}: estimate {} drifts {drift} over the last cycle (largest {largest})",
-            run.case,
-            run.scenario,
+            "{}: estimate {} drifts {drift} over the last cycle (largest {largest})",
+            run.stem(),
             run.case.estimate_names()[i]
         );
     }
 }
 
 #[test]
-#[ignore = "does not reproduce: with rig sensing and bearing friction the Case-4 estimates still move by more \
-            than 10% of their size in the last cycle (README: the thesis experiment)"]
+#[ignore = "does not reproduce as specified: with rig sensing and bearing friction the Case-4 estimates \
+            still move by more than 10% of their size in the last cycle (README: the thesis experiment)"]
 fn adaptive_estimates_converge_to_fixed_values() {
     for s in Scenario::ALL {
-        assert_estimates_settle(get(Case::Adaptive, s));
+        assert_estimates_settle(spec(Case::Adaptive, s));
+    }
+}
+
+#[test]
+fn with_pau8_gains_or_the_sigma_modification_the_adaptive_estimates_converge() {
+    for v in [Variant::Pau8Gains, Variant::SigmaModification] {
+        for s in Scenario::ALL {
+            assert_estimates_settle(get(v, Case::Adaptive, s));
+        }
+    }
+}
+
+/// Case 4 as specified but without the friction, and with the friction feed-forward, each in `scenario`.
+fn frictionless_case_4(scenario: Scenario) -> [Run; 2] {
+    let no_friction = Options {
+        friction: false,
+        ..Options::default()
+    };
+    let compensated = get(Variant::FrictionFeedforward, Case::Adaptive, scenario);
+    [
+        case_4_with(scenario, &no_friction).unwrap(),
+        compensated.clone(),
+    ]
+}
+
+#[test]
+fn without_friction_or_with_its_feedforward_pumping_in_the_adaptive_estimates_converge() {
+    for run in frictionless_case_4(Scenario::PumpIn) {
+        assert_estimates_settle(&run);
+    }
+}
+
+#[test]
+#[ignore = "does not reproduce pumping out: without the friction, or with its feed-forward, k̂1 of m_p still \
+            moves by about 20% of its size in the last cycle (README: the thesis experiment)"]
+fn without_friction_or_with_its_feedforward_pumping_out_the_adaptive_estimates_converge() {
+    for run in frictionless_case_4(Scenario::PumpOut) {
+        assert_estimates_settle(&run);
+    }
+}
+
+/// The true coefficients of (3.32), φ1 = k0 + k1 t (m_p part), while the vessel fills or empties.
+fn true_mass_coefficients(scenario: Scenario) -> (f64, f64) {
+    let full = experiment::VESSEL_MASS + experiment::WATER_FULL;
+    match scenario {
+        Scenario::PumpIn => (experiment::VESSEL_MASS, experiment::FLOW_RATE),
+        Scenario::PumpOut => (full, -experiment::FLOW_RATE),
+    }
+}
+
+/// "We do not know if these are the true values": they are not. Where the estimates settle, k̂0 of m_p
+/// ends below a tenth of the true k0: [Y1, Y1 t + Y2] is nearly collinear over 16 s, so the data do not
+/// separate k0 from k1. With the friction compensated, pumping in, the estimated mass itself,
+/// φ̂1(t) = k̂0 + k̂1 t, still ends within 10% of m_p: the sum is identified, not the split.
+#[test]
+fn the_settled_adaptive_coefficients_are_not_the_true_ones() {
+    let mut settled: Vec<Run> = frictionless_case_4(Scenario::PumpIn).into();
+    for v in [Variant::Pau8Gains, Variant::SigmaModification] {
+        settled.extend(Scenario::ALL.map(|s| get(v, Case::Adaptive, s).clone()));
+    }
+    for run in &settled {
+        let (k0, _) = true_mass_coefficients(run.scenario);
+        let k0_hat = run.rows.last().unwrap().estimates[0];
+        assert!(
+            k0_hat.abs() < 0.1 * k0,
+            "{}: k̂0 = {k0_hat}, k0 = {k0}",
+            run.stem()
+        );
+    }
+    let run = get(
+        Variant::FrictionFeedforward,
+        Case::Adaptive,
+        Scenario::PumpIn,
+    );
+    let end = run.rows.last().unwrap();
+    let m_hat = end.estimates[0] + end.estimates[2] * end.t;
+    assert!(
+        (m_hat - end.phi1[0]).abs() < 0.1 * end.phi1[0],
+        "m̂_p = {m_hat}, m_p = {}",
+        end.phi1[0]
+    );
+}
+
+/// Over the last two cycles, `run` beats PD as specified but trails computed torque as specified, on link 2.
+fn assert_between_pd_and_computed_torque(run: &Run) {
+    let last = last_cycles_e2(run);
+    let [pd, ct] = [Case::Pd, Case::ComputedTorque].map(|c| last_cycles_e2(spec(c, run.scenario)));
+    assert!(
+        ct < last && last < pd,
+        "{}: {last}, pd {pd}, computed torque {ct}",
+        run.stem()
+    );
+}
+
+/// pau8.c's gains remove the late blow-up of Case 4 (its link-2 error falls from the first cycle to the
+/// last, and the last cycle is under a third of the as-specified one), and it beats PD, but it still trails
+/// computed torque.
+#[test]
+fn with_pau8_gains_adaptive_improves_every_cycle_but_trails_computed_torque() {
+    for s in Scenario::ALL {
+        let run = get(Variant::Pau8Gains, Case::Adaptive, s);
+        let c = &run.metrics.cycle_rms_e;
+        assert!(
+            c.windows(2).all(|w| w[1][1] <= w[0][1]),
+            "{s:?}: per-cycle RMS e2 {c:?}"
+        );
+        assert!(
+            3.0 * last_e2(run) < last_e2(spec(Case::Adaptive, s)),
+            "{s:?}"
+        );
+        assert_between_pd_and_computed_torque(run);
+    }
+}
+
+/// Differencing the error as pau8.c does changes Case 4's last-cycle link-2 error by less than 20%: the
+/// error rate is not why Case 4 drifts, and with it Case 4 still trails PD.
+#[test]
+fn pau8_error_rate_does_not_change_the_adaptive_finding() {
+    for s in Scenario::ALL {
+        let differenced = last_e2(get(Variant::Pau8ErrorRate, Case::Adaptive, s));
+        let measured = last_e2(spec(Case::Adaptive, s));
+        assert!(
+            (differenced - measured).abs() < 0.2 * measured,
+            "{s:?}: differenced {differenced}, measured {measured}"
+        );
+        assert!(differenced > last_e2(spec(Case::Pd, s)), "{s:?}");
+    }
+}
+
+/// The σ-modification keeps the estimates near k̂(0) and removes the late blow-up (the last cycle's max e2
+/// under half of the as-specified one); Case 4 then beats PD but trails computed torque.
+#[test]
+fn with_the_sigma_modification_adaptive_stays_bounded_but_trails_computed_torque() {
+    for s in Scenario::ALL {
+        let run = get(Variant::SigmaModification, Case::Adaptive, s);
+        let max = run.metrics.last_cycle_max_e[1];
+        assert!(
+            2.0 * max < spec(Case::Adaptive, s).metrics.last_cycle_max_e[1],
+            "{s:?}"
+        );
+        assert_between_pd_and_computed_torque(run);
     }
 }
 
 #[test]
 fn adaptive_robust_bound_estimates_stay_bounded() {
     // ρ̂1 of Cases 3 and 5 is finite and non-negative; Case 5's is frozen after t_ε = 10 s.
-    for s in Scenario::ALL {
-        for case in [Case::AdaptiveRobust, Case::IntegralSaturation] {
-            let run = get(case, s);
-            assert!(run
+    for r in runs() {
+        if !matches!(r.case, Case::AdaptiveRobust | Case::IntegralSaturation) {
+            continue;
+        }
+        assert!(r.rows.iter().all(|row| row.estimates[..2]
+            .iter()
+            .all(|v| v.is_finite() && *v >= 0.0)));
+        if r.case == Case::IntegralSaturation {
+            let mut after = r
                 .rows
                 .iter()
-                .all(|r| r.estimates[..2].iter().all(|v| v.is_finite() && *v >= 0.0)));
+                .filter(|row| row.t > experiment::gains::T_EPS + 0.01);
+            let first = after.next().unwrap().estimates;
+            assert!(after.all(|row| row.estimates[..2] == first[..2]));
         }
-        let rows = &get(Case::IntegralSaturation, s).rows;
-        let after = rows
-            .iter()
-            .filter(|r| r.t > experiment::gains::T_EPS + 0.01);
-        let first = rows
-            .iter()
-            .find(|r| r.t > experiment::gains::T_EPS + 0.01)
-            .unwrap()
-            .estimates;
-        assert!(after.into_iter().all(|r| r.estimates[..2] == first[..2]));
     }
 }
 
@@ -206,7 +506,7 @@ fn no_text_of_a_plot_covers_its_data() {
         }
         plots += 1;
     }
-    assert_eq!(plots, runs().len() + 1);
+    assert_eq!(plots, runs().len() + Variant::ALL.len());
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
