@@ -345,3 +345,57 @@ fn the_readme_states_example_evaluates_as_documented() {
     assert_eq!(results[1]["phi2"], serde_json::json!([0.0, 0.0]));
     assert_eq!(results[1]["tau"], serde_json::json!([0.0, 0.0]));
 }
+
+/// `tvdyn eval` of a robot with a jet: each result has the thrust `Q`, `F` is the flux-aware F (none for the
+/// spouting vessel) and `tau` = M a + C v + F v + g − Q.
+#[test]
+fn eval_reports_the_flux_force() {
+    let dir = workspace().join("target/tvdyn-eval-flux");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("states.json"),
+        r#"{"states": [{"q": [0.3, 1.1], "qd": [0.5, -0.7], "v": [0.2, 0.9], "a": [1.5, -2.0],
+            "links": {"vessel": {"mass": 3.0, "mass_rate": -0.206}}}]}"#,
+    )
+    .unwrap();
+    let out = tvdyn(&[
+        "eval",
+        "robots/nsk_two_link_spout.urdf",
+        "target/tvdyn-eval-flux/states.json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let r = &json["results"][0];
+    let vec = |v: &Value| -> Vec<f64> {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    let mat = |v: &Value| -> Vec<Vec<f64>> { v.as_array().unwrap().iter().map(vec).collect() };
+    let (m, c, f) = (mat(&r["M"]), mat(&r["C"]), mat(&r["F"]));
+    let (g, q_flux, tau) = (vec(&r["g"]), vec(&r["Q"]), vec(&r["tau"]));
+    assert!(
+        f.iter().flatten().all(|&x| x == 0.0),
+        "the spouting vessel has no F term: {f:?}"
+    );
+    assert!(q_flux.iter().any(|&x| x.abs() > 1e-3), "Q = {q_flux:?}");
+    let (a, v) = ([1.5, -2.0], [0.2, 0.9]);
+    for i in 0..2 {
+        let want: f64 = (0..2)
+            .map(|j| m[i][j] * a[j] + c[i][j] * v[j] + f[i][j] * v[j])
+            .sum::<f64>()
+            + g[i]
+            - q_flux[i];
+        assert!(
+            (tau[i] - want).abs() < 1e-12 * want.abs().max(1.0),
+            "τ[{i}] = {} vs {want}",
+            tau[i]
+        );
+    }
+}

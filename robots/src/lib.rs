@@ -12,6 +12,18 @@ pub mod thesis;
 #[tvdyn(urdf = "nsk_two_link.urdf")]
 pub struct NskTwoLink;
 
+/// The NSK arm whose vessel leaks through a hole in its bottom: the water leaves moving with the vessel
+/// (`flux="comoving"`), so the vessel has no F term. From `nsk_two_link_leak.urdf`.
+#[derive(Clone, Copy, Debug, Default, tvdyn::Model)]
+#[tvdyn(urdf = "nsk_two_link_leak.urdf")]
+pub struct NskTwoLinkLeak;
+
+/// The NSK arm whose vessel pours through a side spout at 1.5 m/s relative to it (`flux="jet"`): no F term
+/// for the vessel, and the spout's thrust Q. From `nsk_two_link_spout.urdf`.
+#[derive(Clone, Copy, Debug, Default, tvdyn::Model)]
+#[tvdyn(urdf = "nsk_two_link_spout.urdf")]
+pub struct NskTwoLinkSpout;
+
 /// A 4-joint spatial arm under gravity with skewed axes, a prismatic joint, rpy everywhere, a fixed chain to
 /// lump and two annotated links (a leaking tank, a cup), from `pouring_arm.urdf`.
 #[derive(Clone, Copy, Debug, Default, tvdyn::Model)]
