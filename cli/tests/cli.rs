@@ -328,6 +328,7 @@ fn the_readme_states_example_evaluates_as_documented() {
         "C",
         "F",
         "g",
+        "Q",
         "tau",
         "Y0",
         "Y1",
