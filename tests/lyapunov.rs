@@ -253,6 +253,18 @@ fn column<const B: usize>(runs: &[[f64; B]], i: usize) -> Vec<f64> {
     runs.iter().map(|r| r[i]).collect()
 }
 
+/// Booking 0 of `runs` (the identity) holds to first order in Ts; booking `wrong`, which leaves a term out,
+/// stays off by more than `floor` of the dissipation.
+fn assert_tells_apart<const B: usize>(what: &str, runs: &[[f64; B]], wrong: usize, floor: f64) {
+    eprintln!("{what}: {runs:?}");
+    assert_first_order(what, &column(runs, 0));
+    assert_off(
+        &format!("{what}, booking {wrong}"),
+        &column(runs, wrong),
+        floor,
+    );
+}
+
 // ---------------------------------------------------------------------------------------------------------
 // Theorem 3.3
 
@@ -324,14 +336,8 @@ fn at_each<T>(ts: &[f64], run: impl Fn(f64) -> T) -> Vec<T> {
 fn theorem_3_3_v_dot_is_minus_ev_kd_plus_half_f_ev_pumping_in_and_out() {
     for rate in [RATE, -RATE] {
         let runs = at_each(&TS, |ts| theorem_3_3(rate, ts, [0.0; 2], true, 0.0));
-        eprintln!("theorem 3.3, ṁ = {rate}: {runs:?}");
-        assert_first_order(&format!("3.3, ṁ = {rate}"), &column(&runs, 0));
         // V̇ ≤ −e_vᵀK_D e_v is not the identity: ½F is several per cent of the dissipation
-        assert_off(
-            &format!("3.3 without ½F, ṁ = {rate}"),
-            &column(&runs, 1),
-            0.01,
-        );
+        assert_tells_apart(&format!("3.3, ṁ = {rate}, without ½F"), &runs, 1, 0.01);
     }
 }
 
@@ -344,11 +350,10 @@ fn theorem_3_3_needs_the_nominal_rates_in_k1() {
         let carried = at_each(&TS[..2], |ts| theorem_3_3(rate, ts, rates, true, 0.0));
         assert_first_order(&format!("carried, ṁ = {rate}"), &column(&carried, 0));
         let left = at_each(&TS[..2], |ts| theorem_3_3(rate, ts, rates, false, 0.0));
-        eprintln!("theorem 3.3, ṁ = {rate}, rates carried {carried:?}, left {left:?}");
-        assert_first_order(&format!("left, booked, ṁ = {rate}"), &column(&left, 0));
-        assert_off(
-            &format!("left, unbooked, ṁ = {rate}"),
-            &column(&left, 2),
+        assert_tells_apart(
+            &format!("3.3, ṁ = {rate}, rates left in φ̂2,nom"),
+            &left,
+            2,
             0.01,
         );
     }
@@ -360,9 +365,7 @@ fn theorem_3_3_with_the_sigma_modification() {
     let runs = at_each(&TS[..2], |ts| {
         theorem_3_3(RATE, ts, [0.01, 0.001], true, 5.0)
     });
-    eprintln!("theorem 3.3, σ = 5: {runs:?}");
-    assert_first_order("σ-modification", &column(&runs, 0));
-    assert_off("σ-modification, unbooked", &column(&runs, 2), 0.01);
+    assert_tells_apart("3.3, σ = 5, σ unbooked", &runs, 2, 0.01);
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -456,13 +459,7 @@ fn theorem_3_2(rate: f64, ts: f64) -> [f64; 2] {
 fn theorem_3_2_v_dot_balances_pumping_in_and_out() {
     for rate in [RATE, -RATE] {
         let runs = at_each(&TS, |ts| theorem_3_2(rate, ts));
-        eprintln!("theorem 3.2, ṁ = {rate}: {runs:?}");
-        assert_first_order(&format!("3.2, ṁ = {rate}"), &column(&runs, 0));
-        assert_off(
-            &format!("3.2 without ½F, ṁ = {rate}"),
-            &column(&runs, 1),
-            0.01,
-        );
+        assert_tells_apart(&format!("3.2, ṁ = {rate}, without ½F"), &runs, 1, 0.01);
     }
 }
 
@@ -513,11 +510,15 @@ fn theorem_3_4(rate: f64, ts: f64) -> ([f64; 1], [f64; 2]) {
 fn theorem_3_4_v_dot_balances_before_and_after_t_eps() {
     for rate in [RATE, -RATE] {
         let runs = at_each(&TS, |ts| theorem_3_4(rate, ts));
-        eprintln!("theorem 3.4, ṁ = {rate}: {runs:?}");
         let before: Vec<f64> = runs.iter().map(|r| r.0[0]).collect();
         let after: Vec<[f64; 2]> = runs.iter().map(|r| r.1).collect();
+        eprintln!("3.4 before t_ε, ṁ = {rate}: {before:?}");
         assert_first_order(&format!("3.4 before t_ε, ṁ = {rate}"), &before);
-        assert_first_order(&format!("3.4 after t_ε, ṁ = {rate}"), &column(&after, 0));
-        assert_off(&format!("(3.39), ṁ = {rate}"), &column(&after, 1), 1.0);
+        assert_tells_apart(
+            &format!("3.4 after t_ε, ṁ = {rate}, as (3.39)"),
+            &after,
+            1,
+            1.0,
+        );
     }
 }
