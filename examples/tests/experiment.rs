@@ -157,6 +157,43 @@ fn pumping_in_degrades_pd_and_computed_torque_on_link_2_more_than_pumping_out() 
     }
 }
 
+/// Chapter 5's "pumping in degrades every controller more than pumping out" is not a finding here: Cases 3
+/// and 5 as specified, and Case 4 with the friction feed-forward, end with a smaller link-2 error pumping in.
+#[test]
+fn pumping_in_does_not_degrade_every_controller_more() {
+    let exceptions = [
+        (Variant::AsSpecified, Case::AdaptiveRobust),
+        (Variant::AsSpecified, Case::IntegralSaturation),
+        (Variant::FrictionFeedforward, Case::Adaptive),
+    ];
+    for (v, case) in exceptions {
+        let inn = last_e2(get(v, case, Scenario::PumpIn));
+        let out = last_e2(get(v, case, Scenario::PumpOut));
+        assert!(inn < out, "{v:?} {case:?}: pumping in {inn}, out {out}");
+    }
+}
+
+/// At the pump's rated 0.0315 kg/s the pump-out vessel stays the heavier one all run, and the PD and
+/// computed-torque finding reverses: pumping out degrades them more.
+#[test]
+fn at_the_rated_flow_pumping_out_degrades_pd_and_computed_torque_more() {
+    let rated = Options {
+        flow_rate: 0.0315,
+        ..Options::default()
+    };
+    for case in [Case::Pd, Case::ComputedTorque] {
+        let [inn, out] = Scenario::ALL.map(|scenario| {
+            let label = Label {
+                case,
+                scenario,
+                variant: Variant::AsSpecified,
+            };
+            last_e2(&experiment::run_case(NskTwoLink, label, &rated).unwrap())
+        });
+        assert!(inn < out, "{case:?}: pumping in {inn}, out {out}");
+    }
+}
+
 /// PD's link-1 error is the same every cycle (Fig. 5.1/5.2): its RMS over the run is the same pumping in
 /// and out, to 1%.
 #[test]
