@@ -323,9 +323,9 @@ pub mod gains {
     /// `k1_adp = 0.05`, `k2_adp = 0.003` for k̂1 (m, I).
     pub const PAU8_GAMMA: ([f64; 2], [f64; 2]) = ([0.05, 0.003], [0.05, 0.003]);
     /// σ of the σ-modification variant of Case 4, `k̂j' = −Γj (Wjᵀ e_v + σ (k̂j − k̂j(0)))`: a **choice**
-    /// (the thesis has no robustness modification), from the half-decade sweep 30 … 1000 that
-    /// `thesis_experiment --sensitivity` prints: the smallest σ after which the link-2 error no longer
-    /// blows up late in either scenario.
+    /// (the thesis has no robustness modification), from the half-decade sweep 30, 100, 300, 1000 that
+    /// `thesis_experiment --sensitivity` prints: the smallest σ with which the last cycle's max e2 is
+    /// within twice computed torque's in both scenarios.
     pub const SIGMA: f64 = 300.0;
     /// Case 5: t_ε = 10 s (section 4.4).
     pub const T_EPS: f64 = 10.0;

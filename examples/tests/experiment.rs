@@ -28,12 +28,21 @@ fn spec(case: Case, scenario: Scenario) -> &'static Run {
 
 /// Case 4 as specified but with `opts` (the sensitivity runs).
 fn case_4_with(scenario: Scenario, opts: &Options) -> Result<Run, Error> {
+    case_4_setup(scenario, &Variant::AsSpecified.setup(), opts)
+}
+
+/// Case 4 as `setup` builds it (labelled as specified: a sensitivity run, not a variant of the table).
+fn case_4_setup(
+    scenario: Scenario,
+    setup: &experiment::Setup,
+    opts: &Options,
+) -> Result<Run, Error> {
     let label = Label {
         case: Case::Adaptive,
         scenario,
         variant: Variant::AsSpecified,
     };
-    experiment::run_case(NskTwoLink, label, opts)
+    experiment::run_setup(NskTwoLink, label, setup, opts)
 }
 
 /// RMS of e2 over the last two cycles.
@@ -457,6 +466,38 @@ fn with_pau8_gains_adaptive_improves_every_cycle_but_trails_computed_torque() {
     }
 }
 
+/// The cycle-8 blow-up is the text's Γ2 = 0.025 on k̂1 of I_p: with either gain set, 0.025 there makes the
+/// last cycle's link-2 error more than 3× the 6th cycle's, and pau8.c's 0.003 there keeps the last cycle
+/// below the 6th.
+#[test]
+fn the_late_blow_up_is_the_text_gain_on_k1_of_i_p() {
+    let (text, pau8) = (
+        experiment::gains::ADAPTIVE_GAMMA,
+        experiment::gains::PAU8_GAMMA,
+    );
+    let with_k1_i = |(g0, g1): ([f64; 2], [f64; 2]), k1_i: f64| (g0, [g1[0], k1_i]);
+    for (gamma, blows_up) in [
+        (with_k1_i(text, 0.003), false),
+        (with_k1_i(pau8, 0.025), true),
+    ] {
+        for scenario in Scenario::ALL {
+            let setup = experiment::Setup {
+                adaptive_gamma: gamma,
+                ..Variant::AsSpecified.setup()
+            };
+            let run = case_4_setup(scenario, &setup, &Options::default()).unwrap();
+            let c = &run.metrics.cycle_rms_e;
+            let (sixth, last) = (c[5][1], c[7][1]);
+            assert_eq!(
+                last > 3.0 * sixth,
+                blows_up,
+                "{gamma:?} {scenario:?}: {c:?}"
+            );
+            assert_eq!(last < sixth, !blows_up, "{gamma:?} {scenario:?}: {c:?}");
+        }
+    }
+}
+
 /// Differencing the error as pau8.c does changes Case 4's last-cycle link-2 error by less than 20%: the
 /// error rate is not why Case 4 drifts, and with it Case 4 still trails PD.
 #[test]
@@ -485,6 +526,27 @@ fn with_the_sigma_modification_adaptive_stays_bounded_but_trails_computed_torque
         );
         assert_between_pd_and_computed_torque(run);
     }
+}
+
+/// σ = 300 is the smallest of the sweep 30, 100, 300, 1000 with which Case 4's last-cycle max e2 is within
+/// twice computed torque's in both scenarios.
+#[test]
+fn sigma_is_the_smallest_of_the_sweep_that_stops_the_blow_up() {
+    let within = |sigma: f64| {
+        Scenario::ALL.iter().all(|&scenario| {
+            let setup = experiment::Setup {
+                sigma,
+                ..Variant::SigmaModification.setup()
+            };
+            let run = case_4_setup(scenario, &setup, &Options::default()).unwrap();
+            let ct = spec(Case::ComputedTorque, scenario)
+                .metrics
+                .last_cycle_max_e[1];
+            run.metrics.last_cycle_max_e[1] < 2.0 * ct
+        })
+    };
+    assert_eq!(experiment::gains::SIGMA, 300.0);
+    assert_eq!([30.0, 100.0, 300.0].map(within), [false, false, true]);
 }
 
 #[test]
