@@ -222,14 +222,16 @@ pub fn plot_comparison(dir: &Path, runs: &[Run]) -> PlotResult {
 /// One figure of the link-2 errors of `runs`, a panel per scenario; `by_variant` names each series by
 /// controller and variant.
 fn plot_link2_error(path: &Path, runs: &[&Run], by_variant: bool) -> PlotResult {
-    let root = SVGBackend::new(path, (1000, 700)).into_drawing_area();
+    let scenarios = experiment::Scenario::ALL;
+    let height = 350 * scenarios.len() as u32;
+    let root = SVGBackend::new(path, (1000, height)).into_drawing_area();
     root.fill(&WHITE)?;
-    let areas = root.split_evenly((2, 1));
+    let areas = root.split_evenly((scenarios.len(), 1));
     let variant = runs
         .iter()
         .map(|r| r.variant)
         .find(|v| *v != Variant::AsSpecified);
-    for (area, scenario) in areas.iter().zip(experiment::Scenario::ALL) {
+    for (area, scenario) in areas.iter().zip(scenarios) {
         let series: Vec<(String, Vec<(f64, f64)>)> = runs
             .iter()
             .filter(|r| r.scenario == scenario)

@@ -5,6 +5,7 @@
 //! `#[ignore]`d test with the reason. No figure is hard-coded: every test compares runs with runs.
 
 use std::sync::OnceLock;
+use tvdyn::sim::Schedule;
 use tvdyn_examples::experiment::{
     self, Case, Error, Label, Options, Run, Scenario, Variant, SAMPLES_PER_CYCLE,
 };
@@ -395,11 +396,12 @@ fn without_friction_or_with_its_feedforward_pumping_out_the_adaptive_estimates_c
 
 /// The true coefficients of (3.32), φ1 = k0 + k1 t (m_p part), while the vessel fills or empties.
 fn true_mass_coefficients(scenario: Scenario) -> (f64, f64) {
-    let full = experiment::VESSEL_MASS + experiment::WATER_FULL;
-    match scenario {
-        Scenario::PumpIn => (experiment::VESSEL_MASS, experiment::FLOW_RATE),
-        Scenario::PumpOut => (full, -experiment::FLOW_RATE),
-    }
+    let payload = experiment::Payload {
+        scenario,
+        rate: experiment::FLOW_RATE,
+    };
+    let (phi1, phi2) = payload.at(0.0);
+    (phi1[0], phi2[0])
 }
 
 /// "We do not know if these are the true values": they are not. Where the estimates settle, k̂0 of m_p
