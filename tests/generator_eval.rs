@@ -1,16 +1,18 @@
 //! The compiled generated code equals the library's own evaluation of the symbolic model (issue 2,
 //! must-show 4), and the annotated URDFs stay valid URDF for other tools.
 
-use tvdyn::{Model, Vector};
+use tvdyn::{Kinematics, Model, Vector};
 use tvdyn_codegen::eval::{Evaluator, State};
 use tvdyn_robots::{LiftLeaker, NskTwoLink, PouringArm};
 use tvdyn_tests::properties::Rng;
 
-fn compare<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
+fn compare<const N: usize, const P0: usize, const P1: usize, const NF: usize, M>(
     model: &M,
     urdf: &str,
     seed: u64,
-) {
+) where
+    M: Model<N, P0, P1> + Kinematics<N, P1, NF>,
+{
     let path = format!("{}/../robots/{urdf}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap();
     let options = tvdyn_codegen::Options {
@@ -33,14 +35,16 @@ fn compare<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>
             rng.vector(2.0),
             rng.vector(5.0),
         );
-        let phi1: Vector<P1> = rng.vector(1.0);
+        let phi1: Vector<P1> = Vector::from(M::PHI1_NOMINAL) * rng.uniform(0.5, 2.0);
         let phi2: Vector<P1> = rng.vector(1.0);
+        let tau: Vector<N> = rng.vector(10.0);
         let e = evaluator
             .eval(&State {
                 q: q.iter().copied().collect(),
                 qd: qd.iter().copied().collect(),
                 v: v.iter().copied().collect(),
                 a: a.iter().copied().collect(),
+                tau: tau.iter().copied().collect(),
                 phi1: phi1.iter().copied().collect(),
                 phi2: phi2.iter().copied().collect(),
             })
@@ -89,6 +93,49 @@ fn compare<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>
             &e["kinetic_energy"],
             "T",
         );
+        let flux = model.flux_force(&q, &phi2);
+        same(flux.iter().copied().collect(), &e["Q"], "Q");
+        let qdd = model
+            .forward_dynamics(&q, &qd, &tau, &phi1, &phi2)
+            .expect("M is positive definite at a physical φ1");
+        same(qdd.iter().copied().collect(), &e["qdd"], "qdd");
+        same(
+            vec![model.potential_energy(&q, &phi1)],
+            &e["potential_energy"],
+            "V",
+        );
+        let com = model.center_of_mass(&q, &phi1);
+        same(com.position.iter().copied().collect(), &e["com"], "com");
+        let cj = com.jacobian;
+        same(
+            row_major(&|i, j| cj[(i, j)], 3, N),
+            &e["com_jacobian"],
+            "com J",
+        );
+        let poses = model.frame_poses(&q);
+        let jacobians = model.frame_jacobians(&q);
+        for (k, f) in e.frames().iter().enumerate() {
+            assert_eq!(M::FRAME_NAMES[k], f.link);
+            let pose = model.frame_pose_at(&q, k).unwrap();
+            assert_eq!(pose, poses[k], "{} pose: one frame or all", f.link);
+            same(
+                pose.position.iter().copied().collect(),
+                &f.position,
+                "position",
+            );
+            let r = pose.rotation;
+            same(row_major(&|i, j| r[(i, j)], 3, 3), &f.rotation, "rotation");
+            let jac = model.frame_jacobian_at(&q, k).unwrap();
+            assert_eq!(jac, jacobians[k], "{} Jacobian: one frame or all", f.link);
+            same(
+                row_major(&|i, j| jac[(i, j)], 6, N),
+                &f.jacobian,
+                "jacobian",
+            );
+            let bias = model.frame_bias_at(&q, &qd, k).unwrap();
+            same(bias.iter().copied().collect(), &f.bias, "bias");
+        }
+        assert!(model.frame_pose_at(&q, NF).is_none());
     }
 }
 

@@ -83,3 +83,11 @@ fn panda_with_payload() {
     check_model(&PandaPayload, 22, 200, 3.0);
     same_as_plain(&PandaPayload, &Panda);
 }
+
+/// Kinematics, energies and forward dynamics of the payload arms (at the payload's nominal values, which is
+/// what Pinocchio reads from the URDF) against Pinocchio (issue 13).
+#[test]
+fn payload_arms_kinematics_and_forward_dynamics_match_pinocchio() {
+    tvdyn_tests::kinematics::check_against_pinocchio(&Ur5Payload, "ur5_payload");
+    tvdyn_tests::kinematics::check_against_pinocchio(&PandaPayload, "panda_payload");
+}

@@ -267,3 +267,16 @@ fn panda_eval_agrees_with_compiled_code() {
         "panda_arm.json",
     );
 }
+
+/// Kinematics, energies and forward dynamics against Pinocchio (issue 13).
+#[test]
+fn ur5_kinematics_and_forward_dynamics_match_pinocchio() {
+    tvdyn_tests::kinematics::check_against_pinocchio(&Ur5, "ur5");
+    tvdyn_tests::kinematics::check_bias_by_differences(&Ur5, 31);
+}
+
+#[test]
+fn panda_kinematics_and_forward_dynamics_match_pinocchio() {
+    tvdyn_tests::kinematics::check_against_pinocchio(&Panda, "panda_arm");
+    tvdyn_tests::kinematics::check_bias_by_differences(&Panda, 32);
+}

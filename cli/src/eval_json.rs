@@ -15,7 +15,7 @@ use serde_json::{json, Value};
 use tvdyn_codegen::check::{tensor_problem, TensorProblem, MAX_MAGNITUDE};
 use tvdyn_codegen::dynamics::INERTIA_FIELDS;
 use tvdyn_codegen::eval::{Evaluator, State};
-use tvdyn_codegen::terms::{Shape, Sizes, TERMS};
+use tvdyn_codegen::terms::{Shape, Sizes, Term, TERMS};
 use tvdyn_codegen::{Options, SymbolicModel};
 
 use crate::CliError;
@@ -29,6 +29,8 @@ struct InputState {
     v: Option<Vec<f64>>,
     #[serde(default)]
     a: Option<Vec<f64>>,
+    #[serde(default)]
+    tau: Option<Vec<f64>>,
     #[serde(default)]
     links: BTreeMap<String, LinkValues>,
 }
@@ -75,7 +77,7 @@ pub fn run(
     walk_states(text, states_path, &mut |k, s| checked(k, &s).map(drop))?;
     let mut results = Results::start(&model, out, states_path)?;
     walk_states(text, states_path, &mut |k, s| {
-        results.write(k, &checked(k, &s)?)
+        results.write(k, &checked(k, &s)?, s.tau.is_some())
     })?;
     results.finish()
 }
@@ -227,6 +229,7 @@ fn state(model: &SymbolicModel, urdf_path: &str, s: &InputState) -> Result<State
         qd: vector("qd", Some(&s.qd))?,
         v: vector("v", s.v.as_ref())?,
         a: vector("a", s.a.as_ref())?,
+        tau: vector("tau", s.tau.as_ref())?,
         phi1,
         phi2,
     })
@@ -383,23 +386,28 @@ impl<'m, 'o> Results<'m, 'o> {
     }
 
     /// Evaluates state `k` and writes its terms; a term that overflows is an error, never a `null`.
-    fn write(&mut self, k: usize, state: &State) -> Result<(), CliError> {
+    /// Evaluates state `k` and writes its terms; a term that overflows is an error, never a `null`. `qdd`
+    /// is written when the state gives `tau`.
+    fn write(&mut self, k: usize, state: &State, has_tau: bool) -> Result<(), CliError> {
         let at =
             |what: String| CliError::Input(format!("{}: states[{k}]: {what}", self.states_path));
         let e = self.evaluator.eval(state).map_err(|e| at(e.to_string()))?;
         let mut result = serde_json::Map::new();
         for spec in &TERMS {
-            for block in spec.blocks {
-                let values = &e[block.key];
-                if let Some(i) = values.iter().position(|x| !x.is_finite()) {
-                    return Err(at(format!(
-                        "the model overflows at this state ({}[{i}] is {})",
-                        block.key, values[i]
-                    )));
-                }
+            if spec.term == Term::ForwardDynamics && !has_tau {
+                continue;
+            }
+            for block in spec.blocks.iter().filter(|b| b.json) {
+                let values = finite(&e[block.key], block.key).map_err(at)?;
                 result.insert(block.key.into(), shaped(values, block.shape, &self.sizes));
             }
         }
+        if has_tau && !e["pivots"].iter().all(|&d| d > 0.0) {
+            return Err(at(
+                "M is not positive definite at this state: no forward dynamics".into(),
+            ));
+        }
+        result.insert("frames".into(), self.frames(&e).map_err(at)?);
         let phi0: Vec<f64> = self.model.phi0.iter().map(|p| p.value).collect();
         result.insert("phi0".into(), json!(phi0));
         result.insert("phi1".into(), json!(state.phi1));
@@ -411,12 +419,42 @@ impl<'m, 'o> Results<'m, 'o> {
         Ok(())
     }
 
+    /// `{link: {position, rotation, jacobian}}` of every link.
+    fn frames(&self, e: &tvdyn_codegen::eval::Evaluation) -> Result<Value, String> {
+        let mut frames = serde_json::Map::new();
+        let n = self.sizes.n;
+        for f in e.frames() {
+            let rows = |xs: &[f64], cols: usize| -> Value {
+                Value::Array(xs.chunks(cols).map(|r| json!(r)).collect())
+            };
+            let what = |field: &str| format!("frames.{}.{field}", f.link);
+            let frame = json!({
+                "position": finite(&f.position, &what("position"))?,
+                "rotation": rows(finite(&f.rotation, &what("rotation"))?, 3),
+                "jacobian": rows(finite(&f.jacobian, &what("jacobian"))?, n.max(1)),
+            });
+            frames.insert(f.link.clone(), frame);
+        }
+        Ok(Value::Object(frames))
+    }
+
     /// Closes `results` and the object.
     fn finish(mut self) -> Result<(), CliError> {
         let close = if self.written == 0 { "" } else { "\n  " };
         write!(self.out, "{close}]\n}}\n")?;
         self.out.flush()?;
         Ok(())
+    }
+}
+
+/// `values`, if every one is finite; else what overflowed.
+fn finite<'v>(values: &'v [f64], key: &str) -> Result<&'v [f64], String> {
+    match values.iter().position(|x| !x.is_finite()) {
+        None => Ok(values),
+        Some(i) => Err(format!(
+            "the model overflows at this state ({key}[{i}] is {})",
+            values[i]
+        )),
     }
 }
 

@@ -186,7 +186,7 @@ fn the_file_is_walked_in_any_key_order_and_its_schema_kept() {
     refused(
         "unknown_state_key.json",
         &format!(r#"{{"states": [{{{Q}}}, {{{Q}, "qdd": [0, 0]}}]}}"#),
-        "unknown field `qdd`, expected one of `q`, `qd`, `v`, `a`, `links` at line 1 column 90",
+        "unknown field `qdd`, expected one of `q`, `qd`, `v`, `a`, `tau`, `links` at line 1 column 90",
     );
     refused(
         "trailing.json",

@@ -18,6 +18,8 @@ pub struct State {
     pub v: Vec<f64>,
     /// Reference acceleration of the regressor.
     pub a: Vec<f64>,
+    /// Joint torques, for forward dynamics.
+    pub tau: Vec<f64>,
     /// Time-varying parameters φ1, in the model's order.
     pub phi1: Vec<f64>,
     /// Their rates φ2.
@@ -32,16 +34,34 @@ impl State {
             Input::Qd => &self.qd,
             Input::V => &self.v,
             Input::A => &self.a,
+            Input::Tau => &self.tau,
             Input::Phi1 => &self.phi1,
             Input::Phi2 => &self.phi2,
         }
     }
 }
 
-/// Every block of every term at one state, by its key (`"M"`, `"Y0"`, `"kinetic_energy"`, …), row-major.
+/// Every block of every term at one state, by its key (`"M"`, `"Y0"`, `"kinetic_energy"`, …), row-major;
+/// and the kinematics of every frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Evaluation {
     values: BTreeMap<&'static str, Vec<f64>>,
+    frames: Vec<FrameValues>,
+}
+
+/// One frame's kinematics at a state, row-major.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrameValues {
+    /// The link.
+    pub link: String,
+    /// Its origin in the world.
+    pub position: Vec<f64>,
+    /// World ← link, 3 × 3.
+    pub rotation: Vec<f64>,
+    /// 6 × N: rows vx, vy, vz, ωx, ωy, ωz.
+    pub jacobian: Vec<f64>,
+    /// J̇ q̇, linear then angular.
+    pub bias: Vec<f64>,
 }
 
 impl Evaluation {
@@ -53,6 +73,11 @@ impl Evaluation {
     /// Every block, by key.
     pub fn blocks(&self) -> impl Iterator<Item = (&'static str, &[f64])> {
         self.values.iter().map(|(k, v)| (*k, v.as_slice()))
+    }
+
+    /// Every frame, in the URDF's order of its links.
+    pub fn frames(&self) -> &[FrameValues] {
+        &self.frames
     }
 }
 
@@ -90,6 +115,13 @@ impl<'m> Evaluator<'m> {
                 outputs.extend_from_slice(exprs);
             }
         }
+        for f in &model.frames {
+            outputs.extend(
+                [&f.position, &f.rotation, &f.jacobian, &f.bias]
+                    .into_iter()
+                    .flatten(),
+            );
+        }
         Evaluator {
             model,
             tape: model.graph.tape(&outputs),
@@ -122,6 +154,23 @@ impl<'m> Evaluator<'m> {
             values.insert(key, out[k..k + len].to_vec());
             k += len;
         }
-        Ok(Evaluation { values })
+        let mut take = |len: usize| {
+            k += len;
+            out[k - len..k].to_vec()
+        };
+        let n = sizes.n;
+        let frames = m
+            .chain
+            .frames
+            .iter()
+            .map(|f| FrameValues {
+                link: f.link.clone(),
+                position: take(3),
+                rotation: take(9),
+                jacobian: take(6 * n),
+                bias: take(6),
+            })
+            .collect();
+        Ok(Evaluation { values, frames })
     }
 }

@@ -79,7 +79,14 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
     let counts: Vec<String> = model
         .op_counts()
         .iter()
-        .map(|(term, c)| format!("{term} {}+ {}* {}trig", c.adds, c.muls, c.trig))
+        .map(|(term, c)| {
+            let divs = if c.divs > 0 {
+                format!(" {}/", c.divs)
+            } else {
+                String::new()
+            };
+            format!("{term} {}+ {}*{divs} {}trig", c.adds, c.muls, c.trig)
+        })
         .collect();
     let forms: String = model.forms.iter().map(|c| format!("//   {c}\n")).collect();
     format!(

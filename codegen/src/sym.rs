@@ -55,6 +55,9 @@ pub enum Node {
     Sin(Expr),
     /// `cos a`.
     Cos(Expr),
+    /// `1 / a`: only where the derivation divides by a quantity it knows to be positive (a pivot of the
+    /// positive definite M, a total mass).
+    Recip(Expr),
 }
 
 /// An f64 that can be hashed, as stored in a [`Node`]: its bits, with −0 folded into +0.
@@ -394,6 +397,14 @@ impl Graph {
         }
     }
 
+    /// `1 / a`.
+    pub fn recip(&mut self, a: Expr) -> Expr {
+        match self.as_const(a) {
+            Some(c) => self.constant(1.0 / c),
+            None => self.intern(Node::Recip(a)),
+        }
+    }
+
     /// Dot product.
     pub fn dot(&mut self, a: &[Expr], b: &[Expr]) -> Expr {
         let mut acc = self.zero();
@@ -440,6 +451,13 @@ impl Graph {
                 let s = self.sin(a);
                 let ds = self.mul(s, da);
                 self.neg(ds)
+            }
+            // d(1/a) = −(1/a)² da.
+            Node::Recip(a) => {
+                let da = self.diff(a, v);
+                let r2 = self.mul(e, e);
+                let d = self.mul(r2, da);
+                self.neg(d)
             }
         };
         self.derivatives.insert((e, v), d);
@@ -489,6 +507,10 @@ impl Graph {
                 let x = child(self, a);
                 self.cos(x)
             }
+            Node::Recip(a) => {
+                let x = child(self, a);
+                self.recip(x)
+            }
         }
     }
 
@@ -519,7 +541,7 @@ impl Graph {
             Node::Const(_) | Node::Var(_) => Vec::new(),
             Node::Sum { terms, .. } => terms.iter().map(|&(_, t)| t).collect(),
             Node::Mul(a, b) => vec![*a, *b],
-            Node::Sin(a) | Node::Cos(a) => vec![*a],
+            Node::Sin(a) | Node::Cos(a) | Node::Recip(a) => vec![*a],
         }
     }
 
@@ -561,6 +583,7 @@ impl Graph {
                 Node::Mul(a, b) => Op::Mul(slot[a], slot[b]),
                 Node::Sin(a) => Op::Sin(slot[a]),
                 Node::Cos(a) => Op::Cos(slot[a]),
+                Node::Recip(a) => Op::Recip(slot[a]),
             })
             .collect();
         Tape {
@@ -588,6 +611,7 @@ impl Graph {
                 }
                 Node::Mul(..) => count.muls += 1,
                 Node::Sin(_) | Node::Cos(_) => count.trig += 1,
+                Node::Recip(_) => count.divs += 1,
             }
         }
         count
@@ -603,6 +627,8 @@ pub struct OpCount {
     pub muls: usize,
     /// Sines and cosines (a `sin_cos` pair counts 2).
     pub trig: usize,
+    /// Divisions.
+    pub divs: usize,
 }
 
 #[derive(Clone, Debug)]
@@ -613,6 +639,7 @@ enum Op {
     Mul(usize, usize),
     Sin(usize),
     Cos(usize),
+    Recip(usize),
 }
 
 /// A compiled evaluation of some outputs of a graph.
@@ -634,6 +661,7 @@ impl Tape {
                 Op::Mul(a, b) => val[*a] * val[*b],
                 Op::Sin(a) => val[*a].sin(),
                 Op::Cos(a) => val[*a].cos(),
+                Op::Recip(a) => 1.0 / val[*a],
             };
         }
         self.outputs.iter().map(|&o| val[o]).collect()

@@ -17,6 +17,8 @@ pub enum Input {
     V,
     /// The regressor's reference acceleration a.
     A,
+    /// Joint torques τ (forward dynamics).
+    Tau,
     /// The time-varying parameters φ1.
     Phi1,
     /// Their rates φ2.
@@ -25,11 +27,12 @@ pub enum Input {
 
 impl Input {
     /// Every input, in argument order.
-    pub const ALL: [Input; 6] = [
+    pub const ALL: [Input; 7] = [
         Input::Q,
         Input::Qd,
         Input::V,
         Input::A,
+        Input::Tau,
         Input::Phi1,
         Input::Phi2,
     ];
@@ -41,6 +44,7 @@ impl Input {
             Input::Qd => "qd",
             Input::V => "v",
             Input::A => "a",
+            Input::Tau => "tau",
             Input::Phi1 => "phi1",
             Input::Phi2 => "phi2",
         }
@@ -49,7 +53,7 @@ impl Input {
     /// Its length.
     pub fn dim(self) -> Dim {
         match self {
-            Input::Q | Input::Qd | Input::V | Input::A => Dim::N,
+            Input::Q | Input::Qd | Input::V | Input::A | Input::Tau => Dim::N,
             Input::Phi1 | Input::Phi2 => Dim::P1,
         }
     }
@@ -64,6 +68,8 @@ pub enum Dim {
     P0,
     /// Time-varying parameters φ1 (and their rates φ2).
     P1,
+    /// A fixed size (3 for a point in space).
+    Const(usize),
 }
 
 /// The sizes of a model, to resolve a [`Dim`].
@@ -84,6 +90,7 @@ impl Sizes {
             Dim::N => self.n,
             Dim::P0 => self.p0,
             Dim::P1 => self.p1,
+            Dim::Const(k) => k,
         }
     }
 }
@@ -125,6 +132,8 @@ pub struct Block {
     pub field: &'static str,
     /// Its shape.
     pub shape: Shape,
+    /// Whether `tvdyn eval` writes it (not an intermediate such as a factorisation's pivots).
+    pub json: bool,
 }
 
 /// How a method returns its blocks.
@@ -132,6 +141,9 @@ pub struct Block {
 pub enum Returns {
     /// The single block, as a number, vector or matrix.
     Block,
+    /// `Some(first block)` when every entry of the second (a factorisation's pivots) is positive and
+    /// every result is finite, else `None`.
+    IfPositive,
     /// A struct of the runtime whose fields are the blocks' `field`s, with these generic sizes.
     Struct {
         /// Its path.
@@ -172,6 +184,12 @@ pub enum Term {
     InverseDynamics,
     /// Q(q, φ2) = Σ ṁ J_portᵀ R u, the jets' thrust.
     FluxForce,
+    /// V(q, φ1) = −Σ m gᵀ c (2.24).
+    PotentialEnergy,
+    /// The centre of mass of the arm and its Jacobian.
+    CenterOfMass,
+    /// q̈ = M⁻¹ (τ + Q − C q̇ − F q̇ − g).
+    ForwardDynamics,
 }
 
 /// A row of the table.
@@ -193,10 +211,26 @@ pub struct Spec {
     pub returns: Returns,
     /// Whether the generated impl writes the method.
     pub emit: Emit,
+    /// The trait whose method it is.
+    pub owner: Owner,
+}
+
+/// The runtime trait a term's method belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Owner {
+    /// `tvdyn::Model`: the dynamics.
+    Model,
+    /// `tvdyn::Kinematics`: where the links and the mass are.
+    Kinematics,
 }
 
 const fn block(key: &'static str, field: &'static str, shape: Shape) -> Block {
-    Block { key, field, shape }
+    Block {
+        key,
+        field,
+        shape,
+        json: true,
+    }
 }
 
 /// A row whose method the generated code implements, returning its one block as it is.
@@ -217,6 +251,7 @@ const fn method(
         blocks,
         returns: Returns::Block,
         emit: Emit::Method,
+        owner: Owner::Model,
     }
 }
 
@@ -224,7 +259,7 @@ const NN: Shape = Shape::Matrix(Dim::N, Dim::N);
 const STATE: &[Input] = &[Input::Q, Input::Qd, Input::Phi1];
 
 /// The table, in the order the generated impl writes the methods.
-pub const TERMS: [Spec; 8] = [
+pub const TERMS: [Spec; 11] = [
     method(
         Term::MassMatrix,
         "mass_matrix",
@@ -310,6 +345,52 @@ pub const TERMS: [Spec; 8] = [
                 Input::Phi2,
             ],
             &[block("tau", "tau", Shape::Vector(Dim::N))],
+        )
+    },
+    Spec {
+        returns: Returns::IfPositive,
+        ..method(
+            Term::ForwardDynamics,
+            "forward_dynamics",
+            "FD",
+            "q̈ = M⁻¹ (τ + Q − C q̇ − F q̇ − g) (2.44), by an LDLᵀ factorisation of M generated for the arm; `None` where M is not positive definite (an unphysical φ1).",
+            &[Input::Q, Input::Qd, Input::Tau, Input::Phi1, Input::Phi2],
+            &[
+                block("qdd", "qdd", Shape::Vector(Dim::N)),
+                Block {
+                    json: false,
+                    ..block("pivots", "pivots", Shape::Vector(Dim::N))
+                },
+            ],
+        )
+    },
+    Spec {
+        owner: Owner::Kinematics,
+        ..method(
+            Term::PotentialEnergy,
+            "potential_energy",
+            "V",
+            "V(q, φ1) = −Σ m gᵀ c (2.24), zero with every centre of mass at the root's origin.",
+            &[Input::Q, Input::Phi1],
+            &[block("potential_energy", "potential_energy", Shape::Scalar)],
+        )
+    },
+    Spec {
+        owner: Owner::Kinematics,
+        returns: Returns::Struct {
+            path: "::tvdyn::CenterOfMass",
+            generics: &[Dim::N],
+        },
+        ..method(
+            Term::CenterOfMass,
+            "center_of_mass",
+            "c",
+            "The centre of mass of the moving links in the root frame, and its Jacobian ∂c/∂q.",
+            &[Input::Q, Input::Phi1],
+            &[
+                block("com", "position", Shape::Vector(Dim::Const(3))),
+                block("com_jacobian", "jacobian", Shape::Matrix(Dim::Const(3), Dim::N)),
+            ],
         )
     },
 ];

@@ -113,6 +113,7 @@ fn f_and_q_per_mode_equal_the_hand_derivation() {
                 qd: x(2),
                 v: x(2),
                 a: x(2),
+                tau: x(2),
                 phi1: vec![1.0 + x(1)[0].abs(), 0.004],
                 phi2: x(2),
             };

@@ -63,3 +63,13 @@ fn pouring_arm_snapshot() {
 fn lift_leaker_snapshot() {
     check("lift_leaker.urdf");
 }
+
+#[test]
+fn nsk_two_link_leak_snapshot() {
+    check("nsk_two_link_leak.urdf");
+}
+
+#[test]
+fn nsk_two_link_spout_snapshot() {
+    check("nsk_two_link_spout.urdf");
+}

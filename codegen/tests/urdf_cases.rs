@@ -35,6 +35,7 @@ fn same_numbers(a: &SymbolicModel, b: &SymbolicModel, what: &str) {
             qd: v(),
             v: v(),
             a: v(),
+            tau: v(),
             phi1: vec![],
             phi2: vec![],
         };
@@ -149,7 +150,10 @@ fn links_without_inertial_and_zero_mass_links_contribute_nothing() {
     let start = text.find("  <joint name=\"tcp_joint\"").unwrap();
     let end = text.find("</robot>").unwrap();
     let without = format!("{}{}", &text[..start], &text[end..]);
-    assert_eq!(code("z", &text), code("z", &without));
+    // The same dynamics; the kinematics have a frame for every link, the massless ones too.
+    let dynamics = |code: String| code[..code.find("/// Frames:").unwrap()].to_string();
+    assert_eq!(dynamics(code("z", &text)), dynamics(code("z", &without)));
+    assert!(code("z", &text).contains("\"tcp\""));
 }
 
 #[test]

@@ -126,6 +126,25 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
         }
     }
 
+    /// Forward dynamics (2.44): `q̈ = M⁻¹ (τ + Q − C q̇ − F q̇ − g)`, or `None` where M(q, φ1) is not positive
+    /// definite (an unphysical φ1, such as a negative mass) or the result is not finite. Generated models
+    /// solve it in closed form (an LDLᵀ factorisation of M written out for the arm); this default forms the
+    /// terms and solves by Cholesky.
+    fn forward_dynamics(
+        &self,
+        q: &Vector<N>,
+        qd: &Vector<N>,
+        tau: &Vector<N>,
+        phi1: &Vector<P1>,
+        phi2: &Vector<P1>,
+    ) -> Option<Vector<N>> {
+        let t = self.terms(q, qd, phi1, phi2);
+        let rhs =
+            tau + self.flux_force(q, phi2) - t.coriolis * qd - t.mass_rate_term * qd - t.gravity;
+        let qdd = t.mass_matrix.cholesky()?.solve(&rhs);
+        qdd.iter().all(|x| x.is_finite()).then_some(qdd)
+    }
+
     /// Inverse dynamics (2.44) generalised as in the regressor: `M a + C(q, q̇) v + F v + g − Q`.
     fn inverse_dynamics(
         &self,
@@ -168,5 +187,79 @@ pub trait BaseParameters<const N: usize, const P0: usize, const PB: usize> {
     /// BASE_MAP as a matrix.
     fn base_map(&self) -> Matrix<PB, P0> {
         Matrix::<PB, P0>::from_fn(|r, c| Self::BASE_MAP[r][c])
+    }
+}
+
+/// Where a link is: its frame in the world (the URDF root link's frame).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    /// The frame's origin.
+    pub position: Vector<3>,
+    /// World ← link: the link's axes as columns, in world coordinates.
+    pub rotation: Matrix<3, 3>,
+}
+
+/// The centre of mass of the moving links, and how it moves with the joints.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CenterOfMass<const N: usize> {
+    /// In the world.
+    pub position: Vector<3>,
+    /// ∂c/∂q: ċ = J q̇.
+    pub jacobian: Matrix<3, N>,
+}
+
+/// Kinematics of a serial manipulator with `N` joints and `P1` time-varying parameters, and `NF` frames:
+/// one for every link of the URDF, including links on fixed joints (tool tips, flanges, sensors), which the
+/// dynamics lump into the body they hang from but the kinematics never do.
+///
+/// Implemented by `#[derive(tvdyn::Model)]`. A frame is chosen by a constant index — `frame_pose::<K>` pays
+/// for frame K alone, and a K past the frames does not compile — or at run time (`frame_pose_at`). The
+/// generated type names its frames: `Arm::frame("tool0")` is the index of the frame of link `tool0`, usable
+/// as `K`.
+///
+/// ```ignore
+/// let tool = arm.frame_pose::<{ Arm::frame("tool0") }>(&q);
+/// let j = arm.frame_jacobian::<{ Arm::frame("tool0") }>(&q); // ẋ = J q̇, rows vx vy vz ωx ωy ωz
+/// ```
+pub trait Kinematics<const N: usize, const P1: usize, const NF: usize> {
+    /// The links, in the URDF's order: frame k is link `FRAME_NAMES[k]`.
+    const FRAME_NAMES: [&'static str; NF];
+
+    /// Frame `K` in the world.
+    fn frame_pose<const K: usize>(&self, q: &Vector<N>) -> Pose;
+
+    /// The geometric Jacobian of frame `K`'s origin in world axes: `[v; ω] = J q̇`, rows vx, vy, vz, ωx, ωy,
+    /// ωz (Pinocchio's `LOCAL_WORLD_ALIGNED`).
+    fn frame_jacobian<const K: usize>(&self, q: &Vector<N>) -> Matrix<6, N>;
+
+    /// The bias `J̇ q̇` of frame `K`: the acceleration of its origin (linear, then angular, world axes) at
+    /// q̈ = 0, so that `[a; α] = J q̈ + J̇ q̇` — what task-space control needs.
+    fn frame_bias<const K: usize>(&self, q: &Vector<N>, qd: &Vector<N>) -> Vector<6>;
+
+    /// Frame `frame` in the world, or `None` past the frames.
+    fn frame_pose_at(&self, q: &Vector<N>, frame: usize) -> Option<Pose>;
+
+    /// The Jacobian of frame `frame`, or `None` past the frames.
+    fn frame_jacobian_at(&self, q: &Vector<N>, frame: usize) -> Option<Matrix<6, N>>;
+
+    /// The bias J̇ q̇ of frame `frame`, or `None` past the frames.
+    fn frame_bias_at(&self, q: &Vector<N>, qd: &Vector<N>, frame: usize) -> Option<Vector<6>>;
+
+    /// Every frame in the world, sharing the chain's transforms.
+    fn frame_poses(&self, q: &Vector<N>) -> [Pose; NF];
+
+    /// Every frame's Jacobian, sharing the chain's transforms.
+    fn frame_jacobians(&self, q: &Vector<N>) -> [Matrix<6, N>; NF];
+
+    /// Potential energy V(q, φ1) = −Σ m gᵀ c (2.24), zero with every centre of mass at the root's origin:
+    /// g = ∂V/∂q.
+    fn potential_energy(&self, q: &Vector<N>, phi1: &Vector<P1>) -> f64;
+
+    /// The centre of mass of the moving links and its Jacobian.
+    fn center_of_mass(&self, q: &Vector<N>, phi1: &Vector<P1>) -> CenterOfMass<N>;
+
+    /// The index of the frame of link `name`, if there is one.
+    fn frame_index(name: &str) -> Option<usize> {
+        Self::FRAME_NAMES.iter().position(|n| *n == name)
     }
 }

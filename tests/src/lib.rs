@@ -1,6 +1,7 @@
 //! Test support shared by the cross-crate integration tests and the benchmarks: seeded inputs, the property
-//! checks every generated model must pass ([`properties`]), and the synthetic chains of the scale tests
-//! ([`synthetic`]).
+//! checks every generated model must pass ([`properties`]), the comparison of the kinematics with Pinocchio
+//! ([`kinematics`]), and the synthetic chains of the scale tests ([`synthetic`]).
 
+pub mod kinematics;
 pub mod properties;
 pub mod synthetic;

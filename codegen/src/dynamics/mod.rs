@@ -15,6 +15,8 @@
 mod christoffel;
 mod energy;
 mod flux;
+mod forward;
+pub(crate) mod frames;
 mod kinematics;
 mod mass_matrix;
 mod newton_euler;
@@ -113,6 +115,10 @@ pub struct SymbolicModel {
     pub gravity: [f64; 3],
     /// Each term of [`crate::terms::TERMS`], φ0 folded in: its blocks, each row-major.
     outputs: HashMap<Term, Vec<Vec<Expr>>>,
+    /// The kinematics of every link of the URDF, in file order (`chain.frames`' order).
+    pub(crate) frames: Vec<frames::FrameExprs>,
+    /// The joint torques τ, the input of forward dynamics.
+    pub tau: Vec<Var>,
     /// The form each term was derived in, and what it was weighed against.
     pub forms: Vec<Choice>,
     /// Every exact form of M(q, φ0, φ1) that was derived (row-major, φ0 not folded), in the order of
@@ -158,6 +164,7 @@ impl SymbolicModel {
             Input::A => self.a.clone(),
             Input::Phi1 => self.phi1.iter().map(|p| p.var).collect(),
             Input::Phi2 => self.phi2.iter().map(|p| p.var).collect(),
+            Input::Tau => self.tau.clone(),
         }
     }
 
@@ -492,6 +499,17 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
     .zip(&flux_force)
     .map(|(t, &q)| b.g.sub(t, q))
     .collect();
+    let later = Later {
+        chain,
+        options,
+        state: &state,
+        params: &params,
+        kin: &kin,
+        mass_matrix: &mass_matrix,
+        flux_force: &flux_force,
+        potential,
+    };
+    let kinematic = kinematic_terms(&mut b, &mut fold, &later);
 
     let base = crate::base::base_parameters(
         &b.g,
@@ -508,6 +526,9 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         (Term::KineticEnergy, vec![kinetic]),
         (Term::FluxForce, vec![flux_force]),
         (Term::InverseDynamics, vec![tau]),
+        (Term::PotentialEnergy, vec![vec![kinematic.potential]]),
+        (Term::CenterOfMass, kinematic.com),
+        (Term::ForwardDynamics, kinematic.forward),
     ]);
     debug_assert!(TERMS.iter().all(|s| outputs.contains_key(&s.term)));
     SymbolicModel {
@@ -523,11 +544,83 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         phi0_all: params.phi0,
         gravity: options.gravity,
         outputs,
+        frames: kinematic.frames,
+        tau: kinematic.tau,
         forms,
         mass_matrix_forms: m_forms,
         base,
         chain: chain.clone(),
         graph: b.g,
+    }
+}
+
+/// What the terms derived after the dynamics need of it.
+struct Later<'a> {
+    chain: &'a Chain,
+    options: &'a Options,
+    state: &'a State,
+    params: &'a Parameters,
+    kin: &'a Kinematics,
+    /// M, φ0 folded, in its chosen form.
+    mass_matrix: &'a [Expr],
+    flux_force: &'a [Expr],
+    /// V(q, φ0, φ1).
+    potential: Expr,
+}
+
+/// The kinematic terms, φ0 folded.
+struct KinematicTerms {
+    frames: Vec<frames::FrameExprs>,
+    potential: Expr,
+    com: Vec<Vec<Expr>>,
+    forward: Vec<Vec<Expr>>,
+    tau: Vec<Var>,
+}
+
+/// The frames of every link, the centre of mass, the potential energy and forward dynamics: derived after
+/// every other term, so that the graph of those (and the code generated from it) does not change.
+fn kinematic_terms(b: &mut Builder, fold: &mut Fold, d: &Later<'_>) -> KinematicTerms {
+    let frames = frames::frames(b, d.chain, d.kin, &d.state.q, &d.state.qd_e);
+    let potential = fold.apply(&mut b.g, &[d.potential])[0];
+    let (com, com_jacobian) = frames::center_of_mass(b, &d.params.bodies, d.kin, &d.state.q);
+    let com = vec![
+        fold.apply(&mut b.g, &com),
+        fold.apply(&mut b.g, &com_jacobian),
+    ];
+    // q̈ = M⁻¹ (τ + Q − h), with h = C q̇ + F q̇ + g the regressor's recursion at v = q̇, a = 0.
+    let (tau, tau_e): (Vec<Var>, Vec<Expr>) = d
+        .chain
+        .joints
+        .iter()
+        .map(|j| b.g.var(format!("tau:{}", j.name)))
+        .unzip();
+    let links = recursive::links(b, d.chain, &d.state.q_e);
+    let rates = d.params.rates(b);
+    let zero = vec![b.g.zero(); tau.len()];
+    let bias = recursive::regressor_torque(
+        b,
+        &links,
+        &d.params.bodies,
+        &rates,
+        &d.state.qd_e,
+        &d.state.qd_e,
+        &zero,
+        d.options.gravity,
+    );
+    let bias = fold.apply(&mut b.g, &bias);
+    let rhs: Vec<Expr> = (0..tau.len())
+        .map(|i| {
+            let pushed = b.g.add(tau_e[i], d.flux_force[i]);
+            b.g.sub(pushed, bias[i])
+        })
+        .collect();
+    let (qdd, pivots) = forward::ldlt_solve(b, d.mass_matrix, &rhs);
+    KinematicTerms {
+        frames,
+        potential,
+        com,
+        forward: vec![qdd, pivots],
+        tau,
     }
 }
 
@@ -689,6 +782,7 @@ mod tests {
                     qd: v(n),
                     v: v(n),
                     a: v(n),
+                    tau: v(n),
                     phi1: v(ne.phi1.len()),
                     phi2: v(ne.phi2.len()),
                 };

@@ -132,8 +132,13 @@ impl fmt::Display for Choice {
 
 /// Operations to evaluate `es` once: the measure the choice minimises.
 pub fn cost(g: &Graph, es: &[Expr]) -> usize {
-    let OpCount { adds, muls, trig } = g.op_count(es);
-    adds + muls + trig
+    let OpCount {
+        adds,
+        muls,
+        trig,
+        divs,
+    } = g.op_count(es);
+    adds + muls + trig + divs
 }
 
 /// The candidate with the fewest operations (the first of equals), and the choice made. `candidates` is

@@ -6,6 +6,7 @@
 //! ([`plan`]: the inputs it reads, sin/cos pairs of joint angles, subexpressions used more than once bound to
 //! temporaries) and then printed ([`rust`]). The output is deterministic: nodes are visited in id order.
 
+mod kinematics;
 pub mod plan;
 pub mod rust;
 
@@ -13,7 +14,7 @@ use std::collections::HashSet;
 
 use crate::dynamics::SymbolicModel;
 use crate::sym::{Expr, Var};
-use crate::terms::{Bundle, Input, Returns, Shape, Sizes, Spec, BUNDLES};
+use crate::terms::{Bundle, Input, Owner, Returns, Shape, Sizes, Spec, BUNDLES};
 use plan::Plan;
 use rust::{function, literal, Arg, Names};
 
@@ -25,6 +26,8 @@ pub use rust::EmitError;
 /// user's crate on code they did not write.
 const LINT_ALLOWS: &str =
     "#[automatically_derived]\n#[allow(clippy::all, clippy::pedantic, clippy::nursery)]\n";
+/// The same for an inherent impl, which `automatically_derived` does not apply to.
+const LINT_ALLOW_CLIPPY: &str = "#[allow(clippy::all, clippy::pedantic, clippy::nursery)]\n";
 
 /// Rust code of `impl tvdyn::Model` and `impl tvdyn::BaseParameters` for `type_name`, unformatted (see
 /// [`crate::format`]).
@@ -32,7 +35,7 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> Result<String, EmitE
     let emitter = Emitter::new(model);
     let mut out = emitter.inherent_impl(type_name);
     out += &emitter.model_header(type_name);
-    for spec in model.emitted() {
+    for spec in model.emitted().filter(|s| s.owner == Owner::Model) {
         out += &emitter.term(spec)?;
     }
     for bundle in &BUNDLES {
@@ -40,6 +43,7 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> Result<String, EmitE
     }
     out += "}\n";
     out += &emitter.base_impl(type_name);
+    out += &emitter.kinematics_impl(type_name)?;
     Ok(out)
 }
 
@@ -180,6 +184,26 @@ impl<'m> Emitter<'m> {
         returns: Returns,
         fields: &[&str],
     ) -> Result<String, EmitError> {
+        self.method_with(name, inputs, blocks, ret, |values, parts| match returns {
+            Returns::Block => values[0].clone(),
+            Returns::IfPositive => format!(
+                "{{ let value = {}; if [{}].iter().all(|d| *d > 0.0) && value.iter().all(|x| x.is_finite()) {{ Some(value) }} else {{ None }} }}",
+                values[0], parts[1]
+            ),
+            Returns::Struct { path, .. } => struct_value(path, fields, values),
+        })
+    }
+
+    /// `fn name(&self, inputs…) -> ret` computing `blocks`; `assemble` makes the result from the blocks'
+    /// values (as `Vector`/`Matrix` expressions) and their entries (comma-separated).
+    fn method_with(
+        &self,
+        name: &str,
+        inputs: &[Input],
+        blocks: &[(Shape, &[Expr])],
+        ret: &str,
+        assemble: impl Fn(&[String], &[String]) -> String,
+    ) -> Result<String, EmitError> {
         let rows: Vec<(usize, &[Expr])> = blocks
             .iter()
             .map(|&(shape, es)| (shape.rows_cols(&self.sizes).0, es))
@@ -209,17 +233,7 @@ impl<'m> Emitter<'m> {
                     .zip(&shapes)
                     .map(|(entries, shape)| self.value(*shape, entries))
                     .collect();
-                match returns {
-                    Returns::Block => values[0].clone(),
-                    Returns::Struct { path, .. } => {
-                        let fields: Vec<String> = fields
-                            .iter()
-                            .zip(&values)
-                            .map(|(f, v)| format!("{f}: {v}"))
-                            .collect();
-                        format!("{path} {{ {} }}", fields.join(", "))
-                    }
-                }
+                assemble(&values, parts)
             },
         )
     }
@@ -228,6 +242,11 @@ impl<'m> Emitter<'m> {
     fn return_type(&self, returns: Returns, first: Shape) -> String {
         match returns {
             Returns::Block => self.shape_type(first),
+            Returns::IfPositive => format!("Option<{}>", self.shape_type(first)),
+            Returns::Struct {
+                path,
+                generics: &[],
+            } => path.to_string(),
             Returns::Struct { path, generics } => {
                 let args: Vec<String> = generics
                     .iter()
@@ -306,6 +325,16 @@ impl<'m> Emitter<'m> {
              }}\n"
         )
     }
+}
+
+/// `path { field: value, … }`.
+fn struct_value(path: &str, fields: &[&str], values: &[String]) -> String {
+    let fields: Vec<String> = fields
+        .iter()
+        .zip(values)
+        .map(|(f, v)| format!("{f}: {v}"))
+        .collect();
+    format!("{path} {{ {} }}", fields.join(", "))
 }
 
 /// Rust string literals, comma-separated.

@@ -59,6 +59,7 @@ impl Names {
             by_var.insert(model.qd[j], format!("qd_{s}"));
             by_var.insert(model.v[j], format!("v_{s}"));
             by_var.insert(model.a[j], format!("a_{s}"));
+            by_var.insert(model.tau[j], format!("tau_{s}"));
             stem.insert(model.q[j], s);
         }
         let param = |p: &Parameter| {
@@ -274,6 +275,8 @@ impl Printer<'_> {
             }
             Node::Sin(a) => (format!("{}.sin()", self.atom(bound, *a)?), Prec::Atom),
             Node::Cos(a) => (format!("{}.cos()", self.atom(bound, *a)?), Prec::Atom),
+            // `1.0 / a`, as the tape divides.
+            Node::Recip(a) => (format!("1.0 / {}", self.atom(bound, *a)?), Prec::Mul),
         })
     }
 

@@ -134,7 +134,8 @@ impl<M, S, const N: usize> Plant<M, S, N> {
         self
     }
 
-    /// Forward dynamics (2.44): `q̈ = M⁻¹(τ + Q − C q̇ − F q̇ − g − τ_f)`, by Cholesky.
+    /// Forward dynamics (2.44) with friction: `q̈ = M⁻¹(τ − τ_f + Q − C q̇ − F q̇ − g)`, by the model's
+    /// [`Model::forward_dynamics`] (in closed form for a generated model).
     pub fn acceleration<const P0: usize, const P1: usize>(
         &self,
         t: f64,
@@ -150,22 +151,14 @@ impl<M, S, const N: usize> Plant<M, S, N> {
         if !(finite(&phi1) && finite(&phi2)) {
             return Err(SimError::NonFiniteSchedule { t });
         }
-        let terms = self.model.terms(q, qd, &phi1, &phi2);
-        let friction = self.friction(qd);
-        let flux = self.model.flux_force(q, &phi2);
-        let rhs = tau + flux
-            - terms.coriolis * qd
-            - terms.mass_rate_term * qd
-            - terms.gravity
-            - friction;
-        // a NaN in M would otherwise be reported by Cholesky as "not positive definite"
-        if !(finite(&terms.mass_matrix) && finite(&rhs)) {
-            return Err(SimError::NonFinite { t });
+        let driving = tau - self.friction(qd);
+        if let Some(qdd) = self.model.forward_dynamics(q, qd, &driving, &phi1, &phi2) {
+            return Ok(qdd);
         }
-        let chol = Cholesky::new(terms.mass_matrix).ok_or(SimError::NotPositiveDefinite { t })?;
-        let qdd = chol.solve(&rhs);
-        if finite(&qdd) {
-            Ok(qdd)
+        // Which it was, for the message: a mass matrix that is not positive definite, or a NaN.
+        let m = self.model.mass_matrix(q, &phi1);
+        if finite(&m) && finite(&driving) && Cholesky::new(m).is_none() {
+            Err(SimError::NotPositiveDefinite { t })
         } else {
             Err(SimError::NonFinite { t })
         }

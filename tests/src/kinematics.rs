@@ -1,0 +1,162 @@
+//! The generated kinematics, energies and forward dynamics against Pinocchio 4.1's (fixtures in
+//! `tests/fixtures/reference/kinematics`, written by `tools/kinematics_reference.py`): every link's frame
+//! (forwardKinematics + updateFramePlacements), its Jacobian (getFrameJacobian, LOCAL_WORLD_ALIGNED) and bias
+//! J̇ q̇ (getFrameClassicalAcceleration at q̈ = 0), the centre of mass and its Jacobian, both energies and aba,
+//! to 1e-9 relative; and J̇ q̇ against finite differences of J q̇ along the motion.
+
+use serde_json::Value;
+use tvdyn::{Kinematics, Matrix, Model, Vector};
+
+/// The fixture of `name` (e.g. `ur5`).
+pub fn fixture(name: &str) -> Value {
+    let path = format!(
+        "{}/fixtures/reference/kinematics/{name}.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    serde_json::from_str(&text).unwrap()
+}
+
+fn vector<const K: usize>(v: &Value) -> Vector<K> {
+    Vector::<K>::from_fn(|i, _| v[i].as_f64().unwrap())
+}
+
+fn matrix<const R: usize, const C: usize>(v: &Value) -> Matrix<R, C> {
+    Matrix::<R, C>::from_fn(|i, j| v[i][j].as_f64().unwrap())
+}
+
+/// Asserts `|got − want| ≤ 1e-9 · max(1, |want|)` entrywise.
+fn close<const R: usize, const C: usize>(got: &Matrix<R, C>, want: &Matrix<R, C>, what: &str) {
+    let scale = want.iter().fold(1.0f64, |s, x| s.max(x.abs()));
+    let err = (got - want).amax();
+    assert!(
+        err <= 1e-9 * scale,
+        "{what}: error {err:.3e} (scale {scale:.3e})\n got {got}\n want {want}"
+    );
+}
+
+/// Every state of fixture `name` against `model` at its nominal φ1 (what Pinocchio reads from the URDF)
+/// with zero rates.
+pub fn check_against_pinocchio<
+    const N: usize,
+    const P0: usize,
+    const P1: usize,
+    const NF: usize,
+    M,
+>(
+    model: &M,
+    name: &str,
+) where
+    M: Model<N, P0, P1> + Kinematics<N, P1, NF>,
+{
+    let r = fixture(name);
+    let links: Vec<&str> = r["links"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| l.as_str().unwrap())
+        .collect();
+    assert_eq!(
+        links,
+        M::FRAME_NAMES.to_vec(),
+        "{name}: a frame for every link, in file order"
+    );
+    let joints: Vec<&str> = r["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|j| j.as_str().unwrap())
+        .collect();
+    assert_eq!(joints, M::JOINT_NAMES.to_vec());
+    let (phi1, phi2) = (model.phi1_nominal(), Vector::<P1>::zeros());
+    let states = r["states"].as_array().unwrap();
+    assert!(states.len() >= 20);
+    for (s, state) in states.iter().enumerate() {
+        let (q, qd, tau) = (
+            vector::<N>(&state["q"]),
+            vector::<N>(&state["qd"]),
+            vector::<N>(&state["tau"]),
+        );
+        let at = |what: &str| format!("{name} state {s}: {what}");
+        for (k, link) in links.iter().enumerate() {
+            let want = &state["frames"][link];
+            let pose = model.frame_pose_at(&q, k).unwrap();
+            close(
+                &pose.position,
+                &vector::<3>(&want["position"]),
+                &at(&format!("{link} position")),
+            );
+            close(
+                &pose.rotation,
+                &matrix::<3, 3>(&want["rotation"]),
+                &at(&format!("{link} rotation")),
+            );
+            let jac = model.frame_jacobian_at(&q, k).unwrap();
+            close(
+                &jac,
+                &matrix::<6, N>(&want["jacobian"]),
+                &at(&format!("{link} Jacobian")),
+            );
+            let bias = model.frame_bias_at(&q, &qd, k).unwrap();
+            close(
+                &bias,
+                &vector::<6>(&want["bias"]),
+                &at(&format!("{link} J̇ q̇")),
+            );
+        }
+        let com = model.center_of_mass(&q, &phi1);
+        close(
+            &com.position,
+            &vector::<3>(&state["com"]),
+            &at("centre of mass"),
+        );
+        close(
+            &com.jacobian,
+            &matrix::<3, N>(&state["com_jacobian"]),
+            &at("its Jacobian"),
+        );
+        let scalar = |x: f64| Vector::<1>::new(x);
+        let want_t = state["kinetic_energy"].as_f64().unwrap();
+        close(
+            &scalar(model.kinetic_energy(&q, &qd, &phi1)),
+            &scalar(want_t),
+            &at("T"),
+        );
+        let want_v = state["potential_energy"].as_f64().unwrap();
+        close(
+            &scalar(model.potential_energy(&q, &phi1)),
+            &scalar(want_v),
+            &at("V"),
+        );
+        let qdd = model.forward_dynamics(&q, &qd, &tau, &phi1, &phi2).unwrap();
+        close(&qdd, &vector::<N>(&state["qdd"]), &at("q̈ (aba)"));
+    }
+}
+
+/// J̇ q̇ of every frame against a central difference of J(q) q̇ along q + q̇ h, at seeded states.
+pub fn check_bias_by_differences<const N: usize, const P1: usize, const NF: usize, M>(
+    model: &M,
+    seed: u64,
+) where
+    M: Kinematics<N, P1, NF>,
+{
+    let mut rng = crate::properties::Rng::new(seed);
+    for _ in 0..20 {
+        let (q, qd): (Vector<N>, Vector<N>) = (rng.vector(3.0), rng.vector(2.0));
+        let h = 1e-5;
+        let (plus, minus) = (
+            model.frame_jacobians(&(q + qd * h)),
+            model.frame_jacobians(&(q - qd * h)),
+        );
+        for k in 0..NF {
+            let fd = (plus[k] * qd - minus[k] * qd) / (2.0 * h);
+            let bias = model.frame_bias_at(&q, &qd, k).unwrap();
+            let scale = fd.amax().max(1.0);
+            assert!(
+                (bias - fd).amax() <= 1e-7 * scale,
+                "frame {} J̇ q̇ {bias} vs differences {fd}",
+                M::FRAME_NAMES[k]
+            );
+        }
+    }
+}
