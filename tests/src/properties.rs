@@ -231,6 +231,28 @@ pub fn check_model<const N: usize, const P0: usize, const P1: usize, M: Model<N,
             scale,
             "inverse_dynamics vs M a + C v + F v + g − Q",
         );
+        // Forward dynamics inverts the dynamics: τ = M q̈ + C q̇ + F q̇ + g − Q at q̈ = forward_dynamics(τ).
+        let tau_in: Vector<N> = rng.vector(10.0);
+        let qdd = model
+            .forward_dynamics(&q, &qd, &tau_in, &phi1, &phi2)
+            .expect("M is positive definite at a plausible φ1");
+        let tau_back = model.inverse_dynamics(&q, &qd, &qd, &qdd, &phi1, &phi2);
+        let scale = tau_in.amax() + max_abs(&m) * qdd.amax();
+        assert_close(
+            &tau_back,
+            &tau_in,
+            1e-10,
+            scale,
+            "inverse_dynamics(forward_dynamics(τ)) vs τ",
+        );
+        // ... and says so where M is not positive definite.
+        let negative = -Vector::from(M::PHI1_NOMINAL) * 1e6;
+        if P1 > 0 && model.mass_matrix(&q, &negative).cholesky().is_none() {
+            assert!(model
+                .forward_dynamics(&q, &qd, &tau_in, &negative, &phi2)
+                .is_none());
+        }
+
         // (2.23): the generated kinetic energy, in whatever form it was derived, is ½ q̇ᵀ M q̇.
         let t_want = 0.5 * (qd.transpose() * m * qd)[0];
         let t_got = model.kinetic_energy(&q, &qd, &phi1);

@@ -5,13 +5,14 @@
 //! A link on fixed joints moves with the body it is lumped into for the dynamics, at a constant pose in that
 //! body's frame ([`crate::chain::Frame`]). Joint j's column of a frame's Jacobian is (z_j × (p − o_j), z_j)
 //! for a revolute joint and (z_j, 0) for a prismatic one, z_j the joint's axis and o_j its origin in the
-//! world, p the frame's origin; joints after the frame's body have zero columns. J̇ q̇ = Σ_k ∂(J q̇)/∂q_k q̇_k
-//! exactly, the classical acceleration of the origin (linear and angular) at q̈ = 0.
+//! world, p the frame's origin; joints after the frame's body have zero columns. J̇ q̇ is the classical
+//! acceleration of the frame's origin (linear and angular) at q̈ = 0, by the recursion of accelerations down
+//! the chain (each body's ω, α, a sealed), which is d/dt (J q̇) at q̈ = 0 (tested against differences).
 
 use super::kinematics::Kinematics;
 use super::spatial::{BodyParams, Builder, Vec3};
 use crate::chain::{Chain, Motion};
-use crate::sym::{Expr, Var};
+use crate::sym::Expr;
 
 /// One frame's kinematics.
 #[derive(Debug)]
@@ -31,42 +32,103 @@ pub(super) fn frames(
     b: &mut Builder,
     chain: &Chain,
     kin: &Kinematics,
-    q: &[Var],
     qd: &[Expr],
 ) -> Vec<FrameExprs> {
     let n = chain.joints.len();
+    let motion = body_motion(b, chain, kin, qd);
     chain
         .frames
         .iter()
         .map(|frame| {
-            let (rotation, position, jacobian) = match frame.body {
-                None => {
-                    let zero = b.g.zero();
-                    (
-                        b.cmat(frame.pose.r),
-                        b.cvec(frame.pose.p),
-                        vec![zero; 6 * n],
-                    )
-                }
-                Some(k) => {
-                    let (rb, pb) = kin.world[k];
-                    let rf = b.cmat(frame.pose.r);
-                    let pf = b.cvec(frame.pose.p);
-                    let r = b.mat_mul(&rb, &rf);
-                    let offset = b.mat_vec(&rb, &pf);
-                    let p = b.add3(&pb, &offset);
-                    (r, p, jacobian(b, chain, kin, k, &p))
-                }
+            let zero = b.g.zero();
+            let Some(k) = frame.body else {
+                return FrameExprs {
+                    position: b.cvec(frame.pose.p).to_vec(),
+                    rotation: b.cmat(frame.pose.r).iter().flatten().copied().collect(),
+                    jacobian: vec![zero; 6 * n],
+                    bias: vec![zero; 6],
+                };
             };
-            let bias = bias(b, &jacobian, q, qd);
+            let (rb, pb) = kin.world[k];
+            let rf = b.cmat(frame.pose.r);
+            let pf = b.cvec(frame.pose.p);
+            let r = b.mat_mul(&rb, &rf);
+            let offset = b.mat_vec(&rb, &pf);
+            let p = b.add3(&pb, &offset);
+            let jacobian = jacobian(b, chain, kin, k, &p);
+            // a_p = a_k + α_k × d + ω_k × (ω_k × d), d = p − o_k.
+            let m = &motion[k];
+            let ad = b.cross(&m.alpha, &offset);
+            let wd = b.cross(&m.omega, &offset);
+            let wwd = b.cross(&m.omega, &wd);
+            let lin = b.add3(&m.accel, &ad);
+            let lin = b.add3(&lin, &wwd);
             FrameExprs {
-                position: position.to_vec(),
-                rotation: rotation.iter().flatten().copied().collect(),
+                position: p.to_vec(),
+                rotation: r.iter().flatten().copied().collect(),
                 jacobian,
-                bias,
+                bias: [lin, m.alpha].concat(),
             }
         })
         .collect()
+}
+
+/// A body's motion in the world at q̈ = 0: angular velocity ω, angular acceleration α, and the acceleration
+/// a of its origin.
+struct Motion3 {
+    omega: Vec3,
+    alpha: Vec3,
+    accel: Vec3,
+}
+
+/// Every body's [`Motion3`], root to tip: for joint b with axis z_b (world) between origins o_{b−1}, o_b,
+/// r = o_b − o_{b−1}:
+/// ω_b = ω_{b−1} + z_b q̇_b and α_b = α_{b−1} + ω_{b−1} × z_b q̇_b (revolute), or ω_b = ω_{b−1}, α_b = α_{b−1};
+/// a_b = a_{b−1} + α_{b−1} × r + ω_{b−1} × (ω_{b−1} × r), plus 2 ω_{b−1} × z_b q̇_b (prismatic).
+fn body_motion(b: &mut Builder, chain: &Chain, kin: &Kinematics, qd: &[Expr]) -> Vec<Motion3> {
+    let zero = [b.g.zero(); 3];
+    let mut prev = Motion3 {
+        omega: zero,
+        alpha: zero,
+        accel: zero,
+    };
+    let mut prev_origin = zero;
+    let mut out = Vec::with_capacity(chain.joints.len());
+    for (j, joint) in chain.joints.iter().enumerate() {
+        let (rj, oj) = kin.world[j];
+        let axis = b.cvec(joint.axis);
+        let z = b.mat_vec(&rj, &axis);
+        let zq = z.map(|x| b.g.mul(x, qd[j]));
+        let r = [0, 1, 2].map(|i| b.g.sub(oj[i], prev_origin[i]));
+        let ar = b.cross(&prev.alpha, &r);
+        let wr = b.cross(&prev.omega, &r);
+        let wwr = b.cross(&prev.omega, &wr);
+        let mut accel = b.add3(&prev.accel, &ar);
+        accel = b.add3(&accel, &wwr);
+        let wz = b.cross(&prev.omega, &zq);
+        let (omega, alpha) = match joint.motion {
+            Motion::Revolute => (b.add3(&prev.omega, &zq), b.add3(&prev.alpha, &wz)),
+            Motion::Prismatic => {
+                let coriolis = wz.map(|x| b.g.scale(2.0, x));
+                accel = b.add3(&accel, &coriolis);
+                (prev.omega, prev.alpha)
+            }
+        };
+        let seal = |b: &mut Builder, v: Vec3| v.map(|x| b.g.seal(x));
+        let motion = Motion3 {
+            omega: seal(b, omega),
+            alpha: seal(b, alpha),
+            accel: seal(b, accel),
+        };
+        out.push(Motion3 {
+            omega: motion.omega,
+            alpha: motion.alpha,
+            accel: motion.accel,
+        });
+        prev = motion;
+        prev_origin = oj;
+    }
+    out
 }
 
 /// The 6 × n Jacobian (row-major) of the point `p` (world) moving with body `k`.
@@ -92,49 +154,80 @@ fn jacobian(b: &mut Builder, chain: &Chain, kin: &Kinematics, k: usize, p: &Vec3
     jac
 }
 
-/// J̇ q̇ = Σ_k ∂(J q̇)/∂q_k q̇_k.
-fn bias(b: &mut Builder, jacobian: &[Expr], q: &[Var], qd: &[Expr]) -> Vec<Expr> {
-    let n = q.len();
-    (0..6)
-        .map(|r| {
-            let jqd = b.g.dot(&jacobian[r * n..(r + 1) * n], qd);
-            let mut acc = b.g.zero();
-            for (k, &qk) in q.iter().enumerate() {
-                let d = b.g.diff(jqd, qk);
-                let t = b.g.mul(d, qd[k]);
-                acc = b.g.add(acc, t);
-            }
-            acc
-        })
-        .collect()
-}
-
 /// The centre of mass of the moving bodies in the world, c = Σ_b (m_b p_b + R_b h_b) / Σ_b m_b, and its
-/// 3 × n Jacobian ∂c/∂q (row-major). The total mass is positive: check refuses an arm without mass.
+/// 3 × n Jacobian (row-major), [c, J] in each of two exact forms: ∂c/∂q by differentiation, and from the subtrees' first
+/// moments S_j and masses M_j (bodies j … n−1): column j is z_j × (S_j − M_j o_j) / M for a revolute joint
+/// and z_j M_j / M for a prismatic one. A chain without mass has no centre: its entries are not finite.
 pub(super) fn center_of_mass(
     b: &mut Builder,
+    chain: &Chain,
     params: &[BodyParams],
     kin: &Kinematics,
-    q: &[Var],
-) -> (Vec<Expr>, Vec<Expr>) {
-    let mut mass = b.g.zero();
-    let mut moment = [b.g.zero(); 3];
+    q: &[crate::sym::Var],
+) -> [Vec<Expr>; 2] {
+    let n = chain.joints.len();
+    let mut moments = Vec::with_capacity(n);
     for (body, (r, p)) in kin.world.iter().enumerate() {
         let bp = &params[body];
         let rh = b.mat_vec(r, &bp.h);
         let mp = p.map(|x| b.g.mul(bp.m, x));
-        let pos = b.add3(&mp, &rh);
-        moment = b.add3(&moment, &pos);
+        moments.push(b.add3(&mp, &rh));
+    }
+    let (mut moment, mut mass) = ([b.g.zero(); 3], b.g.zero());
+    for (m, bp) in moments.iter().zip(params) {
+        moment = b.add3(&moment, m);
         mass = b.g.add(mass, bp.m);
     }
     let inverse = b.g.recip(mass);
     let com: Vec<Expr> = moment.iter().map(|&x| b.g.mul(x, inverse)).collect();
-    let jacobian = com
+    let differentiated = com
         .iter()
         .flat_map(|&c| q.iter().map(move |&qk| (c, qk)))
         .collect::<Vec<_>>()
         .into_iter()
         .map(|(c, qk)| b.g.diff(c, qk))
         .collect();
-    (com, jacobian)
+    let subtree = subtree_sums(b, chain, params, kin, &moments);
+    [[com, differentiated].concat(), subtree]
+}
+
+/// The centre of mass and its Jacobian from the subtree sums (see [`center_of_mass`]).
+fn subtree_sums(
+    b: &mut Builder,
+    chain: &Chain,
+    params: &[BodyParams],
+    kin: &Kinematics,
+    moments: &[Vec3],
+) -> Vec<Expr> {
+    let n = chain.joints.len();
+    let mut subtree = vec![([b.g.zero(); 3], b.g.zero()); n];
+    let mut acc = ([b.g.zero(); 3], b.g.zero());
+    for j in (0..n).rev() {
+        acc = (b.add3(&acc.0, &moments[j]), b.g.add(acc.1, params[j].m));
+        acc = (acc.0.map(|x| b.g.seal(x)), b.g.seal(acc.1));
+        subtree[j] = acc;
+    }
+    let inverse = b.g.recip(subtree[0].1);
+    let com = subtree[0].0.map(|x| b.g.mul(x, inverse));
+    let mut jacobian = vec![b.g.zero(); 3 * n];
+    for (j, joint) in chain.joints.iter().enumerate() {
+        let (rj, oj) = kin.world[j];
+        let axis = b.cvec(joint.axis);
+        let z = b.mat_vec(&rj, &axis);
+        let (s, m) = subtree[j];
+        let column = match joint.motion {
+            Motion::Revolute => {
+                let arm = [0, 1, 2].map(|i| {
+                    let mo = b.g.mul(m, oj[i]);
+                    b.g.sub(s[i], mo)
+                });
+                b.cross(&z, &arm)
+            }
+            Motion::Prismatic => z.map(|x| b.g.mul(x, m)),
+        };
+        for r in 0..3 {
+            jacobian[r * n + j] = b.g.mul(column[r], inverse);
+        }
+    }
+    [com.to_vec(), jacobian].concat()
 }

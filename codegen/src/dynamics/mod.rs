@@ -12,6 +12,7 @@
 //! recursion ([`recursive`]) — and [`select`] keeps the one with the fewest operations, recording the choice.
 //! The terms delivered are the rows of [`crate::terms`].
 
+mod articulated;
 mod christoffel;
 mod energy;
 mod flux;
@@ -124,6 +125,9 @@ pub struct SymbolicModel {
     /// Every exact form of M(q, φ0, φ1) that was derived (row-major, φ0 not folded), in the order of
     /// [`MassForm::ALL`]. Kept so that the tests can check that they agree.
     pub mass_matrix_forms: Vec<Vec<Expr>>,
+    /// Both exact forms of forward dynamics, q̈ then the pivots, φ0 folded: kept so that the tests can check
+    /// that they agree.
+    pub forward_dynamics_forms: Vec<(Form, Vec<Expr>)>,
     /// The identifiable combinations of φ0.
     pub base: BaseParameters,
     /// The chain the model was derived from: its links, bodies and time-varying elements.
@@ -192,6 +196,23 @@ impl SymbolicModel {
         self.emitted()
             .map(|s| (s.symbol, self.graph.op_count(&self.exprs(s.term))))
             .collect()
+    }
+
+    /// Arithmetic of every frame's pose, of every Jacobian and of every J̇ q̇, each set together (what
+    /// `frame_poses` and `frame_jacobians` evaluate, and all the biases).
+    pub fn frame_op_counts(&self) -> [(&'static str, OpCount); 3] {
+        let all = |f: fn(&frames::FrameExprs) -> Vec<Expr>| -> OpCount {
+            let es: Vec<Expr> = self.frames.iter().flat_map(f).collect();
+            self.graph.op_count(&es)
+        };
+        [
+            (
+                "poses",
+                all(|f| [f.position.clone(), f.rotation.clone()].concat()),
+            ),
+            ("Jacobians", all(|f| f.jacobian.clone())),
+            ("J̇q̇", all(|f| f.bias.clone())),
+        ]
     }
 
     /// Arithmetic needed by every term the generated code implements, shared subexpressions counted once.
@@ -509,7 +530,7 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         flux_force: &flux_force,
         potential,
     };
-    let kinematic = kinematic_terms(&mut b, &mut fold, &later);
+    let kinematic = kinematic_terms(&mut b, &mut fold, &mut forms, &later);
 
     let base = crate::base::base_parameters(
         &b.g,
@@ -548,6 +569,7 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         tau: kinematic.tau,
         forms,
         mass_matrix_forms: m_forms,
+        forward_dynamics_forms: kinematic.forward_forms,
         base,
         chain: chain.clone(),
         graph: b.g,
@@ -574,19 +596,29 @@ struct KinematicTerms {
     potential: Expr,
     com: Vec<Vec<Expr>>,
     forward: Vec<Vec<Expr>>,
+    forward_forms: Vec<(Form, Vec<Expr>)>,
     tau: Vec<Var>,
 }
 
 /// The frames of every link, the centre of mass, the potential energy and forward dynamics: derived after
 /// every other term, so that the graph of those (and the code generated from it) does not change.
-fn kinematic_terms(b: &mut Builder, fold: &mut Fold, d: &Later<'_>) -> KinematicTerms {
-    let frames = frames::frames(b, d.chain, d.kin, &d.state.q, &d.state.qd_e);
+fn kinematic_terms(
+    b: &mut Builder,
+    fold: &mut Fold,
+    forms: &mut Vec<Choice>,
+    d: &Later<'_>,
+) -> KinematicTerms {
+    let frames = frames::frames(b, d.chain, d.kin, &d.state.qd_e);
     let potential = fold.apply(&mut b.g, &[d.potential])[0];
-    let (com, com_jacobian) = frames::center_of_mass(b, &d.params.bodies, d.kin, &d.state.q);
-    let com = vec![
-        fold.apply(&mut b.g, &com),
-        fold.apply(&mut b.g, &com_jacobian),
-    ];
+    let forms_of_com = frames::center_of_mass(b, d.chain, &d.params.bodies, d.kin, &d.state.q);
+    let candidates = [Form::Differentiated, Form::SubtreeSums]
+        .into_iter()
+        .zip(forms_of_com)
+        .map(|(form, c)| Candidate::new(form, fold.apply(&mut b.g, &c)))
+        .collect();
+    let (kept, choice) = cheapest(&b.g, Term::CenterOfMass, candidates);
+    forms.push(choice);
+    let com = vec![kept.exprs[..3].to_vec(), kept.exprs[3..].to_vec()];
     // q̈ = M⁻¹ (τ + Q − h), with h = C q̇ + F q̇ + g the regressor's recursion at v = q̇, a = 0.
     let (tau, tau_e): (Vec<Var>, Vec<Expr>) = d
         .chain
@@ -615,11 +647,38 @@ fn kinematic_terms(b: &mut Builder, fold: &mut Fold, d: &Later<'_>) -> Kinematic
         })
         .collect();
     let (qdd, pivots) = forward::ldlt_solve(b, d.mass_matrix, &rhs);
+    let drive: Vec<Expr> = (0..tau.len())
+        .map(|i| b.g.add(tau_e[i], d.flux_force[i]))
+        .collect();
+    let aba = articulated::forward_dynamics(
+        b,
+        &links,
+        &d.params.bodies,
+        &rates,
+        &d.state.qd_e,
+        &drive,
+        d.options.gravity,
+    );
+    let aba = fold.apply(&mut b.g, &[aba.0, aba.1].concat());
+    // Each form returns its pivots, all positive exactly when M is positive definite.
+    let candidates = vec![
+        Candidate::new(Form::Ldlt, [qdd, pivots].concat()),
+        Candidate::new(Form::ArticulatedBodies, aba),
+    ];
+    let forward_forms = candidates
+        .iter()
+        .map(|c| (c.form, c.exprs.clone()))
+        .collect();
+    let (kept, choice) = cheapest(&b.g, Term::ForwardDynamics, candidates);
+    forms.push(choice);
+    let n = tau.len();
+    let (qdd, pivots) = (kept.exprs[..n].to_vec(), kept.exprs[n..].to_vec());
     KinematicTerms {
         frames,
         potential,
         com,
         forward: vec![qdd, pivots],
+        forward_forms,
         tau,
     }
 }
@@ -743,6 +802,53 @@ mod tests {
                 (urdf.to_string(), std::fs::read_to_string(path).unwrap())
             })
             .collect()
+    }
+
+    /// Forward dynamics by LDLᵀ and by articulated bodies agree on q̈, their pivots on the sign (both are
+    /// factorisations of the same M), on every robot in robots/ and the chains up to 8 joints.
+    #[test]
+    fn forward_dynamics_forms_agree() {
+        let chains = (3..=8).map(|n| {
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join(format!("../tests/fixtures/chains/chain{n}.urdf"));
+            (format!("chain{n}"), std::fs::read_to_string(path).unwrap())
+        });
+        for (urdf, text) in robots().into_iter().chain(chains) {
+            let model = crate::load(&urdf, &text, &Options::default()).unwrap();
+            let forms = &model.forward_dynamics_forms;
+            assert_eq!(forms.len(), 2, "{urdf}");
+            let (ldlt, aba) = (&forms[0].1, &forms[1].1);
+            let ta = model.graph.tape(ldlt);
+            let tb = model.graph.tape(aba);
+            let n = model.dof();
+            let mut rng = crate::SplitMix64::new(0xfd);
+            for _ in 0..50 {
+                let mut vars = vec![0.0; model.graph.var_count()];
+                for v in model.q.iter().chain(&model.qd).chain(&model.tau) {
+                    vars[v.0 as usize] = rng.uniform(-2.0, 2.0);
+                }
+                for p in model.phi1.iter() {
+                    vars[p.var.0 as usize] = p.value * rng.uniform(0.5, 2.0);
+                }
+                for p in model.phi2.iter() {
+                    vars[p.var.0 as usize] = rng.uniform(-1.0, 1.0);
+                }
+                let (x, y) = (ta.eval(&vars), tb.eval(&vars));
+                let scale = x[..n].iter().fold(1.0f64, |s, v| s.max(v.abs()));
+                for k in 0..n {
+                    assert!(
+                        (x[k] - y[k]).abs() < 1e-9 * scale,
+                        "{urdf} q̈[{k}]: {} vs {}",
+                        x[k],
+                        y[k]
+                    );
+                    assert!(
+                        x[n + k] > 0.0 && y[n + k] > 0.0,
+                        "{urdf}: pivots {x:?} {y:?}"
+                    );
+                }
+            }
+        }
     }
 
     /// The formulations are equal as functions on every robot in robots/: C, and the regressor.

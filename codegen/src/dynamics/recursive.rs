@@ -68,8 +68,14 @@ pub(super) fn links(b: &mut Builder, chain: &Chain, q: &[Expr]) -> Vec<Link> {
 }
 
 impl Link {
+    /// The joint's rotation (revolute joints), the constant rotation of its origin, and the offset of frame
+    /// k in frame k−1: x_{k−1} = R_origin R_joint x_k + offset.
+    pub(super) fn parts(&self) -> (Option<Mat3>, Mat3, Vec3) {
+        (self.rotation, self.origin, self.offset)
+    }
+
     /// X_k x: a motion vector of frame k−1 in frame k, ω' = Rᵀ ω, v' = Rᵀ (v + ω × p), R = R_origin R_joint.
-    fn to_child(&self, b: &mut Builder, x: &Twist) -> Twist {
+    pub(super) fn to_child(&self, b: &mut Builder, x: &Twist) -> Twist {
         let wp = b.cross(&x.w, &self.offset);
         let v = b.add3(&x.v, &wp);
         // The constant rotation first (free when it permutes axes, as most URDFs' do), sealed, then the

@@ -57,6 +57,14 @@ pub enum Form {
     BodyTwists,
     /// A combination of other terms.
     Combination,
+    /// The centre of mass's Jacobian by differentiating it.
+    Differentiated,
+    /// The centre of mass's Jacobian from the subtrees' masses and first moments.
+    SubtreeSums,
+    /// q̈ by an LDLᵀ factorisation of M and the recursion's bias.
+    Ldlt,
+    /// q̈ by the articulated-body recursion.
+    ArticulatedBodies,
 }
 
 impl fmt::Display for Form {
@@ -71,6 +79,10 @@ impl fmt::Display for Form {
             Form::QuadraticForm => write!(f, "½ q̇ᵀ M q̇"),
             Form::BodyTwists => write!(f, "body twists"),
             Form::Combination => write!(f, "combination"),
+            Form::Differentiated => write!(f, "∂c/∂q"),
+            Form::SubtreeSums => write!(f, "subtree sums"),
+            Form::Ldlt => write!(f, "LDLᵀ of M"),
+            Form::ArticulatedBodies => write!(f, "articulated bodies"),
         }
     }
 }
