@@ -400,3 +400,65 @@ fn eval_reports_the_flux_force() {
         );
     }
 }
+
+/// `tvdyn eval`'s kinematics (issue 13): with `tau` given, each result has `frames` (every link: position,
+/// rotation, Jacobian), `com`, both energies and `qdd`, equal to Pinocchio's (the fixtures of
+/// `tools/kinematics_reference.py`) to 1e-9; without `tau`, no `qdd`.
+#[test]
+fn eval_reports_kinematics_and_forward_dynamics_as_pinocchio_does() {
+    let fixture: Value = serde_json::from_str(
+        &std::fs::read_to_string(workspace().join("tests/fixtures/reference/kinematics/ur5.json"))
+            .unwrap(),
+    )
+    .unwrap();
+    let states: Vec<Value> = fixture["states"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| serde_json::json!({"q": s["q"], "qd": s["qd"], "tau": s["tau"]}))
+        .chain([serde_json::json!({"q": [0, 0, 0, 0, 0, 0], "qd": [0, 0, 0, 0, 0, 0]})])
+        .collect();
+    let dir = workspace().join("target/tvdyn-eval-kinematics");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("states.json"), serde_json::json!({ "states": states }).to_string())
+        .unwrap();
+    let out = tvdyn(&[
+        "eval",
+        "tests/fixtures/reference/ur5.urdf",
+        "target/tvdyn-eval-kinematics/states.json",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let results = json["results"].as_array().unwrap();
+    fn flat_of(v: &Value) -> Vec<f64> {
+        match v {
+            Value::Array(xs) => xs.iter().flat_map(flat_of).collect(),
+            x => vec![x.as_f64().unwrap()],
+        }
+    }
+    let close = |got: &Value, want: &Value, what: &str| {
+        let (g, w) = (flat_of(got), flat_of(want));
+        assert_eq!(g.len(), w.len(), "{what}");
+        let scale = w.iter().fold(1.0f64, |s, x| s.max(x.abs()));
+        for (a, b) in g.iter().zip(&w) {
+            assert!((a - b).abs() <= 1e-9 * scale, "{what}: {g:?} vs {w:?}");
+        }
+    };
+    for (k, want) in fixture["states"].as_array().unwrap().iter().enumerate() {
+        let r = &results[k];
+        let frames = r["frames"].as_object().unwrap();
+        assert_eq!(frames.len(), fixture["links"].as_array().unwrap().len());
+        for (link, f) in want["frames"].as_object().unwrap() {
+            for key in ["position", "rotation", "jacobian"] {
+                close(&frames[link][key], &f[key], &format!("state {k} {link} {key}"));
+            }
+            assert_eq!(frames[link].as_object().unwrap().len(), 3, "{link}: exactly these keys");
+        }
+        for key in ["com", "kinetic_energy", "potential_energy", "qdd"] {
+            close(&r[key], &want[key], &format!("state {k} {key}"));
+        }
+    }
+    let last = results.last().unwrap();
+    assert!(last.get("qdd").is_none(), "no tau, no qdd");
+    assert!(last.get("frames").is_some() && last.get("com").is_some());
+}
