@@ -1,6 +1,7 @@
 //! Issue 6, point 3: control steps allocate nothing. A counting global allocator wraps the system one;
-//! 10,000 steps of every controller, and 10,000 closed-loop samples of the simulator with the rig's sensing
-//! on, run while it counts, after everything was constructed.
+//! 10,000 steps of every controller, 10,000 closed-loop samples of the simulator with the rig's sensing
+//! on, and 10,000 evaluations of the kinematics and forward dynamics, run while it counts, after everything
+//! was constructed.
 //!
 //! The counter only counts on the thread that switched it on (a thread-local flag), so the test harness's
 //! own threads do not disturb it; this binary holds a single test.
@@ -19,7 +20,7 @@ use tvdyn::control::{
     Measurement, NominalModel, Pd, PolynomialAdaptive, Reference, RegressorNorm, Robust, Saturate,
 };
 use tvdyn::sim::{FnSchedule, Plant, Sample, Sensing, Simulator};
-use tvdyn::{Model, Vector};
+use tvdyn::{Kinematics, Model, Vector};
 
 /// Counts allocations (alloc, alloc_zeroed, realloc) made on a thread whose flag is on.
 struct Counting;
@@ -262,6 +263,31 @@ fn control_steps_and_simulator_steps_allocate_nothing() {
         }
     });
     results.push(("simulator step by step (case 4)", n, sim.state().0[1]));
+
+    // The kinematics and forward dynamics (issue 13): every frame, one frame by constant index and at run
+    // time, the centre of mass, both energies, q̈.
+    let mut check = 0.0;
+    let n = allocations_in(|| {
+        for k in 0..STEPS {
+            let t = k as f64 * TS;
+            let (q, qd) = (reference(t).q, reference(t).qd);
+            let (phi1, phi2) = (Nsk.phi1_nominal(), Vector::<2>::new(0.206, 0.0003));
+            let poses = Nsk.frame_poses(&q);
+            let jacobians = Nsk.frame_jacobians(&q);
+            let vessel = Nsk.frame_pose::<{ Nsk::frame("vessel") }>(&q);
+            let bias = Nsk.frame_bias_at(&q, &qd, k % Nsk::NF).unwrap();
+            let com = Nsk.center_of_mass(&q, &phi1);
+            let v = Nsk.potential_energy(&q, &phi1) + Nsk.kinetic_energy(&q, &qd, &phi1);
+            let qdd = Nsk
+                .forward_dynamics(&q, &qd, &Vector::<2>::new(5.0, 1.0), &phi1, &phi2)
+                .unwrap();
+            check += poses[4].position[0] + jacobians[4][(0, 0)] + vessel.position[1] + bias[0]
+                + com.position[0]
+                + v
+                + qdd[0];
+        }
+    });
+    results.push(("kinematics and forward dynamics", n, check));
 
     for (name, n, check) in &results {
         eprintln!("{name}: {n} allocations in {STEPS} steps (checksum {check:.6e})");
