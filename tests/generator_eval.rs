@@ -114,6 +114,7 @@ fn compare<const N: usize, const P0: usize, const P1: usize, const NF: usize, M>
         );
         let poses = model.frame_poses(&q);
         let jacobians = model.frame_jacobians(&q);
+        let biases = model.frame_biases(&q, &qd);
         for (k, f) in e.frames().iter().enumerate() {
             assert_eq!(M::FRAME_NAMES[k], f.link);
             let pose = model.frame_pose_at(&q, k).unwrap();
@@ -133,6 +134,7 @@ fn compare<const N: usize, const P0: usize, const P1: usize, const NF: usize, M>
                 "jacobian",
             );
             let bias = model.frame_bias_at(&q, &qd, k).unwrap();
+            assert_eq!(bias, biases[k], "{} J̇ q̇: one frame or all", f.link);
             same(bias.iter().copied().collect(), &f.bias, "bias");
         }
         assert!(model.frame_pose_at(&q, NF).is_none());

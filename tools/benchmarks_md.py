@@ -17,6 +17,15 @@ import statistics
 import sys
 from collections import defaultdict
 
+KINEMATICS = [  # the same, for tools/kinematics_anchor.sh (issue 13)
+    ("every frame's pose", "fk_frames", "fk_frames", 0.3),
+    ("every frame's Jacobian", "jacobians", "jacobians", 0.3),
+    ("every frame's J̇ q̇", "bias", "bias", None),
+    ("centre of mass and its Jacobian", "com", "com", None),
+    ("**forward dynamics**", "aba", "aba", 0.3),
+    ("forward dynamics against crba + Cholesky", "aba", "crba_cholesky", None),
+]
+
 PAIRS = [  # (row, ours, Pinocchio's, target ratio)
     ("M", "M", "M_crba", 0.5),
     ("C", "C", "C_coriolis", 0.5),
@@ -36,7 +45,8 @@ def parse(path):
     return rows
 
 
-def anchor(path):
+def anchor(path, pairs=None):
+    pairs = PAIRS if pairs is None else pairs
     data = defaultdict(list)
     for r in parse(path):
         data[(r["side"], r["label"], r["fn"])].append(r)
@@ -60,7 +70,7 @@ def anchor(path):
         out.append(f"\n#### {label}\n")
         out.append("| term | tvdyn median ns (min / p90) | Pinocchio median ns (min / p90) | ratio | per-round ratios | target |")
         out.append("|---|---|---|---|---|---|")
-        for row, ours, theirs, target in PAIRS:
+        for row, ours, theirs, target in pairs:
             a, b = stat("tvdyn", label, ours), stat("pinocchio", label, theirs)
             if a is None or b is None:
                 continue
@@ -168,6 +178,8 @@ if __name__ == "__main__":
     cmd = sys.argv[1]
     if cmd == "anchor":
         sys.stdout.write(anchor(sys.argv[2]))
+    elif cmd == "kinematics":
+        sys.stdout.write(anchor(sys.argv[2], KINEMATICS))
     elif cmd == "scale":
         sys.stdout.write(scale(sys.argv[2], sys.argv[3]))
     elif cmd == "criterion":

@@ -251,6 +251,9 @@ pub trait Kinematics<const N: usize, const P1: usize, const NF: usize> {
     /// Every frame's Jacobian, sharing the chain's transforms.
     fn frame_jacobians(&self, q: &Vector<N>) -> [Matrix<6, N>; NF];
 
+    /// Every frame's bias J̇ q̇, sharing the chain's motion.
+    fn frame_biases(&self, q: &Vector<N>, qd: &Vector<N>) -> [Vector<6>; NF];
+
     /// Potential energy V(q, φ1) = −Σ m gᵀ c (2.24), zero with every centre of mass at the root's origin:
     /// g = ∂V/∂q.
     fn potential_energy(&self, q: &Vector<N>, phi1: &Vector<P1>) -> f64;

@@ -2,8 +2,8 @@
 //! anchor tools that `tools/bench_anchor.sh` builds and runs, so that the script can alternate the two in
 //! one run and compare like with like.
 //!
-//! `cargo run --release -p tvdyn-benches --bin anchor_timing -- [--robot nsk|ur5|panda|all] [--calls N] [--batch B]
-//! [--warmup W]`
+//! `cargo run --release -p tvdyn-benches --bin anchor_timing -- [--robot nsk|ur5|panda|all] [--set dynamics|kinematics]
+//! [--calls N] [--batch B] [--warmup W]`
 //!
 //! Method (the harness's): 256 random states (θ = π·U(−1, 1), q̇ = 2·U, q̈ = 5·U, and for the NSK arm's
 //! time-varying parameters φ1 = nominal·(1 + 0.5·U), φ2 = U), cycled through in the timed loop; every input
@@ -12,11 +12,14 @@
 //! batches. Functions: `M` (full symmetric matrix; Pinocchio's crba fills only the upper triangle), `C`, `F`,
 //! `g`, `Y` (the split regressor Y0, Y1, Y2 with q̇ = v), `M+C+g+Y` (four separate calls, as the harness
 //! does), `M+C+F+g+Y` (`terms()` + `regressor()`, what a controller step evaluates) and, as a yardstick for
-//! the NSK arm, `sin_cos` (one `f64::sin_cos` on the same cycling inputs).
+//! the NSK arm, `sin_cos` (one `f64::sin_cos` on the same cycling inputs). With `--set kinematics`, the
+//! functions of `tools/pin_kinematics_bench.cpp` under its names: `fk_frames` (every frame's pose),
+//! `jacobians` (every frame's Jacobian), `bias` (every frame's J̇ q̇), `com` (the centre of mass and its
+//! Jacobian) and `aba` (forward dynamics, τ = 4 q̈ of the state).
 
 use std::hint::black_box;
 use std::time::Instant;
-use tvdyn::Model;
+use tvdyn::{Kinematics, Model};
 use tvdyn_benches::{states, Panda, Ur5, K};
 use tvdyn_tests::properties::Rng;
 
@@ -92,8 +95,37 @@ fn run<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
     }
 }
 
+/// The kinematics under the names of Pinocchio's harness.
+fn run_kinematics<const N: usize, const P0: usize, const P1: usize, const NF: usize, M>(
+    model: &M,
+    label: &str,
+    o: &Opts,
+    rng: &mut Rng,
+) where
+    M: Model<N, P0, P1> + Kinematics<N, P1, NF>,
+{
+    let st = states::<N, P0, P1, M>(rng);
+    let m = black_box(model);
+    bench(label, "fk_frames", N, o, &st, |s| {
+        black_box(m.frame_poses(&s.q));
+    });
+    bench(label, "jacobians", N, o, &st, |s| {
+        black_box(m.frame_jacobians(&s.q));
+    });
+    bench(label, "bias", N, o, &st, |s| {
+        black_box(m.frame_biases(&s.q, &s.qd));
+    });
+    bench(label, "com", N, o, &st, |s| {
+        black_box(m.center_of_mass(&s.q, &s.phi1));
+    });
+    bench(label, "aba", N, o, &st, |s| {
+        black_box(m.forward_dynamics(&s.q, &s.qd, &(s.qdd * 4.0), &s.phi1, &s.phi2));
+    });
+}
+
 fn main() {
     let mut robot = String::from("all");
+    let mut set = String::from("dynamics");
     let mut o = Opts {
         calls: 100_000,
         batch: 1000,
@@ -104,6 +136,7 @@ fn main() {
         let mut value = || args.next().expect("missing value");
         match a.as_str() {
             "--robot" => robot = value(),
+            "--set" => set = value(),
             "--calls" => o.calls = value().parse().expect("--calls N"),
             "--batch" => o.batch = value().parse().expect("--batch B"),
             "--warmup" => o.warmup = value().parse().expect("--warmup W"),
@@ -111,13 +144,27 @@ fn main() {
         }
     }
     let mut rng = Rng::new(12345);
-    if robot == "nsk" || robot == "all" {
-        run(&tvdyn_robots::NskTwoLink, "nsk", &o, &mut rng);
-    }
-    if robot == "ur5" || robot == "all" {
-        run(&Ur5, "ur5", &o, &mut rng);
-    }
-    if robot == "panda" || robot == "all" {
-        run(&Panda, "panda", &o, &mut rng);
+    let wants = |name: &str| robot == name || robot == "all";
+    match set.as_str() {
+        "dynamics" => {
+            if wants("nsk") {
+                run(&tvdyn_robots::NskTwoLink, "nsk", &o, &mut rng);
+            }
+            if wants("ur5") {
+                run(&Ur5, "ur5", &o, &mut rng);
+            }
+            if wants("panda") {
+                run(&Panda, "panda", &o, &mut rng);
+            }
+        }
+        "kinematics" => {
+            if wants("ur5") {
+                run_kinematics(&Ur5, "ur5", &o, &mut rng);
+            }
+            if wants("panda") {
+                run_kinematics(&Panda, "panda", &o, &mut rng);
+            }
+        }
+        other => panic!("--set {other}: expected dynamics or kinematics"),
     }
 }

@@ -130,7 +130,7 @@ impl Emitter<'_> {
         )
     }
 
-    /// `frame_poses` and `frame_jacobians`: every frame in one function each.
+    /// `frame_poses`, `frame_jacobians` and `frame_biases`: every frame in one function each.
     fn all_frames(&self) -> Result<String, EmitError> {
         let m = self.model;
         let (n, nf) = (self.sizes.n, m.frames.len());
@@ -170,7 +170,16 @@ impl Emitter<'_> {
             &format!("[::tvdyn::Matrix<6, {n}>; {nf}]"),
             |values, _| format!("[{}]", values.join(", ")),
         )?;
-        Ok(all_poses + &all_jacobians)
+        let biases: Vec<(Shape, &[Expr])> =
+            m.frames.iter().map(|f| (BIAS, f.bias.as_slice())).collect();
+        let all_biases = self.method_with(
+            "frame_biases",
+            &[Input::Q, Input::Qd],
+            &biases,
+            &format!("[::tvdyn::Vector<6>; {nf}]"),
+            |values, _| format!("[{}]", values.join(", ")),
+        )?;
+        Ok(all_poses + &all_jacobians + &all_biases)
     }
 }
 
