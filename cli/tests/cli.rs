@@ -420,14 +420,21 @@ fn eval_reports_kinematics_and_forward_dynamics_as_pinocchio_does() {
         .collect();
     let dir = workspace().join("target/tvdyn-eval-kinematics");
     std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("states.json"), serde_json::json!({ "states": states }).to_string())
-        .unwrap();
+    std::fs::write(
+        dir.join("states.json"),
+        serde_json::json!({ "states": states }).to_string(),
+    )
+    .unwrap();
     let out = tvdyn(&[
         "eval",
         "tests/fixtures/reference/ur5.urdf",
         "target/tvdyn-eval-kinematics/states.json",
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let json: Value = serde_json::from_slice(&out.stdout).unwrap();
     let results = json["results"].as_array().unwrap();
     fn flat_of(v: &Value) -> Vec<f64> {
@@ -450,9 +457,17 @@ fn eval_reports_kinematics_and_forward_dynamics_as_pinocchio_does() {
         assert_eq!(frames.len(), fixture["links"].as_array().unwrap().len());
         for (link, f) in want["frames"].as_object().unwrap() {
             for key in ["position", "rotation", "jacobian"] {
-                close(&frames[link][key], &f[key], &format!("state {k} {link} {key}"));
+                close(
+                    &frames[link][key],
+                    &f[key],
+                    &format!("state {k} {link} {key}"),
+                );
             }
-            assert_eq!(frames[link].as_object().unwrap().len(), 3, "{link}: exactly these keys");
+            assert_eq!(
+                frames[link].as_object().unwrap().len(),
+                3,
+                "{link}: exactly these keys"
+            );
         }
         for key in ["com", "kinetic_energy", "potential_energy", "qdd"] {
             close(&r[key], &want[key], &format!("state {k} {key}"));

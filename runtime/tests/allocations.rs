@@ -281,7 +281,10 @@ fn control_steps_and_simulator_steps_allocate_nothing() {
             let qdd = Nsk
                 .forward_dynamics(&q, &qd, &Vector::<2>::new(5.0, 1.0), &phi1, &phi2)
                 .unwrap();
-            check += poses[4].position[0] + jacobians[4][(0, 0)] + vessel.position[1] + bias[0]
+            check += poses[4].position[0]
+                + jacobians[4][(0, 0)]
+                + vessel.position[1]
+                + bias[0]
                 + com.position[0]
                 + v
                 + qdd[0];
