@@ -7,4 +7,5 @@
 
 pub mod experiment;
 pub mod plot;
+pub mod task_space;
 pub mod wrappers;

@@ -254,3 +254,47 @@ fn plot_link2_error(path: &Path, runs: &[&Run], by_variant: bool) -> PlotResult 
     root.present()?;
     Ok(())
 }
+
+/// The task-space example's figure: the tool tip's tracking error with and without knowing the pour, and
+/// the cup's mass.
+pub fn plot_task_space(
+    path: &Path,
+    knowing: &[crate::task_space::Row],
+    ignoring: &[crate::task_space::Row],
+) -> PlotResult {
+    let root = SVGBackend::new(path, (1000, 600)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let areas = root.split_evenly((2, 1));
+    let t_end = knowing.last().map_or(1.0, |r| r.t);
+    let every = |rows: &[crate::task_space::Row], f: fn(&crate::task_space::Row) -> f64| {
+        rows.iter()
+            .step_by(8)
+            .map(|r| (r.t, f(r)))
+            .collect::<Vec<_>>()
+    };
+    panel(
+        &areas[0],
+        "pouring arm: tool-tip error on a 5 cm circle while the cup pours",
+        "‖x_d − x‖ [mm]",
+        t_end,
+        &[
+            (
+                "controller knows the pour",
+                every(knowing, |r| 1e3 * r.error()),
+            ),
+            (
+                "controller keeps the nominal payload",
+                every(ignoring, |r| 1e3 * r.error()),
+            ),
+        ],
+    )?;
+    panel(
+        &areas[1],
+        "the cup's mass",
+        "kg",
+        t_end,
+        &[("cup.m", every(knowing, |r| r.cup))],
+    )?;
+    root.present()?;
+    Ok(())
+}
