@@ -147,7 +147,7 @@ fn print_sigma_sweep() -> Result<(), Box<dyn std::error::Error>> {
     let setup = Variant::SigmaModification.setup();
     for sigma in [0.0, 30.0, 100.0, 300.0, 1000.0] {
         print!("σ = {sigma:<6}");
-        for scenario in Scenario::ALL {
+        for scenario in Scenario::THESIS {
             let label = Label {
                 case: Case::Adaptive,
                 scenario,

@@ -15,6 +15,7 @@ use tvdyn::control::{
 };
 use tvdyn::sim::{Plant, Schedule, Sensing, SimError, Simulator};
 use tvdyn::{Matrix, Model, Vector};
+use tvdyn_robots::{NskTwoLinkLeak, NskTwoLinkSpout};
 
 /// Sample period Ts = 2 ms (chapter 5).
 pub const TS: f64 = 0.002;
@@ -61,24 +62,42 @@ pub fn reference(t: f64) -> Reference<2> {
     }
 }
 
-/// Pumping water in or out.
+/// How the vessel's water changes: pumped in or out through fixed pipes (at rest in the world, as the thesis
+/// assumes), or drained through a hole in its bottom or over its rim (issue 12).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Scenario {
-    /// 0 → 3.289 kg.
+    /// 0 → 3.289 kg, from a fixed hose (`robots/nsk_two_link.urdf`, at rest).
     PumpIn,
-    /// 3.289 → 0 kg.
+    /// 3.289 → 0 kg, into a fixed tank (at rest).
     PumpOut,
+    /// 3.289 → 0 kg through a hole in the vessel's bottom: the water leaves moving with the vessel
+    /// (`robots/nsk_two_link_leak.urdf`, comoving).
+    Leak,
+    /// 3.289 → 0 kg over the rim through a side spout at 1.5 m/s relative to the vessel
+    /// (`robots/nsk_two_link_spout.urdf`, jet).
+    Spout,
 }
 
 impl Scenario {
-    /// Both, in the order of the table.
-    pub const ALL: [Scenario; 2] = [Scenario::PumpIn, Scenario::PumpOut];
+    /// Every scenario, in the order of the table.
+    pub const ALL: [Scenario; 4] = [
+        Scenario::PumpIn,
+        Scenario::PumpOut,
+        Scenario::Leak,
+        Scenario::Spout,
+    ];
+    /// The thesis' two, with the water at rest as it crosses.
+    pub const THESIS: [Scenario; 2] = [Scenario::PumpIn, Scenario::PumpOut];
+    /// The two whose water moves as it leaves.
+    pub const FLUX: [Scenario; 2] = [Scenario::Leak, Scenario::Spout];
 
     /// Name in the JSON table.
     pub fn name(self) -> &'static str {
         match self {
             Scenario::PumpIn => "pump_in",
             Scenario::PumpOut => "pump_out",
+            Scenario::Leak => "leak",
+            Scenario::Spout => "spout",
         }
     }
 }
@@ -106,7 +125,7 @@ impl Payload {
                     (WATER_FULL, 0.0)
                 }
             }
-            Scenario::PumpOut => {
+            Scenario::PumpOut | Scenario::Leak | Scenario::Spout => {
                 let m = WATER_FULL - self.rate * t;
                 if m > 0.0 {
                     (m, -self.rate)
@@ -189,6 +208,18 @@ pub enum Variant {
     Pau8ErrorRate,
     /// Case 4 with the σ-modification of its adaptation ([`gains::SIGMA`]).
     SigmaModification,
+    /// In the leak and spout scenarios, every controller on the thesis' model of the arm (the water at rest
+    /// as it leaves), where the runs as specified give it the plant's own flux model (issue 12).
+    AtRestModel,
+}
+
+/// Which model of the arm a controller is built on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ControllerModel {
+    /// The plant's own: the flux of the scenario.
+    Plant,
+    /// The thesis': the water at rest as it crosses, whatever the scenario.
+    AtRest,
 }
 
 /// What a [`Variant`] runs and changes.
@@ -204,6 +235,10 @@ pub struct Setup {
     pub friction_feedforward: bool,
     /// Feeds ė = (e_k − e_{k−1}) / Ts instead of the measured q̇ − q̇_d(t_k).
     pub differenced_error: bool,
+    /// The scenarios it runs in.
+    pub scenarios: &'static [Scenario],
+    /// The model the controllers are built on.
+    pub model: ControllerModel,
 }
 
 /// The runs as specified: every controller, section 4.4's gains, nothing added.
@@ -213,16 +248,19 @@ const AS_SPECIFIED: Setup = Setup {
     sigma: 0.0,
     friction_feedforward: false,
     differenced_error: false,
+    scenarios: &Scenario::ALL,
+    model: ControllerModel::Plant,
 };
 
 impl Variant {
     /// All of them, in the order of the table (the runs as specified first).
-    pub const ALL: [Variant; 5] = [
+    pub const ALL: [Variant; 6] = [
         Variant::AsSpecified,
         Variant::Pau8Gains,
         Variant::FrictionFeedforward,
         Variant::Pau8ErrorRate,
         Variant::SigmaModification,
+        Variant::AtRestModel,
     ];
 
     /// Name in the JSON table.
@@ -233,31 +271,42 @@ impl Variant {
             Variant::FrictionFeedforward => "friction_feedforward",
             Variant::Pau8ErrorRate => "pau8_error_rate",
             Variant::SigmaModification => "sigma_modification",
+            Variant::AtRestModel => "at_rest_model",
         }
     }
 
     /// The table of variants: what each one runs and changes.
     pub fn setup(self) -> Setup {
         let case_4 = &[Case::Adaptive];
+        // The variants of issue 16 change a controller of the thesis' experiment: its two scenarios.
+        let thesis = Setup {
+            scenarios: &Scenario::THESIS,
+            ..AS_SPECIFIED
+        };
         match self {
             Variant::AsSpecified => AS_SPECIFIED,
             Variant::Pau8Gains => Setup {
                 cases: case_4,
                 adaptive_gamma: gains::PAU8_GAMMA,
-                ..AS_SPECIFIED
+                ..thesis
             },
             Variant::FrictionFeedforward => Setup {
                 friction_feedforward: true,
-                ..AS_SPECIFIED
+                ..thesis
             },
             Variant::Pau8ErrorRate => Setup {
                 cases: case_4,
                 differenced_error: true,
-                ..AS_SPECIFIED
+                ..thesis
             },
             Variant::SigmaModification => Setup {
                 cases: case_4,
                 sigma: gains::SIGMA,
+                ..thesis
+            },
+            Variant::AtRestModel => Setup {
+                scenarios: &Scenario::FLUX,
+                model: ControllerModel::AtRest,
                 ..AS_SPECIFIED
             },
         }
@@ -450,7 +499,8 @@ pub struct Label {
     pub variant: Variant,
 }
 
-/// Runs `controller` on the plant of `label`'s scenario with the options' sensing, friction and flow rate.
+/// Runs `controller` on the plant `model` in `label`'s scenario with the options' sensing, friction and
+/// flow rate.
 fn simulate<M, C, const P0: usize>(
     model: M,
     mut controller: C,
@@ -659,8 +709,47 @@ pub fn run_setup<M, const P0: usize>(
 where
     M: Model<2, P0, 2> + Copy + 'static,
 {
+    // `model` is the thesis' arm (the water at rest as it crosses); in the leak and spout scenarios the
+    // plant is the arm of that flux, and the controller is built on it or, as the setup says, on `model`.
+    match label.scenario {
+        Scenario::PumpIn | Scenario::PumpOut => run_on(model, model, label, setup, opts),
+        Scenario::Leak => run_on_flux(NskTwoLinkLeak, model, label, setup, opts),
+        Scenario::Spout => run_on_flux(NskTwoLinkSpout, model, label, setup, opts),
+    }
+}
+
+/// On the plant `plant` of a flux scenario, the controller on the plant's model or on the at-rest `model`.
+fn run_on_flux<P, M, const Q0: usize, const P0: usize>(
+    plant: P,
+    model: M,
+    label: Label,
+    setup: &Setup,
+    opts: &Options,
+) -> Result<Run, Error>
+where
+    P: Model<2, Q0, 2> + Copy + 'static,
+    M: Model<2, P0, 2> + Copy + 'static,
+{
+    match setup.model {
+        ControllerModel::Plant => run_on(plant, plant, label, setup, opts),
+        ControllerModel::AtRest => run_on(plant, model, label, setup, opts),
+    }
+}
+
+/// The controller of `label` and `setup` on `model`, run on the plant `plant`.
+fn run_on<P, M, const Q0: usize, const P0: usize>(
+    plant: P,
+    model: M,
+    label: Label,
+    setup: &Setup,
+    opts: &Options,
+) -> Result<Run, Error>
+where
+    P: Model<2, Q0, 2> + Copy + 'static,
+    M: Model<2, P0, 2> + Copy + 'static,
+{
     let c = wrapped(controller(model, label.case, setup)?, setup)?;
-    simulate(model, c, label, opts)
+    simulate(plant, c, label, opts)
 }
 
 /// Every run of one variant: its controllers, each in every scenario, in table order.
@@ -673,8 +762,31 @@ where
     M: Model<2, P0, 2> + Copy + 'static,
 {
     let mut runs = Vec::new();
-    for &case in variant.setup().cases {
-        for scenario in Scenario::ALL {
+    let setup = variant.setup();
+    // The thesis' scenarios first, in the order the table always had; then the flux scenarios.
+    let groups: [&[Scenario]; 2] = [&Scenario::THESIS, &Scenario::FLUX];
+    for group in groups {
+        let ran = group.iter().filter(|s| setup.scenarios.contains(s));
+        let scenarios: Vec<Scenario> = ran.copied().collect();
+        runs.extend(run_group(model, variant, setup.cases, &scenarios, opts)?);
+    }
+    Ok(runs)
+}
+
+/// The runs of `variant` for `cases` in `scenarios`, case by case.
+fn run_group<M, const P0: usize>(
+    model: M,
+    variant: Variant,
+    cases: &[Case],
+    scenarios: &[Scenario],
+    opts: &Options,
+) -> Result<Vec<Run>, Error>
+where
+    M: Model<2, P0, 2> + Copy + 'static,
+{
+    let mut runs = Vec::new();
+    for &case in cases {
+        for &scenario in scenarios {
             let label = Label {
                 case,
                 scenario,

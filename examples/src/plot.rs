@@ -222,7 +222,10 @@ pub fn plot_comparison(dir: &Path, runs: &[Run]) -> PlotResult {
 /// One figure of the link-2 errors of `runs`, a panel per scenario; `by_variant` names each series by
 /// controller and variant.
 fn plot_link2_error(path: &Path, runs: &[&Run], by_variant: bool) -> PlotResult {
-    let scenarios = experiment::Scenario::ALL;
+    let scenarios: Vec<experiment::Scenario> = experiment::Scenario::ALL
+        .into_iter()
+        .filter(|s| runs.iter().any(|r| r.scenario == *s))
+        .collect();
     let height = 350 * scenarios.len() as u32;
     let root = SVGBackend::new(path, (1000, height)).into_drawing_area();
     root.fill(&WHITE)?;
@@ -231,7 +234,7 @@ fn plot_link2_error(path: &Path, runs: &[&Run], by_variant: bool) -> PlotResult 
         .iter()
         .map(|r| r.variant)
         .find(|v| *v != Variant::AsSpecified);
-    for (area, scenario) in areas.iter().zip(scenarios) {
+    for (area, &scenario) in areas.iter().zip(&scenarios) {
         let series: Vec<(String, Vec<(f64, f64)>)> = runs
             .iter()
             .filter(|r| r.scenario == scenario)

@@ -62,9 +62,10 @@ fn last_e2(run: &Run) -> f64 {
 
 /// The variants that run every controller, so that controllers compare within them.
 fn every_controller_variants() -> impl Iterator<Item = Variant> {
-    Variant::ALL
-        .into_iter()
-        .filter(|v| v.setup().cases == Case::ALL)
+    Variant::ALL.into_iter().filter(|v| {
+        let setup = v.setup();
+        setup.cases == Case::ALL && Scenario::THESIS.iter().all(|s| setup.scenarios.contains(s))
+    })
 }
 
 #[test]
@@ -73,14 +74,14 @@ fn table_has_every_run_in_the_json_form() {
     let list = v["runs"].as_array().unwrap();
     let expected: usize = Variant::ALL
         .iter()
-        .map(|v| v.setup().cases.len() * Scenario::ALL.len())
+        .map(|v| v.setup().cases.len() * v.setup().scenarios.len())
         .sum();
     assert_eq!(list.len(), expected);
     assert_eq!(runs().len(), expected);
     // the runs as specified come first, in the order they always had
     let mut first = list.iter();
     for case in Case::ALL {
-        for scenario in Scenario::ALL {
+        for scenario in Scenario::THESIS {
             let r = first.next().unwrap();
             assert_eq!(r["controller"], case.name());
             assert_eq!(r["scenario"], scenario.name());
@@ -138,7 +139,7 @@ fn table_has_every_run_in_the_json_form() {
 #[test]
 fn computed_torque_beats_pd_on_link_2() {
     for v in every_controller_variants() {
-        for s in Scenario::ALL {
+        for s in Scenario::THESIS {
             let pd = &get(v, Case::Pd, s).metrics;
             let ct = &get(v, Case::ComputedTorque, s).metrics;
             assert!(
@@ -194,7 +195,7 @@ fn at_the_rated_flow_pumping_out_degrades_pd_and_computed_torque_more() {
         ..Options::default()
     };
     for case in [Case::Pd, Case::ComputedTorque] {
-        let [inn, out] = Scenario::ALL.map(|scenario| {
+        let [inn, out] = Scenario::THESIS.map(|scenario| {
             let label = Label {
                 case,
                 scenario,
@@ -217,7 +218,7 @@ fn pd_link_1_error_does_not_depend_on_the_payload() {
 
 /// `case` beats PD and computed torque on link 2 over the last two cycles of `variant`, in both scenarios.
 fn assert_beats_pd_and_computed_torque(case: Case, variant: Variant) {
-    for s in Scenario::ALL {
+    for s in Scenario::THESIS {
         let [c, pd, ct] =
             [case, Case::Pd, Case::ComputedTorque].map(|c| last_cycles_e2(get(variant, c, s)));
         assert!(
@@ -238,7 +239,10 @@ fn adaptive_robust_beats_pd_and_computed_torque_on_link_2_over_the_last_cycles()
 /// chatter), with or without the friction feed-forward; no other run does for more than 5%.
 #[test]
 fn adaptive_robust_and_integral_saturation_chatter_on_link_2() {
-    for r in runs() {
+    for r in runs()
+        .iter()
+        .filter(|r| Scenario::THESIS.contains(&r.scenario))
+    {
         let sat = r.metrics.saturated_fraction[1];
         if matches!(r.case, Case::AdaptiveRobust | Case::IntegralSaturation) {
             assert!(sat > 0.5, "{}: {sat}", r.stem());
@@ -288,7 +292,7 @@ fn with_the_friction_feedforward_adaptive_beats_pd_and_computed_torque_on_link_2
 #[test]
 fn with_the_friction_feedforward_adaptive_and_adaptive_robust_are_the_best_on_link_2() {
     let v = Variant::FrictionFeedforward;
-    for s in Scenario::ALL {
+    for s in Scenario::THESIS {
         let mut ranked: Vec<(f64, Case)> = Case::ALL
             .iter()
             .map(|&c| (last_e2(get(v, c, s)), c))
@@ -315,7 +319,7 @@ fn friction_not_sensing_is_what_makes_case_4_drift() {
         friction: false,
         ..Options::default()
     };
-    for s in Scenario::ALL {
+    for s in Scenario::THESIS {
         let with_friction = last_e2(&case_4_with(s, &no_sensing).unwrap());
         let frictionless = last_e2(&case_4_with(s, &no_friction).unwrap());
         let compensated = last_e2(get(Variant::FrictionFeedforward, Case::Adaptive, s));
@@ -353,7 +357,7 @@ fn assert_estimates_settle(run: &Run) {
 #[ignore = "does not reproduce as specified: with rig sensing and bearing friction the Case-4 estimates \
             still move by more than 10% of their size in the last cycle (README: the thesis experiment)"]
 fn adaptive_estimates_converge_to_fixed_values() {
-    for s in Scenario::ALL {
+    for s in Scenario::THESIS {
         assert_estimates_settle(spec(Case::Adaptive, s));
     }
 }
@@ -361,7 +365,7 @@ fn adaptive_estimates_converge_to_fixed_values() {
 #[test]
 fn with_pau8_gains_or_the_sigma_modification_the_adaptive_estimates_converge() {
     for v in [Variant::Pau8Gains, Variant::SigmaModification] {
-        for s in Scenario::ALL {
+        for s in Scenario::THESIS {
             assert_estimates_settle(get(v, Case::Adaptive, s));
         }
     }
@@ -414,7 +418,7 @@ fn true_mass_coefficients(scenario: Scenario) -> (f64, f64) {
 fn the_settled_adaptive_coefficients_are_not_the_true_ones() {
     let mut settled: Vec<Run> = frictionless_case_4(Scenario::PumpIn).into();
     for v in [Variant::Pau8Gains, Variant::SigmaModification] {
-        settled.extend(Scenario::ALL.map(|s| get(v, Case::Adaptive, s).clone()));
+        settled.extend(Scenario::THESIS.map(|s| get(v, Case::Adaptive, s).clone()));
     }
     for run in &settled {
         let (k0, _) = true_mass_coefficients(run.scenario);
@@ -455,7 +459,7 @@ fn assert_between_pd_and_computed_torque(run: &Run) {
 /// computed torque.
 #[test]
 fn with_pau8_gains_adaptive_improves_every_cycle_but_trails_computed_torque() {
-    for s in Scenario::ALL {
+    for s in Scenario::THESIS {
         let run = get(Variant::Pau8Gains, Case::Adaptive, s);
         let c = &run.metrics.cycle_rms_e;
         assert!(
@@ -484,7 +488,7 @@ fn the_late_blow_up_is_the_text_gain_on_k1_of_i_p() {
         (with_k1_i(text, 0.003), false),
         (with_k1_i(pau8, 0.025), true),
     ] {
-        for scenario in Scenario::ALL {
+        for scenario in Scenario::THESIS {
             let setup = experiment::Setup {
                 adaptive_gamma: gamma,
                 ..Variant::AsSpecified.setup()
@@ -506,7 +510,7 @@ fn the_late_blow_up_is_the_text_gain_on_k1_of_i_p() {
 /// error rate is not why Case 4 drifts, and with it Case 4 still trails PD.
 #[test]
 fn pau8_error_rate_does_not_change_the_adaptive_finding() {
-    for s in Scenario::ALL {
+    for s in Scenario::THESIS {
         let differenced = last_e2(get(Variant::Pau8ErrorRate, Case::Adaptive, s));
         let measured = last_e2(spec(Case::Adaptive, s));
         assert!(
@@ -521,7 +525,7 @@ fn pau8_error_rate_does_not_change_the_adaptive_finding() {
 /// under half of the as-specified one); Case 4 then beats PD but trails computed torque.
 #[test]
 fn with_the_sigma_modification_adaptive_stays_bounded_but_trails_computed_torque() {
-    for s in Scenario::ALL {
+    for s in Scenario::THESIS {
         let run = get(Variant::SigmaModification, Case::Adaptive, s);
         let max = run.metrics.last_cycle_max_e[1];
         assert!(
@@ -537,7 +541,7 @@ fn with_the_sigma_modification_adaptive_stays_bounded_but_trails_computed_torque
 #[test]
 fn sigma_is_the_smallest_of_the_sweep_that_stops_the_blow_up() {
     let within = |sigma: f64| {
-        Scenario::ALL.iter().all(|&scenario| {
+        Scenario::THESIS.iter().all(|&scenario| {
             let setup = experiment::Setup {
                 sigma,
                 ..Variant::SigmaModification.setup()
@@ -592,4 +596,59 @@ fn no_text_of_a_plot_covers_its_data() {
     }
     assert_eq!(plots, runs().len() + Variant::ALL.len());
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Issue 12, the leak and spout scenarios: the same draining as pumping out, the water leaving with the
+/// vessel or through its spout. At the thesis' 0.206 kg/s the vessel's F term is a fraction of a newton-metre
+/// beside link 2's 14 N·m, so PD and computed torque (neither uses F) end within 2% of pumping out on link 2.
+#[test]
+fn how_the_water_leaves_barely_moves_pd_and_computed_torque() {
+    for case in [Case::Pd, Case::ComputedTorque] {
+        let out = last_e2(spec(case, Scenario::PumpOut));
+        for s in Scenario::FLUX {
+            let e2 = last_e2(spec(case, s));
+            assert!(
+                (e2 / out - 1.0).abs() < 0.02,
+                "{case:?} {s:?}: {e2} vs pumping out {out}"
+            );
+            // ... and whether their model knows the flux does not matter to them at all.
+            let thesis = get(Variant::AtRestModel, case, s);
+            assert_eq!(
+                thesis.metrics.rms_e,
+                spec(case, s).metrics.rms_e,
+                "{case:?} {s:?}"
+            );
+        }
+    }
+}
+
+/// The laws whose regressor carries F (Cases 3 and 5) track link 2 better on the plant's own flux model than
+/// on the thesis' at-rest model, leaking and spouting: what the mismatch costs them.
+#[test]
+fn the_at_rest_model_costs_the_adaptive_robust_laws_on_a_leak_and_a_spout() {
+    for case in [Case::AdaptiveRobust, Case::IntegralSaturation] {
+        for s in Scenario::FLUX {
+            let (own, thesis) = (
+                last_e2(spec(case, s)),
+                last_e2(get(Variant::AtRestModel, case, s)),
+            );
+            eprintln!("{case:?} {s:?}: own flux model {own:.3e}, at-rest model {thesis:.3e}");
+            assert!(
+                own < thesis,
+                "{case:?} {s:?}: own flux model {own}, at-rest model {thesis}"
+            );
+        }
+    }
+}
+
+/// Case 4, whose estimates drift in every scenario (above), moves by more than a fifth either way with the
+/// model's flux: the mismatch is not what limits it.
+#[test]
+fn case_4_moves_with_the_flux_model_either_way() {
+    for s in Scenario::FLUX {
+        let own = last_e2(spec(Case::Adaptive, s));
+        let thesis = last_e2(get(Variant::AtRestModel, Case::Adaptive, s));
+        eprintln!("Case 4 {s:?}: own flux model {own:.3e}, at-rest model {thesis:.3e}");
+        assert!((thesis / own - 1.0).abs() > 0.2, "{s:?}: {own} vs {thesis}");
+    }
 }
