@@ -68,3 +68,51 @@ fn lift_leaker_comoving_and_jet() {
     check_variant(&LiftLeaker, &LiftLeakerComoving, false, 5);
     check_variant(&LiftLeaker, &LiftLeakerJet, true, 6);
 }
+
+/// The jet's thrust against the kinematics (themselves checked against Pinocchio): for each link whose mass
+/// varies, Q = Σ ṁ J_portᵀ R u with J_port = J_v − [R p]× J_ω from the link frame's Jacobian and pose, p and
+/// u the port and velocity `build.rs` gave every jet.
+fn check_thrust<const N: usize, const P0: usize, const P1: usize, const NF: usize, V>(
+    v: &V,
+    seed: u64,
+) where
+    V: Model<N, P0, P1> + tvdyn::Kinematics<N, P1, NF>,
+{
+    let (port, velocity) = (
+        Vector::<3>::new(0.03, -0.02, 0.05),
+        Vector::<3>::new(0.4, -1.1, 0.6),
+    );
+    let mut rng = Rng::new(seed);
+    for _ in 0..20 {
+        let q: Vector<N> = rng.vector(2.0);
+        let phi2: Vector<P1> = rng.vector(1.0);
+        let mut want = Vector::<N>::zeros();
+        for (i, name) in V::PHI1_NAMES.iter().enumerate() {
+            let Some(link) = name.strip_suffix(".m") else {
+                continue;
+            };
+            let k = V::frame_index(link).unwrap();
+            let pose = v.frame_pose_at(&q, k).unwrap();
+            let jac = v.frame_jacobian_at(&q, k).unwrap();
+            let r = pose.rotation * port;
+            let j_port = jac.fixed_rows::<3>(0) - r.cross_matrix() * jac.fixed_rows::<3>(3);
+            want += j_port.transpose() * (pose.rotation * velocity) * phi2[i];
+        }
+        let got = v.flux_force(&q, &phi2);
+        assert_close(
+            &got,
+            &want,
+            1e-12,
+            want.amax().max(1e-9),
+            "Q vs ṁ J_portᵀ R u",
+        );
+        assert!(want.amax() > 0.0);
+    }
+}
+
+#[test]
+fn the_jets_thrust_is_that_of_their_ports_in_space() {
+    check_thrust(&NskTwoLinkJet, 7);
+    check_thrust(&PouringArmJet, 8);
+    check_thrust(&LiftLeakerJet, 9);
+}
