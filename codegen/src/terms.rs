@@ -430,21 +430,41 @@ pub struct Bundle {
 }
 
 /// The bundles.
-pub const BUNDLES: [Bundle; 1] = [Bundle {
-    method: "terms",
-    doc: "M, C, F and g together, sharing their common subexpressions.",
-    members: &[
-        Term::MassMatrix,
-        Term::Coriolis,
-        Term::MassRateTerm,
-        Term::Gravity,
-    ],
-    returns: Returns::Struct {
-        path: "::tvdyn::Terms",
-        generics: &[Dim::N],
+pub const BUNDLES: [Bundle; 2] = [
+    Bundle {
+        method: "terms",
+        doc: "M, C, F and g together, sharing their common subexpressions.",
+        members: &[
+            Term::MassMatrix,
+            Term::Coriolis,
+            Term::MassRateTerm,
+            Term::Gravity,
+        ],
+        returns: Returns::Struct {
+            path: "::tvdyn::Terms",
+            generics: &[Dim::N],
+        },
+        max_ops: 30_000,
     },
-    max_ops: 30_000,
-}];
+    Bundle {
+        method: "control_step",
+        doc: "Everything a control step (and a simulation step) needs in one pass: M, C, F, g, Q, the regressor at (q, q̇, v, a) and q̈ at τ, sharing the trigonometry, the link transforms and every other common subexpression.",
+        members: &[
+            Term::MassMatrix,
+            Term::Coriolis,
+            Term::MassRateTerm,
+            Term::Gravity,
+            Term::FluxForce,
+            Term::Regressor,
+            Term::ForwardDynamics,
+        ],
+        returns: Returns::Struct {
+            path: "::tvdyn::ControlStep",
+            generics: &[Dim::N, Dim::P0, Dim::P1],
+        },
+        max_ops: 60_000,
+    },
+];
 
 impl Bundle {
     /// The inputs of its members, in argument order.

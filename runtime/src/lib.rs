@@ -20,7 +20,9 @@ pub mod control;
 pub mod model;
 pub mod sim;
 
-pub use model::{BaseParameters, CenterOfMass, Kinematics, Model, Pose, Regressor, Terms};
+pub use model::{
+    BaseParameters, CenterOfMass, ControlStep, Kinematics, Model, Pose, Regressor, Terms,
+};
 pub use nalgebra;
 /// Derives [`Model`] for a unit struct from an annotated URDF: `#[tvdyn(urdf = "path/relative/to/crate.urdf")]`.
 pub use tvdyn_derive::Model;

@@ -38,6 +38,41 @@ pub struct Terms<const N: usize> {
     pub gravity: Vector<N>,
 }
 
+/// Everything a control step and a simulation step need, from one pass over the arm
+/// ([`Model::control_step`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControlStep<const N: usize, const P0: usize, const P1: usize> {
+    /// M(q, φ1).
+    pub mass_matrix: Matrix<N, N>,
+    /// C(q, q̇, φ1).
+    pub coriolis: Matrix<N, N>,
+    /// F(q, φ2).
+    pub mass_rate_term: Matrix<N, N>,
+    /// g(q, φ1).
+    pub gravity: Vector<N>,
+    /// Q(q, φ2).
+    pub flux_force: Vector<N>,
+    /// Y0 at (q, q̇, v, a).
+    pub y0: Matrix<N, P0>,
+    /// Y1.
+    pub y1: Matrix<N, P1>,
+    /// Y2.
+    pub y2: Matrix<N, P1>,
+    /// q̈ at τ, `None` where M is not positive definite.
+    pub qdd: Option<Vector<N>>,
+}
+
+impl<const N: usize, const P0: usize, const P1: usize> ControlStep<N, P0, P1> {
+    /// The regressor part.
+    pub fn regressor(&self) -> Regressor<N, P0, P1> {
+        Regressor {
+            y0: self.y0,
+            y1: self.y1,
+            y2: self.y2,
+        }
+    }
+}
+
 /// Dynamics of a serial manipulator with `N` joints, `P0` constant and `P1` time-varying parameters.
 ///
 /// Implemented by `#[derive(tvdyn::Model)]`. All methods are straight-line code on static sizes: they
@@ -143,6 +178,35 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
             tau + self.flux_force(q, phi2) - t.coriolis * qd - t.mass_rate_term * qd - t.gravity;
         let qdd = t.mass_matrix.cholesky()?.solve(&rhs);
         qdd.iter().all(|x| x.is_finite()).then_some(qdd)
+    }
+
+    /// One pass for a control step: M, C, F, g, Q, the regressor at (q, q̇, v, a) and q̈ at τ. Generated
+    /// models compute them in one function, sharing the trigonometry and the link transforms that the
+    /// separate methods each recompute; this default makes the separate calls.
+    #[allow(clippy::too_many_arguments)]
+    fn control_step(
+        &self,
+        q: &Vector<N>,
+        qd: &Vector<N>,
+        v: &Vector<N>,
+        a: &Vector<N>,
+        tau: &Vector<N>,
+        phi1: &Vector<P1>,
+        phi2: &Vector<P1>,
+    ) -> ControlStep<N, P0, P1> {
+        let t = self.terms(q, qd, phi1, phi2);
+        let y = self.regressor(q, qd, v, a);
+        ControlStep {
+            mass_matrix: t.mass_matrix,
+            coriolis: t.coriolis,
+            mass_rate_term: t.mass_rate_term,
+            gravity: t.gravity,
+            flux_force: self.flux_force(q, phi2),
+            y0: y.y0,
+            y1: y.y1,
+            y2: y.y2,
+            qdd: self.forward_dynamics(q, qd, tau, phi1, phi2),
+        }
     }
 
     /// Inverse dynamics (2.44) generalised as in the regressor: `M a + C(q, q̇) v + F v + g − Q`.

@@ -262,10 +262,19 @@ pub fn check_model<const N: usize, const P0: usize, const P1: usize, M: Model<N,
         );
         assert!(t_got > 0.0, "T ≤ 0 at q̇ = {qd} ≠ 0");
 
-        // `terms` agrees with the separate methods.
+        // `terms` and `control_step` agree with the separate methods, to the bit: one pass evaluates each
+        // shared subexpression once, in the same order.
         assert_eq!(t.mass_matrix, model.mass_matrix(&q, &phi1_any));
         assert_eq!(t.coriolis, model.coriolis(&q, &qd, &phi1_any));
         assert_eq!(t.gravity, model.gravity(&q, &phi1_any));
+        let step = model.control_step(&q, &qd, &v, &a, &tau_in, &phi1, &phi2);
+        assert_eq!(step.mass_matrix, model.mass_matrix(&q, &phi1));
+        assert_eq!(step.coriolis, model.coriolis(&q, &qd, &phi1));
+        assert_eq!(step.mass_rate_term, model.mass_rate_term(&q, &phi2));
+        assert_eq!(step.gravity, model.gravity(&q, &phi1));
+        assert_eq!(step.flux_force, model.flux_force(&q, &phi2));
+        assert_eq!(step.regressor(), y);
+        assert_eq!(step.qdd, Some(qdd));
     }
     assert!(
         P1 == 0 || f_seen > 0.0,

@@ -11,7 +11,8 @@
 //! prints `RESULT label=.. fn=.. dof=.. median_ns=.. min_ns=.. p90_ns=.. calls=..` with ns per call over the
 //! batches. Functions: `M` (full symmetric matrix; Pinocchio's crba fills only the upper triangle), `C`, `F`,
 //! `g`, `Y` (the split regressor Y0, Y1, Y2 with q̇ = v), `M+C+g+Y` (four separate calls, as the harness
-//! does), `M+C+F+g+Y` (`terms()` + `regressor()`, what a controller step evaluates) and, as a yardstick for
+//! does), `M+C+F+g+Y` (`terms()` + `regressor()`, what a controller step evaluates), `step_separate` and
+//! `step_one_pass` (M, C, F, g, Q, Y and q̈ by the separate calls, and by `control_step`) and, as a yardstick for
 //! the NSK arm, `sin_cos` (one `f64::sin_cos` on the same cycling inputs). With `--set kinematics`, the
 //! functions of `tools/pin_kinematics_bench.cpp` under its names: `fk_frames` (every frame's pose),
 //! `jacobians` (every frame's Jacobian), `bias` (every frame's J̇ q̇), `com` (the centre of mass and its
@@ -86,6 +87,16 @@ fn run<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
     bench(label, "M+C+F+g+Y", N, o, &st, |s| {
         black_box(m.terms(&s.q, &s.qd, &s.phi1, &s.phi2));
         black_box(m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+    });
+    // One control step: what `control_step` returns, by the separate calls and in one pass.
+    bench(label, "step_separate", N, o, &st, |s| {
+        black_box(m.terms(&s.q, &s.qd, &s.phi1, &s.phi2));
+        black_box(m.flux_force(&s.q, &s.phi2));
+        black_box(m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+        black_box(m.forward_dynamics(&s.q, &s.qd, &(s.qdd * 4.0), &s.phi1, &s.phi2));
+    });
+    bench(label, "step_one_pass", N, o, &st, |s| {
+        black_box(m.control_step(&s.q, &s.qd, &s.qd, &s.qdd, &(s.qdd * 4.0), &s.phi1, &s.phi2));
     });
     if N == 2 {
         // The yardstick of the NSK target: one sin_cos on the same cycling joint angles.

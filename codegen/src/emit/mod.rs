@@ -154,22 +154,44 @@ impl<'m> Emitter<'m> {
             return Ok(String::new());
         }
         let mut blocks: Vec<(Shape, &[Expr])> = Vec::new();
-        let mut fields = Vec::new();
         for term in bundle.members {
             let spec = term.spec();
             for (b, es) in spec.blocks.iter().zip(self.model.blocks(*term)) {
                 blocks.push((b.shape, es.as_slice()));
-                fields.push(b.field);
             }
         }
         let ret = self.return_type(bundle.returns, blocks[0].0);
-        let code = self.method(
+        let Returns::Struct { path, .. } = bundle.returns else {
+            unreachable!("a bundle returns a struct of its members' blocks")
+        };
+        let code = self.method_with(
             bundle.method,
             &bundle.inputs(),
             &blocks,
             &ret,
-            bundle.returns,
-            &fields,
+            |values, parts| {
+                // A member's blocks become fields, each as its own method returns it.
+                let mut fields = Vec::new();
+                let mut k = 0;
+                for term in bundle.members {
+                    let spec = term.spec();
+                    match spec.returns {
+                        Returns::IfPositive => fields.push(format!(
+                            "{}: {}",
+                            spec.blocks[0].field,
+                            if_positive(&values[k], &parts[k + 1])
+                        )),
+                        _ => fields.extend(
+                            spec.blocks
+                                .iter()
+                                .enumerate()
+                                .map(|(i, b)| format!("{}: {}", b.field, values[k + i])),
+                        ),
+                    }
+                    k += spec.blocks.len();
+                }
+                format!("{path} {{ {} }}", fields.join(", "))
+            },
         )?;
         Ok(format!("/// {}\n{code}", bundle.doc))
     }
@@ -186,10 +208,7 @@ impl<'m> Emitter<'m> {
     ) -> Result<String, EmitError> {
         self.method_with(name, inputs, blocks, ret, |values, parts| match returns {
             Returns::Block => values[0].clone(),
-            Returns::IfPositive => format!(
-                "{{ let value = {}; if [{}].iter().all(|d| *d > 0.0) && value.iter().all(|x| x.is_finite()) {{ Some(value) }} else {{ None }} }}",
-                values[0], parts[1]
-            ),
+            Returns::IfPositive => if_positive(&values[0], &parts[1]),
             Returns::Struct { path, .. } => struct_value(path, fields, values),
         })
     }
@@ -325,6 +344,13 @@ impl<'m> Emitter<'m> {
              }}\n"
         )
     }
+}
+
+/// `Some(value)` if every pivot is positive and every entry of the value finite, else `None`.
+fn if_positive(value: &str, pivots: &str) -> String {
+    format!(
+        "{{ let value = {value}; if [{pivots}].iter().all(|d| *d > 0.0) && value.iter().all(|x| x.is_finite()) {{ Some(value) }} else {{ None }} }}"
+    )
 }
 
 /// `path { field: value, … }`.
