@@ -26,7 +26,7 @@ pub fn chain_urdf(n: usize) -> String {
             s,
             "  <link name=\"l{i}\"><inertial><origin xyz=\"0.01 0.02 0.12\" rpy=\"0 0.1 0\"/><mass value=\"{}\"/>\
              <inertia ixx=\"0.02\" ixy=\"0.001\" ixz=\"0\" iyy=\"0.021\" iyz=\"0\" izz=\"0.008\"/></inertial></link>",
-            2.0 - 0.1 * (i - 1) as f64
+            (2.0 - 0.1 * (i - 1) as f64).max(0.5)
         );
         parent = format!("l{i}");
     }

@@ -1,6 +1,8 @@
 //! Generation cost and size of the generated code (issue 4 point 4, issue 6 point 4).
 //!
 //! `cargo run --release -p tvdyn-benches --bin scale_report [-- path/to/robot.urdf ...]` (paths relative to the workspace root)
+//! `cargo run --release -p tvdyn-benches --bin scale_report -- --write-chains DIR 16 20 24` writes the synthetic
+//! chains of those sizes (the fixtures stop at 12 joints).
 //!
 //! Without arguments: the synthetic chains tests/fixtures/chains/chain{2..12}.urdf, then the NSK arm, the UR5,
 //! the Panda and the Panda with a payload. Per URDF, prints one line
@@ -31,6 +33,19 @@ fn median_ms(mut f: impl FnMut()) -> f64 {
 fn main() {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
     let mut paths: Vec<String> = std::env::args().skip(1).collect();
+    // `--write-chains DIR N…`: the synthetic chains of those sizes written to DIR (past the fixtures' 12
+    // joints, for this report and the build-cost script), nothing else.
+    if paths.first().map(String::as_str) == Some("--write-chains") {
+        let dir = std::path::PathBuf::from(&paths[1]);
+        std::fs::create_dir_all(&dir).expect("the directory can be created");
+        for n in &paths[2..] {
+            let n: usize = n.parse().expect("a chain size");
+            let path = dir.join(format!("chain{n}.urdf"));
+            std::fs::write(&path, tvdyn_tests::synthetic::chain_urdf(n)).expect("writable");
+            println!("{}", path.display());
+        }
+        return;
+    }
     if paths.is_empty() {
         paths = (2..=12)
             .map(|n| format!("tests/fixtures/chains/chain{n}.urdf"))

@@ -138,7 +138,9 @@ fn jacobian(b: &mut Builder, chain: &Chain, kin: &Kinematics, k: usize, p: &Vec3
     for (j, joint) in chain.joints.iter().enumerate().take(k + 1) {
         let (rj, oj) = kin.world[j];
         let axis = b.cvec(joint.axis);
-        let z = b.mat_vec(&rj, &axis);
+        // Sealed, so that p − o_j is a difference of two terms, not of two expanded sums.
+        let z = b.mat_vec(&rj, &axis).map(|x| b.g.seal(x));
+        let (p, oj) = (p.map(|x| b.g.seal(x)), oj.map(|x| b.g.seal(x)));
         let (lin, ang) = match joint.motion {
             Motion::Revolute => {
                 let arm = [0, 1, 2].map(|i| b.g.sub(p[i], oj[i]));

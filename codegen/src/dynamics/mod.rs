@@ -438,12 +438,13 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
     }
     // Drop parameters whose column is identically zero: structurally, or (trigonometric identities the
     // graph does not apply) at every one of many random states.
-    let newton_euler = &derived.columns[0].1;
-    let keep0 = nonzero_columns(&b.g, &newton_euler.phi0, &state.all());
-    let mut keep1 = nonzero_columns(&b.g, &newton_euler.phi1, &state.all());
+    // Any form's columns serve (they are equal as functions): the first derived.
+    let first = &derived.columns[0].1;
+    let keep0 = nonzero_columns(&b.g, &first.phi0, &state.all());
+    let mut keep1 = nonzero_columns(&b.g, &first.phi1, &state.all());
     if !jets.is_empty() {
         // A jet's mass may not enter M (a point mass on a joint axis) and still push through its rate.
-        let thrust = nonzero_columns(&b.g, &newton_euler.phi2, &state.all());
+        let thrust = nonzero_columns(&b.g, &first.phi2, &state.all());
         for (k, t) in keep1.iter_mut().zip(thrust) {
             *k |= t;
         }
@@ -702,20 +703,28 @@ fn candidates_of_c_and_tau(
 ) -> Candidates {
     let n = chain.joints.len();
     let rates = params.rates(b);
-    let (c_ne, tau_ne) = newton_euler::coriolis_and_torque(
-        b,
-        &params.bodies,
-        &rates,
-        kin,
-        &state.qd_e,
-        &state.v_e,
-        &state.a_e,
-        grav,
-    );
     let mut candidates = Candidates {
-        coriolis: vec![(Form::NewtonEuler, c_ne)],
-        columns: vec![(Form::NewtonEuler, Columns::of(b, &tau_ne, params))],
+        coriolis: Vec::new(),
+        columns: Vec::new(),
     };
+    // The expanded Newton–Euler form costs O(n³) (C) and O(n⁴) (τ's columns) to derive and never wins
+    // past a few joints (the Panda's C: 10,026 against the recursion's 8,136 operations): it is derived
+    // up to CHRISTOFFEL_MAX_DOF joints, or when asked for.
+    if options.formulation == Formulation::NewtonEuler || n <= CHRISTOFFEL_MAX_DOF {
+        let (c_ne, tau_ne) = newton_euler::coriolis_and_torque(
+            b,
+            &params.bodies,
+            &rates,
+            kin,
+            &state.qd_e,
+            &state.v_e,
+            &state.a_e,
+            grav,
+        );
+        candidates.coriolis.push((Form::NewtonEuler, c_ne));
+        let columns = Columns::of(b, &tau_ne, params);
+        candidates.columns.push((Form::NewtonEuler, columns));
+    }
     let links = recursive::links(b, chain, &state.q_e);
     let tau_rec = recursive::regressor_torque(
         b,
