@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Side by side with Pinocchio (issue 6 point 2): the generated code and Pinocchio's crba,
 # computeCoriolisMatrix, computeGeneralizedGravity and computeJointTorqueRegressor on the same URDFs
-# (NSK arm, UR5, Panda), alternated ROUNDS times in one run, then the table of BENCHMARKS.md.
+# and the default build of ours without target-cpu=native (side "default")
+# (NSK arm, UR5, Panda, and the Kinova Jaco2, Unitree Z1, UR10, KUKA iiwa 14 of issue 14), alternated ROUNDS times in one run, then the table of BENCHMARKS.md.
 #
 # usage: tools/bench_anchor.sh            (ROUNDS=5 CALLS=100000 by default)
 # env:   PIN_TOOLS  the harness (default ../shared/tools/pinocchio beside the repo; used, never copied)
@@ -9,6 +10,7 @@
 #                   run there once if their products are missing)
 #        CARGO_TARGET_DIR (default target/) -- ours is built in $CARGO_TARGET_DIR/anchor-native with
 #                   RUSTFLAGS="-C target-cpu=native", to match the harness's -O3 -march=native.
+#        ROBOTS     which of them (default all seven)
 #        OUT        where the raw lines go (default $CARGO_TARGET_DIR/bench_anchor)
 set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
@@ -33,23 +35,34 @@ PIN=$PIN_ANCHOR/bench/bench_native
 (cd "$REPO" && CARGO_TARGET_DIR=$TARGET/anchor-native RUSTFLAGS="-C target-cpu=native" \
   cargo build --release -p tvdyn-benches --bin anchor_timing)
 OURS=$TARGET/anchor-native/release/anchor_timing
+# The default build (issue 14, point 3): what a user's `cargo build --release` makes, no RUSTFLAGS at all.
+(cd "$REPO" && CARGO_TARGET_DIR=$TARGET/anchor-default RUSTFLAGS= \
+  cargo build --release -p tvdyn-benches --bin anchor_timing)
+DEFAULT=$TARGET/anchor-default/release/anchor_timing
 
 declare -A URDF=(
   [nsk]=robots/nsk_two_link.urdf
   [ur5]=tests/fixtures/reference/ur5.urdf
   [panda]=tests/fixtures/reference/panda_arm.urdf
+  [kinova]=tests/fixtures/reference/kinova.urdf
+  [z1]=tests/fixtures/reference/z1.urdf
+  [ur10]=tests/fixtures/reference/ur10.urdf
+  [iiwa14]=tests/fixtures/reference/iiwa14.urdf
 )
+ROBOTS=${ROBOTS:-"nsk ur5 panda kinova z1 ur10 iiwa14"}
 RAW=$OUT/results.txt
 : > "$RAW"
 for round in $(seq 1 "$ROUNDS"); do
-  for robot in nsk ur5 panda; do
+  for robot in $ROBOTS; do
     # alternate which side goes first, so that drifts of the machine do not favour one
-    if [ $((round % 2)) -eq 1 ]; then order="pinocchio tvdyn"; else order="tvdyn pinocchio"; fi
+    if [ $((round % 2)) -eq 1 ]; then order="pinocchio tvdyn default"; else order="default tvdyn pinocchio"; fi
     for side in $order; do
       if [ "$side" = pinocchio ]; then
         "$PIN" "$REPO/${URDF[$robot]}" --label "$robot" --calls "$CALLS"
-      else
+      elif [ "$side" = tvdyn ]; then
         "$OURS" --robot "$robot" --calls "$CALLS"
+      else
+        "$DEFAULT" --robot "$robot" --calls "$CALLS"
       fi | sed "s/^RESULT /RESULT side=$side round=$round /" | tee -a "$RAW"
     done
   done

@@ -26,11 +26,11 @@ KINEMATICS = [  # the same, for tools/kinematics_anchor.sh (issue 13)
     ("forward dynamics against crba + Cholesky", "aba", "crba_cholesky", None),
 ]
 
-PAIRS = [  # (row, ours, Pinocchio's, target ratio)
-    ("M", "M", "M_crba", 0.5),
-    ("C", "C", "C_coriolis", 0.5),
+PAIRS = [  # (row, ours, Pinocchio's, target ratio): issue 14's targets
+    ("M", "M", "M_crba", 0.35),
+    ("C", "C", "C_coriolis", 0.35),
     ("g", "g", "g_gravity", None),
-    ("Y", "Y", "Y_regressor", 0.5),
+    ("Y", "Y", "Y_regressor", 0.35),
     ("M+C+g+Y (separate calls)", "M+C+g+Y", "M+C+g+Y", None),
     ("**M+C+F+g+Y** (terms()+regressor())", "M+C+F+g+Y", "M+C+g+Y", 0.3),
 ]
@@ -66,6 +66,8 @@ def anchor(path, pairs=None):
         by_round = {r["round"]: float(r["median_ns"]) for r in rs}
         return med, mn, p90, by_round, len(rs)
 
+    if pairs is PAIRS:
+        out += summary(robots, stat)
     for label in robots:
         out.append(f"\n#### {label}\n")
         out.append("| term | tvdyn median ns (min / p90) | Pinocchio median ns (min / p90) | ratio | per-round ratios | target |")
@@ -87,7 +89,7 @@ def anchor(path, pairs=None):
                 f"| {row} ({ours} vs {theirs}) | {a[0]:.1f} ({a[1]:.1f} / {a[2]:.1f}) | {b[0]:.1f} ({b[1]:.1f} / {b[2]:.1f}) "
                 f"| {ratio:.3f} | {spread} | {verdict} |"
             )
-        for fn in ("F", "sin_cos"):
+        for fn in ("F", "step_separate", "step_one_pass", "sin_cos"):
             a = stat("tvdyn", label, fn)
             if a:
                 out.append(f"| {fn} (tvdyn only) | {a[0]:.1f} ({a[1]:.1f} / {a[2]:.1f}) | – | – | – | |")
@@ -96,6 +98,58 @@ def anchor(path, pairs=None):
         if b:
             out.append(f"| (Pinocchio rnea, for scale) | – | {b[0]:.1f} ({b[1]:.1f} / {b[2]:.1f}) | – | – | |")
     return "\n".join(out) + "\n"
+
+
+SUM = ("M", "C", "g", "Y")  # "all terms": the sum of the medians, as issue 14's independent harness reads it
+SUM_PIN = ("M_crba", "C_coriolis", "g_gravity", "Y_regressor")
+
+
+def summary(robots, stat):
+    """One row per arm: all terms (the sum of the medians of M, C, g and Y against Pinocchio's) and each of M,
+    C, Y, with the range of the per-round ratios; the targets of issue 14 (0.15, and 0.35 for each term)."""
+    out = ["", "| arm | all terms (≤ 0.15) | M (≤ 0.35) | C (≤ 0.35) | Y (≤ 0.35) | one control step, one pass / separate calls |",
+           "|---|---|---|---|---|---|"]
+    for label in robots:
+        ours = [stat("tvdyn", label, f) for f in SUM]
+        theirs = [stat("pinocchio", label, f) for f in SUM_PIN]
+        if None in ours or None in theirs:
+            continue
+        rounds = [k for k in ours[0][3] if all(k in x[3] for x in ours + theirs)]
+        def cell(idx, target):
+            a = sum(ours[i][0] for i in idx)
+            b = sum(theirs[i][0] for i in idx)
+            rr = [sum(ours[i][3][k] for i in idx) / sum(theirs[i][3][k] for i in idx) for k in rounds]
+            mark = "" if a / b <= target else " **missed**"
+            return f"{a / b:.3f} ({min(rr):.3f}–{max(rr):.3f}){mark}"
+        one, sep = stat("tvdyn", label, "step_one_pass"), stat("tvdyn", label, "step_separate")
+        step = f"{one[0]:.0f} / {sep[0]:.0f} ns = {one[0] / sep[0]:.2f}" if one and sep else ""
+        out.append(f"| {label} | {cell(range(4), 0.15)} | {cell([0], 0.35)} | {cell([1], 0.35)} | {cell([3], 0.35)} | {step} |")
+    out.append("")
+    out.append("Ratios are tvdyn / Pinocchio of the medians over rounds, in parentheses the range over rounds; the per-term tables follow.")
+    out += default_vs_native(robots, stat)
+    return out
+
+
+def default_vs_native(robots, stat):
+    """Issue 14, point 3: the default build (no RUSTFLAGS) against the native one, same run, same rounds."""
+    fns = ["M", "C", "g", "Y", "M+C+F+g+Y", "step_one_pass"]
+    rows = []
+    for label in robots:
+        cells = []
+        for fn in fns:
+            a, b = stat("default", label, fn), stat("tvdyn", label, fn)
+            if a is None or b is None:
+                cells.append("")
+                continue
+            rr = [a[3][k] / b[3][k] for k in a[3] if k in b[3]]
+            cells.append(f"{a[0] / b[0]:.2f} ({min(rr):.2f}–{max(rr):.2f})")
+        if any(cells):
+            rows.append(f"| {label} | " + " | ".join(cells) + " |")
+    if not rows:
+        return []
+    return ["", "Default build against the native one (`cargo build --release` with no flags, against `RUSTFLAGS=\"-C target-cpu=native\"`; "
+            "the median time of the default build over the native build's, range over rounds; goal ≤ 1.2):", "",
+            "| arm | " + " | ".join(fns) + " |", "|---|" + "---|" * len(fns)] + rows
 
 
 def parse_kv(path, tag):

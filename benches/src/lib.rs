@@ -15,6 +15,26 @@ pub struct Ur5;
 #[tvdyn(urdf = "../tests/fixtures/reference/panda_arm.urdf")]
 pub struct Panda;
 
+/// The Kinova Jaco2 j2s6s200 of the reference set (6 joints, rpy offsets written with 11 digits of π).
+#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+#[tvdyn(urdf = "../tests/fixtures/reference/kinova.urdf")]
+pub struct Kinova;
+
+/// The Unitree Z1 of the reference set (6 joints, fixed frames).
+#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+#[tvdyn(urdf = "../tests/fixtures/reference/z1.urdf")]
+pub struct Z1;
+
+/// The UR10 of the reference set.
+#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+#[tvdyn(urdf = "../tests/fixtures/reference/ur10.urdf")]
+pub struct Ur10;
+
+/// The KUKA iiwa 14 of the reference set (7 joints, rpy offsets of π and π/2).
+#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+#[tvdyn(urdf = "../tests/fixtures/reference/iiwa14.urdf")]
+pub struct Iiwa14;
+
 /// States cycled through.
 pub const K: usize = 256;
 

@@ -46,9 +46,12 @@ impl Pose {
     }
 }
 
-/// Rotation matrix of roll, pitch, yaw about fixed x, y, z. Entries within a few ulps of 0 or ±1 (as from
-/// cos(π/2) written as 1.5708...) are snapped, so that an axis-aligned frame stays exactly axis-aligned and
-/// the generator does not emit terms of size 1e-17.
+/// Rotation matrix of roll, pitch, yaw about fixed x, y, z. Entries within 1e-9 of 0 or ±1 are snapped, so
+/// that an axis-aligned frame stays exactly axis-aligned and the generator does not emit terms of size 1e-12:
+/// real URDFs write π/2 with 11 digits (`1.57079632679`, the UR and Kinova descriptions), whose cosine is
+/// 5e-12, and without the snap every product through that frame is carried as a sum (the Kinova arm's code
+/// doubles). The change is below what such a file's digits can say, and far below the 1e-9 to which the
+/// models are tested against Pinocchio on those very files.
 pub fn rpy_matrix([roll, pitch, yaw]: [f64; 3]) -> [[f64; 3]; 3] {
     let (sr, cr) = roll.sin_cos();
     let (sp, cp) = pitch.sin_cos();
@@ -62,7 +65,7 @@ pub fn rpy_matrix([roll, pitch, yaw]: [f64; 3]) -> [[f64; 3]; 3] {
 }
 
 fn snap(x: f64) -> f64 {
-    const EPS: f64 = 4.0 * f64::EPSILON;
+    const EPS: f64 = 1e-9;
     if x.abs() < EPS {
         0.0
     } else if (x - 1.0).abs() < EPS {

@@ -2,7 +2,7 @@
 //! anchor tools that `tools/bench_anchor.sh` builds and runs, so that the script can alternate the two in
 //! one run and compare like with like.
 //!
-//! `cargo run --release -p tvdyn-benches --bin anchor_timing -- [--robot nsk|ur5|panda|all] [--set dynamics|kinematics]
+//! `cargo run --release -p tvdyn-benches --bin anchor_timing -- [--robot nsk|ur5|panda|kinova|z1|ur10|iiwa14|all] [--set dynamics|kinematics]
 //! [--calls N] [--batch B] [--warmup W]`
 //!
 //! Method (the harness's): 256 random states (θ = π·U(−1, 1), q̇ = 2·U, q̈ = 5·U, and for the NSK arm's
@@ -21,7 +21,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 use tvdyn::{Kinematics, Model};
-use tvdyn_benches::{states, Panda, Ur5, K};
+use tvdyn_benches::{states, Iiwa14, Kinova, Panda, Ur10, Ur5, Z1, K};
 use tvdyn_tests::properties::Rng;
 
 struct Opts {
@@ -166,6 +166,18 @@ fn main() {
             }
             if wants("panda") {
                 run(&Panda, "panda", &o, &mut rng);
+            }
+            if wants("kinova") {
+                run(&Kinova, "kinova", &o, &mut rng);
+            }
+            if wants("z1") {
+                run(&Z1, "z1", &o, &mut rng);
+            }
+            if wants("ur10") {
+                run(&Ur10, "ur10", &o, &mut rng);
+            }
+            if wants("iiwa14") {
+                run(&Iiwa14, "iiwa14", &o, &mut rng);
             }
         }
         "kinematics" => {
