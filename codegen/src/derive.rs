@@ -174,19 +174,19 @@ impl Request {
                 const PHI0: [f64; #e] = [0.0; #e];
                 const PHI1_NOMINAL: [f64; #e] = [0.0; #e];
                 const GRAVITY: [f64; 3] = [0.0; 3];
-                fn mass_matrix(&self, q: &::tvdyn::Vector<#e>, phi1: &::tvdyn::Vector<#e>) -> ::tvdyn::Matrix<#e, #e> {
+                fn mass_matrix<T: ::tvdyn::Real>(&self, q: &::tvdyn::Vector<#e, T>, phi1: &::tvdyn::Vector<#e, T>) -> ::tvdyn::Matrix<#e, #e, T> {
                     loop {}
                 }
-                fn coriolis(&self, q: &::tvdyn::Vector<#e>, qd: &::tvdyn::Vector<#e>, phi1: &::tvdyn::Vector<#e>) -> ::tvdyn::Matrix<#e, #e> {
+                fn coriolis<T: ::tvdyn::Real>(&self, q: &::tvdyn::Vector<#e, T>, qd: &::tvdyn::Vector<#e, T>, phi1: &::tvdyn::Vector<#e, T>) -> ::tvdyn::Matrix<#e, #e, T> {
                     loop {}
                 }
-                fn mass_rate_term(&self, q: &::tvdyn::Vector<#e>, phi2: &::tvdyn::Vector<#e>) -> ::tvdyn::Matrix<#e, #e> {
+                fn mass_rate_term<T: ::tvdyn::Real>(&self, q: &::tvdyn::Vector<#e, T>, phi2: &::tvdyn::Vector<#e, T>) -> ::tvdyn::Matrix<#e, #e, T> {
                     loop {}
                 }
-                fn gravity(&self, q: &::tvdyn::Vector<#e>, phi1: &::tvdyn::Vector<#e>) -> ::tvdyn::Vector<#e> {
+                fn gravity<T: ::tvdyn::Real>(&self, q: &::tvdyn::Vector<#e, T>, phi1: &::tvdyn::Vector<#e, T>) -> ::tvdyn::Vector<#e, T> {
                     loop {}
                 }
-                fn regressor(&self, q: &::tvdyn::Vector<#e>, qd: &::tvdyn::Vector<#e>, v: &::tvdyn::Vector<#e>, a: &::tvdyn::Vector<#e>) -> ::tvdyn::Regressor<#e, #e, #e> {
+                fn regressor<T: ::tvdyn::Real>(&self, q: &::tvdyn::Vector<#e, T>, qd: &::tvdyn::Vector<#e, T>, v: &::tvdyn::Vector<#e, T>, a: &::tvdyn::Vector<#e, T>) -> ::tvdyn::Regressor<#e, #e, #e, T> {
                     loop {}
                 }
             }

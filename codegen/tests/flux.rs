@@ -166,7 +166,7 @@ fn only_a_jet_generates_a_flux_force() {
             &Options::default(),
         )
         .unwrap();
-        assert_eq!(code.contains("fn flux_force("), emitted, "{mode:?}");
+        assert_eq!(code.contains("fn flux_force<"), emitted, "{mode:?}");
         let operations = code
             .lines()
             .find(|l| l.starts_with("// Operations:"))

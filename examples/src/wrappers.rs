@@ -30,10 +30,7 @@ fn all_finite<const R: usize, const C: usize>(x: &Matrix<R, C>) -> bool {
 
 /// A refusal of `gain`, saying what was expected and what was given.
 fn refuse(gain: &'static str, expected: &str, got: impl std::fmt::Display) -> GainError {
-    GainError {
-        gain,
-        reason: format!("expected {expected}, got {got}"),
-    }
+    GainError::new(gain, format_args!("expected {expected}, got {got}"))
 }
 
 /// Any controller plus the feed-forward of a known Coulomb friction along the reference:

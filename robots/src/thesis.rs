@@ -4,7 +4,7 @@
 //!
 //! Parameters: φ0 = [p1 p2 p3] (Table 4.4), φ1 = [m_p I_p], φ2 = [ṁ_p İ_p] (4.7).
 
-use tvdyn::{Matrix, Model, Regressor, Vector};
+use tvdyn::{Matrix, Model, Real, Regressor, Vector};
 
 /// Table 4.3 (SI). `l3`, `l4` are printed as "radius of gyration" but act as joint-to-c.g. distances (E19).
 pub mod table_4_3 {
@@ -94,61 +94,72 @@ impl Model<2, 3, 2> for NskThesis {
     const GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
 
     /// (4.2) with the m11 line the OCR lost (E3) and m22 without the spurious l_p² (E2).
-    fn mass_matrix(&self, q: &Vector<2>, phi1: &Vector<2>) -> Matrix<2, 2> {
+    fn mass_matrix<T: Real>(&self, q: &Vector<2, T>, phi1: &Vector<2, T>) -> Matrix<2, 2, T> {
         let (mp, ip) = (phi1[0], phi1[1]);
         let c2 = q[1].cos();
-        let m11 = P1 + 2.0 * P2 * c2 + nu1(q[1]) * mp + ip;
-        let m12 = P3 + P2 * c2 + nu2(q[1]) * mp + ip;
-        let m22 = P3 + NU3 * mp + ip;
-        Matrix::<2, 2>::new(m11, m12, m12, m22)
+        let m11 = k::<T>(P1) + k::<T>(2.0 * P2) * c2 + nu1_of(q[1]) * mp + ip;
+        let m12 = k::<T>(P3) + k::<T>(P2) * c2 + nu2_of(q[1]) * mp + ip;
+        let m22 = k::<T>(P3) + k::<T>(NU3) * mp + ip;
+        Matrix::<2, 2, T>::new(m11, m12, m12, m22)
     }
 
     /// (4.3) with p7 = (p2 + l1 l2 m_p) sin q2.
-    fn coriolis(&self, q: &Vector<2>, qd: &Vector<2>, phi1: &Vector<2>) -> Matrix<2, 2> {
-        let p7 = (P2 + L1 * L2 * phi1[0]) * q[1].sin();
-        -Matrix::<2, 2>::new(qd[1] * p7, (qd[0] + qd[1]) * p7, -qd[0] * p7, 0.0)
+    fn coriolis<T: Real>(
+        &self,
+        q: &Vector<2, T>,
+        qd: &Vector<2, T>,
+        phi1: &Vector<2, T>,
+    ) -> Matrix<2, 2, T> {
+        let p7 = (k::<T>(P2) + k::<T>(L1 * L2) * phi1[0]) * q[1].sin();
+        -Matrix::<2, 2, T>::new(qd[1] * p7, (qd[0] + qd[1]) * p7, -qd[0] * p7, k::<T>(0.0))
     }
 
     /// (4.4).
-    fn mass_rate_term(&self, q: &Vector<2>, phi2: &Vector<2>) -> Matrix<2, 2> {
+    fn mass_rate_term<T: Real>(&self, q: &Vector<2, T>, phi2: &Vector<2, T>) -> Matrix<2, 2, T> {
         let (mpd, ipd) = (phi2[0], phi2[1]);
-        Matrix::<2, 2>::new(nu1(q[1]), nu2(q[1]), nu2(q[1]), NU3) * mpd
-            + Matrix::<2, 2>::from_element(1.0) * ipd
+        let (n1, n2) = (nu1_of(q[1]), nu2_of(q[1]));
+        Matrix::<2, 2, T>::new(
+            n1 * mpd + ipd,
+            n2 * mpd + ipd,
+            n2 * mpd + ipd,
+            k::<T>(NU3) * mpd + ipd,
+        )
     }
 
     /// The arm moves in the horizontal plane: g = 0.
-    fn gravity(&self, _q: &Vector<2>, _phi1: &Vector<2>) -> Vector<2> {
+    fn gravity<T: Real>(&self, _q: &Vector<2, T>, _phi1: &Vector<2, T>) -> Vector<2, T> {
         Vector::zeros()
     }
 
     /// (4.6) corrected (E5–E8), generalised to any v, a: columns [v·1 v·2 v·3 | w·1 w·3 | w·2 w·4].
-    fn regressor(
+    fn regressor<T: Real>(
         &self,
-        q: &Vector<2>,
-        qd: &Vector<2>,
-        v: &Vector<2>,
-        a: &Vector<2>,
-    ) -> Regressor<2, 3, 2> {
+        q: &Vector<2, T>,
+        qd: &Vector<2, T>,
+        v: &Vector<2, T>,
+        a: &Vector<2, T>,
+    ) -> Regressor<2, 3, 2, T> {
         let (s2, c2) = q[1].sin_cos();
         let kappa1 = -s2 * (qd[1] * v[0] + (qd[0] + qd[1]) * v[1]);
         let kappa2 = s2 * qd[0] * v[0];
-        let (n1, n2, n3) = (nu1(q[1]), nu2(q[1]), NU3);
+        let (n1, n2, n3) = (nu1_of(q[1]), nu2_of(q[1]), k::<T>(NU3));
+        let l1l2 = k::<T>(L1 * L2);
         Regressor {
-            y0: Matrix::<2, 3>::new(
+            y0: Matrix::<2, 3, T>::new(
                 a[0],
-                c2 * (2.0 * a[0] + a[1]) + kappa1,
+                c2 * (k::<T>(2.0) * a[0] + a[1]) + kappa1,
                 a[1],
-                0.0,
+                k::<T>(0.0),
                 c2 * a[0] + kappa2,
                 a[0] + a[1],
             ),
-            y1: Matrix::<2, 2>::new(
-                n1 * a[0] + n2 * a[1] + L1 * L2 * kappa1,
+            y1: Matrix::<2, 2, T>::new(
+                n1 * a[0] + n2 * a[1] + l1l2 * kappa1,
                 a[0] + a[1],
-                n2 * a[0] + n3 * a[1] + L1 * L2 * kappa2,
+                n2 * a[0] + n3 * a[1] + l1l2 * kappa2,
                 a[0] + a[1],
             ),
-            y2: Matrix::<2, 2>::new(
+            y2: Matrix::<2, 2, T>::new(
                 n1 * v[0] + n2 * v[1],
                 v[0] + v[1],
                 n2 * v[0] + n3 * v[1],
@@ -156,4 +167,19 @@ impl Model<2, 3, 2> for NskThesis {
             ),
         }
     }
+}
+
+/// A constant of the tables in the scalar `T`.
+fn k<T: Real>(x: f64) -> T {
+    T::from_f64(x)
+}
+
+/// ν1 in any scalar.
+fn nu1_of<T: Real>(q2: T) -> T {
+    k::<T>(L1 * L1 + L2 * L2) + k::<T>(2.0 * L1 * L2) * q2.cos()
+}
+
+/// ν2 in any scalar.
+fn nu2_of<T: Real>(q2: T) -> T {
+    k::<T>(L2 * L2) + k::<T>(L1 * L2) * q2.cos()
 }

@@ -12,22 +12,33 @@
 //! and implements [`Model`], the dynamics of the thesis' (2.44):
 //! `M(q, φ1) q̈ + C(q, q̇, φ1) q̇ + F(q, φ2) q̇ + g(q, φ1) = τ`.
 
+//! Without the default `std` feature the crate is `#![no_std]` (the trigonometry from `libm`): the models,
+//! the controllers and their gains build for a microcontroller (`thumbv7em-none-eabihf`, see README); the
+//! closed-loop simulation needs `std`.
+
+#![cfg_attr(not(feature = "std"), no_std)]
+
 // The derive's output names `::tvdyn::...`; this lets it be used inside this crate's own tests too.
 #[allow(unused_extern_crates)]
 extern crate self as tvdyn;
 
 pub mod control;
+pub mod derivatives;
+mod linalg;
 pub mod model;
+pub mod scalar;
+#[cfg(feature = "std")]
 pub mod sim;
 
 pub use model::{
     BaseParameters, CenterOfMass, ControlStep, Kinematics, Model, Pose, Regressor, Terms,
 };
 pub use nalgebra;
+pub use scalar::{Dual, Real};
 /// Derives [`Model`] for a unit struct from an annotated URDF: `#[tvdyn(urdf = "path/relative/to/crate.urdf")]`.
 pub use tvdyn_derive::Model;
 
-/// Column vector of static size.
-pub type Vector<const N: usize> = nalgebra::SVector<f64, N>;
-/// Matrix of static size.
-pub type Matrix<const R: usize, const C: usize> = nalgebra::SMatrix<f64, R, C>;
+/// Column vector of static size (of `f64` unless another [`Real`] is named).
+pub type Vector<const N: usize, T = f64> = nalgebra::SVector<T, N>;
+/// Matrix of static size (of `f64` unless another [`Real`] is named).
+pub type Matrix<const R: usize, const C: usize, T = f64> = nalgebra::SMatrix<T, R, C>;

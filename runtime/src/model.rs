@@ -4,67 +4,72 @@
 //! with its parameters split as in (3.7): φ0 the constant inertial parameters (folded into the generated
 //! code from the URDF), φ1 the time-varying masses and inertias of the annotated links, and φ2 = φ̇1.
 
-use crate::{Matrix, Vector};
+use crate::{Matrix, Real, Vector};
 
 /// The split Slotine–Li regressor (3.7), (4.14):
 /// `M a + C(q, q̇) v + F v + g = y0 φ0 + y1 φ1 + y2 φ2`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Regressor<const N: usize, const P0: usize, const P1: usize> {
+pub struct Regressor<const N: usize, const P0: usize, const P1: usize, T = f64> {
     /// Columns of the constant parameters φ0.
-    pub y0: Matrix<N, P0>,
+    pub y0: Matrix<N, P0, T>,
     /// Columns of the time-varying parameters φ1.
-    pub y1: Matrix<N, P1>,
+    pub y1: Matrix<N, P1, T>,
     /// Columns of their rates φ2 = φ̇1.
-    pub y2: Matrix<N, P1>,
+    pub y2: Matrix<N, P1, T>,
 }
 
-impl<const N: usize, const P0: usize, const P1: usize> Regressor<N, P0, P1> {
+impl<const N: usize, const P0: usize, const P1: usize, T: Real> Regressor<N, P0, P1, T> {
     /// `y0 φ0 + y1 φ1 + y2 φ2`.
-    pub fn torque(&self, phi0: &Vector<P0>, phi1: &Vector<P1>, phi2: &Vector<P1>) -> Vector<N> {
+    pub fn torque(
+        &self,
+        phi0: &Vector<P0, T>,
+        phi1: &Vector<P1, T>,
+        phi2: &Vector<P1, T>,
+    ) -> Vector<N, T> {
         self.y0 * phi0 + self.y1 * phi1 + self.y2 * phi2
     }
 }
 
 /// All terms of (2.44) at one state.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Terms<const N: usize> {
+pub struct Terms<const N: usize, T = f64> {
     /// Inertia matrix M(q, φ1) (2.22).
-    pub mass_matrix: Matrix<N, N>,
+    pub mass_matrix: Matrix<N, N, T>,
     /// Christoffel-symbol Coriolis matrix C(q, q̇, φ1) (2.35).
-    pub coriolis: Matrix<N, N>,
+    pub coriolis: Matrix<N, N, T>,
     /// Mass-rate term F(q, φ2) = Σ ∂M/∂φ1ᵢ φ2ᵢ (2.43).
-    pub mass_rate_term: Matrix<N, N>,
+    pub mass_rate_term: Matrix<N, N, T>,
     /// Gravity g(q, φ1) = ∂V/∂q.
-    pub gravity: Vector<N>,
+    pub gravity: Vector<N, T>,
 }
 
 /// Everything a control step and a simulation step need, from one pass over the arm
 /// ([`Model::control_step`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ControlStep<const N: usize, const P0: usize, const P1: usize> {
+pub struct ControlStep<const N: usize, const P0: usize, const P1: usize, T = f64> {
     /// M(q, φ1).
-    pub mass_matrix: Matrix<N, N>,
+    pub mass_matrix: Matrix<N, N, T>,
     /// C(q, q̇, φ1).
-    pub coriolis: Matrix<N, N>,
+    pub coriolis: Matrix<N, N, T>,
     /// F(q, φ2).
-    pub mass_rate_term: Matrix<N, N>,
+    pub mass_rate_term: Matrix<N, N, T>,
     /// g(q, φ1).
-    pub gravity: Vector<N>,
+    pub gravity: Vector<N, T>,
     /// Q(q, φ2).
-    pub flux_force: Vector<N>,
+    pub flux_force: Vector<N, T>,
     /// Y0 at (q, q̇, v, a).
-    pub y0: Matrix<N, P0>,
+    pub y0: Matrix<N, P0, T>,
     /// Y1.
-    pub y1: Matrix<N, P1>,
+    pub y1: Matrix<N, P1, T>,
     /// Y2.
-    pub y2: Matrix<N, P1>,
+    pub y2: Matrix<N, P1, T>,
     /// q̈ at τ, `None` where M is not positive definite.
-    pub qdd: Option<Vector<N>>,
+    pub qdd: Option<Vector<N, T>>,
 }
 
-impl<const N: usize, const P0: usize, const P1: usize> ControlStep<N, P0, P1> {
+impl<const N: usize, const P0: usize, const P1: usize, T: Real> ControlStep<N, P0, P1, T> {
     /// The regressor part.
-    pub fn regressor(&self) -> Regressor<N, P0, P1> {
+    pub fn regressor(&self) -> Regressor<N, P0, P1, T> {
         Regressor {
             y0: self.y0,
             y1: self.y1,
@@ -96,43 +101,53 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
     const GRAVITY: [f64; 3];
 
     /// Inertia matrix M(q, φ1) (2.22): symmetric positive definite.
-    fn mass_matrix(&self, q: &Vector<N>, phi1: &Vector<P1>) -> Matrix<N, N>;
+    fn mass_matrix<T: Real>(&self, q: &Vector<N, T>, phi1: &Vector<P1, T>) -> Matrix<N, N, T>;
 
     /// Coriolis matrix C(q, q̇, φ1) from Christoffel symbols of the first kind (2.35), with ∂M/∂q taken at
     /// fixed mass; Ṁ − 2C − F is skew-symmetric (2.47).
-    fn coriolis(&self, q: &Vector<N>, qd: &Vector<N>, phi1: &Vector<P1>) -> Matrix<N, N>;
+    fn coriolis<T: Real>(
+        &self,
+        q: &Vector<N, T>,
+        qd: &Vector<N, T>,
+        phi1: &Vector<P1, T>,
+    ) -> Matrix<N, N, T>;
 
     /// Mass-rate term F(q, φ2) = Σ ∂M/∂φ1ᵢ · φ2ᵢ (2.43) over the parameters of the links whose matter joins
     /// and leaves at rest in the world (`flux="at_rest"`, the default and the thesis' case). M is linear in
     /// φ1, so F is M's φ1-part evaluated at the rates. Matter that moves with its link (`comoving`, `jet`)
     /// carries its momentum away, which cancels that link's part of F.
-    fn mass_rate_term(&self, q: &Vector<N>, phi2: &Vector<P1>) -> Matrix<N, N>;
+    fn mass_rate_term<T: Real>(&self, q: &Vector<N, T>, phi2: &Vector<P1, T>) -> Matrix<N, N, T>;
 
     /// Gravity g(q, φ1) = ∂V/∂q (2.24).
-    fn gravity(&self, q: &Vector<N>, phi1: &Vector<P1>) -> Vector<N>;
+    fn gravity<T: Real>(&self, q: &Vector<N, T>, phi1: &Vector<P1, T>) -> Vector<N, T>;
 
     /// Flux force Q(q, φ2) = Σ ṁ J_portᵀ R u: the thrust of the jets, links annotated
     /// `flux="jet" port=".." velocity=".."` whose matter crosses the boundary at a port with a velocity u
     /// relative to the link (the generalised Meshchersky equation). It enters the dynamics as
     /// `M q̈ + C q̇ + F q̇ + g = τ + Q`. Generated for robots with a jet; zero (this default, free) otherwise.
-    fn flux_force(&self, _q: &Vector<N>, _phi2: &Vector<P1>) -> Vector<N> {
+    fn flux_force<T: Real>(&self, _q: &Vector<N, T>, _phi2: &Vector<P1, T>) -> Vector<N, T> {
         Vector::zeros()
     }
 
     /// Split Slotine–Li regressor (3.7): `M a + C(q, q̇) v + F v + g − Q = Y0 φ0 + Y1 φ1 + Y2 φ2` for any
     /// q, q̇ and reference velocity v and acceleration a (with v = ζ̇, a = ζ̈ these are the a_ij of (4.14)).
-    fn regressor(
+    fn regressor<T: Real>(
         &self,
-        q: &Vector<N>,
-        qd: &Vector<N>,
-        v: &Vector<N>,
-        a: &Vector<N>,
-    ) -> Regressor<N, P0, P1>;
+        q: &Vector<N, T>,
+        qd: &Vector<N, T>,
+        v: &Vector<N, T>,
+        a: &Vector<N, T>,
+    ) -> Regressor<N, P0, P1, T>;
 
     /// Kinetic energy T(q, q̇, φ1) = ½ q̇ᵀ M(q, φ1) q̇ (2.23). Generated models compute it in whichever exact
     /// form is cheapest (often from the body twists, without forming M); this default forms M.
-    fn kinetic_energy(&self, q: &Vector<N>, qd: &Vector<N>, phi1: &Vector<P1>) -> f64 {
-        0.5 * qd.dot(&(self.mass_matrix(q, phi1) * qd))
+    fn kinetic_energy<T: Real>(
+        &self,
+        q: &Vector<N, T>,
+        qd: &Vector<N, T>,
+        phi1: &Vector<P1, T>,
+    ) -> T {
+        T::from_f64(0.5) * qd.dot(&(self.mass_matrix(q, phi1) * qd))
     }
 
     /// φ0 as a vector.
@@ -146,13 +161,13 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
     }
 
     /// All terms at one state.
-    fn terms(
+    fn terms<T: Real>(
         &self,
-        q: &Vector<N>,
-        qd: &Vector<N>,
-        phi1: &Vector<P1>,
-        phi2: &Vector<P1>,
-    ) -> Terms<N> {
+        q: &Vector<N, T>,
+        qd: &Vector<N, T>,
+        phi1: &Vector<P1, T>,
+        phi2: &Vector<P1, T>,
+    ) -> Terms<N, T> {
         Terms {
             mass_matrix: self.mass_matrix(q, phi1),
             coriolis: self.coriolis(q, qd, phi1),
@@ -164,19 +179,19 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
     /// Forward dynamics (2.44): `q̈ = M⁻¹ (τ + Q − C q̇ − F q̇ − g)`, or `None` where M(q, φ1) is not positive
     /// definite (an unphysical φ1, such as a negative mass) or the result is not finite. Generated models
     /// solve it in closed form (an LDLᵀ factorisation of M written out for the arm); this default forms the
-    /// terms and solves by Cholesky.
-    fn forward_dynamics(
+    /// terms and solves by an LDLᵀ factorisation.
+    fn forward_dynamics<T: Real>(
         &self,
-        q: &Vector<N>,
-        qd: &Vector<N>,
-        tau: &Vector<N>,
-        phi1: &Vector<P1>,
-        phi2: &Vector<P1>,
-    ) -> Option<Vector<N>> {
+        q: &Vector<N, T>,
+        qd: &Vector<N, T>,
+        tau: &Vector<N, T>,
+        phi1: &Vector<P1, T>,
+        phi2: &Vector<P1, T>,
+    ) -> Option<Vector<N, T>> {
         let t = self.terms(q, qd, phi1, phi2);
         let rhs =
             tau + self.flux_force(q, phi2) - t.coriolis * qd - t.mass_rate_term * qd - t.gravity;
-        let qdd = t.mass_matrix.cholesky()?.solve(&rhs);
+        let qdd = crate::linalg::solve_positive_definite(&t.mass_matrix, &rhs)?;
         qdd.iter().all(|x| x.is_finite()).then_some(qdd)
     }
 
@@ -184,16 +199,16 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
     /// models compute them in one function, sharing the trigonometry and the link transforms that the
     /// separate methods each recompute; this default makes the separate calls.
     #[allow(clippy::too_many_arguments)]
-    fn control_step(
+    fn control_step<T: Real>(
         &self,
-        q: &Vector<N>,
-        qd: &Vector<N>,
-        v: &Vector<N>,
-        a: &Vector<N>,
-        tau: &Vector<N>,
-        phi1: &Vector<P1>,
-        phi2: &Vector<P1>,
-    ) -> ControlStep<N, P0, P1> {
+        q: &Vector<N, T>,
+        qd: &Vector<N, T>,
+        v: &Vector<N, T>,
+        a: &Vector<N, T>,
+        tau: &Vector<N, T>,
+        phi1: &Vector<P1, T>,
+        phi2: &Vector<P1, T>,
+    ) -> ControlStep<N, P0, P1, T> {
         let t = self.terms(q, qd, phi1, phi2);
         let y = self.regressor(q, qd, v, a);
         ControlStep {
@@ -210,15 +225,15 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
     }
 
     /// Inverse dynamics (2.44) generalised as in the regressor: `M a + C(q, q̇) v + F v + g − Q`.
-    fn inverse_dynamics(
+    fn inverse_dynamics<T: Real>(
         &self,
-        q: &Vector<N>,
-        qd: &Vector<N>,
-        v: &Vector<N>,
-        a: &Vector<N>,
-        phi1: &Vector<P1>,
-        phi2: &Vector<P1>,
-    ) -> Vector<N> {
+        q: &Vector<N, T>,
+        qd: &Vector<N, T>,
+        v: &Vector<N, T>,
+        a: &Vector<N, T>,
+        phi1: &Vector<P1, T>,
+        phi2: &Vector<P1, T>,
+    ) -> Vector<N, T> {
         let t = self.terms(q, qd, phi1, phi2);
         t.mass_matrix * a + t.coriolis * v + t.mass_rate_term * v + t.gravity
             - self.flux_force(q, phi2)

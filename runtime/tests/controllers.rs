@@ -17,7 +17,7 @@ use tvdyn::control::{
     IntegralSaturationGains, Measurement, NominalModel, Pd, PolynomialAdaptive, Reference,
     RegressorNorm, Robust, Saturate,
 };
-use tvdyn::{Matrix, Model, Regressor, Vector};
+use tvdyn::{Matrix, Model, Real, Regressor, Vector};
 
 #[derive(Clone, Copy, Debug)]
 struct Toy;
@@ -31,29 +31,35 @@ impl Model<2, 2, 1> for Toy {
     const PHI0: [f64; 2] = [1.0, 0.5];
     const PHI1_NOMINAL: [f64; 1] = [2.0];
     const GRAVITY: [f64; 3] = [0.0, 0.0, 0.0];
-    fn mass_matrix(&self, _q: &Vector<2>, phi1: &Vector<1>) -> Matrix<2, 2> {
-        Matrix::<2, 2>::new(1.0 + phi1[0], 0.0, 0.0, 0.5 + phi1[0])
+    fn mass_matrix<T: Real>(&self, _q: &Vector<2, T>, phi1: &Vector<1, T>) -> Matrix<2, 2, T> {
+        let (one, half, zero) = (T::one(), T::from_f64(0.5), T::zero());
+        Matrix::<2, 2, T>::new(one + phi1[0], zero, zero, half + phi1[0])
     }
-    fn coriolis(&self, _q: &Vector<2>, _qd: &Vector<2>, _phi1: &Vector<1>) -> Matrix<2, 2> {
+    fn coriolis<T: Real>(
+        &self,
+        _q: &Vector<2, T>,
+        _qd: &Vector<2, T>,
+        _phi1: &Vector<1, T>,
+    ) -> Matrix<2, 2, T> {
         Matrix::zeros()
     }
-    fn mass_rate_term(&self, _q: &Vector<2>, phi2: &Vector<1>) -> Matrix<2, 2> {
-        Matrix::<2, 2>::identity() * phi2[0]
+    fn mass_rate_term<T: Real>(&self, _q: &Vector<2, T>, phi2: &Vector<1, T>) -> Matrix<2, 2, T> {
+        Matrix::<2, 2, T>::identity() * phi2[0]
     }
-    fn gravity(&self, _q: &Vector<2>, _phi1: &Vector<1>) -> Vector<2> {
+    fn gravity<T: Real>(&self, _q: &Vector<2, T>, _phi1: &Vector<1, T>) -> Vector<2, T> {
         Vector::zeros()
     }
-    fn regressor(
+    fn regressor<T: Real>(
         &self,
-        _q: &Vector<2>,
-        _qd: &Vector<2>,
-        v: &Vector<2>,
-        a: &Vector<2>,
-    ) -> Regressor<2, 2, 1> {
+        _q: &Vector<2, T>,
+        _qd: &Vector<2, T>,
+        v: &Vector<2, T>,
+        a: &Vector<2, T>,
+    ) -> Regressor<2, 2, 1, T> {
         Regressor {
-            y0: Matrix::<2, 2>::new(a[0], 0.0, 0.0, a[1]),
-            y1: Matrix::<2, 1>::new(a[0], a[1]),
-            y2: Matrix::<2, 1>::new(v[0], v[1]),
+            y0: Matrix::<2, 2, T>::new(a[0], T::zero(), T::zero(), a[1]),
+            y1: Matrix::<2, 1, T>::new(a[0], a[1]),
+            y2: Matrix::<2, 1, T>::new(v[0], v[1]),
         }
     }
 }

@@ -6,6 +6,7 @@
 
 use std::fmt::Write as _;
 
+use super::rust::Scalar;
 use super::{strs, struct_value, EmitError, Emitter, LINT_ALLOWS, LINT_ALLOW_CLIPPY};
 use crate::sym::Expr;
 use crate::terms::{Dim, Input, Owner, Shape, Sizes};
@@ -66,6 +67,7 @@ impl Emitter<'_> {
             let fields = ["position", "rotation"];
             helpers += &self.method_with(
                 &format!("__tvdyn_frame_pose_{k}"),
+                Scalar::F64,
                 &[Input::Q],
                 &pose,
                 "::tvdyn::Pose",
@@ -73,6 +75,7 @@ impl Emitter<'_> {
             )?;
             helpers += &self.method_with(
                 &format!("__tvdyn_frame_jacobian_{k}"),
+                Scalar::F64,
                 &[Input::Q],
                 &[(JACOBIAN, f.jacobian.as_slice())],
                 &format!("::tvdyn::Matrix<6, {n}>"),
@@ -80,6 +83,7 @@ impl Emitter<'_> {
             )?;
             helpers += &self.method_with(
                 &format!("__tvdyn_frame_bias_{k}"),
+                Scalar::F64,
                 &[Input::Q, Input::Qd],
                 &[(BIAS, f.bias.as_slice())],
                 "::tvdyn::Vector<6>",
@@ -147,6 +151,7 @@ impl Emitter<'_> {
         let fields = ["position", "rotation"];
         let all_poses = self.method_with(
             "frame_poses",
+            Scalar::F64,
             &[Input::Q],
             &poses,
             &format!("[::tvdyn::Pose; {nf}]"),
@@ -165,6 +170,7 @@ impl Emitter<'_> {
             .collect();
         let all_jacobians = self.method_with(
             "frame_jacobians",
+            Scalar::F64,
             &[Input::Q],
             &jacobians,
             &format!("[::tvdyn::Matrix<6, {n}>; {nf}]"),
@@ -174,6 +180,7 @@ impl Emitter<'_> {
             m.frames.iter().map(|f| (BIAS, f.bias.as_slice())).collect();
         let all_biases = self.method_with(
             "frame_biases",
+            Scalar::F64,
             &[Input::Q, Input::Qd],
             &biases,
             &format!("[::tvdyn::Vector<6>; {nf}]"),

@@ -16,7 +16,7 @@ use crate::dynamics::SymbolicModel;
 use crate::sym::{Expr, Var};
 use crate::terms::{Bundle, Input, Owner, Returns, Shape, Sizes, Spec, BUNDLES};
 use plan::Plan;
-use rust::{function, literal, Arg, Names};
+use rust::{function, literal, Arg, Names, Scalar};
 
 pub use rust::EmitError;
 
@@ -129,10 +129,17 @@ impl<'m> Emitter<'m> {
             .zip(self.model.blocks(spec.term))
             .map(|(b, es)| (b.shape, es.as_slice()))
             .collect();
-        let ret = self.return_type(spec.returns, spec.blocks[0].shape);
+        // The dynamics are generic over the scalar; the kinematics, whose frames are chosen by a const
+        // generic (`frame_pose::<K>`, which a second generic parameter would break), are f64.
+        let scalar = match spec.owner {
+            Owner::Model => Scalar::Generic,
+            Owner::Kinematics => Scalar::F64,
+        };
+        let ret = self.return_type(spec.returns, spec.blocks[0].shape, scalar);
         let fields: Vec<&str> = spec.blocks.iter().map(|b| b.field).collect();
         let code = self.method(
             spec.method,
+            scalar,
             spec.inputs,
             &blocks,
             &ret,
@@ -160,12 +167,14 @@ impl<'m> Emitter<'m> {
                 blocks.push((b.shape, es.as_slice()));
             }
         }
-        let ret = self.return_type(bundle.returns, blocks[0].0);
+        let scalar = Scalar::Generic;
+        let ret = self.return_type(bundle.returns, blocks[0].0, scalar);
         let Returns::Struct { path, .. } = bundle.returns else {
             unreachable!("a bundle returns a struct of its members' blocks")
         };
         let code = self.method_with(
             bundle.method,
+            scalar,
             &bundle.inputs(),
             &blocks,
             &ret,
@@ -179,7 +188,7 @@ impl<'m> Emitter<'m> {
                         Returns::IfPositive => fields.push(format!(
                             "{}: {}",
                             spec.blocks[0].field,
-                            if_positive(&values[k], &parts[k + 1])
+                            if_positive(&values[k], &parts[k + 1], scalar)
                         )),
                         _ => fields.extend(
                             spec.blocks
@@ -197,27 +206,37 @@ impl<'m> Emitter<'m> {
     }
 
     /// `fn name(&self, inputs…) -> ret` computing `blocks` and returning them as `returns` says.
+    #[allow(clippy::too_many_arguments)]
     fn method(
         &self,
         name: &str,
+        scalar: Scalar,
         inputs: &[Input],
         blocks: &[(Shape, &[Expr])],
         ret: &str,
         returns: Returns,
         fields: &[&str],
     ) -> Result<String, EmitError> {
-        self.method_with(name, inputs, blocks, ret, |values, parts| match returns {
-            Returns::Block => values[0].clone(),
-            Returns::IfPositive => if_positive(&values[0], &parts[1]),
-            Returns::Struct { path, .. } => struct_value(path, fields, values),
-        })
+        self.method_with(
+            name,
+            scalar,
+            inputs,
+            blocks,
+            ret,
+            |values, parts| match returns {
+                Returns::Block => values[0].clone(),
+                Returns::IfPositive => if_positive(&values[0], &parts[1], scalar),
+                Returns::Struct { path, .. } => struct_value(path, fields, values),
+            },
+        )
     }
 
     /// `fn name(&self, inputs…) -> ret` computing `blocks`; `assemble` makes the result from the blocks'
     /// values (as `Vector`/`Matrix` expressions) and their entries (comma-separated).
-    fn method_with(
+    pub(super) fn method_with(
         &self,
         name: &str,
+        scalar: Scalar,
         inputs: &[Input],
         blocks: &[(Shape, &[Expr])],
         ret: &str,
@@ -234,7 +253,11 @@ impl<'m> Emitter<'m> {
             .zip(&vars)
             .map(|(&input, vars)| Arg {
                 name: input.arg(),
-                ty: format!("&::tvdyn::Vector<{}>", self.sizes.of(input.dim())),
+                ty: format!(
+                    "&::tvdyn::Vector<{}{}>",
+                    self.sizes.of(input.dim()),
+                    scalar.arg()
+                ),
                 vars,
             })
             .collect();
@@ -244,13 +267,14 @@ impl<'m> Emitter<'m> {
             &self.names,
             &plan,
             name,
+            scalar,
             &args,
             ret,
             |parts| {
                 let values: Vec<String> = parts
                     .iter()
                     .zip(&shapes)
-                    .map(|(entries, shape)| self.value(*shape, entries))
+                    .map(|(entries, shape)| self.value(*shape, entries, scalar))
                     .collect();
                 assemble(&values, parts)
             },
@@ -258,10 +282,10 @@ impl<'m> Emitter<'m> {
     }
 
     /// The Rust type of a method's result.
-    fn return_type(&self, returns: Returns, first: Shape) -> String {
+    fn return_type(&self, returns: Returns, first: Shape, scalar: Scalar) -> String {
         match returns {
-            Returns::Block => self.shape_type(first),
-            Returns::IfPositive => format!("Option<{}>", self.shape_type(first)),
+            Returns::Block => self.shape_type(first, scalar),
+            Returns::IfPositive => format!("Option<{}>", self.shape_type(first, scalar)),
             Returns::Struct {
                 path,
                 generics: &[],
@@ -271,18 +295,19 @@ impl<'m> Emitter<'m> {
                     .iter()
                     .map(|d| self.sizes.of(*d).to_string())
                     .collect();
-                format!("{path}<{}>", args.join(", "))
+                format!("{path}<{}{}>", args.join(", "), scalar.arg())
             }
         }
     }
 
-    fn shape_type(&self, shape: Shape) -> String {
+    fn shape_type(&self, shape: Shape, scalar: Scalar) -> String {
+        let t = scalar.arg();
         match shape {
-            Shape::Scalar => "f64".into(),
-            Shape::Vector(d) => format!("::tvdyn::Vector<{}>", self.sizes.of(d)),
+            Shape::Scalar => scalar.ty().into(),
+            Shape::Vector(d) => format!("::tvdyn::Vector<{}{t}>", self.sizes.of(d)),
             Shape::Matrix(r, c) => {
                 format!(
-                    "::tvdyn::Matrix<{}, {}>",
+                    "::tvdyn::Matrix<{}, {}{t}>",
                     self.sizes.of(r),
                     self.sizes.of(c)
                 )
@@ -291,15 +316,16 @@ impl<'m> Emitter<'m> {
     }
 
     /// A block's value from its printed entries (in storage order).
-    fn value(&self, shape: Shape, entries: &str) -> String {
+    fn value(&self, shape: Shape, entries: &str, scalar: Scalar) -> String {
+        let t = scalar.arg();
         match shape {
             Shape::Scalar => entries.to_string(),
             Shape::Vector(d) => format!(
-                "::tvdyn::Vector::<{}>::from_column_slice(&[{entries}])",
+                "::tvdyn::Vector::<{}{t}>::from_column_slice(&[{entries}])",
                 self.sizes.of(d)
             ),
             Shape::Matrix(r, c) => format!(
-                "::tvdyn::Matrix::<{}, {}>::from_column_slice(&[{entries}])",
+                "::tvdyn::Matrix::<{}, {}{t}>::from_column_slice(&[{entries}])",
                 self.sizes.of(r),
                 self.sizes.of(c)
             ),
@@ -347,9 +373,10 @@ impl<'m> Emitter<'m> {
 }
 
 /// `Some(value)` if every pivot is positive and every entry of the value finite, else `None`.
-fn if_positive(value: &str, pivots: &str) -> String {
+fn if_positive(value: &str, pivots: &str, scalar: Scalar) -> String {
+    let zero = scalar.literal(0.0);
     format!(
-        "{{ let value = {value}; if [{pivots}].iter().all(|d| *d > 0.0) && value.iter().all(|x| x.is_finite()) {{ Some(value) }} else {{ None }} }}"
+        "{{ let value = {value}; if [{pivots}].iter().all(|d| *d > {zero}) && value.iter().all(|x| ::tvdyn::Real::is_finite(*x)) {{ Some(value) }} else {{ None }} }}"
     )
 }
 

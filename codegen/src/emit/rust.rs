@@ -97,6 +97,59 @@ pub fn ident(name: &str) -> String {
     s
 }
 
+/// The scalar a generated function computes in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scalar {
+    /// Generic over `T: tvdyn::Real` (the methods of `tvdyn::Model`): literals are `T::from_f64(x)`, the
+    /// trigonometry `Real`'s methods, so that one body serves f64, f32 and dual numbers.
+    Generic,
+    /// `f64` (the kinematics): the trigonometry through `tvdyn::Real` all the same, so that the code also
+    /// compiles in a `#![no_std]` crate, where `f64` has no `sin_cos` of its own.
+    F64,
+}
+
+impl Scalar {
+    /// `<T: ::tvdyn::Real>` after a generic function's name.
+    pub fn generics(self) -> &'static str {
+        match self {
+            Scalar::Generic => "<T: ::tvdyn::Real>",
+            Scalar::F64 => "",
+        }
+    }
+
+    /// The type of a scalar value.
+    pub fn ty(self) -> &'static str {
+        match self {
+            Scalar::Generic => "T",
+            Scalar::F64 => "f64",
+        }
+    }
+
+    /// `, T` to close the type arguments of a `Vector`, `Matrix` or result struct.
+    pub fn arg(self) -> &'static str {
+        match self {
+            Scalar::Generic => ", T",
+            Scalar::F64 => "",
+        }
+    }
+
+    /// The literal `x` in this scalar.
+    pub fn literal(self, x: f64) -> String {
+        match self {
+            Scalar::Generic => format!("T::from_f64({})", literal(x)),
+            Scalar::F64 => literal(x),
+        }
+    }
+
+    /// `x.{f}()` for a trigonometric `f` of `Real`.
+    fn call(self, f: &str, x: &str) -> String {
+        match self {
+            Scalar::Generic => format!("{x}.{f}()"),
+            Scalar::F64 => format!("::tvdyn::Real::{f}({x})"),
+        }
+    }
+}
+
 /// A Rust f64 literal that round-trips.
 pub fn literal(x: f64) -> String {
     // The checks keep non-finite numbers out of the model; should one get through, it still compiles.
@@ -135,11 +188,13 @@ const MAX_INLINE_TEMPORARIES: usize = 64;
 
 /// `fn name(&self, args) -> ret { … }` for `plan`; `assemble` builds the returned value from the printed
 /// output blocks.
+#[allow(clippy::too_many_arguments)]
 pub fn function(
     g: &Graph,
     names: &Names,
     plan: &Plan,
     name: &str,
+    scalar: Scalar,
     args: &[Arg<'_>],
     ret: &str,
     assemble: impl Fn(&[String]) -> String,
@@ -148,6 +203,7 @@ pub fn function(
         g,
         names,
         function: name,
+        scalar,
     };
     let mut body = String::new();
     let mut params = vec!["&self".to_string()];
@@ -172,23 +228,32 @@ pub fn function(
         let (s_name, c_name) = (format!("s_{stem}"), format!("c_{stem}"));
         match (t.sin, t.cos) {
             (Some(s), Some(c)) => {
-                let _ = writeln!(body, "let ({s_name}, {c_name}) = {q}.sin_cos();");
+                let _ = writeln!(
+                    body,
+                    "let ({s_name}, {c_name}) = {};",
+                    scalar.call("sin_cos", &q)
+                );
                 bound.insert(s, s_name);
                 bound.insert(c, c_name);
             }
             (Some(s), None) => {
-                let _ = writeln!(body, "let {s_name} = {q}.sin();");
+                let _ = writeln!(body, "let {s_name} = {};", scalar.call("sin", &q));
                 bound.insert(s, s_name);
             }
             (None, Some(c)) => {
-                let _ = writeln!(body, "let {c_name} = {q}.cos();");
+                let _ = writeln!(body, "let {c_name} = {};", scalar.call("cos", &q));
                 bound.insert(c, c_name);
             }
             (None, None) => {}
         }
     }
     if plan.array {
-        let _ = writeln!(body, "let mut t = [0.0f64; {}];", plan.temporaries.len());
+        let _ = writeln!(
+            body,
+            "let mut t = [{}; {}];",
+            scalar.literal(0.0),
+            plan.temporaries.len()
+        );
     }
     for (k, &e) in plan.temporaries.iter().enumerate() {
         let (text, _) = printer.render(&bound, e, true)?;
@@ -213,12 +278,13 @@ pub fn function(
         .collect::<Result<Vec<_>, _>>()?;
     let _ = writeln!(body, "{}", assemble(&parts));
     Ok(format!(
-        "{}fn {name}({}) -> {ret} {{\n{body}}}\n",
+        "{}fn {name}{}({}) -> {ret} {{\n{body}}}\n",
         if plan.temporaries.len() < MAX_INLINE_TEMPORARIES {
             "#[inline]\n"
         } else {
             ""
         },
+        scalar.generics(),
         params.join(", ")
     ))
 }
@@ -235,6 +301,7 @@ struct Printer<'a> {
     g: &'a Graph,
     names: &'a Names,
     function: &'a str,
+    scalar: Scalar,
 }
 
 impl Printer<'_> {
@@ -256,7 +323,15 @@ impl Printer<'_> {
         Ok(match self.g.node(e) {
             Node::Const(c) => {
                 let x = c.get();
-                (literal(x), if x < 0.0 { Prec::Sum } else { Prec::Atom })
+                let generic = self.scalar == Scalar::Generic;
+                (
+                    self.scalar.literal(x),
+                    if x < 0.0 && !generic {
+                        Prec::Sum
+                    } else {
+                        Prec::Atom
+                    },
+                )
             }
             Node::Var(v) => (self.var(*v)?, Prec::Atom),
             Node::Sum {
@@ -273,10 +348,13 @@ impl Printer<'_> {
                 };
                 (format!("{x} * {y}"), Prec::Mul)
             }
-            Node::Sin(a) => (format!("{}.sin()", self.atom(bound, *a)?), Prec::Atom),
-            Node::Cos(a) => (format!("{}.cos()", self.atom(bound, *a)?), Prec::Atom),
+            Node::Sin(a) => (self.scalar.call("sin", &self.atom(bound, *a)?), Prec::Atom),
+            Node::Cos(a) => (self.scalar.call("cos", &self.atom(bound, *a)?), Prec::Atom),
             // `1.0 / a`, as the tape divides.
-            Node::Recip(a) => (format!("1.0 / {}", self.atom(bound, *a)?), Prec::Mul),
+            Node::Recip(a) => (
+                format!("{} / {}", self.scalar.literal(1.0), self.atom(bound, *a)?),
+                Prec::Mul,
+            ),
         })
     }
 
@@ -299,7 +377,7 @@ impl Printer<'_> {
     ) -> Result<String, EmitError> {
         let mut s = String::new();
         if c != 0.0 {
-            s += &literal(c);
+            s += &self.scalar.literal(c);
         }
         for (k, &(coef, t)) in terms.iter().enumerate() {
             let coef = coef.get();
@@ -309,8 +387,8 @@ impl Printer<'_> {
             let term = match (mag == 1.0, tp) {
                 (true, Prec::Sum) => format!("({ts})"),
                 (true, _) => ts,
-                (false, Prec::Atom) => format!("{} * {ts}", literal(mag)),
-                (false, _) => format!("{} * ({ts})", literal(mag)),
+                (false, Prec::Atom) => format!("{} * {ts}", self.scalar.literal(mag)),
+                (false, _) => format!("{} * ({ts})", self.scalar.literal(mag)),
             };
             s = if s.is_empty() && k == 0 {
                 if coef < 0.0 {
@@ -330,7 +408,7 @@ impl Printer<'_> {
 
 #[cfg(test)]
 mod tests {
-    use super::{function, ident, EmitError, Names};
+    use super::{function, ident, EmitError, Names, Scalar};
     use crate::emit::plan::Plan;
 
     /// A variable the model does not bind (a bug of the generator) is an internal error naming the
@@ -344,9 +422,16 @@ mod tests {
         let q = model.graph.var_expr(model.q[0]);
         let e = model.graph.mul(stray, q);
         let plan = Plan::new(&model.graph, &[(1, &[e][..])], &Default::default());
-        let printed = function(&model.graph, &names, &plan, "gravity", &[], "f64", |p| {
-            p[0].clone()
-        });
+        let printed = function(
+            &model.graph,
+            &names,
+            &plan,
+            "gravity",
+            Scalar::F64,
+            &[],
+            "f64",
+            |p| p[0].clone(),
+        );
         assert_eq!(
             printed,
             Err(EmitError {

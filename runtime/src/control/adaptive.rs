@@ -87,7 +87,7 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, cons
         if K < 2 {
             return Err(GainError::new(
                 "nominal",
-                format!(
+                format_args!(
                     "expected K >= 2 coefficients to carry the nominal rates φ̂2 in k̂1, got K = {K}"
                 ),
             ));
@@ -115,7 +115,7 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, cons
         if !(sigma.is_finite() && sigma >= 0.0) {
             return Err(GainError::new(
                 "sigma",
-                format!("expected a finite value >= 0, got {sigma}"),
+                format_args!("expected a finite value >= 0, got {sigma}"),
             ));
         }
         self.sigma = sigma;

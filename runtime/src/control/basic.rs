@@ -4,30 +4,30 @@ use super::{
     check_inputs, check_torque, clamp_symmetric, ControlError, Controller, GainError, Gains,
     InnerLaw, Measurement, Reference, SlidingVariables, Torque,
 };
-use crate::{Model, Vector};
+use crate::{Model, Real, Vector};
 
 /// Case 1, PD control (4.15) with the sign of erratum E26: `τ = −K_D e_v = −K_D (ė + Λe)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Pd<const N: usize> {
-    gains: Gains<N>,
+pub struct Pd<const N: usize, T = f64> {
+    gains: Gains<N, T>,
 }
 
-impl<const N: usize> Pd<N> {
+impl<const N: usize, T: Real> Pd<N, T> {
     /// PD with gains K_D and Λ, both positive definite.
-    pub fn new(gains: Gains<N>) -> Result<Self, GainError> {
+    pub fn new(gains: Gains<N, T>) -> Result<Self, GainError> {
         gains.check()?;
         Ok(Self { gains })
     }
 
     /// K_D and Λ.
-    pub fn gains(&self) -> &Gains<N> {
+    pub fn gains(&self) -> &Gains<N, T> {
         &self.gains
     }
 }
 
-impl<const N: usize> Controller<N> for Pd<N> {
+impl<const N: usize, T: Real> Controller<N, T> for Pd<N, T> {
     /// (4.15): `τ = −K_D e_v`.
-    fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
+    fn step(&mut self, t: T, m: &Measurement<N, T>, r: &Reference<N, T>) -> Torque<N, T> {
         check_inputs(t, m, r)?;
         let s = SlidingVariables::new(&self.gains.lambda, m, r);
         check_torque(-(self.gains.kd * s.e_v))
@@ -43,16 +43,16 @@ impl<const N: usize> Controller<N> for Pd<N> {
 /// exactly F̂ζ̇, which (4.16) leaves out. With [`ComputedTorque::with_mass_rate`] it becomes the full inner law
 /// (3.10) (with τ1 = 0).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ComputedTorque<M, const N: usize, const P0: usize, const P1: usize> {
-    law: InnerLaw<M, N, P0, P1>,
+pub struct ComputedTorque<M, const N: usize, const P0: usize, const P1: usize, T = f64> {
+    law: InnerLaw<M, N, P0, P1, T>,
     mass_rate: bool,
 }
 
-impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize>
-    ComputedTorque<M, N, P0, P1>
+impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, T: Real>
+    ComputedTorque<M, N, P0, P1, T>
 {
     /// (4.16) with `law`'s nominal model and gains, without F̂.
-    pub fn new(law: InnerLaw<M, N, P0, P1>) -> Self {
+    pub fn new(law: InnerLaw<M, N, P0, P1, T>) -> Self {
         Self {
             law,
             mass_rate: false,
@@ -66,16 +66,16 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize>
     }
 
     /// The inner law.
-    pub fn law(&self) -> &InnerLaw<M, N, P0, P1> {
+    pub fn law(&self) -> &InnerLaw<M, N, P0, P1, T> {
         &self.law
     }
 }
 
-impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Controller<N>
-    for ComputedTorque<M, N, P0, P1>
+impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, T: Real>
+    Controller<N, T> for ComputedTorque<M, N, P0, P1, T>
 {
     /// (4.16): `τ = Y0φ̂0 + Y1φ̂1 (+ Y2φ̂2) − K_D e_v`.
-    fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
+    fn step(&mut self, t: T, m: &Measurement<N, T>, r: &Reference<N, T>) -> Torque<N, T> {
         let (s, y) = self.law.prepare(t, m, r)?;
         let nominal = self.law.nominal();
         let phi2 = if self.mass_rate {
@@ -92,23 +92,24 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Cont
 /// Per-joint torque limits around any controller: each joint's torque is clipped to `[−|limit_i|, |limit_i|]`
 /// (an infinite limit leaves the joint free). A NaN limit is refused with [`ControlError::InvalidLimit`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Saturate<C, const N: usize> {
+pub struct Saturate<C, const N: usize, T = f64> {
     /// The controller.
     pub inner: C,
     /// Per-joint limits (positive).
-    pub limit: Vector<N>,
+    pub limit: Vector<N, T>,
 }
 
-impl<C, const N: usize> Saturate<C, N> {
+impl<C, const N: usize, T> Saturate<C, N, T> {
     /// Wraps `inner` with per-joint limits.
-    pub fn new(inner: C, limit: Vector<N>) -> Self {
+    pub fn new(inner: C, limit: Vector<N, T>) -> Self {
         Self { inner, limit }
     }
 }
 
-impl<C: Controller<N>, const N: usize> Controller<N> for Saturate<C, N> {
-    fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
-        if self.limit.iter().any(|l| l.is_nan()) {
+impl<C: Controller<N, T>, const N: usize, T: Real> Controller<N, T> for Saturate<C, N, T> {
+    fn step(&mut self, t: T, m: &Measurement<N, T>, r: &Reference<N, T>) -> Torque<N, T> {
+        #[allow(clippy::eq_op)]
+        if self.limit.iter().any(|l| l != l) {
             return Err(ControlError::InvalidLimit);
         }
         let tau = self.inner.step(t, m, r)?;
@@ -123,7 +124,7 @@ impl<C: Controller<N>, const N: usize> Controller<N> for Saturate<C, N> {
         self.inner.reset();
     }
 
-    fn estimates(&self, out: &mut [f64]) -> usize {
+    fn estimates(&self, out: &mut [T]) -> usize {
         self.inner.estimates(out)
     }
 }

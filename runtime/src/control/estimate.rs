@@ -2,20 +2,21 @@
 //! optional box of the projection modification (see the [module documentation](super)).
 
 use super::{all_finite, ControlError, GainError};
-use crate::Vector;
+use crate::{Real, Vector};
 
 /// Estimates θ̂ (K vectors of R entries), reset to their initial values and kept in a box if one is set.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Estimates<const R: usize, const K: usize> {
-    value: [Vector<R>; K],
-    initial: [Vector<R>; K],
-    projection: Option<([Vector<R>; K], [Vector<R>; K])>,
+#[allow(clippy::type_complexity)]
+pub(crate) struct Estimates<const R: usize, const K: usize, T = f64> {
+    value: [Vector<R, T>; K],
+    initial: [Vector<R, T>; K],
+    projection: Option<([Vector<R, T>; K], [Vector<R, T>; K])>,
 }
 
-impl<const R: usize, const K: usize> Estimates<R, K> {
+impl<const R: usize, const K: usize, T: Real> Estimates<R, K, T> {
     /// Zero estimates, no box.
     pub(crate) fn zero() -> Self {
-        let zero = [Vector::<R>::zeros(); K];
+        let zero = [Vector::<R, T>::zeros(); K];
         Estimates {
             value: zero,
             initial: zero,
@@ -24,18 +25,18 @@ impl<const R: usize, const K: usize> Estimates<R, K> {
     }
 
     /// The current estimates.
-    pub(crate) fn value(&self) -> &[Vector<R>; K] {
+    pub(crate) fn value(&self) -> &[Vector<R, T>; K] {
         &self.value
     }
 
     /// The initial estimates (what [`Estimates::reset`] returns to).
-    pub(crate) fn initial(&self) -> &[Vector<R>; K] {
+    pub(crate) fn initial(&self) -> &[Vector<R, T>; K] {
         &self.initial
     }
 
     /// Sets the initial (and current) estimates, projected into the box if one is set; refused if not
     /// finite.
-    pub(crate) fn set_initial(&mut self, initial: [Vector<R>; K]) -> Result<(), GainError> {
+    pub(crate) fn set_initial(&mut self, initial: [Vector<R, T>; K]) -> Result<(), GainError> {
         if !initial.iter().all(all_finite) {
             return Err(GainError::new(
                 "initial",
@@ -53,27 +54,30 @@ impl<const R: usize, const K: usize> Estimates<R, K> {
     /// estimate, `non_negative` — if a lower face is negative (a bound of a norm is ≥ 0).
     pub(crate) fn set_projection(
         &mut self,
-        lower: [Vector<R>; K],
-        upper: [Vector<R>; K],
+        lower: [Vector<R, T>; K],
+        upper: [Vector<R, T>; K],
         non_negative: bool,
     ) -> Result<(), GainError> {
         for (j, (lo, hi)) in lower.iter().zip(&upper).enumerate() {
             for i in 0..R {
-                if lo[i].is_nan() || hi[i].is_nan() || lo[i] > hi[i] {
+                #[allow(clippy::eq_op)]
+                let nan = lo[i] != lo[i] || hi[i] != hi[i];
+                if nan || lo[i] > hi[i] {
                     return Err(GainError::new(
                         "projection",
-                        format!(
+                        format_args!(
                             "the box needs lower <= upper and no nan, got [{}, {}] at estimate {j}, entry {i}",
-                            lo[i], hi[i]
+                            lo[i].to_f64(),
+                            hi[i].to_f64()
                         ),
                     ));
                 }
-                if non_negative && lo[i] < 0.0 {
+                if non_negative && lo[i] < T::zero() {
                     return Err(GainError::new(
                         "projection",
-                        format!(
+                        format_args!(
                             "the bound estimate is non-negative: lower must be >= 0, got {} at entry {i}",
-                            lo[i]
+                            lo[i].to_f64()
                         ),
                     ));
                 }
@@ -86,10 +90,10 @@ impl<const R: usize, const K: usize> Estimates<R, K> {
     }
 
     /// Estimates clipped into the box (unchanged without one).
-    fn project(&self, mut x: [Vector<R>; K]) -> [Vector<R>; K] {
+    fn project(&self, mut x: [Vector<R, T>; K]) -> [Vector<R, T>; K] {
         if let Some((lower, upper)) = &self.projection {
             for ((xj, lo), hi) in x.iter_mut().zip(lower).zip(upper) {
-                *xj = Vector::<R>::from_fn(|i, _| xj[i].max(lo[i]).min(hi[i]));
+                *xj = Vector::<R, T>::from_fn(|i, _| clip(xj[i], lo[i], hi[i]));
             }
         }
         x
@@ -97,7 +101,7 @@ impl<const R: usize, const K: usize> Estimates<R, K> {
 
     /// The Euler step to `next`, projected into the box; a non-finite `next` is refused and leaves the
     /// estimates as they were (the projection must not hide it).
-    pub(crate) fn advance(&mut self, next: [Vector<R>; K]) -> Result<(), ControlError> {
+    pub(crate) fn advance(&mut self, next: [Vector<R, T>; K]) -> Result<(), ControlError> {
         if !next.iter().all(all_finite) {
             return Err(ControlError::NonFiniteTorque);
         }
@@ -111,7 +115,7 @@ impl<const R: usize, const K: usize> Estimates<R, K> {
     }
 
     /// Writes the estimates into `out`, estimate after estimate; returns how many it wrote.
-    pub(crate) fn write(&self, out: &mut [f64]) -> usize {
+    pub(crate) fn write(&self, out: &mut [T]) -> usize {
         let mut w = 0;
         for x in &self.value {
             for v in x.iter() {
@@ -123,5 +127,15 @@ impl<const R: usize, const K: usize> Estimates<R, K> {
             }
         }
         w
+    }
+}
+
+/// `x.max(lo).min(hi)` of f64 for any scalar: the box's faces are not NaN (checked when it is set).
+fn clip<T: Real>(x: T, lo: T, hi: T) -> T {
+    let x = if lo > x { lo } else { x };
+    if x > hi {
+        hi
+    } else {
+        x
     }
 }

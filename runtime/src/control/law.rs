@@ -4,21 +4,21 @@ use super::{
     all_finite, check_inputs, check_positive_definite, ControlError, GainError, Measurement,
     NominalModel, Reference, SlidingVariables,
 };
-use crate::{Matrix, Model, Regressor, Vector};
+use crate::{Matrix, Model, Real, Regressor, Vector};
 
 /// The gains of the inner law (3.10) and of PD (4.15): K_D and the Λ of the error variables (3.9), both
 /// positive definite.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Gains<const N: usize> {
+pub struct Gains<const N: usize, T = f64> {
     /// K_D.
-    pub kd: Matrix<N, N>,
+    pub kd: Matrix<N, N, T>,
     /// Λ of (3.9).
-    pub lambda: Matrix<N, N>,
+    pub lambda: Matrix<N, N, T>,
 }
 
-impl<const N: usize> Gains<N> {
+impl<const N: usize, T: Real> Gains<N, T> {
     /// K_D = diag(kd), Λ = diag(lambda).
-    pub fn diagonal(kd: [f64; N], lambda: [f64; N]) -> Self {
+    pub fn diagonal(kd: [T; N], lambda: [T; N]) -> Self {
         Gains {
             kd: Matrix::from_diagonal(&Vector::from(kd)),
             lambda: Matrix::from_diagonal(&Vector::from(lambda)),
@@ -37,15 +37,17 @@ impl<const N: usize> Gains<N> {
 /// `τ0 = M̂ζ̈ + Ĉζ̇ + F̂ζ̇ + ĝ − Q̂ − K_D e_v = Y0φ̂0 + Y1φ̂1 + Y2φ̂2 − K_D e_v`, with
 /// `Y = regressor(q, q̇, ζ̇, ζ̈)` (the jets' thrust Q̂ is in Y2's columns).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct InnerLaw<M, const N: usize, const P0: usize, const P1: usize> {
-    nominal: NominalModel<M, P0, P1>,
-    gains: Gains<N>,
+pub struct InnerLaw<M, const N: usize, const P0: usize, const P1: usize, T = f64> {
+    nominal: NominalModel<M, P0, P1, T>,
+    gains: Gains<N, T>,
 }
 
-impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> InnerLaw<M, N, P0, P1> {
+impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, T: Real>
+    InnerLaw<M, N, P0, P1, T>
+{
     /// The law on `nominal` with `gains`; refused if a gain is not positive definite or a nominal
     /// parameter is not finite.
-    pub fn new(nominal: NominalModel<M, P0, P1>, gains: Gains<N>) -> Result<Self, GainError> {
+    pub fn new(nominal: NominalModel<M, P0, P1, T>, gains: Gains<N, T>) -> Result<Self, GainError> {
         gains.check()?;
         let finite =
             all_finite(&nominal.phi0) && all_finite(&nominal.phi1) && all_finite(&nominal.phi2);
@@ -59,23 +61,24 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Inne
     }
 
     /// The nominal model.
-    pub fn nominal(&self) -> &NominalModel<M, P0, P1> {
+    pub fn nominal(&self) -> &NominalModel<M, P0, P1, T> {
         &self.nominal
     }
 
     /// K_D and Λ.
-    pub fn gains(&self) -> &Gains<N> {
+    pub fn gains(&self) -> &Gains<N, T> {
         &self.gains
     }
 
     /// The start of every step: the inputs checked, the error variables (3.9), and the regressor at
     /// (q, q̇, ζ̇, ζ̈).
+    #[allow(clippy::type_complexity)]
     pub fn prepare(
         &self,
-        t: f64,
-        m: &Measurement<N>,
-        r: &Reference<N>,
-    ) -> Result<(SlidingVariables<N>, Regressor<N, P0, P1>), ControlError> {
+        t: T,
+        m: &Measurement<N, T>,
+        r: &Reference<N, T>,
+    ) -> Result<(SlidingVariables<N, T>, Regressor<N, P0, P1, T>), ControlError> {
         check_inputs(t, m, r)?;
         let s = SlidingVariables::new(&self.gains.lambda, m, r);
         let y = self
@@ -89,16 +92,16 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Inne
     /// `Y0φ̂0 + Y1φ1 + Y2φ2 − K_D e_v`.
     pub fn torque_with(
         &self,
-        s: &SlidingVariables<N>,
-        y: &Regressor<N, P0, P1>,
-        phi1: &Vector<P1>,
-        phi2: &Vector<P1>,
-    ) -> Vector<N> {
+        s: &SlidingVariables<N, T>,
+        y: &Regressor<N, P0, P1, T>,
+        phi1: &Vector<P1, T>,
+        phi2: &Vector<P1, T>,
+    ) -> Vector<N, T> {
         y.torque(&self.nominal.phi0, phi1, phi2) - self.gains.kd * s.e_v
     }
 
     /// (3.10) on the nominal model.
-    pub fn torque(&self, s: &SlidingVariables<N>, y: &Regressor<N, P0, P1>) -> Vector<N> {
+    pub fn torque(&self, s: &SlidingVariables<N, T>, y: &Regressor<N, P0, P1, T>) -> Vector<N, T> {
         self.torque_with(s, y, &self.nominal.phi1, &self.nominal.phi2)
     }
 }

@@ -45,27 +45,27 @@ pub use robust::{
     IntegralSaturation, IntegralSaturationGains, RegressorNorm, Robust,
 };
 
-use crate::{Matrix, Model, Vector};
+use crate::{Matrix, Model, Real, Vector};
 use core::fmt;
 
-/// Reference trajectory at one instant: q_d, q̇_d, q̈_d.
+/// Reference trajectory at one instant: q_d, q̇_d, q̈_d (in f64, or the f32 of an embedded loop).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Reference<const N: usize> {
+pub struct Reference<const N: usize, T = f64> {
     /// Desired position q_d.
-    pub q: Vector<N>,
+    pub q: Vector<N, T>,
     /// Desired velocity q̇_d.
-    pub qd: Vector<N>,
+    pub qd: Vector<N, T>,
     /// Desired acceleration q̈_d.
-    pub qdd: Vector<N>,
+    pub qdd: Vector<N, T>,
 }
 
 /// Measured joint state at one sample.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Measurement<const N: usize> {
+pub struct Measurement<const N: usize, T = f64> {
     /// Measured position q.
-    pub q: Vector<N>,
+    pub q: Vector<N, T>,
     /// Measured (or estimated) velocity q̇.
-    pub qd: Vector<N>,
+    pub qd: Vector<N, T>,
 }
 
 /// Why a controller refused to produce a torque.
@@ -94,7 +94,7 @@ impl fmt::Display for ControlError {
     }
 }
 
-impl std::error::Error for ControlError {}
+impl core::error::Error for ControlError {}
 
 /// A gain that breaks a precondition of its law, refused when the controller is built.
 #[derive(Clone, Debug, PartialEq)]
@@ -102,15 +102,93 @@ pub struct GainError {
     /// The gain, as the gain structs name it (`kd`, `eps`, `gamma[1]`, …).
     pub gain: &'static str,
     /// What is required and what was given.
-    pub reason: String,
+    pub reason: Reason,
 }
 
 impl GainError {
-    pub(crate) fn new(gain: &'static str, reason: impl Into<String>) -> Self {
+    /// The refusal of `gain`, for `reason` (what is required and what was given).
+    pub fn new(gain: &'static str, reason: impl fmt::Display) -> Self {
         GainError {
             gain,
-            reason: reason.into(),
+            reason: Reason::of(reason),
         }
+    }
+}
+
+/// The text of a [`GainError`]'s reason; reads as a `&str`. With `std` it is a `String`; without, it is held
+/// inline (the first [`Reason::CAPACITY`] bytes, cut at a character boundary), so that refusing a gain
+/// allocates nothing on a microcontroller.
+#[derive(Clone, PartialEq, Eq)]
+pub struct Reason {
+    #[cfg(feature = "std")]
+    text: String,
+    #[cfg(not(feature = "std"))]
+    bytes: [u8; Reason::CAPACITY],
+    #[cfg(not(feature = "std"))]
+    len: u8,
+}
+
+impl Reason {
+    /// The longest reason kept without `std`.
+    pub const CAPACITY: usize = 96;
+
+    fn of(text: impl fmt::Display) -> Self {
+        #[cfg(feature = "std")]
+        return Reason {
+            text: text.to_string(),
+        };
+        #[cfg(not(feature = "std"))]
+        {
+            let mut r = Reason {
+                bytes: [0; Reason::CAPACITY],
+                len: 0,
+            };
+            let _ = fmt::write(&mut r, format_args!("{text}"));
+            r
+        }
+    }
+
+    /// The text.
+    pub fn as_str(&self) -> &str {
+        #[cfg(feature = "std")]
+        return &self.text;
+        // Only whole characters are ever copied in, so the bytes are UTF-8.
+        #[cfg(not(feature = "std"))]
+        core::str::from_utf8(&self.bytes[..self.len as usize]).unwrap_or("")
+    }
+}
+
+#[cfg(not(feature = "std"))]
+impl fmt::Write for Reason {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        for c in s.chars() {
+            let (at, n) = (self.len as usize, c.len_utf8());
+            if at + n > Reason::CAPACITY {
+                return Err(fmt::Error);
+            }
+            c.encode_utf8(&mut self.bytes[at..at + n]);
+            self.len += n as u8;
+        }
+        Ok(())
+    }
+}
+
+impl core::ops::Deref for Reason {
+    type Target = str;
+    fn deref(&self) -> &str {
+        self.as_str()
+    }
+}
+
+impl fmt::Debug for Reason {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Debug::fmt(self.as_str(), f)
+    }
+}
+
+impl fmt::Display for Reason {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
     }
 }
 
@@ -120,32 +198,32 @@ impl fmt::Display for GainError {
     }
 }
 
-impl std::error::Error for GainError {}
+impl core::error::Error for GainError {}
 
 /// `x > 0` and finite, or an error naming `gain`.
-pub(crate) fn check_positive(gain: &'static str, x: f64) -> Result<(), GainError> {
-    if x.is_finite() && x > 0.0 {
+pub(crate) fn check_positive<T: Real>(gain: &'static str, x: T) -> Result<(), GainError> {
+    if x.is_finite() && x > T::zero() {
         Ok(())
     } else {
         Err(GainError::new(
             gain,
-            format!("expected a finite value > 0, got {x}"),
+            format_args!("expected a finite value > 0, got {}", x.to_f64()),
         ))
     }
 }
 
 /// Every entry of `x` finite and > 0 (a diagonal positive definite gain), or an error naming `gain`.
-pub(crate) fn check_positive_diagonal<const R: usize>(
+pub(crate) fn check_positive_diagonal<const R: usize, T: Real>(
     gain: &'static str,
-    x: &Vector<R>,
+    x: &Vector<R, T>,
 ) -> Result<(), GainError> {
-    match x.iter().position(|v| !(v.is_finite() && *v > 0.0)) {
+    match x.iter().position(|v| !(v.is_finite() && *v > T::zero())) {
         None => Ok(()),
         Some(i) => Err(GainError::new(
             gain,
-            format!(
+            format_args!(
                 "expected every diagonal entry finite and > 0 (Γ positive definite), got {} at {i}",
-                x[i]
+                x[i].to_f64()
             ),
         )),
     }
@@ -153,48 +231,52 @@ pub(crate) fn check_positive_diagonal<const R: usize>(
 
 /// `m` finite with a positive definite symmetric part (xᵀ M x > 0 for every x ≠ 0), or an error naming
 /// `gain`.
-pub(crate) fn check_positive_definite<const R: usize>(
+pub(crate) fn check_positive_definite<const R: usize, T: Real>(
     gain: &'static str,
-    m: &Matrix<R, R>,
+    m: &Matrix<R, R, T>,
 ) -> Result<(), GainError> {
+    let shown = m.map(T::to_f64);
     if !all_finite(m) {
         return Err(GainError::new(
             gain,
-            format!("expected finite entries, got {m}"),
+            format_args!("expected finite entries, got {shown}"),
         ));
     }
-    let symmetric = (m + m.transpose()) * 0.5;
-    if symmetric.cholesky().is_none() {
+    // Positive definite iff every pivot of the symmetric part's LDLᵀ factorisation is positive.
+    let symmetric = (m + m.transpose()) * T::from_f64(0.5);
+    if crate::linalg::solve_positive_definite(&symmetric, &Vector::<R, T>::zeros()).is_none() {
         return Err(GainError::new(
             gain,
-            format!("expected a positive definite matrix, got {m}"),
+            format_args!("expected a positive definite matrix, got {shown}"),
         ));
     }
     Ok(())
 }
 
 /// What a controller step returns: the torque, or why there is none.
-pub type Torque<const N: usize> = Result<Vector<N>, ControlError>;
+pub type Torque<const N: usize, T = f64> = Result<Vector<N, T>, ControlError>;
 
-/// A discrete-time controller stepped once per sample period.
-pub trait Controller<const N: usize> {
+/// A discrete-time controller stepped once per sample period, in the scalar `T` (f64 unless named; PD,
+/// computed torque and the adaptive robust controller also run in f32, for a microcontroller's FPU).
+pub trait Controller<const N: usize, T = f64> {
     /// One sample: the torque to hold until the next sample.
-    fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N>;
+    fn step(&mut self, t: T, m: &Measurement<N, T>, r: &Reference<N, T>) -> Torque<N, T>;
 
     /// Back to the initial state (estimates and integrals).
     fn reset(&mut self);
 
     /// Writes the current estimates (adaptive parameters, bound estimates) into `out`, returns how many it
     /// wrote (at most `out.len()`). Controllers without estimates write none.
-    fn estimates(&self, out: &mut [f64]) -> usize {
+    fn estimates(&self, out: &mut [T]) -> usize {
         let _ = out;
         0
     }
 }
 
 /// A boxed controller (e.g. `Box<dyn Controller<N>>`) is a controller: so it can be wrapped ([`Saturate`]).
-impl<C: Controller<N> + ?Sized, const N: usize> Controller<N> for Box<C> {
-    fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
+#[cfg(feature = "std")]
+impl<C: Controller<N, T> + ?Sized, const N: usize, T> Controller<N, T> for Box<C> {
+    fn step(&mut self, t: T, m: &Measurement<N, T>, r: &Reference<N, T>) -> Torque<N, T> {
         (**self).step(t, m, r)
     }
 
@@ -202,27 +284,27 @@ impl<C: Controller<N> + ?Sized, const N: usize> Controller<N> for Box<C> {
         (**self).reset();
     }
 
-    fn estimates(&self, out: &mut [f64]) -> usize {
+    fn estimates(&self, out: &mut [T]) -> usize {
         (**self).estimates(out)
     }
 }
 
 /// The nominal model the controller uses: the structure of `model` with the parameters φ̂0, φ̂1, φ̂2.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct NominalModel<M, const P0: usize, const P1: usize> {
+pub struct NominalModel<M, const P0: usize, const P1: usize, T = f64> {
     /// The model structure (its regressor is used).
     pub model: M,
     /// Nominal constant parameters φ̂0.
-    pub phi0: Vector<P0>,
+    pub phi0: Vector<P0, T>,
     /// Nominal time-varying parameters φ̂1.
-    pub phi1: Vector<P1>,
+    pub phi1: Vector<P1, T>,
     /// Nominal rates φ̂2.
-    pub phi2: Vector<P1>,
+    pub phi2: Vector<P1, T>,
 }
 
-impl<M, const P0: usize, const P1: usize> NominalModel<M, P0, P1> {
+impl<M, const P0: usize, const P1: usize, T: Real> NominalModel<M, P0, P1, T> {
     /// A nominal model with explicit parameters.
-    pub fn new(model: M, phi0: Vector<P0>, phi1: Vector<P1>, phi2: Vector<P1>) -> Self {
+    pub fn new(model: M, phi0: Vector<P0, T>, phi1: Vector<P1, T>, phi2: Vector<P1, T>) -> Self {
         Self {
             model,
             phi0,
@@ -236,8 +318,8 @@ impl<M, const P0: usize, const P1: usize> NominalModel<M, P0, P1> {
     where
         M: Model<N, P0, P1>,
     {
-        let phi0 = model.phi0();
-        let phi1 = model.phi1_nominal();
+        let phi0 = model.phi0().map(T::from_f64);
+        let phi1 = model.phi1_nominal().map(T::from_f64);
         Self {
             model,
             phi0,
@@ -249,22 +331,22 @@ impl<M, const P0: usize, const P1: usize> NominalModel<M, P0, P1> {
 
 /// The error variables of (3.9) at one sample.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SlidingVariables<const N: usize> {
+pub struct SlidingVariables<const N: usize, T = f64> {
     /// e = q − q_d.
-    pub e: Vector<N>,
+    pub e: Vector<N, T>,
     /// ė = q̇ − q̇_d.
-    pub e_dot: Vector<N>,
+    pub e_dot: Vector<N, T>,
     /// ζ̇ = q̇_d − Λe (3.9).
-    pub zeta_d: Vector<N>,
+    pub zeta_d: Vector<N, T>,
     /// ζ̈ = q̈_d − Λė.
-    pub zeta_dd: Vector<N>,
+    pub zeta_dd: Vector<N, T>,
     /// e_v = q̇ − ζ̇ = ė + Λe (3.9).
-    pub e_v: Vector<N>,
+    pub e_v: Vector<N, T>,
 }
 
-impl<const N: usize> SlidingVariables<N> {
+impl<const N: usize, T: Real> SlidingVariables<N, T> {
     /// (3.9) from the measurement and the reference.
-    pub fn new(lambda: &Matrix<N, N>, m: &Measurement<N>, r: &Reference<N>) -> Self {
+    pub fn new(lambda: &Matrix<N, N, T>, m: &Measurement<N, T>, r: &Reference<N, T>) -> Self {
         let e = m.q - r.q;
         let e_dot = m.qd - r.qd;
         let zeta_d = r.qd - lambda * e;
@@ -281,10 +363,10 @@ impl<const N: usize> SlidingVariables<N> {
 }
 
 /// Checks the inputs of a step.
-pub(crate) fn check_inputs<const N: usize>(
-    t: f64,
-    m: &Measurement<N>,
-    r: &Reference<N>,
+pub(crate) fn check_inputs<const N: usize, T: Real>(
+    t: T,
+    m: &Measurement<N, T>,
+    r: &Reference<N, T>,
 ) -> Result<(), ControlError> {
     let finite = t.is_finite()
         && all_finite(&m.q)
@@ -300,7 +382,9 @@ pub(crate) fn check_inputs<const N: usize>(
 }
 
 /// `Ok(tau)` if every entry is finite.
-pub(crate) fn check_torque<const N: usize>(tau: Vector<N>) -> Result<Vector<N>, ControlError> {
+pub(crate) fn check_torque<const N: usize, T: Real>(
+    tau: Vector<N, T>,
+) -> Result<Vector<N, T>, ControlError> {
     if all_finite(&tau) {
         Ok(tau)
     } else {
@@ -309,17 +393,42 @@ pub(crate) fn check_torque<const N: usize>(tau: Vector<N>) -> Result<Vector<N>, 
 }
 
 /// `x` clamped to `[−|l|, |l|]`; `None` if `l` is NaN.
-pub(crate) fn clamp_symmetric(x: f64, l: f64) -> Option<f64> {
+pub(crate) fn clamp_symmetric<T: Real>(x: T, l: T) -> Option<T> {
     let l = l.abs();
-    if l.is_nan() {
+    // NaN is the one value not equal to itself.
+    #[allow(clippy::eq_op)]
+    if l != l {
         None
+    } else if x > l {
+        Some(l)
+    } else if x < -l {
+        Some(-l)
     } else {
-        Some(x.clamp(-l, l))
+        Some(x)
     }
 }
 
-pub(crate) fn all_finite<const R: usize, const C: usize>(x: &Matrix<R, C>) -> bool {
+pub(crate) fn all_finite<const R: usize, const C: usize, T: Real>(x: &Matrix<R, C, T>) -> bool {
     x.iter().all(|v| v.is_finite())
+}
+
+/// ‖x‖²_F, summed in storage order (nalgebra's own order for the small sizes here).
+pub(crate) fn norm_squared<const R: usize, const C: usize, T: Real>(x: &Matrix<R, C, T>) -> T {
+    x.iter().fold(T::zero(), |s, v| s + *v * *v)
+}
+
+/// ‖x‖_F.
+pub(crate) fn norm<const R: usize, const C: usize, T: Real>(x: &Matrix<R, C, T>) -> T {
+    norm_squared(x).sqrt()
+}
+
+/// b if b > a, else a (the inputs are finite where it is used).
+pub(crate) fn max<T: Real>(a: T, b: T) -> T {
+    if b > a {
+        b
+    } else {
+        a
+    }
 }
 
 #[cfg(test)]

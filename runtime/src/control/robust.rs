@@ -3,10 +3,11 @@
 
 use super::estimate::Estimates;
 use super::{
-    check_positive, check_positive_definite, check_positive_diagonal, check_torque, ControlError,
-    Controller, GainError, InnerLaw, Measurement, Reference, SlidingVariables, Torque,
+    check_positive, check_positive_definite, check_positive_diagonal, check_torque, max, norm,
+    norm_squared, ControlError, Controller, GainError, InnerLaw, Measurement, Reference,
+    SlidingVariables, Torque,
 };
-use crate::{Matrix, Model, Regressor, Vector};
+use crate::{Matrix, Model, Real, Regressor, Vector};
 
 /// Which regressor columns the norm ‖Y‖ of the bounding function (3.15) is taken over (Frobenius norm).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -19,14 +20,14 @@ pub enum RegressorNorm {
 
 impl RegressorNorm {
     /// ‖Y‖²_F over the selected columns.
-    pub fn squared<const N: usize, const P0: usize, const P1: usize>(
+    pub fn squared<const N: usize, const P0: usize, const P1: usize, T: Real>(
         &self,
-        y: &Regressor<N, P0, P1>,
-    ) -> f64 {
-        let tv = y.y1.norm_squared() + y.y2.norm_squared();
+        y: &Regressor<N, P0, P1, T>,
+    ) -> T {
+        let tv = norm_squared(&y.y1) + norm_squared(&y.y2);
         match self {
             RegressorNorm::TimeVarying => tv,
-            RegressorNorm::Full => tv + y.y0.norm_squared(),
+            RegressorNorm::Full => tv + norm_squared(&y.y0),
         }
     }
 }
@@ -61,7 +62,7 @@ impl BoundingFunction {
                     if !(c.is_finite() && c >= 0.0) {
                         return Err(GainError::new(
                             name,
-                            format!("expected a finite coefficient >= 0 of the bounding function, got {c}"),
+                            format_args!("expected a finite coefficient >= 0 of the bounding function, got {c}"),
                         ));
                     }
                 }
@@ -80,7 +81,7 @@ impl BoundingFunction {
         match *self {
             BoundingFunction::Polynomial { c0, c1, c2 } => {
                 let x2 = s.e.norm_squared() + s.e_dot.norm_squared();
-                let x = x2.sqrt();
+                let x = crate::Real::sqrt(x2);
                 c0 + c1 * x + c2 * x2
             }
             BoundingFunction::Regressor { kr, norm } => 0.25 * kr * norm.squared(y),
@@ -125,7 +126,7 @@ impl Compensator {
         match *self {
             Compensator::Discontinuous => unit_or_zero(e_v) * (-rho),
             Compensator::Saturation { eps } => e_v * (-rho / e_v.norm().max(eps)),
-            Compensator::Smooth { a, b } => e_v.map(|x| -rho * ((a + b * t) * x).tanh()),
+            Compensator::Smooth { a, b } => e_v.map(|x| -rho * crate::Real::tanh((a + b * t) * x)),
         }
     }
 }
@@ -194,18 +195,18 @@ pub enum AdaptiveRobustForm {
 
 /// The gains of the bound estimate of Theorem 3.2 (and of the first phase of Theorem 3.4).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct AdaptiveRobustGains<const N: usize> {
+pub struct AdaptiveRobustGains<const N: usize, T = f64> {
     /// k_r > 0 of (3.15).
-    pub kr: f64,
+    pub kr: T,
     /// Boundary layer ε > 0.
-    pub eps: f64,
+    pub eps: T,
     /// Adaptation gains γ_i > 0, Γ = diag(γ): one bound estimate per joint.
-    pub gamma: Vector<N>,
+    pub gamma: Vector<N, T>,
     /// Columns of Y in ρ2.
     pub norm: RegressorNorm,
 }
 
-impl<const N: usize> AdaptiveRobustGains<N> {
+impl<const N: usize, T: Real> AdaptiveRobustGains<N, T> {
     fn check(&self) -> Result<(), GainError> {
         check_positive("kr", self.kr)?;
         check_positive("eps", self.eps)?;
@@ -220,24 +221,24 @@ impl<const N: usize> AdaptiveRobustGains<N> {
 /// (`τ1,i = −(e_v,i/‖e_v‖)(ρ̂1,i/k_r + ρ2)`); with all γ_i equal this is exactly the scalar law of the
 /// theorem. ρ2 uses the Frobenius norm of the columns chosen by [`RegressorNorm`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct AdaptiveRobust<M, const N: usize, const P0: usize, const P1: usize> {
-    law: InnerLaw<M, N, P0, P1>,
-    gains: AdaptiveRobustGains<N>,
+pub struct AdaptiveRobust<M, const N: usize, const P0: usize, const P1: usize, T = f64> {
+    law: InnerLaw<M, N, P0, P1, T>,
+    gains: AdaptiveRobustGains<N, T>,
     form: AdaptiveRobustForm,
-    bound: BoundEstimate<N>,
+    bound: BoundEstimate<N, T>,
 }
 
 /// What the bound-estimating laws of Theorems 3.2 and 3.4 keep: the estimate ρ̂1 (with its initial value and
 /// box) and the sample period Ts of its Euler steps.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct BoundEstimate<const N: usize> {
-    rho1: Estimates<N, 1>,
-    ts: f64,
+struct BoundEstimate<const N: usize, T = f64> {
+    rho1: Estimates<N, 1, T>,
+    ts: T,
 }
 
-impl<const N: usize> BoundEstimate<N> {
+impl<const N: usize, T: Real> BoundEstimate<N, T> {
     /// ρ̂1(0) = 0, stepped every `ts` > 0.
-    fn new(ts: f64) -> Result<Self, GainError> {
+    fn new(ts: T) -> Result<Self, GainError> {
         check_positive("ts", ts)?;
         Ok(BoundEstimate {
             rho1: Estimates::zero(),
@@ -246,33 +247,33 @@ impl<const N: usize> BoundEstimate<N> {
     }
 
     /// ρ̂1 kept in `[lower, upper]`, `0 ≤ lower` (it bounds a norm).
-    fn project(&mut self, lower: Vector<N>, upper: Vector<N>) -> Result<(), GainError> {
+    fn project(&mut self, lower: Vector<N, T>, upper: Vector<N, T>) -> Result<(), GainError> {
         self.rho1.set_projection([lower], [upper], true)
     }
 
     /// ρ̂1(0).
-    fn start_at(&mut self, rho1: Vector<N>) -> Result<(), GainError> {
+    fn start_at(&mut self, rho1: Vector<N, T>) -> Result<(), GainError> {
         self.rho1.set_initial([rho1])
     }
 
-    fn value(&self) -> Vector<N> {
+    fn value(&self) -> Vector<N, T> {
         self.rho1.value()[0]
     }
 
     /// One Euler step of ρ̂1' = `rate`.
-    fn advance(&mut self, rate: Vector<N>) -> Result<(), ControlError> {
+    fn advance(&mut self, rate: Vector<N, T>) -> Result<(), ControlError> {
         self.rho1.advance([self.value() + rate * self.ts])
     }
 }
 
-impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize>
-    AdaptiveRobust<M, N, P0, P1>
+impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, T: Real>
+    AdaptiveRobust<M, N, P0, P1, T>
 {
     /// Theorem 3.2 with ρ̂1(0) = 0 and sample period `ts`.
     pub fn new(
-        law: InnerLaw<M, N, P0, P1>,
-        gains: AdaptiveRobustGains<N>,
-        ts: f64,
+        law: InnerLaw<M, N, P0, P1, T>,
+        gains: AdaptiveRobustGains<N, T>,
+        ts: T,
     ) -> Result<Self, GainError> {
         gains.check()?;
         Ok(Self {
@@ -291,8 +292,8 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize>
     /// `lower < 0` (ρ̂1 bounds a norm).
     pub fn with_projection(
         mut self,
-        lower: Vector<N>,
-        upper: Vector<N>,
+        lower: Vector<N, T>,
+        upper: Vector<N, T>,
     ) -> Result<Self, GainError> {
         self.bound.project(lower, upper)?;
         Ok(self)
@@ -305,28 +306,33 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize>
     }
 
     /// Sets ρ̂1(0) (and the current estimate), projected into the box if one is set.
-    pub fn with_initial_bound(mut self, rho1: Vector<N>) -> Result<Self, GainError> {
+    pub fn with_initial_bound(mut self, rho1: Vector<N, T>) -> Result<Self, GainError> {
         self.bound.start_at(rho1)?;
         Ok(self)
     }
 
     /// Current ρ̂1.
-    pub fn rho1(&self) -> Vector<N> {
+    pub fn rho1(&self) -> Vector<N, T> {
         self.bound.value()
     }
 
     /// τ1 and the rate of ρ̂1 of the selected law.
-    fn outer(&self, s: &SlidingVariables<N>, y: &Regressor<N, P0, P1>) -> (Vector<N>, Vector<N>) {
+    fn outer(
+        &self,
+        s: &SlidingVariables<N, T>,
+        y: &Regressor<N, P0, P1, T>,
+    ) -> (Vector<N, T>, Vector<N, T>) {
         let g = &self.gains;
         let rho1 = self.rho1();
-        let ev_norm = s.e_v.norm();
+        let ev_norm = norm(&s.e_v);
+        let quarter = T::from_f64(0.25);
         match self.form {
             AdaptiveRobustForm::Theorem32 => {
                 // (3.23), (3.24)
-                let rho2 = 0.25 * g.kr * g.norm.squared(y);
-                let scale = ev_norm.max(g.eps);
+                let rho2 = quarter * g.kr * g.norm.squared(y);
+                let scale = max(ev_norm, g.eps);
                 let tau1 =
-                    Vector::<N>::from_fn(|i, _| -(s.e_v[i] / scale) * (rho1[i] / g.kr + rho2));
+                    Vector::<N, T>::from_fn(|i, _| -(s.e_v[i] / scale) * (rho1[i] / g.kr + rho2));
                 let rate = if ev_norm > g.eps {
                     g.gamma * (ev_norm / g.kr)
                 } else {
@@ -337,9 +343,9 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize>
             AdaptiveRobustForm::Section44 => {
                 // (4.18), (4.19)
                 let rho2 = g.norm.squared(y);
-                let e_norm = s.e.norm();
+                let e_norm = norm(&s.e);
                 let tau1 = if e_norm >= g.eps {
-                    Vector::<N>::from_fn(|i, _| -(s.e[i] / e_norm) * (rho1[i] / g.kr + rho2))
+                    Vector::<N, T>::from_fn(|i, _| -(s.e[i] / e_norm) * (rho1[i] / g.kr + rho2))
                 } else {
                     s.e * (-rho2 / g.eps)
                 };
@@ -349,11 +355,11 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize>
     }
 }
 
-impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Controller<N>
-    for AdaptiveRobust<M, N, P0, P1>
+impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, T: Real>
+    Controller<N, T> for AdaptiveRobust<M, N, P0, P1, T>
 {
     /// (3.10) + (3.23), update (3.24); or (4.17) + (4.18), update (4.19).
-    fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
+    fn step(&mut self, t: T, m: &Measurement<N, T>, r: &Reference<N, T>) -> Torque<N, T> {
         let (s, y) = self.law.prepare(t, m, r)?;
         let tau0 = self.law.torque(&s, &y);
         let (tau1, rate) = self.outer(&s, &y);
@@ -366,7 +372,7 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Cont
         self.bound.rho1.reset();
     }
 
-    fn estimates(&self, out: &mut [f64]) -> usize {
+    fn estimates(&self, out: &mut [T]) -> usize {
         self.bound.rho1.write(out)
     }
 }
@@ -389,7 +395,7 @@ impl<const N: usize> IntegralSaturationGains<N> {
         if !(self.t_eps.is_finite() && self.t_eps >= 0.0) {
             return Err(GainError::new(
                 "t_eps",
-                format!("expected a finite switching time >= 0, got {}", self.t_eps),
+                format_args!("expected a finite switching time >= 0, got {}", self.t_eps),
             ));
         }
         Ok(())

@@ -1,0 +1,122 @@
+//! Exact first derivatives of the time-varying dynamics, for linearisation (model-predictive control, an
+//! extended Kalman filter, identification): the generated code evaluated once per seeded input on
+//! [`Dual`] numbers (forward-mode automatic differentiation), so the partials are exact to rounding, not
+//! finite differences, and cost a few evaluations of the model. Allocation-free.
+//!
+//! ```
+//! # #[derive(tvdyn::Model)]
+//! # #[tvdyn(urdf = "../robots/nsk_two_link.urdf")]
+//! # struct Arm;
+//! use tvdyn::{derivatives, Model, Vector};
+//! let arm = Arm;
+//! let (q, qd, qdd) = (Vector::<2>::new(0.3, -0.8), Vector::<2>::new(0.5, 1.0), Vector::<2>::new(0.1, 0.2));
+//! let (phi1, phi2) = (arm.phi1_nominal(), Vector::<2>::new(-0.1, -1e-4)); // draining
+//! let d = derivatives::inverse_dynamics(&arm, &q, &qd, &qdd, &phi1, &phi2);
+//! // τ(q + δq) ≈ τ + ∂τ/∂q δq
+//! let dq = Vector::<2>::new(1e-6, -2e-6);
+//! let moved = arm.inverse_dynamics(&(q + dq), &qd, &qd, &qdd, &phi1, &phi2);
+//! assert!((moved - (d.tau + d.dtau_dq * dq)).norm() < 1e-10);
+//! // and q̈ = FD(q, q̇, τ): its Jacobians (∂q̈/∂τ = M⁻¹)
+//! let f = derivatives::forward_dynamics(&arm, &q, &qd, &d.tau, &phi1, &phi2).unwrap();
+//! assert!((f.qdd - qdd).norm() < 1e-12);
+//! assert!((f.dqdd_dtau * arm.mass_matrix(&q, &phi1) - tvdyn::Matrix::<2, 2>::identity()).norm() < 1e-12);
+//! ```
+//!
+//! With respect to the time-varying parameters no differentiation is needed: the dynamics are linear in
+//! them, ∂τ/∂φ1 = Y1 and ∂τ/∂φ2 = Y2 of [`Model::regressor`] (with v = q̇, a = q̈).
+
+use crate::{Dual, Matrix, Model, Vector};
+
+/// The inverse dynamics τ = M q̈ + C q̇ + F q̇ + g − Q (2.44) at one state and its partials.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InverseDynamicsPartials<const N: usize> {
+    /// τ.
+    pub tau: Vector<N>,
+    /// ∂τ/∂q.
+    pub dtau_dq: Matrix<N, N>,
+    /// ∂τ/∂q̇ (through C q̇, and through the Coriolis matrix's own q̇).
+    pub dtau_dqd: Matrix<N, N>,
+    /// ∂τ/∂q̈ = M(q, φ1).
+    pub dtau_dqdd: Matrix<N, N>,
+}
+
+/// The forward dynamics q̈ = M⁻¹ (τ + Q − C q̇ − F q̇ − g) at one state and its partials.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForwardDynamicsPartials<const N: usize> {
+    /// q̈.
+    pub qdd: Vector<N>,
+    /// ∂q̈/∂q.
+    pub dqdd_dq: Matrix<N, N>,
+    /// ∂q̈/∂q̇.
+    pub dqdd_dqd: Matrix<N, N>,
+    /// ∂q̈/∂τ = M⁻¹.
+    pub dqdd_dtau: Matrix<N, N>,
+}
+
+/// `x` as constants.
+fn constant<const N: usize, const K: usize>(x: &Vector<N>) -> Vector<N, Dual<K>> {
+    x.map(Dual::constant)
+}
+
+/// `x` as the seeded variables: entry i is direction i.
+fn seeded<const N: usize>(x: &Vector<N>) -> Vector<N, Dual<N>> {
+    Vector::<N, Dual<N>>::from_fn(|i, _| Dual::variable(x[i], i))
+}
+
+/// The values and the Jacobian (column k the derivative along direction k) of a dual vector.
+fn split<const N: usize>(y: &Vector<N, Dual<N>>) -> (Vector<N>, Matrix<N, N>) {
+    (y.map(|d| d.re), Matrix::<N, N>::from_fn(|i, k| y[i].du[k]))
+}
+
+/// τ and ∂τ/∂q, ∂τ/∂q̇, ∂τ/∂q̈ of the inverse dynamics at (q, q̇, q̈, φ1, φ2), by two passes of the generated
+/// terms on dual numbers (q seeded, then q̇) and M.
+pub fn inverse_dynamics<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
+    model: &M,
+    q: &Vector<N>,
+    qd: &Vector<N>,
+    qdd: &Vector<N>,
+    phi1: &Vector<P1>,
+    phi2: &Vector<P1>,
+) -> InverseDynamicsPartials<N> {
+    let (p1, p2) = (constant::<P1, N>(phi1), constant::<P1, N>(phi2));
+    let (qd_c, qdd_c) = (constant::<N, N>(qd), constant::<N, N>(qdd));
+    let by_q = model.inverse_dynamics(&seeded(q), &qd_c, &qd_c, &qdd_c, &p1, &p2);
+    let (tau, dtau_dq) = split(&by_q);
+    let qd_s = seeded(qd);
+    let by_qd = model.inverse_dynamics(&constant::<N, N>(q), &qd_s, &qd_s, &qdd_c, &p1, &p2);
+    let (_, dtau_dqd) = split(&by_qd);
+    InverseDynamicsPartials {
+        tau,
+        dtau_dq,
+        dtau_dqd,
+        dtau_dqdd: model.mass_matrix(q, phi1),
+    }
+}
+
+/// q̈ and ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ of the forward dynamics at (q, q̇, τ, φ1, φ2), by three passes of the
+/// generated forward dynamics on dual numbers; `None` where M is not positive definite.
+pub fn forward_dynamics<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
+    model: &M,
+    q: &Vector<N>,
+    qd: &Vector<N>,
+    tau: &Vector<N>,
+    phi1: &Vector<P1>,
+    phi2: &Vector<P1>,
+) -> Option<ForwardDynamicsPartials<N>> {
+    let (p1, p2) = (constant::<P1, N>(phi1), constant::<P1, N>(phi2));
+    let (q_c, qd_c, tau_c) = (
+        constant::<N, N>(q),
+        constant::<N, N>(qd),
+        constant::<N, N>(tau),
+    );
+    let by_q = model.forward_dynamics(&seeded(q), &qd_c, &tau_c, &p1, &p2)?;
+    let by_qd = model.forward_dynamics(&q_c, &seeded(qd), &tau_c, &p1, &p2)?;
+    let by_tau = model.forward_dynamics(&q_c, &qd_c, &seeded(tau), &p1, &p2)?;
+    let (qdd, dqdd_dq) = split(&by_q);
+    Some(ForwardDynamicsPartials {
+        qdd,
+        dqdd_dq,
+        dqdd_dqd: split(&by_qd).1,
+        dqdd_dtau: split(&by_tau).1,
+    })
+}

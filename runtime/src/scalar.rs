@@ -1,0 +1,334 @@
+//! The scalar the generated code computes in: `f64` by default, `f32` on a microcontroller, a dual number for
+//! exact derivatives ([`crate::derivatives`]).
+//!
+//! The generated methods of [`crate::Model`] are generic over [`Real`] and use nothing but its operations:
+//! `+ − × ÷`, negation, a literal ([`Real::from_f64`]), `sin`, `cos`, `sin_cos`, a comparison with zero and
+//! [`Real::is_finite`]. Monomorphised for `f64`, every literal is the `f64` itself and every call the
+//! inherent method, so that `f64` costs nothing extra (BENCHMARKS.md §8). Without the `std` feature the
+//! trigonometry of `f32` and `f64` comes from `libm`.
+
+use core::fmt::Debug;
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+
+/// A real scalar for the generated code: a field with the trigonometry of the joint angles.
+///
+/// The arithmetic bounds are those nalgebra asks of a matrix product (`Scalar`, `Zero`, `One`, the
+/// assigning operators), so that `Matrix<N, N, T> * Vector<N, T>` works for every `Real`.
+pub trait Real:
+    nalgebra::Scalar
+    + Copy
+    + Debug
+    + PartialOrd
+    + num_traits::Zero
+    + num_traits::One
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
+    + MulAssign
+    + DivAssign
+{
+    /// The constant `x` (rounded for `f32`; a constant, with zero derivatives, for a dual number).
+    fn from_f64(x: f64) -> Self;
+    /// The value, as an `f64` (a dual number's real part).
+    fn to_f64(self) -> f64;
+    /// sin x.
+    fn sin(self) -> Self;
+    /// cos x.
+    fn cos(self) -> Self;
+    /// (sin x, cos x), in one call where the platform has one.
+    fn sin_cos(self) -> (Self, Self);
+    /// √x.
+    fn sqrt(self) -> Self;
+    /// |x|.
+    fn abs(self) -> Self;
+    /// tanh x (the smooth compensators).
+    fn tanh(self) -> Self;
+    /// Neither infinite nor NaN (for a dual number: nor any derivative).
+    fn is_finite(self) -> bool;
+}
+
+macro_rules! float {
+    ($t:ty, $libm_sin:ident, $libm_cos:ident, $libm_sincos:ident, $libm_sqrt:ident, $libm_tanh:ident) => {
+        impl Real for $t {
+            #[inline(always)]
+            fn from_f64(x: f64) -> Self {
+                x as $t
+            }
+            #[inline(always)]
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+            #[inline(always)]
+            fn sin(self) -> Self {
+                #[cfg(feature = "std")]
+                return <$t>::sin(self);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_sin(self);
+            }
+            #[inline(always)]
+            fn cos(self) -> Self {
+                #[cfg(feature = "std")]
+                return <$t>::cos(self);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_cos(self);
+            }
+            #[inline(always)]
+            fn sin_cos(self) -> (Self, Self) {
+                #[cfg(feature = "std")]
+                return <$t>::sin_cos(self);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_sincos(self);
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                #[cfg(feature = "std")]
+                return <$t>::sqrt(self);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_sqrt(self);
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                <$t>::abs(self)
+            }
+            #[inline(always)]
+            fn tanh(self) -> Self {
+                #[cfg(feature = "std")]
+                return <$t>::tanh(self);
+                #[cfg(not(feature = "std"))]
+                return libm::$libm_tanh(self);
+            }
+            #[inline(always)]
+            fn is_finite(self) -> bool {
+                <$t>::is_finite(self)
+            }
+        }
+    };
+}
+
+float!(f64, sin, cos, sincos, sqrt, tanh);
+float!(f32, sinf, cosf, sincosf, sqrtf, tanhf);
+
+/// A dual number with `K` infinitesimal parts: `re + Σ du[k] εₖ` with `εₖ εₗ = 0`. Every operation carries
+/// the exact first derivatives along, so that a model evaluated at `q + Σ eₖ εₖ` returns its value and its
+/// Jacobian with respect to q in one pass (forward-mode automatic differentiation; see
+/// [`crate::derivatives`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Dual<const K: usize> {
+    /// The value.
+    pub re: f64,
+    /// The derivatives along the `K` seeded directions.
+    pub du: [f64; K],
+}
+
+impl<const K: usize> Dual<K> {
+    /// A constant: no derivatives.
+    pub const fn constant(re: f64) -> Self {
+        Dual { re, du: [0.0; K] }
+    }
+
+    /// The `k`-th seeded variable at `re`: derivative 1 along direction k.
+    pub fn variable(re: f64, k: usize) -> Self {
+        let mut du = [0.0; K];
+        du[k] = 1.0;
+        Dual { re, du }
+    }
+
+    /// `f(re) + f′(re) du`: the chain rule for a function of one variable.
+    #[inline]
+    fn chain(self, value: f64, slope: f64) -> Self {
+        Dual {
+            re: value,
+            du: self.du.map(|d| slope * d),
+        }
+    }
+}
+
+impl<const K: usize> PartialOrd for Dual<K> {
+    /// By value: the generated code compares only pivots with zero.
+    fn partial_cmp(&self, other: &Self) -> Option<core::cmp::Ordering> {
+        self.re.partial_cmp(&other.re)
+    }
+}
+
+impl<const K: usize> Add for Dual<K> {
+    type Output = Self;
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        let mut du = self.du;
+        for k in 0..K {
+            du[k] += o.du[k];
+        }
+        Dual {
+            re: self.re + o.re,
+            du,
+        }
+    }
+}
+
+impl<const K: usize> Sub for Dual<K> {
+    type Output = Self;
+    #[inline]
+    fn sub(self, o: Self) -> Self {
+        let mut du = self.du;
+        for k in 0..K {
+            du[k] -= o.du[k];
+        }
+        Dual {
+            re: self.re - o.re,
+            du,
+        }
+    }
+}
+
+impl<const K: usize> Mul for Dual<K> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, o: Self) -> Self {
+        let mut du = [0.0; K];
+        for k in 0..K {
+            du[k] = self.du[k] * o.re + self.re * o.du[k];
+        }
+        Dual {
+            re: self.re * o.re,
+            du,
+        }
+    }
+}
+
+impl<const K: usize> Div for Dual<K> {
+    type Output = Self;
+    #[inline]
+    fn div(self, o: Self) -> Self {
+        let re = self.re / o.re;
+        let mut du = [0.0; K];
+        for k in 0..K {
+            du[k] = (self.du[k] - re * o.du[k]) / o.re;
+        }
+        Dual { re, du }
+    }
+}
+
+impl<const K: usize> Neg for Dual<K> {
+    type Output = Self;
+    #[inline]
+    fn neg(self) -> Self {
+        Dual {
+            re: -self.re,
+            du: self.du.map(|d| -d),
+        }
+    }
+}
+
+macro_rules! assign {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl<const K: usize> $tr for Dual<K> {
+            #[inline]
+            fn $f(&mut self, o: Self) {
+                *self = *self $op o;
+            }
+        }
+    };
+}
+assign!(AddAssign, add_assign, +);
+assign!(SubAssign, sub_assign, -);
+assign!(MulAssign, mul_assign, *);
+assign!(DivAssign, div_assign, /);
+
+impl<const K: usize> num_traits::Zero for Dual<K> {
+    fn zero() -> Self {
+        Self::constant(0.0)
+    }
+    fn is_zero(&self) -> bool {
+        self.re == 0.0 && self.du.iter().all(|d| *d == 0.0)
+    }
+}
+
+impl<const K: usize> num_traits::One for Dual<K> {
+    fn one() -> Self {
+        Self::constant(1.0)
+    }
+}
+
+impl<const K: usize> Real for Dual<K> {
+    #[inline]
+    fn from_f64(x: f64) -> Self {
+        Self::constant(x)
+    }
+    #[inline]
+    fn to_f64(self) -> f64 {
+        self.re
+    }
+    #[inline]
+    fn sin(self) -> Self {
+        let (s, c) = Real::sin_cos(self.re);
+        self.chain(s, c)
+    }
+    #[inline]
+    fn cos(self) -> Self {
+        let (s, c) = Real::sin_cos(self.re);
+        self.chain(c, -s)
+    }
+    #[inline]
+    fn sin_cos(self) -> (Self, Self) {
+        let (s, c) = Real::sin_cos(self.re);
+        (self.chain(s, c), self.chain(c, -s))
+    }
+    #[inline]
+    fn sqrt(self) -> Self {
+        let r = Real::sqrt(self.re);
+        self.chain(r, 0.5 / r)
+    }
+    #[inline]
+    fn abs(self) -> Self {
+        if self.re < 0.0 {
+            -self
+        } else {
+            self
+        }
+    }
+    #[inline]
+    fn tanh(self) -> Self {
+        let t = Real::tanh(self.re);
+        self.chain(t, 1.0 - t * t)
+    }
+    #[inline]
+    fn is_finite(self) -> bool {
+        self.re.is_finite() && self.du.iter().all(|d| d.is_finite())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Dual, Real};
+
+    /// Each rule of the dual numbers against a central difference of the same expression in f64.
+    #[test]
+    fn dual_numbers_differentiate_every_operation() {
+        fn f<T: Real>(x: T, y: T) -> T {
+            let (s, c) = (x * y).sin_cos();
+            (s + T::from_f64(2.0)) / (c * c + T::one()) - x.cos() * y.sqrt()
+                + (x - y).tanh() * x.abs()
+                - (-y).sin()
+        }
+        let (x, y) = (0.7, 1.3);
+        let d = f(Dual::<2>::variable(x, 0), Dual::<2>::variable(y, 1));
+        let h = 1e-6;
+        let dx = (f(x + h, y) - f(x - h, y)) / (2.0 * h);
+        let dy = (f(x, y + h) - f(x, y - h)) / (2.0 * h);
+        assert!((d.re - f(x, y)).abs() < 1e-15);
+        assert!((d.du[0] - dx).abs() < 1e-8, "{} vs {dx}", d.du[0]);
+        assert!((d.du[1] - dy).abs() < 1e-8, "{} vs {dy}", d.du[1]);
+    }
+
+    #[test]
+    fn f32_rounds_literals_and_keeps_the_trigonometry() {
+        let x = <f32 as Real>::from_f64(0.1);
+        assert_eq!(x, 0.1f32);
+        let (s, c) = Real::sin_cos(x);
+        assert!((s - 0.1f32.sin()).abs() < 1e-7 && (c - 0.1f32.cos()).abs() < 1e-7);
+    }
+}
