@@ -5,6 +5,7 @@
   benchmarks_md.py scale SCALE_FILE BUILD_FILE > fragment.md   issue 4 point 4's table
   benchmarks_md.py criterion LOG... > fragment.md   table of criterion's estimates from `cargo bench` output
   benchmarks_md.py build BUILD_FILE name=label... > fragment.md   build-cost table of tools/build_cost.sh
+  benchmarks_md.py before_after RESULTS_FILE > fragment.md   issue 15's f64 before/after and f32 table
   benchmarks_md.py splice BENCHMARKS.md NAME fragment.md   replaces <!-- begin NAME --> ... <!-- end NAME -->
 
 RESULT lines: `RESULT side=pinocchio|tvdyn round=R label=.. fn=.. dof=.. median_ns=.. min_ns=.. p90_ns=..`.
@@ -152,6 +153,45 @@ def default_vs_native(robots, stat):
             "| arm | " + " | ".join(fns) + " |", "|---|" + "---|" * len(fns)] + rows
 
 
+def before_after(path):
+    """Issue 15: f64 before and after the generic scalar, side by side; and f32 against f64 (after)."""
+    data = defaultdict(list)
+    for r in parse(path):
+        data[(r["side"], r["label"], r["fn"])].append(r)
+    robots = []
+    for (_, label, _) in data:
+        if label not in robots:
+            robots.append(label)
+    fns = ["M", "C", "F", "g", "Y", "M+C+F+g+Y", "step_one_pass"]
+
+    def med(side, label, fn):
+        rs = data.get((side, label, fn))
+        if not rs:
+            return None
+        return (statistics.median(float(r["median_ns"]) for r in rs), {r["round"]: float(r["median_ns"]) for r in rs},
+                min(float(r["min_ns"]) for r in rs))
+
+    out = ["", "| arm | " + " | ".join(fns) + " |", "|---|" + "---|" * len(fns)]
+    for label in robots:
+        cells = []
+        for fn in fns:
+            a, b = med("after", label, fn), med("before", label, fn)
+            if a is None or b is None:
+                cells.append("")
+                continue
+            rr = [a[1][k] / b[1][k] for k in a[1] if k in b[1]]
+            cells.append(f"{b[0]:.1f} → {a[0]:.1f} ns = **{a[0] / b[0]:.3f}** ({min(rr):.2f}–{max(rr):.2f}); min {a[2] / b[2]:.3f}")
+        out.append(f"| {label} | " + " | ".join(cells) + " |")
+    out += ["", "f64 before → after the change: medians over rounds of each round's median ns, their ratio after/before (range of the per-round ratios), and the ratio of the fastest batches (min over rounds, the figure least disturbed by the machine's other load); goal 0.95–1.05.", "",
+            "| arm | f32 M+C+F+g+Y | f32 control step | against f64 |", "|---|---|---|---|"]
+    for label in robots:
+        a, b = med("f32", label, "M+C+F+g+Y"), med("after", label, "M+C+F+g+Y")
+        c, d = med("f32", label, "step_one_pass"), med("after", label, "step_one_pass")
+        if a and b and c and d:
+            out.append(f"| {label} | {a[0]:.1f} ns | {c[0]:.1f} ns | {a[0] / b[0]:.2f}, {c[0] / d[0]:.2f} |")
+    return "\n".join(out) + "\n"
+
+
 def parse_kv(path, tag):
     rows = []
     for line in open(path):
@@ -240,6 +280,8 @@ if __name__ == "__main__":
         sys.stdout.write("".join(criterion(f) for f in sys.argv[2:]))
     elif cmd == "build":
         sys.stdout.write(build(sys.argv[2], sys.argv[3:]))
+    elif cmd == "before_after":
+        sys.stdout.write(before_after(sys.argv[2]))
     elif cmd == "splice":
         splice(sys.argv[2], sys.argv[3], sys.argv[4])
     else:

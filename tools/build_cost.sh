@@ -45,10 +45,28 @@ opt-level = 2
 opt-level = 2
 TOML
   cat > "$dir/src/lib.rs" <<RS
-//! Only one derive: its expansion and compile time is what is measured.
+//! Only one derive, and every method of \`Model\` called once in f64 (they are generic over the scalar, so
+//! a derive alone would compile none of them): its expansion and compile time is what is measured.
+use tvdyn::{Model, Vector};
 #[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
 #[tvdyn(urdf = "robot.urdf")]
 pub struct Robot;
+type Q = Vector<{ Robot::N }>;
+type P = Vector<{ Robot::P1 }>;
+/// What a user's control loop calls.
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+pub fn every_term(r: &Robot, q: &Q, qd: &Q, v: &Q, a: &Q, tau: &Q, p1: &P, p2: &P) -> (impl Sized, impl Sized, impl Sized, impl Sized, impl Sized, impl Sized, impl Sized, impl Sized) {
+    (
+        (r.mass_matrix(q, p1), r.coriolis(q, qd, p1), r.mass_rate_term(q, p2), r.gravity(q, p1)),
+        r.flux_force(q, p2),
+        r.regressor(q, qd, v, a),
+        r.terms(q, qd, p1, p2),
+        r.kinetic_energy(q, qd, p1),
+        r.forward_dynamics(q, qd, tau, p1, p2),
+        r.control_step(q, qd, v, a, tau, p1, p2),
+        r.inverse_dynamics(q, qd, v, a, p1, p2),
+    )
+}
 RS
   for profile in $PROFILES; do
     flag=""; [ "$profile" = release ] && flag="--release"

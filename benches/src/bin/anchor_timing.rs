@@ -2,7 +2,7 @@
 //! anchor tools that `tools/bench_anchor.sh` builds and runs, so that the script can alternate the two in
 //! one run and compare like with like.
 //!
-//! `cargo run --release -p tvdyn-benches --bin anchor_timing -- [--robot nsk|ur5|panda|kinova|z1|ur10|iiwa14|all] [--set dynamics|kinematics]
+//! `cargo run --release -p tvdyn-benches --bin anchor_timing -- [--robot nsk|ur5|panda|kinova|z1|ur10|iiwa14|all] [--set dynamics|kinematics|f32]
 //! [--calls N] [--batch B] [--warmup W]`
 //!
 //! Method (the harness's): 256 random states (θ = π·U(−1, 1), q̇ = 2·U, q̈ = 5·U, and for the NSK arm's
@@ -16,12 +16,13 @@
 //! the NSK arm, `sin_cos` (one `f64::sin_cos` on the same cycling inputs). With `--set kinematics`, the
 //! functions of `tools/pin_kinematics_bench.cpp` under its names: `fk_frames` (every frame's pose),
 //! `jacobians` (every frame's Jacobian), `bias` (every frame's J̇ q̇), `com` (the centre of mass and its
-//! Jacobian) and `aba` (forward dynamics, τ = 4 q̈ of the state).
+//! Jacobian) and `aba` (forward dynamics, τ = 4 q̈ of the state). With `--set f32`, `M+C+F+g+Y` and
+//! `step_one_pass` on the same states rounded to f32.
 
 use std::hint::black_box;
 use std::time::Instant;
 use tvdyn::{Kinematics, Model};
-use tvdyn_benches::{states, Iiwa14, Kinova, Panda, Ur10, Ur5, Z1, K};
+use tvdyn_benches::{states, Iiwa14, Kinova, Panda, Ur10, Ur5, K, Z1};
 use tvdyn_tests::properties::Rng;
 
 struct Opts {
@@ -106,6 +107,31 @@ fn run<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
     }
 }
 
+/// The dynamics in f32 (issue 15): the same states rounded, the terms, the regressor and one control step.
+fn run_f32<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
+    model: &M,
+    label: &str,
+    o: &Opts,
+    rng: &mut Rng,
+) {
+    let st: Vec<_> = states::<N, P0, P1, M>(rng)
+        .iter()
+        .map(|s| {
+            let f = |x: &tvdyn::Vector<N>| x.map(|v| v as f32);
+            let g = |x: &tvdyn::Vector<P1>| x.map(|v| v as f32);
+            (f(&s.q), f(&s.qd), f(&s.qdd), g(&s.phi1), g(&s.phi2))
+        })
+        .collect();
+    let m = black_box(model);
+    bench(label, "M+C+F+g+Y", N, o, &st, |s| {
+        black_box(m.terms(&s.0, &s.1, &s.3, &s.4));
+        black_box(m.regressor(&s.0, &s.1, &s.1, &s.2));
+    });
+    bench(label, "step_one_pass", N, o, &st, |s| {
+        black_box(m.control_step(&s.0, &s.1, &s.1, &s.2, &(s.2 * 4.0), &s.3, &s.4));
+    });
+}
+
 /// The kinematics under the names of Pinocchio's harness.
 fn run_kinematics<const N: usize, const P0: usize, const P1: usize, const NF: usize, M>(
     model: &M,
@@ -188,6 +214,17 @@ fn main() {
                 run_kinematics(&Panda, "panda", &o, &mut rng);
             }
         }
-        other => panic!("--set {other}: expected dynamics or kinematics"),
+        "f32" => {
+            if wants("nsk") {
+                run_f32(&tvdyn_robots::NskTwoLink, "nsk", &o, &mut rng);
+            }
+            if wants("ur5") {
+                run_f32(&Ur5, "ur5", &o, &mut rng);
+            }
+            if wants("panda") {
+                run_f32(&Panda, "panda", &o, &mut rng);
+            }
+        }
+        other => panic!("--set {other}: expected dynamics, kinematics or f32"),
     }
 }
