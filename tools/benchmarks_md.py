@@ -46,8 +46,8 @@ def parse(path):
     return rows
 
 
-def anchor(path, pairs=None):
-    pairs = PAIRS if pairs is None else pairs
+def grouped(path):
+    """The RESULT lines by (side, robot, function), and the robots in the order they first appear."""
     data = defaultdict(list)
     for r in parse(path):
         data[(r["side"], r["label"], r["fn"])].append(r)
@@ -55,6 +55,12 @@ def anchor(path, pairs=None):
     for (_, label, _) in data:
         if label not in robots:
             robots.append(label)
+    return data, robots
+
+
+def anchor(path, pairs=None):
+    pairs = PAIRS if pairs is None else pairs
+    data, robots = grouped(path)
     out = []
 
     def stat(side, label, fn):
@@ -155,13 +161,7 @@ def default_vs_native(robots, stat):
 
 def before_after(path):
     """Issue 15: f64 before and after the generic scalar, side by side; and f32 against f64 (after)."""
-    data = defaultdict(list)
-    for r in parse(path):
-        data[(r["side"], r["label"], r["fn"])].append(r)
-    robots = []
-    for (_, label, _) in data:
-        if label not in robots:
-            robots.append(label)
+    data, robots = grouped(path)
     fns = ["M", "C", "F", "g", "Y", "M+C+F+g+Y", "step_one_pass"]
 
     def med(side, label, fn):
