@@ -24,6 +24,7 @@ extern crate self as tvdyn;
 
 pub mod control;
 pub mod derivatives;
+pub mod dispatch;
 mod linalg;
 pub mod model;
 pub mod scalar;

@@ -277,16 +277,56 @@ pub fn function(
         })
         .collect::<Result<Vec<_>, _>>()?;
     let _ = writeln!(body, "{}", assemble(&parts));
-    Ok(format!(
-        "{}fn {name}{}({}) -> {ret} {{\n{body}}}\n",
-        if plan.temporaries.len() < MAX_INLINE_TEMPORARIES {
-            "#[inline]\n"
-        } else {
-            ""
-        },
+    let signature = format!(
+        "fn {name}{}({}) -> {ret}",
         scalar.generics(),
         params.join(", ")
-    ))
+    );
+    let used: Vec<&Arg<'_>> = args
+        .iter()
+        .filter(|arg| arg.vars.iter().any(|v| plan.used_vars.contains(v)))
+        .collect();
+    Ok(if plan.temporaries.len() < MAX_INLINE_TEMPORARIES {
+        format!("#[inline]\n{signature} {{\n{body}}}\n")
+    } else if used.is_empty() {
+        format!("{signature} {{\n{body}}}\n")
+    } else {
+        format!(
+            "{signature} {{\n{}}}\n",
+            dispatched(&body, &used, ret, scalar)
+        )
+    })
+}
+
+/// A large function's body as a `tvdyn::dispatch::Kernel` of its used arguments, handed to
+/// `tvdyn::dispatch::run`, which runs it compiled for the widest instruction set the CPU has (issue 14,
+/// point 3): the body is `#[inline(always)]` so that each of `run`'s variants compiles its own copy.
+fn dispatched(body: &str, used: &[&Arg<'_>], ret: &str, scalar: Scalar) -> String {
+    let (generics, params) = match scalar {
+        Scalar::Generic => ("<T: ::tvdyn::Real>", ", T: ::tvdyn::Real"),
+        Scalar::F64 => ("", ""),
+    };
+    let fields: Vec<String> = used
+        .iter()
+        .map(|arg| {
+            let ty = arg.ty.strip_prefix('&').unwrap_or(&arg.ty);
+            format!("{}: &'a {ty},", arg.name)
+        })
+        .collect();
+    let names: Vec<&str> = used.iter().map(|arg| arg.name).collect();
+    let names = names.join(", ");
+    format!(
+        "struct Kernel<'a{params}> {{\n{}\n}}\n\
+         impl{generics} ::tvdyn::dispatch::Kernel for Kernel<'_{}> {{\n\
+         type Output = {ret};\n\
+         #[inline(always)]\n\
+         fn run(self) -> {ret} {{\n\
+         let Kernel {{ {names} }} = self;\n{body}}}\n\
+         }}\n\
+         ::tvdyn::dispatch::run(Kernel {{ {names} }})\n",
+        fields.join("\n"),
+        scalar.arg(),
+    )
 }
 
 /// How tightly an expression binds, for parenthesising.

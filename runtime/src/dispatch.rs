@@ -1,0 +1,97 @@
+//! Runtime choice of the instruction set for the large generated functions (issue 14, point 3).
+//!
+//! A user's `cargo build --release` compiles for the baseline x86-64 (SSE2): two-operand instructions, so
+//! the long straight-line bodies of the Coriolis matrix, the regressor and the control step spend a fifth to
+//! a quarter of their instructions on register copies and spills (BENCHMARKS.md §1: 1.21–1.34 × the
+//! instructions of a `-C target-cpu=native` build, by callgrind). The generated code therefore hands each
+//! large body to [`run`] as a [`Kernel`]; with the `dispatch` feature (default) and on an x86-64 CPU that
+//! has AVX2 and FMA, [`run`] executes it in a copy compiled with those features (three-operand VEX
+//! instructions), found once by `std::is_x86_feature_detected!` and cached.
+//!
+//! The two copies compute the same floating-point operations in the same order: Rust never contracts
+//! `a * b + c` into a fused multiply-add, so enabling FMA changes no rounding and both paths give
+//! bit-identical results (test `tests/dispatch.rs`). [`force_portable`] selects the baseline copy at run
+//! time, to measure the difference or to rule it out. Without the feature, on other architectures, or in a
+//! build that already targets AVX2 and FMA, [`run`] is a plain call and nothing is compiled twice.
+
+/// A generated function's body with its arguments, so that [`run`] can compile it for the instruction set
+/// it selects: the body is `#[inline(always)]`, and is inlined into each variant.
+pub trait Kernel {
+    /// What the body returns.
+    type Output;
+    /// Runs the body.
+    fn run(self) -> Self::Output;
+}
+
+/// The instruction set [`run`] uses on this CPU.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InstructionSet {
+    /// What the crate was compiled for (the baseline of its target unless `-C target-cpu` or
+    /// `-C target-feature` said more).
+    Compiled,
+    /// x86-64 with AVX2 and FMA, selected at run time.
+    Avx2Fma,
+}
+
+/// Runs `kernel` in the widest instruction set available: see the module's documentation.
+#[inline(always)]
+pub fn run<K: Kernel>(kernel: K) -> K::Output {
+    #[cfg(dispatch_x86)]
+    if x86::use_avx2_fma() {
+        return x86::run_avx2_fma(kernel);
+    }
+    kernel.run()
+}
+
+/// The instruction set [`run`] currently selects.
+pub fn instruction_set() -> InstructionSet {
+    #[cfg(dispatch_x86)]
+    if x86::use_avx2_fma() {
+        return InstructionSet::Avx2Fma;
+    }
+    InstructionSet::Compiled
+}
+
+/// With `true`, [`run`] uses the compiled (baseline) copy from now on, in every thread; `false` restores the
+/// run-time choice. A no-op where there is nothing to choose.
+pub fn force_portable(portable: bool) {
+    #[cfg(dispatch_x86)]
+    x86::PORTABLE.store(portable, core::sync::atomic::Ordering::Relaxed);
+    #[cfg(not(dispatch_x86))]
+    let _ = portable;
+}
+
+#[cfg(dispatch_x86)]
+mod x86 {
+    use super::Kernel;
+    use core::sync::atomic::{AtomicBool, Ordering};
+
+    pub(super) static PORTABLE: AtomicBool = AtomicBool::new(false);
+
+    /// std caches the CPUID answer; this costs two relaxed loads a call.
+    #[inline(always)]
+    pub(super) fn use_avx2_fma() -> bool {
+        !PORTABLE.load(Ordering::Relaxed)
+            && std::is_x86_feature_detected!("avx2")
+            && std::is_x86_feature_detected!("fma")
+    }
+
+    /// Only called after [`use_avx2_fma`] said the CPU has both features.
+    #[inline]
+    pub(super) fn run_avx2_fma<K: Kernel>(kernel: K) -> K::Output {
+        // SAFETY: `avx2_fma` may only run on a CPU with AVX2 and FMA; every caller checked
+        // `is_x86_feature_detected!` for both just before.
+        #[allow(unsafe_code)]
+        unsafe {
+            avx2_fma(kernel)
+        }
+    }
+
+    /// The body compiled with AVX2 and FMA: `Kernel::run` is `#[inline(always)]`, and LLVM inlines a callee
+    /// into a caller whose features are a superset of its own, so the whole body is compiled for them.
+    #[allow(unsafe_code)]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn avx2_fma<K: Kernel>(kernel: K) -> K::Output {
+        kernel.run()
+    }
+}
