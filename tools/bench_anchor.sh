@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Side by side with Pinocchio (issue 6 point 2): the generated code and Pinocchio's crba,
 # computeCoriolisMatrix, computeGeneralizedGravity and computeJointTorqueRegressor on the same URDFs
-# and the default build of ours without target-cpu=native (side "default")
+# and the default build of ours without target-cpu=native (side "default", and side "portable": the same
+# binary with --portable, the baseline copy of the large functions that tvdyn::dispatch replaces by AVX2+FMA)
 # (NSK arm, UR5, Panda, and the Kinova Jaco2, Unitree Z1, UR10, KUKA iiwa 14 of issue 14), alternated ROUNDS times in one run, then the table of BENCHMARKS.md.
 #
 # usage: tools/bench_anchor.sh            (ROUNDS=5 CALLS=100000 by default)
@@ -55,14 +56,16 @@ RAW=$OUT/results.txt
 for round in $(seq 1 "$ROUNDS"); do
   for robot in $ROBOTS; do
     # alternate which side goes first, so that drifts of the machine do not favour one
-    if [ $((round % 2)) -eq 1 ]; then order="pinocchio tvdyn default"; else order="default tvdyn pinocchio"; fi
+    if [ $((round % 2)) -eq 1 ]; then order="pinocchio tvdyn default portable"; else order="portable default tvdyn pinocchio"; fi
     for side in $order; do
       if [ "$side" = pinocchio ]; then
         "$PIN" "$REPO/${URDF[$robot]}" --label "$robot" --calls "$CALLS"
       elif [ "$side" = tvdyn ]; then
         "$OURS" --robot "$robot" --calls "$CALLS"
-      else
+      elif [ "$side" = default ]; then
         "$DEFAULT" --robot "$robot" --calls "$CALLS"
+      else
+        "$DEFAULT" --robot "$robot" --calls "$CALLS" --portable
       fi | sed "s/^RESULT /RESULT side=$side round=$round /" | tee -a "$RAW"
     done
   done

@@ -138,25 +138,30 @@ def summary(robots, stat):
 
 
 def default_vs_native(robots, stat):
-    """Issue 14, point 3: the default build (no RUSTFLAGS) against the native one, same run, same rounds."""
+    """Issue 14, point 3: the default build (no RUSTFLAGS) against the native one, same run, same rounds; the
+    default build as it runs (the large functions in their AVX2+FMA copy where the CPU has it) and with
+    `--portable` (the baseline copy, what the default build ran before `tvdyn::dispatch`)."""
     fns = ["M", "C", "g", "Y", "M+C+F+g+Y", "step_one_pass"]
-    rows = []
-    for label in robots:
-        cells = []
-        for fn in fns:
-            a, b = stat("default", label, fn), stat("tvdyn", label, fn)
-            if a is None or b is None:
-                cells.append("")
-                continue
-            rr = [a[3][k] / b[3][k] for k in a[3] if k in b[3]]
-            cells.append(f"{a[0] / b[0]:.2f} ({min(rr):.2f}–{max(rr):.2f})")
-        if any(cells):
-            rows.append(f"| {label} | " + " | ".join(cells) + " |")
-    if not rows:
-        return []
-    return ["", "Default build against the native one (`cargo build --release` with no flags, against `RUSTFLAGS=\"-C target-cpu=native\"`; "
-            "the median time of the default build over the native build's, range over rounds; goal ≤ 1.2):", "",
-            "| arm | " + " | ".join(fns) + " |", "|---|" + "---|" * len(fns)] + rows
+    out = []
+    for side, what in (("default", "the default build as it runs (`tvdyn::dispatch` selects the AVX2+FMA copy of the large functions on this CPU)"),
+                       ("portable", "the same binary with `--portable` (the baseline x86-64 copy: what the default build ran before `tvdyn::dispatch`)")):
+        rows = []
+        for label in robots:
+            cells = []
+            for fn in fns:
+                a, b = stat(side, label, fn), stat("tvdyn", label, fn)
+                if a is None or b is None:
+                    cells.append("")
+                    continue
+                rr = [a[3][k] / b[3][k] for k in a[3] if k in b[3]]
+                cells.append(f"{a[0] / b[0]:.2f} ({min(rr):.2f}–{max(rr):.2f})")
+            if any(cells):
+                rows.append(f"| {label} | " + " | ".join(cells) + " |")
+        if rows:
+            out += ["", f"Default build against the native one: {what}, against `RUSTFLAGS=\"-C target-cpu=native\"`; "
+                    "the median time over the native build's, range over rounds; goal ≤ 1.2:", "",
+                    "| arm | " + " | ".join(fns) + " |", "|---|" + "---|" * len(fns)] + rows
+    return out
 
 
 def before_after(path):

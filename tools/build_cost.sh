@@ -7,6 +7,9 @@
 # KB). Nothing in the repository changes: every crate has its own [workspace] and the target dir is $WORK/target.
 #
 # usage: tools/build_cost.sh [--profiles "release dev"] NAME=path/to/robot.urdf ...
+#   TVDYN_FEATURES (env) the runtime's features as a Cargo.toml fragment; default: its defaults (std and
+#   dispatch, what a user gets); e.g. TVDYN_FEATURES='default-features = false, features = ["std"]' builds
+#   the large functions once, without tvdyn::dispatch's AVX2+FMA copy.
 #   prints: BUILD name=.. profile=.. wall_s=.. peak_kb=..
 # The crates mirror the repository's profile settings for proc-macros (`build-override opt-level = 2`: the
 # derive runs the symbolic engine inside rustc, and at opt-level 0 it is several times slower).
@@ -24,6 +27,8 @@ for spec in "$@"; do
   name=${spec%%=*}; urdf=${spec#*=}
   crate=bc_$name
   dir=$WORK/$crate
+  # a separate crate per feature set, so that the two never share a target's fingerprints
+  [ -n "${TVDYN_FEATURES:-}" ] && { crate=${crate}_$(echo "$TVDYN_FEATURES" | md5sum | cut -c1-6); dir=$WORK/$crate; }
   mkdir -p "$dir/src"
   cp "$REPO/$urdf" "$dir/robot.urdf"
   cat > "$dir/Cargo.toml" <<TOML
@@ -34,7 +39,7 @@ edition = "2021"
 publish = false
 
 [dependencies]
-tvdyn = { path = "$REPO/runtime" }
+tvdyn = { path = "$REPO/runtime"${TVDYN_FEATURES:+, $TVDYN_FEATURES} }
 
 [workspace]
 

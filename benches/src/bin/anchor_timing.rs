@@ -160,6 +160,32 @@ fn run_kinematics<const N: usize, const P0: usize, const P1: usize, const NF: us
     });
 }
 
+/// Reads the command line into `robot`, `set` and `o`; `--portable` makes `tvdyn::dispatch` run the compiled
+/// (baseline) copy of the large functions, to measure what the run-time choice of AVX2 gives.
+fn parse_args(robot: &mut String, set: &mut String, o: &mut Opts) -> Result<(), String> {
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        if a == "--portable" {
+            tvdyn::dispatch::force_portable(true);
+            continue;
+        }
+        let value = args.next().ok_or(format!("{a}: missing value"))?;
+        let number = |v: &str| {
+            v.parse::<usize>()
+                .map_err(|_| format!("{a}: expected a number, found {v:?}"))
+        };
+        match a.as_str() {
+            "--robot" => *robot = value,
+            "--set" => *set = value,
+            "--calls" => o.calls = number(&value)?,
+            "--batch" => o.batch = number(&value)?,
+            "--warmup" => o.warmup = number(&value)?,
+            other => return Err(format!("unknown argument {other}")),
+        }
+    }
+    Ok(())
+}
+
 fn main() {
     let mut robot = String::from("all");
     let mut set = String::from("dynamics");
@@ -168,18 +194,14 @@ fn main() {
         batch: 1000,
         warmup: 20_000,
     };
-    let mut args = std::env::args().skip(1);
-    while let Some(a) = args.next() {
-        let mut value = || args.next().expect("missing value");
-        match a.as_str() {
-            "--robot" => robot = value(),
-            "--set" => set = value(),
-            "--calls" => o.calls = value().parse().expect("--calls N"),
-            "--batch" => o.batch = value().parse().expect("--batch B"),
-            "--warmup" => o.warmup = value().parse().expect("--warmup W"),
-            other => panic!("unknown argument {other}"),
-        }
+    if let Err(e) = parse_args(&mut robot, &mut set, &mut o) {
+        eprintln!("anchor_timing: {e}\nusage: anchor_timing [--robot NAME|all] [--set dynamics|kinematics|f32] [--calls N] [--batch B] [--warmup W] [--portable]");
+        std::process::exit(2);
     }
+    eprintln!(
+        "anchor_timing: large functions run as {:?}",
+        tvdyn::dispatch::instruction_set()
+    );
     let mut rng = Rng::new(12345);
     let wants = |name: &str| robot == name || robot == "all";
     match set.as_str() {
@@ -225,6 +247,9 @@ fn main() {
                 run_f32(&Panda, "panda", &o, &mut rng);
             }
         }
-        other => panic!("--set {other}: expected dynamics, kinematics or f32"),
+        other => {
+            eprintln!("anchor_timing: --set {other}: expected dynamics, kinematics or f32");
+            std::process::exit(2);
+        }
     }
 }
