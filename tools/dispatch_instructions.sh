@@ -2,7 +2,8 @@
 # Issue 14, point 3, counted instead of timed: the instructions each large generated function executes in
 # the native build, the default build (tvdyn::dispatch running the AVX2+FMA copy) and the default build with
 # --portable (the baseline copy), by callgrind, which the VM's other load cannot change. Uses the two timing
-# binaries tools/bench_anchor.sh builds (run it first, or set NATIVE_BIN / DEFAULT_BIN).
+# binaries tools/bench_anchor.sh builds (run it first, or set NATIVE_BIN / DEFAULT_BIN); rewrites the
+# "dispatch" section of BENCHMARKS.md.
 #
 # usage: tools/dispatch_instructions.sh        (ROBOTS="ur5 panda iiwa14" CALLS=20000 by default)
 set -euo pipefail
@@ -32,6 +33,9 @@ for robot in $ROBOTS; do
     callgrind_annotate --inclusive=yes "$OUT/$side.$robot.out" > "$OUT/$side.$robot.txt"
   done
 done
+{
+echo "Counted $(date -u +%Y-%m-%d) at commit $(git -C "$REPO" rev-parse --short HEAD) by \`tools/dispatch_instructions.sh\` (callgrind, CALLS=$CALLS per function; the instructions of each generated function over the run, inclusive of what it calls, the same calls on every side):"
+echo
 python3 - "$OUT" $ROBOTS <<'PY'
 import re, sys
 out, robots = sys.argv[1], sys.argv[2:]
@@ -51,3 +55,8 @@ for robot in robots:
         if fn in n and fn in d and fn in p:
             print(f"| {robot} | {fn} | {n[fn]:,} | {d[fn]:,} | {p[fn]:,} | {d[fn] / n[fn]:.3f} | {p[fn] / n[fn]:.3f} |")
 PY
+} > "$OUT/dispatch.md"
+cat "$OUT/dispatch.md"
+if [ -f "$REPO/BENCHMARKS.md" ]; then
+  python3 "$REPO/tools/benchmarks_md.py" splice "$REPO/BENCHMARKS.md" dispatch "$OUT/dispatch.md"
+fi

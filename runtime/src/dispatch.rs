@@ -2,7 +2,7 @@
 //!
 //! A user's `cargo build --release` compiles for the baseline x86-64 (SSE2): two-operand instructions, so
 //! the long straight-line bodies of the Coriolis matrix, the regressor and the control step spend a fifth to
-//! a quarter of their instructions on register copies and spills (BENCHMARKS.md §1: 1.21–1.34 × the
+//! a quarter of their instructions on register copies and spills (BENCHMARKS.md §1: 1.09–1.33 × the
 //! instructions of a `-C target-cpu=native` build, by callgrind). The generated code therefore hands each
 //! large body to [`run`] as a [`Kernel`]; with the `dispatch` feature (default) and on an x86-64 CPU that
 //! has AVX2 and FMA, [`run`] executes it in a copy compiled with those features (three-operand VEX
@@ -10,9 +10,11 @@
 //!
 //! The two copies compute the same floating-point operations in the same order: Rust never contracts
 //! `a * b + c` into a fused multiply-add, so enabling FMA changes no rounding and both paths give
-//! bit-identical results (test `tests/dispatch.rs`). [`force_portable`] selects the baseline copy at run
-//! time, to measure the difference or to rule it out. Without the feature, on other architectures, or in a
-//! build that already targets AVX2 and FMA, [`run`] is a plain call and nothing is compiled twice.
+//! bit-identical results (test `robots/tests/dispatch.rs`). [`force_portable`] selects the baseline copy at run
+//! time, to measure the difference or to rule it out. Without the feature, on other architectures, in a
+//! build that already targets AVX2 and FMA, or one that does not optimise for speed (opt-level 0, 1, s or
+//! z, as the runtime crate is built: a debug build would pay three times the compile time of a large model
+//! for it), [`run`] is a plain call and nothing is compiled twice.
 
 /// A generated function's body with its arguments, so that [`run`] can compile it for the instruction set
 /// it selects: the body is `#[inline(always)]`, and is inlined into each variant.
