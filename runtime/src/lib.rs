@@ -14,7 +14,10 @@
 
 //! Without the default `std` feature the crate is `#![no_std]` (the trigonometry from `libm`): the models,
 //! the controllers and their gains build for a microcontroller (`thumbv7em-none-eabihf`, see README); the
-//! closed-loop simulation needs `std`.
+//! closed-loop simulation needs `std`. With the default `dispatch` feature, the large generated functions
+//! run, on an x86-64 CPU with AVX2 and FMA, in a copy compiled for them and chosen at run time
+//! ([`dispatch`]): a plain `cargo build --release` then times 0.97–1.10 × a `-C target-cpu=native` build
+//! (BENCHMARKS.md §1).
 
 #![cfg_attr(not(feature = "std"), no_std)]
 
