@@ -15,6 +15,7 @@ pub mod diag;
 pub mod dynamics;
 pub mod emit;
 pub mod eval;
+pub mod format;
 pub mod sym;
 pub mod terms;
 pub mod urdf;
@@ -110,10 +111,9 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
     )
 }
 
-/// Formats Rust code with prettyplease.
+/// Formats emitted Rust code with prettyplease, method by method on every core ([`format::format`]).
 pub fn format(code: &str) -> Result<String, syn::Error> {
-    let file = syn::parse_file(code)?;
-    Ok(prettyplease::unparse(&file))
+    format::format(code)
 }
 
 /// A type name for a robot: `nsk_two_link` → `NskTwoLink`.

@@ -7,6 +7,7 @@ use std::fmt::{self, Write as _};
 
 use super::plan::{Bindings, Plan};
 use crate::dynamics::{Parameter, SymbolicModel};
+use crate::format::{BEGIN, END};
 use crate::sym::{Expr, Graph, Node, Var};
 
 /// An inconsistency between a plan and the model it was made from: a bug of the generator, reported as an
@@ -286,7 +287,7 @@ pub fn function(
         .iter()
         .filter(|arg| arg.vars.iter().any(|v| plan.used_vars.contains(v)))
         .collect();
-    Ok(if plan.temporaries.len() < MAX_INLINE_TEMPORARIES {
+    let method = if plan.temporaries.len() < MAX_INLINE_TEMPORARIES {
         format!("#[inline]\n{signature} {{\n{body}}}\n")
     } else if used.is_empty() {
         format!("{signature} {{\n{body}}}\n")
@@ -295,7 +296,9 @@ pub fn function(
             "{signature} {{\n{}}}\n",
             dispatched(&body, &used, ret, scalar)
         )
-    })
+    };
+    // Marked so that `crate::format` can format it alone, in parallel with the others.
+    Ok(format!("{BEGIN}{method}{END}"))
 }
 
 /// A large function's body as a `tvdyn::dispatch::Kernel` of its used arguments, handed to
