@@ -13,12 +13,13 @@ use std::process::Command;
 const TARGET: &str = "thumbv7em-none-eabihf";
 
 /// A target directory of its own under the workspace's, so that the nested cargo does not wait on the
-/// lock of the one running the tests.
+/// lock of the one running the tests; shared by the suite's two nested release builds (the no_std check and
+/// the dispatch check), which then build the derive and the generator they both use once.
 fn target_dir() -> PathBuf {
     let base = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"));
-    base.join("embedded")
+    base.join("nested")
 }
 
 /// Whether rustc has the target's core library, installing it if it can.
