@@ -56,6 +56,15 @@ pub fn instruction_set() -> InstructionSet {
 
 /// With `true`, [`run`] uses the compiled (baseline) copy from now on, in every thread; `false` restores the
 /// run-time choice. A no-op where there is nothing to choose.
+///
+/// ```
+/// use tvdyn::dispatch::{self, InstructionSet};
+/// let chosen = dispatch::instruction_set(); // Avx2Fma in a release build on a CPU with AVX2 and FMA
+/// dispatch::force_portable(true);
+/// assert_eq!(dispatch::instruction_set(), InstructionSet::Compiled);
+/// dispatch::force_portable(false);
+/// assert_eq!(dispatch::instruction_set(), chosen);
+/// ```
 pub fn force_portable(portable: bool) {
     #[cfg(dispatch_x86)]
     x86::PORTABLE.store(portable, core::sync::atomic::Ordering::Relaxed);
