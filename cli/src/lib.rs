@@ -133,7 +133,7 @@ fn generate(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
     let name = type_name
         .cloned()
         .unwrap_or_else(|| tvdyn_codegen::type_name(&model.robot));
-    let code = tvdyn_codegen::generate_for(&label, &model, &name)
+    let code = tvdyn_codegen::generate_for(&label, model, &name)
         .map_err(|e| CliError::Input(e.to_string()))?;
     out.write_all(code.as_bytes())?;
     Ok(())

@@ -68,18 +68,27 @@ fn split(code: &str) -> (String, Vec<&str>) {
 
 /// Each method formatted alone, as the lines it has inside an impl (indented by four spaces), in the order
 /// given; on as many threads as the machine has cores.
+///
+/// A method's syntax tree takes tens of times its text: the largest goes first, then the others from the
+/// smallest up, so that the two largest (a 24-joint chain's Coriolis matrix and forward dynamics, half of
+/// its lines) are not held at the same time.
 fn format_methods(methods: &[&str]) -> Result<Vec<String>, syn::Error> {
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
         .min(methods.len().max(1));
+    let mut order: Vec<usize> = (0..methods.len()).collect();
+    order.sort_by_key(|&k| methods[k].len());
+    if let Some(largest) = order.pop() {
+        order.insert(0, largest);
+    }
     let next = AtomicUsize::new(0);
     let work = || -> Vec<(usize, Result<String, String>)> {
         let mut done = Vec::new();
         loop {
-            let k = next.fetch_add(1, Ordering::Relaxed);
-            let Some(method) = methods.get(k) else {
+            let Some(&k) = order.get(next.fetch_add(1, Ordering::Relaxed)) else {
                 break done;
             };
+            let method = methods[k];
             // syn's errors hold spans that cannot leave the thread: keep the message.
             done.push((k, format_method(method).map_err(|e| e.to_string())));
         }

@@ -40,20 +40,24 @@ pub fn generate(
     options: &Options,
 ) -> Result<String, Diagnostics> {
     let model = load(file, text, options)?;
-    generate_for(file, &model, type_name)
+    generate_for(file, model, type_name)
 }
 
 /// The generated Rust of a model already derived (see [`generate`]): a command that needs the model too
-/// parses the URDF once.
+/// parses the URDF once. Takes the model to free it before formatting: its expression graph is the larger
+/// part of the memory (333 MB of a 24-joint chain's 790 MB peak, BENCHMARKS.md §4), the formatter's syntax
+/// trees the other.
 pub fn generate_for(
     file: &str,
-    model: &SymbolicModel,
+    model: SymbolicModel,
     type_name: &str,
 ) -> Result<String, Diagnostics> {
-    let code = emit_code(file, model, type_name)?;
+    let code = emit_code(file, &model, type_name)?;
+    let header = header(file, &model, type_name);
+    drop(model);
     let body = format(&code)
         .map_err(|e| internal_error(file, format!("the generated code does not parse ({e})")))?;
-    Ok(format!("{}{body}", header(file, model, type_name)))
+    Ok(format!("{header}{body}"))
 }
 
 /// The unformatted impls of `model`; an inconsistency of the emitter is an internal error naming `file`.
