@@ -312,6 +312,7 @@ fn dispatched(body: &str, used: &[&Arg<'_>], ret: &str, scalar: Scalar) -> Strin
     let fields: Vec<String> = used
         .iter()
         .map(|arg| {
+            // Every argument is a reference to a vector (`Emitter::method_with`): the field borrows it.
             let ty = arg.ty.strip_prefix('&').unwrap_or(&arg.ty);
             format!("{}: &'a {ty},", arg.name)
         })

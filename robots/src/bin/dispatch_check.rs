@@ -50,28 +50,21 @@ fn outputs<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>
         ("kinetic_energy", b(&[m.kinetic_energy(q, qd, phi1)])),
         (
             "terms",
-            [
+            b(&[
                 t.mass_matrix.as_slice(),
                 t.coriolis.as_slice(),
                 t.mass_rate_term.as_slice(),
                 t.gravity.as_slice(),
             ]
-            .concat()
-            .iter()
-            .map(|&t| bits(t))
-            .collect(),
+            .concat()),
         ),
         (
             "regressor",
-            [y.y0.as_slice(), y.y1.as_slice(), y.y2.as_slice()]
-                .concat()
-                .iter()
-                .map(|&t| bits(t))
-                .collect(),
+            b(&[y.y0.as_slice(), y.y1.as_slice(), y.y2.as_slice()].concat()),
         ),
         (
             "control_step",
-            [
+            b(&[
                 s.y0.as_slice(),
                 s.y1.as_slice(),
                 s.y2.as_slice(),
@@ -80,10 +73,7 @@ fn outputs<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>
                 s.gravity.as_slice(),
                 s.flux_force.as_slice(),
             ]
-            .concat()
-            .iter()
-            .map(|&t| bits(t))
-            .collect(),
+            .concat()),
         ),
         (
             "control_step.qdd",
