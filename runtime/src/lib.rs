@@ -33,6 +33,7 @@ pub mod model;
 pub mod scalar;
 #[cfg(feature = "std")]
 pub mod sim;
+pub mod trig;
 
 pub use model::{
     BaseParameters, CenterOfMass, ControlStep, Kinematics, Model, Pose, Regressor, Terms,

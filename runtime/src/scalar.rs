@@ -2,10 +2,11 @@
 //! exact derivatives ([`crate::derivatives`]).
 //!
 //! The generated methods of [`crate::Model`] are generic over [`Real`] and use nothing but its operations:
-//! `+ − × ÷`, negation, a literal ([`Real::from_f64`]), `sin`, `cos`, `sin_cos`, a comparison with zero and
-//! [`Real::is_finite`]. Monomorphised for `f64`, every literal is the `f64` itself and every call the
-//! inherent method, so that `f64` costs nothing extra (BENCHMARKS.md §8). Without the `std` feature the
-//! trigonometry of `f32` and `f64` comes from `libm`.
+//! `+ − × ÷`, negation, a literal ([`Real::from_f64`]), `sin`, `cos`, `sin_cos`, [`Real::sin_cos_all`] (every
+//! joint angle of a method at once), a comparison with zero and [`Real::is_finite`]. Monomorphised for
+//! `f64`, every literal is the `f64` itself and every call the inherent method, so that `f64` costs nothing
+//! extra (BENCHMARKS.md §8); its `sin_cos_all` is [`crate::trig`]'s vectorised kernel. Without the `std`
+//! feature the other trigonometry of `f32` and `f64` comes from `libm`.
 
 use core::fmt::Debug;
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
@@ -41,6 +42,17 @@ pub trait Real:
     fn cos(self) -> Self;
     /// (sin x, cos x), in one call where the platform has one.
     fn sin_cos(self) -> (Self, Self);
+    /// (sin xᵢ, cos xᵢ) of several angles at once: what a generated function computes first, of its
+    /// joint angles. By default [`Real::sin_cos`] of each; `f64` and the dual numbers evaluate all of them
+    /// together, branch-free and vectorised ([`crate::trig`]).
+    #[inline(always)]
+    fn sin_cos_all<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
+        let (mut s, mut c) = (x, x);
+        for i in 0..N {
+            (s[i], c[i]) = x[i].sin_cos();
+        }
+        (s, c)
+    }
     /// √x.
     fn sqrt(self) -> Self;
     /// |x|.
@@ -52,7 +64,7 @@ pub trait Real:
 }
 
 macro_rules! float {
-    ($t:ty, $libm_sin:ident, $libm_cos:ident, $libm_sincos:ident, $libm_sqrt:ident, $libm_tanh:ident) => {
+    ($t:ty, $libm_sin:ident, $libm_cos:ident, $libm_sincos:ident, $libm_sqrt:ident, $libm_tanh:ident $(, $all:item)?) => {
         impl Real for $t {
             #[inline(always)]
             fn from_f64(x: f64) -> Self {
@@ -83,6 +95,7 @@ macro_rules! float {
                 #[cfg(not(feature = "std"))]
                 return libm::$libm_sincos(self);
             }
+            $($all)?
             #[inline(always)]
             fn sqrt(self) -> Self {
                 #[cfg(feature = "std")]
@@ -109,7 +122,18 @@ macro_rules! float {
     };
 }
 
-float!(f64, sin, cos, sincos, sqrt, tanh);
+float!(
+    f64,
+    sin,
+    cos,
+    sincos,
+    sqrt,
+    tanh,
+    #[inline(always)]
+    fn sin_cos_all<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+        crate::trig::sin_cos_f64(x, <f64 as Real>::sin_cos)
+    }
+);
 float!(f32, sinf, cosf, sincosf, sqrtf, tanhf);
 
 /// A dual number with `K` infinitesimal parts: `re + Σ du[k] εₖ` with `εₖ εₗ = 0`. Every operation carries
@@ -276,6 +300,18 @@ impl<const K: usize> Real for Dual<K> {
     fn sin_cos(self) -> (Self, Self) {
         let (s, c) = Real::sin_cos(self.re);
         (self.chain(s, c), self.chain(c, -s))
+    }
+    /// The values by `f64`'s [`Real::sin_cos_all`], so that a model's values in dual numbers are its values
+    /// in `f64` to the bit.
+    #[inline]
+    fn sin_cos_all<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
+        let (s, c) = <f64 as Real>::sin_cos_all(x.map(|d| d.re));
+        let (mut ds, mut dc) = (x, x);
+        for i in 0..N {
+            ds[i] = x[i].chain(s[i], c[i]);
+            dc[i] = x[i].chain(c[i], -s[i]);
+        }
+        (ds, dc)
     }
     #[inline]
     fn sqrt(self) -> Self {

@@ -1,0 +1,203 @@
+//! The sines and cosines of all joint angles of a generated function at once, for `f64`.
+//!
+//! Every generated function starts from sin qᵢ and cos qᵢ of its joints. One libm `sincos` call per joint
+//! costs about 120 instructions with a rounding-mode save and restore (callgrind, glibc 2.35): on a 7-joint
+//! arm half of the gravity vector's instructions and a sixth of the regressor's. Here the angles go through
+//! one branch-free reduction and polynomial, written lane by lane over the array so that the compiler
+//! evaluates several joints per vector instruction (two with SSE2, four in `tvdyn::dispatch`'s AVX2 copy).
+//!
+//! The method is fdlibm's (Sun, 1993; also musl's and Rust's `libm`): the angle is reduced by the nearest
+//! multiple k of π/2, x = k·π/2 + r with |r| ≤ π/4, by a three-part Cody–Waite subtraction (each part of π/2
+//! has 33 significant bits, so that k·part is exact for |k| < 2²⁰); sin r and cos r are its `__kernel_sin`
+//! and `__kernel_cos` polynomials, and k mod 4 picks and signs them. Within 1 ulp of libm's result in
+//! `tests::agrees_with_libm`. Angles beyond ±[`REDUCED_MAX`], infinities and NaN take the scalar path
+//! instead (libm's, with its full Payne–Hanek reduction), each on its own.
+//!
+//! Only `+`, `−`, `×` and bit operations, never a fused multiply-add: every build (SSE2, AVX2, a
+//! microcontroller's soft float) rounds the same way, which `tvdyn::dispatch`'s bit-for-bit check relies
+//! on.
+
+// The constants below are fdlibm's, digit for digit as it publishes them (each rounds to the double it
+// names), so that they can be checked against the source.
+#![allow(clippy::excessive_precision)]
+
+/// Largest |x| reduced here: k < 2¹⁶, far inside the exact range of the three-part reduction.
+pub const REDUCED_MAX: f64 = 1.0e5;
+
+/// 2/π.
+const FRAC_2_PI: f64 = core::f64::consts::FRAC_2_PI;
+/// 1.5·2⁵²: adding it rounds a number below 2⁵¹ in magnitude to an integer, whose low bits it leaves in
+/// the mantissa (two's complement for negative numbers).
+const SHIFTER: f64 = 6_755_399_441_055_744.0;
+/// π/2 in three parts of 33 bits and a tail (fdlibm's `pio2_1`, `pio2_2`, `pio2_3`, `pio2_3t`).
+const PIO2_1: f64 = 1.570_796_326_734_125_614_17e0;
+const PIO2_2: f64 = 6.077_100_506_303_965_976_60e-11;
+const PIO2_3: f64 = 2.022_266_248_711_166_455_80e-21;
+const PIO2_3T: f64 = 8.478_427_660_368_899_569_97e-32;
+
+/// fdlibm `__kernel_sin`'s coefficients.
+const S1: f64 = -1.666_666_666_666_663_243_48e-1;
+const S2: f64 = 8.333_333_333_322_489_461_24e-3;
+const S3: f64 = -1.984_126_982_985_794_931_34e-4;
+const S4: f64 = 2.755_731_370_707_006_767_89e-6;
+const S5: f64 = -2.505_076_025_340_686_341_95e-8;
+const S6: f64 = 1.589_690_995_211_550_102_21e-10;
+/// fdlibm `__kernel_cos`'s coefficients.
+const C1: f64 = 4.166_666_666_666_660_190_37e-2;
+const C2: f64 = -1.388_888_888_887_410_957_49e-3;
+const C3: f64 = 2.480_158_728_947_672_941_78e-5;
+const C4: f64 = -2.755_731_435_139_066_330_35e-7;
+const C5: f64 = 2.087_572_321_298_174_827_90e-9;
+const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+
+/// (sin xᵢ, cos xᵢ) for every i: an angle beyond ±[`REDUCED_MAX`], infinite or NaN by `scalar`, so that
+/// each angle's result is the same whichever others share the call (a model's `terms` equals its separate
+/// methods to the bit) and a NaN reaches the caller as NaN.
+#[inline(always)]
+pub fn sin_cos_f64<const N: usize>(
+    x: [f64; N],
+    scalar: impl Fn(f64) -> (f64, f64),
+) -> ([f64; N], [f64; N]) {
+    let mut s = [0.0; N];
+    let mut c = [0.0; N];
+    for i in 0..N {
+        (s[i], c[i]) = reduced(x[i]);
+    }
+    // `!contains` so that NaN is out of range.
+    let out = |v: f64| !(-REDUCED_MAX..=REDUCED_MAX).contains(&v);
+    if x.iter().any(|&v| out(v)) {
+        for i in 0..N {
+            if out(x[i]) {
+                (s[i], c[i]) = scalar(x[i]);
+            }
+        }
+    }
+    (s, c)
+}
+
+/// (sin x, cos x) for |x| ≤ [`REDUCED_MAX`].
+#[inline(always)]
+fn reduced(x: f64) -> (f64, f64) {
+    let shifted = x * FRAC_2_PI + SHIFTER;
+    let quadrant = shifted.to_bits();
+    let k = shifted - SHIFTER;
+    // fdlibm's `__ieee754_rem_pio2`, its third iteration always: x − kπ/2 = r + y, y the low part.
+    let t = (x - k * PIO2_1) - k * PIO2_2;
+    let w = k * PIO2_3;
+    let r0 = t - w;
+    let w = k * PIO2_3T - ((t - r0) - w);
+    let r = r0 - w;
+    let y = (r0 - r) - w;
+    let (sin_r, cos_r) = (kernel_sin(r, y), kernel_cos(r, y));
+    // x = kπ/2 + r: sin x = sin r, cos r, −sin r, −cos r and cos x = cos r, −sin r, −cos r, sin r for
+    // k = 0, 1, 2, 3 mod 4.
+    let odd = quadrant & 1 == 1;
+    let (a, b) = if odd { (cos_r, sin_r) } else { (sin_r, cos_r) };
+    let sin_sign = (quadrant & 2) << 62;
+    let cos_sign = (quadrant.wrapping_add(1) & 2) << 62;
+    (
+        f64::from_bits(a.to_bits() ^ sin_sign),
+        f64::from_bits(b.to_bits() ^ cos_sign),
+    )
+}
+
+/// fdlibm's `__kernel_sin(x, y, 1)`: sin(x + y) for |x| ≤ π/4, y the tail of x.
+#[inline(always)]
+fn kernel_sin(x: f64, y: f64) -> f64 {
+    let z = x * x;
+    let v = z * x;
+    let r = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
+    x - ((z * (0.5 * y - v * r) - y) - v * S1)
+}
+
+/// fdlibm's `__kernel_cos(x, y)`: cos(x + y) for |x| ≤ π/4 (its branch for |x| < 0.3, whose bound
+/// the reduction keeps within 1 ulp over the whole quadrant: tested).
+#[inline(always)]
+fn kernel_cos(x: f64, y: f64) -> f64 {
+    let z = x * x;
+    let r = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+    let hz = 0.5 * z;
+    let w = 1.0 - hz;
+    w + (((1.0 - w) - hz) + (z * r - x * y))
+}
+
+#[cfg(all(test, feature = "std"))]
+mod tests {
+    use super::{sin_cos_f64, REDUCED_MAX};
+
+    /// Distance in units in the last place of `want`, counting the sign.
+    fn ulps(got: f64, want: f64) -> f64 {
+        let ulp = if want == 0.0 {
+            f64::MIN_POSITIVE
+        } else {
+            let e = want.abs().log2().floor();
+            (e - 52.0).exp2()
+        };
+        (got - want).abs() / ulp
+    }
+
+    /// Seeded, uniform in ±`span`.
+    fn angles(seed: u64, span: f64, count: usize) -> Vec<f64> {
+        let mut s = seed;
+        (0..count)
+            .map(|_| {
+                s = s.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+                ((s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * span
+            })
+            .collect()
+    }
+
+    /// The rule: within 1 ulp of libm (glibc's correctly rounded in practice) for joint angles, and for
+    /// angles up to the edge of the fast path, where the reduction's error grows with k.
+    #[test]
+    fn agrees_with_libm() {
+        for (seed, span) in [(1, std::f64::consts::PI), (2, 20.0), (3, REDUCED_MAX)] {
+            let xs = angles(seed, span, 200_000);
+            let mut worst: f64 = 0.0;
+            for chunk in xs.chunks_exact(7) {
+                let x: [f64; 7] = chunk.try_into().unwrap();
+                let (s, c) = sin_cos_f64(x, f64::sin_cos);
+                for i in 0..7 {
+                    let (ws, wc) = x[i].sin_cos();
+                    worst = worst.max(ulps(s[i], ws)).max(ulps(c[i], wc));
+                }
+            }
+            assert!(worst <= 1.0, "span {span}: {worst} ulp");
+        }
+    }
+
+    /// Near the multiples of π/2 the result is tiny and the reduction's cancellation is exact: the error
+    /// stays far below 1e-16 absolute.
+    #[test]
+    fn near_multiples_of_half_pi() {
+        for k in (-64i32..=64).filter(|&k| k != 0) {
+            let base = f64::from(k) * std::f64::consts::FRAC_PI_2;
+            for step in -3i64..=3 {
+                let x = f64::from_bits((base.to_bits() as i64 + step) as u64);
+                let (s, c) = sin_cos_f64([x], f64::sin_cos);
+                let (ws, wc) = x.sin_cos();
+                assert!((s[0] - ws).abs() <= 1e-31 + 2.3e-16 * ws.abs(), "sin {x}");
+                assert!((c[0] - wc).abs() <= 1e-31 + 2.3e-16 * wc.abs(), "cos {x}");
+            }
+        }
+    }
+
+    /// Signed zero, a value past the fast path, infinity and NaN: the same as libm's.
+    #[test]
+    fn edges_take_the_scalar_path() {
+        let (s, c) = sin_cos_f64([-0.0, 0.0], f64::sin_cos);
+        assert_eq!(s[0].to_bits(), (-0.0f64).to_bits());
+        assert_eq!((s[1].to_bits(), c[0], c[1]), (0.0f64.to_bits(), 1.0, 1.0));
+        let far = [0.5, 3.0e7];
+        let (s, c) = sin_cos_f64(far, f64::sin_cos);
+        assert_eq!((s[1], c[1]), far[1].sin_cos());
+        assert_eq!(
+            (s[0], c[0]),
+            far[0].sin_cos(),
+            "all angles of the call take libm's path"
+        );
+        let (s, c) = sin_cos_f64([1.0, f64::NAN, f64::INFINITY], f64::sin_cos);
+        assert!(s[1].is_nan() && c[1].is_nan() && s[2].is_nan() && c[2].is_nan());
+        assert_eq!((s[0], c[0]), 1.0f64.sin_cos());
+    }
+}
