@@ -5,7 +5,7 @@
 use std::collections::HashMap;
 use std::fmt::{self, Write as _};
 
-use super::plan::{Bindings, Plan};
+use super::plan::{Bindings, Plan, Trig};
 use crate::dynamics::{Parameter, SymbolicModel};
 use crate::format::{BEGIN, END};
 use crate::sym::{Expr, Graph, Node, Var};
@@ -142,6 +142,14 @@ impl Scalar {
         }
     }
 
+    /// The path of this scalar's `Real` impl, to call an associated function of it.
+    fn real(self) -> &'static str {
+        match self {
+            Scalar::Generic => "T",
+            Scalar::F64 => "<f64 as ::tvdyn::Real>",
+        }
+    }
+
     /// `x.{f}()` for a trigonometric `f` of `Real`.
     fn call(self, f: &str, x: &str) -> String {
         match self {
@@ -181,6 +189,50 @@ pub struct Arg<'a> {
     pub ty: String,
     /// The variable of each entry.
     pub vars: &'a [Var],
+}
+
+/// `let` bindings of the sines and cosines `plan` needs, by one `Real::sin_cos_all` of all its angles,
+/// which `f64` evaluates together, vectorised (`tvdyn::trig`), and the same in every method (`terms` equals
+/// the separate methods to the bit); an output the function does not read is bound to `_`.
+fn trigonometry(
+    body: &mut String,
+    bound: &mut Bindings,
+    names: &Names,
+    printer: &Printer<'_>,
+    plan: &Plan,
+    scalar: Scalar,
+) -> Result<(), EmitError> {
+    let names_of = |t: &Trig| {
+        let stem = &names.stem[&t.var];
+        (format!("s_{stem}"), format!("c_{stem}"))
+    };
+    if !plan.trig.is_empty() {
+        let (mut qs, mut ss, mut cs) = (Vec::new(), Vec::new(), Vec::new());
+        for t in &plan.trig {
+            let (s_name, c_name) = names_of(t);
+            qs.push(printer.var(t.var)?);
+            ss.push(if t.sin.is_some() { s_name } else { "_".into() });
+            cs.push(if t.cos.is_some() { c_name } else { "_".into() });
+        }
+        let _ = writeln!(
+            body,
+            "let ([{}], [{}]) = {}::sin_cos_all([{}]);",
+            ss.join(", "),
+            cs.join(", "),
+            scalar.real(),
+            qs.join(", ")
+        );
+    }
+    for t in &plan.trig {
+        let (s_name, c_name) = names_of(t);
+        if let Some(s) = t.sin {
+            bound.insert(s, s_name);
+        }
+        if let Some(c) = t.cos {
+            bound.insert(c, c_name);
+        }
+    }
+    Ok(())
 }
 
 /// Temporaries below this count make a function small enough to inline into its callers; larger ones would
@@ -223,31 +275,7 @@ pub fn function(
         }
     }
     let mut bound: Bindings = HashMap::new();
-    for t in &plan.trig {
-        let q = printer.var(t.var)?;
-        let stem = &names.stem[&t.var];
-        let (s_name, c_name) = (format!("s_{stem}"), format!("c_{stem}"));
-        match (t.sin, t.cos) {
-            (Some(s), Some(c)) => {
-                let _ = writeln!(
-                    body,
-                    "let ({s_name}, {c_name}) = {};",
-                    scalar.call("sin_cos", &q)
-                );
-                bound.insert(s, s_name);
-                bound.insert(c, c_name);
-            }
-            (Some(s), None) => {
-                let _ = writeln!(body, "let {s_name} = {};", scalar.call("sin", &q));
-                bound.insert(s, s_name);
-            }
-            (None, Some(c)) => {
-                let _ = writeln!(body, "let {c_name} = {};", scalar.call("cos", &q));
-                bound.insert(c, c_name);
-            }
-            (None, None) => {}
-        }
-    }
+    trigonometry(&mut body, &mut bound, names, &printer, plan, scalar)?;
     if plan.array {
         let _ = writeln!(
             body,
