@@ -6,6 +6,8 @@
   benchmarks_md.py criterion LOG... > fragment.md   table of criterion's estimates from `cargo bench` output
   benchmarks_md.py build BUILD_FILE name=label... > fragment.md   build-cost table of tools/build_cost.sh
   benchmarks_md.py before_after RESULTS_FILE > fragment.md   issue 15's f64 before/after and f32 table
+  benchmarks_md.py dispatch DIR ROBOT... > fragment.md   instructions of native / default / --portable (callgrind)
+  benchmarks_md.py instructions DIR ROBOT... > fragment.md   instructions after / before a change (callgrind)
   benchmarks_md.py splice BENCHMARKS.md NAME fragment.md   replaces <!-- begin NAME --> ... <!-- end NAME -->
 
 RESULT lines: `RESULT side=pinocchio|tvdyn round=R label=.. fn=.. dof=.. median_ns=.. min_ns=.. p90_ns=..`.
@@ -262,6 +264,39 @@ def build(path, names):
     return "\n".join(out) + "\n"
 
 
+GENERATED = ["mass_matrix", "coriolis", "gravity", "regressor", "terms", "forward_dynamics", "control_step"]
+
+
+def callgrind_counts(path):
+    """Inclusive instructions of each generated method in a `callgrind_annotate --inclusive=yes` listing."""
+    c = {}
+    for line in open(path):
+        m = re.match(r"\s*([\d,]+) \(.*\)\s+\?\?\?:<[\w:]+ as tvdyn::model::Model<[\w,]+>>::(\w+) ", line)
+        if m and m.group(2) in GENERATED and m.group(2) not in c:
+            c[m.group(2)] = int(m.group(1).replace(",", ""))
+    return c
+
+
+def dispatch(out, robots):
+    rows = ["| arm | function | native | default (dispatched) | default --portable | dispatched / native | portable / native |",
+            "|---|---|---|---|---|---|---|"]
+    for robot in robots:
+        n, d, p = (callgrind_counts(f"{out}/{s}.{robot}.txt") for s in ("native", "default", "portable"))
+        for fn in GENERATED:
+            if fn in n and fn in d and fn in p:
+                rows.append(f"| {robot} | {fn} | {n[fn]:,} | {d[fn]:,} | {p[fn]:,} | {d[fn] / n[fn]:.3f} | {p[fn] / n[fn]:.3f} |")
+    return "\n".join(rows) + "\n"
+
+
+def instructions(out, robots):
+    rows = ["| arm | " + " | ".join(GENERATED) + " |", "|---|" + "---|" * len(GENERATED)]
+    for robot in robots:
+        b, a = (callgrind_counts(f"{out}/{s}.{robot}.txt") for s in ("before", "after"))
+        cells = [f"{a[f] / b[f]:.3f}" if f in a and f in b else "–" for f in GENERATED]
+        rows.append(f"| {robot} | " + " | ".join(cells) + " |")
+    return "\n".join(rows) + "\n"
+
+
 def splice(md, name, frag):
     text = open(md).read()
     body = open(frag).read()
@@ -287,6 +322,10 @@ if __name__ == "__main__":
         sys.stdout.write(build(sys.argv[2], sys.argv[3:]))
     elif cmd == "before_after":
         sys.stdout.write(before_after(sys.argv[2]))
+    elif cmd == "dispatch":
+        sys.stdout.write(dispatch(sys.argv[2], sys.argv[3:]))
+    elif cmd == "instructions":
+        sys.stdout.write(instructions(sys.argv[2], sys.argv[3:]))
     elif cmd == "splice":
         splice(sys.argv[2], sys.argv[3], sys.argv[4])
     else:

@@ -36,25 +36,7 @@ done
 {
 echo "Counted $(date -u +%Y-%m-%d) at commit $(git -C "$REPO" rev-parse --short HEAD) by \`tools/dispatch_instructions.sh\` (callgrind, CALLS=$CALLS per function; the instructions of each generated function over the run, inclusive of what it calls, the same calls on every side):"
 echo
-python3 - "$OUT" $ROBOTS <<'PY'
-import re, sys
-out, robots = sys.argv[1], sys.argv[2:]
-fns = ["mass_matrix", "coriolis", "gravity", "regressor", "terms", "forward_dynamics", "control_step"]
-def counts(path):
-    c = {}
-    for line in open(path):
-        m = re.match(r"\s*([\d,]+) \(.*\)\s+\?\?\?:<[\w:]+ as tvdyn::model::Model<[\w,]+>>::(\w+) ", line)
-        if m and m.group(2) in fns and m.group(2) not in c:
-            c[m.group(2)] = int(m.group(1).replace(",", ""))
-    return c
-print("| arm | function | native | default (dispatched) | default --portable | dispatched / native | portable / native |")
-print("|---|---|---|---|---|---|---|")
-for robot in robots:
-    n, d, p = (counts(f"{out}/{s}.{robot}.txt") for s in ("native", "default", "portable"))
-    for fn in fns:
-        if fn in n and fn in d and fn in p:
-            print(f"| {robot} | {fn} | {n[fn]:,} | {d[fn]:,} | {p[fn]:,} | {d[fn] / n[fn]:.3f} | {p[fn] / n[fn]:.3f} |")
-PY
+python3 "$REPO/tools/benchmarks_md.py" dispatch "$OUT" $ROBOTS
 } > "$OUT/dispatch.md"
 cat "$OUT/dispatch.md"
 if [ -f "$REPO/BENCHMARKS.md" ]; then
