@@ -3,8 +3,9 @@
 //! A user's `cargo build --release` compiles for the baseline x86-64 (SSE2): two-operand instructions, so
 //! the long straight-line bodies of the Coriolis matrix, the regressor and the control step spend a fifth to
 //! a quarter of their instructions on register copies and spills (BENCHMARKS.md §1: 1.09–1.33 × the
-//! instructions of a `-C target-cpu=native` build, by callgrind). The generated code therefore hands each
-//! large body to [`run`] as a [`Kernel`]; with the `dispatch` feature (default) and on an x86-64 CPU that
+//! instructions of a `-C target-cpu=native` build, by callgrind), and [`crate::Real::sin_cos_all`] packs
+//! two angles to a register where AVX2 packs four. The generated code therefore hands each large body, and
+//! each that takes the sines and cosines of three or more joint angles, to [`run`] as a [`Kernel`]; with the `dispatch` feature (default) and on an x86-64 CPU that
 //! has AVX2 and FMA, [`run`] executes it in a copy compiled with those features (three-operand VEX
 //! instructions), found once by `std::is_x86_feature_detected!` and cached.
 //!
