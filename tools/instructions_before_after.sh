@@ -38,7 +38,7 @@ for robot in $ROBOTS; do
   done
 done
 {
-echo "Counted $(date -u +%Y-%m-%d) by \`tools/instructions_before_after.sh $REV\` (before: $REV, after: $(git -C "$REPO" rev-parse --short HEAD)$(git -C "$REPO" diff --quiet || echo ' with uncommitted changes'); callgrind, CALLS=$CALLS per function, RUSTFLAGS=\"$FLAGS\"; the instructions of each generated function over the run, inclusive of the sines and cosines it calls, the same calls on both sides):"
+echo "Counted $(date -u +%Y-%m-%d) by \`tools/instructions_before_after.sh $REV\` (before: $REV, after: $(git -C "$REPO" rev-parse --short HEAD)$(git -C "$REPO" diff --quiet -- . ':!BENCHMARKS.md' || echo ' with uncommitted changes'); callgrind, CALLS=$CALLS per function, RUSTFLAGS=\"$FLAGS\"; the instructions of each generated function over the run, inclusive of the sines and cosines it calls, the same calls on both sides):"
 echo
 python3 "$REPO/tools/benchmarks_md.py" instructions "$OUT" $ROBOTS
 echo
