@@ -21,7 +21,7 @@ fn generate_prints_the_generated_rust() {
     );
     assert!(code.contains("from `robots/nsk_two_link.urdf`"));
     assert!(code.contains("impl ::tvdyn::Model<2, 5, 2> for NskTwoLink {"));
-    assert!(code.contains("let ([s_elbow], [c_elbow]) = T::sin_cos_all([q_elbow]);"));
+    assert!(code.contains("let (s_elbow, c_elbow) = q_elbow.sin_cos();"));
     // The same text as the library generates, and it parses as Rust.
     let text = std::fs::read_to_string(workspace().join("robots/nsk_two_link.urdf")).unwrap();
     let lib = tvdyn_codegen::generate(

@@ -17,6 +17,13 @@ const MAX_LETS: usize = 400;
 /// printed expression nests deeper.
 const MAX_DEPTH: u32 = 6;
 
+/// Joints from which every method computes its sines and cosines together, vectorised. The choice is the
+/// chain's, not the method's, so that each angle's sine is the same in every method (`terms` equals the
+/// separate methods to the bit). On the two-joint NSK arm, whose methods take one or two angles, libm's
+/// one-angle calls are faster: together, its regressor took 36 ns against 29 and `terms` + `regressor`
+/// 52 against 32 (anchor_timing, alternated three times).
+pub const TRIG_TOGETHER_MIN_JOINTS: usize = 3;
+
 /// Sine and cosine of a joint angle, computed together where both are needed.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Trig {
@@ -35,6 +42,9 @@ pub struct Plan {
     pub used_vars: HashSet<Var>,
     /// Sines and cosines of joint angles, in the order they are computed.
     pub trig: Vec<Trig>,
+    /// Whether they are computed all together (`sin_cos_all`), as on a chain of at least
+    /// [`TRIG_TOGETHER_MIN_JOINTS`] joints, or one angle at a time.
+    pub trig_together: bool,
     /// Subexpressions bound to temporaries, in evaluation order.
     pub temporaries: Vec<Expr>,
     /// Whether the temporaries go into one array rather than separate locals. Each local opens a lexical
@@ -73,6 +83,7 @@ impl Plan {
         Plan {
             used_vars,
             trig,
+            trig_together: joints.len() >= TRIG_TOGETHER_MIN_JOINTS,
             temporaries,
             array: shared > MAX_LETS,
             blocks: blocks

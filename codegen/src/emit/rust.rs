@@ -191,9 +191,9 @@ pub struct Arg<'a> {
     pub vars: &'a [Var],
 }
 
-/// `let` bindings of the sines and cosines `plan` needs, by one `Real::sin_cos_all` of all its angles,
-/// which `f64` evaluates together, vectorised (`tvdyn::trig`), and the same in every method (`terms` equals
-/// the separate methods to the bit); an output the function does not read is bound to `_`.
+/// `let` bindings of the sines and cosines `plan` needs: by one `Real::sin_cos_all` of all its angles,
+/// which `f64` evaluates together, vectorised (`tvdyn::trig`), on a chain of three or more joints (an
+/// output the function does not read bound to `_`); else by `sin_cos`, `sin` or `cos` of each angle.
 fn trigonometry(
     body: &mut String,
     bound: &mut Bindings,
@@ -206,7 +206,7 @@ fn trigonometry(
         let stem = &names.stem[&t.var];
         (format!("s_{stem}"), format!("c_{stem}"))
     };
-    if !plan.trig.is_empty() {
+    if plan.trig_together && !plan.trig.is_empty() {
         let (mut qs, mut ss, mut cs) = (Vec::new(), Vec::new(), Vec::new());
         for t in &plan.trig {
             let (s_name, c_name) = names_of(t);
@@ -222,6 +222,20 @@ fn trigonometry(
             scalar.real(),
             qs.join(", ")
         );
+    } else {
+        for t in &plan.trig {
+            let q = printer.var(t.var)?;
+            let (s_name, c_name) = names_of(t);
+            let line = match (t.sin, t.cos) {
+                (Some(_), Some(_)) => {
+                    format!("let ({s_name}, {c_name}) = {};", scalar.call("sin_cos", &q))
+                }
+                (Some(_), None) => format!("let {s_name} = {};", scalar.call("sin", &q)),
+                (None, Some(_)) => format!("let {c_name} = {};", scalar.call("cos", &q)),
+                (None, None) => continue,
+            };
+            let _ = writeln!(body, "{line}");
+        }
     }
     for t in &plan.trig {
         let (s_name, c_name) = names_of(t);
