@@ -360,6 +360,34 @@ mod tests {
         assert!((d.du[1] - dy).abs() < 1e-8, "{} vs {dy}", d.du[1]);
     }
 
+    /// All angles at once: f64 within 1 ulp of libm (`crate::trig`), the dual numbers its values to the bit
+    /// with the derivatives of sin and cos, f32 libm's own.
+    #[test]
+    fn sin_cos_all_matches_one_angle_at_a_time() {
+        let x = [0.3, -2.9, 3.1, 1.0e6, -0.0];
+        let (s, c) = <f64 as Real>::sin_cos_all(x);
+        for i in 0..x.len() {
+            let (ws, wc) = x[i].sin_cos();
+            assert!(
+                (s[i] - ws).abs() <= 2.3e-16 && (c[i] - wc).abs() <= 2.3e-16,
+                "{}",
+                x[i]
+            );
+        }
+        let d = x.map(|v| Dual::<1> { re: v, du: [2.0] });
+        let (ds, dc) = Real::sin_cos_all(d);
+        for i in 0..x.len() {
+            assert_eq!(
+                (ds[i].re.to_bits(), dc[i].re.to_bits()),
+                (s[i].to_bits(), c[i].to_bits())
+            );
+            assert_eq!((ds[i].du[0], dc[i].du[0]), (2.0 * c[i], -2.0 * s[i]));
+        }
+        let xf = [0.3f32, -2.9];
+        let (sf, cf) = Real::sin_cos_all(xf);
+        assert_eq!((sf[1], cf[1]), (-2.9f32).sin_cos());
+    }
+
     #[test]
     fn f32_rounds_literals_and_keeps_the_trigonometry() {
         let x = <f32 as Real>::from_f64(0.1);
