@@ -1,7 +1,7 @@
 //! The sines and cosines of all joint angles of a generated function at once, for `f64`.
 //!
 //! Every generated function starts from sin qᵢ and cos qᵢ of its joints. One libm `sincos` call per joint
-//! costs about 120 instructions with a rounding-mode save and restore (callgrind, glibc 2.35): on a 7-joint
+//! costs about 120 instructions with a rounding-mode save and restore (callgrind, glibc 2.36): on a 7-joint
 //! arm half of the gravity vector's instructions and a sixth of the regressor's. Here the angles go through
 //! one branch-free reduction and polynomial, written lane by lane over the array so that the compiler
 //! evaluates several joints per vector instruction (two with SSE2, four in `tvdyn::dispatch`'s AVX2 copy).
@@ -110,8 +110,9 @@ fn kernel_sin(x: f64, y: f64) -> f64 {
     x - ((z * (0.5 * y - v * r) - y) - v * S1)
 }
 
-/// fdlibm's `__kernel_cos(x, y)`: cos(x + y) for |x| ≤ π/4 (its branch for |x| < 0.3, whose bound
-/// the reduction keeps within 1 ulp over the whole quadrant: tested).
+/// fdlibm's `__kernel_cos(x, y)`: cos(x + y) for |x| ≤ π/4. fdlibm refines the last step for
+/// |x| ≥ 0.3; its plain formula, used here for the whole quadrant, stays within 1 ulp of libm all the same
+/// (`tests::agrees_with_libm`).
 #[inline(always)]
 fn kernel_cos(x: f64, y: f64) -> f64 {
     let z = x * x;
