@@ -44,7 +44,7 @@ pub trait Real:
     fn sin_cos(self) -> (Self, Self);
     /// (sin xᵢ, cos xᵢ) of several angles at once: what a generated function computes first, of its
     /// joint angles. By default [`Real::sin_cos`] of each; `f64` and the dual numbers evaluate all of them
-    /// together, branch-free and vectorised ([`crate::trig`]).
+    /// together, vectorised ([`crate::trig`]).
     #[inline(always)]
     fn sin_cos_all<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
         let (mut s, mut c) = (x, x);

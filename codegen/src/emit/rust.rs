@@ -253,9 +253,9 @@ fn trigonometry(
 /// only multiply code and compile time.
 const MAX_INLINE_TEMPORARIES: usize = 64;
 
-/// Angles from which a function goes through `tvdyn::dispatch` however few its temporaries: in the AVX2
-/// copy `sin_cos_all` packs four angles to a register, in the baseline copy two, and on a 6–7-joint arm the
-/// trigonometry is a third to half of M and g (BENCHMARKS.md §1: without this, the UR5's M and the
+/// Angles from which a function whose trigonometry is vectorised (`Plan::trig_together`) goes through
+/// `tvdyn::dispatch` however few its temporaries: in the AVX2 copy `sin_cos_all` packs four angles to a
+/// register, in the baseline copy two, and on a 6–7-joint arm the trigonometry is a third to half of M and g (BENCHMARKS.md §1: without this, the UR5's M and the
 /// gravity of three arms took 1.35–1.42 × in the default build what they take in the native one).
 const MIN_DISPATCHED_ANGLES: usize = 3;
 
@@ -335,8 +335,8 @@ pub fn function(
         .iter()
         .filter(|arg| arg.vars.iter().any(|v| plan.used_vars.contains(v)))
         .collect();
-    let small =
-        plan.temporaries.len() < MAX_INLINE_TEMPORARIES && plan.trig.len() < MIN_DISPATCHED_ANGLES;
+    let vector_trig = plan.trig_together && plan.trig.len() >= MIN_DISPATCHED_ANGLES;
+    let small = plan.temporaries.len() < MAX_INLINE_TEMPORARIES && !vector_trig;
     let method = if small {
         format!("#[inline]\n{signature} {{\n{body}}}\n")
     } else if used.is_empty() {
