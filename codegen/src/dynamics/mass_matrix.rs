@@ -70,27 +70,11 @@ pub(super) fn composite(
         // I^c_k = I_k + (I^c_{k+1} expressed in frame k).
         let own = &params[k];
         let c = match composite.take() {
-            None => BodyParams {
-                m: own.m,
-                h: own.h,
-                i: own.i,
-            },
+            None => *own,
             Some(child) => {
                 let moved = child.transformed(b, &local_r[k + 1], &local_p[k + 1]);
-                let moved = if seal {
-                    BodyParams {
-                        m: moved.m,
-                        h: moved.h.map(|e| b.g.seal(e)),
-                        i: moved.i.map(|r| r.map(|e| b.g.seal(e))),
-                    }
-                } else {
-                    moved
-                };
-                BodyParams {
-                    m: b.g.add(own.m, moved.m),
-                    h: b.add3(&own.h, &moved.h),
-                    i: [0, 1, 2].map(|r| [0, 1, 2].map(|s| b.g.add(own.i[r][s], moved.i[r][s]))),
-                }
+                let moved = if seal { moved.sealed(b) } else { moved };
+                own.add(b, &moved)
             }
         };
         let mut force = c.apply(b, &axis[k]);

@@ -8,12 +8,14 @@
 //! regressor columns are exact derivatives of τ = M a + C v + F v + g by each parameter (3.7).
 //!
 //! Every term is derived in several exact forms — M by Jacobians or composite rigid bodies; C and τ by the
-//! literal Christoffel symbols, by body-frame Newton–Euler terms ([`newton_euler`]) or by an unrolled
-//! recursion ([`recursive`]) — and [`select`] keeps the one with the fewest operations, recording the choice.
+//! literal Christoffel symbols, by body-frame Newton–Euler terms ([`newton_euler`]), by an unrolled
+//! recursion ([`recursive`]), C also by composite bodies ([`composite_coriolis`]) — and [`select`] keeps the
+//! one with the fewest operations, recording the choice.
 //! The terms delivered are the rows of [`crate::terms`].
 
 mod articulated;
 mod christoffel;
+mod composite_coriolis;
 mod energy;
 mod flux;
 mod forward;
@@ -68,7 +70,9 @@ pub enum Formulation {
     NewtonEuler,
     /// C and the regressor's τ by the unrolled recursions of [`recursive`], O(n³) and O(n²).
     Recursive,
-    /// Whichever is cheapest, term by term; Christoffel is tried up to [`CHRISTOFFEL_MAX_DOF`] joints.
+    /// Whichever is cheapest, term by term, C also by composite bodies (O(n²),
+    /// [`composite_coriolis`]); Christoffel, Newton–Euler and the recursion's C are tried up to
+    /// [`CHRISTOFFEL_MAX_DOF`] joints.
     Auto,
 }
 
@@ -128,6 +132,8 @@ pub struct SymbolicModel {
     /// Both exact forms of forward dynamics, q̈ then the pivots, φ0 folded: kept so that the tests can check
     /// that they agree.
     pub forward_dynamics_forms: Vec<(Form, Vec<Expr>)>,
+    /// Every form of C that was weighed, φ0 folded: kept so that the tests can check that they agree.
+    pub coriolis_forms: Vec<(Form, Vec<Expr>)>,
     /// The identifiable combinations of φ0.
     pub base: BaseParameters,
     /// The chain the model was derived from: its links, bodies and time-varying elements.
@@ -464,6 +470,7 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         coriolis.push(Candidate::new(*form, fold.apply(&mut b.g, c)));
     }
     coriolis.retain(|c| options.formulation.admits(c.form));
+    let coriolis_forms = coriolis.iter().map(|c| (c.form, c.exprs.clone())).collect();
     let (coriolis, choice) = cheapest(&b.g, Term::Coriolis, coriolis);
     forms.push(choice);
     let regressor = derived
@@ -571,6 +578,7 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         forms,
         mass_matrix_forms: m_forms,
         forward_dynamics_forms: kinematic.forward_forms,
+        coriolis_forms,
         base,
         chain: chain.clone(),
         graph: b.g,
@@ -685,9 +693,10 @@ fn kinematic_terms(
 }
 
 /// C (with φ0) and the regressor's columns in every form the formulation may weigh: Newton–Euler first, then
-/// the recursion, then (for chains of at most [`CHRISTOFFEL_MAX_DOF`] joints, or when asked for) the
-/// Christoffel symbols of each form of M, with τ = M a + C v + F v + g built from that M, the (unfolded) F
-/// and g.
+/// the recursion, C by composite bodies, then the Christoffel symbols of each form of M, with
+/// τ = M a + C v + F v + g built from that M, the (unfolded) F and g. The forms that cost more than O(n²)
+/// (all but the recursion's τ and composite bodies' C) are derived for chains of at most
+/// [`CHRISTOFFEL_MAX_DOF`] joints, or when asked for.
 #[allow(clippy::too_many_arguments)]
 fn candidates_of_c_and_tau(
     b: &mut Builder,
@@ -736,11 +745,24 @@ fn candidates_of_c_and_tau(
         &state.a_e,
         options.gravity,
     );
-    let c_rec = recursive::coriolis(b, &links, &params.bodies, &state.qd_e);
     candidates
         .columns
         .push((Form::Recursion, Columns::of(b, &tau_rec, params)));
-    candidates.coriolis.push((Form::Recursion, c_rec));
+    // The recursion's C is O(n³) and lost to composite bodies' O(n²) on every arm and chain measured
+    // (BENCHMARKS.md §4): it is derived up to CHRISTOFFEL_MAX_DOF joints, or when asked for.
+    if options.formulation == Formulation::Recursive || n <= CHRISTOFFEL_MAX_DOF {
+        let c_rec = recursive::coriolis(b, &links, &params.bodies, &state.qd_e);
+        candidates.coriolis.push((Form::Recursion, c_rec));
+    }
+    let c_comp = composite_coriolis::coriolis(
+        b,
+        &links,
+        &params.bodies,
+        &kin.local_r,
+        &kin.local_p,
+        &state.qd_e,
+    );
+    candidates.coriolis.push((Form::CompositeBodies, c_comp));
     let christoffel = match options.formulation {
         Formulation::NewtonEuler | Formulation::Recursive => false,
         Formulation::Auto => n <= CHRISTOFFEL_MAX_DOF,
@@ -855,6 +877,82 @@ mod tests {
                         x[n + k] > 0.0 && y[n + k] > 0.0,
                         "{urdf}: pivots {x:?} {y:?}"
                     );
+                }
+            }
+        }
+    }
+
+    /// Every form of C weighed (Newton–Euler, the recursion, composite bodies, the Christoffel symbols of
+    /// each form of M) is the same function of q, q̇ and φ1 on every robot in robots/ and the chains up to 8
+    /// joints, where every form is derived; and the C kept on chains of 9 and 12 joints (composite bodies,
+    /// the only form derived past 8) is that of the recursion.
+    #[test]
+    fn coriolis_forms_agree() {
+        let chains = [3, 4, 5, 6, 7, 8, 9, 12].map(|n| {
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join(format!("../tests/fixtures/chains/chain{n}.urdf"));
+            (format!("chain{n}"), std::fs::read_to_string(path).unwrap())
+        });
+        for (urdf, text) in robots().into_iter().chain(chains) {
+            let model = crate::load(&urdf, &text, &Options::default()).unwrap();
+            let forms = &model.coriolis_forms;
+            let expected = if model.dof() <= CHRISTOFFEL_MAX_DOF {
+                6
+            } else {
+                1
+            };
+            assert_eq!(forms.len(), expected, "{urdf}");
+            assert!(forms.iter().any(|(f, _)| *f == Form::CompositeBodies));
+            let tapes: Vec<_> = forms.iter().map(|(_, c)| model.graph.tape(c)).collect();
+            let recursive = Options {
+                formulation: Formulation::Recursive,
+                ..Options::default()
+            };
+            let rec = crate::load(&urdf, &text, &recursive).unwrap();
+            let (auto, rec) = (
+                crate::eval::Evaluator::new(&model),
+                crate::eval::Evaluator::new(&rec),
+            );
+            let mut rng = crate::SplitMix64::new(0xc0);
+            let mut vars = vec![0.0; model.graph.var_count()];
+            let n = model.dof();
+            for _ in 0..30 {
+                let mut v = |k: usize| (0..k).map(|_| rng.uniform(-2.0, 2.0)).collect::<Vec<f64>>();
+                let (q, qd, other, phi2) = (v(n), v(n), v(n), v(model.phi2.len()));
+                let phi1: Vec<f64> = model
+                    .phi1
+                    .iter()
+                    .map(|p| p.value * rng.uniform(0.5, 2.0))
+                    .collect();
+                for (var, x) in model.q.iter().zip(&q).chain(model.qd.iter().zip(&qd)) {
+                    vars[var.0 as usize] = *x;
+                }
+                for (p, x) in model.phi1.iter().zip(&phi1) {
+                    vars[p.var.0 as usize] = *x;
+                }
+                let state = crate::eval::State {
+                    q,
+                    qd,
+                    v: other.clone(),
+                    a: other.clone(),
+                    tau: other,
+                    phi1,
+                    phi2,
+                };
+                let reference = rec.eval(&state).unwrap()["C"].to_vec();
+                let kept = auto.eval(&state).unwrap()["C"].to_vec();
+                assert_eq!(kept.len(), n * n);
+                let scale = reference.iter().fold(1.0f64, |s, z| s.max(z.abs()));
+                for (k, tape) in tapes.iter().enumerate() {
+                    let forms_k = tape.eval(&vars);
+                    for (what, c) in [(forms[k].0.to_string(), &forms_k), ("kept".into(), &kept)] {
+                        for (p, r) in c.iter().zip(&reference) {
+                            assert!(
+                                (p - r).abs() <= 1e-12 * scale,
+                                "{urdf} C by {what} against the recursion: {p} vs {r}"
+                            );
+                        }
+                    }
                 }
             }
         }

@@ -49,6 +49,8 @@ pub enum Form {
     NewtonEuler,
     /// C or τ by the unrolled recursion over the chain.
     Recursion,
+    /// C by the composite bodies' inertias, inertia rates and momenta, O(n²).
+    CompositeBodies,
     /// C by the Christoffel symbols (2.35) of a form of M, τ = M a + C v + F v + g with it.
     Christoffel(MassForm),
     /// T = ½ q̇ᵀ M q̇ from M's entries.
@@ -75,6 +77,7 @@ impl fmt::Display for Form {
             Form::Potential => write!(f, "∂V/∂q"),
             Form::NewtonEuler => write!(f, "Newton–Euler"),
             Form::Recursion => write!(f, "recursion"),
+            Form::CompositeBodies => write!(f, "composite bodies"),
             Form::Christoffel(m) => write!(f, "Christoffel symbols of {}", m.name()),
             Form::QuadraticForm => write!(f, "½ q̇ᵀ M q̇"),
             Form::BodyTwists => write!(f, "body twists"),

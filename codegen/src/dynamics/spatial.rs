@@ -77,6 +77,7 @@ impl Builder {
 }
 
 /// Symbolic parameters of one body: mass, first moment and inertia about the body origin, in the body frame.
+#[derive(Clone, Copy)]
 pub(super) struct BodyParams {
     /// Mass.
     pub(super) m: Expr,
@@ -87,6 +88,25 @@ pub(super) struct BodyParams {
 }
 
 impl BodyParams {
+    /// The parameters of both mass distributions together (given in the same frame).
+    pub(super) fn add(&self, b: &mut Builder, o: &BodyParams) -> BodyParams {
+        BodyParams {
+            m: b.g.add(self.m, o.m),
+            h: b.add3(&self.h, &o.h),
+            i: [0, 1, 2].map(|r| [0, 1, 2].map(|s| b.g.add(self.i[r][s], o.i[r][s]))),
+        }
+    }
+
+    /// The parameters with the first moment and inertia sealed, so that a recursion carrying them costs
+    /// O(1) a step (the mass, a plain sum of parameters that no transform multiplies, stays as it is).
+    pub(super) fn sealed(&self, b: &mut Builder) -> BodyParams {
+        BodyParams {
+            m: self.m,
+            h: self.h.map(|e| b.g.seal(e)),
+            i: self.i.map(|r| r.map(|e| b.g.seal(e))),
+        }
+    }
+
     /// The spatial inertia times a twist, about the body origin in the body frame:
     /// I (ω, v) = (I_o ω + h × v, m v − h × ω).
     pub(super) fn apply(&self, b: &mut Builder, t: &Twist) -> Twist {
