@@ -85,9 +85,45 @@ struct Linear {
 #[derive(Debug, Default)]
 pub struct Graph {
     nodes: Vec<Node>,
-    index: HashMap<Node, Expr>,
+    /// `vars_below[e]`: one more than the highest variable `e` depends on (0: a constant), so that
+    /// ∂e/∂v = 0 is known without a walk when v is above it — a derivative by a parameter then skips the
+    /// kinematics, which depend on the joint state alone.
+    vars_below: Vec<u32>,
+    index: HashMap<Node, Expr, Fx>,
     vars: Vec<String>,
-    derivatives: HashMap<(Expr, Var), Expr>,
+    derivatives: HashMap<(Expr, Var), Expr, Fx>,
+}
+
+/// The hasher of the graph's maps: FxHash (rustc's), where the standard SipHash spent a sixth of a long
+/// chain's derivation hashing nodes. The keys are the generator's own, not an adversary's.
+type Fx = std::hash::BuildHasherDefault<FxHasher>;
+
+#[derive(Default)]
+struct FxHasher(u64);
+
+impl std::hash::Hasher for FxHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+    fn write_u8(&mut self, x: u8) {
+        self.write_u64(u64::from(x));
+    }
+    fn write_u32(&mut self, x: u32) {
+        self.write_u64(u64::from(x));
+    }
+    fn write_u64(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+    fn write_usize(&mut self, x: usize) {
+        self.write_u64(x as u64);
+    }
+    fn finish(&self) -> u64 {
+        self.0
+    }
 }
 
 impl Graph {
@@ -131,6 +167,18 @@ impl Graph {
             return e;
         }
         let e = Expr(u32::try_from(self.nodes.len()).expect("expression graph exceeds u32 nodes"));
+        let below = match &node {
+            Node::Const(_) => 0,
+            Node::Var(v) => v.0 + 1,
+            Node::Sum { terms, .. } => terms
+                .iter()
+                .map(|&(_, t)| self.vars_below[t.index()])
+                .max()
+                .unwrap_or(0),
+            Node::Mul(a, b) => self.vars_below[a.index()].max(self.vars_below[b.index()]),
+            Node::Sin(a) | Node::Cos(a) | Node::Recip(a) => self.vars_below[a.index()],
+        };
+        self.vars_below.push(below);
         self.nodes.push(node.clone());
         self.index.insert(node, e);
         e
@@ -417,6 +465,9 @@ impl Graph {
 
     /// Exact partial derivative ∂e/∂v (memoised).
     pub fn diff(&mut self, e: Expr, v: Var) -> Expr {
+        if self.vars_below[e.index()] <= v.0 {
+            return self.zero();
+        }
         if let Some(&d) = self.derivatives.get(&(e, v)) {
             return d;
         }
