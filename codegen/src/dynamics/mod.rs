@@ -134,6 +134,8 @@ pub struct SymbolicModel {
     pub forward_dynamics_forms: Vec<(Form, Vec<Expr>)>,
     /// Every form of C that was weighed, φ0 folded: kept so that the tests can check that they agree.
     pub coriolis_forms: Vec<(Form, Vec<Expr>)>,
+    /// Every form of F that was weighed (F holds no φ0), for the same reason.
+    pub mass_rate_forms: Vec<(Form, Vec<Expr>)>,
     /// The identifiable combinations of φ0.
     pub base: BaseParameters,
     /// The chain the model was derived from: its links, bodies and time-varying elements.
@@ -401,8 +403,8 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
     // F from whichever form of M gives the cheaper F (F holds no φ0), over the elements whose matter
     // joins and leaves at rest.
     let (at_rest1, at_rest2) = params.at_rest_pairs();
-    let mass_rate_general = {
-        let candidates = MassForm::ALL
+    let (mass_rate_general, mass_rate_forms) = {
+        let mut candidates: Vec<Candidate> = MassForm::ALL
             .iter()
             .zip(&m_forms)
             .map(|(&f, m)| {
@@ -410,9 +412,18 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
                 Candidate::new(Form::MassRate(f), exprs)
             })
             .collect();
+        // F = Σ_b J_bᵀ İ_b J_b is M of the bodies' rates: one composite recursion, where ∂M/∂φ1ᵢ φ2ᵢ
+        // repeats M's for every φ1ᵢ.
+        let rates = params.rates(&mut b);
+        let exprs = mass_matrix::composite(&mut b, chain, &rates, &kin.local_r, &kin.local_p, true);
+        candidates.push(Candidate::new(Form::RatesComposite, exprs));
+        let weighed = candidates
+            .iter()
+            .map(|c| (c.form, c.exprs.clone()))
+            .collect();
         let (kept, choice) = cheapest(&b.g, Term::MassRateTerm, candidates);
         forms.push(choice);
-        kept.exprs
+        (kept.exprs, weighed)
     };
 
     let mut derived = candidates_of_c_and_tau(
@@ -579,6 +590,7 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         mass_matrix_forms: m_forms,
         forward_dynamics_forms: kinematic.forward_forms,
         coriolis_forms,
+        mass_rate_forms,
         base,
         chain: chain.clone(),
         graph: b.g,
@@ -879,6 +891,50 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    /// Every form of F weighed (∂M/∂φ1ᵢ φ2ᵢ of each form of M, the composite recursion of the rates) is
+    /// the same function of q and φ2 on every robot in robots/ and the chains with a payload up to 12
+    /// joints.
+    #[test]
+    fn mass_rate_forms_agree() {
+        let chains = [3, 5, 8, 12].map(|n| {
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join(format!("../tests/fixtures/chains/chain{n}.urdf"));
+            (format!("chain{n}"), std::fs::read_to_string(path).unwrap())
+        });
+        for (urdf, text) in robots().into_iter().chain(chains) {
+            let model = crate::load(&urdf, &text, &Options::default()).unwrap();
+            let forms = &model.mass_rate_forms;
+            assert_eq!(forms.len(), 4, "{urdf}");
+            let tapes: Vec<_> = forms.iter().map(|(_, f)| model.graph.tape(f)).collect();
+            let mut rng = crate::SplitMix64::new(0xf0);
+            let mut vars = vec![0.0; model.graph.var_count()];
+            let mut largest = 0.0f64;
+            for _ in 0..30 {
+                let inputs = model.q.iter().chain(model.phi2.iter().map(|p| &p.var));
+                for v in inputs {
+                    vars[v.0 as usize] = rng.uniform(-2.0, 2.0);
+                }
+                let reference = tapes[0].eval(&vars);
+                let scale = reference.iter().fold(1.0f64, |s, z| s.max(z.abs()));
+                largest = reference.iter().fold(largest, |s, z| s.max(z.abs()));
+                for (k, tape) in tapes.iter().enumerate().skip(1) {
+                    for (p, r) in tape.eval(&vars).iter().zip(&reference) {
+                        assert!(
+                            (p - r).abs() <= 1e-12 * scale,
+                            "{urdf} F by {} against {}: {p} vs {r}",
+                            forms[k].0,
+                            forms[0].0
+                        );
+                    }
+                }
+            }
+            assert!(
+                largest > 1e-6,
+                "{urdf}: F vanished, the comparison is empty"
+            );
         }
     }
 

@@ -43,6 +43,8 @@ pub enum Form {
     Mass(MassForm),
     /// F = Σ ∂M/∂φ1ᵢ φ2ᵢ from a form of M.
     MassRate(MassForm),
+    /// F = Σ_b J_bᵀ İ_b J_b by the composite-rigid-body recursion of the bodies' rates, sealed.
+    RatesComposite,
     /// g = ∂V/∂q.
     Potential,
     /// C or τ by the body-frame Newton–Euler terms with expanded Jacobians.
@@ -74,6 +76,7 @@ impl fmt::Display for Form {
         match self {
             Form::Mass(m) => write!(f, "{}", m.name()),
             Form::MassRate(m) => write!(f, "∂M/∂φ1 of {}", m.name()),
+            Form::RatesComposite => write!(f, "composite rigid bodies of İ_b, sealed"),
             Form::Potential => write!(f, "∂V/∂q"),
             Form::NewtonEuler => write!(f, "Newton–Euler"),
             Form::Recursion => write!(f, "recursion"),
