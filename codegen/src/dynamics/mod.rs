@@ -37,7 +37,7 @@ use crate::terms::{Emit, Input, Sizes, Term, TERMS};
 use kinematics::Kinematics;
 use params::Parameters;
 pub use params::{Parameter, INERTIA_FIELDS};
-use select::{cheapest, Candidate, Choice, Form, MassForm};
+use select::{cheapest, cheapest_alongside, Candidate, Choice, Form, MassForm};
 use spatial::Builder;
 
 pub use christoffel::coriolis as christoffel_coriolis;
@@ -482,7 +482,12 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
     }
     coriolis.retain(|c| options.formulation.admits(c.form));
     let coriolis_forms = coriolis.iter().map(|c| (c.form, c.exprs.clone())).collect();
-    let (coriolis, choice) = cheapest(&b.g, Term::Coriolis, coriolis);
+    let alongside: Vec<Expr> = [&mass_matrix, &mass_rate_term, &gravity_term]
+        .into_iter()
+        .flatten()
+        .copied()
+        .collect();
+    let (coriolis, choice) = cheapest_alongside(&b.g, Term::Coriolis, coriolis, Some(&alongside));
     forms.push(choice);
     let regressor = derived
         .columns

@@ -119,6 +119,9 @@ pub struct Choice {
     pub form: Form,
     /// Every candidate's form and cost, the kept one among them, in the order they were weighed.
     pub costs: Vec<(Form, usize)>,
+    /// Whether each cost is the operations alone plus those added to other terms
+    /// ([`cheapest_alongside`]).
+    pub alongside: bool,
 }
 
 impl fmt::Display for Choice {
@@ -129,9 +132,14 @@ impl fmt::Display for Choice {
             .iter()
             .find(|(form, _)| *form == self.form)
             .map_or(0, |(_, c)| *c);
+        let weighed = if self.alongside {
+            " alone plus added to M, F and g"
+        } else {
+            ""
+        };
         write!(
             f,
-            "{}: {}, {kept} operations",
+            "{}: {}, {kept} operations{weighed}",
             self.term.spec().symbol,
             self.form
         )?;
@@ -162,9 +170,31 @@ pub fn cost(g: &Graph, es: &[Expr]) -> usize {
 /// The candidate with the fewest operations (the first of equals), and the choice made. `candidates` is
 /// not empty.
 pub fn cheapest(g: &Graph, term: Term, candidates: Vec<Candidate>) -> (Candidate, Choice) {
+    cheapest_alongside(g, term, candidates, None)
+}
+
+/// [`cheapest`], each candidate weighed by its operations alone plus, with `alongside`, the operations it
+/// adds to those expressions: for a term evaluated both alone and in a bundle with them (C in `terms()` and
+/// `control_step`, beside M, F and g), a form that shares M's intermediates can be the faster although it
+/// is a little longer alone (the Panda's C: composite bodies 2572 operations against 2636 for the
+/// Christoffel symbols of sealed M, but 2 % more instructions alone and 6 % more in `terms`).
+pub fn cheapest_alongside(
+    g: &Graph,
+    term: Term,
+    candidates: Vec<Candidate>,
+    alongside: Option<&[Expr]>,
+) -> (Candidate, Choice) {
+    let base = alongside.map_or(0, |a| cost(g, a));
+    let weigh = |es: &[Expr]| match alongside {
+        None => cost(g, es),
+        Some(a) => {
+            let both: Vec<Expr> = a.iter().chain(es).copied().collect();
+            cost(g, es) + cost(g, &both) - base
+        }
+    };
     let costs: Vec<(Form, usize)> = candidates
         .iter()
-        .map(|c| (c.form, cost(g, &c.exprs)))
+        .map(|c| (c.form, weigh(&c.exprs)))
         .collect();
     let best = (0..candidates.len())
         .min_by_key(|&k| costs[k].1)
@@ -174,6 +204,7 @@ pub fn cheapest(g: &Graph, term: Term, candidates: Vec<Candidate>) -> (Candidate
         term,
         form: kept.form,
         costs,
+        alongside: alongside.is_some(),
     };
     (kept, choice)
 }
