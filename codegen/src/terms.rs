@@ -425,7 +425,10 @@ pub struct Bundle {
     pub returns: Returns,
     /// Largest number of operations (additions and multiplications) of the members together for which the
     /// bundle is emitted: past it, one function would repeat the bulk of the code for little gain, and the
-    /// trait's default (the separate calls) serves.
+    /// trait's default (the separate calls) serves. A bundle is compiled again on top of its members, and
+    /// the compile time of a straight-line function grows faster than its length: with both bundles the
+    /// release build of chain16 took 188 s and 5504 MB, without them 82 s and 1438 MB (BENCHMARKS.md §4).
+    /// The limits keep both bundles on every arm of six or seven joints and on chains up to 8 joints.
     pub max_ops: usize,
 }
 
@@ -444,7 +447,7 @@ pub const BUNDLES: [Bundle; 2] = [
             path: "::tvdyn::Terms",
             generics: &[Dim::N],
         },
-        max_ops: 30_000,
+        max_ops: 12_000,
     },
     Bundle {
         method: "control_step",
@@ -462,7 +465,7 @@ pub const BUNDLES: [Bundle; 2] = [
             path: "::tvdyn::ControlStep",
             generics: &[Dim::N, Dim::P0, Dim::P1],
         },
-        max_ops: 60_000,
+        max_ops: 20_000,
     },
 ];
 
