@@ -30,29 +30,7 @@ pub(super) fn coriolis(
 ) -> Vec<Expr> {
     let n = links.len();
     let axis: Vec<Twist> = links.iter().map(|l| l.axis).collect();
-    // Forward: body twists V_k, and for j ≤ k the joint twists J_{k,j} and their rates D_{k,j} in frame k.
-    let mut twists = Vec::with_capacity(n);
-    let mut jac: Vec<Vec<Twist>> = Vec::with_capacity(n);
-    let mut rate: Vec<Vec<Twist>> = Vec::with_capacity(n);
-    let mut v = Twist::zero(b);
-    for (k, link) in links.iter().enumerate() {
-        let moved = link.to_child(b, &v);
-        let s = axis[k].scale(b, qd[k]);
-        v = moved.add(b, &s).sealed(b);
-        let mut jk: Vec<Twist> = match jac.last() {
-            Some(prev) => prev.iter().map(|c| link.to_child(b, c)).collect(),
-            None => Vec::new(),
-        };
-        let mut dk: Vec<Twist> = match rate.last() {
-            Some(prev) => prev.iter().map(|d| link.to_child(b, d)).collect(),
-            None => Vec::new(),
-        };
-        jk.push(axis[k]);
-        dk.push(v.cross(b, &axis[k]).sealed(b));
-        twists.push(v);
-        jac.push(jk);
-        rate.push(dk);
-    }
+    let Carried { twists, jac, rate } = carried(b, links, qd);
     // Backward: the composites of the bodies each joint carries, in its own frame.
     let composites = composites(b, params, &twists, local_r, local_p);
     let mut c = vec![b.g.zero(); n * n];
@@ -77,6 +55,48 @@ pub(super) fn coriolis(
         }
     }
     c
+}
+
+/// What the forward pass carries to each body k, in frame k.
+struct Carried {
+    /// The body twists V_k.
+    twists: Vec<Twist>,
+    /// `jac[k][j]`: joint j's twist S_j, j ≤ k (J_{k,j}).
+    jac: Vec<Vec<Twist>>,
+    /// `rate[k][j]`: its rate Ṡ_j = V_j × S_j (D_{k,j}).
+    rate: Vec<Vec<Twist>>,
+}
+
+/// Forward: body twists, and for j ≤ k the joint twists J_{k,j} and their rates D_{k,j} in frame k, each
+/// moved from body k−1 by the link's transform.
+fn carried(b: &mut Builder, links: &[Link], qd: &[Expr]) -> Carried {
+    let n = links.len();
+    let mut out = Carried {
+        twists: Vec::with_capacity(n),
+        jac: Vec::with_capacity(n),
+        rate: Vec::with_capacity(n),
+    };
+    let mut v = Twist::zero(b);
+    for (k, link) in links.iter().enumerate() {
+        let axis = link.axis;
+        let moved = link.to_child(b, &v);
+        let s = axis.scale(b, qd[k]);
+        v = moved.add(b, &s).sealed(b);
+        let mut jk: Vec<Twist> = match out.jac.last() {
+            Some(prev) => prev.iter().map(|c| link.to_child(b, c)).collect(),
+            None => Vec::new(),
+        };
+        let mut dk: Vec<Twist> = match out.rate.last() {
+            Some(prev) => prev.iter().map(|d| link.to_child(b, d)).collect(),
+            None => Vec::new(),
+        };
+        jk.push(axis);
+        dk.push(v.cross(b, &axis).sealed(b));
+        out.twists.push(v);
+        out.jac.push(jk);
+        out.rate.push(dk);
+    }
+    out
 }
 
 /// The bodies k … n−1 in frame k.
