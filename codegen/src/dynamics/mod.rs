@@ -852,16 +852,23 @@ mod tests {
             .collect()
     }
 
+    /// The synthetic chains tests/fixtures/chains/chain{n}.urdf of those sizes: (name, text).
+    fn chains(sizes: impl IntoIterator<Item = usize>) -> Vec<(String, String)> {
+        sizes
+            .into_iter()
+            .map(|n| {
+                let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                    .join(format!("../tests/fixtures/chains/chain{n}.urdf"));
+                (format!("chain{n}"), std::fs::read_to_string(path).unwrap())
+            })
+            .collect()
+    }
+
     /// Forward dynamics by LDLᵀ and by articulated bodies agree on q̈, their pivots on the sign (both are
     /// factorisations of the same M), on every robot in robots/ and the chains up to 8 joints.
     #[test]
     fn forward_dynamics_forms_agree() {
-        let chains = (3..=8).map(|n| {
-            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join(format!("../tests/fixtures/chains/chain{n}.urdf"));
-            (format!("chain{n}"), std::fs::read_to_string(path).unwrap())
-        });
-        for (urdf, text) in robots().into_iter().chain(chains) {
+        for (urdf, text) in robots().into_iter().chain(chains(3..=8)) {
             let model = crate::load(&urdf, &text, &Options::default()).unwrap();
             let forms = &model.forward_dynamics_forms;
             assert_eq!(forms.len(), 2, "{urdf}");
@@ -904,12 +911,7 @@ mod tests {
     /// joints.
     #[test]
     fn mass_rate_forms_agree() {
-        let chains = [3, 5, 8, 12].map(|n| {
-            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join(format!("../tests/fixtures/chains/chain{n}.urdf"));
-            (format!("chain{n}"), std::fs::read_to_string(path).unwrap())
-        });
-        for (urdf, text) in robots().into_iter().chain(chains) {
+        for (urdf, text) in robots().into_iter().chain(chains([3, 5, 8, 12])) {
             let model = crate::load(&urdf, &text, &Options::default()).unwrap();
             let forms = &model.mass_rate_forms;
             assert_eq!(forms.len(), 4, "{urdf}");
@@ -949,12 +951,10 @@ mod tests {
     /// the only form derived past 8) is that of the recursion.
     #[test]
     fn coriolis_forms_agree() {
-        let chains = [3, 4, 5, 6, 7, 8, 9, 12].map(|n| {
-            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join(format!("../tests/fixtures/chains/chain{n}.urdf"));
-            (format!("chain{n}"), std::fs::read_to_string(path).unwrap())
-        });
-        for (urdf, text) in robots().into_iter().chain(chains) {
+        for (urdf, text) in robots()
+            .into_iter()
+            .chain(chains([3, 4, 5, 6, 7, 8, 9, 12]))
+        {
             let model = crate::load(&urdf, &text, &Options::default()).unwrap();
             let forms = &model.coriolis_forms;
             let expected = if model.dof() <= CHRISTOFFEL_MAX_DOF {
