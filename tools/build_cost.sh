@@ -6,7 +6,9 @@
 # `cargo build` of the crate alone after `cargo clean -p <crate>` with /usr/bin/time -f "%e %M" (wall s, peak
 # KB). Nothing in the repository changes: every crate has its own [workspace] and the target dir is $WORK/target.
 #
-# usage: tools/build_cost.sh [--profiles "release dev"] NAME=path/to/robot.urdf ...
+# usage: tools/build_cost.sh [--profiles "release dev"] [--derive-only] NAME=path/to/robot.urdf ...
+#   --derive-only: the crate holds the derive and calls nothing (what deriving costs before any method is
+#   used: the front end over the whole expansion, and whatever is compiled uncalled); its crate is bc_NAME_none.
 #   TVDYN_FEATURES (env) the runtime's features as a Cargo.toml fragment; default: its defaults (std and
 #   dispatch, what a user gets); e.g. TVDYN_FEATURES='default-features = false, features = ["std"]' builds
 #   the large functions once, without tvdyn::dispatch's AVX2+FMA copy.
@@ -18,6 +20,8 @@ REPO=$(cd "$(dirname "$0")/.." && pwd)
 WORK=${WORK:-/tmp/tvdyn-buildcost}
 PROFILES="release"
 if [ "${1:-}" = "--profiles" ]; then PROFILES=$2; shift 2; fi
+DERIVE_ONLY=""
+if [ "${1:-}" = "--derive-only" ]; then DERIVE_ONLY=1; shift; fi
 . "$REPO/tools/require.sh"
 require_cmd cargo "to build the crates"
 [ -x /usr/bin/time ] || { echo "$(basename "$0"): needs /usr/bin/time (GNU time, Debian package \`time\`) for wall time and peak memory" >&2; exit 2; }
@@ -29,6 +33,7 @@ for spec in "$@"; do
   dir=$WORK/$crate
   # a separate crate per feature set, so that the two never share a target's fingerprints
   [ -n "${TVDYN_FEATURES:-}" ] && { crate=${crate}_$(echo "$TVDYN_FEATURES" | md5sum | cut -c1-6); dir=$WORK/$crate; }
+  [ -n "$DERIVE_ONLY" ] && { crate=${crate}_none; dir=$WORK/$crate; }
   mkdir -p "$dir/src"
   cp "$REPO/$urdf" "$dir/robot.urdf"
   cat > "$dir/Cargo.toml" <<TOML
@@ -73,11 +78,19 @@ pub fn every_term(r: &Robot, q: &Q, qd: &Q, v: &Q, a: &Q, tau: &Q, p1: &P, p2: &
     )
 }
 RS
+  if [ -n "$DERIVE_ONLY" ]; then
+    cat > "$dir/src/lib.rs" <<RS
+//! Only one derive, and nothing called: what deriving costs before any method is used.
+#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+#[tvdyn(urdf = "robot.urdf")]
+pub struct Robot;
+RS
+  fi
   for profile in $PROFILES; do
     flag=""; [ "$profile" = release ] && flag="--release"
     (cd "$dir" && cargo build $flag -q -p tvdyn)   # the dependencies, once
     (cd "$dir" && cargo clean $flag -p "$crate" -q)
     out=$( { cd "$dir" && /usr/bin/time -f "%e %M" cargo build $flag -q; } 2>&1 | tail -1)
-    echo "BUILD name=$name profile=$profile wall_s=${out% *} peak_kb=${out#* }"
+    echo "BUILD name=$name${DERIVE_ONLY:+ derive_only=1} profile=$profile wall_s=${out% *} peak_kb=${out#* }"
   done
 done

@@ -16,7 +16,8 @@
 //! the NSK arm, `sin_cos` (one `f64::sin_cos` on the same cycling inputs). With `--set kinematics`, the
 //! functions of `tools/pin_kinematics_bench.cpp` under its names: `fk_frames` (every frame's pose),
 //! `jacobians` (every frame's Jacobian), `bias` (every frame's J̇ q̇), `com` (the centre of mass and its
-//! Jacobian) and `aba` (forward dynamics, τ = 4 q̈ of the state). With `--set f32`, `M+C+F+g+Y` and
+//! Jacobian) and `aba` (forward dynamics, τ = 4 q̈ of the state), and `tip_pose`, `tip_jacobian`, `tip_bias`
+//! (the last link's, by `frame_pose::<K>` and its kin: one frame chosen at build time). With `--set f32`, `M+C+F+g+Y` and
 //! `step_one_pass` on the same states rounded to f32.
 
 use std::hint::black_box;
@@ -29,9 +30,15 @@ struct Opts {
     calls: usize,
     batch: usize,
     warmup: usize,
+    /// `--only NAME`: run that function alone (to count one function's instructions by callgrind, where the
+    /// closures of every function have the same name).
+    only: Option<String>,
 }
 
 fn bench<S, F: FnMut(&S)>(label: &str, name: &str, dof: usize, o: &Opts, st: &[S], mut f: F) {
+    if o.only.as_deref().is_some_and(|only| only != name) {
+        return;
+    }
     for i in 0..o.warmup {
         f(black_box(&st[i % K]));
     }
@@ -133,7 +140,14 @@ fn run_f32<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>
 }
 
 /// The kinematics under the names of Pinocchio's harness.
-fn run_kinematics<const N: usize, const P0: usize, const P1: usize, const NF: usize, M>(
+fn run_kinematics<
+    const N: usize,
+    const P0: usize,
+    const P1: usize,
+    const NF: usize,
+    const TIP: usize,
+    M,
+>(
     model: &M,
     label: &str,
     o: &Opts,
@@ -151,6 +165,16 @@ fn run_kinematics<const N: usize, const P0: usize, const P1: usize, const NF: us
     });
     bench(label, "bias", N, o, &st, |s| {
         black_box(m.frame_biases(&s.q, &s.qd));
+    });
+    // One frame chosen by a constant index (the last link), which a task-space controller calls.
+    bench(label, "tip_pose", N, o, &st, |s| {
+        black_box(m.frame_pose::<TIP>(&s.q));
+    });
+    bench(label, "tip_jacobian", N, o, &st, |s| {
+        black_box(m.frame_jacobian::<TIP>(&s.q));
+    });
+    bench(label, "tip_bias", N, o, &st, |s| {
+        black_box(m.frame_bias::<TIP>(&s.q, &s.qd));
     });
     bench(label, "com", N, o, &st, |s| {
         black_box(m.center_of_mass(&s.q, &s.phi1));
@@ -180,6 +204,7 @@ fn parse_args(robot: &mut String, set: &mut String, o: &mut Opts) -> Result<(), 
             "--calls" => o.calls = number(&value)?,
             "--batch" => o.batch = number(&value)?,
             "--warmup" => o.warmup = number(&value)?,
+            "--only" => o.only = Some(value),
             other => return Err(format!("unknown argument {other}")),
         }
     }
@@ -193,9 +218,10 @@ fn main() {
         calls: 100_000,
         batch: 1000,
         warmup: 20_000,
+        only: None,
     };
     if let Err(e) = parse_args(&mut robot, &mut set, &mut o) {
-        eprintln!("anchor_timing: {e}\nusage: anchor_timing [--robot NAME|all] [--set dynamics|kinematics|f32] [--calls N] [--batch B] [--warmup W] [--portable]");
+        eprintln!("anchor_timing: {e}\nusage: anchor_timing [--robot NAME|all] [--set dynamics|kinematics|f32] [--calls N] [--batch B] [--warmup W] [--only FN] [--portable]");
         std::process::exit(2);
     }
     eprintln!(
@@ -229,12 +255,23 @@ fn main() {
             }
         }
         "kinematics" => {
-            if wants("ur5") {
-                run_kinematics(&Ur5, "ur5", &o, &mut rng);
+            // The last link's frame is `tip_*`'s.
+            macro_rules! kinematics {
+                ($model:ident, $label:literal) => {
+                    if wants($label) {
+                        run_kinematics::<
+                            { $model::N },
+                            { $model::P0 },
+                            { $model::P1 },
+                            { $model::NF },
+                            { $model::NF - 1 },
+                            _,
+                        >(&$model, $label, &o, &mut rng);
+                    }
+                };
             }
-            if wants("panda") {
-                run_kinematics(&Panda, "panda", &o, &mut rng);
-            }
+            kinematics!(Ur5, "ur5");
+            kinematics!(Panda, "panda");
         }
         "f32" => {
             if wants("nsk") {
