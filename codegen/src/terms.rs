@@ -272,7 +272,7 @@ pub const TERMS: [Spec; 11] = [
         Term::Coriolis,
         "coriolis",
         "C",
-        "C(q, q̇, φ1) from Christoffel symbols of the first kind (2.35).",
+        "C(q, q̇, φ1) of the Christoffel symbols of the first kind (2.35), so that Ṁ − 2C − F is skew; computed in the form the header names.",
         STATE,
         &[block("C", "coriolis", NN)],
     ),
@@ -353,7 +353,7 @@ pub const TERMS: [Spec; 11] = [
             Term::ForwardDynamics,
             "forward_dynamics",
             "FD",
-            "q̈ = M⁻¹ (τ + Q − C q̇ − F q̇ − g) (2.44), by an LDLᵀ factorisation of M generated for the arm; `None` where M is not positive definite (an unphysical φ1).",
+            "q̈ = M⁻¹ (τ + Q − C q̇ − F q̇ − g) (2.44), by articulated bodies or an LDLᵀ factorisation of M, whichever the header names; `None` where M is not positive definite (an unphysical φ1).",
             &[Input::Q, Input::Qd, Input::Tau, Input::Phi1, Input::Phi2],
             &[
                 block("qdd", "qdd", Shape::Vector(Dim::N)),

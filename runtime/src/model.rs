@@ -292,7 +292,8 @@ pub struct CenterOfMass<const N: usize> {
 /// dynamics lump into the body they hang from but the kinematics never do.
 ///
 /// Implemented by `#[derive(tvdyn::Model)]`. A frame is chosen by a constant index — `frame_pose::<K>` pays
-/// for frame K alone, and a K past the frames does not compile — or at run time (`frame_pose_at`). The
+/// for frame K alone, at run time and in compile time, and a K past the frames does not compile — or at run
+/// time (`frame_pose_at`, which computes every frame, as `frame_poses`, and returns one). The
 /// generated type names its frames: `Arm::frame("tool0")` is the index of the frame of link `tool0`, usable
 /// as `K`.
 ///
@@ -315,7 +316,8 @@ pub trait Kinematics<const N: usize, const P1: usize, const NF: usize> {
     /// q̈ = 0, so that `[a; α] = J q̈ + J̇ q̇` — what task-space control needs.
     fn frame_bias<const K: usize>(&self, q: &Vector<N>, qd: &Vector<N>) -> Vector<6>;
 
-    /// Frame `frame` in the world, or `None` past the frames.
+    /// Frame `frame` in the world, or `None` past the frames: from every frame's (`frame_poses`); for one
+    /// frame known at build time, `frame_pose::<K>` computes it alone.
     fn frame_pose_at(&self, q: &Vector<N>, frame: usize) -> Option<Pose>;
 
     /// The Jacobian of frame `frame`, or `None` past the frames.

@@ -1,13 +1,17 @@
-//! `impl tvdyn::Kinematics`: a private function per frame and per quantity (pose, Jacobian, bias), selected
-//! by a constant index (`frame_pose::<K>`: a `match` on a const generic, folded when the method is
-//! instantiated, so that a caller pays for its frame alone) or at run time (`frame_pose_at`), all poses and
-//! all Jacobians each in one function sharing the chain's transforms, and the terms the table gives the
-//! trait (potential energy, centre of mass).
+//! `impl tvdyn::Kinematics`: per quantity (pose, Jacobian, bias) one straight-line body computing every
+//! frame, sharing the chain's transforms (a private `#[inline(always)]` function), and three methods that
+//! return from it: `frame_poses` all of it, `frame_pose::<K>` frame K's alone (a kernel of its own per K,
+//! into which the body is inlined and where the other frames' arithmetic is dead code, so that a caller pays
+//! for its frame alone at run time and compiles only the frames it names), and `frame_pose_at` frame
+//! `frame`'s, chosen at run time, from all of them. And the terms the table gives the trait (potential
+//! energy, centre of mass).
+//!
+//! Each frame used to have a function of its own per quantity, each computing its chain from the root:
+//! O(n²) operations to print where the shared body has O(n) for poses (a third of chain24's 184k lines).
 
-use std::fmt::Write as _;
-
-use super::rust::Scalar;
+use super::rust::{Role, Scalar};
 use super::{strs, struct_value, EmitError, Emitter, LINT_ALLOWS, LINT_ALLOW_CLIPPY};
+use crate::dynamics::frames::FrameExprs;
 use crate::sym::Expr;
 use crate::terms::{Dim, Input, Owner, Shape, Sizes};
 
@@ -16,36 +20,61 @@ const ROTATION: Shape = Shape::Matrix(Dim::Const(3), Dim::Const(3));
 const JACOBIAN: Shape = Shape::Matrix(Dim::Const(6), Dim::N);
 const BIAS: Shape = Shape::Vector(Dim::Const(6));
 
+/// A frame's output blocks, each with its shape.
+type Blocks<'f> = Vec<(Shape, &'f [Expr])>;
+
 /// One of the per-frame quantities.
 struct Quantity {
-    /// The trait's methods are `frame_{name}` and `frame_{name}_at`; the helpers `__tvdyn_frame_{name}_{k}`.
+    /// The trait's methods are `frame_{name}`, `frame_{name}_at` and `frame_{plural}`; the body
+    /// `__tvdyn_frame_{plural}`.
     name: &'static str,
+    plural: &'static str,
     /// Their arguments.
     inputs: &'static [Input],
-    /// What they return (for `N` joints).
+    /// What they return for one frame (for `N` joints).
     ret: fn(usize) -> String,
+    /// A frame's output blocks.
+    blocks: fn(&FrameExprs) -> Blocks<'_>,
+    /// A frame's value from its blocks' values.
+    value: fn(&[String]) -> String,
 }
+
+const POSE_FIELDS: [&str; 2] = ["position", "rotation"];
 
 const QUANTITIES: [Quantity; 3] = [
     Quantity {
         name: "pose",
+        plural: "poses",
         inputs: &[Input::Q],
         ret: |_| "::tvdyn::Pose".into(),
+        blocks: |f| {
+            vec![
+                (POSITION, f.position.as_slice()),
+                (ROTATION, f.rotation.as_slice()),
+            ]
+        },
+        value: |v| struct_value("::tvdyn::Pose", &POSE_FIELDS, v),
     },
     Quantity {
         name: "jacobian",
+        plural: "jacobians",
         inputs: &[Input::Q],
         ret: |n| format!("::tvdyn::Matrix<6, {n}>"),
+        blocks: |f| vec![(JACOBIAN, f.jacobian.as_slice())],
+        value: |v| v[0].clone(),
     },
     Quantity {
         name: "bias",
+        plural: "biases",
         inputs: &[Input::Q, Input::Qd],
         ret: |_| "::tvdyn::Vector<6>".into(),
+        blocks: |f| vec![(BIAS, f.bias.as_slice())],
+        value: |v| v[0].clone(),
     },
 ];
 
 impl Emitter<'_> {
-    /// `impl T { the frames' constants and helpers }` and `impl tvdyn::Kinematics<N, P1, NF> for T`.
+    /// `impl T { the frames' constants and bodies }` and `impl tvdyn::Kinematics<N, P1, NF> for T`.
     pub(super) fn kinematics_impl(&self, type_name: &str) -> Result<String, EmitError> {
         let m = self.model;
         let Sizes { n, p1, .. } = self.sizes;
@@ -59,46 +88,16 @@ impl Emitter<'_> {
              pub const FRAME_NAMES: [&'static str; {nf}] = [{names}];\n\
              {FRAME_INDEX}"
         );
-        for (k, f) in m.frames.iter().enumerate() {
-            let pose = [
-                (POSITION, f.position.as_slice()),
-                (ROTATION, f.rotation.as_slice()),
-            ];
-            let fields = ["position", "rotation"];
-            helpers += &self.method_with(
-                &format!("__tvdyn_frame_pose_{k}"),
-                Scalar::F64,
-                &[Input::Q],
-                &pose,
-                "::tvdyn::Pose",
-                |values, _| struct_value("::tvdyn::Pose", &fields, values),
-            )?;
-            helpers += &self.method_with(
-                &format!("__tvdyn_frame_jacobian_{k}"),
-                Scalar::F64,
-                &[Input::Q],
-                &[(JACOBIAN, f.jacobian.as_slice())],
-                &format!("::tvdyn::Matrix<6, {n}>"),
-                |values, _| values[0].clone(),
-            )?;
-            helpers += &self.method_with(
-                &format!("__tvdyn_frame_bias_{k}"),
-                Scalar::F64,
-                &[Input::Q, Input::Qd],
-                &[(BIAS, f.bias.as_slice())],
-                "::tvdyn::Vector<6>",
-                |values, _| values[0].clone(),
-            )?;
-        }
-        helpers += "}\n";
         let mut body = format!(
             "{LINT_ALLOWS}impl ::tvdyn::Kinematics<{n}, {p1}, {nf}> for {type_name} {{\n\
              const FRAME_NAMES: [&'static str; {nf}] = Self::FRAME_NAMES;\n"
         );
         for q in &QUANTITIES {
-            body += &self.selectors(q, nf);
+            let (code, dispatch) = self.every_frame(q)?;
+            helpers += &code;
+            body += &self.selectors(q, type_name, dispatch);
         }
-        body += &self.all_frames()?;
+        helpers += "}\n";
         for spec in m.emitted().filter(|s| s.owner == Owner::Kinematics) {
             body += &self.term(spec)?;
         }
@@ -106,87 +105,106 @@ impl Emitter<'_> {
         Ok(helpers + &body)
     }
 
-    /// `frame_{q}::<K>` and `frame_{q}_at`: the helper of frame K, or of frame `frame` if there is one.
-    fn selectors(&self, q: &Quantity, nf: usize) -> String {
-        let n = self.sizes.n;
-        let ret = (q.ret)(n);
-        let params: String = q
-            .inputs
-            .iter()
-            .map(|i| format!(", {}: &::tvdyn::Vector<{n}>", i.arg()))
-            .collect();
-        let args: Vec<&str> = q.inputs.iter().map(|i| i.arg()).collect();
-        let args = args.join(", ");
-        let (mut by_const, mut by_index) = (String::new(), String::new());
-        for k in 0..nf {
-            let call = format!("self.__tvdyn_frame_{}_{k}({args})", q.name);
-            let _ = writeln!(by_const, "{k} => {call},");
-            let _ = writeln!(by_index, "{k} => Some({call}),");
-        }
-        format!(
-            "#[inline]\n\
-             fn frame_{name}<const K: usize>(&self{params}) -> {ret} {{\n\
-             const {{ assert!(K < {nf}, \"no frame of this index: see FRAME_NAMES\") }};\n\
-             match K {{\n{by_const}_ => unreachable!(),\n}}\n}}\n\
-             fn frame_{name}_at(&self{params}, frame: usize) -> Option<{ret}> {{\n\
-             match frame {{\n{by_index}_ => None,\n}}\n}}\n",
-            name = q.name,
+    /// `__tvdyn_frame_{plural}`: every frame's value in one body; with whether, as a method, it would run
+    /// through `tvdyn::dispatch` (then so do the methods returning from it).
+    fn every_frame(&self, q: &Quantity) -> Result<(String, bool), EmitError> {
+        let frames = &self.model.frames;
+        let blocks: Vec<(Shape, &[Expr])> = frames.iter().flat_map(|f| (q.blocks)(f)).collect();
+        let width = frames.first().map_or(1, |f| (q.blocks)(f).len());
+        let ret = format!("[{}; {}]", (q.ret)(self.sizes.n), frames.len());
+        self.printed(
+            Role::Body,
+            &format!("__tvdyn_frame_{}", q.plural),
+            Scalar::F64,
+            q.inputs,
+            &blocks,
+            &ret,
+            |values, _| {
+                let each: Vec<String> = values.chunks(width).map(q.value).collect();
+                format!("[{}]", each.join(", "))
+            },
         )
     }
 
-    /// `frame_poses`, `frame_jacobians` and `frame_biases`: every frame in one function each.
-    fn all_frames(&self) -> Result<String, EmitError> {
-        let m = self.model;
-        let (n, nf) = (self.sizes.n, m.frames.len());
-        let poses: Vec<(Shape, &[Expr])> = m
+    /// `frame_{q}::<K>`, `frame_{q}_at` and `frame_{plural}`, returning from `__tvdyn_frame_{plural}`.
+    fn selectors(&self, q: &Quantity, type_name: &str, dispatch: bool) -> String {
+        let Sizes { n, p1, .. } = self.sizes;
+        let nf = self.model.frames.len();
+        let one = (q.ret)(n);
+        let all = format!("[{one}; {nf}]");
+        let arg_type = format!("&::tvdyn::Vector<{n}>");
+        let params: String = q
+            .inputs
+            .iter()
+            .map(|i| format!(", {}: {arg_type}", i.arg()))
+            .collect();
+        let args: Vec<&str> = q.inputs.iter().map(|i| i.arg()).collect();
+        let body = format!("__tvdyn_frame_{}", q.plural);
+        // The body's value, selected by `pick` ("" or "[F]"), in a kernel of `self` and the arguments.
+        let returning = |pick: &str, ret: &str, generic: bool| -> String {
+            if !dispatch {
+                return format!("self.{body}({}){pick}", args.join(", "));
+            }
+            let fields: String = args
+                .iter()
+                .map(|a| format!("{a}: &'a ::tvdyn::Vector<{n}>, "))
+                .collect();
+            let reads: Vec<String> = args.iter().map(|a| format!("self.{a}")).collect();
+            let (params, generics, at) = if generic {
+                (", const F: usize", "<const F: usize>", ", F")
+            } else {
+                ("", "", "")
+            };
+            format!(
+                "struct Kernel<'a{params}> {{ model: &'a {type_name}, {fields}}}\n\
+                 impl{generics} ::tvdyn::dispatch::Kernel for Kernel<'_{at}> {{\n\
+                 type Output = {ret};\n\
+                 #[inline(always)]\n\
+                 fn run(self) -> {ret} {{ self.model.{body}({}){pick} }}\n\
+                 }}\n\
+                 ::tvdyn::dispatch::run(Kernel{} {{ model: self, {} }})",
+                reads.join(", "),
+                if generic { "::<K>" } else { "" },
+                args.join(", "),
+            )
+        };
+        // Frame K's value through dispatch where its own arithmetic would be (a frame near the root may
+        // be a few operations, for which the dispatch's check would cost more than it gives), else directly.
+        let kernel = returning("[F]", &one, true);
+        let direct = format!("self.{body}({})[K]", args.join(", "));
+        let each: Vec<bool> = self
+            .model
             .frames
             .iter()
-            .flat_map(|f| {
-                [
-                    (POSITION, f.position.as_slice()),
-                    (ROTATION, f.rotation.as_slice()),
-                ]
-            })
+            .map(|f| dispatch && self.would_dispatch(q.inputs, &(q.blocks)(f)))
             .collect();
-        let fields = ["position", "rotation"];
-        let all_poses = self.method_with(
-            "frame_poses",
-            Scalar::F64,
-            &[Input::Q],
-            &poses,
-            &format!("[::tvdyn::Pose; {nf}]"),
-            |values, _| {
-                let each: Vec<String> = values
-                    .chunks(2)
-                    .map(|v| struct_value("::tvdyn::Pose", &fields, v))
-                    .collect();
-                format!("[{}]", each.join(", "))
-            },
-        )?;
-        let jacobians: Vec<(Shape, &[Expr])> = m
-            .frames
-            .iter()
-            .map(|f| (JACOBIAN, f.jacobian.as_slice()))
-            .collect();
-        let all_jacobians = self.method_with(
-            "frame_jacobians",
-            Scalar::F64,
-            &[Input::Q],
-            &jacobians,
-            &format!("[::tvdyn::Matrix<6, {n}>; {nf}]"),
-            |values, _| format!("[{}]", values.join(", ")),
-        )?;
-        let biases: Vec<(Shape, &[Expr])> =
-            m.frames.iter().map(|f| (BIAS, f.bias.as_slice())).collect();
-        let all_biases = self.method_with(
-            "frame_biases",
-            Scalar::F64,
-            &[Input::Q, Input::Qd],
-            &biases,
-            &format!("[::tvdyn::Vector<6>; {nf}]"),
-            |values, _| format!("[{}]", values.join(", ")),
-        )?;
-        Ok(all_poses + &all_jacobians + &all_biases)
+        let by_const = if !each.iter().any(|&d| d) {
+            direct
+        } else if each.iter().all(|&d| d) {
+            kernel
+        } else {
+            let flags: Vec<String> = each.iter().map(bool::to_string).collect();
+            format!(
+                "if const {{ [{}][K] }} {{\n{kernel}\n}} else {{\n{direct}\n}}",
+                flags.join(", ")
+            )
+        };
+        format!(
+            "#[inline]\n\
+             fn frame_{name}<const K: usize>(&self{params}) -> {one} {{\n\
+             const {{ assert!(K < {nf}, \"no frame of this index: see FRAME_NAMES\") }};\n\
+             {by_const}\n}}\n\
+             #[inline]\n\
+             fn frame_{name}_at(&self{params}, frame: usize) -> Option<{one}> {{\n\
+             (frame < {nf}).then(|| <Self as ::tvdyn::Kinematics<{n}, {p1}, {nf}>>::frame_{plural}(self, {args})[frame])\n}}\n\
+             {all_attribute}fn frame_{plural}(&self{params}) -> {all} {{\n{every}\n}}\n",
+            // As the other methods: `#[inline]` only if small (compiled with the deriving crate if not).
+            all_attribute = if dispatch { "" } else { "#[inline]\n" },
+            name = q.name,
+            plural = q.plural,
+            every = returning("", &all, false),
+            args = args.join(", "),
+        )
     }
 }
 

@@ -16,7 +16,7 @@ use crate::dynamics::SymbolicModel;
 use crate::sym::{Expr, Var};
 use crate::terms::{Bundle, Input, Owner, Returns, Shape, Sizes, Spec, BUNDLES};
 use plan::Plan;
-use rust::{function, literal, Arg, Names, Scalar};
+use rust::{dispatches, function, literal, Arg, Names, Role, Scalar};
 
 pub use rust::EmitError;
 
@@ -242,15 +242,35 @@ impl<'m> Emitter<'m> {
         ret: &str,
         assemble: impl Fn(&[String], &[String]) -> String,
     ) -> Result<String, EmitError> {
+        self.printed(Role::Method, name, scalar, inputs, blocks, ret, assemble)
+            .map(|(code, _)| code)
+    }
+
+    /// Whether a method computing `blocks` from `inputs` would run through `tvdyn::dispatch` ([`dispatches`]).
+    pub(super) fn would_dispatch(&self, inputs: &[Input], blocks: &[(Shape, &[Expr])]) -> bool {
+        let vars = self.input_vars(inputs);
+        dispatches(&self.plan(blocks), &self.args(inputs, &vars, Scalar::F64))
+    }
+
+    /// The schedule of a function returning `blocks`.
+    fn plan(&self, blocks: &[(Shape, &[Expr])]) -> Plan {
         let rows: Vec<(usize, &[Expr])> = blocks
             .iter()
             .map(|&(shape, es)| (shape.rows_cols(&self.sizes).0, es))
             .collect();
-        let plan = Plan::new(&self.model.graph, &rows, &self.joints);
-        let vars: Vec<Vec<Var>> = inputs.iter().map(|&i| self.model.input_vars(i)).collect();
-        let args: Vec<Arg<'_>> = inputs
+        Plan::new(&self.model.graph, &rows, &self.joints)
+    }
+
+    /// The variables of each input, in order.
+    fn input_vars(&self, inputs: &[Input]) -> Vec<Vec<Var>> {
+        inputs.iter().map(|&i| self.model.input_vars(i)).collect()
+    }
+
+    /// The arguments of a function taking `inputs` (whose variables are `vars`) in `scalar`.
+    fn args<'v>(&self, inputs: &[Input], vars: &'v [Vec<Var>], scalar: Scalar) -> Vec<Arg<'v>> {
+        inputs
             .iter()
-            .zip(&vars)
+            .zip(vars)
             .map(|(&input, vars)| Arg {
                 name: input.arg(),
                 ty: format!(
@@ -260,14 +280,34 @@ impl<'m> Emitter<'m> {
                 ),
                 vars,
             })
-            .collect();
+            .collect()
+    }
+
+    /// As [`Self::method_with`], for `role`; with whether the function, as a method, would run through
+    /// `tvdyn::dispatch` (so that the methods selecting from a [`Role::Body`] can do so in its place).
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn printed(
+        &self,
+        role: Role,
+        name: &str,
+        scalar: Scalar,
+        inputs: &[Input],
+        blocks: &[(Shape, &[Expr])],
+        ret: &str,
+        assemble: impl Fn(&[String], &[String]) -> String,
+    ) -> Result<(String, bool), EmitError> {
+        let plan = self.plan(blocks);
+        let vars = self.input_vars(inputs);
+        let args = self.args(inputs, &vars, scalar);
         let shapes: Vec<Shape> = blocks.iter().map(|(s, _)| *s).collect();
-        function(
+        let dispatch = dispatches(&plan, &args);
+        let code = function(
             &self.model.graph,
             &self.names,
             &plan,
             name,
             scalar,
+            role,
             &args,
             ret,
             |parts| {
@@ -278,7 +318,8 @@ impl<'m> Emitter<'m> {
                     .collect();
                 assemble(&values, parts)
             },
-        )
+        )?;
+        Ok((code, dispatch))
     }
 
     /// The Rust type of a method's result.
@@ -332,7 +373,9 @@ impl<'m> Emitter<'m> {
         }
     }
 
-    /// `impl tvdyn::BaseParameters` (see [`crate::base`]).
+    /// `impl tvdyn::BaseParameters` (see [`crate::base`]). `base_regressor` is `#[inline]` although it is
+    /// small enough to be inlined anyway: not generic, it would otherwise be compiled with the deriving
+    /// crate, called or not, and with it the f64 regressor (on chain24, a third of a derive's build).
     fn base_impl(&self, type_name: &str) -> String {
         let base = &self.model.base;
         let Sizes { n, p0, p1 } = self.sizes;
@@ -363,6 +406,7 @@ impl<'m> Emitter<'m> {
              const BASE_MAP: [[f64; {p0}]; {pb}] = [{rows}];\n\
              const PHI0_BASE: [f64; {pb}] = [{values}];\n\
              /// The independent columns of Y0.\n\
+             #[inline]\n\
              fn base_regressor(&self, q: &::tvdyn::Vector<{n}>, qd: &::tvdyn::Vector<{n}>, v: &::tvdyn::Vector<{n}>, a: &::tvdyn::Vector<{n}>) -> ::tvdyn::Matrix<{n}, {pb}> {{\n\
              let y0 = <Self as ::tvdyn::Model<{n}, {p0}, {p1}>>::regressor(self, q, qd, v, a).y0;\n\
              ::tvdyn::Matrix::<{n}, {pb}>::from_fn(|i, k| y0[(i, <Self as ::tvdyn::BaseParameters<{n}, {p0}, {pb}>>::BASE_COLUMNS[k])])\n\

@@ -259,6 +259,27 @@ const MAX_INLINE_TEMPORARIES: usize = 64;
 /// gravity of three arms took 1.35–1.42 × in the default build what they take in the native one).
 const MIN_DISPATCHED_ANGLES: usize = 3;
 
+/// What a printed function is for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Role {
+    /// A method a caller calls: `#[inline]` if small, through `tvdyn::dispatch` if large (see [`dispatches`]).
+    Method,
+    /// The body of methods that each return part of what it computes (the kinematics' per-frame
+    /// selectors): `#[inline(always)]` and never dispatched itself, so that each selecting method, dispatched
+    /// as a whole where the body would be, keeps only the part it returns.
+    Body,
+}
+
+/// Whether a method of `plan` runs through `tvdyn::dispatch`: it is not small, and reads an argument.
+pub fn dispatches(plan: &Plan, args: &[Arg<'_>]) -> bool {
+    let vector_trig = plan.trig_together && plan.trig.len() >= MIN_DISPATCHED_ANGLES;
+    let small = plan.temporaries.len() < MAX_INLINE_TEMPORARIES && !vector_trig;
+    !small
+        && args
+            .iter()
+            .any(|arg| arg.vars.iter().any(|v| plan.used_vars.contains(v)))
+}
+
 /// `fn name(&self, args) -> ret { … }` for `plan`; `assemble` builds the returned value from the printed
 /// output blocks.
 #[allow(clippy::too_many_arguments)]
@@ -268,6 +289,7 @@ pub fn function(
     plan: &Plan,
     name: &str,
     scalar: Scalar,
+    role: Role,
     args: &[Arg<'_>],
     ret: &str,
     assemble: impl Fn(&[String]) -> String,
@@ -335,18 +357,18 @@ pub fn function(
         .iter()
         .filter(|arg| arg.vars.iter().any(|v| plan.used_vars.contains(v)))
         .collect();
-    let vector_trig = plan.trig_together && plan.trig.len() >= MIN_DISPATCHED_ANGLES;
-    let small = plan.temporaries.len() < MAX_INLINE_TEMPORARIES && !vector_trig;
-    let method = if small {
-        format!("#[inline]\n{signature} {{\n{body}}}\n")
-    } else if used.is_empty() {
-        format!("{signature} {{\n{body}}}\n")
+    let dispatch = dispatches(plan, args);
+    let body = if dispatch && role == Role::Method {
+        dispatched(&body, &used, ret, scalar)
     } else {
-        format!(
-            "{signature} {{\n{}}}\n",
-            dispatched(&body, &used, ret, scalar)
-        )
+        body
     };
+    let attribute = match role {
+        Role::Body => "#[inline(always)]\n",
+        Role::Method if !dispatch => "#[inline]\n",
+        Role::Method => "",
+    };
+    let method = format!("{attribute}{signature} {{\n{body}}}\n");
     // Marked so that `crate::format` can format it alone, in parallel with the others.
     Ok(format!("{BEGIN}{method}{END}"))
 }
@@ -502,7 +524,7 @@ impl Printer<'_> {
 
 #[cfg(test)]
 mod tests {
-    use super::{function, ident, EmitError, Names, Scalar};
+    use super::{function, ident, EmitError, Names, Role, Scalar};
     use crate::emit::plan::Plan;
 
     /// A variable the model does not bind (a bug of the generator) is an internal error naming the
@@ -522,6 +544,7 @@ mod tests {
             &plan,
             "gravity",
             Scalar::F64,
+            Role::Method,
             &[],
             "f64",
             |p| p[0].clone(),
