@@ -128,3 +128,12 @@ fn panda_kinematics_and_forward_dynamics_match_pinocchio() {
     tvdyn_tests::kinematics::check_against_pinocchio(&Panda, "panda_arm");
     tvdyn_tests::kinematics::check_bias_by_differences(&Panda, 32);
 }
+
+/// Each frame by its constant index is that frame of every frame's, to the bit: the UR5 mixes frames whose
+/// `::<K>` methods go through `tvdyn::dispatch` with frames near the root whose do not.
+#[test]
+fn frames_by_constant_index_are_those_of_every_frame() {
+    use tvdyn::Kinematics;
+    tvdyn_tests::check_frame_by_constant!(Ur5, 41; 0 1 2 3 4 5 6 7 8 9 10);
+    tvdyn_tests::check_frame_by_constant!(Panda, 42; 0 1 2 3 4 5 6 7 8 9 10 11 12);
+}

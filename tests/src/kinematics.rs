@@ -160,3 +160,52 @@ pub fn check_bias_by_differences<const N: usize, const P1: usize, const NF: usiz
         }
     }
 }
+
+/// Frame `K` by constant index, `frame_pose::<K>`, `frame_jacobian::<K>` and `frame_bias::<K>`, is frame K of
+/// `frame_poses`, `frame_jacobians` and `frame_biases` to the bit, on 20 seeded states: the generated code
+/// has one body per quantity, and the `::<K>` methods keep frame K's part of it (in a kernel of their own,
+/// through `tvdyn::dispatch` or not, frame by frame). The caller names every `K` of the model, in order:
+/// `frames` is checked to be `0..NF`.
+pub fn check_frame_by_constant<const N: usize, const P1: usize, const NF: usize, M>(
+    model: &M,
+    seed: u64,
+    frames: &[usize],
+    by_constant: impl Fn(&M, &Vector<N>, &Vector<N>, usize) -> (tvdyn::Pose, Matrix<6, N>, Vector<6>),
+) where
+    M: Kinematics<N, P1, NF>,
+{
+    assert_eq!(frames, (0..NF).collect::<Vec<_>>(), "every frame, in order");
+    let mut rng = crate::properties::Rng::new(seed);
+    for _ in 0..20 {
+        let (q, qd): (Vector<N>, Vector<N>) = (rng.vector(3.0), rng.vector(2.0));
+        let (poses, jacobians, biases) = (
+            model.frame_poses(&q),
+            model.frame_jacobians(&q),
+            model.frame_biases(&q, &qd),
+        );
+        for &k in frames {
+            let (pose, jacobian, bias) = by_constant(model, &q, &qd, k);
+            let name = M::FRAME_NAMES[k];
+            assert_eq!(pose, poses[k], "frame {name}: frame_pose::<{k}>");
+            assert_eq!(
+                jacobian, jacobians[k],
+                "frame {name}: frame_jacobian::<{k}>"
+            );
+            assert_eq!(bias, biases[k], "frame {name}: frame_bias::<{k}>");
+            assert_eq!(model.frame_pose_at(&q, k), Some(pose));
+        }
+        assert_eq!(model.frame_pose_at(&q, NF), None);
+    }
+}
+
+/// `check_frame_by_constant(&model, seed, 0 1 2 …)`: the closure calling the `::<K>` methods for each
+/// literal K listed.
+#[macro_export]
+macro_rules! check_frame_by_constant {
+    ($model:expr, $seed:expr; $($k:literal)*) => {
+        $crate::kinematics::check_frame_by_constant(&$model, $seed, &[$($k),*], |m, q, qd, k| match k {
+            $($k => (m.frame_pose::<$k>(q), m.frame_jacobian::<$k>(q), m.frame_bias::<$k>(q, qd)),)*
+            _ => unreachable!("frame {k} is not listed"),
+        })
+    };
+}
