@@ -126,68 +126,22 @@ impl Emitter<'_> {
         )
     }
 
-    /// `frame_{q}::<K>`, `frame_{q}_at` and `frame_{plural}`, returning from `__tvdyn_frame_{plural}`.
+    /// `frame_{q}::<K>`, `frame_{q}_at` and `frame_{plural}`, returning from `__tvdyn_frame_{plural}`
+    /// (through `tvdyn::dispatch` if `dispatch`, as the body would as a method).
     fn selectors(&self, q: &Quantity, type_name: &str, dispatch: bool) -> String {
         let Sizes { n, p1, .. } = self.sizes;
         let nf = self.model.frames.len();
         let one = (q.ret)(n);
         let all = format!("[{one}; {nf}]");
-        let arg_type = format!("&::tvdyn::Vector<{n}>");
         let params: String = q
             .inputs
             .iter()
-            .map(|i| format!(", {}: {arg_type}", i.arg()))
+            .map(|i| format!(", {}: &::tvdyn::Vector<{n}>", i.arg()))
             .collect();
-        let args: Vec<&str> = q.inputs.iter().map(|i| i.arg()).collect();
-        let body = format!("__tvdyn_frame_{}", q.plural);
-        // The body's value, selected by `pick` ("" or "[F]"), in a kernel of `self` and the arguments.
-        let returning = |pick: &str, ret: &str, generic: bool| -> String {
-            if !dispatch {
-                return format!("self.{body}({}){pick}", args.join(", "));
-            }
-            let fields: String = args
-                .iter()
-                .map(|a| format!("{a}: &'a ::tvdyn::Vector<{n}>, "))
-                .collect();
-            let reads: Vec<String> = args.iter().map(|a| format!("self.{a}")).collect();
-            let (params, generics, at) = if generic {
-                (", const F: usize", "<const F: usize>", ", F")
-            } else {
-                ("", "", "")
-            };
-            format!(
-                "struct Kernel<'a{params}> {{ model: &'a {type_name}, {fields}}}\n\
-                 impl{generics} ::tvdyn::dispatch::Kernel for Kernel<'_{at}> {{\n\
-                 type Output = {ret};\n\
-                 #[inline(always)]\n\
-                 fn run(self) -> {ret} {{ self.model.{body}({}){pick} }}\n\
-                 }}\n\
-                 ::tvdyn::dispatch::run(Kernel{} {{ model: self, {} }})",
-                reads.join(", "),
-                if generic { "::<K>" } else { "" },
-                args.join(", "),
-            )
-        };
-        // Frame K's value through dispatch where its own arithmetic would be (a frame near the root may
-        // be a few operations, for which the dispatch's check would cost more than it gives), else directly.
-        let kernel = returning("[F]", &one, true);
-        let direct = format!("self.{body}({})[K]", args.join(", "));
-        let each: Vec<bool> = self
-            .model
-            .frames
-            .iter()
-            .map(|f| dispatch && self.would_dispatch(q.inputs, &(q.blocks)(f)))
-            .collect();
-        let by_const = if !each.iter().any(|&d| d) {
-            direct
-        } else if each.iter().all(|&d| d) {
-            kernel
+        let every = if dispatch {
+            kernel(q, type_name, n, None, &all)
         } else {
-            let flags: Vec<String> = each.iter().map(bool::to_string).collect();
-            format!(
-                "if const {{ [{}][K] }} {{\n{kernel}\n}} else {{\n{direct}\n}}",
-                flags.join(", ")
-            )
+            direct(q, "")
         };
         format!(
             "#[inline]\n\
@@ -198,14 +152,86 @@ impl Emitter<'_> {
              fn frame_{name}_at(&self{params}, frame: usize) -> Option<{one}> {{\n\
              (frame < {nf}).then(|| <Self as ::tvdyn::Kinematics<{n}, {p1}, {nf}>>::frame_{plural}(self, {args})[frame])\n}}\n\
              {all_attribute}fn frame_{plural}(&self{params}) -> {all} {{\n{every}\n}}\n",
-            // As the other methods: `#[inline]` only if small (compiled with the deriving crate if not).
-            all_attribute = if dispatch { "" } else { "#[inline]\n" },
             name = q.name,
             plural = q.plural,
-            every = returning("", &all, false),
-            args = args.join(", "),
+            by_const = self.by_constant(q, type_name, dispatch),
+            args = args(q),
+            // As the other methods: `#[inline]` only if small (compiled with the deriving crate if not).
+            all_attribute = if dispatch { "" } else { "#[inline]\n" },
         )
     }
+
+    /// The body of `frame_{q}::<K>`: frame K's value through dispatch where its own arithmetic would be (a
+    /// frame near the root may be a few operations, for which the dispatch's check would cost more than it
+    /// gives), else directly; `if const` where the frames differ, folded when the method is instantiated.
+    fn by_constant(&self, q: &Quantity, type_name: &str, dispatch: bool) -> String {
+        let n = self.sizes.n;
+        let each: Vec<bool> = self
+            .model
+            .frames
+            .iter()
+            .map(|f| dispatch && self.would_dispatch(q.inputs, &(q.blocks)(f)))
+            .collect();
+        let through_kernel = || kernel(q, type_name, n, Some("F"), &(q.ret)(n));
+        if !each.iter().any(|&d| d) {
+            direct(q, "[K]")
+        } else if each.iter().all(|&d| d) {
+            through_kernel()
+        } else {
+            let flags: Vec<String> = each.iter().map(bool::to_string).collect();
+            format!(
+                "if const {{ [{}][K] }} {{\n{}\n}} else {{\n{}\n}}",
+                flags.join(", "),
+                through_kernel(),
+                direct(q, "[K]")
+            )
+        }
+    }
+}
+
+/// The arguments of `q`'s methods, comma-separated.
+fn args(q: &Quantity) -> String {
+    let args: Vec<&str> = q.inputs.iter().map(|i| i.arg()).collect();
+    args.join(", ")
+}
+
+/// `q`'s body called directly, its value indexed by `pick` ("" for every frame).
+fn direct(q: &Quantity, pick: &str) -> String {
+    format!("self.__tvdyn_frame_{}({}){pick}", q.plural, args(q))
+}
+
+/// `q`'s body run through `tvdyn::dispatch` as a kernel of the model and the arguments, returning `ret`:
+/// every frame's value, or with `frame` the name of a const parameter (bound to the method's `K`), that
+/// frame's alone — a kernel type for each K, into which the body is inlined and the other frames are dead.
+fn kernel(q: &Quantity, type_name: &str, n: usize, frame: Option<&str>, ret: &str) -> String {
+    let names: Vec<&str> = q.inputs.iter().map(|i| i.arg()).collect();
+    let fields: String = names
+        .iter()
+        .map(|a| format!("{a}: &'a ::tvdyn::Vector<{n}>, "))
+        .collect();
+    let reads: Vec<String> = names.iter().map(|a| format!("self.{a}")).collect();
+    let (params, generics, at, pick, turbofish) = match frame {
+        Some(f) => (
+            format!(", const {f}: usize"),
+            format!("<const {f}: usize>"),
+            format!(", {f}"),
+            format!("[{f}]"),
+            "::<K>",
+        ),
+        None => Default::default(),
+    };
+    format!(
+        "struct Kernel<'a{params}> {{ model: &'a {type_name}, {fields}}}\n\
+         impl{generics} ::tvdyn::dispatch::Kernel for Kernel<'_{at}> {{\n\
+         type Output = {ret};\n\
+         #[inline(always)]\n\
+         fn run(self) -> {ret} {{ self.model.__tvdyn_frame_{plural}({reads}){pick} }}\n\
+         }}\n\
+         ::tvdyn::dispatch::run(Kernel{turbofish} {{ model: self, {args} }})",
+        plural = q.plural,
+        reads = reads.join(", "),
+        args = names.join(", "),
+    )
 }
 
 /// `T::frame("name")`: a frame's index in const context, for `frame_pose::<{ T::frame("tool0") }>`.
