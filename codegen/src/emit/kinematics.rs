@@ -112,7 +112,7 @@ impl Emitter<'_> {
         let blocks: Vec<(Shape, &[Expr])> = frames.iter().flat_map(|f| (q.blocks)(f)).collect();
         let width = frames.first().map_or(1, |f| (q.blocks)(f).len());
         let ret = format!("[{}; {}]", (q.ret)(self.sizes.n), frames.len());
-        self.printed(
+        self.method_with(
             Role::Body,
             &format!("__tvdyn_frame_{}", q.plural),
             Scalar::F64,

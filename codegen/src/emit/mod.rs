@@ -172,7 +172,8 @@ impl<'m> Emitter<'m> {
         let Returns::Struct { path, .. } = bundle.returns else {
             unreachable!("a bundle returns a struct of its members' blocks")
         };
-        let code = self.method_with(
+        let (code, _) = self.method_with(
+            Role::Method,
             bundle.method,
             scalar,
             &bundle.inputs(),
@@ -218,6 +219,7 @@ impl<'m> Emitter<'m> {
         fields: &[&str],
     ) -> Result<String, EmitError> {
         self.method_with(
+            Role::Method,
             name,
             scalar,
             inputs,
@@ -229,21 +231,7 @@ impl<'m> Emitter<'m> {
                 Returns::Struct { path, .. } => struct_value(path, fields, values),
             },
         )
-    }
-
-    /// `fn name(&self, inputs…) -> ret` computing `blocks`; `assemble` makes the result from the blocks'
-    /// values (as `Vector`/`Matrix` expressions) and their entries (comma-separated).
-    pub(super) fn method_with(
-        &self,
-        name: &str,
-        scalar: Scalar,
-        inputs: &[Input],
-        blocks: &[(Shape, &[Expr])],
-        ret: &str,
-        assemble: impl Fn(&[String], &[String]) -> String,
-    ) -> Result<String, EmitError> {
-        self.printed(Role::Method, name, scalar, inputs, blocks, ret, assemble)
-            .map(|(code, _)| code)
+        .map(|(code, _)| code)
     }
 
     /// Whether a method computing `blocks` from `inputs` would run through `tvdyn::dispatch` ([`dispatches`]).
@@ -283,10 +271,12 @@ impl<'m> Emitter<'m> {
             .collect()
     }
 
-    /// As [`Self::method_with`], for `role`; with whether the function, as a method, would run through
-    /// `tvdyn::dispatch` (so that the methods selecting from a [`Role::Body`] can do so in its place).
+    /// `fn name(&self, inputs…) -> ret` computing `blocks`, for `role`; `assemble` makes the result from the
+    /// blocks' values (as `Vector`/`Matrix` expressions) and their entries (comma-separated). With whether
+    /// the function, as a method, runs through `tvdyn::dispatch` (so that the methods selecting from a
+    /// [`Role::Body`] can do so in its place).
     #[allow(clippy::too_many_arguments)]
-    pub(super) fn printed(
+    pub(super) fn method_with(
         &self,
         role: Role,
         name: &str,
