@@ -1,6 +1,7 @@
 //! Scale: generated chains of n = 2 … 12 joints (3-D, axes alternating, one annotated link) generate,
 //! compile and pass the property tests of the generator for every n (issue 4, must-show 4).
 
+use tvdyn_tests::evaluation::compare;
 use tvdyn_tests::properties::check_model;
 use tvdyn_tests::synthetic::chain_urdf;
 
@@ -32,6 +33,14 @@ chains!(
     Chain11 11 "fixtures/chains/chain11.urdf" chain11_properties,
     Chain12 12 "fixtures/chains/chain12.urdf" chain12_properties,
 );
+
+/// The 12-joint chain's regressor (2,053 temporaries) is printed in segments (`tvdyn-codegen`'s
+/// `emit::segments`; the other terms whole): compiled, it equals the library's evaluation of the
+/// symbolic model, as every term whole does.
+#[test]
+fn compiled_chain12_in_segments_equals_symbolic_evaluation() {
+    compare(&Chain12, "tests/fixtures/chains/chain12.urdf", 14, 20);
+}
 
 /// The fixtures are what `chain_urdf` writes (regenerate with TVDYN_BLESS=1).
 #[test]

@@ -9,9 +9,32 @@ use std::collections::{HashMap, HashSet};
 
 use crate::sym::{Expr, Graph, Node, Var};
 
-/// Most temporaries of one function bound as separate locals; past it they go into one array (see
-/// [`Plan::array`]).
+/// Most temporaries of one function bound each by its own `let`; past it they go into one array, or are
+/// declared up front (see [`Storage`]).
 const MAX_LETS: usize = 400;
+
+/// Temporaries from which a function declares them up front rather than keeping them in an array (see
+/// [`Storage::Declared`]): above every six- and seven-joint arm's largest function (the Panda's
+/// `control_step`, 1,908), whose code therefore stays what it was; the 12-joint chain's regressor (2,053)
+/// and every large function of longer chains are declared.
+const DECLARED_FROM: usize = 2000;
+
+/// Where a function keeps its temporaries.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Storage {
+    /// Each bound by a `let` of its own.
+    Lets,
+    /// In one array `t[k]`. Each `let` opens a lexical scope nested in the one before, and rustc's
+    /// debug-info emission recurses once per nested scope: past a few thousand it overflows its stack.
+    Array,
+    /// Declared up front, a group of them to one `let`, and assigned in order (`let [t0, t1, …]: [T; 256];`
+    /// then `t0 = …;`): locals, as `let`s are, in a few dozen scopes. Indexing an array of thousands made
+    /// type and borrow checking and LLVM's scalar replacement grow faster than the function (chain24,
+    /// every method called: 257 s and 3.9 GB to build in arrays against 97 s and 1.5 GB declared;
+    /// BENCHMARKS.md §4); on the six- and seven-joint arms, declared, the same code executed 0.97–1.07 × the
+    /// instructions, so they keep the array.
+    Declared,
+}
 
 /// Inline depth past which a subexpression is bound to a temporary even if it is used once, so that no
 /// printed expression nests deeper.
@@ -47,10 +70,8 @@ pub struct Plan {
     pub trig_together: bool,
     /// Subexpressions bound to temporaries, in evaluation order.
     pub temporaries: Vec<Expr>,
-    /// Whether the temporaries go into one array rather than separate locals. Each local opens a lexical
-    /// scope, and rustc's debug-info emission recurses once per nested scope: past a few thousand it
-    /// overflows its stack.
-    pub array: bool,
+    /// Where the temporaries are kept.
+    pub storage: Storage,
     /// The output blocks: each block's entries in storage order (column-major).
     pub blocks: Vec<Vec<Expr>>,
 }
@@ -80,12 +101,17 @@ impl Plan {
             .filter(|e| uses[e.index()] >= 2 && !is_leaf(g, *e))
             .count();
         let temporaries = temporaries(g, &reach, &uses, &mut bound);
+        let storage = match temporaries.len() {
+            _ if shared <= MAX_LETS => Storage::Lets,
+            n if n < DECLARED_FROM => Storage::Array,
+            _ => Storage::Declared,
+        };
         Plan {
             used_vars,
             trig,
             trig_together: joints.len() >= TRIG_TOGETHER_MIN_JOINTS,
             temporaries,
-            array: shared > MAX_LETS,
+            storage,
             blocks: blocks
                 .iter()
                 .map(|&(rows, es)| column_major(rows, es))

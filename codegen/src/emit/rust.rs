@@ -5,7 +5,7 @@
 use std::collections::HashMap;
 use std::fmt::{self, Write as _};
 
-use super::plan::{Bindings, Plan, Trig};
+use super::plan::{Bindings, Plan, Storage, Trig};
 use crate::dynamics::{Parameter, SymbolicModel};
 use crate::format::{BEGIN, END};
 use crate::sym::{Expr, Graph, Node, Var};
@@ -300,54 +300,9 @@ pub fn function(
         function: name,
         scalar,
     };
-    let mut body = String::new();
-    let mut params = vec!["&self".to_string()];
-    for arg in args {
-        let any = arg.vars.iter().any(|v| plan.used_vars.contains(v));
-        params.push(format!(
-            "{}{}: {}",
-            if any { "" } else { "_" },
-            arg.name,
-            arg.ty
-        ));
-        for (k, v) in arg.vars.iter().enumerate() {
-            if plan.used_vars.contains(v) {
-                let _ = writeln!(body, "let {} = {}[{k}];", printer.var(*v)?, arg.name);
-            }
-        }
-    }
+    let params = parameters(plan, args);
     let mut bound: Bindings = HashMap::new();
-    trigonometry(&mut body, &mut bound, names, &printer, plan, scalar)?;
-    if plan.array {
-        let _ = writeln!(
-            body,
-            "let mut t = [{}; {}];",
-            scalar.literal(0.0),
-            plan.temporaries.len()
-        );
-    }
-    for (k, &e) in plan.temporaries.iter().enumerate() {
-        let (text, _) = printer.render(&bound, e, true)?;
-        let name = if plan.array {
-            let _ = writeln!(body, "t[{k}] = {text};");
-            format!("t[{k}]")
-        } else {
-            let _ = writeln!(body, "let t{k} = {text};");
-            format!("t{k}")
-        };
-        bound.insert(e, name);
-    }
-    let parts = plan
-        .blocks
-        .iter()
-        .map(|es| {
-            es.iter()
-                .map(|&e| printer.render(&bound, e, false).map(|(s, _)| s))
-                .collect::<Result<Vec<_>, _>>()
-                .map(|entries| entries.join(", "))
-        })
-        .collect::<Result<Vec<_>, _>>()?;
-    let _ = writeln!(body, "{}", assemble(&parts));
+    let body = whole(&printer, names, plan, scalar, args, &mut bound, &assemble)?;
     let signature = format!(
         "fn {name}{}({}) -> {ret}",
         scalar.generics(),
@@ -371,6 +326,98 @@ pub fn function(
     let method = format!("{attribute}{signature} {{\n{body}}}\n");
     // Marked so that `crate::format` can format it alone, in parallel with the others.
     Ok(format!("{BEGIN}{method}{END}"))
+}
+
+/// Temporaries declared together in one `let` (see [`Storage::Declared`]): few enough that the pattern is
+/// cheap to check (one `let` of 20,000 names took rustc 15 s and 5.2 GB against 7 s and 1.3 GB in groups of
+/// 256), many enough that the declarations nest no deeper than a few dozen scopes.
+const DECLARED_TOGETHER: usize = 256;
+
+/// `let [t0, t1, …]: [T; n];` for `count` temporaries, in groups of [`DECLARED_TOGETHER`]: each is then
+/// assigned once, in order, which needs no `mut`, and is a local of its own, not an element of an array.
+fn declare(body: &mut String, count: usize, scalar: Scalar) {
+    for start in (0..count).step_by(DECLARED_TOGETHER) {
+        let group = start..count.min(start + DECLARED_TOGETHER);
+        let len = group.len();
+        let names: Vec<String> = group.map(|k| format!("t{k}")).collect();
+        let _ = writeln!(
+            body,
+            "let [{}]: [{}; {len}];",
+            names.join(", "),
+            scalar.ty()
+        );
+    }
+}
+
+/// The method's parameters: `&self`, then each argument, named `_x` where the plan reads none of it.
+fn parameters(plan: &Plan, args: &[Arg<'_>]) -> Vec<String> {
+    let mut params = vec!["&self".to_string()];
+    for arg in args {
+        let any = arg.vars.iter().any(|v| plan.used_vars.contains(v));
+        let unused = if any { "" } else { "_" };
+        params.push(format!("{unused}{}: {}", arg.name, arg.ty));
+    }
+    params
+}
+
+/// The body of a function printed whole: its inputs, trigonometry and temporaries, then `assemble` of the
+/// output blocks.
+fn whole(
+    printer: &Printer<'_>,
+    names: &Names,
+    plan: &Plan,
+    scalar: Scalar,
+    args: &[Arg<'_>],
+    bound: &mut Bindings,
+    assemble: impl Fn(&[String]) -> String,
+) -> Result<String, EmitError> {
+    let mut body = String::new();
+    for arg in args {
+        for (k, v) in arg.vars.iter().enumerate() {
+            if plan.used_vars.contains(v) {
+                let _ = writeln!(body, "let {} = {}[{k}];", printer.var(*v)?, arg.name);
+            }
+        }
+    }
+    trigonometry(&mut body, bound, names, printer, plan, scalar)?;
+    match plan.storage {
+        Storage::Lets => {}
+        Storage::Array => {
+            let zero = scalar.literal(0.0);
+            let _ = writeln!(body, "let mut t = [{zero}; {}];", plan.temporaries.len());
+        }
+        Storage::Declared => declare(&mut body, plan.temporaries.len(), scalar),
+    }
+    for (k, &e) in plan.temporaries.iter().enumerate() {
+        let (text, _) = printer.render(bound, e, true)?;
+        let name = match plan.storage {
+            Storage::Lets => {
+                let _ = writeln!(body, "let t{k} = {text};");
+                format!("t{k}")
+            }
+            Storage::Array => {
+                let _ = writeln!(body, "t[{k}] = {text};");
+                format!("t[{k}]")
+            }
+            Storage::Declared => {
+                let _ = writeln!(body, "t{k} = {text};");
+                format!("t{k}")
+            }
+        };
+        bound.insert(e, name);
+    }
+    let parts = plan
+        .blocks
+        .iter()
+        .map(|es| {
+            es.iter()
+                .map(|&e| printer.render(bound, e, false).map(|(s, _)| s))
+                .collect::<Result<Vec<_>, _>>()
+                .map(|entries| entries.join(", "))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let _ = writeln!(body, "{}", assemble(&parts));
+    Ok(body)
 }
 
 /// A large function's body as a `tvdyn::dispatch::Kernel` of its used arguments, handed to
@@ -556,6 +603,27 @@ mod tests {
                 var: "stray".into()
             })
         );
+    }
+
+    /// Which storage the 12-joint chain's large terms have, for `tests/scale_chains.rs`, which compiles the
+    /// chain in the dev profile (debug info on) and compares it with the evaluation: the regressor (2,053
+    /// temporaries) declares them in groups of 256 and assigns each once, the Coriolis matrix (1,973)
+    /// keeps the array.
+    #[test]
+    fn the_twelve_joint_chain_declares_the_regressors_temporaries() {
+        let urdf = include_str!("../../../tests/fixtures/chains/chain12.urdf");
+        let code = crate::generate("chain12.urdf", urdf, "Chain12", &Default::default()).unwrap();
+        let body = |name: &str| {
+            let start = code.find(&format!("fn {name}<")).unwrap();
+            let end = code[start..].find("\n    }\n").unwrap();
+            code[start..start + end].to_string()
+        };
+        let regressor = body("regressor");
+        assert_eq!(regressor.matches(": [T; 256];").count(), 8, "2,053 in groups of 256");
+        assert!(regressor.contains("let [t2048, t2049, t2050, t2051, t2052]: [T; 5];"));
+        assert!(regressor.contains("\n                t0 = ") && !regressor.contains("t[0]"));
+        let coriolis = body("coriolis");
+        assert!(coriolis.contains("let mut t = [T::from_f64(0.0); 1973];"));
     }
 
     #[test]
