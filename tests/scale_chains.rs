@@ -34,11 +34,12 @@ chains!(
     Chain12 12 "fixtures/chains/chain12.urdf" chain12_properties,
 );
 
-/// The 12-joint chain's regressor (2,053 temporaries) is printed in segments (`tvdyn-codegen`'s
-/// `emit::segments`; the other terms whole): compiled, it equals the library's evaluation of the
-/// symbolic model, as every term whole does.
+/// The 12-joint chain, compiled in the dev profile, equals the library's evaluation of the symbolic model:
+/// its regressor (2,053 temporaries) declares its temporaries up front in groups, its other large terms
+/// keep them in an array (`tvdyn-codegen`'s `Storage`; the unit test
+/// `the_twelve_joint_chain_declares_the_regressors_temporaries` pins which is which).
 #[test]
-fn compiled_chain12_in_segments_equals_symbolic_evaluation() {
+fn compiled_chain12_equals_symbolic_evaluation() {
     compare(&Chain12, "tests/fixtures/chains/chain12.urdf", 14, 20);
 }
 
