@@ -27,7 +27,7 @@ impl Expr {
     }
 }
 
-/// A symbolic variable (a joint coordinate, a parameter, ...): an index into [`Graph::vars`].
+/// A symbolic variable (a joint coordinate, a parameter, ...): an index into `Graph::vars`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Var(pub u32);
 

@@ -4,9 +4,9 @@
 //! on links that move, that [`crate::chain`] turns into bodies without any further check: every refusal of
 //! the generator is here.
 //!
-//! - [`tree`]: names, joints, the root, reachability, the serial chain, the number of joints;
-//! - [`inertial`]: origins and inertial data (finite, of a robot's size, physical);
-//! - [`annotation`]: the `<time_varying>` annotations.
+//! - `tree`: names, joints, the root, reachability, the serial chain, the number of joints;
+//! - `inertial`: origins and inertial data (finite, of a robot's size, physical);
+//! - `annotation`: the `<time_varying>` annotations.
 
 mod annotation;
 mod inertial;

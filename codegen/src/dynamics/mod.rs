@@ -1,15 +1,15 @@
 //! The symbolic model: the Lagrangian dynamics of a serial chain with time-varying masses (chapter 2).
 //!
-//! Each body's inertial parameters are linear expressions in symbolic parameters ([`params`]): its 10
+//! Each body's inertial parameters are linear expressions in symbolic parameters (`params`): its 10
 //! constant standard parameters (φ0 candidates) plus the masses and inertias of its annotated elements (φ1).
-//! From the chain's [`kinematics`] the kinetic energy gives M(q, φ) (2.22) ([`mass_matrix`]), the potential
-//! energy gives g = ∂V/∂q (2.24) ([`energy`]), the Christoffel symbols of the first kind give C (2.35) from
-//! ∂M/∂q at fixed φ ([`christoffel`]), and F = Σ ∂M/∂φ1ᵢ φ2ᵢ (2.43). Because everything is linear in φ, the
+//! From the chain's `kinematics` the kinetic energy gives M(q, φ) (2.22) (`mass_matrix`), the potential
+//! energy gives g = ∂V/∂q (2.24) (`energy`), the Christoffel symbols of the first kind give C (2.35) from
+//! ∂M/∂q at fixed φ (`christoffel`), and F = Σ ∂M/∂φ1ᵢ φ2ᵢ (2.43). Because everything is linear in φ, the
 //! regressor columns are exact derivatives of τ = M a + C v + F v + g by each parameter (3.7).
 //!
 //! Every term is derived in several exact forms — M by Jacobians or composite rigid bodies; C and τ by the
-//! literal Christoffel symbols, by body-frame Newton–Euler terms ([`newton_euler`]), by an unrolled
-//! recursion ([`recursive`]), C also by composite bodies ([`composite_coriolis`]) — and [`select`] keeps the
+//! literal Christoffel symbols, by body-frame Newton–Euler terms (`newton_euler`), by an unrolled
+//! recursion (`recursive`), C also by composite bodies (`composite_coriolis`) — and [`select`] keeps the
 //! one with the fewest operations, recording the choice.
 //! The terms delivered are the rows of [`crate::terms`].
 
@@ -68,10 +68,10 @@ pub enum Formulation {
     Christoffel,
     /// The body-frame Newton–Euler form with expanded body Jacobians, O(n³).
     NewtonEuler,
-    /// C and the regressor's τ by the unrolled recursions of [`recursive`], O(n³) and O(n²).
+    /// C and the regressor's τ by the unrolled recursions of `recursive`, O(n³) and O(n²).
     Recursive,
     /// Whichever is cheapest, term by term, C also by composite bodies (O(n²),
-    /// [`composite_coriolis`]); Christoffel, Newton–Euler and the recursion's C are tried up to
+    /// `composite_coriolis`); Christoffel, Newton–Euler and the recursion's C are tried up to
     /// [`CHRISTOFFEL_MAX_DOF`] joints.
     Auto,
 }

@@ -30,7 +30,7 @@ const LINT_ALLOWS: &str =
 const LINT_ALLOW_CLIPPY: &str = "#[allow(clippy::all, clippy::pedantic, clippy::nursery)]\n";
 
 /// Rust code of `impl tvdyn::Model` and `impl tvdyn::BaseParameters` for `type_name`, unformatted (see
-/// [`crate::format`]).
+/// [`crate::format()`]).
 pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> Result<String, EmitError> {
     let emitter = Emitter::new(model);
     let mut out = emitter.inherent_impl(type_name);

@@ -8,9 +8,9 @@
 //! `<time_varying mass="true" inertia="true"/>` inside `<link>`, or `<time_varying link="name" .../>`
 //! directly inside `<robot>`. Other tools ignore unknown elements, so the file stays a valid URDF; for the
 //! same reason a misspelt or misplaced element that would silently drop data is refused, naming the near
-//! miss ([`near_miss`]), while elements of other XML namespaces (tool extensions) are ignored.
+//! miss (`near_miss`), while elements of other XML namespaces (tool extensions) are ignored.
 //!
-//! Positions cost a binary search ([`xml::LineIndex`]), so parsing is linear in the size of the file.
+//! Positions cost a binary search (`xml::LineIndex`), so parsing is linear in the size of the file.
 
 mod near_miss;
 mod parser;
@@ -186,7 +186,7 @@ pub const MAX_DEPTH: usize = 256;
 
 /// Largest URDF accepted, in bytes: four times the largest CAD export we have seen (4 MB, 13,000 parts to
 /// lump, parsed and generated in about a third of a second), and small enough that the derive cannot stall
-/// rustc; a file of typical URDF reaches [`xml::NODES_LIMIT`] at about this size too.
+/// rustc; a file of typical URDF reaches `xml::NODES_LIMIT` at about this size too.
 pub const MAX_BYTES: usize = 16 << 20;
 
 /// Parses URDF text; `file` names it in messages.
