@@ -619,7 +619,11 @@ mod tests {
             code[start..start + end].to_string()
         };
         let regressor = body("regressor");
-        assert_eq!(regressor.matches(": [T; 256];").count(), 8, "2,053 in groups of 256");
+        assert_eq!(
+            regressor.matches(": [T; 256];").count(),
+            8,
+            "2,053 in groups of 256"
+        );
         assert!(regressor.contains("let [t2048, t2049, t2050, t2051, t2052]: [T; 5];"));
         assert!(regressor.contains("\n                t0 = ") && !regressor.contains("t[0]"));
         let coriolis = body("coriolis");
