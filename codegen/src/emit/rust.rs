@@ -301,8 +301,7 @@ pub fn function(
         scalar,
     };
     let params = parameters(plan, args);
-    let mut bound: Bindings = HashMap::new();
-    let body = whole(&printer, names, plan, scalar, args, &mut bound, &assemble)?;
+    let body = body(&printer, names, plan, scalar, args, &assemble)?;
     let signature = format!(
         "fn {name}{}({}) -> {ret}",
         scalar.generics(),
@@ -360,17 +359,16 @@ fn parameters(plan: &Plan, args: &[Arg<'_>]) -> Vec<String> {
     params
 }
 
-/// The body of a function printed whole: its inputs, trigonometry and temporaries, then `assemble` of the
-/// output blocks.
-fn whole(
+/// A function's body: its inputs, trigonometry and temporaries, then `assemble` of the output blocks.
+fn body(
     printer: &Printer<'_>,
     names: &Names,
     plan: &Plan,
     scalar: Scalar,
     args: &[Arg<'_>],
-    bound: &mut Bindings,
     assemble: impl Fn(&[String]) -> String,
 ) -> Result<String, EmitError> {
+    let mut bound: Bindings = HashMap::new();
     let mut body = String::new();
     for arg in args {
         for (k, v) in arg.vars.iter().enumerate() {
@@ -379,7 +377,7 @@ fn whole(
             }
         }
     }
-    trigonometry(&mut body, bound, names, printer, plan, scalar)?;
+    trigonometry(&mut body, &mut bound, names, printer, plan, scalar)?;
     match plan.storage {
         Storage::Lets => {}
         Storage::Array => {
@@ -389,7 +387,7 @@ fn whole(
         Storage::Declared => declare(&mut body, plan.temporaries.len(), scalar),
     }
     for (k, &e) in plan.temporaries.iter().enumerate() {
-        let (text, _) = printer.render(bound, e, true)?;
+        let (text, _) = printer.render(&bound, e, true)?;
         let name = match plan.storage {
             Storage::Lets => {
                 let _ = writeln!(body, "let t{k} = {text};");
@@ -411,7 +409,7 @@ fn whole(
         .iter()
         .map(|es| {
             es.iter()
-                .map(|&e| printer.render(bound, e, false).map(|(s, _)| s))
+                .map(|&e| printer.render(&bound, e, false).map(|(s, _)| s))
                 .collect::<Result<Vec<_>, _>>()
                 .map(|entries| entries.join(", "))
         })
