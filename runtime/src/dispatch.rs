@@ -46,6 +46,25 @@ pub fn run<K: Kernel>(kernel: K) -> K::Output {
     kernel.run()
 }
 
+/// [`run`] for one segment of a long generated function (a 24-joint chain's Coriolis matrix is seven): the
+/// copy for the compiled instruction set is not inlined into its caller either, so that each segment is a
+/// function of its own in both copies, which LLVM optimises in time proportional to its length, and on every
+/// core, where the function whole took it more than linear time on one.
+#[inline(always)]
+pub fn run_outlined<K: Kernel>(kernel: K) -> K::Output {
+    #[cfg(dispatch_x86)]
+    if x86::use_avx2_fma() {
+        return x86::run_avx2_fma(kernel);
+    }
+    compiled(kernel)
+}
+
+/// [`run_outlined`]'s copy for the compiled instruction set.
+#[inline(never)]
+fn compiled<K: Kernel>(kernel: K) -> K::Output {
+    kernel.run()
+}
+
 /// The instruction set [`run`] currently selects.
 pub fn instruction_set() -> InstructionSet {
     #[cfg(dispatch_x86)]
