@@ -14,9 +14,10 @@ use crate::sym::{Expr, Graph, Node, Var};
 const MAX_LETS: usize = 400;
 
 /// Temporaries from which a function declares them up front rather than keeping them in an array (see
-/// [`Storage::Declared`]): above every six- and seven-joint arm's largest function (the Panda's
-/// `control_step`, 1,908), whose code therefore stays what it was; the 12-joint chain's regressor (2,053)
-/// and every large function of longer chains are declared.
+/// [`Storage::Declared`]), in [`depth_first`] order: above every six- and seven-joint arm's largest function
+/// (the Panda's `control_step`, 1,908), whose code therefore stays what it was; the 12-joint chain's
+/// regressor (2,053) and every large function of longer chains are declared, and those that are methods
+/// are printed in segments (`super::segments`), each segment's temporaries declared.
 const DECLARED_FROM: usize = 2000;
 
 /// Where a function keeps its temporaries.
@@ -32,7 +33,8 @@ pub enum Storage {
     /// type and borrow checking and LLVM's scalar replacement grow faster than the function (chain24,
     /// every method called: 257 s and 3.9 GB to build in arrays against 97 s and 1.5 GB declared;
     /// BENCHMARKS.md §4); on the six- and seven-joint arms, declared, the same code executed 0.97–1.07 × the
-    /// instructions, so they keep the array.
+    /// instructions, so they keep the array. A dispatched method of these is printed in segments
+    /// (`super::segments`), each declaring its own.
     Declared,
 }
 
@@ -100,22 +102,28 @@ impl Plan {
         let shared = reachable(&reach)
             .filter(|e| uses[e.index()] >= 2 && !is_leaf(g, *e))
             .count();
-        let temporaries = temporaries(g, &reach, &uses, &mut bound);
+        let mut temporaries = temporaries(g, &reach, &uses, &mut bound);
+        let blocks: Vec<Vec<Expr>> = blocks
+            .iter()
+            .map(|&(rows, es)| column_major(rows, es))
+            .collect();
         let storage = match temporaries.len() {
             _ if shared <= MAX_LETS => Storage::Lets,
             n if n < DECLARED_FROM => Storage::Array,
             _ => Storage::Declared,
         };
+        if storage == Storage::Declared {
+            let ordered = depth_first(g, &blocks, &temporaries, &trig);
+            debug_assert_eq!(ordered.len(), temporaries.len(), "each temporary once");
+            temporaries = ordered;
+        }
         Plan {
             used_vars,
             trig,
             trig_together: joints.len() >= TRIG_TOGETHER_MIN_JOINTS,
             temporaries,
             storage,
-            blocks: blocks
-                .iter()
-                .map(|&(rows, es)| column_major(rows, es))
-                .collect(),
+            blocks,
         }
     }
 }
@@ -196,6 +204,42 @@ fn temporaries(g: &Graph, reach: &[bool], uses: &[u32], bound: &mut HashSet<Expr
         }
     }
     out
+}
+
+/// `temporaries` depth first from the outputs: each output entry's values as one run, a value shared with
+/// entries before it where the first reads it. Any order in which a value follows those it reads computes
+/// the same numbers. Functions of [`DECLARED_FROM`] temporaries or more take this order rather than the
+/// graph's, in which a value is often computed far from where it is read: a 24-joint chain's methods, cut
+/// into segments (`super::segments`), hand on fewer values from one to the next (its gravity, cut in id
+/// order, 1,151 of its 2,377 temporaries; in this order 125).
+fn depth_first(g: &Graph, blocks: &[Vec<Expr>], temporaries: &[Expr], trig: &[Trig]) -> Vec<Expr> {
+    let temporary: HashSet<Expr> = temporaries.iter().copied().collect();
+    let trig: HashSet<Expr> = trig
+        .iter()
+        .flat_map(|t| t.sin.into_iter().chain(t.cos))
+        .collect();
+    let mut seen: HashSet<Expr> = HashSet::new();
+    let mut order = Vec::with_capacity(temporaries.len());
+    for &root in blocks.iter().flatten() {
+        // (node, whether its children are done)
+        let mut stack = vec![(root, false)];
+        while let Some((e, done)) = stack.pop() {
+            if done {
+                if temporary.contains(&e) {
+                    order.push(e);
+                }
+                continue;
+            }
+            if trig.contains(&e) || !seen.insert(e) {
+                continue;
+            }
+            stack.push((e, true));
+            for c in g.children(e).into_iter().rev() {
+                stack.push((c, false));
+            }
+        }
+    }
+    order
 }
 
 /// Row-major `es` with `rows` rows, in column-major order (nalgebra's storage, so that the entries are
