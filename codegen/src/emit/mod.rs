@@ -4,11 +4,13 @@
 //! One method per row of [`crate::terms::TERMS`] that the generated code implements, and per bundle of
 //! [`crate::terms::BUNDLES`] small enough to share its members' arithmetic. Each method is first scheduled
 //! ([`plan`]: the inputs it reads, sin/cos pairs of joint angles, subexpressions used more than once bound to
-//! temporaries) and then printed ([`rust`]). The output is deterministic: nodes are visited in id order.
+//! temporaries) and then printed ([`rust`]; a long method as a sequence of functions, `segments`). The
+//! output is deterministic: nodes are visited in id order.
 
 mod kinematics;
 pub mod plan;
 pub mod rust;
+mod segments;
 
 use std::collections::HashSet;
 

@@ -4,8 +4,10 @@
 
 use std::collections::HashMap;
 use std::fmt::{self, Write as _};
+use std::ops::Range;
 
 use super::plan::{Bindings, Plan, Storage, Trig};
+use super::segments;
 use crate::dynamics::{Parameter, SymbolicModel};
 use crate::format::{BEGIN, END};
 use crate::sym::{Expr, Graph, Node, Var};
@@ -194,7 +196,7 @@ pub struct Arg<'a> {
 /// `let` bindings of the sines and cosines `plan` needs: by one `Real::sin_cos_all` of all its angles,
 /// which `f64` evaluates together, vectorised (`tvdyn::trig`), on a chain of three or more joints (an
 /// output the function does not read bound to `_`); else by `sin_cos`, `sin` or `cos` of each angle.
-fn trigonometry(
+pub(super) fn trigonometry(
     body: &mut String,
     bound: &mut Bindings,
     names: &Names,
@@ -301,7 +303,13 @@ pub fn function(
         scalar,
     };
     let params = parameters(plan, args);
-    let body = body(&printer, names, plan, scalar, args, &assemble)?;
+    let dispatch = dispatches(plan, args);
+    let segmented = role == Role::Method && dispatch && plan.storage == Storage::Declared;
+    let body = if segmented {
+        segments::body(&printer, names, plan, scalar, args, ret, &assemble)?
+    } else {
+        body(&printer, names, plan, scalar, args, &assemble)?
+    };
     let signature = format!(
         "fn {name}{}({}) -> {ret}",
         scalar.generics(),
@@ -311,8 +319,7 @@ pub fn function(
         .iter()
         .filter(|arg| arg.vars.iter().any(|v| plan.used_vars.contains(v)))
         .collect();
-    let dispatch = dispatches(plan, args);
-    let body = if dispatch && role == Role::Method {
+    let body = if dispatch && role == Role::Method && !segmented {
         dispatched(&body, &used, ret, scalar)
     } else {
         body
@@ -332,11 +339,12 @@ pub fn function(
 /// 256), many enough that the declarations nest no deeper than a few dozen scopes.
 const DECLARED_TOGETHER: usize = 256;
 
-/// `let [t0, t1, …]: [T; n];` for `count` temporaries, in groups of [`DECLARED_TOGETHER`]: each is then
-/// assigned once, in order, which needs no `mut`, and is a local of its own, not an element of an array.
-fn declare(body: &mut String, count: usize, scalar: Scalar) {
-    for start in (0..count).step_by(DECLARED_TOGETHER) {
-        let group = start..count.min(start + DECLARED_TOGETHER);
+/// `let [t0, t1, …]: [T; n];` for the temporaries numbered `numbers`, in groups of [`DECLARED_TOGETHER`]:
+/// each is then assigned once, in order, which needs no `mut`, and is a local of its own, not an element of
+/// an array.
+pub(super) fn declare(body: &mut String, numbers: Range<usize>, scalar: Scalar) {
+    for start in numbers.clone().step_by(DECLARED_TOGETHER) {
+        let group = start..numbers.end.min(start + DECLARED_TOGETHER);
         let len = group.len();
         let names: Vec<String> = group.map(|k| format!("t{k}")).collect();
         let _ = writeln!(
@@ -384,7 +392,7 @@ fn body(
             let zero = scalar.literal(0.0);
             let _ = writeln!(body, "let mut t = [{zero}; {}];", plan.temporaries.len());
         }
-        Storage::Declared => declare(&mut body, plan.temporaries.len(), scalar),
+        Storage::Declared => declare(&mut body, 0..plan.temporaries.len(), scalar),
     }
     for (k, &e) in plan.temporaries.iter().enumerate() {
         let (text, _) = printer.render(&bound, e, true)?;
@@ -404,17 +412,7 @@ fn body(
         };
         bound.insert(e, name);
     }
-    let parts = plan
-        .blocks
-        .iter()
-        .map(|es| {
-            es.iter()
-                .map(|&e| printer.render(&bound, e, false).map(|(s, _)| s))
-                .collect::<Result<Vec<_>, _>>()
-                .map(|entries| entries.join(", "))
-        })
-        .collect::<Result<Vec<_>, _>>()?;
-    let _ = writeln!(body, "{}", assemble(&parts));
+    let _ = writeln!(body, "{}", assemble(&printer.blocks(&bound, plan)?));
     Ok(body)
 }
 
@@ -458,8 +456,8 @@ enum Prec {
     Atom,
 }
 
-struct Printer<'a> {
-    g: &'a Graph,
+pub(super) struct Printer<'a> {
+    pub(super) g: &'a Graph,
     names: &'a Names,
     function: &'a str,
     scalar: Scalar,
@@ -467,14 +465,32 @@ struct Printer<'a> {
 
 impl Printer<'_> {
     /// The identifier of a variable; one without a binding is an internal error.
-    fn var(&self, v: Var) -> Result<String, EmitError> {
+    pub(super) fn var(&self, v: Var) -> Result<String, EmitError> {
         self.names.by_var.get(&v).cloned().ok_or_else(|| EmitError {
             function: self.function.to_string(),
             var: self.g.var_name(v).to_string(),
         })
     }
 
-    /// Renders `e`; `top` is true when `e` itself is being bound (so it is not replaced by its own name).
+    /// `e` printed; `top` is true when `e` itself is being bound (so it is not replaced by its own name).
+    pub(super) fn text(&self, bound: &Bindings, e: Expr, top: bool) -> Result<String, EmitError> {
+        self.render(bound, e, top).map(|(text, _)| text)
+    }
+
+    /// The plan's output blocks, each its entries printed and comma-separated.
+    pub(super) fn blocks(&self, bound: &Bindings, plan: &Plan) -> Result<Vec<String>, EmitError> {
+        plan.blocks
+            .iter()
+            .map(|es| {
+                es.iter()
+                    .map(|&e| self.text(bound, e, false))
+                    .collect::<Result<Vec<_>, _>>()
+                    .map(|entries| entries.join(", "))
+            })
+            .collect()
+    }
+
+    /// [`Printer::text`], with how tightly the printed expression binds.
     fn render(&self, bound: &Bindings, e: Expr, top: bool) -> Result<(String, Prec), EmitError> {
         if !top {
             if let Some(name) = bound.get(&e) {
@@ -601,31 +617,6 @@ mod tests {
                 var: "stray".into()
             })
         );
-    }
-
-    /// Which storage the 12-joint chain's large terms have, for `tests/scale_chains.rs`, which compiles the
-    /// chain in the dev profile (debug info on) and compares it with the evaluation: the regressor (2,053
-    /// temporaries) declares them in groups of 256 and assigns each once, the Coriolis matrix (1,973)
-    /// keeps the array.
-    #[test]
-    fn the_twelve_joint_chain_declares_the_regressors_temporaries() {
-        let urdf = include_str!("../../../tests/fixtures/chains/chain12.urdf");
-        let code = crate::generate("chain12.urdf", urdf, "Chain12", &Default::default()).unwrap();
-        let body = |name: &str| {
-            let start = code.find(&format!("fn {name}<")).unwrap();
-            let end = code[start..].find("\n    }\n").unwrap();
-            code[start..start + end].to_string()
-        };
-        let regressor = body("regressor");
-        assert_eq!(
-            regressor.matches(": [T; 256];").count(),
-            8,
-            "2,053 in groups of 256"
-        );
-        assert!(regressor.contains("let [t2048, t2049, t2050, t2051, t2052]: [T; 5];"));
-        assert!(regressor.contains("\n                t0 = ") && !regressor.contains("t[0]"));
-        let coriolis = body("coriolis");
-        assert!(coriolis.contains("let mut t = [T::from_f64(0.0); 1973];"));
     }
 
     #[test]
