@@ -3,9 +3,11 @@
 #
 # usage: tools/scale_table.sh [--no-build]
 #   1. `cargo run --release -p tvdyn-benches --bin scale_report`: generation time, lines, op counts for the chains
-#      n = 2..12, the NSK arm, the UR5, the Panda and the Panda with a payload;
-#   2. tools/build_cost.sh (release and dev) for each of them, sequentially (chain12 alone takes minutes and
-#      3+ GB; run nothing else heavy meanwhile). With --no-build, reuses $OUT/build.txt.
+#      n = 2..12 and 16, 20, 24 (written under target/scale_chains), the NSK arm, the UR5, the Panda and the
+#      Panda with a payload;
+#   2. tools/build_cost.sh (release and dev; the chains past 12 joints release only) for each of them,
+#      sequentially (about 20 minutes in all; run nothing else heavy meanwhile). With --no-build, reuses
+#      $OUT/build.txt.
 #   3. the table, spliced into BENCHMARKS.md (section "scale").
 set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
@@ -16,16 +18,29 @@ require_cmd cargo "to run the scale report"
 require_cmd python3 "to write the table"
 mkdir -p "$OUT"
 cd "$REPO"
-cargo run --release -q -p tvdyn-benches --bin scale_report | tee "$OUT/scale.txt"
+# The chains past the fixtures' 12 joints, written where build_cost.sh (paths relative to the repository)
+# finds them; their dev builds are not measured (minutes each, and a debug build is not what they are for).
+LONG_CHAINS="16 20 24"
+LONG_DIR=target/scale_chains
+cargo run --release -q -p tvdyn-benches --bin scale_report -- --write-chains "$LONG_DIR" $LONG_CHAINS >/dev/null
+models=(robots/nsk_two_link.urdf tests/fixtures/reference/ur5.urdf tests/fixtures/reference/panda_arm.urdf
+        tests/fixtures/reference/panda_payload.urdf)
+paths=()
+for n in $(seq 2 12); do paths+=("tests/fixtures/chains/chain$n.urdf"); done
+for n in $LONG_CHAINS; do paths+=("$LONG_DIR/chain$n.urdf"); done
+cargo run --release -q -p tvdyn-benches --bin scale_report -- "${paths[@]}" "${models[@]}" | tee "$OUT/scale.txt"
 if [ "${1:-}" != "--no-build" ]; then
   specs=()
   for n in $(seq 2 12); do specs+=("chain$n=tests/fixtures/chains/chain$n.urdf"); done
   specs+=(nsk_two_link=robots/nsk_two_link.urdf ur5=tests/fixtures/reference/ur5.urdf
           panda_arm=tests/fixtures/reference/panda_arm.urdf panda_payload=tests/fixtures/reference/panda_payload.urdf)
   tools/build_cost.sh --profiles "release dev" "${specs[@]}" | tee "$OUT/build.txt"
+  long=()
+  for n in $LONG_CHAINS; do long+=("chain$n=$LONG_DIR/chain$n.urdf"); done
+  tools/build_cost.sh "${long[@]}" | tee -a "$OUT/build.txt"
 fi
 {
-  echo "Commit $(git rev-parse --short HEAD), $(date -u +%Y-%m-%d). Generation time, lines and operations from \`cargo run --release -p tvdyn-benches --bin scale_report\` (expansion: median of 3 runs; operations: adds / muls / sin+cos, a \`sin_cos\` pair counts 2; \"all together\" counts shared subexpressions once); build times from \`tools/build_cost.sh\` as in section 3 (one run each, sequential; load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)). Chains n ≤ 8 take longer to generate than n = 9 because the generator also tries the Christoffel form of C and of the regressor (from each of the three forms of M) up to 8 joints and keeps the cheapest."
+  echo "Commit $(git rev-parse --short HEAD), $(date -u +%Y-%m-%d), \`tools/scale_table.sh\`. Generation time, lines and operations from \`cargo run --release -p tvdyn-benches --bin scale_report -- PATHS\` (the fixtures' chains, the chains of $LONG_CHAINS joints written by \`--write-chains\`, the four models; expansion: median of 3 runs; operations: adds / muls / sin+cos, a \`sin_cos\` pair counts 2; \"all together\" counts shared subexpressions once); build times from \`tools/build_cost.sh\` as in section 3, every f64 method called (one run each, sequential, release and dev up to 12 joints and for the models, release only for $LONG_CHAINS; load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)). Chains n ≤ 8 take longer to generate than n = 9 because the generator also derives the Christoffel, Newton–Euler and recursion forms of C and the regressor up to 8 joints and keeps the cheapest; chains up to 8 joints (and \`terms\` up to 9) have the bundles \`terms\` and \`control_step\`, the longer chains the separate calls."
   echo
   python3 tools/benchmarks_md.py scale "$OUT/scale.txt" "$OUT/build.txt"
 } > "$OUT/scale.md"
