@@ -19,8 +19,10 @@ use crate::urdf::Urdf;
 
 pub use inertial::{symmetric_eigenvalues, tensor_problem, TensorProblem};
 
-/// Most moving joints accepted. The symbolic Lagrangian grows like n⁴ and the generated code with it; past
-/// this the build would take minutes, so the input is refused up front instead of hanging rustc.
+/// Most moving joints accepted. The generated code grows faster than n (C and the regressor about as n²),
+/// and past this neither generation nor a release build keeps its budget (3 s; 60 s and 1.5 GB): at 30
+/// joints `tvdyn generate` takes 3.9–4.2 s and the release build 85 s (BENCHMARKS.md §4), so the input is
+/// refused up front instead of loading rustc for minutes.
 pub const MAX_DOF: usize = 24;
 
 /// Largest magnitude accepted for a length, an angle, a mass or a moment of inertia. URDF is in SI units: a

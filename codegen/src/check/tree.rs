@@ -341,7 +341,7 @@ pub(super) fn check_joint_count(urdf: &Urdf, errors: &mut Errors) {
         errors.error(
             urdf.robot_pos,
             format!(
-                "robot \"{}\" has {dof} moving joints; the generator's limit is {MAX_DOF} (the symbolic model grows like n⁴): fix some joints or split the model",
+                "robot \"{}\" has {dof} moving joints; the generator's limit is {MAX_DOF} (the generated code grows about as n², and longer chains build too slowly): fix some joints or split the model",
                 urdf.robot
             ),
         );
