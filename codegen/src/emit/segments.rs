@@ -33,8 +33,8 @@ use crate::sym::{Expr, Graph, Node, Var};
 const SEGMENT_TEMPORARIES: usize = 1000;
 
 /// One segment: its temporaries and what it reads and hands on.
-struct Segment {
-    temporaries: Vec<Expr>,
+struct Segment<'p> {
+    temporaries: &'p [Expr],
     /// The number of its first temporary (`t{first}`).
     first: usize,
     /// The values it reads that earlier segments define, with the segment defining each.
@@ -134,7 +134,7 @@ fn crossings(g: &Graph, plan: &Plan, order: &[Expr]) -> Vec<usize> {
 
 /// The segments of `plan`: which segment defines each value (the first, the sines and cosines), and what
 /// each reads and hands on.
-fn segments(g: &Graph, plan: &Plan) -> Vec<Segment> {
+fn segments<'p>(g: &Graph, plan: &'p Plan) -> Vec<Segment<'p>> {
     let chunks = cut(g, plan, &plan.temporaries);
     let mut owner: HashMap<Expr, usize> = HashMap::new();
     for t in &plan.trig {
@@ -172,7 +172,7 @@ fn segments(g: &Graph, plan: &Plan) -> Vec<Segment> {
             .map(|e| (*e, owner[e]))
             .collect();
         segments.push(Segment {
-            temporaries: chunk.to_vec(),
+            temporaries: chunk,
             first,
             inputs,
             outputs: handed[s].iter().copied().collect(),
@@ -191,7 +191,7 @@ struct Fields<'a> {
 }
 
 impl<'a> Fields<'a> {
-    fn of(segment: &Segment, args: &'a [Arg<'a>]) -> Self {
+    fn of(segment: &Segment<'_>, args: &'a [Arg<'a>]) -> Self {
         let arrays: BTreeSet<usize> = segment.inputs.values().copied().collect();
         Fields {
             args: args
@@ -267,7 +267,7 @@ fn computed(
     names: &Names,
     plan: &Plan,
     scalar: Scalar,
-    segment: &Segment,
+    segment: &Segment<'_>,
     fields: &Fields<'_>,
     bound: &mut Bindings,
 ) -> Result<String, EmitError> {
@@ -284,7 +284,7 @@ fn computed(
     }
     let numbers = segment.first..segment.first + segment.temporaries.len();
     declare(&mut text, numbers.clone(), scalar);
-    for (k, &e) in numbers.zip(&segment.temporaries) {
+    for (k, &e) in numbers.zip(segment.temporaries) {
         let value = printer.text(bound, e, true)?;
         let _ = writeln!(text, "t{k} = {value};");
         bound.insert(e, format!("t{k}"));
@@ -311,7 +311,7 @@ fn construct(kernel: &str, fields: &Fields<'_>, scalar: Scalar) -> String {
 fn kernel_item(
     kernel: &str,
     fields: &Fields<'_>,
-    segments: &[Segment],
+    segments: &[Segment<'_>],
     output: &str,
     text: &str,
     scalar: Scalar,
