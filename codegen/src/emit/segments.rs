@@ -409,9 +409,10 @@ mod tests {
             .iter()
             .flat_map(|s| s.temporaries.iter().copied())
             .collect();
-        let mut sorted = printed.clone();
-        sorted.sort();
-        assert_eq!(sorted, plan.temporaries, "each temporary once");
+        assert_eq!(
+            printed, plan.temporaries,
+            "each temporary once, in the plan's order"
+        );
         let owner: HashMap<_, usize> = segments
             .iter()
             .enumerate()
