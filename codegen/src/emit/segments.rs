@@ -372,7 +372,19 @@ mod tests {
 
     use super::{reads, segments, Reads, SEGMENT_TEMPORARIES};
     use crate::emit::plan::Plan;
-    use crate::sym::Graph;
+    use crate::sym::{Expr, Graph};
+
+    /// Values from `a` and `b`, each the product of the two before it plus one a third of the way back (so
+    /// that reads reach across segments): more than two segments' worth of temporaries.
+    fn long_chain(g: &mut Graph, a: Expr, b: Expr) -> Vec<Expr> {
+        let mut values = vec![a, b];
+        for k in 0..2 * SEGMENT_TEMPORARIES + 300 {
+            let p = g.mul(values[k], values[k + 1]);
+            let s = g.add(p, values[k / 3]);
+            values.push(s);
+        }
+        values
+    }
 
     /// A segment prints only names it defines or borrows: every value it reads from before it is in the
     /// array of the segment that defined it, and the segments together are the plan's temporaries in
@@ -382,14 +394,7 @@ mod tests {
         let mut g = Graph::new();
         let (_, x) = g.var("x");
         let (_, y) = g.var("y");
-        let mut values = vec![x, y];
-        for k in 0..2 * SEGMENT_TEMPORARIES + 300 {
-            let p = g.mul(values[k], values[k + 1]);
-            // Also reach far back, across segments.
-            let far = values[k / 3];
-            let s = g.add(p, far);
-            values.push(s);
-        }
+        let values = long_chain(&mut g, x, y);
         let outputs = &values[values.len() - 10..];
         let plan = Plan::new(&g, &[(10, outputs)], &HashSet::new());
         assert!(plan.temporaries.len() > 2 * SEGMENT_TEMPORARIES);
@@ -466,12 +471,7 @@ mod tests {
         let names = Names::new(&model);
         let g = &mut model.graph;
         let (a, b) = (g.var_expr(model.q[0]), g.var_expr(model.q[1]));
-        let mut values = vec![a, b];
-        for k in 0..2 * SEGMENT_TEMPORARIES + 300 {
-            let p = g.mul(values[k], values[k + 1]);
-            let s = g.add(p, values[k / 3]);
-            values.push(s);
-        }
+        let values = long_chain(g, a, b);
         let outputs = values[values.len() - 3..].to_vec();
         let plan = Plan::new(g, &[(3, &outputs[..])], &HashSet::new());
         let args = [Arg {
