@@ -17,6 +17,7 @@ mod articulated;
 mod christoffel;
 mod composite_coriolis;
 mod energy;
+mod factor;
 mod flux;
 mod forward;
 pub(crate) mod frames;
@@ -562,7 +563,7 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         &y_blocks[0],
         &phi0,
     );
-    let outputs = HashMap::from([
+    let outputs = [
         (Term::MassMatrix, vec![mass_matrix]),
         (Term::Coriolis, vec![coriolis.exprs]),
         (Term::MassRateTerm, vec![mass_rate_term]),
@@ -574,7 +575,17 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         (Term::PotentialEnergy, vec![vec![kinematic.potential]]),
         (Term::CenterOfMass, kinematic.com),
         (Term::ForwardDynamics, kinematic.forward),
-    ]);
+    ];
+    // Sums gathered for evaluation, once nothing more is derived from them; in this order, so that the
+    // graph grows the same way on every run.
+    let mut factor = factor::Factor::default();
+    let outputs: HashMap<Term, Vec<Vec<Expr>>> = outputs
+        .into_iter()
+        .map(|(term, blocks)| {
+            let blocks = blocks.iter().map(|es| factor.apply(&mut b.g, es)).collect();
+            (term, blocks)
+        })
+        .collect();
     debug_assert!(TERMS.iter().all(|s| outputs.contains_key(&s.term)));
     SymbolicModel {
         robot: chain.robot.clone(),

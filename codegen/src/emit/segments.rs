@@ -500,9 +500,9 @@ mod tests {
     }
 
     /// Which methods are printed in segments, for `tests/scale_chains.rs`, which compiles the 12-joint
-    /// chain in the dev profile (debug info on) and compares it with the evaluation: its regressor (2,053
+    /// chain in the dev profile (debug info on) and compares it with the evaluation: its regressor (2,033
     /// temporaries) is, in three, each declaring its temporaries in groups of 256 and assigning each once,
-    /// the last building the result; its Coriolis matrix (1,973) is whole and keeps the array.
+    /// the last building the result; its Coriolis matrix (1,832) is whole and keeps the array.
     #[test]
     fn the_twelve_joint_chain_has_its_regressor_in_segments() {
         let urdf = include_str!("../../../tests/fixtures/chains/chain12.urdf");
@@ -521,12 +521,12 @@ mod tests {
         let groups = regressor.matches(": [T; 256];").count();
         assert!(
             (5..=8).contains(&groups),
-            "2,053 in three segments, each in groups of 256 and one fewer: {groups}"
+            "2,033 in three segments, each in groups of 256 and one fewer: {groups}"
         );
         assert!(regressor.contains("\n                t0 = ") && !regressor.contains("t[0]"));
         let coriolis = body("coriolis");
         assert!(!coriolis.contains("run_outlined"));
-        assert!(coriolis.contains("let mut t = [T::from_f64(0.0); 1973];"));
+        assert!(coriolis.contains("let mut t = [T::from_f64(0.0); 1832];"));
         assert!(coriolis.contains("::tvdyn::dispatch::run(Kernel"));
     }
 }
