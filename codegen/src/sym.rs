@@ -82,7 +82,7 @@ struct Linear {
 }
 
 /// The expression graph.
-#[derive(Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub struct Graph {
     nodes: Vec<Node>,
     /// `vars_below[e]`: one more than the highest variable `e` depends on (0: a constant), so that

@@ -576,8 +576,9 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         (Term::CenterOfMass, kinematic.com),
         (Term::ForwardDynamics, kinematic.forward),
     ];
-    // Sums gathered for evaluation, once nothing more is derived from them; in this order, so that the
-    // graph grows the same way on every run.
+    // Sums gathered for evaluation, once nothing more is derived from them (each candidate near the cheapest
+    // was weighed so, on a copy of the graph); in this order, so that the graph grows the same way on
+    // every run.
     let mut factor = factor::Factor::default();
     let outputs: HashMap<Term, Vec<Vec<Expr>>> = outputs
         .into_iter()

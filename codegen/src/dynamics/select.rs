@@ -5,6 +5,7 @@
 
 use std::fmt;
 
+use super::factor::Factor;
 use crate::sym::{Expr, Graph, OpCount};
 use crate::terms::Term;
 
@@ -109,8 +110,36 @@ impl Candidate {
     }
 }
 
+/// What a candidate was weighed by.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Cost {
+    /// Its operations with its sums gathered, as the generated code evaluates them.
+    Gathered(usize),
+    /// Its operations as derived, not weighed again: more than [`REWEIGHED_WITHIN`] × the cheapest's, or
+    /// the cheapest with no other near it.
+    AsDerived(usize),
+}
+
+impl Cost {
+    /// The operations.
+    pub fn ops(self) -> usize {
+        match self {
+            Cost::Gathered(ops) | Cost::AsDerived(ops) => ops,
+        }
+    }
+}
+
+impl fmt::Display for Cost {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Cost::Gathered(ops) => write!(f, "{ops}"),
+            Cost::AsDerived(ops) => write!(f, "{ops} as derived"),
+        }
+    }
+}
+
 /// The form kept for a term, with the cost of every candidate (additions, multiplications and sines or
-/// cosines, shared subexpressions counted once).
+/// cosines, shared subexpressions counted once; see [`Cost`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Choice {
     /// The term.
@@ -118,20 +147,25 @@ pub struct Choice {
     /// The form kept.
     pub form: Form,
     /// Every candidate's form and cost, the kept one among them, in the order they were weighed.
-    pub costs: Vec<(Form, usize)>,
+    pub costs: Vec<(Form, Cost)>,
     /// Whether each cost is the operations alone plus those added to other terms
     /// ([`cheapest_alongside`]).
     pub alongside: bool,
 }
 
 impl fmt::Display for Choice {
-    /// `M: composite rigid bodies, 650 operations (Jacobians 2849, composite rigid bodies, sealed 702)`.
+    /// `M: composite rigid bodies, sealed, 465 operations (Jacobians 2861 as derived, composite rigid bodies
+    /// 518)`; `Y: recursion, 2439 operations as derived (Newton–Euler 7483 as derived, …)`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let kept = self
             .costs
             .iter()
             .find(|(form, _)| *form == self.form)
-            .map_or(0, |(_, c)| *c);
+            .map_or(Cost::AsDerived(0), |(_, c)| *c);
+        let (ops, as_derived) = match kept {
+            Cost::Gathered(ops) => (ops, ""),
+            Cost::AsDerived(ops) => (ops, " as derived"),
+        };
         let weighed = if self.alongside {
             " alone plus added to M, F and g"
         } else {
@@ -139,7 +173,7 @@ impl fmt::Display for Choice {
         };
         write!(
             f,
-            "{}: {}, {kept} operations{weighed}",
+            "{}: {}, {ops} operations{as_derived}{weighed}",
             self.term.spec().symbol,
             self.form
         )?;
@@ -167,9 +201,17 @@ pub fn cost(g: &Graph, es: &[Expr]) -> usize {
     adds + muls + trig + divs
 }
 
+/// Candidates weighed again with their sums gathered ([`Factor`]), as they will be evaluated: those within
+/// this factor of the fewest operations as derived, when there are two or more. Gathering removed 9–42 % of
+/// the operations of the forms of C of the six- and seven-joint arms of `tests/fixtures/reference/` (of the
+/// cheapest form 9–26 %), so a form costing 1.75 × the cheapest as derived cannot overtake it; weighing
+/// every form so took a 24-joint chain's generation from 2.9 to 4.0–4.8 s and from 265 to 558 MB (its M by
+/// Jacobians alone has 178k operations).
+const REWEIGHED_WITHIN: f64 = 1.75;
+
 /// The candidate with the fewest operations (the first of equals), and the choice made. `candidates` is
 /// not empty.
-pub fn cheapest(g: &Graph, term: Term, candidates: Vec<Candidate>) -> (Candidate, Choice) {
+pub(super) fn cheapest(g: &Graph, term: Term, candidates: Vec<Candidate>) -> (Candidate, Choice) {
     cheapest_alongside(g, term, candidates, None)
 }
 
@@ -178,33 +220,107 @@ pub fn cheapest(g: &Graph, term: Term, candidates: Vec<Candidate>) -> (Candidate
 /// `control_step`, beside M, F and g), a form that shares M's intermediates can be the faster although it
 /// is a little longer alone (the Panda's C: composite bodies 2572 operations against 2636 for the
 /// Christoffel symbols of sealed M, but 2 % more instructions alone and 6 % more in `terms`).
-pub fn cheapest_alongside(
+///
+/// The candidates near the cheapest ([`REWEIGHED_WITHIN`]) are weighed again as they will be evaluated,
+/// their sums gathered, on a copy of the graph: the nodes of the generated code are then made by the
+/// derivation's last step alone, in the order of its terms, whatever was weighed. (Made here instead, the
+/// Panda's C, the same operations in another order, executed 9 % more instructions: LLVM packed fewer of
+/// its products into vector registers.)
+pub(super) fn cheapest_alongside(
     g: &Graph,
     term: Term,
     candidates: Vec<Candidate>,
     alongside: Option<&[Expr]>,
 ) -> (Candidate, Choice) {
-    let base = alongside.map_or(0, |a| cost(g, a));
-    let weigh = |es: &[Expr]| match alongside {
-        None => cost(g, es),
-        Some(a) => {
-            let both: Vec<Expr> = a.iter().chain(es).copied().collect();
-            cost(g, es) + cost(g, &both) - base
-        }
-    };
-    let costs: Vec<(Form, usize)> = candidates
+    let derived: Vec<usize> = candidates
         .iter()
-        .map(|c| (c.form, weigh(&c.exprs)))
+        .map(|c| weigh(g, alongside, &c.exprs))
         .collect();
-    let best = (0..candidates.len())
-        .min_by_key(|&k| costs[k].1)
+    let fewest = derived
+        .iter()
+        .copied()
+        .min()
         .expect("at least one candidate");
+    let near = |ops: usize| ops as f64 <= REWEIGHED_WITHIN * fewest as f64;
+    let mut costs: Vec<Cost> = derived.iter().map(|&ops| Cost::AsDerived(ops)).collect();
+    if derived.iter().filter(|&&ops| near(ops)).count() >= 2 {
+        let mut scratch = g.clone();
+        let mut factor = Factor::default();
+        let alongside = alongside.map(|a| factor.apply(&mut scratch, a));
+        for (c, cost) in candidates.iter().zip(&mut costs) {
+            if near(cost.ops()) {
+                let evaluated = factor.apply(&mut scratch, &c.exprs);
+                *cost = Cost::Gathered(weigh(&scratch, alongside.as_deref(), &evaluated));
+            }
+        }
+    }
+    let best = (0..candidates.len())
+        .min_by_key(|&k| costs[k].ops())
+        .expect("at least one candidate");
+    let forms: Vec<Form> = candidates.iter().map(|c| c.form).collect();
     let kept = candidates.into_iter().nth(best).expect("in range");
     let choice = Choice {
         term,
         form: kept.form,
-        costs,
+        costs: forms.into_iter().zip(costs).collect(),
         alongside: alongside.is_some(),
     };
     (kept, choice)
+}
+
+/// The operations of `es` alone plus, with `alongside`, those it adds to them.
+fn weigh(g: &Graph, alongside: Option<&[Expr]>, es: &[Expr]) -> usize {
+    match alongside {
+        None => cost(g, es),
+        Some(a) => {
+            let both: Vec<Expr> = a.iter().chain(es).copied().collect();
+            cost(g, es) + cost(g, &both) - cost(g, a)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{cheapest, Candidate, Cost, Form, MassForm};
+    use crate::sym::Graph;
+    use crate::terms::Term;
+
+    /// `ab + cd + ac` (5 operations) against `½(a + b + c + d)` written out (7 as derived, 4 gathered): the
+    /// second is kept, weighed as it is evaluated, and returned as derived; `½ Σ` of the six products (17)
+    /// is too far from the cheapest to be weighed again.
+    #[test]
+    fn candidates_near_the_cheapest_are_weighed_with_their_sums_gathered() {
+        let mut g = Graph::new();
+        let [a, b, c, d] = ["a", "b", "c", "d"].map(|name| g.var(name).1);
+        let products = [(a, b), (c, d), (a, c)].map(|(x, y)| g.mul(x, y));
+        let first = g.sum(products);
+        let halves = [a, b, c, d].map(|x| g.scale(0.5, x));
+        let second = g.sum(halves);
+        let pairs = [(a, b), (a, c), (a, d), (b, c), (b, d), (c, d)].map(|(x, y)| {
+            let p = g.mul(x, y);
+            g.scale(0.5, p)
+        });
+        let third = g.sum(pairs);
+        let candidates = vec![
+            Candidate::new(Form::Mass(MassForm::Jacobians), vec![first]),
+            Candidate::new(Form::Mass(MassForm::Composite), vec![second]),
+            Candidate::new(Form::Mass(MassForm::CompositeSealed), vec![third]),
+        ];
+        let (kept, choice) = cheapest(&g, Term::MassMatrix, candidates);
+        assert_eq!(kept.form, Form::Mass(MassForm::Composite));
+        assert_eq!(kept.exprs, [second], "kept as derived");
+        assert_eq!(
+            choice.costs,
+            [
+                (Form::Mass(MassForm::Jacobians), Cost::Gathered(5)),
+                (Form::Mass(MassForm::Composite), Cost::Gathered(4)),
+                (Form::Mass(MassForm::CompositeSealed), Cost::AsDerived(17)),
+            ]
+        );
+        assert_eq!(
+            choice.to_string(),
+            "M: composite rigid bodies, 4 operations (Jacobians 5, composite rigid bodies, sealed 17 as \
+             derived)"
+        );
+    }
 }
