@@ -25,7 +25,8 @@ use crate::sym::{Expr, Graph, Node, Num};
 /// The memoised rewrite: one for every term of a model, so that their shared nodes stay shared.
 #[derive(Default)]
 pub(super) struct Factor {
-    memo: HashMap<Expr, Expr>,
+    /// The rewrite of each node rewritten so far, by its index.
+    memo: Vec<Option<Expr>>,
 }
 
 impl Factor {
@@ -35,7 +36,7 @@ impl Factor {
     }
 
     fn expr(&mut self, g: &mut Graph, e: Expr) -> Expr {
-        if let Some(&r) = self.memo.get(&e) {
+        if let Some(&Some(r)) = self.memo.get(e.index()) {
             return r;
         }
         let rebuilt = g.rebuild(e, &mut |g, child| self.expr(g, child));
@@ -45,7 +46,10 @@ impl Factor {
             } => factored(g, constant.get(), &terms),
             _ => rebuilt,
         };
-        self.memo.insert(e, r);
+        if self.memo.len() <= e.index() {
+            self.memo.resize(g.len(), None);
+        }
+        self.memo[e.index()] = Some(r);
         r
     }
 }

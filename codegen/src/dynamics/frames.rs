@@ -27,6 +27,18 @@ pub(crate) struct FrameExprs {
     pub(crate) bias: Vec<Expr>,
 }
 
+impl FrameExprs {
+    /// Each quantity mapped by `f` (the sums gathered for evaluation, `super::factor`).
+    pub(super) fn map(&self, mut f: impl FnMut(&[Expr]) -> Vec<Expr>) -> FrameExprs {
+        FrameExprs {
+            position: f(&self.position),
+            rotation: f(&self.rotation),
+            jacobian: f(&self.jacobian),
+            bias: f(&self.bias),
+        }
+    }
+}
+
 /// The kinematics of every link of `chain`, in its file order.
 pub(super) fn frames(
     b: &mut Builder,

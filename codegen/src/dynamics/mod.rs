@@ -578,7 +578,7 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
     ];
     // Sums gathered for evaluation, once nothing more is derived from them (each candidate near the cheapest
     // was weighed so, on a copy of the graph); in this order, so that the graph grows the same way on
-    // every run.
+    // every run, and the frames' kinematics last, so that the terms' code does not depend on them.
     let mut factor = factor::Factor::default();
     let outputs: HashMap<Term, Vec<Vec<Expr>>> = outputs
         .into_iter()
@@ -586,6 +586,11 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
             let blocks = blocks.iter().map(|es| factor.apply(&mut b.g, es)).collect();
             (term, blocks)
         })
+        .collect();
+    let frames = kinematic
+        .frames
+        .iter()
+        .map(|f| f.map(|es| factor.apply(&mut b.g, es)))
         .collect();
     debug_assert!(TERMS.iter().all(|s| outputs.contains_key(&s.term)));
     SymbolicModel {
@@ -601,7 +606,7 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         phi0_all: params.phi0,
         gravity: options.gravity,
         outputs,
-        frames: kinematic.frames,
+        frames,
         tau: kinematic.tau,
         forms,
         mass_matrix_forms: m_forms,
