@@ -1,6 +1,7 @@
 //! `tvdyn::dispatch` in the build a user gets (issue 14, point 3): `cargo build --release` with no
 //! RUSTFLAGS of the `dispatch_check` binary (`src/bin/dispatch_check.rs`), which compares every dispatched
-//! method's values in the AVX2+FMA copy against the baseline copy to the bit, in f64 and f32, on two arms.
+//! method's values in the AVX2+FMA copy (fused multiply-adds) against the baseline copy, in f64 and f32, on two
+//! arms, to within the tolerances it states.
 //! In release because the copy exists only in builds optimised for speed (a debug build compiles one copy).
 
 use std::path::{Path, PathBuf};
@@ -17,7 +18,7 @@ fn target_dir() -> PathBuf {
 }
 
 #[test]
-fn the_default_release_build_dispatches_and_its_copies_agree_to_the_bit() {
+fn the_default_release_build_dispatches_and_its_copies_agree_to_rounding() {
     let out = Command::new(env!("CARGO"))
         .args([
             "run",

@@ -9,9 +9,15 @@
 //! has AVX2 and FMA, [`run`] executes it in a copy compiled with those features (three-operand VEX
 //! instructions), found once by `std::is_x86_feature_detected!` and cached.
 //!
-//! The two copies compute the same floating-point operations in the same order: Rust never contracts
-//! `a * b + c` into a fused multiply-add, so enabling FMA changes no rounding and both paths give
-//! bit-identical results (test `robots/tests/dispatch.rs`). [`force_portable`] selects the baseline copy at run
+//! The two copies compute the same operations in the same order but one: each `acc + a · b` of the generated
+//! sums is a [`MulAdd`], which the AVX2+FMA copy evaluates fused, rounded once ([`Fused`]), and the baseline
+//! copy as a multiplication and an addition ([`Separate`]; Rust never contracts `a * b + c` itself). So the
+//! copies agree to rounding, not to the bit: within 1e-13 (f64) and 5e-5 (f32) of each method's largest
+//! value, 5.4e-15 and 9.9e-7 measured (test `robots/tests/dispatch.rs`); fusing took 0.82–0.91 × the
+//! instructions of the six- and seven-joint arms' C and regressor (BENCHMARKS.md §1). A build for a CPU with
+//! FMA (`-C target-cpu=native`) fuses everywhere ([`CompiledMulAdd`]); within one copy every method rounds
+//! alike, so `terms()` still equals the separate methods to the bit where both are dispatched, as every
+//! method of a chain of three or more joints is. [`force_portable`] selects the baseline copy at run
 //! time, to measure the difference or to rule it out. Without the feature, on other architectures, in a
 //! build that already targets AVX2 and FMA, or one that does not optimise for speed (opt-level 0, 1, s or
 //! z, as the runtime crate is built: a debug build would pay three times the compile time of a large model
@@ -22,8 +28,53 @@
 pub trait Kernel {
     /// What the body returns.
     type Output;
-    /// Runs the body.
-    fn run(self) -> Self::Output;
+    /// Runs the body, its sums of products evaluated by `A`.
+    fn run<A: MulAdd>(self) -> Self::Output;
+}
+
+/// How a kernel evaluates each `acc + a · b` of its sums (left to right, as the tape adds): [`Fused`], one
+/// rounding, in a copy compiled for a CPU with fused multiply-adds; [`Separate`], a multiplication and an
+/// addition, elsewhere, where `f64::mul_add` would be a library call.
+pub trait MulAdd {
+    /// `a · b + c`.
+    fn mul_add<T: crate::Real>(a: T, b: T, c: T) -> T;
+}
+
+/// `a · b + c` rounded once ([`crate::Real::fused_mul_add`]).
+#[derive(Debug)]
+pub enum Fused {}
+
+/// `a · b + c` rounded twice, as written.
+#[derive(Debug)]
+pub enum Separate {}
+
+impl MulAdd for Fused {
+    #[inline(always)]
+    fn mul_add<T: crate::Real>(a: T, b: T, c: T) -> T {
+        a.fused_mul_add(b, c)
+    }
+}
+
+impl MulAdd for Separate {
+    #[inline(always)]
+    fn mul_add<T: crate::Real>(a: T, b: T, c: T) -> T {
+        a * b + c
+    }
+}
+
+/// What the compiled copy uses, and every generated function that is not dispatched: [`Fused`] in a build
+/// for a CPU with FMA (`-C target-cpu=native` on one), [`Separate`] otherwise.
+#[cfg(all(target_arch = "x86_64", target_feature = "fma", feature = "std"))]
+pub type CompiledMulAdd = Fused;
+/// What the compiled copy uses, and every generated function that is not dispatched: [`Fused`] in a build
+/// for a CPU with FMA (`-C target-cpu=native` on one), [`Separate`] otherwise.
+#[cfg(not(all(target_arch = "x86_64", target_feature = "fma", feature = "std")))]
+pub type CompiledMulAdd = Separate;
+
+/// `a · b + c` as [`CompiledMulAdd`] evaluates it: what the generated functions that are not dispatched call.
+#[inline(always)]
+pub fn mul_add<T: crate::Real>(a: T, b: T, c: T) -> T {
+    <CompiledMulAdd as MulAdd>::mul_add(a, b, c)
 }
 
 /// The instruction set [`run`] uses on this CPU.
@@ -43,7 +94,7 @@ pub fn run<K: Kernel>(kernel: K) -> K::Output {
     if x86::use_avx2_fma() {
         return x86::run_avx2_fma(kernel);
     }
-    kernel.run()
+    kernel.run::<CompiledMulAdd>()
 }
 
 /// [`run`] for one segment of a long generated function (a 24-joint chain's Coriolis matrix is seven): the
@@ -62,7 +113,7 @@ pub fn run_outlined<K: Kernel>(kernel: K) -> K::Output {
 /// [`run_outlined`]'s copy for the compiled instruction set.
 #[inline(never)]
 fn compiled<K: Kernel>(kernel: K) -> K::Output {
-    kernel.run()
+    kernel.run::<CompiledMulAdd>()
 }
 
 /// The instruction set [`run`] currently selects.
@@ -123,6 +174,6 @@ mod x86 {
     #[allow(unsafe_code)]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn avx2_fma<K: Kernel>(kernel: K) -> K::Output {
-        kernel.run()
+        kernel.run::<super::Fused>()
     }
 }

@@ -53,6 +53,13 @@ pub trait Real:
         }
         (s, c)
     }
+    /// `self · a + b` with one rounding, where the generated code runs in a copy compiled for a CPU with
+    /// fused multiply-adds ([`crate::dispatch::MulAdd`] calls it only there: elsewhere `f64::mul_add` is a
+    /// library call). By default, and for the dual numbers, `self * a + b`.
+    #[inline(always)]
+    fn fused_mul_add(self, a: Self, b: Self) -> Self {
+        self * a + b
+    }
     /// √x.
     fn sqrt(self) -> Self;
     /// |x|.
@@ -102,6 +109,11 @@ macro_rules! float {
                 return <$t>::sqrt(self);
                 #[cfg(not(feature = "std"))]
                 return libm::$libm_sqrt(self);
+            }
+            #[cfg(feature = "std")]
+            #[inline(always)]
+            fn fused_mul_add(self, a: Self, b: Self) -> Self {
+                <$t>::mul_add(self, a, b)
             }
             #[inline(always)]
             fn abs(self) -> Self {

@@ -225,7 +225,7 @@ fn kernel(q: &Quantity, type_name: &str, n: usize, frame: Option<&str>, ret: &st
          impl{generics} ::tvdyn::dispatch::Kernel for Kernel<'_{at}> {{\n\
          type Output = {ret};\n\
          #[inline(always)]\n\
-         fn run(self) -> {ret} {{ self.model.__tvdyn_frame_{plural}({reads}){pick} }}\n\
+         fn run<A: ::tvdyn::dispatch::MulAdd>(self) -> {ret} {{ self.model.__tvdyn_frame_{plural}({reads}){pick} }}\n\
          }}\n\
          ::tvdyn::dispatch::run(Kernel{turbofish} {{ model: self, {args} }})",
         plural = q.plural,

@@ -296,14 +296,19 @@ pub fn function(
     ret: &str,
     assemble: impl Fn(&[String]) -> String,
 ) -> Result<String, EmitError> {
+    let params = parameters(plan, args);
+    let dispatch = dispatches(plan, args);
     let printer = Printer {
         g,
         names,
         function: name,
         scalar,
+        mul_add: if dispatch && role == Role::Method {
+            "A::mul_add"
+        } else {
+            "::tvdyn::dispatch::mul_add"
+        },
     };
-    let params = parameters(plan, args);
-    let dispatch = dispatches(plan, args);
     let segmented = role == Role::Method && dispatch && plan.storage == Storage::Declared;
     let body = if segmented {
         segments::body(&printer, names, plan, scalar, args, ret, &assemble)?
@@ -439,13 +444,25 @@ fn dispatched(body: &str, used: &[&Arg<'_>], ret: &str, scalar: Scalar) -> Strin
          impl{generics} ::tvdyn::dispatch::Kernel for Kernel<'_{}> {{\n\
          type Output = {ret};\n\
          #[inline(always)]\n\
-         fn run(self) -> {ret} {{\n\
+         fn run<A: ::tvdyn::dispatch::MulAdd>(self) -> {ret} {{\n\
          let Kernel {{ {names} }} = self;\n{body}}}\n\
          }}\n\
          ::tvdyn::dispatch::run(Kernel {{ {names} }})\n",
         fields.join("\n"),
         scalar.arg(),
     )
+}
+
+/// The factors of a product printed for `mul_add`, the first with how tightly it binds.
+type Factors = ((String, Prec), String);
+
+/// `−x` of a printed factor.
+fn negated((x, prec): (String, Prec)) -> String {
+    if prec == Prec::Atom {
+        format!("-{x}")
+    } else {
+        format!("-({x})")
+    }
 }
 
 /// How tightly an expression binds, for parenthesising.
@@ -461,6 +478,9 @@ pub(super) struct Printer<'a> {
     names: &'a Names,
     function: &'a str,
     scalar: Scalar,
+    /// What evaluates `acc + a · b` in a sum: `A::mul_add` (the kernel's `tvdyn::dispatch::MulAdd`, chosen
+    /// per copy) in a dispatched method, `tvdyn::dispatch::mul_add` (the compiled copy's) elsewhere.
+    mul_add: &'static str,
 }
 
 impl Printer<'_> {
@@ -513,7 +533,7 @@ impl Printer<'_> {
             Node::Var(v) => (self.var(*v)?, Prec::Atom),
             Node::Sum {
                 constant, terms, ..
-            } => (self.sum(bound, constant.get(), terms)?, Prec::Sum),
+            } => self.sum(bound, constant.get(), terms)?,
             Node::Mul(a, b) => {
                 let (x, xp) = self.render(bound, *a, false)?;
                 let (y, yp) = self.render(bound, *b, false)?;
@@ -545,24 +565,62 @@ impl Printer<'_> {
         })
     }
 
-    /// `c + Σ kᵢ tᵢ`, left to right as the tape adds.
+    /// The factors of the term `k·t` of a sum, if it is a product: `k` and `t` for k ≠ 1, the factors of
+    /// `t` if it is a product printed inline; the first with how tightly it binds.
+    fn factors(&self, bound: &Bindings, k: f64, t: Expr) -> Result<Option<Factors>, EmitError> {
+        if k != 1.0 {
+            let (y, _) = self.render(bound, t, false)?;
+            return Ok(Some(((self.scalar.literal(k), Prec::Atom), y)));
+        }
+        match self.g.node(t) {
+            Node::Mul(a, b) if bound.get(&t).is_none() => {
+                let x = self.render(bound, *a, false)?;
+                let (y, _) = self.render(bound, *b, false)?;
+                Ok(Some((x, y)))
+            }
+            _ => Ok(None),
+        }
+    }
+
+    /// `c + Σ kᵢ tᵢ`, left to right as the tape adds; each product after the first term as
+    /// `mul_add(a, b, acc)`, which the copy of a dispatched method for a CPU with FMA rounds once. With how
+    /// tightly it binds: a call if its last term is one.
     fn sum(
         &self,
         bound: &Bindings,
         c: f64,
         terms: &[(crate::sym::Num, Expr)],
-    ) -> Result<String, EmitError> {
+    ) -> Result<(String, Prec), EmitError> {
         let mut s = String::new();
+        // `s` as an argument: without the parentheses of a lone first term that is itself a sum.
+        let mut acc: Option<String> = None;
+        let mut prec = Prec::Sum;
         if c != 0.0 {
             s += &self.scalar.literal(c);
         }
         for (k, &(coef, t)) in terms.iter().enumerate() {
             let coef = coef.get();
+            if !s.is_empty() {
+                if let Some((x, y)) = self.factors(bound, coef.abs(), t)? {
+                    let x = if coef < 0.0 { negated(x) } else { x.0 };
+                    let acc = acc.take().unwrap_or(s);
+                    s = format!("{}({x}, {y}, {acc})", self.mul_add);
+                    prec = Prec::Atom;
+                    continue;
+                }
+            }
+            acc = None;
+            prec = Prec::Sum;
             let (ts, tp) = self.render(bound, t, false)?;
             let mag = coef.abs();
             // `k * (a * b)`: the product is formed first, as the tape does.
             let term = match (mag == 1.0, tp) {
-                (true, Prec::Sum) => format!("({ts})"),
+                (true, Prec::Sum) => {
+                    if s.is_empty() && coef > 0.0 {
+                        acc = Some(ts.clone());
+                    }
+                    format!("({ts})")
+                }
                 (true, _) => ts,
                 (false, Prec::Atom) => format!("{} * {ts}", self.scalar.literal(mag)),
                 (false, _) => format!("{} * ({ts})", self.scalar.literal(mag)),
@@ -579,7 +637,7 @@ impl Printer<'_> {
                 format!("{s} + {term}")
             };
         }
-        Ok(s)
+        Ok((s, prec))
     }
 }
 
@@ -617,6 +675,51 @@ mod tests {
                 var: "stray".into()
             })
         );
+    }
+
+    /// `a + b·c + 0.5·(a + b)` and `(a + c) + a·(b + c)`: each product after the first term a `mul_add` on what
+    /// came before, the compiled copy's where the function is not dispatched; a sum that is a lone first
+    /// term is an argument without its parentheses.
+    #[test]
+    fn the_products_of_a_sum_are_multiply_adds() {
+        let urdf = include_str!("../../../robots/nsk_two_link.urdf");
+        let mut model = crate::load("nsk.urdf", urdf, &Default::default()).unwrap();
+        let names = Names::new(&model);
+        let g = &mut model.graph;
+        let [a, b, c] = [model.q[0], model.qd[0], model.qd[1]].map(|v| g.var_expr(v));
+        let bc = g.mul(b, c);
+        let ab = g.add(a, b);
+        let half = g.seal(ab);
+        let first = g.add(a, bc);
+        let e = g.add_scaled(first, 0.5, half);
+        let ac = g.add(a, c);
+        let sealed = g.seal(ac);
+        let bc_sum = g.add(b, c);
+        let sealed2 = g.seal(bc_sum);
+        let product = g.mul(a, sealed2);
+        let f = g.add(sealed, product);
+        let plan = Plan::new(g, &[(2, &[e, f][..])], &Default::default());
+        let printed = function(
+            g,
+            &names,
+            &plan,
+            "gravity",
+            Scalar::F64,
+            Role::Method,
+            &[],
+            "f64",
+            |p| p.join(", "),
+        )
+        .unwrap();
+        let flat = printed.replace(char::is_whitespace, "");
+        for expected in [
+            "::tvdyn::dispatch::mul_add(0.5,q_shoulder+qd_shoulder,\
+             ::tvdyn::dispatch::mul_add(qd_shoulder,qd_elbow,q_shoulder))",
+            "::tvdyn::dispatch::mul_add(q_shoulder,qd_shoulder+qd_elbow,q_shoulder+qd_elbow)",
+        ] {
+            assert!(flat.contains(expected), "{expected} in {printed}");
+        }
+        assert!(!printed.contains("(::tvdyn"), "{printed}");
     }
 
     #[test]

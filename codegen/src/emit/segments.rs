@@ -335,7 +335,7 @@ fn kernel_item(
             "{decl}impl{imp} ::tvdyn::dispatch::Kernel for {kernel}{used} {{\n\
              type Output = {output};\n\
              #[inline(always)]\n\
-             fn run(self) -> {output} {{\n{text}}}\n\
+             fn run<A: ::tvdyn::dispatch::MulAdd>(self) -> {output} {{\n{text}}}\n\
              }}\n"
         );
     }
@@ -359,7 +359,7 @@ fn kernel_item(
          impl{impl_generics} ::tvdyn::dispatch::Kernel for {kernel}{use_generics} {{\n\
          type Output = {output};\n\
          #[inline(always)]\n\
-         fn run(self) -> {output} {{\n\
+         fn run<A: ::tvdyn::dispatch::MulAdd>(self) -> {output} {{\n\
          let {kernel} {{ {} }} = self;\n{text}}}\n\
          }}\n",
         names.join(", ")

@@ -1,10 +1,11 @@
 //! `tvdyn::dispatch` checked where it acts (issue 14, point 3): built in release (`robots/tests/dispatch.rs`
 //! builds and runs it), where the large generated functions run in a copy compiled for AVX2 and FMA when the
-//! CPU has them. Rust contracts no `a * b + c` into a fused multiply-add, so that copy computes the same
-//! operations in the same order as the baseline one: every value of every dispatched method, in f64 and
-//! f32, at seeded states of the pouring arm and the lift leaker, must equal the baseline copy's
-//! (`force_portable(true)`) to the bit. Prints the instruction set and how many values were compared; exits
-//! 1 naming the first method that differs.
+//! CPU has them. That copy evaluates each `acc + a · b` of the generated sums as one fused multiply-add
+//! (`tvdyn::dispatch::Fused`), the baseline copy as a multiplication and an addition, so the two differ by
+//! rounding: every value of every dispatched method, in f64 and f32, at seeded states of the pouring arm and
+//! the lift leaker, must equal the baseline copy's (`force_portable(true)`) to within [`F64_TOLERANCE`] and
+//! [`F32_TOLERANCE`] of the largest magnitude the method returns. Prints the instruction set, how many values
+//! were compared and the largest difference found; exits 1 naming the first method outside the tolerance.
 
 use tvdyn::dispatch::{self, InstructionSet};
 use tvdyn::{Model, Real, Vector};
@@ -28,15 +29,22 @@ impl Rng {
     }
 }
 
-/// Every dispatched method's values at one state, by method name, as bits.
+/// How far the copies may differ in f64, relative to the largest magnitude of the method's values: fusing
+/// rounds each multiply-add once instead of twice, a change of at most half an ulp of a product at each of
+/// the few hundred operations on a value's path (2⁻⁵³ ≈ 1.1e-16 each, some 3e-14 in all), relative to the
+/// largest of the terms that cancel, not to the result. Measured: 5.4e-15.
+const F64_TOLERANCE: f64 = 1e-13;
+/// The same in f32 (2⁻²⁴ ≈ 6e-8 an operation, some 2e-5 in all). Measured: 9.9e-7.
+const F32_TOLERANCE: f64 = 5e-5;
+
+/// Every dispatched method's values at one state, by method name.
 fn outputs<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>, T: Real>(
     m: &M,
     x: &[Vector<N, T>; 5],
     phi: &[Vector<P1, T>; 2],
-    bits: impl Fn(T) -> u64,
-) -> Vec<(&'static str, Vec<u64>)> {
+) -> Vec<(&'static str, Vec<f64>)> {
     let ([q, qd, v, a, tau], [phi1, phi2]) = (x, phi);
-    let b = |s: &[T]| s.iter().map(|&t| bits(t)).collect::<Vec<u64>>();
+    let b = |s: &[T]| s.iter().map(|&t| t.to_f64()).collect::<Vec<f64>>();
     let t = m.terms(q, qd, phi1, phi2);
     let y = m.regressor(q, qd, v, a);
     let s = m.control_step(q, qd, v, a, tau, phi1, phi2);
@@ -86,14 +94,29 @@ fn outputs<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>
     ]
 }
 
-/// The two copies of `m` at 20 seeded states in f64 and f32: the number of values compared, or the first
-/// method that differs.
+/// The largest difference of `a` from `b` relative to the largest magnitude in `b` (0 where both are 0),
+/// or `None` if they differ in length or one is not finite where the other is.
+fn relative_difference(a: &[f64], b: &[f64]) -> Option<f64> {
+    if a.len() != b.len() || a.iter().zip(b).any(|(x, y)| x.is_finite() != y.is_finite()) {
+        return None;
+    }
+    let scale = b.iter().fold(0.0f64, |s, y| s.max(y.abs()));
+    let diff = a
+        .iter()
+        .zip(b)
+        .fold(0.0f64, |d, (x, y)| d.max((x - y).abs()));
+    Some(if diff == 0.0 { 0.0 } else { diff / scale })
+}
+
+/// The two copies of `m` at 20 seeded states in f64 and f32: the number of values compared and the largest
+/// relative difference in each, or the first method outside the tolerance.
 fn compare<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
     m: &M,
     seed: u64,
-) -> Result<usize, String> {
+) -> Result<(usize, [f64; 2]), String> {
     let mut rng = Rng(seed);
     let mut compared = 0;
+    let mut worst = [0.0f64; 2];
     for state in 0..20 {
         let x = [3.0, 2.0, 2.0, 5.0, 10.0].map(|r| rng.vector::<N>(r));
         let scale = 1.25 + 0.75 * rng.uniform(1.0);
@@ -105,30 +128,34 @@ fn compare<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>
         );
         let run = |portable| {
             dispatch::force_portable(portable);
-            let out = (
-                outputs(m, &x, &[phi1, phi2], f64::to_bits),
-                outputs(m, &x32, &phi32, |t: f32| u64::from(t.to_bits())),
-            );
+            let out = (outputs(m, &x, &[phi1, phi2]), outputs(m, &x32, &phi32));
             dispatch::force_portable(false);
             out
         };
         let (dispatched, portable) = (run(false), run(true));
-        for (scalar, d, p) in [
-            ("f64", &dispatched.0, &portable.0),
-            ("f32", &dispatched.1, &portable.1),
-        ] {
+        for (k, (scalar, d, p, tolerance)) in [
+            ("f64", &dispatched.0, &portable.0, F64_TOLERANCE),
+            ("f32", &dispatched.1, &portable.1, F32_TOLERANCE),
+        ]
+        .into_iter()
+        .enumerate()
+        {
             for ((name, a), (_, b)) in d.iter().zip(p) {
-                if a != b {
-                    return Err(format!(
-                        "{} {name} in {scalar} at state {state}: the copies differ",
-                        std::any::type_name::<M>()
-                    ));
+                match relative_difference(a, b) {
+                    Some(r) if r <= tolerance => worst[k] = worst[k].max(r),
+                    found => {
+                        return Err(format!(
+                            "{} {name} in {scalar} at state {state}: the copies differ by {found:?} of \
+                             its largest value, more than {tolerance:e}",
+                            std::any::type_name::<M>()
+                        ))
+                    }
                 }
                 compared += a.len();
             }
         }
     }
-    Ok(compared)
+    Ok((compared, worst))
 }
 
 fn main() {
@@ -140,8 +167,15 @@ fn main() {
         eprintln!("dispatch_check: force_portable does not select the compiled copy");
         std::process::exit(1);
     }
-    match compare(&PouringArm, 1).and_then(|a| Ok(a + compare(&LiftLeaker, 2)?)) {
-        Ok(n) => println!("instruction set {selected:?}: {n} values equal to the bit"),
+    let both = compare(&PouringArm, 1).and_then(|(n, a)| {
+        let (m, b) = compare(&LiftLeaker, 2)?;
+        Ok((n + m, [a[0].max(b[0]), a[1].max(b[1])]))
+    });
+    match both {
+        Ok((n, [f64_worst, f32_worst])) => println!(
+            "instruction set {selected:?}: {n} values compared, the copies within {f64_worst:.1e} (f64) \
+             and {f32_worst:.1e} (f32) of each method's largest value"
+        ),
         Err(e) => {
             eprintln!("dispatch_check: {e}");
             std::process::exit(1);
