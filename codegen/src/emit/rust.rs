@@ -645,6 +645,27 @@ impl Printer<'_> {
 mod tests {
     use super::{function, ident, EmitError, Names, Role, Scalar};
     use crate::emit::plan::Plan;
+    use crate::sym::Graph;
+
+    /// `plan` printed as `gravity`, an f64 method of no arguments (so never dispatched).
+    fn gravity(
+        g: &Graph,
+        names: &Names,
+        plan: &Plan,
+        assemble: impl Fn(&[String]) -> String,
+    ) -> Result<String, EmitError> {
+        function(
+            g,
+            names,
+            plan,
+            "gravity",
+            Scalar::F64,
+            Role::Method,
+            &[],
+            "f64",
+            assemble,
+        )
+    }
 
     /// A variable the model does not bind (a bug of the generator) is an internal error naming the
     /// function and the variable, never printed as a stand-in value.
@@ -657,17 +678,7 @@ mod tests {
         let q = model.graph.var_expr(model.q[0]);
         let e = model.graph.mul(stray, q);
         let plan = Plan::new(&model.graph, &[(1, &[e][..])], &Default::default());
-        let printed = function(
-            &model.graph,
-            &names,
-            &plan,
-            "gravity",
-            Scalar::F64,
-            Role::Method,
-            &[],
-            "f64",
-            |p| p[0].clone(),
-        );
+        let printed = gravity(&model.graph, &names, &plan, |p| p[0].clone());
         assert_eq!(
             printed,
             Err(EmitError {
@@ -699,18 +710,7 @@ mod tests {
         let product = g.mul(a, sealed2);
         let f = g.add(sealed, product);
         let plan = Plan::new(g, &[(2, &[e, f][..])], &Default::default());
-        let printed = function(
-            g,
-            &names,
-            &plan,
-            "gravity",
-            Scalar::F64,
-            Role::Method,
-            &[],
-            "f64",
-            |p| p.join(", "),
-        )
-        .unwrap();
+        let printed = gravity(g, &names, &plan, |p| p.join(", ")).unwrap();
         let flat = printed.replace(char::is_whitespace, "");
         for expected in [
             "::tvdyn::dispatch::mul_add(0.5,q_shoulder+qd_shoulder,\
