@@ -60,6 +60,42 @@ pub enum Node {
     Recip(Expr),
 }
 
+/// The children of a node ([`Graph::children`]): up to two operands, or a sum's terms.
+#[derive(Clone, Debug)]
+pub enum Children<'a> {
+    /// The operands of a product, a sine, a cosine or a reciprocal (none of a leaf).
+    Few(std::iter::Take<std::array::IntoIter<Expr, 2>>),
+    /// The terms of a sum.
+    Terms(std::slice::Iter<'a, (Num, Expr)>),
+}
+
+impl Iterator for Children<'_> {
+    type Item = Expr;
+    fn next(&mut self) -> Option<Expr> {
+        match self {
+            Children::Few(it) => it.next(),
+            Children::Terms(it) => it.next().map(|&(_, t)| t),
+        }
+    }
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        match self {
+            Children::Few(it) => it.size_hint(),
+            Children::Terms(it) => it.size_hint(),
+        }
+    }
+}
+
+impl DoubleEndedIterator for Children<'_> {
+    fn next_back(&mut self) -> Option<Expr> {
+        match self {
+            Children::Few(it) => it.next_back(),
+            Children::Terms(it) => it.next_back().map(|&(_, t)| t),
+        }
+    }
+}
+
+impl ExactSizeIterator for Children<'_> {}
+
 /// An f64 that can be hashed, as stored in a [`Node`]: its bits, with −0 folded into +0.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Num(u64);
@@ -81,6 +117,21 @@ struct Linear {
     terms: Vec<(f64, Expr)>,
 }
 
+/// The terms of [`Graph::parts`]: a sum's, or a single one.
+enum Parts<'a> {
+    Of(&'a [(Num, Expr)]),
+    One([(Num, Expr); 1]),
+}
+
+impl Parts<'_> {
+    fn as_slice(&self) -> &[(Num, Expr)] {
+        match self {
+            Parts::Of(terms) => terms,
+            Parts::One(term) => term,
+        }
+    }
+}
+
 /// The expression graph.
 #[derive(Clone, Debug, Default)]
 pub struct Graph {
@@ -89,7 +140,7 @@ pub struct Graph {
     /// ∂e/∂v = 0 is known without a walk when v is above it — a derivative by a parameter then skips the
     /// kinematics, which depend on the joint state alone.
     vars_below: Vec<u32>,
-    index: HashMap<Node, Expr, Fx>,
+    index: Index,
     vars: Vec<String>,
     derivatives: HashMap<(Expr, Var), Expr, Fx>,
 }
@@ -97,6 +148,73 @@ pub struct Graph {
 /// The hasher of the graph's maps: FxHash (rustc's), where the standard SipHash spent a sixth of a long
 /// chain's derivation hashing nodes. The keys are the generator's own, not an adversary's.
 type Fx = std::hash::BuildHasherDefault<FxHasher>;
+
+/// The nodes by content, each stored once (in `Graph::nodes`): a node's hash leads to the newest node of
+/// that hash, whose `next` leads to the one before, so that a sum is looked up from its terms before a box
+/// is made for it, and no node is cloned into a key (a map keyed by nodes held a second copy of every sum's
+/// terms: a fifth of a 24-joint chain's derivation went to allocating and freeing them).
+#[derive(Clone, Debug, Default)]
+struct Index {
+    newest: HashMap<u64, u32, Fx>,
+    /// `next[e]`: the node before `e` with `e`'s hash, or [`Index::END`].
+    next: Vec<u32>,
+}
+
+impl Index {
+    const END: u32 = u32::MAX;
+
+    /// The node of hash `hash` in `nodes` for which `is` holds.
+    fn find(&self, nodes: &[Node], hash: u64, is: impl Fn(&Node) -> bool) -> Option<Expr> {
+        let mut e = *self.newest.get(&hash)?;
+        while e != Self::END {
+            if is(&nodes[e as usize]) {
+                return Some(Expr(e));
+            }
+            e = self.next[e as usize];
+        }
+        None
+    }
+
+    /// Records node `e` (the newest) of hash `hash`.
+    fn insert(&mut self, hash: u64, e: Expr) {
+        let before = self.newest.insert(hash, e.0).unwrap_or(Self::END);
+        debug_assert_eq!(self.next.len(), e.index());
+        self.next.push(before);
+    }
+}
+
+/// The hash of a sum's content, without the sum: what [`node_hash`] gives its node.
+fn sum_hash(constant: Num, terms: &[(Num, Expr)], sealed: bool) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = FxHasher::default();
+    constant.hash(&mut h);
+    terms.hash(&mut h);
+    sealed.hash(&mut h);
+    h.finish()
+}
+
+/// The hash of a node's content.
+fn node_hash(node: &Node) -> u64 {
+    use std::hash::{Hash, Hasher};
+    match node {
+        Node::Sum {
+            constant,
+            terms,
+            sealed,
+        } => sum_hash(*constant, terms, *sealed),
+        other => {
+            let mut h = FxHasher::default();
+            other.hash(&mut h);
+            h.finish()
+        }
+    }
+}
+
+/// Whether `node` is the sum of these parts.
+fn is_sum(node: &Node, constant: Num, terms: &[(Num, Expr)], sealed: bool) -> bool {
+    matches!(node, Node::Sum { constant: c, terms: t, sealed: s }
+        if *c == constant && *s == sealed && **t == *terms)
+}
 
 #[derive(Default)]
 struct FxHasher(u64);
@@ -149,7 +267,7 @@ impl Graph {
 
     /// The expression of `node`, if the graph has it.
     pub fn lookup(&self, node: &Node) -> Option<Expr> {
-        self.index.get(node).copied()
+        self.index.find(&self.nodes, node_hash(node), |n| n == node)
     }
 
     /// Name of a variable.
@@ -163,9 +281,34 @@ impl Graph {
     }
 
     fn intern(&mut self, node: Node) -> Expr {
-        if let Some(&e) = self.index.get(&node) {
+        let hash = node_hash(&node);
+        if let Some(e) = self.index.find(&self.nodes, hash, |n| *n == node) {
             return e;
         }
+        self.push(hash, node)
+    }
+
+    /// The sum of these parts, a new node only if the graph has none: the box of its terms is made then.
+    fn intern_sum(&mut self, constant: Num, terms: Vec<(Num, Expr)>, sealed: bool) -> Expr {
+        let hash = sum_hash(constant, &terms, sealed);
+        let found = self
+            .index
+            .find(&self.nodes, hash, |n| is_sum(n, constant, &terms, sealed));
+        found.unwrap_or_else(|| {
+            let terms = terms.into_boxed_slice();
+            self.push(
+                hash,
+                Node::Sum {
+                    constant,
+                    terms,
+                    sealed,
+                },
+            )
+        })
+    }
+
+    /// `node`, which the graph does not have, as a new node of hash `hash`.
+    fn push(&mut self, hash: u64, node: Node) -> Expr {
         let e = Expr(u32::try_from(self.nodes.len()).expect("expression graph exceeds u32 nodes"));
         let below = match &node {
             Node::Const(_) => 0,
@@ -179,8 +322,8 @@ impl Graph {
             Node::Sin(a) | Node::Cos(a) | Node::Recip(a) => self.vars_below[a.index()],
         };
         self.vars_below.push(below);
-        self.nodes.push(node.clone());
-        self.index.insert(node, e);
+        self.nodes.push(node);
+        self.index.insert(hash, e);
         e
     }
 
@@ -245,6 +388,19 @@ impl Graph {
         }
     }
 
+    /// `e` as `c0 + Σ kᵢ tᵢ` as [`linear`](Self::linear) gives it, its terms borrowed from the graph.
+    fn parts(&self, e: Expr) -> (f64, Parts<'_>) {
+        match self.node(e) {
+            Node::Const(c) => (c.get(), Parts::Of(&[])),
+            Node::Sum {
+                constant,
+                terms,
+                sealed: false,
+            } => (constant.get(), Parts::Of(terms)),
+            _ => (0.0, Parts::One([(Num::new(1.0), e)])),
+        }
+    }
+
     /// For `sin² x` returns `(x, true)`, for `cos² x` `(x, false)`.
     fn trig_square(&self, e: Expr) -> Option<(Expr, bool)> {
         match self.node(e) {
@@ -286,11 +442,7 @@ impl Graph {
             [(k, t)] if *k == 1.0 && lin.constant == 0.0 => *t,
             _ => {
                 let terms = lin.terms.iter().map(|&(k, t)| (Num::new(k), t)).collect();
-                self.intern(Node::Sum {
-                    constant: Num::new(lin.constant),
-                    terms,
-                    sealed: false,
-                })
+                self.intern_sum(Num::new(lin.constant), terms, false)
             }
         }
     }
@@ -305,17 +457,19 @@ impl Graph {
         if k == 0.0 {
             return a;
         }
-        let la = self.linear(a);
-        let lb = self.linear(b);
+        let (ca, ta) = self.parts(a);
+        let (cb, tb) = self.parts(b);
+        let (ta, tb) = (ta.as_slice(), tb.as_slice());
         let mut out = Linear {
-            constant: la.constant + k * lb.constant,
-            terms: Vec::with_capacity(la.terms.len() + lb.terms.len()),
+            constant: ca + k * cb,
+            terms: Vec::with_capacity(ta.len() + tb.len()),
         };
         let (mut i, mut j) = (0, 0);
-        while i < la.terms.len() || j < lb.terms.len() {
-            let next_a = la.terms.get(i);
-            let next_b = lb.terms.get(j);
-            match (next_a, next_b) {
+        let get = |ts: &[(Num, Expr)], i: usize| ts.get(i).map(|&(k, t)| (k.get(), t));
+        while i < ta.len() || j < tb.len() {
+            let next_a = get(ta, i);
+            let next_b = get(tb, j);
+            match (next_a.as_ref(), next_b.as_ref()) {
                 (Some(&(ka, ta)), Some(&(kb, tb))) if ta == tb => {
                     out.terms.push((ka + k * kb, ta));
                     i += 1;
@@ -418,12 +572,21 @@ impl Graph {
                 terms,
                 sealed: false,
             } if terms.len() + usize::from(constant.get() != 0.0) >= 2 => {
-                let node = Node::Sum {
-                    constant: *constant,
-                    terms: terms.clone(),
-                    sealed: true,
-                };
-                self.intern(node)
+                let constant = *constant;
+                let hash = sum_hash(constant, terms, true);
+                let is = |n: &Node| is_sum(n, constant, terms, true);
+                if let Some(s) = self.index.find(&self.nodes, hash, is) {
+                    return s;
+                }
+                let terms = terms.to_vec().into_boxed_slice();
+                self.push(
+                    hash,
+                    Node::Sum {
+                        constant,
+                        terms,
+                        sealed: true,
+                    },
+                )
             }
             _ => e,
         }
@@ -586,27 +749,38 @@ impl Graph {
         }
     }
 
-    /// Children of a node.
-    pub fn children(&self, e: Expr) -> Vec<Expr> {
+    /// Children of a node, without allocating: the walks over a 24-joint chain's graph visit millions.
+    pub fn children(&self, e: Expr) -> Children<'_> {
+        let few = |pair: [Expr; 2], n: usize| Children::Few(pair.into_iter().take(n));
         match self.node(e) {
-            Node::Const(_) | Node::Var(_) => Vec::new(),
-            Node::Sum { terms, .. } => terms.iter().map(|&(_, t)| t).collect(),
-            Node::Mul(a, b) => vec![*a, *b],
-            Node::Sin(a) | Node::Cos(a) | Node::Recip(a) => vec![*a],
+            Node::Const(_) | Node::Var(_) => few([e, e], 0),
+            Node::Sum { terms, .. } => Children::Terms(terms.iter()),
+            Node::Mul(a, b) => few([*a, *b], 2),
+            Node::Sin(a) | Node::Cos(a) | Node::Recip(a) => few([*a, *a], 1),
         }
     }
 
     /// Every node reachable from `outputs`, flagged by index.
     pub fn reachable(&self, outputs: &[Expr]) -> Vec<bool> {
+        self.reached(outputs).0
+    }
+
+    /// Every node reachable from `outputs`, flagged by index, and the same nodes in id order (children
+    /// before parents): what a walk over them costs is what it reaches, not the size of the graph (a
+    /// frame's Jacobian of a 24-joint chain reaches a few thousand of its 700k nodes).
+    pub fn reached(&self, outputs: &[Expr]) -> (Vec<bool>, Vec<Expr>) {
         let mut seen = vec![false; self.nodes.len()];
+        let mut order = Vec::new();
         let mut stack: Vec<Expr> = outputs.to_vec();
         while let Some(e) = stack.pop() {
             if std::mem::replace(&mut seen[e.index()], true) {
                 continue;
             }
+            order.push(e);
             stack.extend(self.children(e));
         }
-        seen
+        order.sort_unstable();
+        (seen, order)
     }
 
     /// A program that evaluates `outputs` for given variable values.
@@ -754,6 +928,57 @@ mod tests {
         let n = g.len();
         let _ = g.mul(x, y);
         assert_eq!(g.len(), n);
+    }
+
+    /// The index finds a sum by its content however it was built, tells a sealed sum from the unsealed one
+    /// of the same terms, and chains nodes whose hashes collide.
+    #[test]
+    fn sums_are_found_by_content() {
+        let mut g = Graph::new();
+        let (_, x) = g.var("x");
+        let (_, y) = g.var("y");
+        let (_, z) = g.var("z");
+        let xy = g.add(x, y);
+        let xyz = g.add(xy, z);
+        let yz = g.add(y, z);
+        assert_eq!(g.add(x, yz), xyz, "the same sum, built in another order");
+        let sealed = g.seal(xyz);
+        assert_ne!(sealed, xyz);
+        assert_eq!(g.lookup(g.node(sealed)), Some(sealed));
+        assert_eq!(g.lookup(g.node(xyz)), Some(xyz));
+        let n = g.len();
+        assert_eq!(g.seal(xyz), sealed, "sealing again finds the sealed sum");
+        assert_eq!(g.len(), n);
+        // Every node under one hash: each is still found, and new ones are still told apart.
+        let mut colliding = g.clone();
+        let all: Vec<u32> = (0..colliding.len() as u32).collect();
+        colliding.index = Index::default();
+        for &e in &all {
+            colliding.index.insert(0, Expr(e));
+        }
+        for &e in &all {
+            let node = colliding.node(Expr(e)).clone();
+            assert_eq!(
+                colliding.index.find(&colliding.nodes, 0, |m| *m == node),
+                Some(Expr(e))
+            );
+        }
+    }
+
+    #[test]
+    fn reached_lists_what_reachable_flags_children_first() {
+        let mut g = Graph::new();
+        let (_, x) = g.var("x");
+        let (_, y) = g.var("y");
+        let s = g.sin(x);
+        let p = g.mul(s, y);
+        let unused = g.cos(y);
+        let e = g.add(p, x);
+        let (flags, order) = g.reached(&[e]);
+        assert_eq!(order, vec![x, y, s, p, e]);
+        assert!(order.iter().all(|o| flags[o.index()]));
+        assert_eq!(flags.iter().filter(|&&f| f).count(), order.len());
+        assert!(!flags[unused.index()]);
     }
 
     #[test]

@@ -86,23 +86,25 @@ impl Plan {
             .iter()
             .flat_map(|(_, es)| es.iter().copied())
             .collect();
-        let reach = g.reachable(&roots);
-        let uses = use_counts(g, &reach, &roots);
-        let used_vars: HashSet<Var> = reachable(&reach)
-            .filter_map(|e| match g.node(e) {
+        let (reach, order) = g.reached(&roots);
+        let uses = use_counts(g, &order, &roots);
+        let used_vars: HashSet<Var> = order
+            .iter()
+            .filter_map(|&e| match g.node(e) {
                 Node::Var(v) => Some(*v),
                 _ => None,
             })
             .collect();
-        let trig = trig_pairs(g, &reach, joints);
-        let mut bound: HashSet<Expr> = trig
+        let trig = trig_pairs(g, &reach, &order, joints);
+        let mut bound = vec![false; g.len()];
+        for e in trig.iter().flat_map(|t| t.sin.into_iter().chain(t.cos)) {
+            bound[e.index()] = true;
+        }
+        let shared = order
             .iter()
-            .flat_map(|t| t.sin.into_iter().chain(t.cos))
-            .collect();
-        let shared = reachable(&reach)
-            .filter(|e| uses[e.index()] >= 2 && !is_leaf(g, *e))
+            .filter(|e| uses[e.index()] >= 2 && !is_leaf(g, **e))
             .count();
-        let mut temporaries = temporaries(g, &reach, &uses, &mut bound);
+        let mut temporaries = temporaries(g, &order, &uses, &mut bound);
         let blocks: Vec<Vec<Expr>> = blocks
             .iter()
             .map(|&(rows, es)| column_major(rows, es))
@@ -128,24 +130,15 @@ impl Plan {
     }
 }
 
-/// The reachable nodes, in id order.
-fn reachable(reach: &[bool]) -> impl Iterator<Item = Expr> + '_ {
-    reach
-        .iter()
-        .enumerate()
-        .filter(|(_, &r)| r)
-        .map(|(i, _)| Expr::from_index(i))
-}
-
 fn is_leaf(g: &Graph, e: Expr) -> bool {
     matches!(g.node(e), Node::Const(_) | Node::Var(_))
 }
 
-/// Uses of each node by other reachable nodes and by the outputs (an output counts twice: it is always
-/// bound once).
-fn use_counts(g: &Graph, reach: &[bool], roots: &[Expr]) -> Vec<u32> {
+/// Uses of each node by the other reachable nodes (`order`) and by the outputs (an output counts twice: it
+/// is always bound once).
+fn use_counts(g: &Graph, order: &[Expr], roots: &[Expr]) -> Vec<u32> {
     let mut uses = vec![0u32; g.len()];
-    for e in reachable(reach) {
+    for &e in order {
         for c in g.children(e) {
             uses[c.index()] += 1;
         }
@@ -156,11 +149,12 @@ fn use_counts(g: &Graph, reach: &[bool], roots: &[Expr]) -> Vec<u32> {
     uses
 }
 
-/// The sines and cosines of joint coordinates that are reachable, each coordinate once, paired.
-fn trig_pairs(g: &Graph, reach: &[bool], joints: &HashSet<Var>) -> Vec<Trig> {
+/// The sines and cosines of joint coordinates that are reachable (flagged in `reach`, listed in `order`),
+/// each coordinate once, paired.
+fn trig_pairs(g: &Graph, reach: &[bool], order: &[Expr], joints: &HashSet<Var>) -> Vec<Trig> {
     let mut done: HashSet<Var> = HashSet::new();
     let mut out = Vec::new();
-    for e in reachable(reach) {
+    for &e in order {
         let (Node::Sin(arg) | Node::Cos(arg)) = g.node(e) else {
             continue;
         };
@@ -180,26 +174,26 @@ fn trig_pairs(g: &Graph, reach: &[bool], joints: &HashSet<Var>) -> Vec<Trig> {
     out
 }
 
-/// The nodes to bind: every one used at least twice, and any whose inline depth would exceed [`MAX_DEPTH`].
-fn temporaries(g: &Graph, reach: &[bool], uses: &[u32], bound: &mut HashSet<Expr>) -> Vec<Expr> {
+/// The nodes to bind, of the reachable `order`: every one used at least twice, and any whose inline depth
+/// would exceed [`MAX_DEPTH`]. `bound` flags the nodes bound already (by index), and those bound here.
+fn temporaries(g: &Graph, order: &[Expr], uses: &[u32], bound: &mut [bool]) -> Vec<Expr> {
     let mut depth = vec![0u32; g.len()];
     let mut out = Vec::new();
-    for e in reachable(reach) {
-        if bound.contains(&e) || is_leaf(g, e) {
+    for &e in order {
+        let i = e.index();
+        if bound[i] || is_leaf(g, e) {
             continue;
         }
-        let i = e.index();
         // Inline depth of this node if it were not bound.
         depth[i] = 1 + g
             .children(e)
-            .iter()
-            .filter(|c| !bound.contains(c))
+            .filter(|c| !bound[c.index()])
             .map(|c| depth[c.index()])
             .max()
             .unwrap_or(0);
         if uses[i] >= 2 || depth[i] > MAX_DEPTH {
             out.push(e);
-            bound.insert(e);
+            bound[i] = true;
             depth[i] = 0;
         }
     }
@@ -234,7 +228,7 @@ fn depth_first(g: &Graph, blocks: &[Vec<Expr>], temporaries: &[Expr], trig: &[Tr
                 continue;
             }
             stack.push((e, true));
-            for c in g.children(e).into_iter().rev() {
+            for c in g.children(e).rev() {
                 stack.push((c, false));
             }
         }
