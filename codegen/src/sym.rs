@@ -117,6 +117,30 @@ struct Linear {
     terms: Vec<(f64, Expr)>,
 }
 
+/// The terms `a + k·b` of two sorted term lists, sorted, like terms added (`a`'s coefficient first).
+fn merge(a: impl Iterator<Item = (f64, Expr)>, k: f64, b: &[(Num, Expr)]) -> Vec<(f64, Expr)> {
+    let mut a = a.peekable();
+    let mut b = b.iter().map(|&(kb, t)| (kb.get(), t)).peekable();
+    let mut out = Vec::with_capacity(a.size_hint().0 + b.len());
+    loop {
+        let next = match (a.peek(), b.peek()) {
+            (Some(&(ka, ta)), Some(&(kb, tb))) if ta == tb => {
+                a.next();
+                b.next();
+                (ka + k * kb, ta)
+            }
+            (Some(&(_, ta)), Some(&(_, tb))) if ta < tb => a.next().unwrap(),
+            (Some(_), None) => a.next().unwrap(),
+            (_, Some(&(kb, tb))) => {
+                b.next();
+                (k * kb, tb)
+            }
+            (None, None) => return out,
+        };
+        out.push(next);
+    }
+}
+
 /// The terms of [`Graph::parts`]: a sum's, or a single one.
 enum Parts<'a> {
     Of(&'a [(Num, Expr)]),
@@ -414,6 +438,20 @@ impl Graph {
     }
 
     fn intern_linear(&mut self, mut lin: Linear) -> Expr {
+        self.normalise(&mut lin);
+        match lin.terms.as_slice() {
+            [] => self.constant(lin.constant),
+            [(k, t)] if *k == 1.0 && lin.constant == 0.0 => *t,
+            _ => {
+                let terms = lin.terms.iter().map(|&(k, t)| (Num::new(k), t)).collect();
+                self.intern_sum(Num::new(lin.constant), terms, false)
+            }
+        }
+    }
+
+    /// `lin` without its zero terms, and with k1 sin² x + k2 cos² x as k2 + (k1 − k2) sin² x: what every
+    /// sum the graph interns is, and what a sum built term by term is after each term ([`Self::accumulate`]).
+    fn normalise(&self, lin: &mut Linear) {
         lin.terms.retain(|&(k, _)| k != 0.0);
         // k1 sin² x + k2 cos² x = k2 + (k1 − k2) sin² x: the one trigonometric identity the kinematics of
         // every revolute joint produces (|R v|² = |v|²).
@@ -437,14 +475,21 @@ impl Graph {
                 i += 1;
             }
         }
-        match lin.terms.as_slice() {
-            [] => self.constant(lin.constant),
-            [(k, t)] if *k == 1.0 && lin.constant == 0.0 => *t,
-            _ => {
-                let terms = lin.terms.iter().map(|&(k, t)| (Num::new(k), t)).collect();
-                self.intern_sum(Num::new(lin.constant), terms, false)
-            }
+    }
+
+    /// `acc + k·e` as [`Self::add_scaled`] forms it, without interning the partial sum: a sum built term by
+    /// term (a rebuilt or differentiated sum, [`Self::sum`]) then adds one node, not one per term.
+    fn accumulate(&self, acc: &mut Linear, k: f64, e: Expr) {
+        if k == 0.0 {
+            return;
         }
+        let (c, parts) = self.parts(e);
+        let terms = merge(acc.terms.iter().copied(), k, parts.as_slice());
+        *acc = Linear {
+            constant: acc.constant + k * c,
+            terms,
+        };
+        self.normalise(acc);
     }
 
     /// `a + b`.
@@ -459,47 +504,21 @@ impl Graph {
         }
         let (ca, ta) = self.parts(a);
         let (cb, tb) = self.parts(b);
-        let (ta, tb) = (ta.as_slice(), tb.as_slice());
-        let mut out = Linear {
+        let terms = ta.as_slice().iter().map(|&(k, t)| (k.get(), t));
+        let out = Linear {
             constant: ca + k * cb,
-            terms: Vec::with_capacity(ta.len() + tb.len()),
+            terms: merge(terms, k, tb.as_slice()),
         };
-        let (mut i, mut j) = (0, 0);
-        let get = |ts: &[(Num, Expr)], i: usize| ts.get(i).map(|&(k, t)| (k.get(), t));
-        while i < ta.len() || j < tb.len() {
-            let next_a = get(ta, i);
-            let next_b = get(tb, j);
-            match (next_a.as_ref(), next_b.as_ref()) {
-                (Some(&(ka, ta)), Some(&(kb, tb))) if ta == tb => {
-                    out.terms.push((ka + k * kb, ta));
-                    i += 1;
-                    j += 1;
-                }
-                (Some(&(ka, ta)), Some(&(_, tb))) if ta < tb => {
-                    out.terms.push((ka, ta));
-                    i += 1;
-                }
-                (Some(&(ka, ta)), None) => {
-                    out.terms.push((ka, ta));
-                    i += 1;
-                }
-                (_, Some(&(kb, tb))) => {
-                    out.terms.push((k * kb, tb));
-                    j += 1;
-                }
-                (None, None) => unreachable!(),
-            }
-        }
         self.intern_linear(out)
     }
 
     /// Sum of many expressions.
     pub fn sum(&mut self, items: impl IntoIterator<Item = Expr>) -> Expr {
-        let mut acc = self.zero();
+        let mut acc = Linear::default();
         for e in items {
-            acc = self.add(acc, e);
+            self.accumulate(&mut acc, 1.0, e);
         }
-        acc
+        self.intern_linear(acc)
     }
 
     /// `a − b`.
@@ -737,11 +756,15 @@ impl Graph {
         sealed: bool,
         f: &mut dyn FnMut(&mut Graph, Expr) -> Expr,
     ) -> Expr {
-        let mut acc = self.constant(constant);
+        let mut lin = Linear {
+            constant,
+            terms: Vec::new(),
+        };
         for &(k, t) in terms {
             let ft = f(self, t);
-            acc = self.add_scaled(acc, k.get(), ft);
+            self.accumulate(&mut lin, k.get(), ft);
         }
+        let acc = self.intern_linear(lin);
         if sealed {
             self.seal(acc)
         } else {
@@ -963,6 +986,26 @@ mod tests {
                 Some(Expr(e))
             );
         }
+    }
+
+    /// A sum of many terms, and a derivative of one, add the sum's node and not one per partial sum; the
+    /// partial sums' cancellations (cos² x + sin² x = 1) are still found.
+    #[test]
+    fn sums_built_term_by_term_are_one_node() {
+        let mut g = Graph::new();
+        let vars: Vec<Expr> = (0..6).map(|k| g.var(format!("x{k}")).1).collect();
+        let products: Vec<Expr> = vars.windows(2).map(|w| g.mul(w[0], w[1])).collect();
+        let n = g.len();
+        let s = g.sum(products.iter().copied());
+        assert_eq!(g.len(), n + 1);
+        assert_eq!(g.children(s).len(), products.len());
+        let (x0, y0) = (vars[0], vars[1]);
+        let (s0, c0) = (g.sin(x0), g.cos(x0));
+        let (ss, cc) = (g.mul(s0, s0), g.mul(c0, c0));
+        let one = g.sum([y0, ss, cc]);
+        let unit = g.constant(1.0);
+        let expect = g.add(y0, unit);
+        assert_eq!(one, expect, "sin² + cos² = 1 across the terms");
     }
 
     #[test]
