@@ -13,6 +13,12 @@
 #                   RUSTFLAGS="-C target-cpu=native", to match the harness's -O3 -march=native.
 #        ROBOTS     which of them (default all seven)
 #        OUT        where the raw lines go (default $CARGO_TARGET_DIR/bench_anchor)
+#        PIN_CPU    the CPU both sides run on (default 0; empty: wherever the scheduler puts them). On the
+#                   2-vCPU VM of BENCHMARKS.md (2026-12-20), the generated code once ran 1.6 x slower on vCPU 1
+#                   than on vCPU 0 (Panda's C: 320 against 520-600 ns, alternated four times each) while
+#                   Pinocchio's ran the same on both (2722 / 2725 ns): FMA-dense code suffers most from a
+#                   tenant on the same host core. Pinning keeps a run on one vCPU; which one the tenant
+#                   shares moves over time, so the rounds still spread (BENCHMARKS.md section 1 says by how much).
 set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
 PIN_TOOLS=${PIN_TOOLS:-$REPO/../shared/tools/pinocchio}
@@ -51,6 +57,14 @@ declare -A URDF=(
   [iiwa14]=tests/fixtures/reference/iiwa14.urdf
 )
 ROBOTS=${ROBOTS:-"nsk ur5 panda kinova z1 ur10 iiwa14"}
+PIN_CPU=${PIN_CPU-0}
+ON_CPU=()
+WHERE="any CPU (unpinned)"
+if [ -n "$PIN_CPU" ]; then
+  WHERE="CPU $PIN_CPU (taskset)"
+  require_cmd taskset "to run both sides on CPU $PIN_CPU (PIN_CPU= runs them unpinned)"
+  ON_CPU=(taskset -c "$PIN_CPU")
+fi
 RAW=$OUT/results.txt
 : > "$RAW"
 for round in $(seq 1 "$ROUNDS"); do
@@ -59,13 +73,13 @@ for round in $(seq 1 "$ROUNDS"); do
     if [ $((round % 2)) -eq 1 ]; then order="pinocchio tvdyn default portable"; else order="portable default tvdyn pinocchio"; fi
     for side in $order; do
       if [ "$side" = pinocchio ]; then
-        "$PIN" "$REPO/${URDF[$robot]}" --label "$robot" --calls "$CALLS"
+        "${ON_CPU[@]}" "$PIN" "$REPO/${URDF[$robot]}" --label "$robot" --calls "$CALLS"
       elif [ "$side" = tvdyn ]; then
-        "$OURS" --robot "$robot" --calls "$CALLS"
+        "${ON_CPU[@]}" "$OURS" --robot "$robot" --calls "$CALLS"
       elif [ "$side" = default ]; then
-        "$DEFAULT" --robot "$robot" --calls "$CALLS"
+        "${ON_CPU[@]}" "$DEFAULT" --robot "$robot" --calls "$CALLS"
       else
-        "$DEFAULT" --robot "$robot" --calls "$CALLS" --portable
+        "${ON_CPU[@]}" "$DEFAULT" --robot "$robot" --calls "$CALLS" --portable
       fi | sed "s/^RESULT /RESULT side=$side round=$round /" | tee -a "$RAW"
     done
   done
@@ -74,7 +88,7 @@ done
 {
   echo "Measured $(date -u +%Y-%m-%d) at commit $(git -C "$REPO" rev-parse --short HEAD) by \`tools/bench_anchor.sh\` (ROUNDS=$ROUNDS, CALLS=$CALLS per function and round; batches of 1000 calls)."
   echo
-  echo "- machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(grep -m1 flags /proc/cpuinfo | grep -o 'avx512f' | head -1 | sed 's/avx512f/AVX-512/') $(free -g | awk '/Mem/ {print $2 " GB"}'), load average at the start of the run: $(cut -d' ' -f1-3 /proc/loadavg)"
+  echo "- machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(grep -m1 flags /proc/cpuinfo | grep -o 'avx512f' | head -1 | sed 's/avx512f/AVX-512/') $(free -g | awk '/Mem/ {print $2 " GB"}'), load average at the start of the run: $(cut -d' ' -f1-3 /proc/loadavg); both sides on $WHERE"
   echo "- tvdyn: $(rustc --version), profile release (opt-level 3, the workspace's settings), RUSTFLAGS=\"-C target-cpu=native\""
   echo "- Pinocchio: pin 4.1.0 wheel, harness \`$(cat "$PIN_ANCHOR/bench/bench_native.flags" 2>/dev/null || echo 'g++ -O3 -march=native')\`"
   python3 "$REPO/tools/benchmarks_md.py" anchor "$RAW"

@@ -116,8 +116,8 @@ SUM_PIN = ("M_crba", "C_coriolis", "g_gravity", "Y_regressor")
 def summary(robots, stat):
     """One row per arm: all terms (the sum of the medians of M, C, g and Y against Pinocchio's) and each of M,
     C, Y, with the range of the per-round ratios; the targets of issue 14 (0.15, and 0.35 for each term)."""
-    out = ["", "| arm | all terms (≤ 0.15) | M (≤ 0.35) | C (≤ 0.35) | Y (≤ 0.35) | one control step, one pass / separate calls |",
-           "|---|---|---|---|---|---|"]
+    out = ["", "| arm | all terms (≤ 0.15) | M (≤ 0.35) | C (≤ 0.35) | Y (≤ 0.35) | all terms, fastest batches | one control step, one pass / separate calls |",
+           "|---|---|---|---|---|---|---|"]
     for label in robots:
         ours = [stat("tvdyn", label, f) for f in SUM]
         theirs = [stat("pinocchio", label, f) for f in SUM_PIN]
@@ -132,9 +132,13 @@ def summary(robots, stat):
             return f"{a / b:.3f} ({min(rr):.3f}–{max(rr):.3f}){mark}"
         one, sep = stat("tvdyn", label, "step_one_pass"), stat("tvdyn", label, "step_separate")
         step = f"{one[0]:.0f} / {sep[0]:.0f} ns = {one[0] / sep[0]:.2f}" if one and sep else ""
-        out.append(f"| {label} | {cell(range(4), 0.15)} | {cell([0], 0.35)} | {cell([1], 0.35)} | {cell([3], 0.35)} | {step} |")
+        fastest = sum(x[1] for x in ours) / sum(x[1] for x in theirs)
+        out.append(f"| {label} | {cell(range(4), 0.15)} | {cell([0], 0.35)} | {cell([1], 0.35)} | {cell([3], 0.35)} | {fastest:.3f} | {step} |")
     out.append("")
-    out.append("Ratios are tvdyn / Pinocchio of the medians over rounds, in parentheses the range over rounds; the per-term tables follow.")
+    out.append("Ratios are tvdyn / Pinocchio of the medians over rounds, in parentheses the range over rounds; the per-term tables follow. "
+               "\"Fastest batches\": the same sum of M, C, g and Y from each function's fastest batch of 1000 calls in the whole run, "
+               "on each side: each side's time when the VM's other tenants leave the core alone (they can only add time); it "
+               "moves by a few per cent between runs, where the medians' ratio moves by up to 2 ×.")
     out += default_vs_native(robots, stat)
     return out
 
@@ -207,13 +211,14 @@ def parse_kv(path, tag):
     return rows
 
 
-def scale(scale_path, build_path):
+def scale(scale_path, build_path, genmem_path=None):
     builds = {}
     for r in parse_kv(build_path, "BUILD"):
         builds[(r["name"], r["profile"])] = r
+    genmem = {r["name"]: int(r["peak_kb"]) // 1024 for r in parse_kv(genmem_path, "GENMEM")} if genmem_path else {}
     out = [
-        "| n / model | dof | φ0 | φ1 | expansion ms | generate ms | lines | M (+ / * / trig) | C | F | g | Y (Y0,Y1,Y2) | all together | release build s (peak MB) | dev build s (peak MB) |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| n / model | dof | φ0 | φ1 | expansion ms | generate ms | generate peak MB | lines | M (+ / * / trig) | C | F | g | Y (Y0,Y1,Y2) | all together | release build s (peak MB) | dev build s (peak MB) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in parse_kv(scale_path, "SCALE"):
         def b(profile):
@@ -223,7 +228,7 @@ def scale(scale_path, build_path):
             return f"{float(x['wall_s']):.1f} ({int(x['peak_kb']) // 1024})"
         ops = " | ".join(r[t].replace("+/", " / ").replace("*/", " / ").rstrip("t") for t in ("M", "C", "F", "g", "Y", "all"))
         out.append(
-            f"| {r['name']} | {r['dof']} | {r['p0']} | {r['p1']} | {r['expand_ms']} | {r['generate_ms']} | {r['lines']} | {ops} | {b('release')} | {b('dev')} |"
+            f"| {r['name']} | {r['dof']} | {r['p0']} | {r['p1']} | {r['expand_ms']} | {r['generate_ms']} | {genmem.get(r['name'], 'not measured')} | {r['lines']} | {ops} | {b('release')} | {b('dev')} |"
         )
     return "\n".join(out) + "\n"
 
@@ -315,7 +320,7 @@ if __name__ == "__main__":
     elif cmd == "kinematics":
         sys.stdout.write(anchor(sys.argv[2], KINEMATICS))
     elif cmd == "scale":
-        sys.stdout.write(scale(sys.argv[2], sys.argv[3]))
+        sys.stdout.write(scale(*sys.argv[2:5]))
     elif cmd == "criterion":
         sys.stdout.write("".join(criterion(f) for f in sys.argv[2:]))
     elif cmd == "build":
