@@ -808,11 +808,7 @@ impl Graph {
 
     /// A program that evaluates `outputs` for given variable values.
     pub fn tape(&self, outputs: &[Expr]) -> Tape {
-        let seen = self.reachable(outputs);
-        let order: Vec<Expr> = (0..self.nodes.len())
-            .filter(|&i| seen[i])
-            .map(|i| Expr(i as u32))
-            .collect();
+        let (_, order) = self.reached(outputs);
         let mut slot = HashMap::with_capacity(order.len());
         for (k, &e) in order.iter().enumerate() {
             slot.insert(e, k);
@@ -842,13 +838,10 @@ impl Graph {
 
     /// Arithmetic operations needed to evaluate `outputs` once, each shared node counted once.
     pub fn op_count(&self, outputs: &[Expr]) -> OpCount {
-        let seen = self.reachable(outputs);
+        let (_, reached) = self.reached(outputs);
         let mut count = OpCount::default();
-        for (i, node) in self.nodes.iter().enumerate() {
-            if !seen[i] {
-                continue;
-            }
-            match node {
+        for e in reached {
+            match self.node(e) {
                 Node::Const(_) | Node::Var(_) => {}
                 Node::Sum {
                     constant, terms, ..
