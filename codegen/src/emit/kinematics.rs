@@ -119,6 +119,7 @@ impl Emitter<'_> {
             q.inputs,
             &blocks,
             &ret,
+            None,
             |values, _| {
                 let each: Vec<String> = values.chunks(width).map(q.value).collect();
                 format!("[{}]", each.join(", "))

@@ -18,9 +18,16 @@ use crate::dynamics::SymbolicModel;
 use crate::sym::{Expr, Var};
 use crate::terms::{Bundle, Input, Owner, Returns, Shape, Sizes, Spec, BUNDLES};
 use plan::Plan;
-use rust::{dispatches, function, literal, Arg, Names, Role, Scalar};
+use rust::{dispatches, function, literal, Arg, Names, Places, Role, Scalar};
 
 pub use rust::EmitError;
+
+/// Entries from which a method writes its result where it is returned, as it computes them, rather than
+/// building it at the end ([`Places`]): the regressor of every arm of three or more joints (a six-joint
+/// arm's has 306), not M, C or g (36 to 49), for which the two ways came out within ±3 % of each other in
+/// instructions and time on the reference arms, while the regressors ran 0.91–0.96 × the instructions
+/// (BENCHMARKS.md §1).
+const IN_PLACE_FROM: usize = 128;
 
 /// Attributes of every generated impl. The code is machine-written straight-line arithmetic: clippy's style
 /// lints have nothing to say to its reader, and its deny-by-default `approx_constant` would reject a URDF
@@ -181,6 +188,7 @@ impl<'m> Emitter<'m> {
             &bundle.inputs(),
             &blocks,
             &ret,
+            None,
             |values, parts| {
                 // A member's blocks become fields, each as its own method returns it.
                 let mut fields = Vec::new();
@@ -220,6 +228,7 @@ impl<'m> Emitter<'m> {
         returns: Returns,
         fields: &[&str],
     ) -> Result<String, EmitError> {
+        let places = self.places(blocks, returns, fields, scalar);
         self.method_with(
             Role::Method,
             name,
@@ -227,6 +236,7 @@ impl<'m> Emitter<'m> {
             inputs,
             blocks,
             ret,
+            places.as_ref(),
             |values, parts| match returns {
                 Returns::Block => values[0].clone(),
                 Returns::IfPositive => if_positive(&values[0], &parts[1], scalar),
@@ -234,6 +244,56 @@ impl<'m> Emitter<'m> {
             },
         )
         .map(|(code, _)| code)
+    }
+
+    /// Where a method returning `blocks` as `returns` says writes them (see [`Places`]): a result of at
+    /// least [`IN_PLACE_FROM`] entries, vectors and matrices or a struct of them; `None` for a smaller one,
+    /// a scalar, and an `Option`, whose value is known only at the end.
+    ///
+    /// The result starts as zeros, and the zero is `core::hint::black_box`ed: a constant zero makes LLVM
+    /// clear the result with a `memset` call, which costs more than it saves on a six-joint arm's regressor
+    /// (a 2.4 kB `rep stosb`: UR5 Y 235 → 275 ns), where an opaque one is stored by a few dozen vector
+    /// stores, those overwritten removed (230 ns).
+    fn places(
+        &self,
+        blocks: &[(Shape, &[Expr])],
+        returns: Returns,
+        fields: &[&str],
+        scalar: Scalar,
+    ) -> Option<Places> {
+        let entries: usize = blocks.iter().map(|(_, es)| es.len()).sum();
+        if entries < IN_PLACE_FROM {
+            return None;
+        }
+        let zero = format!("::core::hint::black_box({})", scalar.literal(0.0));
+        let t = scalar.arg();
+        let mut zeros = Vec::new();
+        let mut places = Vec::new();
+        for (k, &(shape, _)) in blocks.iter().enumerate() {
+            let (rows, cols) = match shape {
+                Shape::Scalar => return None,
+                Shape::Vector(d) => (self.sizes.of(d), 1),
+                Shape::Matrix(r, c) => (self.sizes.of(r), self.sizes.of(c)),
+            };
+            zeros.push(match shape {
+                Shape::Vector(_) => format!("::tvdyn::Vector::<{rows}{t}>::from_element(zero)"),
+                _ => format!("::tvdyn::Matrix::<{rows}, {cols}{t}>::from_element(zero)"),
+            });
+            let place = match returns {
+                Returns::Struct { .. } => format!("{}.", fields[k]),
+                _ => String::new(),
+            };
+            places.push((place, rows));
+        }
+        let value = match returns {
+            Returns::Block => zeros.pop()?,
+            Returns::IfPositive => return None,
+            Returns::Struct { path, .. } => struct_value(path, fields, &zeros),
+        };
+        Some(Places {
+            init: format!("{{ let zero = {zero}; {value} }}"),
+            blocks: places,
+        })
     }
 
     /// Whether a method computing `blocks` from `inputs` would run through `tvdyn::dispatch` ([`dispatches`]).
@@ -286,6 +346,7 @@ impl<'m> Emitter<'m> {
         inputs: &[Input],
         blocks: &[(Shape, &[Expr])],
         ret: &str,
+        places: Option<&Places>,
         assemble: impl Fn(&[String], &[String]) -> String,
     ) -> Result<(String, bool), EmitError> {
         let plan = self.plan(blocks);
@@ -302,6 +363,7 @@ impl<'m> Emitter<'m> {
             role,
             &args,
             ret,
+            places,
             |parts| {
                 let values: Vec<String> = parts
                     .iter()

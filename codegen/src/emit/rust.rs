@@ -2,7 +2,7 @@
 //! expressions printed in exactly the order and grouping in which [`crate::sym::Tape`] evaluates them, so
 //! that the compiled code and the library's own evaluation agree to the bit.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::fmt::{self, Write as _};
 use std::ops::Range;
 
@@ -193,6 +193,24 @@ pub struct Arg<'a> {
     pub vars: &'a [Var],
 }
 
+/// Where a function writes its output blocks as it computes them, rather than building its result from
+/// them at the end: the result starts as `init` (every entry zero) and entry k of block b, in storage order,
+/// is `{place}.data.0[k / rows][k % rows]` for that block's `(place, rows)`. Built at the end, every entry
+/// is live from the statement that computes it to the last, and a function of hundreds of entries (the
+/// regressor) spills and reloads each; written at once, rustc places the result in the caller's memory
+/// (the return slot) and the entry is stored once (BENCHMARKS.md §1). Only a body printed whole writes in
+/// place; a segmented one (`super::segments`) hands its values on and builds its result at the end.
+#[derive(Clone, Debug)]
+pub struct Places {
+    /// The result with every entry zero.
+    pub init: String,
+    /// Each block's place in it and its number of rows.
+    pub blocks: Vec<(String, usize)>,
+}
+
+/// The name of the result written in place (see [`Places`]).
+const OUT: &str = "__out";
+
 /// `let` bindings of the sines and cosines `plan` needs: by one `Real::sin_cos_all` of all its angles,
 /// which `f64` evaluates together, vectorised (`tvdyn::trig`), on a chain of three or more joints (an
 /// output the function does not read bound to `_`); else by `sin_cos`, `sin` or `cos` of each angle.
@@ -294,6 +312,7 @@ pub fn function(
     role: Role,
     args: &[Arg<'_>],
     ret: &str,
+    places: Option<&Places>,
     assemble: impl Fn(&[String]) -> String,
 ) -> Result<String, EmitError> {
     let params = parameters(plan, args);
@@ -313,7 +332,7 @@ pub fn function(
     let body = if segmented {
         segments::body(&printer, names, plan, scalar, args, ret, &assemble)?
     } else {
-        body(&printer, names, plan, scalar, args, &assemble)?
+        body(&printer, names, plan, scalar, args, places, &assemble)?
     };
     let signature = format!(
         "fn {name}{}({}) -> {ret}",
@@ -379,6 +398,7 @@ fn body(
     plan: &Plan,
     scalar: Scalar,
     args: &[Arg<'_>],
+    places: Option<&Places>,
     assemble: impl Fn(&[String]) -> String,
 ) -> Result<String, EmitError> {
     let mut bound: Bindings = HashMap::new();
@@ -390,6 +410,9 @@ fn body(
             }
         }
     }
+    if let Some(p) = places {
+        let _ = writeln!(body, "let mut {OUT} = {};", p.init);
+    }
     trigonometry(&mut body, &mut bound, names, printer, plan, scalar)?;
     match plan.storage {
         Storage::Lets => {}
@@ -399,6 +422,7 @@ fn body(
         }
         Storage::Declared => declare(&mut body, 0..plan.temporaries.len(), scalar),
     }
+    let written = places.map(|p| Written::new(plan, p));
     for (k, &e) in plan.temporaries.iter().enumerate() {
         let (text, _) = printer.render(&bound, e, true)?;
         let name = match plan.storage {
@@ -415,10 +439,71 @@ fn body(
                 format!("t{k}")
             }
         };
+        if let Some(w) = &written {
+            w.write(&mut body, e, &name);
+        }
         bound.insert(e, name);
     }
-    let _ = writeln!(body, "{}", assemble(&printer.blocks(&bound, plan)?));
+    match &written {
+        Some(w) => {
+            w.write_rest(&mut body, printer, &bound)?;
+            let _ = writeln!(body, "{OUT}");
+        }
+        None => {
+            let _ = writeln!(body, "{}", assemble(&printer.blocks(&bound, plan)?));
+        }
+    }
     Ok(body)
+}
+
+/// The output entries of a plan by their [`Places`].
+struct Written {
+    /// The places (`__out.y0.data.0[3][1]`) of each output node.
+    at: HashMap<Expr, Vec<String>>,
+    /// The entries that are not temporaries (inputs, sines and cosines, constants), with their places.
+    rest: Vec<(Expr, String)>,
+}
+
+impl Written {
+    fn new(plan: &Plan, places: &Places) -> Written {
+        let temporary: HashSet<Expr> = plan.temporaries.iter().copied().collect();
+        let mut at: HashMap<Expr, Vec<String>> = HashMap::new();
+        let mut rest = Vec::new();
+        for (es, (place, rows)) in plan.blocks.iter().zip(&places.blocks) {
+            for (k, &e) in es.iter().enumerate() {
+                let lvalue = format!("{OUT}.{place}data.0[{}][{}]", k / rows, k % rows);
+                if temporary.contains(&e) {
+                    at.entry(e).or_default().push(lvalue);
+                } else {
+                    rest.push((e, lvalue));
+                }
+            }
+        }
+        Written { at, rest }
+    }
+
+    /// `place = name;` for each place of the temporary `e`, just bound to `name`.
+    fn write(&self, body: &mut String, e: Expr, name: &str) {
+        for lvalue in self.at.get(&e).into_iter().flatten() {
+            let _ = writeln!(body, "{lvalue} = {name};");
+        }
+    }
+
+    /// `place = value;` for [`Written::rest`] but zeros, which are there already.
+    fn write_rest(
+        &self,
+        body: &mut String,
+        printer: &Printer<'_>,
+        bound: &Bindings,
+    ) -> Result<(), EmitError> {
+        for (e, lvalue) in &self.rest {
+            if matches!(printer.g.node(*e), Node::Const(c) if c.get() == 0.0) {
+                continue;
+            }
+            let _ = writeln!(body, "{lvalue} = {};", printer.text(bound, *e, false)?);
+        }
+        Ok(())
+    }
 }
 
 /// A large function's body as a `tvdyn::dispatch::Kernel` of its used arguments, handed to
@@ -643,7 +728,7 @@ impl Printer<'_> {
 
 #[cfg(test)]
 mod tests {
-    use super::{function, ident, EmitError, Names, Role, Scalar};
+    use super::{function, ident, EmitError, Names, Places, Role, Scalar};
     use crate::emit::plan::Plan;
     use crate::sym::Graph;
 
@@ -663,6 +748,7 @@ mod tests {
             Role::Method,
             &[],
             "f64",
+            None,
             assemble,
         )
     }
@@ -720,6 +806,52 @@ mod tests {
             assert!(flat.contains(expected), "{expected} in {printed}");
         }
         assert!(!printed.contains("(::tvdyn"), "{printed}");
+    }
+
+    /// Written in place, each entry goes where nalgebra stores it (column-major: entry (i, j) of the 2×2
+    /// block is `data.0[j][i]`) as soon as its temporary is bound, a value in two entries to both, an input
+    /// after the temporaries, a zero nowhere (the result starts as zeros); nothing is built at the end.
+    #[test]
+    fn a_result_in_place_gets_each_entry_where_it_is_stored() {
+        let urdf = include_str!("../../../robots/nsk_two_link.urdf");
+        let mut model = crate::load("nsk.urdf", urdf, &Default::default()).unwrap();
+        let names = Names::new(&model);
+        let g = &mut model.graph;
+        let [a, b] = [model.q[0], model.qd[0]].map(|v| g.var_expr(v));
+        let ab = g.mul(a, b);
+        let zero = g.constant(0.0);
+        // Row-major [[ab, a], [0, ab]].
+        let plan = Plan::new(g, &[(2, &[ab, a, zero, ab][..])], &Default::default());
+        let places = Places {
+            init: "Zeros".into(),
+            blocks: vec![("m.".into(), 2)],
+        };
+        let printed = function(
+            g,
+            &names,
+            &plan,
+            "gravity",
+            Scalar::F64,
+            Role::Method,
+            &[],
+            "f64",
+            Some(&places),
+            |_| unreachable!("a result in place is not built"),
+        )
+        .unwrap();
+        let lines: Vec<&str> = printed.lines().map(str::trim).collect();
+        let at = |line: &str| lines.iter().position(|l| *l == line);
+        let init = at("let mut __out = Zeros;").expect("the result first");
+        let bound = at("let t0 = q_shoulder * qd_shoulder;").expect("the product bound");
+        let first = at("__out.m.data.0[0][0] = t0;").expect("(0, 0)");
+        let second = at("__out.m.data.0[1][1] = t0;").expect("(1, 1)");
+        let input = at("__out.m.data.0[1][0] = q_shoulder;").expect("(0, 1)");
+        assert!(init < bound && bound < first && first < second && second < input);
+        assert!(
+            !printed.contains("data.0[0][1]"),
+            "the zero (1, 0): {printed}"
+        );
+        assert_eq!(lines[input + 1], "__out", "{printed}");
     }
 
     #[test]

@@ -488,6 +488,7 @@ mod tests {
             Role::Method,
             &args,
             "[f64; 3]",
+            None,
             |p| format!("[{}]", p[0]),
         )
         .unwrap();
