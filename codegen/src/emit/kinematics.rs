@@ -120,7 +120,7 @@ impl Emitter<'_> {
             &blocks,
             &ret,
             None,
-            |values, _| {
+            |values, _, _| {
                 let each: Vec<String> = values.chunks(width).map(q.value).collect();
                 format!("[{}]", each.join(", "))
             },

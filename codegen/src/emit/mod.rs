@@ -18,16 +18,43 @@ use crate::dynamics::SymbolicModel;
 use crate::sym::{Expr, Var};
 use crate::terms::{Bundle, Input, Owner, Returns, Shape, Sizes, Spec, BUNDLES};
 use plan::Plan;
-use rust::{dispatches, function, literal, Arg, Names, Places, Role, Scalar};
+use rust::{dispatches, function, literal, segmented, Arg, Names, Places, Role, Scalar, OUT};
 
 pub use rust::EmitError;
 
 /// Entries from which a method writes its result where it is returned, as it computes them, rather than
-/// building it at the end ([`Places`]): the regressor of every arm of three or more joints (a six-joint
-/// arm's has 306), not M, C or g (36 to 49), for which the two ways came out within ±3 % of each other in
-/// instructions and time on the reference arms, while the regressors ran 0.91–0.96 × the instructions
+/// building it at the end ([`Places`]): the regressor and `control_step` of every arm of three or more
+/// joints (a six-joint arm's regressor has 306), `terms` from seven joints (154), not M, C or g (36 to 49),
+/// for which the two ways came out within ±3 % of each other in instructions and time on the reference
+/// arms, while the regressors ran 0.90–0.96 × the instructions and `control_step` 0.93–0.98 ×
 /// (BENCHMARKS.md §1).
 const IN_PLACE_FROM: usize = 128;
+
+/// A block of a result, for [`Emitter::places`].
+struct Slot<'a> {
+    shape: Shape,
+    /// Its field in the struct returned; `None` for a block returned alone, or a forward dynamics' pivots.
+    field: Option<&'a str>,
+    /// Whether it is written in place; not an `Option`'s value and pivots.
+    in_place: bool,
+}
+
+/// The slots of a bundle's blocks: every member's, its `Option`s' not in place.
+fn bundle_slots(bundle: &Bundle) -> Vec<Slot<'static>> {
+    let mut slots = Vec::new();
+    for term in bundle.members {
+        let spec = term.spec();
+        let optional = spec.returns == Returns::IfPositive;
+        for (i, b) in spec.blocks.iter().enumerate() {
+            slots.push(Slot {
+                shape: b.shape,
+                field: (!optional || i == 0).then_some(b.field),
+                in_place: !optional,
+            });
+        }
+    }
+    slots
+}
 
 /// Attributes of every generated impl. The code is machine-written straight-line arithmetic: clippy's style
 /// lints have nothing to say to its reader, and its deny-by-default `approx_constant` would reject a URDF
@@ -181,6 +208,7 @@ impl<'m> Emitter<'m> {
         let Returns::Struct { path, .. } = bundle.returns else {
             unreachable!("a bundle returns a struct of its members' blocks")
         };
+        let places = self.places(&bundle_slots(bundle), Some(path), scalar);
         let (code, _) = self.method_with(
             Role::Method,
             bundle.method,
@@ -188,19 +216,22 @@ impl<'m> Emitter<'m> {
             &bundle.inputs(),
             &blocks,
             &ret,
-            None,
-            |values, parts| {
-                // A member's blocks become fields, each as its own method returns it.
+            places.as_ref(),
+            |values, parts, in_place| {
+                // A member's blocks become fields, each as its own method returns it; in place, only an
+                // `Option` is left to fill in.
                 let mut fields = Vec::new();
+                let mut last = Vec::new();
                 let mut k = 0;
                 for term in bundle.members {
                     let spec = term.spec();
                     match spec.returns {
-                        Returns::IfPositive => fields.push(format!(
-                            "{}: {}",
-                            spec.blocks[0].field,
-                            if_positive(&values[k], &parts[k + 1], scalar)
-                        )),
+                        Returns::IfPositive => {
+                            let field = spec.blocks[0].field;
+                            let value = if_positive(&values[k], &parts[k + 1], scalar);
+                            fields.push(format!("{field}: {value}"));
+                            last.push(format!("{OUT}.{field} = {value};"));
+                        }
                         _ => fields.extend(
                             spec.blocks
                                 .iter()
@@ -210,7 +241,11 @@ impl<'m> Emitter<'m> {
                     }
                     k += spec.blocks.len();
                 }
-                format!("{path} {{ {} }}", fields.join(", "))
+                if in_place {
+                    format!("{{ {} {OUT} }}", last.join(" "))
+                } else {
+                    format!("{path} {{ {} }}", fields.join(", "))
+                }
             },
         )?;
         Ok(format!("/// {}\n{code}", bundle.doc))
@@ -228,7 +263,20 @@ impl<'m> Emitter<'m> {
         returns: Returns,
         fields: &[&str],
     ) -> Result<String, EmitError> {
-        let places = self.places(blocks, returns, fields, scalar);
+        let slots: Vec<Slot<'_>> = blocks
+            .iter()
+            .enumerate()
+            .map(|(k, &(shape, _))| Slot {
+                shape,
+                field: matches!(returns, Returns::Struct { .. }).then(|| fields[k]),
+                in_place: true,
+            })
+            .collect();
+        let places = match returns {
+            Returns::Block => self.places(&slots, None, scalar),
+            Returns::IfPositive => None,
+            Returns::Struct { path, .. } => self.places(&slots, Some(path), scalar),
+        };
         self.method_with(
             Role::Method,
             name,
@@ -237,7 +285,8 @@ impl<'m> Emitter<'m> {
             blocks,
             ret,
             places.as_ref(),
-            |values, parts| match returns {
+            |values, parts, in_place| match returns {
+                _ if in_place => OUT.to_string(),
                 Returns::Block => values[0].clone(),
                 Returns::IfPositive => if_positive(&values[0], &parts[1], scalar),
                 Returns::Struct { path, .. } => struct_value(path, fields, values),
@@ -246,53 +295,55 @@ impl<'m> Emitter<'m> {
         .map(|(code, _)| code)
     }
 
-    /// Where a method returning `blocks` as `returns` says writes them (see [`Places`]): a result of at
-    /// least [`IN_PLACE_FROM`] entries, vectors and matrices or a struct of them; `None` for a smaller one,
-    /// a scalar, and an `Option`, whose value is known only at the end.
+    /// Where a result laid out as `slots` (one a block, in order) is written (see [`Places`]): if its
+    /// blocks written in place have at least [`IN_PLACE_FROM`] entries and are vectors and matrices, alone
+    /// or fields of the struct `path`. A slot not in place, an `Option` (its value is known only at the
+    /// end), starts as `None`.
     ///
     /// The result starts as zeros, and the zero is `core::hint::black_box`ed: a constant zero makes LLVM
     /// clear the result with a `memset` call, which costs more than it saves on a six-joint arm's regressor
     /// (a 2.4 kB `rep stosb`: UR5 Y 235 → 275 ns), where an opaque one is stored by a few dozen vector
     /// stores, those overwritten removed (230 ns).
-    fn places(
-        &self,
-        blocks: &[(Shape, &[Expr])],
-        returns: Returns,
-        fields: &[&str],
-        scalar: Scalar,
-    ) -> Option<Places> {
-        let entries: usize = blocks.iter().map(|(_, es)| es.len()).sum();
-        if entries < IN_PLACE_FROM {
+    fn places(&self, slots: &[Slot<'_>], path: Option<&str>, scalar: Scalar) -> Option<Places> {
+        let entries: usize = slots
+            .iter()
+            .filter(|s| s.in_place)
+            .map(|s| {
+                let (rows, cols) = s.shape.rows_cols(&self.sizes);
+                rows * cols
+            })
+            .sum();
+        if entries < IN_PLACE_FROM || slots.iter().any(|s| s.shape == Shape::Scalar) {
             return None;
         }
-        let zero = format!("::core::hint::black_box({})", scalar.literal(0.0));
         let t = scalar.arg();
-        let mut zeros = Vec::new();
-        let mut places = Vec::new();
-        for (k, &(shape, _)) in blocks.iter().enumerate() {
-            let (rows, cols) = match shape {
-                Shape::Scalar => return None,
-                Shape::Vector(d) => (self.sizes.of(d), 1),
-                Shape::Matrix(r, c) => (self.sizes.of(r), self.sizes.of(c)),
-            };
-            zeros.push(match shape {
+        let mut fields = Vec::new();
+        let mut values = Vec::new();
+        let mut blocks = Vec::new();
+        for slot in slots {
+            let (rows, cols) = slot.shape.rows_cols(&self.sizes);
+            if !slot.in_place {
+                blocks.push(None);
+                fields.extend(slot.field);
+                values.extend(slot.field.map(|_| "None".to_string()));
+                continue;
+            }
+            values.push(match slot.shape {
                 Shape::Vector(_) => format!("::tvdyn::Vector::<{rows}{t}>::from_element(zero)"),
                 _ => format!("::tvdyn::Matrix::<{rows}, {cols}{t}>::from_element(zero)"),
             });
-            let place = match returns {
-                Returns::Struct { .. } => format!("{}.", fields[k]),
-                _ => String::new(),
-            };
-            places.push((place, rows));
+            fields.extend(slot.field);
+            let place = slot.field.map(|f| format!("{f}.")).unwrap_or_default();
+            blocks.push(Some((place, rows)));
         }
-        let value = match returns {
-            Returns::Block => zeros.pop()?,
-            Returns::IfPositive => return None,
-            Returns::Struct { path, .. } => struct_value(path, fields, &zeros),
+        let value = match path {
+            Some(path) => struct_value(path, &fields, &values),
+            None => values.pop()?,
         };
+        let zero = format!("::core::hint::black_box({})", scalar.literal(0.0));
         Some(Places {
             init: format!("{{ let zero = {zero}; {value} }}"),
-            blocks: places,
+            blocks,
         })
     }
 
@@ -347,13 +398,15 @@ impl<'m> Emitter<'m> {
         blocks: &[(Shape, &[Expr])],
         ret: &str,
         places: Option<&Places>,
-        assemble: impl Fn(&[String], &[String]) -> String,
+        assemble: impl Fn(&[String], &[String], bool) -> String,
     ) -> Result<(String, bool), EmitError> {
         let plan = self.plan(blocks);
         let vars = self.input_vars(inputs);
         let args = self.args(inputs, &vars, scalar);
         let shapes: Vec<Shape> = blocks.iter().map(|(s, _)| *s).collect();
         let dispatch = dispatches(&plan, &args);
+        // A segmented body hands its values on from segment to segment and builds its result at the end.
+        let places = places.filter(|_| !segmented(&plan, role, dispatch));
         let code = function(
             &self.model.graph,
             &self.names,
@@ -370,7 +423,7 @@ impl<'m> Emitter<'m> {
                     .zip(&shapes)
                     .map(|(entries, shape)| self.value(*shape, entries, scalar))
                     .collect();
-                assemble(&values, parts)
+                assemble(&values, parts, places.is_some())
             },
         )?;
         Ok((code, dispatch))

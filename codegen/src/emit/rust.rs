@@ -200,16 +200,18 @@ pub struct Arg<'a> {
 /// regressor) spills and reloads each; written at once, rustc places the result in the caller's memory
 /// (the return slot) and the entry is stored once (BENCHMARKS.md §1). Only a body printed whole writes in
 /// place; a segmented one (`super::segments`) hands its values on and builds its result at the end.
+/// The result's last statement is then `assemble`'s, which returns it (`__out`), filling in first what is
+/// known only at the end (an `Option` of forward dynamics).
 #[derive(Clone, Debug)]
 pub struct Places {
     /// The result with every entry zero.
     pub init: String,
-    /// Each block's place in it and its number of rows.
-    pub blocks: Vec<(String, usize)>,
+    /// Each block's place in it and its number of rows; `None` for a block `assemble` takes at the end.
+    pub blocks: Vec<Option<(String, usize)>>,
 }
 
 /// The name of the result written in place (see [`Places`]).
-const OUT: &str = "__out";
+pub const OUT: &str = "__out";
 
 /// `let` bindings of the sines and cosines `plan` needs: by one `Real::sin_cos_all` of all its angles,
 /// which `f64` evaluates together, vectorised (`tvdyn::trig`), on a chain of three or more joints (an
@@ -328,7 +330,7 @@ pub fn function(
             "::tvdyn::dispatch::mul_add"
         },
     };
-    let segmented = role == Role::Method && dispatch && plan.storage == Storage::Declared;
+    let segmented = segmented(plan, role, dispatch);
     let body = if segmented {
         segments::body(&printer, names, plan, scalar, args, ret, &assemble)?
     } else {
@@ -356,6 +358,12 @@ pub fn function(
     let method = format!("{attribute}{signature} {{\n{body}}}\n");
     // Marked so that `crate::format` can format it alone, in parallel with the others.
     Ok(format!("{BEGIN}{method}{END}"))
+}
+
+/// Whether a function is printed in segments (`super::segments`): a dispatched method of
+/// [`Storage::Declared`] temporaries.
+pub fn segmented(plan: &Plan, role: Role, dispatch: bool) -> bool {
+    role == Role::Method && dispatch && plan.storage == Storage::Declared
 }
 
 /// Temporaries declared together in one `let` (see [`Storage::Declared`]): few enough that the pattern is
@@ -444,15 +452,10 @@ fn body(
         }
         bound.insert(e, name);
     }
-    match &written {
-        Some(w) => {
-            w.write_rest(&mut body, printer, &bound)?;
-            let _ = writeln!(body, "{OUT}");
-        }
-        None => {
-            let _ = writeln!(body, "{}", assemble(&printer.blocks(&bound, plan)?));
-        }
+    if let Some(w) = &written {
+        w.write_rest(&mut body, printer, &bound)?;
     }
+    let _ = writeln!(body, "{}", assemble(&printer.blocks(&bound, plan)?));
     Ok(body)
 }
 
@@ -469,7 +472,10 @@ impl Written {
         let temporary: HashSet<Expr> = plan.temporaries.iter().copied().collect();
         let mut at: HashMap<Expr, Vec<String>> = HashMap::new();
         let mut rest = Vec::new();
-        for (es, (place, rows)) in plan.blocks.iter().zip(&places.blocks) {
+        for (es, block) in plan.blocks.iter().zip(&places.blocks) {
+            let Some((place, rows)) = block else {
+                continue;
+            };
             for (k, &e) in es.iter().enumerate() {
                 let lvalue = format!("{OUT}.{place}data.0[{}][{}]", k / rows, k % rows);
                 if temporary.contains(&e) {
@@ -810,7 +816,7 @@ mod tests {
 
     /// Written in place, each entry goes where nalgebra stores it (column-major: entry (i, j) of the 2×2
     /// block is `data.0[j][i]`) as soon as its temporary is bound, a value in two entries to both, an input
-    /// after the temporaries, a zero nowhere (the result starts as zeros); nothing is built at the end.
+    /// after the temporaries, a zero nowhere (the result starts as zeros); then `assemble`'s last word.
     #[test]
     fn a_result_in_place_gets_each_entry_where_it_is_stored() {
         let urdf = include_str!("../../../robots/nsk_two_link.urdf");
@@ -824,7 +830,7 @@ mod tests {
         let plan = Plan::new(g, &[(2, &[ab, a, zero, ab][..])], &Default::default());
         let places = Places {
             init: "Zeros".into(),
-            blocks: vec![("m.".into(), 2)],
+            blocks: vec![Some(("m.".into(), 2))],
         };
         let printed = function(
             g,
@@ -836,7 +842,7 @@ mod tests {
             &[],
             "f64",
             Some(&places),
-            |_| unreachable!("a result in place is not built"),
+            |_| "__out".into(),
         )
         .unwrap();
         let lines: Vec<&str> = printed.lines().map(str::trim).collect();
