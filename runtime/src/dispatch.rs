@@ -11,7 +11,9 @@
 //!
 //! The two copies compute the same operations in the same order but one: each `acc + a · b` of the generated
 //! sums is a [`MulAdd`], which the AVX2+FMA copy evaluates fused, rounded once ([`Fused`]), and the baseline
-//! copy as a multiplication and an addition ([`Separate`]; Rust never contracts `a * b + c` itself). So the
+//! copy as a multiplication and an addition ([`Separate`]; Rust never contracts `a * b + c` itself); the
+//! sines and cosines go through the same [`MulAdd`] ([`MulAdd::sin_cos_all`]), their polynomials fused
+//! or not alike. So the
 //! copies agree to rounding, not to the bit: within 1e-13 (f64) and 5e-5 (f32) of each method's largest
 //! value, 5.4e-15 and 9.9e-7 measured (test `robots/tests/dispatch.rs`); fusing took 0.82–0.91 × the
 //! instructions of the six- and seven-joint arms' C and regressor (BENCHMARKS.md §1). A build for a CPU with
@@ -38,6 +40,9 @@ pub trait Kernel {
 pub trait MulAdd {
     /// `a · b + c`.
     fn mul_add<T: crate::Real>(a: T, b: T, c: T) -> T;
+    /// (sin xᵢ, cos xᵢ) of the function's joint angles, their polynomials' multiply-adds evaluated the same
+    /// way ([`crate::Real::sin_cos_all`] or [`crate::Real::sin_cos_all_fused`]).
+    fn sin_cos_all<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]);
 }
 
 /// `a · b + c` rounded once ([`crate::Real::fused_mul_add`]).
@@ -53,12 +58,20 @@ impl MulAdd for Fused {
     fn mul_add<T: crate::Real>(a: T, b: T, c: T) -> T {
         a.fused_mul_add(b, c)
     }
+    #[inline(always)]
+    fn sin_cos_all<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]) {
+        T::sin_cos_all_fused(x)
+    }
 }
 
 impl MulAdd for Separate {
     #[inline(always)]
     fn mul_add<T: crate::Real>(a: T, b: T, c: T) -> T {
         a * b + c
+    }
+    #[inline(always)]
+    fn sin_cos_all<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]) {
+        T::sin_cos_all(x)
     }
 }
 
@@ -75,6 +88,13 @@ pub type CompiledMulAdd = Separate;
 #[inline(always)]
 pub fn mul_add<T: crate::Real>(a: T, b: T, c: T) -> T {
     <CompiledMulAdd as MulAdd>::mul_add(a, b, c)
+}
+
+/// The sines and cosines as [`CompiledMulAdd`] evaluates them: what the generated functions that are not
+/// dispatched call.
+#[inline(always)]
+pub fn sin_cos_all<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]) {
+    <CompiledMulAdd as MulAdd>::sin_cos_all(x)
 }
 
 /// The instruction set [`run`] uses on this CPU.

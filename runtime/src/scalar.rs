@@ -53,6 +53,13 @@ pub trait Real:
         }
         (s, c)
     }
+    /// [`Real::sin_cos_all`] with its multiply-adds fused where [`Real::fused_mul_add`] fuses: what the
+    /// generated code calls in a copy that fuses ([`crate::dispatch::Fused`]), so that its sines round as
+    /// its sums do. By default [`Real::sin_cos_all`]; `f64`'s is [`crate::trig::sin_cos_f64_fused`].
+    #[inline(always)]
+    fn sin_cos_all_fused<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
+        Self::sin_cos_all(x)
+    }
     /// `self · a + b` with one rounding, where the generated code runs in a copy compiled for a CPU with
     /// fused multiply-adds ([`crate::dispatch::MulAdd`] calls it only there: elsewhere `f64::mul_add` is a
     /// library call). By default, and for the dual numbers, `self * a + b`.
@@ -71,7 +78,7 @@ pub trait Real:
 }
 
 macro_rules! float {
-    ($t:ty, $libm_sin:ident, $libm_cos:ident, $libm_sincos:ident, $libm_sqrt:ident, $libm_tanh:ident $(, $all:item)?) => {
+    ($t:ty, $libm_sin:ident, $libm_cos:ident, $libm_sincos:ident, $libm_sqrt:ident, $libm_tanh:ident $(, $all:item)*) => {
         impl Real for $t {
             #[inline(always)]
             fn from_f64(x: f64) -> Self {
@@ -102,7 +109,7 @@ macro_rules! float {
                 #[cfg(not(feature = "std"))]
                 return libm::$libm_sincos(self);
             }
-            $($all)?
+            $($all)*
             #[inline(always)]
             fn sqrt(self) -> Self {
                 #[cfg(feature = "std")]
@@ -144,6 +151,10 @@ float!(
     #[inline(always)]
     fn sin_cos_all<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         crate::trig::sin_cos_f64(x, <f64 as Real>::sin_cos)
+    },
+    #[inline(always)]
+    fn sin_cos_all_fused<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+        crate::trig::sin_cos_f64_fused(x, <f64 as Real>::sin_cos)
     }
 );
 float!(f32, sinf, cosf, sincosf, sqrtf, tanhf);

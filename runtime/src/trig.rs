@@ -13,9 +13,13 @@
 //! `tests::agrees_with_libm`. Angles beyond ±[`REDUCED_MAX`], infinities and NaN take the scalar path
 //! instead (libm's, with its full Payne–Hanek reduction), each on its own.
 //!
-//! Only `+`, `−`, `×` and bit operations, never a fused multiply-add: every build (SSE2, AVX2, a
-//! microcontroller's soft float) rounds the same way, which `tvdyn::dispatch`'s bit-for-bit check relies
-//! on.
+//! Only `+`, `−`, `×` and bit operations, and the multiply-adds of the polynomials and of the reduction's
+//! exact first step given by `mad`: `a * b + c` rounded twice ([`sin_cos_f64`]), so that every build (SSE2,
+//! AVX2, a microcontroller's soft float) rounds the same way, or fused ([`sin_cos_f64_fused`], for the
+//! copies of `tvdyn::dispatch` that fuse the generated sums' multiply-adds: 14 instructions fewer for four
+//! angles, about 28 in each generated function of a six- or seven-joint arm). The reduction's
+//! compensated steps and the choice of the quadrant are never fused, so that both variants reduce every
+//! angle to the same quadrant; each is within 1 ulp of libm (`tests::agrees_with_libm`).
 
 // The constants below are fdlibm's, digit for digit as it publishes them (each rounds to the double it
 // names), so that they can be checked against the source.
@@ -58,10 +62,30 @@ pub fn sin_cos_f64<const N: usize>(
     x: [f64; N],
     scalar: impl Fn(f64) -> (f64, f64),
 ) -> ([f64; N], [f64; N]) {
+    sin_cos_with(x, scalar, |a, b, c| a * b + c)
+}
+
+/// [`sin_cos_f64`] with the multiply-adds fused (`f64::mul_add`, one `vfmadd` in a copy compiled with FMA;
+/// without `std`, the same as [`sin_cos_f64`]).
+#[inline(always)]
+pub fn sin_cos_f64_fused<const N: usize>(
+    x: [f64; N],
+    scalar: impl Fn(f64) -> (f64, f64),
+) -> ([f64; N], [f64; N]) {
+    sin_cos_with(x, scalar, <f64 as crate::Real>::fused_mul_add)
+}
+
+/// [`sin_cos_f64`] with `mad(a, b, c)` for `a · b + c`.
+#[inline(always)]
+fn sin_cos_with<const N: usize>(
+    x: [f64; N],
+    scalar: impl Fn(f64) -> (f64, f64),
+    mad: impl Fn(f64, f64, f64) -> f64 + Copy,
+) -> ([f64; N], [f64; N]) {
     let mut s = [0.0; N];
     let mut c = [0.0; N];
     for i in 0..N {
-        (s[i], c[i]) = reduced(x[i]);
+        (s[i], c[i]) = reduced(x[i], mad);
     }
     // `!contains` so that NaN is out of range.
     let out = |v: f64| !(-REDUCED_MAX..=REDUCED_MAX).contains(&v);
@@ -77,18 +101,19 @@ pub fn sin_cos_f64<const N: usize>(
 
 /// (sin x, cos x) for |x| ≤ [`REDUCED_MAX`].
 #[inline(always)]
-fn reduced(x: f64) -> (f64, f64) {
+fn reduced(x: f64, mad: impl Fn(f64, f64, f64) -> f64 + Copy) -> (f64, f64) {
     let shifted = x * FRAC_2_PI + SHIFTER;
     let quadrant = shifted.to_bits();
     let k = shifted - SHIFTER;
-    // fdlibm's `__ieee754_rem_pio2`, its third iteration always: x − kπ/2 = r + y, y the low part.
-    let t = (x - k * PIO2_1) - k * PIO2_2;
+    // fdlibm's `__ieee754_rem_pio2`, its third iteration always: x − kπ/2 = r + y, y the low part. The
+    // product k · PIO2_1 is exact (33 bits times fewer than 17), so the first step rounds alike fused or not.
+    let t = mad(-k, PIO2_1, x) - k * PIO2_2;
     let w = k * PIO2_3;
     let r0 = t - w;
     let w = k * PIO2_3T - ((t - r0) - w);
     let r = r0 - w;
     let y = (r0 - r) - w;
-    let (sin_r, cos_r) = (kernel_sin(r, y), kernel_cos(r, y));
+    let (sin_r, cos_r) = (kernel_sin(r, y, mad), kernel_cos(r, y, mad));
     // x = kπ/2 + r: sin x = sin r, cos r, −sin r, −cos r and cos x = cos r, −sin r, −cos r, sin r for
     // k = 0, 1, 2, 3 mod 4.
     let odd = quadrant & 1 == 1;
@@ -103,28 +128,37 @@ fn reduced(x: f64) -> (f64, f64) {
 
 /// fdlibm's `__kernel_sin(x, y, 1)`: sin(x + y) for |x| ≤ π/4, y the tail of x.
 #[inline(always)]
-fn kernel_sin(x: f64, y: f64) -> f64 {
+fn kernel_sin(x: f64, y: f64, mad: impl Fn(f64, f64, f64) -> f64) -> f64 {
     let z = x * x;
     let v = z * x;
-    let r = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
-    x - ((z * (0.5 * y - v * r) - y) - v * S1)
+    let r = mad(z, mad(z, mad(z, mad(z, S6, S5), S4), S3), S2);
+    // x − ((z · (y/2 − v · r) − y) − v · S1)
+    x - mad(-v, S1, mad(z, mad(-v, r, 0.5 * y), -y))
 }
 
 /// fdlibm's `__kernel_cos(x, y)`: cos(x + y) for |x| ≤ π/4. fdlibm refines the last step for
 /// |x| ≥ 0.3; its plain formula, used here for the whole quadrant, stays within 1 ulp of libm all the same
 /// (`tests::agrees_with_libm`).
 #[inline(always)]
-fn kernel_cos(x: f64, y: f64) -> f64 {
+fn kernel_cos(x: f64, y: f64, mad: impl Fn(f64, f64, f64) -> f64) -> f64 {
     let z = x * x;
-    let r = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+    let r = z * mad(z, mad(z, mad(z, mad(z, mad(z, C6, C5), C4), C3), C2), C1);
     let hz = 0.5 * z;
     let w = 1.0 - hz;
-    w + (((1.0 - w) - hz) + (z * r - x * y))
+    w + (((1.0 - w) - hz) + mad(z, r, -(x * y)))
 }
 
 #[cfg(all(test, feature = "std"))]
 mod tests {
-    use super::{sin_cos_f64, REDUCED_MAX};
+    use super::{sin_cos_f64, sin_cos_f64_fused, REDUCED_MAX};
+
+    type SinCos = fn([f64; 7], fn(f64) -> (f64, f64)) -> ([f64; 7], [f64; 7]);
+
+    /// Both variants, separate and fused multiply-adds.
+    const VARIANTS: [(&str, SinCos); 2] = [
+        ("separate", sin_cos_f64::<7>),
+        ("fused", sin_cos_f64_fused::<7>),
+    ];
 
     /// Distance in units in the last place of `want`, counting the sign.
     fn ulps(got: f64, want: f64) -> f64 {
@@ -152,18 +186,20 @@ mod tests {
     /// angles up to the edge of the fast path, where the reduction's error grows with k.
     #[test]
     fn agrees_with_libm() {
-        for (seed, span) in [(1, std::f64::consts::PI), (2, 20.0), (3, REDUCED_MAX)] {
-            let xs = angles(seed, span, 200_000);
-            let mut worst: f64 = 0.0;
-            for chunk in xs.chunks_exact(7) {
-                let x: [f64; 7] = chunk.try_into().unwrap();
-                let (s, c) = sin_cos_f64(x, f64::sin_cos);
-                for i in 0..7 {
-                    let (ws, wc) = x[i].sin_cos();
-                    worst = worst.max(ulps(s[i], ws)).max(ulps(c[i], wc));
+        for (variant, sin_cos) in VARIANTS {
+            for (seed, span) in [(1, std::f64::consts::PI), (2, 20.0), (3, REDUCED_MAX)] {
+                let xs = angles(seed, span, 200_000);
+                let mut worst: f64 = 0.0;
+                for chunk in xs.chunks_exact(7) {
+                    let x: [f64; 7] = chunk.try_into().unwrap();
+                    let (s, c) = sin_cos(x, f64::sin_cos);
+                    for i in 0..7 {
+                        let (ws, wc) = x[i].sin_cos();
+                        worst = worst.max(ulps(s[i], ws)).max(ulps(c[i], wc));
+                    }
                 }
+                assert!(worst <= 1.0, "{variant}, span {span}: {worst} ulp");
             }
-            assert!(worst <= 1.0, "span {span}: {worst} ulp");
         }
     }
 
@@ -175,10 +211,18 @@ mod tests {
             let base = f64::from(k) * std::f64::consts::FRAC_PI_2;
             for step in -3i64..=3 {
                 let x = f64::from_bits((base.to_bits() as i64 + step) as u64);
-                let (s, c) = sin_cos_f64([x], f64::sin_cos);
                 let (ws, wc) = x.sin_cos();
-                assert!((s[0] - ws).abs() <= 1e-31 + 2.3e-16 * ws.abs(), "sin {x}");
-                assert!((c[0] - wc).abs() <= 1e-31 + 2.3e-16 * wc.abs(), "cos {x}");
+                for (variant, sin_cos) in VARIANTS {
+                    let (s, c) = sin_cos([x; 7], f64::sin_cos);
+                    assert!(
+                        (s[0] - ws).abs() <= 1e-31 + 2.3e-16 * ws.abs(),
+                        "{variant} sin {x}"
+                    );
+                    assert!(
+                        (c[0] - wc).abs() <= 1e-31 + 2.3e-16 * wc.abs(),
+                        "{variant} cos {x}"
+                    );
+                }
             }
         }
     }

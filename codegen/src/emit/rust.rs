@@ -144,14 +144,6 @@ impl Scalar {
         }
     }
 
-    /// The path of this scalar's `Real` impl, to call an associated function of it.
-    fn real(self) -> &'static str {
-        match self {
-            Scalar::Generic => "T",
-            Scalar::F64 => "<f64 as ::tvdyn::Real>",
-        }
-    }
-
     /// `x.{f}()` for a trigonometric `f` of `Real`.
     fn call(self, f: &str, x: &str) -> String {
         match self {
@@ -236,12 +228,13 @@ pub(super) fn trigonometry(
             ss.push(if t.sin.is_some() { s_name } else { "_".into() });
             cs.push(if t.cos.is_some() { c_name } else { "_".into() });
         }
+        // The kernel's `MulAdd` (or the compiled copy's) evaluates them, so that they round as the sums do.
+        let evaluator = printer.mul_add.trim_end_matches("mul_add");
         let _ = writeln!(
             body,
-            "let ([{}], [{}]) = {}::sin_cos_all([{}]);",
+            "let ([{}], [{}]) = {evaluator}sin_cos_all([{}]);",
             ss.join(", "),
             cs.join(", "),
-            scalar.real(),
             qs.join(", ")
         );
     } else {
