@@ -30,6 +30,14 @@ pub use rust::EmitError;
 /// (BENCHMARKS.md §1).
 const IN_PLACE_FROM: usize = 128;
 
+/// Operations from which a method writes its result in place whatever its entries: the Panda's and the Z1's
+/// C (1953 and 1959 operations, 49 entries) but no other of the reference arms' M, C or g. The Z1's C so ran
+/// 0.70–0.71 × the time in four runs alternated with the result built at the end (the Panda's 0.71–1.02 ×,
+/// as noisy as this VM), with 0.974 and 1.000 × the instructions: its outputs, computed across a long
+/// function, were spilled and reloaded in pairs for the final stores. The C of 1280–1294 operations (iiwa 14,
+/// Kinova) moved 0.98–1.04 ×, and is left as it was (BENCHMARKS.md §1).
+const IN_PLACE_OPS_FROM: usize = 1500;
+
 /// A block of a result, for [`Emitter::places`].
 struct Slot<'a> {
     shape: Shape,
@@ -208,7 +216,7 @@ impl<'m> Emitter<'m> {
         let Returns::Struct { path, .. } = bundle.returns else {
             unreachable!("a bundle returns a struct of its members' blocks")
         };
-        let places = self.places(&bundle_slots(bundle), Some(path), scalar);
+        let places = self.places(&bundle_slots(bundle), Some(path), IN_PLACE_FROM, scalar);
         let (code, _) = self.method_with(
             Role::Method,
             bundle.method,
@@ -272,10 +280,20 @@ impl<'m> Emitter<'m> {
                 in_place: true,
             })
             .collect();
+        let exprs: Vec<Expr> = blocks
+            .iter()
+            .flat_map(|(_, es)| es.iter().copied())
+            .collect();
+        let ops = self.model.graph.op_count(&exprs);
+        let from = if ops.adds + ops.muls >= IN_PLACE_OPS_FROM {
+            1
+        } else {
+            IN_PLACE_FROM
+        };
         let places = match returns {
-            Returns::Block => self.places(&slots, None, scalar),
+            Returns::Block => self.places(&slots, None, from, scalar),
             Returns::IfPositive => None,
-            Returns::Struct { path, .. } => self.places(&slots, Some(path), scalar),
+            Returns::Struct { path, .. } => self.places(&slots, Some(path), from, scalar),
         };
         self.method_with(
             Role::Method,
@@ -296,15 +314,21 @@ impl<'m> Emitter<'m> {
     }
 
     /// Where a result laid out as `slots` (one a block, in order) is written (see [`Places`]): if its
-    /// blocks written in place have at least [`IN_PLACE_FROM`] entries and are vectors and matrices, alone
-    /// or fields of the struct `path`. A slot not in place, an `Option` (its value is known only at the
+    /// blocks written in place have at least `from` entries ([`IN_PLACE_FROM`], or 1 for a method of
+    /// [`IN_PLACE_OPS_FROM`] operations) and are vectors and matrices, alone or fields of the struct `path`. A slot not in place, an `Option` (its value is known only at the
     /// end), starts as `None`.
     ///
     /// The result starts as zeros, and the zero is `core::hint::black_box`ed: a constant zero makes LLVM
     /// clear the result with a `memset` call, which costs more than it saves on a six-joint arm's regressor
     /// (a 2.4 kB `rep stosb`: UR5 Y 235 → 275 ns), where an opaque one is stored by a few dozen vector
     /// stores, those overwritten removed (230 ns).
-    fn places(&self, slots: &[Slot<'_>], path: Option<&str>, scalar: Scalar) -> Option<Places> {
+    fn places(
+        &self,
+        slots: &[Slot<'_>],
+        path: Option<&str>,
+        from: usize,
+        scalar: Scalar,
+    ) -> Option<Places> {
         let entries: usize = slots
             .iter()
             .filter(|s| s.in_place)
@@ -313,7 +337,7 @@ impl<'m> Emitter<'m> {
                 rows * cols
             })
             .sum();
-        if entries < IN_PLACE_FROM || slots.iter().any(|s| s.shape == Shape::Scalar) {
+        if entries < from || slots.iter().any(|s| s.shape == Shape::Scalar) {
             return None;
         }
         let t = scalar.arg();
