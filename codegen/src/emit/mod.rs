@@ -315,8 +315,8 @@ impl<'m> Emitter<'m> {
 
     /// Where a result laid out as `slots` (one a block, in order) is written (see [`Places`]): if its
     /// blocks written in place have at least `from` entries ([`IN_PLACE_FROM`], or 1 for a method of
-    /// [`IN_PLACE_OPS_FROM`] operations) and are vectors and matrices, alone or fields of the struct `path`. A slot not in place, an `Option` (its value is known only at the
-    /// end), starts as `None`.
+    /// [`IN_PLACE_OPS_FROM`] operations) and are vectors and matrices, alone or fields of the struct
+    /// `path`. A slot not in place, an `Option` (its value is known only at the end), starts as `None`.
     ///
     /// The result starts as zeros, and the zero is `core::hint::black_box`ed: a constant zero makes LLVM
     /// clear the result with a `memset` call, which costs more than it saves on a six-joint arm's regressor

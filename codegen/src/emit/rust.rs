@@ -229,12 +229,12 @@ pub(super) fn trigonometry(
             cs.push(if t.cos.is_some() { c_name } else { "_".into() });
         }
         // The kernel's `MulAdd` (or the compiled copy's) evaluates them, so that they round as the sums do.
-        let evaluator = printer.mul_add.trim_end_matches("mul_add");
         let _ = writeln!(
             body,
-            "let ([{}], [{}]) = {evaluator}sin_cos_all([{}]);",
+            "let ([{}], [{}]) = {}::sin_cos_all([{}]);",
             ss.join(", "),
             cs.join(", "),
+            printer.evaluator,
             qs.join(", ")
         );
     } else {
@@ -317,10 +317,10 @@ pub fn function(
         names,
         function: name,
         scalar,
-        mul_add: if dispatch && role == Role::Method {
-            "A::mul_add"
+        evaluator: if dispatch && role == Role::Method {
+            "A"
         } else {
-            "::tvdyn::dispatch::mul_add"
+            "::tvdyn::dispatch"
         },
     };
     let segmented = segmented(plan, role, dispatch);
@@ -562,9 +562,10 @@ pub(super) struct Printer<'a> {
     names: &'a Names,
     function: &'a str,
     scalar: Scalar,
-    /// What evaluates `acc + a · b` in a sum: `A::mul_add` (the kernel's `tvdyn::dispatch::MulAdd`, chosen
-    /// per copy) in a dispatched method, `tvdyn::dispatch::mul_add` (the compiled copy's) elsewhere.
-    mul_add: &'static str,
+    /// What evaluates `acc + a · b` in a sum (`{evaluator}::mul_add`) and the sines and cosines
+    /// (`{evaluator}::sin_cos_all`): `A`, the kernel's `tvdyn::dispatch::MulAdd`, chosen per copy, in a
+    /// dispatched method; `tvdyn::dispatch`'s functions (the compiled copy's) elsewhere.
+    evaluator: &'static str,
 }
 
 impl Printer<'_> {
@@ -688,7 +689,7 @@ impl Printer<'_> {
                 if let Some((x, y)) = self.factors(bound, coef.abs(), t)? {
                     let x = if coef < 0.0 { negated(x) } else { x.0 };
                     let acc = acc.take().unwrap_or(s);
-                    s = format!("{}({x}, {y}, {acc})", self.mul_add);
+                    s = format!("{}::mul_add({x}, {y}, {acc})", self.evaluator);
                     prec = Prec::Atom;
                     continue;
                 }
