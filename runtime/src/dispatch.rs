@@ -41,8 +41,11 @@ pub trait MulAdd {
     /// `a · b + c`.
     fn mul_add<T: crate::Real>(a: T, b: T, c: T) -> T;
     /// (sin xᵢ, cos xᵢ) of the function's joint angles, their polynomials' multiply-adds evaluated the same
-    /// way ([`crate::Real::sin_cos_all`] or [`crate::Real::sin_cos_all_fused`]).
-    fn sin_cos_all<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]);
+    /// way: by default [`crate::Real::sin_cos_all`], [`crate::Real::sin_cos_all_fused`] for [`Fused`].
+    #[inline(always)]
+    fn sin_cos_all<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]) {
+        T::sin_cos_all(x)
+    }
 }
 
 /// `a · b + c` rounded once ([`crate::Real::fused_mul_add`]).
@@ -68,10 +71,6 @@ impl MulAdd for Separate {
     #[inline(always)]
     fn mul_add<T: crate::Real>(a: T, b: T, c: T) -> T {
         a * b + c
-    }
-    #[inline(always)]
-    fn sin_cos_all<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]) {
-        T::sin_cos_all(x)
     }
 }
 
