@@ -178,6 +178,8 @@ pub enum Term {
     Gravity,
     /// Y0, Y1, Y2 (3.7).
     Regressor,
+    /// Y0, Y1, Y2 of the joint torques of a motion: the regressor at v = q̇.
+    TorqueRegressor,
     /// T(q, q̇, φ1) = ½ q̇ᵀ M q̇ (2.23).
     KineticEnergy,
     /// τ = M a + C v + F v + g − Q.
@@ -233,6 +235,15 @@ const fn block(key: &'static str, field: &'static str, shape: Shape) -> Block {
     }
 }
 
+/// A block `tvdyn eval` does not write: an intermediate (a factorisation's pivots), or values its JSON has
+/// under other keys (the regressor at v = q̇ is `Y0`, `Y1`, `Y2` of a state with v = q̇).
+const fn hidden(key: &'static str, field: &'static str, shape: Shape) -> Block {
+    Block {
+        json: false,
+        ..block(key, field, shape)
+    }
+}
+
 /// A row whose method the generated code implements, returning its one block as it is.
 const fn method(
     term: Term,
@@ -259,7 +270,7 @@ const NN: Shape = Shape::Matrix(Dim::N, Dim::N);
 const STATE: &[Input] = &[Input::Q, Input::Qd, Input::Phi1];
 
 /// The table, in the order the generated impl writes the methods.
-pub const TERMS: [Spec; 11] = [
+pub const TERMS: [Spec; 12] = [
     method(
         Term::MassMatrix,
         "mass_matrix",
@@ -311,6 +322,24 @@ pub const TERMS: [Spec; 11] = [
         )
     },
     Spec {
+        returns: Returns::Struct {
+            path: "::tvdyn::Regressor",
+            generics: &[Dim::N, Dim::P0, Dim::P1],
+        },
+        ..method(
+            Term::TorqueRegressor,
+            "torque_regressor",
+            "Yτ",
+            "Y0, Y1, Y2 of the joint torques of a motion (q, q̇, a = q̈): M q̈ + C q̇ + F q̇ + g − Q = Y0 φ0 + Y1 φ1 + Y2 φ2, the regressor (3.7) at v = q̇ (Pinocchio's joint-torque regressor, for identification): one velocity recursion where the regressor's polar form needs two.",
+            &[Input::Q, Input::Qd, Input::A],
+            &[
+                hidden("Y0_torque", "y0", Shape::Matrix(Dim::N, Dim::P0)),
+                hidden("Y1_torque", "y1", Shape::Matrix(Dim::N, Dim::P1)),
+                hidden("Y2_torque", "y2", Shape::Matrix(Dim::N, Dim::P1)),
+            ],
+        )
+    },
+    Spec {
         emit: Emit::UnlessZero,
         ..method(
             Term::FluxForce,
@@ -357,10 +386,7 @@ pub const TERMS: [Spec; 11] = [
             &[Input::Q, Input::Qd, Input::Tau, Input::Phi1, Input::Phi2],
             &[
                 block("qdd", "qdd", Shape::Vector(Dim::N)),
-                Block {
-                    json: false,
-                    ..block("pivots", "pivots", Shape::Vector(Dim::N))
-                },
+                hidden("pivots", "pivots", Shape::Vector(Dim::N)),
             ],
         )
     },

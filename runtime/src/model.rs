@@ -139,6 +139,20 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
         a: &Vector<N, T>,
     ) -> Regressor<N, P0, P1, T>;
 
+    /// The regressor of the joint torques of a motion (q, q̇, a = q̈): `M q̈ + C q̇ + F q̇ + g − Q = Y0 φ0 +
+    /// Y1 φ1 + Y2 φ2`, the regressor (3.7) at v = q̇ — what identification fits, and what Pinocchio's
+    /// `computeJointTorqueRegressor` computes. Generated models derive it on its own, with one velocity
+    /// recursion where the regressor's polar form needs two (about a fifth fewer operations on six- and
+    /// seven-joint arms); this default calls the regressor.
+    fn torque_regressor<T: Real>(
+        &self,
+        q: &Vector<N, T>,
+        qd: &Vector<N, T>,
+        a: &Vector<N, T>,
+    ) -> Regressor<N, P0, P1, T> {
+        self.regressor(q, qd, qd, a)
+    }
+
     /// Kinetic energy T(q, q̇, φ1) = ½ q̇ᵀ M(q, φ1) q̇ (2.23). Generated models compute it in whichever exact
     /// form is cheapest (often from the body twists, without forming M); this default forms M.
     fn kinetic_energy<T: Real>(

@@ -82,6 +82,22 @@ pub fn compare<const N: usize, const P0: usize, const P1: usize, const NF: usize
         same(row_major(&|i, j| y.y0[(i, j)], N, P0), &e["Y0"], "Y0");
         same(row_major(&|i, j| y.y1[(i, j)], N, P1), &e["Y1"], "Y1");
         same(row_major(&|i, j| y.y2[(i, j)], N, P1), &e["Y2"], "Y2");
+        let yt = model.torque_regressor(&q, &qd, &a);
+        same(
+            row_major(&|i, j| yt.y0[(i, j)], N, P0),
+            &e["Y0_torque"],
+            "Y0_torque",
+        );
+        same(
+            row_major(&|i, j| yt.y1[(i, j)], N, P1),
+            &e["Y1_torque"],
+            "Y1_torque",
+        );
+        same(
+            row_major(&|i, j| yt.y2[(i, j)], N, P1),
+            &e["Y2_torque"],
+            "Y2_torque",
+        );
         same(
             model
                 .inverse_dynamics(&q, &qd, &v, &a, &phi1, &phi2)

@@ -223,6 +223,36 @@ pub fn check_model<const N: usize, const P0: usize, const P1: usize, M: Model<N,
             scale,
             "Y0 φ0 + Y1 φ1 + Y2 φ2 vs M a + C v + F v + g − Q",
         );
+        // The regressor of the joint torques is the regressor at v = q̇, derived on its own.
+        let y_at_qd = model.regressor(&q, &qd, &qd, &a);
+        let y_tau = model.torque_regressor(&q, &qd, &a);
+        let scale_y = max_abs(&y_at_qd.y0)
+            .max(max_abs(&y_at_qd.y1))
+            .max(max_abs(&y_at_qd.y2));
+        for (got, want, what) in [
+            (y_tau.y0.as_slice(), y_at_qd.y0.as_slice(), "Y0"),
+            (y_tau.y1.as_slice(), y_at_qd.y1.as_slice(), "Y1"),
+            (y_tau.y2.as_slice(), y_at_qd.y2.as_slice(), "Y2"),
+        ] {
+            for (k, (g, w)) in got.iter().zip(want).enumerate() {
+                assert!(
+                    (g - w).abs() <= 1e-12 * scale_y.max(1.0),
+                    "torque_regressor {what}[{k}] = {g} vs regressor(q, q̇, q̇, a) {w}"
+                );
+            }
+        }
+        let rhs_qd = t.mass_matrix * a + (t.coriolis + t.mass_rate_term) * qd + t.gravity - flux;
+        let scale_qd = max_abs(&t.mass_matrix) * a.amax()
+            + (max_abs(&t.coriolis) + max_abs(&t.mass_rate_term)) * qd.amax()
+            + t.gravity.amax()
+            + flux.amax();
+        assert_close(
+            &y_tau.torque(&model.phi0(), &phi1_any, &phi2),
+            &rhs_qd,
+            1e-12,
+            scale_qd,
+            "torque_regressor φ vs M q̈ + C q̇ + F q̇ + g − Q",
+        );
         let tau = model.inverse_dynamics(&q, &qd, &v, &a, &phi1_any, &phi2);
         assert_close(
             &tau,

@@ -59,6 +59,8 @@ pub struct Agreement {
     /// Every standard regressor column (the dropped ones are zero in Pinocchio's too), relative to
     /// max(1, max |Y|).
     pub regressor: f64,
+    /// The same of `torque_regressor(q, q̇, q̈)`, which is what Pinocchio's regressor computes.
+    pub torque_regressor: f64,
     /// φ0 against Pinocchio's π, relative to max(1, |π_k|).
     pub phi0: f64,
 }
@@ -97,7 +99,7 @@ pub fn compare_with_pinocchio<const N: usize, const P0: usize, M: Model<N, P0, 0
     }
     let kept: Vec<usize> = M::PHI0_NAMES.iter().map(|n| column_of(n)).collect();
     let none = Vector::<0>::zeros();
-    let mut worst = [0.0f64; 5];
+    let mut worst = [0.0f64; 6];
     for s in r["states"].as_array().unwrap() {
         let (q, qd, qdd) = (
             vector::<N>(&s["q"]),
@@ -113,31 +115,15 @@ pub fn compare_with_pinocchio<const N: usize, const P0: usize, M: Model<N, P0, 0
                 &(t.mass_matrix * qdd + t.coriolis * qd + t.gravity),
                 &vector::<N>(&s["tau"]),
             ),
-            {
-                // Each kept regressor column equals Pinocchio's; every dropped one is zero there too.
-                let y = model.regressor(&q, &qd, &qd, &qdd).y0;
-                let yref = &s["Y"];
-                let mut e = 0.0f64;
-                let scale = (0..N)
-                    .flat_map(|i| (0..10 * N).map(move |c| (i, c)))
-                    .fold(1.0f64, |m, (i, c)| {
-                        m.max(yref[i][c].as_f64().unwrap().abs())
-                    });
-                for c in 0..10 * N {
-                    for i in 0..N {
-                        let want = yref[i][c].as_f64().unwrap();
-                        let got = kept.iter().position(|&k| k == c).map_or(0.0, |k| y[(i, k)]);
-                        e = e.max((got - want).abs() / scale);
-                    }
-                }
-                e
-            },
+            regressor_err(&model.regressor(&q, &qd, &qd, &qdd).y0, &s["Y"], &kept),
+            regressor_err(&model.torque_regressor(&q, &qd, &qdd).y0, &s["Y"], &kept),
         ];
         for (w, e) in worst.iter_mut().zip(errs) {
             *w = w.max(e);
         }
     }
-    for (what, e) in ["M", "C", "g", "M q̈ + C q̇ + g", "Y"].iter().zip(worst) {
+    let what = ["M", "C", "g", "M q̈ + C q̇ + g", "Y", "torque_regressor's Y"];
+    for (what, e) in what.iter().zip(worst) {
         assert!(
             e <= 1e-9,
             "{json}: {what} differs from Pinocchio by {e:.2e} (relative)"
@@ -149,8 +135,32 @@ pub fn compare_with_pinocchio<const N: usize, const P0: usize, M: Model<N, P0, 0
         gravity: worst[2],
         torque: worst[3],
         regressor: worst[4],
+        torque_regressor: worst[5],
         phi0,
     }
+}
+
+/// Each kept column of `y` against Pinocchio's regressor `yref` (n × 10n), every dropped one against zero,
+/// relative to max(1, max |Y|).
+fn regressor_err<const N: usize, const P0: usize>(
+    y: &Matrix<N, P0>,
+    yref: &Value,
+    kept: &[usize],
+) -> f64 {
+    let scale = (0..N)
+        .flat_map(|i| (0..10 * N).map(move |c| (i, c)))
+        .fold(1.0f64, |m, (i, c)| {
+            m.max(yref[i][c].as_f64().unwrap().abs())
+        });
+    let mut e = 0.0f64;
+    for c in 0..10 * N {
+        for i in 0..N {
+            let want = yref[i][c].as_f64().unwrap();
+            let got = kept.iter().position(|&k| k == c).map_or(0.0, |k| y[(i, k)]);
+            e = e.max((got - want).abs() / scale);
+        }
+    }
+    e
 }
 
 /// Base parameters (issue 4, must-show 3): Y0 φ0 = Y0_base φ0_base for any φ0, and Y0_base stacked over

@@ -28,6 +28,7 @@ mod params;
 mod recursive;
 pub mod select;
 mod spatial;
+mod torque_regressor;
 
 use std::collections::HashMap;
 
@@ -443,16 +444,7 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
     // its thrust per unit ṁ. Nothing is built for a robot without jets.
     let jets = flux::jets(&mut b, chain, &params, &kin);
     for (_, columns) in &mut derived.columns {
-        for jet in &jets {
-            let k = params
-                .phi2
-                .iter()
-                .position(|p| p.var == jet.rate)
-                .expect("a jet's rate is a φ2");
-            for (y, &u) in columns.phi2[k].iter_mut().zip(&jet.unit) {
-                *y = b.g.sub(*y, u);
-            }
-        }
+        subtract_thrust(&mut b, columns, &jets, &params);
     }
     // Drop parameters whose column is identically zero: structurally, or (trigonometric identities the
     // graph does not apply) at every one of many random states.
@@ -580,7 +572,7 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
     // was weighed so, on a copy of the graph); in this order, so that the graph grows the same way on
     // every run, and the frames' kinematics last, so that the terms' code does not depend on them.
     let mut factor = factor::Factor::default();
-    let outputs: HashMap<Term, Vec<Vec<Expr>>> = outputs
+    let mut outputs: HashMap<Term, Vec<Vec<Expr>>> = outputs
         .into_iter()
         .map(|(term, blocks)| {
             let blocks = blocks.iter().map(|es| factor.apply(&mut b.g, es)).collect();
@@ -592,6 +584,31 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         .iter()
         .map(|f| f.map(|es| factor.apply(&mut b.g, es)))
         .collect();
+    let (torque_y, choice) = torque_regressor::derive(
+        &mut b,
+        &torque_regressor::Inputs {
+            chain,
+            options,
+            state: &state,
+            params: &params,
+            kin: &kin,
+            m_forms: &m_forms,
+            mass_rate: &mass_rate_general,
+            gravity: &gravity_general,
+            derived: &derived,
+            jets: &jets,
+            keep0: &keep0,
+            keep1: &keep1,
+        },
+    );
+    forms.push(choice);
+    let torque_y = factor.apply(&mut b.g, &torque_y);
+    let blocks = vec![
+        torque_y[..n * p0].to_vec(),
+        torque_y[n * p0..n * (p0 + p1)].to_vec(),
+        torque_y[n * (p0 + p1)..].to_vec(),
+    ];
+    outputs.insert(Term::TorqueRegressor, blocks);
     debug_assert!(TERMS.iter().all(|s| outputs.contains_key(&s.term)));
     SymbolicModel {
         robot: chain.robot.clone(),
@@ -814,6 +831,26 @@ fn candidates_of_c_and_tau(
         }
     }
     candidates
+}
+
+/// Each jet's thrust per unit ṁ taken from its rate's column of Y2: M a + C v + F v + g − Q = Y φ with Q
+/// linear in φ2.
+fn subtract_thrust(
+    b: &mut Builder,
+    columns: &mut Columns,
+    jets: &[flux::Jet],
+    params: &Parameters,
+) {
+    for jet in jets {
+        let k = params
+            .phi2
+            .iter()
+            .position(|p| p.var == jet.rate)
+            .expect("a jet's rate is a φ2");
+        for (y, &u) in columns.phi2[k].iter_mut().zip(&jet.unit) {
+            *y = b.g.sub(*y, u);
+        }
+    }
 }
 
 fn nonzero_columns(g: &Graph, cols: &[Vec<Expr>], state: &[Var]) -> Vec<bool> {
