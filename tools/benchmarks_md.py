@@ -34,6 +34,7 @@ PAIRS = [  # (row, ours, Pinocchio's, target ratio): issue 14's targets
     ("C", "C", "C_coriolis", 0.35),
     ("g", "g", "g_gravity", None),
     ("Y", "Y", "Y_regressor", 0.35),
+    ("Yτ (torque_regressor: Y at v = q̇, as Pinocchio's)", "Y_torque", "Y_regressor", 0.35),
     ("M+C+g+Y (separate calls)", "M+C+g+Y", "M+C+g+Y", None),
     ("**M+C+F+g+Y** (terms()+regressor())", "M+C+F+g+Y", "M+C+g+Y", 0.3),
 ]
@@ -115,16 +116,22 @@ SUM_PIN = ("M_crba", "C_coriolis", "g_gravity", "Y_regressor")
 
 def summary(robots, stat):
     """One row per arm: all terms (the sum of the medians of M, C, g and Y against Pinocchio's) and each of M,
-    C, Y, with the range of the per-round ratios; the targets of issue 14 (0.15, and 0.35 for each term)."""
-    out = ["", "| arm | all terms (≤ 0.15) | M (≤ 0.35) | C (≤ 0.35) | Y (≤ 0.35) | all terms, fastest batches | one control step, one pass / separate calls |",
-           "|---|---|---|---|---|---|---|"]
+    C, Y, with the range of the per-round ratios; the targets of issue 14 (0.15, and 0.35 for each term). Then
+    the same with the regressor at v = q̇ (`torque_regressor`, what Pinocchio's regressor computes), and the
+    four called in turn in one loop."""
+    out = ["", "| arm | all terms (≤ 0.15) | M (≤ 0.35) | C (≤ 0.35) | Y (≤ 0.35) | all terms, fastest batches "
+           "| Yτ (≤ 0.35) | all terms with Yτ | the four in one loop, fastest batches | one control step, one pass / separate calls |",
+           "|---|---|---|---|---|---|---|---|---|---|"]
     for label in robots:
         ours = [stat("tvdyn", label, f) for f in SUM]
         theirs = [stat("pinocchio", label, f) for f in SUM_PIN]
         if None in ours or None in theirs:
             continue
-        rounds = [k for k in ours[0][3] if all(k in x[3] for x in ours + theirs)]
-        def cell(idx, target):
+        with_torque = ours[:3] + [stat("tvdyn", label, "Y_torque")]
+        def cell(idx, target, ours=ours):
+            if any(ours[i] is None for i in idx):
+                return ""
+            rounds = [k for k in ours[0][3] if all(k in x[3] for x in [ours[i] for i in idx] + theirs)]
             a = sum(ours[i][0] for i in idx)
             b = sum(theirs[i][0] for i in idx)
             rr = [sum(ours[i][3][k] for i in idx) / sum(theirs[i][3][k] for i in idx) for k in rounds]
@@ -133,12 +140,21 @@ def summary(robots, stat):
         one, sep = stat("tvdyn", label, "step_one_pass"), stat("tvdyn", label, "step_separate")
         step = f"{one[0]:.0f} / {sep[0]:.0f} ns = {one[0] / sep[0]:.2f}" if one and sep else ""
         fastest = sum(x[1] for x in ours) / sum(x[1] for x in theirs)
-        out.append(f"| {label} | {cell(range(4), 0.15)} | {cell([0], 0.35)} | {cell([1], 0.35)} | {cell([3], 0.35)} | {fastest:.3f} | {step} |")
+        fastest_torque = (f"; fastest {sum(x[1] for x in with_torque) / sum(x[1] for x in theirs):.3f}"
+                          if None not in with_torque else "")
+        turn_a, turn_b = stat("tvdyn", label, "M+C+g+Y"), stat("pinocchio", label, "M+C+g+Y")
+        turn = f"{turn_a[1] / turn_b[1]:.3f}" if turn_a and turn_b else ""
+        out.append(f"| {label} | {cell(range(4), 0.15)} | {cell([0], 0.35)} | {cell([1], 0.35)} | {cell([3], 0.35)} | {fastest:.3f} "
+                   f"| {cell([3], 0.35, with_torque)} | {cell(range(4), 0.15, with_torque)}{fastest_torque} | {turn} | {step} |")
     out.append("")
     out.append("Ratios are tvdyn / Pinocchio of the medians over rounds, in parentheses the range over rounds; the per-term tables follow. "
                "\"Fastest batches\": the same sum of M, C, g and Y from each function's fastest batch of 1000 calls in the whole run, "
                "on each side: each side's time when the VM's other tenants leave the core alone (they can only add time); it "
-               "moves by a few per cent between runs, where the medians' ratio moves by up to 2 ×.")
+               "moves by a few per cent between runs, where the medians' ratio moves by up to 2 ×. "
+               "Yτ: `torque_regressor(q, q̇, q̈)`, the regressor at v = q̇, which is what Pinocchio's `computeJointTorqueRegressor` "
+               "computes (Y is the Slotine–Li regressor at a reference velocity v ≠ q̇, called with v = q̇). "
+               "\"The four in one loop\": M, C, g and Y called in turn in one timed loop, on each side, fastest batches: "
+               "what a loop that calls them all sees (section 1: ours then pays more than the sum of its separate calls, Pinocchio's hardly).")
     out += default_vs_native(robots, stat)
     return out
 
