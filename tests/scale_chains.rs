@@ -62,3 +62,26 @@ fn chain_fixtures_are_up_to_date() {
         );
     }
 }
+
+/// The regressor at v = q̇ is emitted on its own while the regressor has at most
+/// `TORQUE_REGRESSOR_MAX_OPS` operations (the 12-joint chain's 8754), and past it (the 16-joint chain's
+/// 15,011) left to the trait's default, `regressor(q, q̇, q̇, a)`, so that the long chains' builds do not
+/// compile a second regressor; both agree with the regressor (`check_model`, above, on the 12-joint chain).
+#[test]
+fn the_regressor_at_v_equal_qd_is_emitted_up_to_its_limit() {
+    for (n, emitted) in [(12, true), (16, false)] {
+        let code =
+            tvdyn_codegen::generate("chain.urdf", &chain_urdf(n), "Chain", &Default::default())
+                .unwrap_or_else(|e| panic!("chain{n}: {e:?}"));
+        assert_eq!(
+            code.contains("fn torque_regressor<"),
+            emitted,
+            "chain{n}: torque_regressor emitted should be {emitted}"
+        );
+        assert_eq!(
+            code.contains("//   Yτ: "),
+            emitted,
+            "chain{n}: the header's choice of form"
+        );
+    }
+}

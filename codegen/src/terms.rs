@@ -163,7 +163,17 @@ pub enum Emit {
     UnlessZero,
     /// The trait computes it from other terms by a default method; the evaluator still evaluates it.
     TraitDefault,
+    /// It does while its operations (additions and multiplications) are at most this many; past it the
+    /// trait's default serves.
+    UpTo(usize),
 }
+
+/// Most operations of the regressor for which the regressor at v = q̇ is derived and emitted on its own
+/// (`Emit::UpTo`): every arm of six or seven joints (the Panda's regressor 1963, its `torque_regressor`
+/// 1604) and chains up to 12 joints (8754 and 7588). Past it a second regressor, compiled on top of the
+/// first, would add to the long chains' build more than it saves them (chain24's: 29,706 operations
+/// against 32,606, where the Panda's saves a fifth), and the trait's default, the regressor at v = q̇, serves.
+pub const TORQUE_REGRESSOR_MAX_OPS: usize = 10_000;
 
 /// A term.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -326,6 +336,7 @@ pub const TERMS: [Spec; 12] = [
             path: "::tvdyn::Regressor",
             generics: &[Dim::N, Dim::P0, Dim::P1],
         },
+        emit: Emit::UpTo(TORQUE_REGRESSOR_MAX_OPS),
         ..method(
             Term::TorqueRegressor,
             "torque_regressor",

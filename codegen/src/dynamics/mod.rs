@@ -193,6 +193,10 @@ impl SymbolicModel {
             Emit::Method => true,
             Emit::UnlessZero => !self.exprs(spec.term).iter().all(|&e| self.graph.is_zero(e)),
             Emit::TraitDefault => false,
+            Emit::UpTo(max) => {
+                let ops = self.graph.op_count(&self.exprs(spec.term));
+                ops.adds + ops.muls <= max
+            }
         }
     }
 
@@ -599,10 +603,11 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
             jets: &jets,
             keep0: &keep0,
             keep1: &keep1,
+            regressor: &outputs[&Term::Regressor].concat(),
         },
+        &mut factor,
     );
-    forms.push(choice);
-    let torque_y = factor.apply(&mut b.g, &torque_y);
+    forms.extend(choice);
     let blocks = vec![
         torque_y[..n * p0].to_vec(),
         torque_y[n * p0..n * (p0 + p1)].to_vec(),

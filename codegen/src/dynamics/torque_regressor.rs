@@ -7,8 +7,12 @@
 //! seven-joint arms 17–22 % fewer operations than the regressor.
 //!
 //! Derived after every other term, and factored after them, so that the graph of the others (and the code
-//! generated from it) does not change.
+//! generated from it) does not change; derived where the regressor has at most
+//! [`TORQUE_REGRESSOR_MAX_OPS`] operations, the limit past which the method is not emitted.
 
+use std::collections::HashMap;
+
+use super::factor::Factor;
 use super::flux::Jet;
 use super::select::{cheapest, Candidate, Choice, Form, MassForm};
 use super::spatial::Builder;
@@ -17,8 +21,8 @@ use super::{
     Options, Parameters, State, CHRISTOFFEL_MAX_DOF,
 };
 use crate::chain::Chain;
-use crate::sym::Expr;
-use crate::terms::Term;
+use crate::sym::{Expr, Var};
+use crate::terms::{Term, TORQUE_REGRESSOR_MAX_OPS};
 
 /// What the derivation of the regressor at v = q̇ reads of the others.
 pub(super) struct Inputs<'a> {
@@ -38,11 +42,40 @@ pub(super) struct Inputs<'a> {
     /// The columns the regressor keeps: the same here, so that both return one `Regressor` type.
     pub(super) keep0: &'a [bool],
     pub(super) keep1: &'a [bool],
+    /// The regressor as emitted (φ0 folded, sums gathered).
+    pub(super) regressor: &'a [Expr],
 }
 
-/// Y0, Y1, Y2 at v = q̇, row-major and concatenated as the regressor's, in the cheapest form, and the
-/// choice.
-pub(super) fn derive(b: &mut Builder, x: &Inputs<'_>) -> (Vec<Expr>, Choice) {
+/// Y0, Y1, Y2 at v = q̇, row-major and concatenated as the regressor's, gathered by `factor`, with the
+/// choice of form. Past the limit (the method not emitted: `Emit::UpTo`), for the evaluator alone, the
+/// regressor with v replaced by q̇, and no choice.
+pub(super) fn derive(
+    b: &mut Builder,
+    x: &Inputs<'_>,
+    factor: &mut Factor,
+) -> (Vec<Expr>, Option<Choice>) {
+    let ops = b.g.op_count(x.regressor);
+    if ops.adds + ops.muls > TORQUE_REGRESSOR_MAX_OPS {
+        let at_qd: HashMap<Var, Expr> = x
+            .state
+            .v
+            .iter()
+            .copied()
+            .zip(x.state.qd_e.clone())
+            .collect();
+        let mut memo = HashMap::new();
+        let y = x
+            .regressor
+            .iter()
+            .map(|&e| b.g.substitute(e, &at_qd, &mut memo));
+        return (y.collect(), None);
+    }
+    let (exprs, choice) = cheapest_form(b, x);
+    (factor.apply(&mut b.g, &exprs), Some(choice))
+}
+
+/// The forms of the regressor at v = q̇, and the cheapest.
+fn cheapest_form(b: &mut Builder, x: &Inputs<'_>) -> (Vec<Expr>, Choice) {
     let (state, n) = (x.state, x.chain.joints.len());
     let qd = &state.qd_e;
     let mut columns: Vec<(Form, Columns)> = Vec::new();
