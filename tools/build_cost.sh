@@ -65,11 +65,12 @@ type Q = Vector<{ Robot::N }>;
 type P = Vector<{ Robot::P1 }>;
 /// What a user's control loop calls.
 #[allow(clippy::too_many_arguments, clippy::type_complexity)]
-pub fn every_term(r: &Robot, q: &Q, qd: &Q, v: &Q, a: &Q, tau: &Q, p1: &P, p2: &P) -> (impl Sized, impl Sized, impl Sized, impl Sized, impl Sized, impl Sized, impl Sized, impl Sized) {
+pub fn every_term(r: &Robot, q: &Q, qd: &Q, v: &Q, a: &Q, tau: &Q, p1: &P, p2: &P) -> (impl Sized, impl Sized, impl Sized, impl Sized, impl Sized, impl Sized, impl Sized, impl Sized, impl Sized) {
     (
         (r.mass_matrix(q, p1), r.coriolis(q, qd, p1), r.mass_rate_term(q, p2), r.gravity(q, p1)),
         r.flux_force(q, p2),
         r.regressor(q, qd, v, a),
+        r.torque_regressor(q, qd, a),
         r.terms(q, qd, p1, p2),
         r.kinetic_energy(q, qd, p1),
         r.forward_dynamics(q, qd, tau, p1, p2),
