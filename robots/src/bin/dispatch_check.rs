@@ -47,6 +47,7 @@ fn outputs<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>
     let b = |s: &[T]| s.iter().map(|&t| t.to_f64()).collect::<Vec<f64>>();
     let t = m.terms(q, qd, phi1, phi2);
     let y = m.regressor(q, qd, v, a);
+    let yq = m.torque_regressor(q, qd, a);
     let s = m.control_step(q, qd, v, a, tau, phi1, phi2);
     let fd = m.forward_dynamics(q, qd, tau, phi1, phi2);
     vec![
@@ -69,6 +70,10 @@ fn outputs<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>
         (
             "regressor",
             b(&[y.y0.as_slice(), y.y1.as_slice(), y.y2.as_slice()].concat()),
+        ),
+        (
+            "torque_regressor",
+            b(&[yq.y0.as_slice(), yq.y1.as_slice(), yq.y2.as_slice()].concat()),
         ),
         (
             "control_step",
