@@ -341,7 +341,7 @@ pub const TERMS: [Spec; 12] = [
             Term::TorqueRegressor,
             "torque_regressor",
             "Yτ",
-            "Y0, Y1, Y2 of the joint torques of a motion (q, q̇, a = q̈): M q̈ + C q̇ + F q̇ + g − Q = Y0 φ0 + Y1 φ1 + Y2 φ2, the regressor (3.7) at v = q̇ (Pinocchio's joint-torque regressor, for identification): one velocity recursion where the regressor's polar form needs two.",
+            "Y0, Y1, Y2 of the joint torques of a motion (q, q̇, a = q̈): M q̈ + C q̇ + F q̇ + g − Q = Y0 φ0 + Y1 φ1 + Y2 φ2, the regressor (3.7) at v = q̇ (Pinocchio's joint-torque regressor, for identification), derived on its own: with v = q̇ the polar form's symmetrised terms fall together.",
             &[Input::Q, Input::Qd, Input::A],
             &[
                 hidden("Y0_torque", "y0", Shape::Matrix(Dim::N, Dim::P0)),
