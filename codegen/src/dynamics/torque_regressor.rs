@@ -4,7 +4,8 @@
 //! Derived in the regressor's forms with the reference velocity v replaced by q̇ itself. The polar
 //! (symmetric) terms of the recursion, ½ (V(q̇) × S v + V(v) × S q̇) and ½ (V(q̇) ×* I V(v) + V(v) ×* I V(q̇)),
 //! then fall together to V × S q̇ and V ×* I V, and the two velocity recursions to one: on the six- and
-//! seven-joint arms 17–23 % fewer operations than the regressor (the UR5 938 against 1216, the Panda 1604 against 1963).
+//! seven-joint arms 17–23 % fewer operations than the regressor (the UR5 938 against 1216, the Panda 1604
+//! against 1963).
 //!
 //! Derived after every other term, and factored after them, so that the graph of the others (and the code
 //! generated from it) does not change; derived where the regressor has at most
