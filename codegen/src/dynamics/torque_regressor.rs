@@ -18,8 +18,8 @@ use super::flux::Jet;
 use super::select::{cheapest, Candidate, Choice, Form, MassForm};
 use super::spatial::Builder;
 use super::{
-    christoffel, newton_euler, recursive, subtract_thrust, Candidates, Columns, Kinematics,
-    Options, Parameters, State, CHRISTOFFEL_MAX_DOF,
+    christoffel, newton_euler, recursive, subtract_thrust, Candidates, Columns, Formulation,
+    Kinematics, Options, Parameters, State, CHRISTOFFEL_MAX_DOF,
 };
 use crate::chain::Chain;
 use crate::sym::{Expr, Var};
@@ -81,8 +81,8 @@ fn cheapest_form(b: &mut Builder, x: &Inputs<'_>) -> (Vec<Expr>, Choice) {
     let qd = &state.qd_e;
     let mut columns: Vec<(Form, Columns)> = Vec::new();
     let formulation = x.options.formulation;
-    if formulation == super::Formulation::NewtonEuler || n <= CHRISTOFFEL_MAX_DOF {
-        let rates = x.params.rates(b);
+    let rates = x.params.rates(b);
+    if formulation == Formulation::NewtonEuler || n <= CHRISTOFFEL_MAX_DOF {
         let grav = b.cvec(x.options.gravity);
         let (_, tau) = newton_euler::coriolis_and_torque(
             b,
@@ -97,7 +97,6 @@ fn cheapest_form(b: &mut Builder, x: &Inputs<'_>) -> (Vec<Expr>, Choice) {
         columns.push((Form::NewtonEuler, Columns::of(b, &tau, x.params)));
     }
     let links = recursive::links(b, x.chain, &state.q_e);
-    let rates = x.params.rates(b);
     let tau = recursive::regressor_torque(
         b,
         &links,
