@@ -144,6 +144,9 @@ def summary(robots, stat):
                           if None not in with_torque else "")
         turn_a, turn_b = stat("tvdyn", label, "M+C+g+Y"), stat("pinocchio", label, "M+C+g+Y")
         turn = f"{turn_a[1] / turn_b[1]:.3f}" if turn_a and turn_b else ""
+        turn_t = stat("tvdyn", label, "M+C+g+Y_torque")
+        if turn and turn_t:
+            turn += f"; with Yτ {turn_t[1] / turn_b[1]:.3f}"
         out.append(f"| {label} | {cell(range(4), 0.15)} | {cell([0], 0.35)} | {cell([1], 0.35)} | {cell([3], 0.35)} | {fastest:.3f} "
                    f"| {cell([3], 0.35, with_torque)} | {cell(range(4), 0.15, with_torque)}{fastest_torque} | {turn} | {step} |")
     out.append("")

@@ -12,7 +12,7 @@
 //! batches. Functions: `M` (full symmetric matrix; Pinocchio's crba fills only the upper triangle), `C`, `F`,
 //! `g`, `Y` (the split regressor Y0, Y1, Y2 with q̇ = v), `Y_torque` (`torque_regressor`, the regressor at
 //! v = q̇ derived on its own: what Pinocchio's regressor computes), `M+C+g+Y` (four separate calls, as the harness
-//! does), `M+C+F+g+Y` (`terms()` + `regressor()`, what a controller step evaluates), `step_separate` and
+//! does; `M+C+g+Y_torque` the same with `torque_regressor`), `M+C+F+g+Y` (`terms()` + `regressor()`, what a controller step evaluates), `step_separate` and
 //! `step_one_pass` (M, C, F, g, Q, Y and q̈ by the separate calls, and by `control_step`) and, as a yardstick for
 //! the NSK arm, `sin_cos` (one `f64::sin_cos` on the same cycling inputs). With `--set kinematics`, the
 //! functions of `tools/pin_kinematics_bench.cpp` under its names: `fk_frames` (every frame's pose),
@@ -95,6 +95,12 @@ fn run<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
         black_box(m.coriolis(&s.q, &s.qd, &s.phi1));
         black_box(m.gravity(&s.q, &s.phi1));
         black_box(m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+    });
+    bench(label, "M+C+g+Y_torque", N, o, &st, |s| {
+        black_box(m.mass_matrix(&s.q, &s.phi1));
+        black_box(m.coriolis(&s.q, &s.qd, &s.phi1));
+        black_box(m.gravity(&s.q, &s.phi1));
+        black_box(m.torque_regressor(&s.q, &s.qd, &s.qdd));
     });
     bench(label, "M+C+F+g+Y", N, o, &st, |s| {
         black_box(m.terms(&s.q, &s.qd, &s.phi1, &s.phi2));
