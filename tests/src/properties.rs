@@ -228,19 +228,12 @@ pub fn check_model<const N: usize, const P0: usize, const P1: usize, M: Model<N,
         let y_tau = model.torque_regressor(&q, &qd, &a);
         let scale_y = max_abs(&y_at_qd.y0)
             .max(max_abs(&y_at_qd.y1))
-            .max(max_abs(&y_at_qd.y2));
-        for (got, want, what) in [
-            (y_tau.y0.as_slice(), y_at_qd.y0.as_slice(), "Y0"),
-            (y_tau.y1.as_slice(), y_at_qd.y1.as_slice(), "Y1"),
-            (y_tau.y2.as_slice(), y_at_qd.y2.as_slice(), "Y2"),
-        ] {
-            for (k, (g, w)) in got.iter().zip(want).enumerate() {
-                assert!(
-                    (g - w).abs() <= 1e-12 * scale_y.max(1.0),
-                    "torque_regressor {what}[{k}] = {g} vs regressor(q, q̇, q̇, a) {w}"
-                );
-            }
-        }
+            .max(max_abs(&y_at_qd.y2))
+            .max(1.0);
+        let what = "torque_regressor vs regressor(q, q̇, q̇, a)";
+        assert_close(&y_tau.y0, &y_at_qd.y0, 1e-12, scale_y, what);
+        assert_close(&y_tau.y1, &y_at_qd.y1, 1e-12, scale_y, what);
+        assert_close(&y_tau.y2, &y_at_qd.y2, 1e-12, scale_y, what);
         let rhs_qd = t.mass_matrix * a + (t.coriolis + t.mass_rate_term) * qd + t.gravity - flux;
         let scale_qd = max_abs(&t.mass_matrix) * a.amax()
             + (max_abs(&t.coriolis) + max_abs(&t.mass_rate_term)) * qd.amax()
