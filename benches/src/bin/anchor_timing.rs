@@ -2,7 +2,7 @@
 //! anchor tools that `tools/bench_anchor.sh` builds and runs, so that the script can alternate the two in
 //! one run and compare like with like.
 //!
-//! `cargo run --release -p tvdyn-benches --bin anchor_timing -- [--robot nsk|ur5|panda|kinova|z1|ur10|iiwa14|all] [--set dynamics|kinematics|f32]
+//! `cargo run --release -p tvdyn-benches --bin anchor_timing -- [--robot nsk|ur5|panda|kinova|z1|ur10|iiwa14|all] [--set dynamics|kinematics|f32|pairs]
 //! [--calls N] [--batch B] [--warmup W]`
 //!
 //! Method (the harness's): 256 random states (θ = π·U(−1, 1), q̇ = 2·U, q̈ = 5·U, and for the NSK arm's
@@ -19,12 +19,14 @@
 //! `jacobians` (every frame's Jacobian), `bias` (every frame's J̇ q̇), `com` (the centre of mass and its
 //! Jacobian) and `aba` (forward dynamics, τ = 4 q̈ of the state), and `tip_pose`, `tip_jacobian`, `tip_bias`
 //! (the last link's, by `frame_pose::<K>` and its kin: one frame chosen at build time). With `--set f32`, `M+C+F+g+Y` and
-//! `step_one_pass` on the same states rounded to f32.
+//! `step_one_pass` on the same states rounded to f32. With `--set pairs` (the UR5, the Panda, the iiwa 14), M, C, g,
+//! Y, `Y_torque` alone and called in turn two or three in one loop (`C+C`, `M+g`, `C+g`, `M+C`, `M+C+g`,
+//! `Y+Y_torque`): what calling different functions in one loop costs beside the sum of their separate timings.
 
 use std::hint::black_box;
 use std::time::Instant;
 use tvdyn::{Kinematics, Model};
-use tvdyn_benches::{states, Iiwa14, Kinova, Panda, Ur10, Ur5, K, Z1};
+use tvdyn_benches::{states, Iiwa14, Kinova, Panda, State, Ur10, Ur5, K, Z1};
 use tvdyn_tests::properties::Rng;
 
 struct Opts {
@@ -122,6 +124,64 @@ fn run<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
             black_box(s.q[N - 1].sin_cos());
         });
     }
+}
+
+/// Two or three of the functions called in turn in one timed loop (`--set pairs`), each with the functions
+/// it pairs alone beside it, to tell what a loop pays for calling different functions (BENCHMARKS.md §1):
+/// `C+C` calls the same code twice, `M+g` two small functions, the others mix large and small.
+fn run_pairs<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
+    model: &M,
+    label: &str,
+    o: &Opts,
+    rng: &mut Rng,
+) {
+    let st = states::<N, P0, P1, M>(rng);
+    let m = black_box(model);
+    let mass = |s: &State<N, P1>| {
+        black_box(m.mass_matrix(&s.q, &s.phi1));
+    };
+    let coriolis = |s: &State<N, P1>| {
+        black_box(m.coriolis(&s.q, &s.qd, &s.phi1));
+    };
+    let gravity = |s: &State<N, P1>| {
+        black_box(m.gravity(&s.q, &s.phi1));
+    };
+    let regressor = |s: &State<N, P1>| {
+        black_box(m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+    };
+    let torque = |s: &State<N, P1>| {
+        black_box(m.torque_regressor(&s.q, &s.qd, &s.qdd));
+    };
+    bench(label, "M", N, o, &st, mass);
+    bench(label, "C", N, o, &st, coriolis);
+    bench(label, "g", N, o, &st, gravity);
+    bench(label, "Y", N, o, &st, regressor);
+    bench(label, "Y_torque", N, o, &st, torque);
+    bench(label, "C+C", N, o, &st, |s| {
+        coriolis(s);
+        coriolis(s);
+    });
+    bench(label, "M+g", N, o, &st, |s| {
+        mass(s);
+        gravity(s);
+    });
+    bench(label, "C+g", N, o, &st, |s| {
+        coriolis(s);
+        gravity(s);
+    });
+    bench(label, "M+C", N, o, &st, |s| {
+        mass(s);
+        coriolis(s);
+    });
+    bench(label, "M+C+g", N, o, &st, |s| {
+        mass(s);
+        coriolis(s);
+        gravity(s);
+    });
+    bench(label, "Y+Y_torque", N, o, &st, |s| {
+        regressor(s);
+        torque(s);
+    });
 }
 
 /// The dynamics in f32 (issue 15): the same states rounded, the terms, the regressor and one control step.
@@ -231,7 +291,7 @@ fn main() {
         only: None,
     };
     if let Err(e) = parse_args(&mut robot, &mut set, &mut o) {
-        eprintln!("anchor_timing: {e}\nusage: anchor_timing [--robot NAME|all] [--set dynamics|kinematics|f32] [--calls N] [--batch B] [--warmup W] [--only FN] [--portable]");
+        eprintln!("anchor_timing: {e}\nusage: anchor_timing [--robot NAME|all] [--set dynamics|kinematics|f32|pairs] [--calls N] [--batch B] [--warmup W] [--only FN] [--portable]");
         std::process::exit(2);
     }
     eprintln!(
@@ -294,8 +354,19 @@ fn main() {
                 run_f32(&Panda, "panda", &o, &mut rng);
             }
         }
+        "pairs" => {
+            if wants("ur5") {
+                run_pairs(&Ur5, "ur5", &o, &mut rng);
+            }
+            if wants("panda") {
+                run_pairs(&Panda, "panda", &o, &mut rng);
+            }
+            if wants("iiwa14") {
+                run_pairs(&Iiwa14, "iiwa14", &o, &mut rng);
+            }
+        }
         other => {
-            eprintln!("anchor_timing: --set {other}: expected dynamics, kinematics or f32");
+            eprintln!("anchor_timing: --set {other}: expected dynamics, kinematics, f32 or pairs");
             std::process::exit(2);
         }
     }
