@@ -13,6 +13,12 @@ ROBOTS=${ROBOTS:-"ur5 panda iiwa14"}
 PIN_CPU=${PIN_CPU:-0}
 TARGET=${CARGO_TARGET_DIR:-$REPO/target}
 . "$REPO/tools/require.sh"
+for robot in $ROBOTS; do
+  case $robot in
+    ur5 | panda | iiwa14) ;;
+    *) echo "$(basename "$0"): ROBOTS: $robot has no pairs set (expected ur5, panda or iiwa14)" >&2; exit 2 ;;
+  esac
+done
 require_cmd cargo "to build the timing binary"
 require_cmd python3 "to summarise the runs"
 require_cmd taskset "to keep the run on one CPU"
