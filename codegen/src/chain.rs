@@ -46,34 +46,42 @@ impl Pose {
     }
 }
 
-/// Rotation matrix of roll, pitch, yaw about fixed x, y, z. Entries within 1e-9 of 0 or ±1 are snapped, so
-/// that an axis-aligned frame stays exactly axis-aligned and the generator does not emit terms of size 1e-12:
-/// real URDFs write π/2 with 11 digits (`1.57079632679`, the UR and Kinova descriptions), whose cosine is
-/// 5e-12, and without the snap every product through that frame is carried as a sum (the Kinova arm's code
-/// doubles). The change is below what such a file's digits can say, and far below the 1e-9 to which the
-/// models are tested against Pinocchio on those very files.
+/// Rotation matrix of roll, pitch, yaw about fixed x, y, z. An angle within 1e-9 rad of a multiple of π/2 is
+/// taken as that multiple, its sine and cosine exactly 0 and ±1, so that an axis-aligned frame stays exactly
+/// axis-aligned and the generator does not emit terms of size 1e-12: real URDFs write π/2 with 11 digits
+/// (`1.57079632679`, the UR and Kinova descriptions), whose cosine is 5e-12, and without the snap every
+/// product through that frame is carried as a sum (the Kinova arm's code doubles). The change is below what
+/// such a file's digits can say, and far below the 1e-9 to which the models are tested against Pinocchio on
+/// those very files. The angles are snapped, not the matrix's entries: an angle further off, such as the
+/// Kinova Gen3's `1.5708` (3.7e-6 rad from π/2), has a cosine far from 0 and a sine within 1e-11 of 1, and
+/// snapping only the entries near 0 and ±1 made a matrix that is not a rotation (its columns' norms off by
+/// 7e-12, enough that Y φ and M a + C v + g parted by 2.5e-11 relative); such an angle is kept as written.
 pub fn rpy_matrix([roll, pitch, yaw]: [f64; 3]) -> [[f64; 3]; 3] {
-    let (sr, cr) = roll.sin_cos();
-    let (sp, cp) = pitch.sin_cos();
-    let (sy, cy) = yaw.sin_cos();
+    let (sr, cr) = sin_cos_snapped(roll);
+    let (sp, cp) = sin_cos_snapped(pitch);
+    let (sy, cy) = sin_cos_snapped(yaw);
     let r = [
         [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
         [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
         [-sp, cp * sr, cp * cr],
     ];
-    r.map(|row| row.map(snap))
+    // −0 as 0, so that the generated code's constants do not depend on the signs of zero products.
+    r.map(|row| row.map(|x| if x == 0.0 { 0.0 } else { x }))
 }
 
-fn snap(x: f64) -> f64 {
+/// The sine and cosine of an angle, exact for an angle within 1e-9 rad of a multiple of π/2.
+fn sin_cos_snapped(angle: f64) -> (f64, f64) {
     const EPS: f64 = 1e-9;
-    if x.abs() < EPS {
-        0.0
-    } else if (x - 1.0).abs() < EPS {
-        1.0
-    } else if (x + 1.0).abs() < EPS {
-        -1.0
+    let quarters = (angle / std::f64::consts::FRAC_PI_2).round();
+    if (angle - quarters * std::f64::consts::FRAC_PI_2).abs() < EPS {
+        match quarters.rem_euclid(4.0) as u8 {
+            0 => (0.0, 1.0),
+            1 => (1.0, 0.0),
+            2 => (0.0, -1.0),
+            _ => (-1.0, 0.0),
+        }
     } else {
-        x
+        angle.sin_cos()
     }
 }
 
@@ -460,6 +468,37 @@ mod tests {
                 assert!((rt_r[i][j] - f64::from(u8::from(i == j))).abs() < 1e-15);
             }
         }
+    }
+
+    /// The Kinova Gen3 writes π/2 as 1.5708 (3.7e-6 rad off): kept, and still a rotation to rounding; the
+    /// Kinova Jaco2's 1.57079632679 (5e-12 off) and Drake's full-precision π are snapped to exact entries.
+    #[test]
+    #[allow(clippy::approx_constant)] // π/2 and π as URDFs write them are the point
+    fn angles_near_quarter_turns_are_snapped_and_others_kept_orthonormal() {
+        let r = rpy_matrix([1.5708, 2.1343e-17, -1.1102e-16]);
+        assert_eq!(r[0], [1.0, 0.0, 0.0]);
+        let (s, c) = 1.5708_f64.sin_cos();
+        assert_eq!([r[1][1], r[1][2], r[2][1], r[2][2]], [c, -s, s, c]);
+        assert!(s != 1.0 && c != 0.0);
+        for i in 0..3 {
+            for j in 0..3 {
+                let dot: f64 = (0..3).map(|k| r[k][i] * r[k][j]).sum();
+                assert!(
+                    (dot - f64::from(u8::from(i == j))).abs() < 1e-15,
+                    "{i} {j}: {dot}"
+                );
+            }
+        }
+        let r = rpy_matrix([1.57079632679, -3.14159265359, std::f64::consts::PI]);
+        assert_eq!(r, [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]]);
+        assert!(r
+            .iter()
+            .flatten()
+            .all(|x| x.to_bits() != (-0.0_f64).to_bits()));
+        assert_eq!(
+            rpy_matrix([-4.71238898038, 0.0, 0.0]),
+            rpy_matrix([1.5707963267948966, 0.0, 0.0])
+        );
     }
 
     #[test]
