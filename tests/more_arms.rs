@@ -1,6 +1,8 @@
-//! Four more real arms with fixed frames and rpy offsets against Pinocchio 4.1 (issue 14, point 1): the
+//! Five more real arms with fixed frames and rpy offsets against Pinocchio 4.1 (issue 14, point 1): the
 //! Kinova Jaco2 j2s6s200 (three continuous joints, five fixed links on the hand), the Unitree Z1 (with its
-//! jaw, on a fixed stator), the UR10 and the KUKA LBR iiwa 14, unmodified (tests/fixtures/reference/README.md).
+//! jaw, on a fixed stator), the UR10, the KUKA LBR iiwa 14 and the Kinova Gen3 7-DoF (its rpy written
+//! 1.5708 and 3.1416, so its joint axes are 4·10⁻⁶ rad from perpendicular: the general rotations), unmodified
+//! but for visuals (tests/fixtures/reference/README.md).
 //! Each agrees with Pinocchio on M, C, g, M q̈ + C q̇ + g, every standard regressor column and φ0, on every
 //! frame's pose, Jacobian and J̇ q̇, the centre of mass, the energies and aba; its base parameters reproduce
 //! Y0 φ0; and it passes the property checks of chapter 2.
@@ -95,5 +97,21 @@ arm!(
         "iiwa_link_5",
         "iiwa_link_6",
         "iiwa_link_7",
+    ]
+);
+
+arm!(
+    gen3,
+    "fixtures/reference/gen3.urdf",
+    "gen3",
+    45,
+    [
+        "Shoulder_Link",
+        "HalfArm1_Link",
+        "HalfArm2_Link",
+        "ForeArm_Link",
+        "SphericalWrist1_Link",
+        "SphericalWrist2_Link",
+        "Bracelet_Link",
     ]
 );
