@@ -55,8 +55,9 @@ declare -A URDF=(
   [z1]=tests/fixtures/reference/z1.urdf
   [ur10]=tests/fixtures/reference/ur10.urdf
   [iiwa14]=tests/fixtures/reference/iiwa14.urdf
+  [gen3]=tests/fixtures/reference/gen3.urdf
 )
-ROBOTS=${ROBOTS:-"nsk ur5 panda kinova z1 ur10 iiwa14"}
+ROBOTS=${ROBOTS:-"nsk ur5 panda kinova z1 ur10 iiwa14 gen3"}
 PIN_CPU=${PIN_CPU-0}
 ON_CPU=()
 WHERE="any CPU (unpinned)"

@@ -5,12 +5,12 @@
 # VM's other load, which moves timings by 0.6–1.8 × (BENCHMARKS.md §8). Rewrites the section MARK of
 # BENCHMARKS.md (default "instructions").
 #
-# usage: tools/instructions_before_after.sh REV   (ROBOTS: the seven arms of §1 by default; CALLS=20000;
+# usage: tools/instructions_before_after.sh REV   (ROBOTS: the eight arms of §1 by default; CALLS=20000;
 #        BEFORE_BIN / AFTER_BIN: timing binaries already built at REV / from the working tree)
 set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
 REV=${1:?usage: tools/instructions_before_after.sh REV}
-ROBOTS=${ROBOTS:-"nsk ur5 panda kinova z1 ur10 iiwa14"}
+ROBOTS=${ROBOTS:-"nsk ur5 panda kinova z1 ur10 iiwa14 gen3"}
 CALLS=${CALLS:-20000}
 TARGET=${CARGO_TARGET_DIR:-$REPO/target}
 OUT=${OUT:-$TARGET/instructions_before_after}

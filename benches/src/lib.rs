@@ -35,6 +35,11 @@ pub struct Ur10;
 #[tvdyn(urdf = "../tests/fixtures/reference/iiwa14.urdf")]
 pub struct Iiwa14;
 
+/// The Kinova Gen3 7-DoF (ros_kortex; rpy written 1.5708 and 3.1416, about 4·10⁻⁶ rad off axis-aligned).
+#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+#[tvdyn(urdf = "../tests/fixtures/reference/gen3.urdf")]
+pub struct Gen3;
+
 /// States cycled through.
 pub const K: usize = 256;
 
