@@ -401,10 +401,12 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
     };
     let m_full = m_forms[m_index].clone();
 
-    // g = ∂V/∂q.
+    // g = ∂V/∂q or by the static recursion.
     let grav = b.cvec(options.gravity);
     let potential = energy::potential(&mut b, &params.bodies, &kin, &grav);
-    let gravity_general = energy::gravity(&mut b, potential, &state.q);
+    let (gravity_general, choice) =
+        gravity(&mut b, chain, options, &params, &state, potential, &m_full);
+    forms.push(choice);
 
     // F from whichever form of M gives the cheaper F (F holds no φ0), over the elements whose matter
     // joins and leaves at rest.
@@ -484,7 +486,12 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         .flatten()
         .copied()
         .collect();
-    let (coriolis, choice) = cheapest_alongside(&b.g, Term::Coriolis, coriolis, Some(&alongside));
+    let (coriolis, choice) = cheapest_alongside(
+        &b.g,
+        Term::Coriolis,
+        coriolis,
+        Some(("M, F and g", &alongside)),
+    );
     forms.push(choice);
     let regressor = derived
         .columns
@@ -838,6 +845,50 @@ fn candidates_of_c_and_tau(
     candidates
 }
 
+/// g(q, φ) in the form `options.formulation` asks for (the Christoffel form's ∂V/∂q of (2.24), the
+/// recursions' static recursion) or, in [`Formulation::Auto`], the one with fewer operations once φ0 is
+/// folded, alone plus those it adds to M beside which `terms()` evaluates it (the static recursion on every
+/// arm of `tests/fixtures/reference/` but the UR5 and UR10: the Panda's 89 operations against 174, the
+/// Gen3's 173 against 745). The forms are weighed on a copy of the graph and only the one kept is built in
+/// it: the other's nodes would come before those of every later term and reorder their code. The kept
+/// recursion's nodes that M shares still move M's code (the Z1's M executed 1.0 % more instructions, its
+/// `terms()` 2.7 % more in 5 % fewer lines, against g 3 % and C 0.7 % fewer; BENCHMARKS.md §1).
+fn gravity(
+    b: &mut Builder,
+    chain: &Chain,
+    options: &Options,
+    params: &Parameters,
+    state: &State,
+    potential: Expr,
+    mass_matrix: &[Expr],
+) -> (Vec<Expr>, Choice) {
+    let build = |b: &mut Builder, form: Form| match form {
+        Form::Potential => energy::gravity(b, potential, &state.q),
+        _ => {
+            let links = recursive::links(b, chain, &state.q_e);
+            recursive::gravity(b, &links, &params.bodies, options.gravity)
+        }
+    };
+    let admitted: &[Form] = match options.formulation {
+        Formulation::Auto => &[Form::Potential, Form::StaticRecursion],
+        Formulation::Christoffel => &[Form::Potential],
+        Formulation::NewtonEuler | Formulation::Recursive => &[Form::StaticRecursion],
+    };
+    let mut trial = Builder { g: b.g.clone() };
+    let mut fold = Fold::new(&mut trial, params);
+    let mass_matrix = fold.apply(&mut trial.g, mass_matrix);
+    let candidates = admitted
+        .iter()
+        .map(|&form| {
+            let g = build(&mut trial, form);
+            Candidate::new(form, fold.apply(&mut trial.g, &g))
+        })
+        .collect();
+    let alongside = Some(("M", mass_matrix.as_slice()));
+    let (kept, choice) = cheapest_alongside(&trial.g, Term::Gravity, candidates, alongside);
+    (build(b, kept.form), choice)
+}
+
 /// Each jet's thrust per unit ṁ taken from its rate's column of Y2: M a + C v + F v + g − Q = Y φ with Q
 /// linear in φ2.
 fn subtract_thrust(
@@ -961,6 +1012,83 @@ mod tests {
                         "{urdf}: pivots {x:?} {y:?}"
                     );
                 }
+            }
+        }
+    }
+
+    /// g by ∂V/∂q (the Christoffel formulation's) and by the static recursion (the recursive
+    /// formulation's) are the same function of q and φ1 on every robot in robots/ (the lift's prismatic
+    /// joint among them), the Panda, the Kinova Gen3 (its axes 3.7e-6 rad from perpendicular) and the
+    /// chains of 3 and 8 joints; and the automatic formulation keeps the static recursion on the Gen3.
+    #[test]
+    fn gravity_forms_agree() {
+        let arms = ["panda_arm.urdf", "gen3.urdf"].map(|urdf| {
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../tests/fixtures/reference")
+                .join(urdf);
+            (urdf.to_string(), std::fs::read_to_string(path).unwrap())
+        });
+        let form = |formulation| Options {
+            formulation,
+            ..Options::default()
+        };
+        for (urdf, text) in robots().into_iter().chain(arms).chain(chains([3, 8])) {
+            let by = |f| crate::load(&urdf, &text, &form(f)).unwrap();
+            let (potential, recursion) = (by(Formulation::Christoffel), by(Formulation::Recursive));
+            let (x_eval, y_eval) = (
+                crate::eval::Evaluator::new(&potential),
+                crate::eval::Evaluator::new(&recursion),
+            );
+            let n = potential.dof();
+            let mut rng = crate::SplitMix64::new(0x9a);
+            let mut largest = 0.0f64;
+            for _ in 0..30 {
+                let mut v = |k: usize| (0..k).map(|_| rng.uniform(-3.0, 3.0)).collect::<Vec<f64>>();
+                let (q, other, phi2) = (v(n), v(n), v(potential.phi2.len()));
+                let phi1: Vec<f64> = potential
+                    .phi1
+                    .iter()
+                    .map(|p| p.value * rng.uniform(0.5, 2.0))
+                    .collect();
+                let state = crate::eval::State {
+                    q,
+                    qd: other.clone(),
+                    v: other.clone(),
+                    a: other.clone(),
+                    tau: other,
+                    phi1,
+                    phi2,
+                };
+                let x = x_eval.eval(&state).unwrap()["g"].to_vec();
+                let y = y_eval.eval(&state).unwrap()["g"].to_vec();
+                assert_eq!(x.len(), n);
+                let scale = x.iter().fold(1.0f64, |s, z| s.max(z.abs()));
+                largest = x.iter().fold(largest, |s, z| s.max(z.abs()));
+                for (k, (p, r)) in x.iter().zip(&y).enumerate() {
+                    assert!(
+                        (p - r).abs() <= 1e-12 * scale,
+                        "{urdf} g[{k}] by ∂V/∂q against the static recursion: {p} vs {r}"
+                    );
+                }
+            }
+            if !urdf.starts_with("nsk") {
+                assert!(
+                    largest > 1e-3,
+                    "{urdf}: g vanished, the comparison is empty"
+                );
+            }
+            let kept = |m: &SymbolicModel| {
+                m.forms
+                    .iter()
+                    .find(|c| c.term == Term::Gravity)
+                    .unwrap()
+                    .form
+            };
+            assert_eq!(kept(&potential), Form::Potential, "{urdf}");
+            assert_eq!(kept(&recursion), Form::StaticRecursion, "{urdf}");
+            if urdf == "gen3.urdf" {
+                let auto = crate::load(&urdf, &text, &Options::default()).unwrap();
+                assert_eq!(kept(&auto), Form::StaticRecursion, "{urdf}");
             }
         }
     }

@@ -153,6 +153,63 @@ pub(super) fn regressor_torque(
     tau
 }
 
+/// g(q) by the static recursion, O(n): the recursion's base acceleration (0, −g) carried to each body
+/// (a_k = R_kᵀ a_{k−1}: no angular part, so no offset enters), then the mass m^C_k and first moment h^C_k
+/// of the bodies k … n−1 about origin k carried back (h^C_k = h_k + R_{k+1} h^C_{k+1} + m^C_{k+1} p_{k+1}),
+/// and τ_k = S_k · (h^C_k × a_k, m^C_k a_k), the force of those bodies at rest: the recursion's τ at
+/// q̇ = v = a = 0, where the bodies' forces are summed before they are projected rather than projected on
+/// every joint. It is ∂V/∂q of (2.24) (tested equal), in 3 vectors a step where ∂V/∂q differentiates the
+/// world poses, whose rotations are dense where the joints' axes are not at right angles (the Gen3's).
+pub(super) fn gravity(
+    b: &mut Builder,
+    links: &[Link],
+    params: &[BodyParams],
+    gravity: [f64; 3],
+) -> Vec<Expr> {
+    let g = b.cvec(gravity);
+    let mut a = g.map(|e| b.g.neg(e));
+    let accelerations: Vec<Vec3> = links
+        .iter()
+        .map(|link| {
+            let a0 = b.mat_t_vec(&link.origin, &a);
+            let a0 = a0.map(|e| b.g.seal(e));
+            a = match &link.rotation {
+                Some(r) => b.mat_t_vec(r, &a0).map(|e| b.g.seal(e)),
+                None => a0,
+            };
+            a
+        })
+        .collect();
+    let mut tau = vec![b.g.zero(); links.len()];
+    let mut carried: Option<(Expr, Vec3)> = None;
+    for k in (0..links.len()).rev() {
+        let own = &params[k];
+        let (m, h) = match carried {
+            None => (own.m, own.h),
+            Some((mc, hc)) => {
+                let child = &links[k + 1];
+                let rh = match &child.rotation {
+                    Some(r) => b.mat_vec(r, &hc).map(|e| b.g.seal(e)),
+                    None => hc,
+                };
+                let rh = b.mat_vec(&child.origin, &rh);
+                let mp = child.offset.map(|x| b.g.mul(mc, x));
+                let moved = b.add3(&rh, &mp);
+                (b.g.add(own.m, mc), b.add3(&own.h, &moved))
+            }
+        };
+        let h = h.map(|e| b.g.seal(e));
+        let ak = &accelerations[k];
+        let force = Twist {
+            w: b.cross(&h, ak),
+            v: ak.map(|e| b.g.mul(m, e)),
+        };
+        tau[k] = links[k].axis.dot(b, &force);
+        carried = Some((m, h));
+    }
+    tau
+}
+
 /// The Christoffel C(q, q̇) of (2.35) in the polar Newton–Euler form of [`super::newton_euler`] (column j is
 /// Σ_b J_bᵀ ½ [I_b (J_{b,j} × (V_b − 2 P_{b,j})) + V_b ×* I_b J_{b,j} + J_{b,j} ×* I_b V_b] with
 /// P_{b,j} = Σ_{i<j} J_{b,i} q̇_i), with J_{b,j}, V_b and P_{b,j} carried down the chain by the recursion

@@ -48,6 +48,8 @@ pub enum Form {
     RatesComposite,
     /// g = ∂V/∂q.
     Potential,
+    /// g by the static recursion of the subtrees' masses and first moments.
+    StaticRecursion,
     /// C or τ by the body-frame Newton–Euler terms with expanded Jacobians.
     NewtonEuler,
     /// C or τ by the unrolled recursion over the chain.
@@ -79,6 +81,7 @@ impl fmt::Display for Form {
             Form::MassRate(m) => write!(f, "∂M/∂φ1 of {}", m.name()),
             Form::RatesComposite => write!(f, "composite rigid bodies of İ_b, sealed"),
             Form::Potential => write!(f, "∂V/∂q"),
+            Form::StaticRecursion => write!(f, "static recursion"),
             Form::NewtonEuler => write!(f, "Newton–Euler"),
             Form::Recursion => write!(f, "recursion"),
             Form::CompositeBodies => write!(f, "composite bodies"),
@@ -148,9 +151,9 @@ pub struct Choice {
     pub form: Form,
     /// Every candidate's form and cost, the kept one among them, in the order they were weighed.
     pub costs: Vec<(Form, Cost)>,
-    /// Whether each cost is the operations alone plus those added to other terms
-    /// ([`cheapest_alongside`]).
-    pub alongside: bool,
+    /// The terms each cost adds its operations to, beside its operations alone ([`cheapest_alongside`]):
+    /// `"M, F and g"`.
+    pub alongside: Option<&'static str>,
 }
 
 impl fmt::Display for Choice {
@@ -166,10 +169,9 @@ impl fmt::Display for Choice {
             Cost::Gathered(ops) => (ops, ""),
             Cost::AsDerived(ops) => (ops, " as derived"),
         };
-        let weighed = if self.alongside {
-            " alone plus added to M, F and g"
-        } else {
-            ""
+        let weighed = match self.alongside {
+            Some(terms) => format!(" alone plus added to {terms}"),
+            None => String::new(),
         };
         write!(
             f,
@@ -215,8 +217,8 @@ pub(super) fn cheapest(g: &Graph, term: Term, candidates: Vec<Candidate>) -> (Ca
     cheapest_alongside(g, term, candidates, None)
 }
 
-/// [`cheapest`], each candidate weighed by its operations alone plus, with `alongside`, the operations it
-/// adds to those expressions: for a term evaluated both alone and in a bundle with them (C in `terms()` and
+/// [`cheapest`], each candidate weighed by its operations alone plus, with `alongside` (the terms' names
+/// and expressions), the operations it adds to those expressions: for a term evaluated both alone and in a bundle with them (C in `terms()` and
 /// `control_step`, beside M, F and g), a form that shares M's intermediates can be the faster although it
 /// is a little longer alone (the Panda's C: composite bodies 2572 operations against 2636 for the
 /// Christoffel symbols of sealed M, but 2 % more instructions alone and 6 % more in `terms`).
@@ -230,8 +232,9 @@ pub(super) fn cheapest_alongside(
     g: &Graph,
     term: Term,
     candidates: Vec<Candidate>,
-    alongside: Option<&[Expr]>,
+    alongside: Option<(&'static str, &[Expr])>,
 ) -> (Candidate, Choice) {
+    let (named, alongside) = (alongside.map(|(name, _)| name), alongside.map(|(_, es)| es));
     let derived: Vec<usize> = candidates
         .iter()
         .map(|c| weigh(g, alongside, &c.exprs))
@@ -263,7 +266,7 @@ pub(super) fn cheapest_alongside(
         term,
         form: kept.form,
         costs: forms.into_iter().zip(costs).collect(),
-        alongside: alongside.is_some(),
+        alongside: named,
     };
     (kept, choice)
 }
