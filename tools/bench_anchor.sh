@@ -3,7 +3,7 @@
 # computeCoriolisMatrix, computeGeneralizedGravity and computeJointTorqueRegressor on the same URDFs
 # and the default build of ours without target-cpu=native (side "default", and side "portable": the same
 # binary with --portable, the baseline copy of the large functions that tvdyn::dispatch replaces by AVX2+FMA)
-# (NSK arm, UR5, Panda, and the Kinova Jaco2, Unitree Z1, UR10, KUKA iiwa 14 of issue 14), alternated ROUNDS times in one run, then the table of BENCHMARKS.md.
+# (NSK arm, UR5, Panda, and the Kinova Jaco2, Unitree Z1, UR10, KUKA iiwa 14 and Kinova Gen3 of issue 14), alternated ROUNDS times in one run, then the table of BENCHMARKS.md.
 #
 # usage: tools/bench_anchor.sh            (ROUNDS=5 CALLS=100000 by default)
 # env:   PIN_TOOLS  the harness (default ../shared/tools/pinocchio beside the repo; used, never copied)
@@ -11,7 +11,7 @@
 #                   run there once if their products are missing)
 #        CARGO_TARGET_DIR (default target/) -- ours is built in $CARGO_TARGET_DIR/anchor-native with
 #                   RUSTFLAGS="-C target-cpu=native", to match the harness's -O3 -march=native.
-#        ROBOTS     which of them (default all seven)
+#        ROBOTS     which of them (default all eight)
 #        OUT        where the raw lines go (default $CARGO_TARGET_DIR/bench_anchor)
 #        PIN_CPU    the CPU both sides run on (default 0; empty: wherever the scheduler puts them). On the
 #                   2-vCPU VM of BENCHMARKS.md (2026-12-20), the generated code once ran 1.6 x slower on vCPU 1
