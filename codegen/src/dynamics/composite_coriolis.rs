@@ -14,25 +14,25 @@
 //! the structure of a rigid body's inertia with zero mass, so İ^C is carried like I^C; a C entry then costs
 //! one pairing of two twists with two forces, where the recursion sums a projection over every body.
 
-use super::kinematics::Local;
 use super::recursive::Link;
-use super::spatial::{BodyParams, Builder, Twist, Vec3};
+use super::spatial::{BodyParams, Builder, Mat3, Twist, Vec3};
 use crate::sym::Expr;
 
-/// The Christoffel C(q, q̇) by composite bodies, row-major n×n; `local` holds the links' poses in
-/// their parents' frames (the same as `links`), whole or with their rotations apart as M's kept form took them.
+/// The Christoffel C(q, q̇) by composite bodies, row-major n×n; `local_r`, `local_p` are the links' poses
+/// in their parents' frames (the same as `links`).
 pub(super) fn coriolis(
     b: &mut Builder,
     links: &[Link],
     params: &[BodyParams],
-    local: &[Local],
+    local_r: &[Mat3],
+    local_p: &[Vec3],
     qd: &[Expr],
 ) -> Vec<Expr> {
     let n = links.len();
     let axis: Vec<Twist> = links.iter().map(|l| l.axis).collect();
     let Carried { twists, jac, rate } = carried(b, links, qd);
     // Backward: the composites of the bodies each joint carries, in its own frame.
-    let composites = composites(b, params, &twists, local);
+    let composites = composites(b, params, &twists, local_r, local_p);
     let mut c = vec![b.g.zero(); n * n];
     for (i, comp) in composites.iter().enumerate() {
         let s = axis[i];
@@ -114,7 +114,8 @@ fn composites(
     b: &mut Builder,
     params: &[BodyParams],
     twists: &[Twist],
-    local: &[Local],
+    local_r: &[Mat3],
+    local_p: &[Vec3],
 ) -> Vec<Composite> {
     let n = params.len();
     let mut out: Vec<Composite> = Vec::with_capacity(n);
@@ -129,10 +130,10 @@ fn composites(
                 momentum: own_momentum.sealed(b),
             },
             Some(child) => {
-                let l = &local[k + 1];
-                let inertia = child.inertia.transformed_through(b, l).sealed(b);
-                let rate = child.rate.transformed_through(b, l).sealed(b);
-                let momentum = child.momentum.force_through(b, l);
+                let (r, p) = (&local_r[k + 1], &local_p[k + 1]);
+                let inertia = child.inertia.transformed(b, r, p).sealed(b);
+                let rate = child.rate.transformed(b, r, p).sealed(b);
+                let momentum = child.momentum.force_to_parent(b, r, p);
                 Composite {
                     inertia: own.add(b, &inertia),
                     rate: own_rate.add(b, &rate),

@@ -14,9 +14,6 @@ pub(super) struct Kinematics {
     pub(super) local_r: Vec<Mat3>,
     /// … and origin.
     pub(super) local_p: Vec<Vec3>,
-    /// The same poses, each with its two rotations where the origin's is dense ([`Local`]); the composite
-    /// recursions after M take them whole or apart as the kept form of M did (`derive`).
-    pub(super) local: Vec<Local>,
     /// Body b's frame in the root frame.
     pub(super) world: Vec<Pose>,
     /// `jw[b][j]`: the angular velocity of body b per unit q̇_j, in body b's frame (j ≤ b).
@@ -29,71 +26,17 @@ impl Kinematics {
     /// The kinematics of `chain` at joint coordinates `q`.
     pub(super) fn new(b: &mut Builder, chain: &Chain, q: &[Expr]) -> Kinematics {
         let (local_r, local_p) = local_transforms(b, chain, q);
-        let local = locals(b, chain, q, &local_r, &local_p);
         let rel = relative_poses(b, &local_r, &local_p);
         let world = world_poses(b, &local_r, &local_p);
         let (jw, jo) = body_jacobians(b, chain, &rel);
         Kinematics {
             local_r,
             local_p,
-            local,
             world,
             jw,
             jo,
         }
     }
-}
-
-/// Body k's frame in body k−1's: x_{k−1} = R x_k + p, R = R_origin R_joint.
-#[derive(Clone, Copy)]
-pub(super) struct Local {
-    /// R.
-    pub(super) r: Mat3,
-    /// p.
-    pub(super) p: Vec3,
-    /// (R_joint, R_origin) of a revolute joint whose origin's rotation is not a signed permutation (an rpy
-    /// off the quarter turns): carried through them one after the other, an inertia costs a rotation about
-    /// the joint's axis and a constant congruence, where through their dense product R every entry of
-    /// R I Rᵀ mixes every monomial of cos q and sin q with every entry of I.
-    pub(super) steps: Option<(Mat3, Mat3)>,
-}
-
-impl Local {
-    /// The pose with its rotation taken whole.
-    pub(super) fn whole(&self) -> Local {
-        Local {
-            steps: None,
-            ..*self
-        }
-    }
-}
-
-/// [`Local`] of every body.
-fn locals(b: &mut Builder, chain: &Chain, q: &[Expr], rs: &[Mat3], ps: &[Vec3]) -> Vec<Local> {
-    chain
-        .joints
-        .iter()
-        .enumerate()
-        .map(|(k, joint)| {
-            let permutation = joint
-                .origin
-                .r
-                .iter()
-                .flatten()
-                .all(|&x| x == 0.0 || x == 1.0 || x == -1.0);
-            let steps = match joint.motion {
-                Motion::Revolute if !permutation => {
-                    Some((b.rotation(joint.axis, q[k]), b.cmat(joint.origin.r)))
-                }
-                _ => None,
-            };
-            Local {
-                r: rs[k],
-                p: ps[k],
-                steps,
-            }
-        })
-        .collect()
 }
 
 /// Body k's frame in body k−1's (or the root's) frame: the joint's constant origin, then its motion.

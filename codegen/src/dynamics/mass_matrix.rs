@@ -2,9 +2,9 @@
 //! recursion, plain or with its intermediates sealed. They are equal as functions (tested); which is cheapest
 //! depends on the arm.
 
-use super::kinematics::{Kinematics, Local};
+use super::kinematics::Kinematics;
 use super::params::Parameter;
-use super::spatial::{BodyParams, Builder, Twist};
+use super::spatial::{BodyParams, Builder, Mat3, Twist, Vec3};
 use crate::chain::{Chain, Motion};
 use crate::sym::Expr;
 
@@ -42,13 +42,13 @@ pub(super) fn jacobians(b: &mut Builder, params: &[BodyParams], kin: &Kinematics
 
 /// M by the composite-rigid-body algorithm in body frames: the composite inertia of bodies k…n−1 in frame k,
 /// I^c_k = I_k + X(I^c_{k+1}), gives M_kk = S_kᵀ I^c_k S_k, and the force I^c_k S_k carried down the chain
-/// gives M_jk = S_jᵀ F for j < k. `local`: the links' poses, each carried whole or through its two
-/// rotations apart ([`Local`]).
+/// gives M_jk = S_jᵀ F for j < k.
 pub(super) fn composite(
     b: &mut Builder,
     chain: &Chain,
     params: &[BodyParams],
-    local: &[Local],
+    local_r: &[Mat3],
+    local_p: &[Vec3],
     seal: bool,
 ) -> Vec<Expr> {
     let n = chain.joints.len();
@@ -72,7 +72,7 @@ pub(super) fn composite(
         let c = match composite.take() {
             None => *own,
             Some(child) => {
-                let moved = child.transformed_through(b, &local[k + 1]);
+                let moved = child.transformed(b, &local_r[k + 1], &local_p[k + 1]);
                 let moved = if seal { moved.sealed(b) } else { moved };
                 own.add(b, &moved)
             }
@@ -81,7 +81,7 @@ pub(super) fn composite(
         m[k * n + k] = axis[k].dot(b, &force);
         for j in (0..k).rev() {
             // The force in frame j + 1 expressed in frame j.
-            force = force.force_through(b, &local[j + 1]);
+            force = force.force_to_parent(b, &local_r[j + 1], &local_p[j + 1]);
             if seal {
                 force = force.sealed(b);
             }

@@ -36,7 +36,7 @@ use crate::base::BaseParameters;
 use crate::chain::Chain;
 use crate::sym::{Expr, Graph, OpCount, Var};
 use crate::terms::{Emit, Input, Sizes, Term, TERMS};
-use kinematics::{Kinematics, Local};
+use kinematics::Kinematics;
 use params::Parameters;
 pub use params::{Parameter, INERTIA_FIELDS};
 use select::{cheapest, cheapest_alongside, Candidate, Choice, Form, MassForm};
@@ -128,9 +128,8 @@ pub struct SymbolicModel {
     pub tau: Vec<Var>,
     /// The form each term was derived in, and what it was weighed against.
     pub forms: Vec<Choice>,
-    /// Every exact form of M(q, φ0, φ1) that was derived (row-major, φ0 not folded): Jacobians, composite
-    /// rigid bodies plain and sealed, and where a link's origin has a dense rotation the same with the
-    /// rotations apart. Kept so that the tests can check that they agree.
+    /// Every exact form of M(q, φ0, φ1) that was derived (row-major, φ0 not folded), in the order of
+    /// [`MassForm::ALL`]. Kept so that the tests can check that they agree.
     pub mass_matrix_forms: Vec<Vec<Expr>>,
     /// Both exact forms of forward dynamics, q̈ then the pivots, φ0 folded: kept so that the tests can check
     /// that they agree.
@@ -349,70 +348,6 @@ impl Fold {
     }
 }
 
-/// The forms of M that F, C and the regressor are derived from.
-struct MassForms {
-    /// Jacobians and the composite recursion plain and sealed, made with [`MassForms::local`].
-    kept: Vec<(MassForm, Vec<Expr>)>,
-    /// Every form derived, φ0 not folded.
-    all: Vec<Vec<Expr>>,
-    /// The cheapest, φ0 not folded.
-    full: Vec<Expr>,
-    /// The links' poses, whole or with their rotations apart, as the cheapest form took them.
-    local: Vec<Local>,
-    choice: Choice,
-}
-
-/// M by Jacobians and by the composite recursion, plain and sealed, through each link's rotation whole
-/// and, where an origin's rotation is dense, through its two rotations apart ([`Local`]): apart, the
-/// Kinova Gen3's M has 887 operations against 1386 and robots/pouring_arm.urdf's 542 against 680, the
-/// synthetic chains' (rpy 0.1 on every joint) 0.90 × whole at 3 joints and 1.03–1.15 × from 4 to 24.
-/// The cheapest, weighed with φ0 folded in, decides which poses every later composite recursion takes.
-fn mass_forms(b: &mut Builder, chain: &Chain, params: &Parameters, kin: &Kinematics) -> MassForms {
-    let whole: Vec<Local> = kin.local.iter().map(Local::whole).collect();
-    let mut derived = vec![(
-        MassForm::Jacobians,
-        mass_matrix::jacobians(b, &params.bodies, kin),
-    )];
-    let mut composites = vec![(MassForm::Composite, MassForm::CompositeSealed, &whole)];
-    if kin.local.iter().any(|l| l.steps.is_some()) {
-        composites.push((
-            MassForm::CompositeSplit,
-            MassForm::CompositeSplitSealed,
-            &kin.local,
-        ));
-    }
-    for (plain, sealed, local) in composites {
-        for (form, seal) in [(plain, false), (sealed, true)] {
-            let m = mass_matrix::composite(b, chain, &params.bodies, local, seal);
-            derived.push((form, m));
-        }
-    }
-    let mut fold = Fold::new(b, params);
-    let candidates = derived
-        .iter()
-        .map(|(f, m)| Candidate::new(Form::Mass(*f), fold.apply(&mut b.g, m)))
-        .collect();
-    let (kept, choice) = cheapest(&b.g, Term::MassMatrix, candidates);
-    let index = derived
-        .iter()
-        .position(|(f, _)| Form::Mass(*f) == kept.form)
-        .expect("a form of M");
-    let split = derived[index].0.split();
-    let full = derived[index].1.clone();
-    let kept = derived
-        .iter()
-        .filter(|(f, _)| *f == MassForm::Jacobians || f.split() == split)
-        .cloned()
-        .collect();
-    MassForms {
-        kept,
-        all: derived.into_iter().map(|(_, m)| m).collect(),
-        full,
-        local: if split { kin.local.clone() } else { whole },
-        choice,
-    }
-}
-
 /// The candidates of C and of the regressor that are derived from the Newton–Euler terms, the recursion and
 /// (for short chains) the Christoffel symbols of each form of M; C's still hold φ0, the regressor's columns
 /// are free of it.
@@ -427,15 +362,44 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
     let mut b = Builder { g: Graph::new() };
     let state = State::new(&mut b, chain);
     let params = Parameters::new(&mut b, chain);
-    let mut kin = Kinematics::new(&mut b, chain, &state.q_e);
+    let kin = Kinematics::new(&mut b, chain, &state.q_e);
     let mut forms = Vec::new();
 
-    // M in each form, weighed with φ0 folded in; every composite recursion after it takes the links' poses
-    // as the kept form did.
-    let masses = mass_forms(&mut b, chain, &params, &kin);
-    forms.push(masses.choice);
-    kin.local = masses.local;
-    let (m_forms, m_full) = (masses.kept, masses.full);
+    // M in each form, weighed with φ0 folded in.
+    let m_forms = vec![
+        mass_matrix::jacobians(&mut b, &params.bodies, &kin),
+        mass_matrix::composite(
+            &mut b,
+            chain,
+            &params.bodies,
+            &kin.local_r,
+            &kin.local_p,
+            false,
+        ),
+        mass_matrix::composite(
+            &mut b,
+            chain,
+            &params.bodies,
+            &kin.local_r,
+            &kin.local_p,
+            true,
+        ),
+    ];
+    let m_index = {
+        let mut fold = Fold::new(&mut b, &params);
+        let candidates = MassForm::ALL
+            .iter()
+            .zip(&m_forms)
+            .map(|(&f, m)| Candidate::new(Form::Mass(f), fold.apply(&mut b.g, m)))
+            .collect();
+        let (kept, choice) = cheapest(&b.g, Term::MassMatrix, candidates);
+        forms.push(choice);
+        MassForm::ALL
+            .iter()
+            .position(|&f| Form::Mass(f) == kept.form)
+            .expect("a form of M")
+    };
+    let m_full = m_forms[m_index].clone();
 
     // g = ∂V/∂q or by the static recursion.
     let grav = b.cvec(options.gravity);
@@ -448,17 +412,18 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
     // joins and leaves at rest.
     let (at_rest1, at_rest2) = params.at_rest_pairs();
     let (mass_rate_general, mass_rate_forms) = {
-        let mut candidates: Vec<Candidate> = m_forms
+        let mut candidates: Vec<Candidate> = MassForm::ALL
             .iter()
-            .map(|(f, m)| {
+            .zip(&m_forms)
+            .map(|(&f, m)| {
                 let exprs = mass_matrix::mass_rate_term(&mut b, m, &at_rest1, &at_rest2);
-                Candidate::new(Form::MassRate(*f), exprs)
+                Candidate::new(Form::MassRate(f), exprs)
             })
             .collect();
         // F = Σ_b J_bᵀ İ_b J_b is M of the bodies' rates: one composite recursion, where ∂M/∂φ1ᵢ φ2ᵢ
         // repeats M's for every φ1ᵢ.
         let rates = params.rates(&mut b);
-        let exprs = mass_matrix::composite(&mut b, chain, &rates, &kin.local, true);
+        let exprs = mass_matrix::composite(&mut b, chain, &rates, &kin.local_r, &kin.local_p, true);
         candidates.push(Candidate::new(Form::RatesComposite, exprs));
         let weighed = candidates
             .iter()
@@ -673,7 +638,7 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         frames,
         tau: kinematic.tau,
         forms,
-        mass_matrix_forms: masses.all,
+        mass_matrix_forms: m_forms,
         forward_dynamics_forms: kinematic.forward_forms,
         coriolis_forms,
         mass_rate_forms,
@@ -803,7 +768,7 @@ fn candidates_of_c_and_tau(
     state: &State,
     params: &Parameters,
     kin: &Kinematics,
-    m_forms: &[(MassForm, Vec<Expr>)],
+    m_forms: &[Vec<Expr>],
     mass_rate: &[Expr],
     gravity: &[Expr],
     grav: &spatial::Vec3,
@@ -852,7 +817,14 @@ fn candidates_of_c_and_tau(
         let c_rec = recursive::coriolis(b, &links, &params.bodies, &state.qd_e);
         candidates.coriolis.push((Form::Recursion, c_rec));
     }
-    let c_comp = composite_coriolis::coriolis(b, &links, &params.bodies, &kin.local, &state.qd_e);
+    let c_comp = composite_coriolis::coriolis(
+        b,
+        &links,
+        &params.bodies,
+        &kin.local_r,
+        &kin.local_p,
+        &state.qd_e,
+    );
     candidates.coriolis.push((Form::CompositeBodies, c_comp));
     let christoffel = match options.formulation {
         Formulation::NewtonEuler | Formulation::Recursive => false,
@@ -860,14 +832,14 @@ fn candidates_of_c_and_tau(
         Formulation::Christoffel => true,
     };
     if christoffel {
-        for (f, m) in m_forms {
+        for (&f, m) in MassForm::ALL.iter().zip(m_forms) {
             let c = christoffel::coriolis(&mut b.g, m, &state.q, &state.qd);
             let tau =
                 christoffel::torque(&mut b.g, m, &c, mass_rate, gravity, &state.a_e, &state.v_e);
             candidates
                 .columns
-                .push((Form::Christoffel(*f), Columns::of(b, &tau, params)));
-            candidates.coriolis.push((Form::Christoffel(*f), c));
+                .push((Form::Christoffel(f), Columns::of(b, &tau, params)));
+            candidates.coriolis.push((Form::Christoffel(f), c));
         }
     }
     candidates
@@ -1299,17 +1271,14 @@ mod tests {
         }
     }
 
-    /// The forms of M (Jacobians, composite rigid bodies plain and sealed, with the rotations whole and,
-    /// where an origin's rotation is dense, apart) are equal as functions of q and of every parameter.
+    /// The forms of M (Jacobians, composite rigid bodies plain and sealed) are equal as functions of q and
+    /// of every parameter.
     #[test]
     fn mass_matrix_forms_agree() {
-        let mut apart = 0;
         for (urdf, text) in robots() {
             let urdf = urdf.as_str();
             let model = crate::load(urdf, &text, &Options::default()).unwrap();
-            let forms = model.mass_matrix_forms.len();
-            assert!(forms == 3 || forms == 5, "{urdf}: {forms} forms of M");
-            apart += usize::from(forms == 5);
+            assert_eq!(model.mass_matrix_forms.len(), 3);
             let tapes: Vec<_> = model
                 .mass_matrix_forms
                 .iter()
@@ -1340,7 +1309,5 @@ mod tests {
                 }
             }
         }
-        // robots/pouring_arm.urdf and lift_leaker.urdf have origins off the quarter turns.
-        assert_eq!(apart, 2, "robots with the rotations apart");
     }
 }

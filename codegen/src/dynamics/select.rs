@@ -18,29 +18,21 @@ pub enum MassForm {
     Composite,
     /// The composite-rigid-body recursion with its composite inertias and forces sealed.
     CompositeSealed,
-    /// The composite-rigid-body recursion carried through a dense origin's rotation and its joint's
-    /// apart (`kinematics::Local`), plain…
-    CompositeSplit,
-    /// … and sealed.
-    CompositeSplitSealed,
 }
 
 impl MassForm {
-    /// Whether the form carries the composites through the links' two rotations apart.
-    pub(super) fn split(self) -> bool {
-        matches!(
-            self,
-            MassForm::CompositeSplit | MassForm::CompositeSplitSealed
-        )
-    }
+    /// The three, in the order they are derived.
+    pub const ALL: [MassForm; 3] = [
+        MassForm::Jacobians,
+        MassForm::Composite,
+        MassForm::CompositeSealed,
+    ];
 
     fn name(self) -> &'static str {
         match self {
             MassForm::Jacobians => "Jacobians",
             MassForm::Composite => "composite rigid bodies",
             MassForm::CompositeSealed => "composite rigid bodies, sealed",
-            MassForm::CompositeSplit => "composite rigid bodies, rotations apart",
-            MassForm::CompositeSplitSealed => "composite rigid bodies, rotations apart, sealed",
         }
     }
 }

@@ -120,23 +120,6 @@ impl BodyParams {
         }
     }
 
-    /// [`BodyParams::transformed`] through `local`, in its two rotations where it has them.
-    pub(super) fn transformed_through(
-        &self,
-        b: &mut Builder,
-        local: &super::kinematics::Local,
-    ) -> BodyParams {
-        match &local.steps {
-            None => self.transformed(b, &local.r, &local.p),
-            Some((joint, origin)) => {
-                let zero = [b.g.zero(); 3];
-                self.transformed(b, joint, &zero)
-                    .sealed(b)
-                    .transformed(b, origin, &local.p)
-            }
-        }
-    }
-
     /// The parameters of the same mass distribution in a parent frame, where this frame sits at rotation
     /// `r`, origin `p`: m' = m, h' = R h + m p, I' = R I Rᵀ + m(|p|² 1 − p pᵀ) + 2 (p·Rh) 1 − p (Rh)ᵀ − (Rh) pᵀ.
     pub(super) fn transformed(&self, b: &mut Builder, r: &Mat3, p: &Vec3) -> BodyParams {
@@ -250,21 +233,6 @@ impl Twist {
         Twist {
             w: b.add3(&rn, &pf),
             v: rf,
-        }
-    }
-
-    /// [`Twist::force_to_parent`] through `local`, in its two rotations where it has them.
-    pub(super) fn force_through(&self, b: &mut Builder, local: &super::kinematics::Local) -> Twist {
-        match &local.steps {
-            None => self.force_to_parent(b, &local.r, &local.p),
-            Some((joint, origin)) => {
-                let turned = Twist {
-                    w: b.mat_vec(joint, &self.w),
-                    v: b.mat_vec(joint, &self.v),
-                }
-                .sealed(b);
-                turned.force_to_parent(b, origin, &local.p)
-            }
         }
     }
 

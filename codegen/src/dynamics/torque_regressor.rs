@@ -33,7 +33,7 @@ pub(super) struct Inputs<'a> {
     pub(super) params: &'a Parameters,
     pub(super) kin: &'a Kinematics,
     /// M in each of its forms, φ0 not folded (the Christoffel forms' τ).
-    pub(super) m_forms: &'a [(MassForm, Vec<Expr>)],
+    pub(super) m_forms: &'a [Vec<Expr>],
     /// F and g, φ0 not folded.
     pub(super) mass_rate: &'a [Expr],
     pub(super) gravity: &'a [Expr],
@@ -109,8 +109,8 @@ fn cheapest_form(b: &mut Builder, x: &Inputs<'_>) -> (Vec<Expr>, Choice) {
     );
     columns.push((Form::Recursion, Columns::of(b, &tau, x.params)));
     // The Christoffel forms: τ = M q̈ + C q̇ + F q̇ + g with the C derived for the regressor.
-    for (f, m) in x.m_forms {
-        let form = Form::Christoffel(*f);
+    for (&f, m) in MassForm::ALL.iter().zip(x.m_forms) {
+        let form = Form::Christoffel(f);
         let Some((_, c)) = x.derived.coriolis.iter().find(|(k, _)| *k == form) else {
             continue;
         };
