@@ -20,6 +20,12 @@ require_cmd cargo "to build the timing binary"
 require_cmd valgrind "to count instructions (callgrind)"
 require_cmd callgrind_annotate "to read callgrind's counts"
 require_cmd python3 "to write the table"
+MARK=${MARK:-instructions}
+# A section that is not there would fail only after the whole run, leaving the worktree behind.
+if [ -f "$REPO/BENCHMARKS.md" ] && ! grep -qF "<!-- begin $MARK -->" "$REPO/BENCHMARKS.md"; then
+  echo "$(basename "$0"): BENCHMARKS.md has no section $MARK (<!-- begin $MARK --> … <!-- end $MARK -->); add it or set MARK" >&2
+  exit 2
+fi
 mkdir -p "$OUT"
 TREE=$OUT/tree
 if [ -z "${BEFORE_BIN:-}" ]; then
@@ -46,6 +52,6 @@ echo "After / before. A function small enough to be inlined into the timing loop
 } > "$OUT/instructions.md"
 cat "$OUT/instructions.md"
 if [ -f "$REPO/BENCHMARKS.md" ]; then
-  python3 "$REPO/tools/benchmarks_md.py" splice "$REPO/BENCHMARKS.md" "${MARK:-instructions}" "$OUT/instructions.md"
+  python3 "$REPO/tools/benchmarks_md.py" splice "$REPO/BENCHMARKS.md" "$MARK" "$OUT/instructions.md"
 fi
 [ -d "$TREE" ] && git -C "$REPO" worktree remove --force "$TREE" || true
