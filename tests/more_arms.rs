@@ -115,3 +115,92 @@ arm!(
         "Bracelet_Link",
     ]
 );
+
+/// The Gen3 with `snap_angles = 1e-4`: its seven joints' rpy `1.5708`, `-1.5708` and `3.1416` taken as the
+/// quarter turns they round (3.7·10⁻⁶ and 7.3·10⁻⁶ rad off), which is the user's statement that the file's
+/// four decimals meant them. The snapped model is exactly the one of the file with the quarter turns written
+/// to full precision, a valid robot (the properties of chapter 2), and as near Pinocchio's model of the file
+/// as written as the angles moved.
+mod gen3_snapped {
+    use tvdyn::Model;
+    use tvdyn_tests::reference::{matrix, reference, rel_err, vector};
+
+    #[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+    #[tvdyn(urdf = "fixtures/reference/gen3.urdf", snap_angles = 1e-4)]
+    struct Snapped;
+
+    /// The fixture's text with the quarter turns written to full precision (f64's π/2 and π).
+    fn exact_text() -> String {
+        let path = format!(
+            "{}/fixtures/reference/gen3.urdf",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let text = std::fs::read_to_string(path).unwrap();
+        let (half, whole) = (std::f64::consts::FRAC_PI_2, std::f64::consts::PI);
+        text.replace("\"3.1416 ", &format!("\"{whole} "))
+            .replace("\"1.5708 ", &format!("\"{half} "))
+            .replace("\"-1.5708 ", &format!("\"-{half} "))
+    }
+
+    #[test]
+    fn equals_the_quarter_turns_written_exactly() {
+        let text = exact_text();
+        assert_eq!(
+            text.matches(std::f64::consts::FRAC_PI_2.to_string().as_str())
+                .count(),
+            6
+        );
+        tvdyn_tests::evaluation::compare_text(&Snapped, "gen3 (quarter turns exact)", &text, 46, 8);
+    }
+
+    #[test]
+    fn properties() {
+        tvdyn_tests::properties::check_model(&Snapped, 47, 200, std::f64::consts::PI);
+    }
+
+    #[test]
+    fn near_pinocchio_as_far_as_the_angles_moved() {
+        let r = reference("gen3.json");
+        let none = tvdyn::Vector::<0>::zeros();
+        let mut worst = [0.0f64; 4];
+        for s in r["states"].as_array().unwrap() {
+            let (q, qd, qdd) = (
+                vector::<7>(&s["q"]),
+                vector::<7>(&s["qd"]),
+                vector::<7>(&s["qdd"]),
+            );
+            let t = Snapped.terms(&q, &qd, &none, &none);
+            let errs = [
+                rel_err(&t.mass_matrix, &matrix::<7, 7>(&s["M"])),
+                rel_err(&t.coriolis, &matrix::<7, 7>(&s["C"])),
+                rel_err(&t.gravity, &vector::<7>(&s["g"])),
+                rel_err(
+                    &(t.mass_matrix * qdd + t.coriolis * qd + t.gravity),
+                    &vector::<7>(&s["tau"]),
+                ),
+            ];
+            for (w, e) in worst.iter_mut().zip(errs) {
+                *w = w.max(e);
+            }
+        }
+        // Each angle δ moved turns the arm beyond it by δ: to first order a term changes by δ times a
+        // derivative of the size of the term's derivative in its joint angle, itself of the size of the term.
+        let (half, whole) = (std::f64::consts::FRAC_PI_2, std::f64::consts::PI);
+        let moved = 6.0 * (1.5708 - half).abs() + (3.1416 - whole).abs();
+        println!(
+            "gen3 snapped against Pinocchio (M, C, g, τ): {worst:?}; angles moved {moved:.1e} rad"
+        );
+        for (what, e) in ["M", "C", "g", "M q̈ + C q̇ + g"].iter().zip(worst) {
+            assert!(
+                e <= 2.0 * moved,
+                "{what}: {e:.2e} from Pinocchio, angles moved {moved:.2e}"
+            );
+        }
+        // And the snap took effect: the file as written agrees with Pinocchio to 1e-14 (`gen3` above).
+        assert!(
+            worst[0] > 1e-7,
+            "M within {:.1e} of the written robot's",
+            worst[0]
+        );
+    }
+}

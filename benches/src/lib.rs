@@ -40,6 +40,12 @@ pub struct Iiwa14;
 #[tvdyn(urdf = "../tests/fixtures/reference/gen3.urdf")]
 pub struct Gen3;
 
+/// The Gen3 with `snap_angles = 1e-4`: its rpy taken as the quarter turns they round (the user's choice;
+/// timed against Pinocchio on the file as written, whose times do not depend on the angles' values).
+#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+#[tvdyn(urdf = "../tests/fixtures/reference/gen3.urdf", snap_angles = 1e-4)]
+pub struct Gen3Snapped;
+
 /// States cycled through.
 pub const K: usize = 256;
 

@@ -44,7 +44,8 @@ struct LinkValues {
     inertia_rate: Option<[f64; 6]>,
 }
 
-/// Evaluates `input` (the states file's bytes); `urdf_path`/`states_path` name the files in messages.
+/// Evaluates `input` (the states file's bytes); `urdf_path`/`states_path` name the files in messages;
+/// `snap_angles` is `--snap-angles` (the default [`tvdyn_codegen::snap::DEFAULT`] without it).
 ///
 /// The states are walked three times, each time holding one state at most: for the gravity (which the
 /// model needs, wherever it stands in the object), to check every state before anything is printed, and to
@@ -54,12 +55,16 @@ pub fn run(
     urdf: &str,
     states_path: &str,
     input: &[u8],
+    snap_angles: f64,
     out: &mut dyn Write,
 ) -> Result<(), CliError> {
     let fail = |message: String| CliError::Input(format!("{states_path}: {message}"));
     let text = decode(input).map_err(fail)?;
     let gravity = walk_states(text, states_path, &mut |_, _| Ok(()))?;
-    let mut options = Options::default();
+    let mut options = Options {
+        snap_angles,
+        ..Options::default()
+    };
     if let Some(g) = gravity {
         // Finite, and within what any planet's surface (or a test rig) exerts: 1e308 would overflow later.
         if !g.iter().all(|x| x.is_finite() && x.abs() <= 1e4) {
@@ -488,13 +493,29 @@ mod tests {
         let urdf = include_str!("../../robots/nsk_two_link.urdf");
         let input = br#"{"states": [{"q": [0.1, 0.2], "qd": [0.3, 0.4]}, {"q": [0, 1], "qd": [1, 0], "a": [1, 2]}]}"#;
         let mut out = Vec::new();
-        run("nsk.urdf", urdf, "s.json", input, &mut out).unwrap();
+        run(
+            "nsk.urdf",
+            urdf,
+            "s.json",
+            input,
+            tvdyn_codegen::snap::DEFAULT,
+            &mut out,
+        )
+        .unwrap();
         let text = String::from_utf8(out).unwrap();
         let whole: Value = serde_json::from_str(&text).unwrap();
         assert_eq!(text, format!("{}\n", pretty(&whole)));
         assert_eq!(whole["results"].as_array().unwrap().len(), 2);
         let mut out = Vec::new();
-        run("nsk.urdf", urdf, "s.json", br#"{"states": []}"#, &mut out).unwrap();
+        run(
+            "nsk.urdf",
+            urdf,
+            "s.json",
+            br#"{"states": []}"#,
+            tvdyn_codegen::snap::DEFAULT,
+            &mut out,
+        )
+        .unwrap();
         let text = String::from_utf8(out).unwrap();
         assert_eq!(
             text,

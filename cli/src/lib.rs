@@ -2,8 +2,8 @@
 //! tests can call exactly what the binary does.
 //!
 //! ```text
-//! tvdyn generate <URDF> [--type <NAME>] [--gravity <GX,GY,GZ>]
-//! tvdyn eval <URDF> <STATES>
+//! tvdyn generate <URDF> [--type <NAME>] [--gravity <GX,GY,GZ>] [--snap-angles <RAD>]
+//! tvdyn eval <URDF> <STATES> [--snap-angles <RAD>]
 //! ```
 //! Input errors go to stderr as `file:line:col: message` (URDF) or `file: states[i]…: message` (states), with
 //! exit status 1; usage errors name the bad argument, with status 2.
@@ -47,7 +47,8 @@ pub fn command() -> Command {
                         .allow_hyphen_values(true)
                         .value_parser(parse_gravity)
                         .help("Gravity in the root frame, m/s² (default 0,0,-9.81)"),
-                ),
+                )
+                .arg(snap_angles()),
         )
         .subcommand(
             Command::new("eval")
@@ -59,8 +60,30 @@ pub fn command() -> Command {
                         .required(true)
                         .value_parser(value_parser!(PathBuf))
                         .help("The states: `{\"gravity\": [..], \"states\": [{\"q\": [..], \"qd\": [..], …}]}` (see the README)"),
-                ),
+                )
+                .arg(snap_angles()),
         )
+}
+
+/// `--snap-angles RAD`, both commands: the derive's `snap_angles`.
+fn snap_angles() -> Arg {
+    Arg::new("snap_angles")
+        .long("snap-angles")
+        .value_name("RAD")
+        .allow_hyphen_values(true)
+        .value_parser(parse_snap_angles)
+        .help("Take <origin rpy> angles within RAD of a multiple of π/2 as that multiple, listed in the header (opt-in; at most 0.01)")
+}
+
+fn parse_snap_angles(s: &str) -> Result<f64, String> {
+    let tolerance: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("expected a number of radians, found `{s}`"))?;
+    match tvdyn_codegen::snap::check_tolerance(tolerance) {
+        Some(message) => Err(message),
+        None => Ok(tolerance),
+    }
 }
 
 /// Why the command failed: an input error (status 1) or a usage error (status 2).
@@ -121,6 +144,7 @@ fn generate(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
             .get_one::<[f64; 3]>("gravity")
             .copied()
             .unwrap_or(Options::default().gravity),
+        snap_angles: snap_angles_of(m),
         ..Options::default()
     };
     let type_name = m.get_one::<String>("type");
@@ -146,7 +170,14 @@ fn eval(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
     let states_label = states.display().to_string();
     let input = std::fs::read(states)
         .map_err(|e| CliError::Input(format!("{states_label}: cannot read: {}", io_reason(&e))))?;
-    eval_json::run(&label, &text, &states_label, &input, out)
+    eval_json::run(&label, &text, &states_label, &input, snap_angles_of(m), out)
+}
+
+/// `--snap-angles`, or the default.
+fn snap_angles_of(m: &ArgMatches) -> f64 {
+    m.get_one::<f64>("snap_angles")
+        .copied()
+        .unwrap_or(Options::default().snap_angles)
 }
 
 /// A required path argument.

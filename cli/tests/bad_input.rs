@@ -8,7 +8,7 @@ use std::path::Path;
 use std::process::Output;
 
 mod common;
-use common::{corpus_crate, tvdyn_in};
+use common::{corpus_crate, scratch_file, tvdyn_in};
 
 /// A path to `p` relative to the corpus crate (the CLI refuses absolute paths, as the derive does).
 fn relative(p: &Path) -> String {
@@ -66,14 +66,12 @@ fn check_refusal(command: &str, path: &str, out: &Output, want: &str) -> Option<
 #[test]
 fn generate_and_eval_refuse_every_bad_input_with_its_message() {
     // A valid states file, so that eval fails on the URDF and on nothing else.
-    let dir = std::env::temp_dir().join(format!("tvdyn-bad-input-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let states = dir.join("states.json");
-    std::fs::write(
-        &states,
+    let states = scratch_file(
+        "bad-input",
+        "states.json",
         r#"{"states": [{"q": [0.1, 0.2], "qd": [0.0, 0.0]}]}"#,
-    )
-    .unwrap();
+    );
+    let states_dir = states.parent().unwrap().to_path_buf();
     let states = relative(&states);
     // The states file is usable: eval of a good robot succeeds with it.
     let good = tvdyn_in(
@@ -95,7 +93,7 @@ fn generate_and_eval_refuse_every_bad_input_with_its_message() {
         // Both print the whole error, the same lines.
         assert_eq!(generate.stderr, eval.stderr, "{path}");
     }
-    std::fs::remove_dir_all(&dir).unwrap();
+    std::fs::remove_dir_all(states_dir).unwrap();
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }
 

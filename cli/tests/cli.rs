@@ -3,7 +3,7 @@
 use serde_json::Value;
 
 mod common;
-use common::{tvdyn, workspace};
+use common::{scratch_file, tvdyn, workspace};
 
 #[test]
 fn generate_prints_the_generated_rust() {
@@ -79,18 +79,15 @@ fn pathdiff(p: &std::path::Path) -> String {
 
 #[test]
 fn eval_prints_every_term_as_json() {
-    let dir = std::env::temp_dir().join(format!("tvdyn-eval-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let states = dir.join("states.json");
-    std::fs::write(
-        &states,
+    let states = scratch_file(
+        "eval",
+        "states.json",
         r#"{"states": [
             {"q": [0.3, 1.1], "qd": [0.5, -0.7], "v": [0.2, 0.9], "a": [1.5, -2.0],
              "links": {"vessel": {"mass": 3.0, "inertia": [0.02, 0, 0, 0.02, 0, 0.004], "mass_rate": 0.206, "inertia_rate": [0, 0, 0, 0, 0, 0.000266]}}},
             {"q": [0.0, 0.0], "qd": [0.0, 0.0]}
         ]}"#,
-    )
-    .unwrap();
+    );
     let out = tvdyn(&["eval", "robots/nsk_two_link.urdf", &pathdiff(&states)]);
     assert!(
         out.status.success(),
@@ -476,4 +473,79 @@ fn eval_reports_kinematics_and_forward_dynamics_as_pinocchio_does() {
     let last = results.last().unwrap();
     assert!(last.get("qdd").is_none(), "no tau, no qdd");
     assert!(last.get("frames").is_some() && last.get("com").is_some());
+}
+
+/// `--snap-angles` (opt-in): the Gen3's seven rpy roll angles, written to four decimals, are taken as the
+/// quarter turns they round and listed in the header; `eval` derives the same snapped model; without the
+/// option nothing is snapped or listed; a tolerance out of range is a usage error naming the option.
+#[test]
+fn snap_angles_is_opt_in_and_listed() {
+    let gen3 = "tests/fixtures/reference/gen3.urdf";
+    let header = |args: &[&str]| -> String {
+        let out = tvdyn(args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let code = String::from_utf8(out.stdout).unwrap();
+        code.lines()
+            .take_while(|l| l.starts_with("//"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let snapped = header(&["generate", gen3, "--snap-angles", "1e-4"]);
+    let listed: Vec<&str> = snapped
+        .lines()
+        .filter(|l| l.contains(" rpy roll "))
+        .collect();
+    assert_eq!(listed.len(), 7, "{snapped}");
+    assert!(
+        listed[0].contains("joint `Actuator1` (line 41) rpy roll 3.1416 as π, moved 7.3e-6 rad")
+    );
+    assert!(listed[2]
+        .contains("joint `Actuator3` (line 69) rpy roll -1.5708 as -π/2, moved 3.7e-6 rad"));
+    assert!(!header(&["generate", gen3]).contains("snap_angles"));
+
+    let states = scratch_file(
+        "snap",
+        "states.json",
+        r#"{"states": [{"q": [0.3, -0.8, 1.1, 0.4, -1.2, 0.7, 0.2], "qd": [0, 0, 0, 0, 0, 0, 0]}]}"#,
+    );
+    let states = pathdiff(&states);
+    let gravity = |extra: &[&str]| -> Vec<f64> {
+        let mut args = vec!["eval", gen3, &states];
+        args.extend_from_slice(extra);
+        let out = tvdyn(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+        let g = &json["results"][0]["g"];
+        g.as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    let (written, snapped) = (gravity(&[]), gravity(&["--snap-angles", "1e-4"]));
+    let scale = written.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+    let moved = written
+        .iter()
+        .zip(&snapped)
+        .fold(0.0f64, |s, (a, b)| s.max((a - b).abs()))
+        / scale;
+    assert!(
+        moved > 1e-9 && moved < 1e-4,
+        "g moved by {moved:.2e} relative"
+    );
+
+    for bad in ["0.5", "-1e-4", "x"] {
+        let out = tvdyn(&["generate", gen3, "--snap-angles", bad]);
+        assert_eq!(out.status.code(), Some(2), "{bad}");
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert!(err.contains("--snap-angles"), "{bad}: {err}");
+    }
 }

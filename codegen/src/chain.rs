@@ -292,6 +292,8 @@ pub struct Chain {
     pub bodies: Vec<Body>,
     /// Every link of the URDF, in file order.
     pub frames: Vec<Frame>,
+    /// The angles taken as quarter turns by the opt-in `snap_angles` ([`crate::snap`]), for the header.
+    pub snapped: Vec<crate::snap::Snapped>,
 }
 
 /// Where a link visited by [`build`] hangs.
@@ -313,6 +315,7 @@ pub fn build(checked: &Checked<'_>) -> Chain {
         joints: Vec::new(),
         bodies: Vec::new(),
         frames: Vec::with_capacity(urdf.links.len()),
+        snapped: Vec::new(),
     };
     let mut frames: Vec<Option<Frame>> = vec![None; urdf.links.len()];
     // Depth first. The tree is serial in its moving joints, so a moving joint is popped only after the one

@@ -6,6 +6,9 @@
 //! #[tvdyn(urdf = "robots/nsk_two_link.urdf", gravity = [0.0, 0.0, -9.81])]
 //! pub struct NskTwoLink;
 //! ```
+//!
+//! `snap_angles = 1e-4` (opt-in, rad) takes `<origin rpy>` angles that near a quarter turn as that turn
+//! ([`crate::snap`]).
 
 use std::path::Path;
 
@@ -92,9 +95,18 @@ impl Request {
                     }
                 }
                 Ok(())
+            } else if meta.path.is_ident("snap_angles") {
+                let value: syn::Expr = meta.value()?.parse()?;
+                let tolerance = number(&value)?;
+                if let Some(message) = crate::snap::check_tolerance(tolerance) {
+                    return Err(syn::Error::new(value.span(), format!("snap_angles: {message}")));
+                }
+                options.snap_angles = tolerance;
+                Ok(())
             } else {
-                Err(meta
-                    .error("unknown key: expected `urdf = \"...\"` or `gravity = [gx, gy, gz]`"))
+                Err(meta.error(
+                    "unknown key: expected `urdf = \"...\"`, `gravity = [gx, gy, gz]` or `snap_angles = rad`",
+                ))
             }
         })?;
         let urdf = urdf.ok_or_else(|| {
@@ -268,6 +280,14 @@ mod tests {
                 "unknown key",
             ),
             (quote! { struct Arm; }, "missing #[tvdyn(urdf"),
+            (
+                quote! { #[tvdyn(urdf = "nsk_two_link.urdf", snap_angles = 0.5)] struct Arm; },
+                "snap_angles: expected a tolerance in radians from 0 to 0.01",
+            ),
+            (
+                quote! { #[tvdyn(urdf = "nsk_two_link.urdf", snap_angles = "1e-4")] struct Arm; },
+                "expected a number",
+            ),
         ];
         for (input, want) in cases {
             let out = expand(input, &robots()).to_string();
@@ -277,6 +297,16 @@ mod tests {
             let urdf_error = want.contains(".urdf:") || want.starts_with(".:");
             assert_eq!(out.contains("impl :: tvdyn :: Model"), urdf_error, "{out}");
         }
+    }
+
+    /// The opt-in snap reaches the options; without it they are the default (nothing snapped).
+    #[test]
+    fn snap_angles_is_configurable() {
+        let input = quote! { #[tvdyn(urdf = "a.urdf", snap_angles = 1e-4)] struct Arm; };
+        assert_eq!(Request::parse(input).unwrap().options.snap_angles, 1e-4);
+        let input = quote! { #[tvdyn(urdf = "a.urdf")] struct Arm; };
+        let default = Request::parse(input).unwrap().options.snap_angles;
+        assert_eq!(default, crate::snap::DEFAULT);
     }
 
     #[test]

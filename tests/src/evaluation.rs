@@ -18,11 +18,25 @@ pub fn compare<const N: usize, const P0: usize, const P1: usize, const NF: usize
 {
     let path = format!("{}/../{urdf}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap();
+    compare_text(model, urdf, &text, seed, samples);
+}
+
+/// [`compare`] against the model derived from the URDF `text` (named `urdf` in messages), with the default
+/// options but `model`'s gravity.
+pub fn compare_text<const N: usize, const P0: usize, const P1: usize, const NF: usize, M>(
+    model: &M,
+    urdf: &str,
+    text: &str,
+    seed: u64,
+    samples: usize,
+) where
+    M: Model<N, P0, P1> + Kinematics<N, P1, NF>,
+{
     let options = tvdyn_codegen::Options {
         gravity: M::GRAVITY,
         ..Default::default()
     };
-    let symbolic = tvdyn_codegen::load(urdf, &text, &options).unwrap();
+    let symbolic = tvdyn_codegen::load(urdf, text, &options).unwrap();
     let names = |ps: &[tvdyn_codegen::dynamics::Parameter]| {
         ps.iter().map(|p| p.name.clone()).collect::<Vec<_>>()
     };

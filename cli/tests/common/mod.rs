@@ -29,3 +29,13 @@ pub fn tvdyn_in(dir: &Path, args: &[&str]) -> Output {
         .output()
         .unwrap()
 }
+
+/// Writes `text` to `name` in this test process's scratch directory `tvdyn-<tag>-<pid>` under the system's
+/// temporary directory, and returns its path.
+pub fn scratch_file(tag: &str, name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("tvdyn-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}

@@ -51,6 +51,9 @@ pub struct Options {
     pub gravity: [f64; 3],
     /// How C and the regressor are formed.
     pub formulation: Formulation,
+    /// `<origin rpy>` angles within this many radians of a multiple of π/2 are taken as that multiple
+    /// ([`crate::snap`]); the default, [`crate::snap::DEFAULT`], changes nothing a file's digits can say.
+    pub snap_angles: f64,
 }
 
 impl Default for Options {
@@ -58,6 +61,7 @@ impl Default for Options {
         Options {
             gravity: [0.0, 0.0, -9.81],
             formulation: Formulation::Auto,
+            snap_angles: crate::snap::DEFAULT,
         }
     }
 }
