@@ -72,12 +72,12 @@ impl fmt::Display for Snapped {
 /// Why a tolerance is refused (what was expected and what was found), for the derive's and the CLI's
 /// messages; `None` if it is accepted.
 pub fn check_tolerance(tolerance: f64) -> Option<String> {
-    if (0.0..=MAX).contains(&tolerance) {
+    if (DEFAULT..=MAX).contains(&tolerance) {
         None
     } else {
         Some(format!(
-            "expected a tolerance in radians from 0 to {MAX} (a larger one would move an angle by \
-             more than half a degree), found {tolerance}"
+            "expected a tolerance in radians from {DEFAULT:e} (what is taken without the option) to \
+             {MAX} (more would move an angle by over half a degree), found {tolerance}"
         ))
     }
 }
@@ -178,11 +178,13 @@ mod tests {
 
     #[test]
     fn tolerances_out_of_range_are_refused() {
-        assert_eq!(check_tolerance(1e-4), None);
-        assert_eq!(check_tolerance(0.0), None);
-        for bad in [-1e-4, 0.02, f64::NAN, f64::INFINITY] {
+        for good in [1e-4, DEFAULT, MAX] {
+            assert_eq!(check_tolerance(good), None);
+        }
+        for bad in [0.0, -1e-4, 0.02, f64::NAN, f64::INFINITY] {
             let message = check_tolerance(bad).unwrap();
-            assert!(message.starts_with("expected a tolerance in radians from 0 to 0.01"));
+            let want = "expected a tolerance in radians from 1e-9 (what is taken without the option) to 0.01";
+            assert!(message.starts_with(want), "{message}");
             assert!(message.ends_with(&format!("found {bad}")), "{message}");
         }
     }
