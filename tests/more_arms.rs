@@ -159,6 +159,7 @@ mod gen3_snapped {
     }
 
     #[test]
+    #[allow(clippy::approx_constant)] // the file's approximations of π/2 and π
     fn near_pinocchio_as_far_as_the_angles_moved() {
         let r = reference("gen3.json");
         let none = tvdyn::Vector::<0>::zeros();

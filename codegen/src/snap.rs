@@ -122,6 +122,8 @@ fn snap_origin(origin: &mut Origin, element: &str, tolerance: f64, out: &mut Vec
 }
 
 #[cfg(test)]
+// The approximations of π/2 and π that files write are what is tested.
+#[allow(clippy::approx_constant)]
 mod tests {
     use super::*;
 
