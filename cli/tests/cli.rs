@@ -500,6 +500,9 @@ fn snap_angles_is_opt_in_and_listed() {
         .filter(|l| l.contains(" rpy roll "))
         .collect();
     assert_eq!(listed.len(), 7, "{snapped}");
+    assert!(snapped.contains(
+        "// Angles taken as the quarter turns they are within 0.0001 rad of (`snap_angles`)"
+    ));
     assert!(
         listed[0].contains("joint `Actuator1` (line 41) rpy roll 3.1416 as π, moved 7.3e-6 rad")
     );

@@ -294,6 +294,8 @@ pub struct Chain {
     pub frames: Vec<Frame>,
     /// The angles taken as quarter turns by the opt-in `snap_angles` ([`crate::snap`]), for the header.
     pub snapped: Vec<crate::snap::Snapped>,
+    /// The tolerance they were taken within, rad.
+    pub snap_tolerance: f64,
 }
 
 /// Where a link visited by [`build`] hangs.
@@ -316,6 +318,7 @@ pub fn build(checked: &Checked<'_>) -> Chain {
         bodies: Vec::new(),
         frames: Vec::with_capacity(urdf.links.len()),
         snapped: Vec::new(),
+        snap_tolerance: crate::snap::DEFAULT,
     };
     let mut frames: Vec<Option<Frame>> = vec![None; urdf.links.len()];
     // Depth first. The tree is serial in its moving joints, so a moving joint is popped only after the one

@@ -31,6 +31,7 @@ pub fn load(file: &str, text: &str, options: &Options) -> Result<SymbolicModel, 
     let checked = check::check(&urdf)?;
     let mut chain = chain::build(&checked);
     chain.snapped = snapped;
+    chain.snap_tolerance = options.snap_angles;
     Ok(dynamics::derive(&chain, options))
 }
 
@@ -105,7 +106,8 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
     } else {
         let lines: String = snapped.iter().map(|s| format!("//   {s}\n")).collect();
         format!(
-            "// Angles taken as the quarter turns they are near (`snap_angles`): the robot as its user stated it, not as written:\n{lines}"
+            "// Angles taken as the quarter turns they are within {} rad of (`snap_angles`): the robot as its user stated it, not as written:\n{lines}",
+            model.chain.snap_tolerance
         )
     };
     format!(
