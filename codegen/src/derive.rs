@@ -7,8 +7,8 @@
 //! pub struct NskTwoLink;
 //! ```
 //!
-//! `snap_angles = 1e-4` (opt-in, rad) takes `<origin rpy>` angles that near a quarter turn as that turn
-//! ([`crate::snap`]).
+//! `snap_angles = 1e-4` (opt-in, rad) takes the `<origin rpy>` angles within it of a quarter turn as that
+//! turn ([`crate::snap`]).
 
 use std::path::Path;
 

@@ -1,10 +1,10 @@
 //! tvdyn-codegen: annotated URDF → time-varying Lagrangian model → specialised Rust.
 //!
 //! The data flow is one way, one module a stage:
-//! [`urdf`] (parse, with positions) → [`snap`] (opt-in) → [`check`] (every rule, all errors collected) → [`chain`] (bodies,
-//! lumping) → [`dynamics`] (the symbolic model, on the expression graph of [`sym`], with its [`base`]
-//! parameters) → [`emit`] (Rust) or [`eval`] (numbers). What the model delivers — its terms, their inputs
-//! and shapes — is the table of [`terms`]. The derive macro, `build.rs` scripts and the `tvdyn` CLI all call
+//! [`urdf`] (parse, with positions) → [`snap`] (opt-in) → [`check`] (every rule, all errors collected) →
+//! [`chain`] (bodies, lumping) → [`dynamics`] (the symbolic model, on the expression graph of [`sym`], with
+//! its [`base`] parameters) → [`emit`] (Rust) or [`eval`] (numbers). What the model delivers — its terms,
+//! their inputs and shapes — is the table of [`terms`]. The derive macro, `build.rs` scripts and the `tvdyn` CLI all call
 //! [`load`] and [`generate`].
 
 pub mod base;

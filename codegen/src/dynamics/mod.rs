@@ -53,6 +53,7 @@ pub struct Options {
     pub formulation: Formulation,
     /// `<origin rpy>` angles within this many radians of a multiple of π/2 are taken as that multiple
     /// ([`crate::snap`]); the default, [`crate::snap::DEFAULT`], changes nothing a file's digits can say.
+    /// The derive and the CLI refuse a value outside [`crate::snap::check_tolerance`]'s range.
     pub snap_angles: f64,
 }
 

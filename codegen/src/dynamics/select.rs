@@ -118,7 +118,7 @@ impl Candidate {
 pub enum Cost {
     /// Its operations with its sums gathered, as the generated code evaluates them.
     Gathered(usize),
-    /// Its operations as derived, not weighed again: more than [`REWEIGHED_WITHIN`] × the cheapest's, or
+    /// Its operations as derived, not weighed again: more than `REWEIGHED_WITHIN` × the cheapest's, or
     /// the cheapest with no other near it.
     AsDerived(usize),
 }
@@ -151,7 +151,7 @@ pub struct Choice {
     pub form: Form,
     /// Every candidate's form and cost, the kept one among them, in the order they were weighed.
     pub costs: Vec<(Form, Cost)>,
-    /// The terms each cost adds its operations to, beside its operations alone ([`cheapest_alongside`]):
+    /// The terms each cost adds its operations to, beside its operations alone (`cheapest_alongside`):
     /// `"M, F and g"`.
     pub alongside: Option<&'static str>,
 }
