@@ -504,10 +504,10 @@ fn snap_angles_is_opt_in_and_listed() {
         "// Angles taken as the quarter turns they are within 0.0001 rad of (`snap_angles`)"
     ));
     assert!(
-        listed[0].contains("joint `Actuator1` (line 41) rpy roll 3.1416 as π, moved 7.3e-6 rad")
+        listed[0].contains("joint \"Actuator1\" (line 41) rpy roll 3.1416 as π, moved 7.3e-6 rad")
     );
     assert!(listed[2]
-        .contains("joint `Actuator3` (line 69) rpy roll -1.5708 as -π/2, moved 3.7e-6 rad"));
+        .contains("joint \"Actuator3\" (line 69) rpy roll -1.5708 as -π/2, moved 3.7e-6 rad"));
     assert!(!header(&["generate", gen3]).contains("snap_angles"));
 
     let states = scratch_file(
@@ -546,9 +546,13 @@ fn snap_angles_is_opt_in_and_listed() {
     );
 
     for bad in ["0.5", "-1e-4", "x"] {
-        let out = tvdyn(&["generate", gen3, "--snap-angles", bad]);
-        assert_eq!(out.status.code(), Some(2), "{bad}");
-        let err = String::from_utf8(out.stderr).unwrap();
-        assert!(err.contains("--snap-angles"), "{bad}: {err}");
+        for out in [
+            tvdyn(&["generate", gen3, "--snap-angles", bad]),
+            tvdyn(&["eval", gen3, &states, "--snap-angles", bad]),
+        ] {
+            assert_eq!(out.status.code(), Some(2), "{bad}");
+            let err = String::from_utf8(out.stderr).unwrap();
+            assert!(err.contains("--snap-angles"), "{bad}: {err}");
+        }
     }
 }

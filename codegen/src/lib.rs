@@ -27,7 +27,22 @@ pub use dynamics::{Formulation, Options, SymbolicModel};
 /// Parses, checks and derives the model of URDF `text`; `file` names it in messages.
 pub fn load(file: &str, text: &str, options: &Options) -> Result<SymbolicModel, Diagnostics> {
     let mut urdf = urdf::parse(file, text)?;
-    let snapped = snap::snap_angles(&mut urdf, options.snap_angles);
+    let snapped = if options.snap_angles > snap::DEFAULT {
+        if let Some(message) = snap::check_tolerance(options.snap_angles) {
+            let at = Pos { line: 1, col: 1 };
+            let message = format!("snap_angles: {message}");
+            return Err(Diagnostics(vec![Diagnostic {
+                file: file.into(),
+                pos: at,
+                message,
+            }]));
+        }
+        // The file as written is checked first, so that an error quotes the angles it writes.
+        check::check(&urdf)?;
+        snap::snap_angles(&mut urdf, options.snap_angles)
+    } else {
+        Vec::new()
+    };
     let checked = check::check(&urdf)?;
     let mut chain = chain::build(&checked);
     chain.snapped = snapped;

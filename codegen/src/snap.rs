@@ -8,8 +8,9 @@
 //! `snap_angles = tol` the user states what the digits meant: an angle within `tol` of a multiple of π/2 is
 //! taken as that multiple, and the `@generated` header lists every angle so taken, with how far it moved.
 //!
-//! Without the option the tolerance is [`DEFAULT`], below what any file's digits can say, and nothing here
-//! changes or is listed: [`crate::chain::rpy_matrix`] takes such angles exactly as it always does.
+//! Without the option the tolerance is [`DEFAULT`], 1e-9 rad, and nothing here changes or is listed:
+//! [`crate::chain::rpy_matrix`] takes the angles within it exactly, as it always does. The derive's
+//! expansion carries no comments: `tvdyn generate --snap-angles` prints the header with the same list.
 
 use std::f64::consts::FRAC_PI_2;
 use std::fmt;
@@ -27,7 +28,8 @@ pub const MAX: f64 = 1e-2;
 /// An angle taken as a quarter turn.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Snapped {
-    /// The element whose `<origin>` it is: "joint `name`" or "inertial of link `name`".
+    /// The element whose `<origin>` it is, named as the checks name it: `joint "j"` or
+    /// `the <inertial> of link "l"`.
     pub element: String,
     /// Where the `<origin>` is.
     pub pos: Pos,
@@ -77,25 +79,25 @@ pub fn check_tolerance(tolerance: f64) -> Option<String> {
     } else {
         Some(format!(
             "expected a tolerance in radians from {DEFAULT:e} (what is taken without the option) to \
-             {MAX} (more would move an angle by over half a degree), found {tolerance}"
+             {MAX} (0.57°: an angle further off is a design, not a rounding), found {tolerance}"
         ))
     }
 }
 
 /// Takes every `<origin rpy>` angle of `urdf` within `tolerance` of a multiple of π/2, and not already
-/// within [`DEFAULT`], as that multiple; returns them in file order (joints, then inertials).
+/// within [`DEFAULT`], as that multiple; returns them, the joints' in file order, then the inertials'.
 pub fn snap_angles(urdf: &mut Urdf, tolerance: f64) -> Vec<Snapped> {
     let mut snapped = Vec::new();
     if tolerance <= DEFAULT {
         return snapped;
     }
     for joint in &mut urdf.joints {
-        let element = format!("joint `{}`", joint.name);
+        let element = format!("joint \"{}\"", joint.name);
         snap_origin(&mut joint.origin, &element, tolerance, &mut snapped);
     }
     for link in &mut urdf.links {
         if let Some(inertial) = &mut link.inertial {
-            let element = format!("inertial of link `{}`", link.name);
+            let element = format!("the <inertial> of link \"{}\"", link.name);
             snap_origin(&mut inertial.origin, &element, tolerance, &mut snapped);
         }
     }
@@ -150,11 +152,11 @@ mod tests {
         let exact = [FRAC_PI_2, -FRAC_PI_2, std::f64::consts::PI];
         assert_eq!(u.joints[0].origin.rpy, exact);
         assert_eq!(u.links[1].inertial.as_ref().unwrap().origin.rpy, exact);
-        assert_eq!(snapped[0].element, "joint `j`");
-        assert_eq!(snapped[3].element, "inertial of link `arm`");
+        assert_eq!(snapped[0].element, "joint \"j\"");
+        assert_eq!(snapped[3].element, "the <inertial> of link \"arm\"");
         assert_eq!(
             snapped[2].to_string(),
-            "joint `j` (line 6) rpy yaw 3.1416 as π, moved 7.3e-6 rad"
+            "joint \"j\" (line 6) rpy yaw 3.1416 as π, moved 7.3e-6 rad"
         );
         let mut kept = urdf("1.57 0.3 -3.1416");
         let snapped = snap_angles(&mut kept, 1e-4);
@@ -176,6 +178,47 @@ mod tests {
         let snapped = snap_angles(&mut u, 1e-4);
         assert_eq!(snapped.len(), 2, "{snapped:?}");
         assert!(snapped.iter().all(|s| s.written == 1.5708));
+    }
+
+    /// Fixed joints are snapped like moving ones (their rotations are lumped into constants), and turns
+    /// past a half are named as multiples.
+    #[test]
+    fn fixed_joints_and_three_quarter_turns() {
+        let text = r#"<robot name="r"><link name="a"/><link name="b"/>
+  <joint name="f" type="fixed"><parent link="a"/><child link="b"/><origin rpy="0 4.7124 -6.2832"/></joint>
+</robot>"#;
+        let mut u = crate::urdf::parse("r.urdf", text).unwrap();
+        let snapped = snap_angles(&mut u, 1e-4);
+        let shown: Vec<String> = snapped.iter().map(|s| s.to_string()).collect();
+        assert_eq!(
+            shown,
+            [
+                "joint \"f\" (line 2) rpy pitch 4.7124 as 3π/2, moved 1.1e-5 rad",
+                "joint \"f\" (line 2) rpy yaw -6.2832 as -2π, moved 1.5e-5 rad",
+            ]
+        );
+    }
+
+    /// A library caller's tolerance is held to the same range as the derive's and the CLI's; an error in
+    /// the file quotes its angles as written, not as snapped.
+    #[test]
+    fn load_refuses_a_bad_tolerance_and_reports_the_file_as_written() {
+        let text = r#"<robot name="r"><link name="a"/><link name="b"/>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <origin xyz="NaN 0 0" rpy="1.5708 0 0"/></joint>
+</robot>"#;
+        let options = |snap_angles| crate::Options {
+            snap_angles,
+            ..Default::default()
+        };
+        let e = crate::load("r.urdf", text, &options(0.5)).err().unwrap();
+        assert!(
+            e.to_string()
+                .starts_with("r.urdf:1:1: snap_angles: expected a tolerance"),
+            "{e}"
+        );
+        let e = crate::load("r.urdf", text, &options(1e-4)).err().unwrap();
+        assert!(e.to_string().contains("rpy=[1.5708, 0.0, 0.0]"), "{e}");
     }
 
     #[test]
