@@ -71,9 +71,8 @@ pub fn rpy_matrix([roll, pitch, yaw]: [f64; 3]) -> [[f64; 3]; 3] {
 
 /// The sine and cosine of an angle, exact for an angle within 1e-9 rad of a multiple of π/2.
 fn sin_cos_snapped(angle: f64) -> (f64, f64) {
-    const EPS: f64 = crate::snap::DEFAULT;
-    let quarters = (angle / std::f64::consts::FRAC_PI_2).round();
-    if (angle - quarters * std::f64::consts::FRAC_PI_2).abs() < EPS {
+    let (quarters, off) = crate::snap::nearest_quarter_turn(angle);
+    if off < crate::snap::DEFAULT {
         match quarters.rem_euclid(4.0) as u8 {
             0 => (0.0, 1.0),
             1 => (1.0, 0.0),

@@ -71,6 +71,12 @@ impl fmt::Display for Snapped {
     }
 }
 
+/// The multiple of π/2 nearest `angle`, and how far `angle` is from it, rad (NaN for a non-finite angle).
+pub fn nearest_quarter_turn(angle: f64) -> (f64, f64) {
+    let quarters = (angle / FRAC_PI_2).round();
+    (quarters, (angle - quarters * FRAC_PI_2).abs())
+}
+
 /// Why a tolerance is refused (what was expected and what was found), for the derive's and the CLI's
 /// messages; `None` if it is accepted.
 pub fn check_tolerance(tolerance: f64) -> Option<String> {
@@ -106,8 +112,7 @@ pub fn snap_angles(urdf: &mut Urdf, tolerance: f64) -> Vec<Snapped> {
 
 fn snap_origin(origin: &mut Origin, element: &str, tolerance: f64, out: &mut Vec<Snapped>) {
     for (axis, angle) in origin.rpy.iter_mut().enumerate() {
-        let quarters = (*angle / FRAC_PI_2).round();
-        let moved = (*angle - quarters * FRAC_PI_2).abs();
+        let (quarters, moved) = nearest_quarter_turn(*angle);
         // Beyond i64 there is no rounding to speak of; NaN fails every comparison and is left to the checks.
         if !(DEFAULT..=tolerance).contains(&moved) || quarters.abs() > 1e15 {
             continue;
