@@ -4,8 +4,8 @@
 //! [`urdf`] (parse, with positions) → [`snap`] (opt-in) → [`check`] (every rule, all errors collected) →
 //! [`chain`] (bodies, lumping) → [`dynamics`] (the symbolic model, on the expression graph of [`sym`], with
 //! its [`base`] parameters) → [`emit`] (Rust) or [`eval`] (numbers). What the model delivers — its terms,
-//! their inputs and shapes — is the table of [`terms`]. The derive macro, `build.rs` scripts and the `tvdyn` CLI all call
-//! [`load`] and [`generate`].
+//! their inputs and shapes — is the table of [`terms`]. The derive macro, `build.rs` scripts and the `tvdyn`
+//! CLI all call [`load`] and [`generate`].
 
 pub mod base;
 pub mod chain;
@@ -27,27 +27,33 @@ pub use dynamics::{Formulation, Options, SymbolicModel};
 /// Parses, checks and derives the model of URDF `text`; `file` names it in messages.
 pub fn load(file: &str, text: &str, options: &Options) -> Result<SymbolicModel, Diagnostics> {
     let mut urdf = urdf::parse(file, text)?;
-    let snapped = if options.snap_angles > snap::DEFAULT {
-        if let Some(message) = snap::check_tolerance(options.snap_angles) {
-            let at = Pos { line: 1, col: 1 };
-            let message = format!("snap_angles: {message}");
-            return Err(Diagnostics(vec![Diagnostic {
-                file: file.into(),
-                pos: at,
-                message,
-            }]));
-        }
-        // The file as written is checked first, so that an error quotes the angles it writes.
-        check::check(&urdf)?;
-        snap::snap_angles(&mut urdf, options.snap_angles)
-    } else {
-        Vec::new()
-    };
+    let snapped = snap_checked(file, &mut urdf, options.snap_angles)?;
     let checked = check::check(&urdf)?;
     let mut chain = chain::build(&checked);
     chain.snapped = snapped;
     chain.snap_tolerance = options.snap_angles;
     Ok(dynamics::derive(&chain, options))
+}
+
+/// The opt-in snap ([`snap`]) of a parsed URDF: the tolerance held to its range, and the file checked as
+/// written first, so that an error quotes the angles it writes. Nothing to do at the default.
+fn snap_checked(
+    file: &str,
+    urdf: &mut urdf::Urdf,
+    tolerance: f64,
+) -> Result<Vec<snap::Snapped>, Diagnostics> {
+    if tolerance <= snap::DEFAULT {
+        return Ok(Vec::new());
+    }
+    if let Some(message) = snap::check_tolerance(tolerance) {
+        return Err(Diagnostics(vec![Diagnostic {
+            file: file.into(),
+            pos: Pos { line: 1, col: 1 },
+            message: format!("snap_angles: {message}"),
+        }]));
+    }
+    check::check(urdf)?;
+    Ok(snap::snap_angles(urdf, tolerance))
 }
 
 /// The generated Rust for URDF `text`: `impl tvdyn::Model for <type_name>`, formatted, with an
