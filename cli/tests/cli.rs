@@ -476,25 +476,28 @@ fn eval_reports_kinematics_and_forward_dynamics_as_pinocchio_does() {
 }
 
 /// `--snap-angles` (opt-in): the Gen3's seven rpy roll angles, written to four decimals, are taken as the
-/// quarter turns they round and listed in the header; `eval` derives the same snapped model; without the
+/// quarter turns they round and listed in the header and in the doc of the type's inherent impl; `eval` derives the same snapped model; without the
 /// option nothing is snapped or listed; a tolerance out of range is a usage error naming the option.
 #[test]
 fn snap_angles_is_opt_in_and_listed() {
     let gen3 = "tests/fixtures/reference/gen3.urdf";
-    let header = |args: &[&str]| -> String {
+    let generate = |args: &[&str]| -> String {
         let out = tvdyn(args);
         assert!(
             out.status.success(),
             "{}",
             String::from_utf8_lossy(&out.stderr)
         );
-        let code = String::from_utf8(out.stdout).unwrap();
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let header = |code: &str| -> String {
         code.lines()
             .take_while(|l| l.starts_with("//"))
             .collect::<Vec<_>>()
             .join("\n")
     };
-    let snapped = header(&["generate", gen3, "--snap-angles", "1e-4"]);
+    let snapped_code = generate(&["generate", gen3, "--snap-angles", "1e-4"]);
+    let snapped = header(&snapped_code);
     let listed: Vec<&str> = snapped
         .lines()
         .filter(|l| l.contains(" rpy roll "))
@@ -508,7 +511,24 @@ fn snap_angles_is_opt_in_and_listed() {
     );
     assert!(listed[2]
         .contains("joint \"Actuator3\" (line 69) rpy roll -1.5708 as -π/2, moved 3.7e-6 rad"));
-    assert!(!header(&["generate", gen3]).contains("snap_angles"));
+    // The same list on the type's inherent impl, which rustdoc shows a derive's user (its expansion has
+    // no comments).
+    let doc: Vec<&str> = snapped_code
+        .lines()
+        .filter(|l| l.starts_with("/// - joint"))
+        .collect();
+    let start: String = snapped_code.chars().take(3000).collect();
+    assert_eq!(doc.len(), 7, "{start}");
+    assert_eq!(
+        doc[0],
+        "/// - joint \"Actuator1\" (line 41) rpy roll 3.1416 as π, moved 7.3e-6 rad"
+    );
+    assert!(snapped_code.contains(
+        "/// - joint \"Actuator7\" (line 125) rpy roll -1.5708 as -π/2, moved 3.7e-6 rad\nimpl GEN3URDFV12 {"
+    ));
+    let plain = generate(&["generate", gen3]);
+    assert!(!header(&plain).contains("snap_angles"));
+    assert!(!plain.contains("snap_angles"));
 
     let states = scratch_file(
         "snap",

@@ -8,7 +8,7 @@
 //! ```
 //!
 //! `snap_angles = 1e-4` (opt-in, rad) takes the `<origin rpy>` angles within it of a quarter turn as that
-//! turn ([`crate::snap`]).
+//! turn ([`crate::snap`]); the angles so taken are listed in the doc of the type's inherent impl.
 
 use std::path::Path;
 
@@ -297,6 +297,34 @@ mod tests {
             let urdf_error = want.contains(".urdf:") || want.starts_with(".:");
             assert_eq!(out.contains("impl :: tvdyn :: Model"), urdf_error, "{out}");
         }
+    }
+
+    /// The angles `snap_angles` took are the doc of the type's inherent impl, where rustdoc shows them to the
+    /// derive's user (its expansion keeps no comments); without the option there is no such doc.
+    #[test]
+    fn snapped_angles_are_documented_on_the_type() {
+        let dir = std::env::temp_dir().join(format!("tvdyn-derive-snap-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let urdf = r#"<robot name="r">
+  <link name="base"/>
+  <link name="arm"><inertial><origin xyz="0.1 0.02 0"/><mass value="1"/>
+    <inertia ixx="1" ixy="0" ixz="0" iyy="2" iyz="0" izz="3"/></inertial></link>
+  <joint name="j" type="revolute"><parent link="base"/><child link="arm"/>
+    <origin xyz="0 0 0.1" rpy="1.5708 0 0"/><axis xyz="0 0 1"/><limit effort="1" velocity="1"/></joint>
+</robot>"#;
+        std::fs::write(dir.join("arm.urdf"), urdf).unwrap();
+        let snapped = quote! { #[tvdyn(urdf = "arm.urdf", snap_angles = 1e-4)] struct Arm; };
+        let out = expand(snapped, &dir).to_string();
+        let doc = "# [doc = \" - joint \\\"j\\\" (line 6) rpy roll 1.5708 as π/2, moved 3.7e-6 rad\"] impl Arm";
+        assert!(out.contains(doc), "{doc} not in {out}");
+        assert!(
+            out.contains("within 0.0001 rad of (`snap_angles`)"),
+            "{out}"
+        );
+        let plain = expand(quote! { #[tvdyn(urdf = "arm.urdf")] struct Arm; }, &dir).to_string();
+        assert!(!plain.contains("snap_angles"), "{plain}");
+        assert!(plain.contains("impl Arm"), "{plain}");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     /// The opt-in snap reaches the options; without it they are the default (nothing snapped).

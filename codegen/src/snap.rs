@@ -10,7 +10,7 @@
 //!
 //! Without the option the tolerance is [`DEFAULT`], 1e-9 rad, and nothing here changes or is listed:
 //! [`crate::chain::rpy_matrix`] takes the angles within it exactly, as it always does. The derive's
-//! expansion carries no comments: `tvdyn generate --snap-angles` prints the header with the same list.
+//! expansion carries no comments: the same list is the doc of the type's inherent impl, which rustdoc shows.
 
 use std::f64::consts::FRAC_PI_2;
 use std::fmt;

@@ -91,6 +91,31 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> Result<String, EmitE
     Ok(out)
 }
 
+/// The doc of the inherent impl where `snap_angles` took angles as quarter turns: the list the `@generated`
+/// header prints, in the one place a derive's user sees it (rustdoc of the type), since the derive's
+/// expansion has no comments. Empty where nothing was snapped, so that the code is the same to the byte.
+fn snapped_doc(chain: &crate::chain::Chain) -> String {
+    if chain.snapped.is_empty() {
+        return String::new();
+    }
+    let mut lines = vec![
+        format!(
+            "`<origin rpy>` angles taken as the quarter turns they are within {} rad of (`snap_angles`): \
+             the robot as its user stated it, not as written.",
+            chain.snap_tolerance
+        ),
+        String::new(),
+    ];
+    lines.extend(chain.snapped.iter().map(|s| format!("- {s}")));
+    lines
+        .iter()
+        .map(|l| match l.is_empty() {
+            true => "#[doc = \"\"]\n".to_string(),
+            false => format!("#[doc = {:?}]\n", format!(" {l}")),
+        })
+        .collect()
+}
+
 /// What every method of one model shares.
 struct Emitter<'m> {
     model: &'m SymbolicModel,
@@ -117,7 +142,7 @@ impl<'m> Emitter<'m> {
         let Sizes { n, p0, p1 } = self.sizes;
         let pb = m.base.columns.len();
         format!(
-            "impl {type_name} {{\n\
+            "{snapped}impl {type_name} {{\n\
              /// Joints: the length of q.\n\
              pub const N: usize = {n};\n\
              /// Constant parameters φ0.\n\
@@ -138,6 +163,7 @@ impl<'m> Emitter<'m> {
              pub const PHI2_NAMES: [&'static str; {p1}] = [{phi2_names}];\n\
              }}\n",
             robot = m.robot,
+            snapped = snapped_doc(&m.chain),
             joints = strs(m.joints.iter().map(String::as_str)),
             phi0_names = strs(m.phi0.iter().map(|p| p.name.as_str())),
             phi1_names = strs(m.phi1.iter().map(|p| p.name.as_str())),
