@@ -109,9 +109,14 @@ fn snapped_doc(chain: &crate::chain::Chain) -> String {
     lines.extend(chain.snapped.iter().map(|s| format!("- {s}")));
     lines
         .iter()
-        .map(|l| match l.is_empty() {
-            true => "#[doc = \"\"]\n".to_string(),
-            false => format!("#[doc = {:?}]\n", format!(" {l}")),
+        .map(|l| {
+            // `/// text` is `#[doc = " text"]`; an empty line, `#[doc = ""]`.
+            let text = if l.is_empty() {
+                String::new()
+            } else {
+                format!(" {l}")
+            };
+            format!("#[doc = {text:?}]\n")
         })
         .collect()
 }
