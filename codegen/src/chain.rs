@@ -267,6 +267,9 @@ pub struct Body {
     pub constant: StdParams,
     /// Its time-varying elements.
     pub varying: Vec<TimeVaryingElement>,
+    /// Where the body frame's origin is in the URDF's joint frame, in which `constant` is stated (φ0 as the
+    /// file defines it): zero unless [`crate::slide`] slid the frame along its joint's axis.
+    pub origin_shift: [f64; 3],
 }
 
 /// Where a URDF link is: lumped into a body for the dynamics, never for the kinematics.
@@ -295,6 +298,10 @@ pub struct Chain {
     pub snapped: Vec<crate::snap::Snapped>,
     /// The tolerance they were taken within, rad.
     pub snap_tolerance: f64,
+    /// The body frames [`crate::slide`] slid along their joints' axes, for the header.
+    pub slid: Vec<crate::slide::Slid>,
+    /// The operations of the generated code with the frames slid and as written, where both were derived.
+    pub slide_weighed: Option<(usize, usize)>,
 }
 
 /// Where a link visited by [`build`] hangs.
@@ -318,6 +325,8 @@ pub fn build(checked: &Checked<'_>) -> Chain {
         frames: Vec::with_capacity(urdf.links.len()),
         snapped: Vec::new(),
         snap_tolerance: crate::snap::DEFAULT,
+        slid: Vec::new(),
+        slide_weighed: None,
     };
     let mut frames: Vec<Option<Frame>> = vec![None; urdf.links.len()];
     // Depth first. The tree is serial in its moving joints, so a moving joint is popped only after the one
@@ -354,6 +363,7 @@ pub fn build(checked: &Checked<'_>) -> Chain {
                     name: urdf.links[l].name.clone(),
                     constant: StdParams::default(),
                     varying: Vec::new(),
+                    origin_shift: [0.0; 3],
                 });
                 (Some(chain.bodies.len() - 1), Pose::IDENTITY)
             }

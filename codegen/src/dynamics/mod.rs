@@ -234,6 +234,31 @@ impl SymbolicModel {
         ]
     }
 
+    /// The arithmetic of the generated code: every term's method and every frame's, each counted alone (as
+    /// each is called), what [`crate::load`] weighs two derivations of one robot by.
+    pub fn code_ops(&self) -> usize {
+        let counts = self.op_counts();
+        let frames = self.frame_op_counts();
+        let alone: usize = counts
+            .iter()
+            .chain(&frames)
+            .map(|(_, c)| c.adds + c.muls + c.divs + c.trig)
+            .sum();
+        alone + self.bundle_ops().iter().map(|(_, c)| c).sum::<usize>()
+    }
+
+    /// The arithmetic of each one-pass bundle (`terms`, `control_step`), its members' shared.
+    pub fn bundle_ops(&self) -> Vec<(&'static str, usize)> {
+        crate::terms::BUNDLES
+            .iter()
+            .map(|bundle| {
+                let all: Vec<Expr> = bundle.members.iter().flat_map(|&t| self.exprs(t)).collect();
+                let c = self.graph.op_count(&all);
+                (bundle.method, c.adds + c.muls + c.divs + c.trig)
+            })
+            .collect()
+    }
+
     /// Arithmetic needed by every term the generated code implements, shared subexpressions counted once.
     pub fn op_count_all(&self) -> OpCount {
         let all: Vec<Expr> = self.emitted().flat_map(|s| self.exprs(s.term)).collect();
@@ -363,30 +388,47 @@ struct Candidates {
 
 /// Derives the symbolic model of a chain.
 pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
+    derive_in(chain, None, options)
+}
+
+/// Derives the symbolic model of a chain, its dynamics (M, C, F, g, the forward dynamics, the energies
+/// and the frames) in the body frames of `moved` where given (the same chain with frames slid along the
+/// joints' axes, [`crate::slide`]), its regressors in `chain`'s: the same functions of the same φ either way.
+pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> SymbolicModel {
     let n = chain.joints.len();
     let mut b = Builder { g: Graph::new() };
     let state = State::new(&mut b, chain);
     let params = Parameters::new(&mut b, chain);
     let kin = Kinematics::new(&mut b, chain, &state.q_e);
+    let moved_params;
+    let moved_kin;
+    let (dchain, dparams, dkin) = match moved {
+        None => (chain, &params, &kin),
+        Some(c) => {
+            moved_params = params.moved(&mut b, c);
+            moved_kin = Kinematics::new(&mut b, c, &state.q_e);
+            (c, &moved_params, &moved_kin)
+        }
+    };
     let mut forms = Vec::new();
 
     // M in each form, weighed with φ0 folded in.
     let m_forms = vec![
-        mass_matrix::jacobians(&mut b, &params.bodies, &kin),
+        mass_matrix::jacobians(&mut b, &dparams.bodies, dkin),
         mass_matrix::composite(
             &mut b,
-            chain,
-            &params.bodies,
-            &kin.local_r,
-            &kin.local_p,
+            dchain,
+            &dparams.bodies,
+            &dkin.local_r,
+            &dkin.local_p,
             false,
         ),
         mass_matrix::composite(
             &mut b,
-            chain,
-            &params.bodies,
-            &kin.local_r,
-            &kin.local_p,
+            dchain,
+            &dparams.bodies,
+            &dkin.local_r,
+            &dkin.local_p,
             true,
         ),
     ];
@@ -408,9 +450,9 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
 
     // g = ∂V/∂q or by the static recursion.
     let grav = b.cvec(options.gravity);
-    let potential = energy::potential(&mut b, &params.bodies, &kin, &grav);
+    let potential = energy::potential(&mut b, &dparams.bodies, dkin, &grav);
     let (gravity_general, choice) =
-        gravity(&mut b, chain, options, &params, &state, potential, &m_full);
+        gravity(&mut b, dchain, options, dparams, &state, potential, &m_full);
     forms.push(choice);
 
     // F from whichever form of M gives the cheaper F (F holds no φ0), over the elements whose matter
@@ -427,8 +469,9 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
             .collect();
         // F = Σ_b J_bᵀ İ_b J_b is M of the bodies' rates: one composite recursion, where ∂M/∂φ1ᵢ φ2ᵢ
         // repeats M's for every φ1ᵢ.
-        let rates = params.rates(&mut b);
-        let exprs = mass_matrix::composite(&mut b, chain, &rates, &kin.local_r, &kin.local_p, true);
+        let rates = dparams.rates(&mut b);
+        let exprs =
+            mass_matrix::composite(&mut b, dchain, &rates, &dkin.local_r, &dkin.local_p, true);
         candidates.push(Candidate::new(Form::RatesComposite, exprs));
         let weighed = candidates
             .iter()
@@ -441,19 +484,36 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
 
     let mut derived = candidates_of_c_and_tau(
         &mut b,
-        chain,
+        dchain,
         options,
         &state,
-        &params,
-        &kin,
+        dparams,
+        dkin,
         &m_forms,
         &mass_rate_general,
         &gravity_general,
         &grav,
     );
+    if moved.is_some() {
+        // The regressor in the file's frames, where φ0 is stated: its columns are the slid bodies'
+        // combined otherwise.
+        let written = candidates_of_c_and_tau(
+            &mut b,
+            chain,
+            options,
+            &state,
+            &params,
+            &kin,
+            &m_forms,
+            &mass_rate_general,
+            &gravity_general,
+            &grav,
+        );
+        derived.columns = written.columns;
+    }
     // The jets' thrust Q, linear in φ2: M a + C v + F v + g − Q = Y φ, so each jet's ṁ column of Y2 loses
     // its thrust per unit ṁ. Nothing is built for a robot without jets.
-    let jets = flux::jets(&mut b, chain, &params, &kin);
+    let jets = flux::jets(&mut b, dchain, dparams, dkin);
     for (_, columns) in &mut derived.columns {
         subtract_thrust(&mut b, columns, &jets, &params);
     }
@@ -526,9 +586,9 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
 
     // The terms added since: derived from the others, so that the graph of the earlier ones (and the code
     // generated from it) does not change.
-    let links = recursive::links(&mut b, chain, &state.q_e);
+    let links = recursive::links(&mut b, dchain, &state.q_e);
     let kinetic = {
-        let twists = recursive::kinetic_energy(&mut b, &links, &params.bodies, &state.qd_e);
+        let twists = recursive::kinetic_energy(&mut b, &links, &dparams.bodies, &state.qd_e);
         let twists = fold.apply(&mut b.g, &[twists]);
         let quadratic = energy::kinetic(&mut b, &mass_matrix, &state.qd_e);
         let candidates = vec![
@@ -554,11 +614,12 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
     .map(|(t, &q)| b.g.sub(t, q))
     .collect();
     let later = Later {
-        chain,
+        chain: dchain,
+        written: (chain, &kin),
         options,
         state: &state,
-        params: &params,
-        kin: &kin,
+        params: dparams,
+        kin: dkin,
         mass_matrix: &mass_matrix,
         flux_force: &flux_force,
         potential,
@@ -648,14 +709,18 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
         coriolis_forms,
         mass_rate_forms,
         base,
-        chain: chain.clone(),
+        chain: dchain.clone(),
         graph: b.g,
     }
 }
 
 /// What the terms derived after the dynamics need of it.
 struct Later<'a> {
+    /// The chain in the dynamics' frames (slid, [`crate::slide`], or as written).
     chain: &'a Chain,
+    /// The chain as written and its kinematics, which the links' frames are derived in: sliding a body's
+    /// origin moves every frame of its links off it.
+    written: (&'a Chain, &'a Kinematics),
     options: &'a Options,
     state: &'a State,
     params: &'a Parameters,
@@ -685,7 +750,7 @@ fn kinematic_terms(
     forms: &mut Vec<Choice>,
     d: &Later<'_>,
 ) -> KinematicTerms {
-    let frames = frames::frames(b, d.chain, d.kin, &d.state.qd_e);
+    let frames = frames::frames(b, d.written.0, d.written.1, &d.state.qd_e);
     let potential = fold.apply(&mut b.g, &[d.potential])[0];
     let forms_of_com = frames::center_of_mass(b, d.chain, &d.params.bodies, d.kin, &d.state.q);
     let candidates = [Form::Differentiated, Form::SubtreeSums]

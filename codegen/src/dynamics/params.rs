@@ -165,6 +165,25 @@ impl Parameters {
         }
     }
 
+    /// The same parameters about the origins of `chain`'s bodies where [`crate::slide`] moved them
+    /// (`Body::origin_shift`, in the frames the parameters are stated in): the same φ, so that a term derived
+    /// in the moved frames is the same function of them.
+    pub(super) fn moved(&self, b: &mut Builder, chain: &Chain) -> Parameters {
+        let bodies = self
+            .bodies
+            .iter()
+            .zip(&chain.bodies)
+            .map(|(p, body)| shifted(b, p, body.origin_shift))
+            .collect();
+        Parameters {
+            phi0: self.phi0.clone(),
+            phi1: self.phi1.clone(),
+            phi2: self.phi2.clone(),
+            at_rest: self.at_rest.clone(),
+            bodies,
+        }
+    }
+
     /// φ0 replaced by its values from the URDF: the substitution that folds the constant parameters into a
     /// term.
     pub(super) fn constant_values(&self, b: &mut Builder) -> HashMap<Var, Expr> {
@@ -220,4 +239,30 @@ impl Parameters {
         let name = format!("{link}.m_dot");
         self.phi2.iter().find(|p| p.name == name)
     }
+}
+
+/// The parameters about a point `d` of the frame (a slid origin), from those about its origin: with
+/// r' = r − d, h' = h − m d and I' = I − [2 (h·d) 1 − h dᵀ − d hᵀ] + m (|d|² 1 − d dᵀ), linear in them.
+fn shifted(b: &mut Builder, p: &BodyParams, d: [f64; 3]) -> BodyParams {
+    if d == [0.0; 3] {
+        return *p;
+    }
+    let h = [0, 1, 2].map(|k| b.g.add_scaled(p.h[k], -d[k], p.m));
+    let zero = b.g.zero();
+    let hd = (0..3).fold(zero, |acc, k| b.g.add_scaled(acc, d[k], p.h[k]));
+    let dd: f64 = d.iter().map(|x| x * x).sum();
+    let mut i = p.i;
+    for r in 0..3 {
+        for c in 0..3 {
+            let mut e = p.i[r][c];
+            if r == c {
+                e = b.g.add_scaled(e, -2.0, hd);
+            }
+            e = b.g.add_scaled(e, d[c], p.h[r]);
+            e = b.g.add_scaled(e, d[r], p.h[c]);
+            let point = if r == c { dd } else { 0.0 } - d[r] * d[c];
+            i[r][c] = b.g.add_scaled(e, point, p.m);
+        }
+    }
+    BodyParams { m: p.m, h, i }
 }
