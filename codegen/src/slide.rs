@@ -286,6 +286,35 @@ mod tests {
         }
     }
 
+    /// `load` keeps the slid dynamics where they are shorter and the one pass is not longer (the Kinova
+    /// Jaco2: its header says so), the frames as written where nothing is gained (the Panda, whose offsets
+    /// the rule cannot reduce).
+    #[test]
+    fn load_keeps_the_slid_frames_where_they_are_shorter() {
+        let load = |name: &str| {
+            let path = format!(
+                "{}/../tests/fixtures/reference/{name}",
+                env!("CARGO_MANIFEST_DIR")
+            );
+            let text = std::fs::read_to_string(&path).unwrap();
+            crate::load(name, &text, &crate::Options::default()).unwrap()
+        };
+        let kinova = load("kinova.urdf");
+        let (ops_slid, ops_written) = kinova.chain.slide_weighed.expect("weighed and kept");
+        assert!(ops_slid < ops_written, "{ops_slid} against {ops_written}");
+        assert_eq!(kinova.chain.slid.len(), 3);
+        let header = crate::header("kinova.urdf", &kinova, "Kinova");
+        assert!(
+            header.contains("// Body frames slid along their joints' axes")
+                && header.contains("joint \"j2s6s200_joint_1\" by -0.11875 m"),
+            "{header}"
+        );
+        let panda = load("panda_arm.urdf");
+        assert_eq!(panda.chain.slide_weighed, None);
+        assert!(slid(&panda.chain).is_none());
+        assert!(!crate::header("panda_arm.urdf", &panda, "Panda").contains("slid"));
+    }
+
     /// Of two slides that remove one component each, the shorter; a slide through the next joint's offset
     /// where the own has none to give.
     #[test]
