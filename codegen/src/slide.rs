@@ -286,6 +286,66 @@ mod tests {
         }
     }
 
+    /// A time-varying element on a slid body (the second, so that its jet's moment about the slid origin
+    /// reaches the first joint): its mass and inertia (φ1), their rates (F) and the jet's thrust (Q) move
+    /// with the origin, so that every term is the same at random φ1 and φ2 too.
+    #[test]
+    fn a_leaking_vessel_on_a_slid_body_is_the_same_robot() {
+        use crate::eval::{Evaluator, State};
+        let text = r#"<robot name="r">
+  <link name="base"/>
+  <link name="arm"><inertial><origin xyz="0.1 0.02 0.3"/><mass value="2"/>
+    <inertia ixx="0.1" ixy="0.01" ixz="0" iyy="0.12" iyz="0" izz="0.05"/></inertial></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="arm"/>
+    <origin xyz="0 0 0.4"/><axis xyz="0 0 1"/><limit effort="1" velocity="1"/></joint>
+  <link name="fore"><inertial><origin xyz="0.2 0 0.05"/><mass value="1"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.015"/></inertial></link>
+  <joint name="j2" type="revolute"><parent link="arm"/><child link="fore"/>
+    <origin xyz="0.3 0.1 0.25" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 1"/><limit effort="1" velocity="1"/></joint>
+  <link name="vessel"><inertial><origin xyz="0.05 0.01 0.02"/><mass value="0.5"/>
+    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.002"/></inertial>
+    <time_varying mass="true" inertia="true" flux="jet" port="0 0.05 0.1" velocity="0 1.5 0"/></link>
+  <joint name="mount" type="fixed"><parent link="fore"/><child link="vessel"/><origin xyz="0.1 0 0.2"/></joint>
+</robot>"#;
+        let urdf = crate::urdf::parse("r.urdf", text).unwrap();
+        let checked = crate::check::check(&urdf).unwrap();
+        let chain = crate::chain::build(&checked);
+        let moved = slid(&chain).expect("the joints' offsets lie partly along their axes");
+        let joints: Vec<&str> = moved.slid.iter().map(|s| s.joint.as_str()).collect();
+        assert_eq!(joints, ["j1", "j2"]);
+        let options = crate::Options::default();
+        let written = crate::dynamics::derive(&chain, &options);
+        let other = crate::dynamics::derive_in(&chain, Some(&moved), &options);
+        let (a, b) = (Evaluator::new(&written), Evaluator::new(&other));
+        let p1 = written.phi1.len();
+        assert!(p1 > 0);
+        let mut rng = crate::SplitMix64::new(0x7e55e1);
+        for _ in 0..4 {
+            let mut v = |k: usize, scale: f64| {
+                (0..k)
+                    .map(|_| rng.uniform(-scale, scale))
+                    .collect::<Vec<_>>()
+            };
+            let phi1 = written.phi1.iter().map(|p| p.value * 1.5).collect();
+            let state = State {
+                q: v(2, 3.0),
+                qd: v(2, 2.0),
+                v: v(2, 2.0),
+                a: v(2, 5.0),
+                tau: v(2, 1.0),
+                phi1,
+                phi2: v(p1, 1.0),
+            };
+            let (x, y) = (a.eval(&state).unwrap(), b.eval(&state).unwrap());
+            for ((key, xs), (_, ys)) in x.blocks().zip(y.blocks()) {
+                let scale = xs.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+                for (p, q) in xs.iter().zip(ys) {
+                    assert!((p - q).abs() <= 1e-12 * scale, "{key}: {p} against {q}");
+                }
+            }
+        }
+    }
+
     /// `load` keeps the slid dynamics where they are shorter and the one pass is not longer (the Kinova
     /// Jaco2: its header says so), the frames as written where nothing is gained (the Panda, whose offsets
     /// the rule cannot reduce).
