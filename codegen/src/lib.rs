@@ -2,10 +2,10 @@
 //!
 //! The data flow is one way, one module a stage:
 //! [`urdf`] (parse, with positions) → [`snap`] (opt-in) → [`check`] (every rule, all errors collected) →
-//! [`chain`] (bodies, lumping) → [`slide`] (weighed) → [`dynamics`] (the symbolic model, on the expression graph of [`sym`], with
-//! its [`base`] parameters) → [`emit`] (Rust) or [`eval`] (numbers). What the model delivers — its terms,
-//! their inputs and shapes — is the table of [`terms`]. The derive macro, `build.rs` scripts and the `tvdyn`
-//! CLI all call [`load`] and [`generate`].
+//! [`chain`] (bodies, lumping) → [`slide`] (weighed) → [`dynamics`] (the symbolic model, on the expression
+//! graph of [`sym`], with its [`base`] parameters) → [`emit`] (Rust) or [`eval`] (numbers). What the model
+//! delivers — its terms, their inputs and shapes — is the table of [`terms`]. The derive macro, `build.rs`
+//! scripts and the `tvdyn` CLI all call [`load`] and [`generate`].
 
 pub mod base;
 pub mod chain;
@@ -48,24 +48,17 @@ fn derive_weighing_slides(chain: &chain::Chain, options: &Options) -> SymbolicMo
     };
     let mut other = dynamics::derive_in(chain, Some(&slid), options);
     let ops = (other.code_ops(), written.code_ops());
-    if std::env::var_os("TVDYN_DEBUG_SLIDE").is_some() {
-        eprintln!("slid {:?} ops {:?}", slid.slid, ops);
-        for (m, tag) in [(&other, "slid"), (&written, "written")] {
-            let c: Vec<String> = m
-                .op_counts()
-                .iter()
-                .chain(&m.frame_op_counts())
-                .map(|(s, c)| format!("{s} {}", c.adds + c.muls))
-                .chain(m.bundle_ops().iter().map(|(s, c)| format!("{s} {c}")))
-                .collect();
-            eprintln!("  {tag}: {}", c.join(", "));
-        }
-    }
     let names = |ps: &[dynamics::Parameter]| ps.iter().map(|p| p.name.clone()).collect::<Vec<_>>();
     let same = names(&other.phi0) == names(&written.phi0)
         && names(&other.phi1) == names(&written.phi1)
         && other.base.columns.len() == written.base.columns.len();
-    let one_pass = |m: &SymbolicModel| m.bundle_ops().iter().map(|(_, c)| *c).max();
+    let one_pass = |m: &SymbolicModel| {
+        let bundles = m.bundle_ops();
+        bundles
+            .iter()
+            .find(|(method, _)| *method == "control_step")
+            .map(|(_, c)| *c)
+    };
     if same && ops.0 < ops.1 && one_pass(&other) <= one_pass(&written) {
         other.chain.slide_weighed = Some(ops);
         other

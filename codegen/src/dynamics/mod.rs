@@ -391,9 +391,10 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
     derive_in(chain, None, options)
 }
 
-/// Derives the symbolic model of a chain, its dynamics (M, C, F, g, the forward dynamics, the energies
-/// and the frames) in the body frames of `moved` where given (the same chain with frames slid along the
-/// joints' axes, [`crate::slide`]), its regressors in `chain`'s: the same functions of the same φ either way.
+/// Derives the symbolic model of a chain, its dynamics (M, C, F, g, Q, the forward dynamics, the energies
+/// and the centre of mass) in the body frames of `moved` where given (the same chain with frames slid along
+/// the joints' axes, [`crate::slide`]), its regressors and the links' frames in `chain`'s: the same
+/// functions of the same φ either way.
 pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> SymbolicModel {
     let n = chain.joints.len();
     let mut b = Builder { g: Graph::new() };
