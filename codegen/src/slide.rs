@@ -11,9 +11,11 @@
 //! - φ0 keeps the meaning the file gives it, the body's standard parameters about its URDF joint frame:
 //!   [`crate::dynamics`] carries them to the slid origin symbolically (`Body::origin_shift`);
 //! - the regressors are derived in the frames as written, where φ0 is stated (in the slid frames each of
-//!   its columns is a combination of the slid body's columns: the Gen3's 2757 operations become 3434), and
-//!   so are the links' frames, which a slid origin moves off every link;
-//! - the slid chain moves its links' frames and its elements' centres of mass and ports with the origins.
+//!   its columns is a combination of the slid body's columns: the Gen3's 2757 operations become 3434);
+//! - the slid chain moves its links' frames and its elements' centres of mass and ports with the origins,
+//!   so the links' frames are the file's either way: derived both ways, each set (poses, Jacobians, J̇ q̇)
+//!   is taken through the slid frames where that is a tenth shorter or more (the iiwa 14's J̇ q̇, 294
+//!   operations against 380; every other set of the five slid arms as written).
 //!
 //! The rule, for each revolute joint from the root: among the slides that zero one component of the
 //! joint's offset or of the next joint's (a Gen3 joint's `0 0.005375 -0.12838` before an axis along −y
@@ -232,19 +234,28 @@ mod tests {
         crate::chain::build(&checked)
     }
 
-    /// Slid frames are the same robot: every term and every link frame of the Kinova Jaco2 and the UR5
-    /// (the rule slides three joints and one) equal to the frames as written at random states, to the
-    /// rounding; φ0 and the regressor's columns the file's.
+    /// Slid frames are the same robot: every term and every link frame of the Kinova Jaco2, the UR5 and the
+    /// iiwa 14 (the rule slides three joints, one and four) equal to the frames as written at random
+    /// states, to the rounding; φ0 and the regressor's columns the file's. The iiwa 14's J̇ q̇ is taken
+    /// through the slid frames, so its frames are compared derived both ways.
     #[test]
     fn slid_frames_are_the_same_robot() {
         use crate::eval::{Evaluator, State};
         let options = crate::Options::default();
-        for (name, slides) in [("kinova.urdf", 3), ("ur5.urdf", 1)] {
+        let frames_slid: [(&str, usize, &[&str]); 3] = [
+            ("kinova.urdf", 3, &[]),
+            ("ur5.urdf", 1, &[]),
+            ("iiwa14.urdf", 4, &["J̇q̇"]),
+        ];
+        for (name, slides, frames_slid) in frames_slid {
             let chain = reference_chain(name);
             let slid = slid(&chain).expect("the rule slides");
             assert_eq!(slid.slid.len(), slides, "{name}: {:?}", slid.slid);
             let written = crate::dynamics::derive(&chain, &options);
             let moved = crate::dynamics::derive_in(&chain, Some(&slid), &options);
+            // The sets of frames taken through the slid frames are those compared below to rounding.
+            let sets: Vec<&str> = moved.frames_slid.iter().map(|(set, _, _)| *set).collect();
+            assert_eq!(sets, frames_slid, "{name}");
             let names = |m: &crate::SymbolicModel| {
                 m.phi0.iter().map(|p| p.name.clone()).collect::<Vec<_>>()
             };
@@ -277,11 +288,27 @@ mod tests {
                         );
                     }
                 }
-                assert_eq!(
-                    x.frames(),
-                    y.frames(),
-                    "{name}: the links' frames are derived as written"
-                );
+                for (f, g) in x.frames().iter().zip(y.frames()) {
+                    assert_eq!(f.link, g.link);
+                    let parts = |v: &crate::eval::FrameValues| {
+                        [
+                            v.position.clone(),
+                            v.rotation.clone(),
+                            v.jacobian.clone(),
+                            v.bias.clone(),
+                        ]
+                    };
+                    for (xs, ys) in parts(f).iter().zip(parts(g).iter()) {
+                        let scale = xs.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+                        for (p, q) in xs.iter().zip(ys) {
+                            assert!(
+                                (p - q).abs() <= 1e-12 * scale,
+                                "{name} frame {}: {p} against {q}",
+                                f.link
+                            );
+                        }
+                    }
+                }
             }
         }
     }

@@ -12,7 +12,7 @@
 use super::kinematics::Kinematics;
 use super::spatial::{BodyParams, Builder, Vec3};
 use crate::chain::{Chain, Motion};
-use crate::sym::Expr;
+use crate::sym::{Expr, Graph};
 
 /// One frame's kinematics.
 #[derive(Debug)]
@@ -37,6 +37,58 @@ impl FrameExprs {
             bias: f(&self.bias),
         }
     }
+}
+
+/// A set of frames is taken through the slid body frames where it has at most 9/10 of the operations as
+/// written: a few per cent fewer is within what register allocation moves either way (the Kinova's J̇ q̇,
+/// 506 operations against 536, executed 1.03 × the instructions and took 1.03 × the time, its Jacobians
+/// 636 against 660 0.97 × and 1.00 ×), while the iiwa 14's J̇ q̇, 294 against 380, took 0.92 × (callgrind
+/// and `anchor_timing --set kinematics`, BENCHMARKS.md §1, eleventh session).
+const SLID_FRAMES_NUM: usize = 9;
+const SLID_FRAMES_DEN: usize = 10;
+
+/// The links' frames of `written` with each set of [`super::SymbolicModel::frame_op_counts`] (poses,
+/// Jacobians, J̇ q̇) taken from `slid` where its expressions have a tenth fewer operations or more, and the
+/// sets so taken with both counts. Both are the same frames (the slid chain moves its links' poses with
+/// the origins): the iiwa 14's J̇ q̇ has 294 operations through the slid frames against 380, the Gen3's
+/// poses more.
+pub(super) fn shorter_sets(
+    g: &Graph,
+    mut written: Vec<FrameExprs>,
+    slid: Vec<FrameExprs>,
+) -> (Vec<FrameExprs>, Vec<(&'static str, usize, usize)>) {
+    type Part = fn(&FrameExprs) -> Vec<Expr>;
+    let sets: [(&'static str, Part); 3] = [
+        ("poses", |f| {
+            [f.position.clone(), f.rotation.clone()].concat()
+        }),
+        ("Jacobians", |f| f.jacobian.clone()),
+        ("J̇q̇", |f| f.bias.clone()),
+    ];
+    let ops = |frames: &[FrameExprs], part: Part| {
+        let es: Vec<Expr> = frames.iter().flat_map(part).collect();
+        let c = g.op_count(&es);
+        c.adds + c.muls + c.divs + c.trig
+    };
+    let mut taken = Vec::new();
+    for (k, (name, part)) in sets.into_iter().enumerate() {
+        let (s, w) = (ops(&slid, part), ops(&written, part));
+        if s * SLID_FRAMES_DEN > w * SLID_FRAMES_NUM {
+            continue;
+        }
+        taken.push((name, s, w));
+        for (o, f) in written.iter_mut().zip(&slid) {
+            match k {
+                0 => {
+                    o.position.clone_from(&f.position);
+                    o.rotation.clone_from(&f.rotation);
+                }
+                1 => o.jacobian.clone_from(&f.jacobian),
+                _ => o.bias.clone_from(&f.bias),
+            }
+        }
+    }
+    (written, taken)
 }
 
 /// The kinematics of every link of `chain`, in its file order.

@@ -129,6 +129,9 @@ pub struct SymbolicModel {
     outputs: HashMap<Term, Vec<Vec<Expr>>>,
     /// The kinematics of every link of the URDF, in file order (`chain.frames`' order).
     pub(crate) frames: Vec<frames::FrameExprs>,
+    /// The sets of [`SymbolicModel::frame_op_counts`] derived through the slid body frames, where that is
+    /// shorter, with their operations and those as written.
+    pub frames_slid: Vec<(&'static str, usize, usize)>,
     /// The joint torques τ, the input of forward dynamics.
     pub tau: Vec<Var>,
     /// The form each term was derived in, and what it was weighed against.
@@ -393,8 +396,8 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
 
 /// Derives the symbolic model of a chain, its dynamics (M, C, F, g, Q, the forward dynamics, the energies
 /// and the centre of mass) in the body frames of `moved` where given (the same chain with frames slid along
-/// the joints' axes, [`crate::slide`]), its regressors and the links' frames in `chain`'s: the same
-/// functions of the same φ either way.
+/// the joints' axes, [`crate::slide`]), its regressors in `chain`'s, and each set of the links' frames in
+/// whichever is shorter: the same functions of the same φ either way.
 pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> SymbolicModel {
     let n = chain.joints.len();
     let mut b = Builder { g: Graph::new() };
@@ -689,6 +692,18 @@ pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> Sym
     ];
     outputs.insert(Term::TorqueRegressor, blocks);
     debug_assert!(TERMS.iter().all(|s| outputs.contains_key(&s.term)));
+    // Last, so that nothing before depends on them: the links' frames through the slid body frames too,
+    // each set kept where it is shorter (the frames are the same; their expressions are not).
+    let (frames, frames_slid) = match moved {
+        None => (frames, Vec::new()),
+        Some(_) => {
+            let slid: Vec<frames::FrameExprs> = frames::frames(&mut b, dchain, dkin, &state.qd_e)
+                .iter()
+                .map(|f| f.map(|es| factor.apply(&mut b.g, es)))
+                .collect();
+            frames::shorter_sets(&b.g, frames, slid)
+        }
+    };
     SymbolicModel {
         robot: chain.robot.clone(),
         joints: chain.joints.iter().map(|j| j.name.clone()).collect(),
@@ -703,6 +718,7 @@ pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> Sym
         gravity: options.gravity,
         outputs,
         frames,
+        frames_slid,
         tau: kinematic.tau,
         forms,
         mass_matrix_forms: m_forms,
@@ -719,8 +735,8 @@ pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> Sym
 struct Later<'a> {
     /// The chain in the dynamics' frames (slid, [`crate::slide`], or as written).
     chain: &'a Chain,
-    /// The chain as written and its kinematics, which the links' frames are derived in: sliding a body's
-    /// origin moves every frame of its links off it.
+    /// The chain as written and its kinematics, which the links' frames are derived in first (those
+    /// through the slid frames are derived last and taken where shorter, [`frames::shorter_sets`]).
     written: (&'a Chain, &'a Kinematics),
     options: &'a Options,
     state: &'a State,
