@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # What a loop pays for calling different generated functions in turn (BENCHMARKS.md section 1, "the
 # functions called in turn"): `anchor_timing --set pairs` times M, C, g, Y and Y_torque alone and called two
-# or three in one loop (C+C, M+g, C+g, M+C, M+C+g, Y+Y_torque), ROUNDS times alternated, on one CPU; prints
-# for each combination its fastest batch against the sum of its members' fastest batches, over the run.
+# or three in one loop (C+C, M+g, C+g, M+C, M+C+g, Y+Y_torque; for the iiwa 14 also with the Kinova's M, C
+# and Y, functions of about the same size: M+M_other, C+C_other, Y+Y_other beside M+M, Y+Y), ROUNDS times
+# alternated, on one CPU; prints for each combination its fastest batch against the sum of its members'
+# fastest batches, over the run.
 #
 # usage: tools/pairs_timing.sh   (ROUNDS=6, ROBOTS="ur5 panda iiwa14", PIN_CPU=0; built for the native CPU
 #        in $CARGO_TARGET_DIR/anchor-native as tools/bench_anchor.sh builds it)

@@ -14,14 +14,17 @@
 //! v = q̇ derived on its own: what Pinocchio's regressor computes), `M+C+g+Y` (four separate calls, as the harness
 //! does; `M+C+g+Y_torque` the same with `torque_regressor`), `M+C+F+g+Y` (`terms()` + `regressor()`, what a controller step evaluates), `step_separate` and
 //! `step_one_pass` (M, C, F, g, Q, Y and q̈ by the separate calls, and by `control_step`) and, as a yardstick for
-//! the NSK arm, `sin_cos` (one `f64::sin_cos` on the same cycling inputs). With `--set kinematics`, the
+//! the NSK arm, `sin_cos` (one `f64::sin_cos` on the same cycling inputs). With `--set kinematics` (the UR5, the Panda, the Kinova, the iiwa 14), the
 //! functions of `tools/pin_kinematics_bench.cpp` under its names: `fk_frames` (every frame's pose),
 //! `jacobians` (every frame's Jacobian), `bias` (every frame's J̇ q̇), `com` (the centre of mass and its
 //! Jacobian) and `aba` (forward dynamics, τ = 4 q̈ of the state), and `tip_pose`, `tip_jacobian`, `tip_bias`
 //! (the last link's, by `frame_pose::<K>` and its kin: one frame chosen at build time). With `--set f32`, `M+C+F+g+Y` and
 //! `step_one_pass` on the same states rounded to f32. With `--set pairs` (the UR5, the Panda, the iiwa 14), M, C, g,
 //! Y, `Y_torque` alone and called in turn two or three in one loop (`C+C`, `M+g`, `C+g`, `M+C`, `M+C+g`,
-//! `Y+Y_torque`): what calling different functions in one loop costs beside the sum of their separate timings.
+//! `Y+Y_torque`): what calling different functions in one loop costs beside the sum of their separate timings;
+//! for the iiwa 14 also the Kinova's M, C and Y (`M_other`, `C_other`, `Y_other`: functions of about the
+//! same size) alone and after the iiwa's (`M+M_other`, `C+C_other`, `Y+Y_other`), beside `M+M`, `C+C` and
+//! `Y+Y`: twice the code once each against one copy of it run twice.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -64,6 +67,15 @@ fn bench<S, F: FnMut(&S)>(label: &str, name: &str, dof: usize, o: &Opts, st: &[S
         per[nb * 9 / 10],
         nb * o.batch
     );
+}
+
+/// `bench` of the functions `f…` called in turn, each on the same state: what a loop calling them pays.
+macro_rules! in_turn {
+    ($label:expr, $name:expr, $n:expr, $o:expr, $st:expr, $($f:ident),+) => {
+        bench($label, $name, $n, $o, $st, |s| {
+            $($f(s);)+
+        })
+    };
 }
 
 fn run<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
@@ -157,31 +169,65 @@ fn run_pairs<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P
     bench(label, "g", N, o, &st, gravity);
     bench(label, "Y", N, o, &st, regressor);
     bench(label, "Y_torque", N, o, &st, torque);
-    bench(label, "C+C", N, o, &st, |s| {
-        coriolis(s);
-        coriolis(s);
-    });
-    bench(label, "M+g", N, o, &st, |s| {
-        mass(s);
-        gravity(s);
-    });
-    bench(label, "C+g", N, o, &st, |s| {
-        coriolis(s);
-        gravity(s);
-    });
-    bench(label, "M+C", N, o, &st, |s| {
-        mass(s);
-        coriolis(s);
-    });
-    bench(label, "M+C+g", N, o, &st, |s| {
-        mass(s);
-        coriolis(s);
-        gravity(s);
-    });
-    bench(label, "Y+Y_torque", N, o, &st, |s| {
-        regressor(s);
-        torque(s);
-    });
+    in_turn!(label, "C+C", N, o, &st, coriolis, coriolis);
+    in_turn!(label, "M+g", N, o, &st, mass, gravity);
+    in_turn!(label, "C+g", N, o, &st, coriolis, gravity);
+    in_turn!(label, "M+C", N, o, &st, mass, coriolis);
+    in_turn!(label, "M+C+g", N, o, &st, mass, coriolis, gravity);
+    in_turn!(label, "Y+Y_torque", N, o, &st, regressor, torque);
+}
+
+/// M, C and Y of `model` alone, twice in turn, and in turn with those of `other`, an arm whose functions
+/// are about as large (the iiwa 14 and the Kinova: C 1750 and 1761 instructions): `C+C` runs one copy of
+/// the code twice a loop, `C+C_other` two copies of about the same size once each. Where a loop's speed
+/// follows how much code it runs rather than how many instructions, `C+C_other` pays more than the sum of
+/// its members' timings and `C+C` does not (BENCHMARKS.md §1, "eleventh session").
+fn run_two_arms<
+    const N: usize,
+    const P0: usize,
+    const P1: usize,
+    const NO: usize,
+    const P0O: usize,
+    const P1O: usize,
+    M: Model<N, P0, P1>,
+    O: Model<NO, P0O, P1O>,
+>(
+    model: &M,
+    other: &O,
+    label: &str,
+    o: &Opts,
+    rng: &mut Rng,
+) {
+    let st = states::<N, P0, P1, M>(rng);
+    let so = states::<NO, P0O, P1O, O>(rng);
+    let both: Vec<(State<N, P1>, State<NO, P1O>)> = st.into_iter().zip(so).collect();
+    let (m, t) = (black_box(model), black_box(other));
+    let mass = |(s, _): &(State<N, P1>, State<NO, P1O>)| {
+        black_box(m.mass_matrix(&s.q, &s.phi1));
+    };
+    let mass_other = |(_, s): &(State<N, P1>, State<NO, P1O>)| {
+        black_box(t.mass_matrix(&s.q, &s.phi1));
+    };
+    let coriolis = |(s, _): &(State<N, P1>, State<NO, P1O>)| {
+        black_box(m.coriolis(&s.q, &s.qd, &s.phi1));
+    };
+    let coriolis_other = |(_, s): &(State<N, P1>, State<NO, P1O>)| {
+        black_box(t.coriolis(&s.q, &s.qd, &s.phi1));
+    };
+    let regressor = |(s, _): &(State<N, P1>, State<NO, P1O>)| {
+        black_box(m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+    };
+    let regressor_other = |(_, s): &(State<N, P1>, State<NO, P1O>)| {
+        black_box(t.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+    };
+    bench(label, "M_other", N, o, &both, mass_other);
+    bench(label, "C_other", N, o, &both, coriolis_other);
+    bench(label, "Y_other", N, o, &both, regressor_other);
+    in_turn!(label, "M+M", N, o, &both, mass, mass);
+    in_turn!(label, "M+M_other", N, o, &both, mass, mass_other);
+    in_turn!(label, "C+C_other", N, o, &both, coriolis, coriolis_other);
+    in_turn!(label, "Y+Y", N, o, &both, regressor, regressor);
+    in_turn!(label, "Y+Y_other", N, o, &both, regressor, regressor_other);
 }
 
 /// The dynamics in f32 (issue 15): the same states rounded, the terms, the regressor and one control step.
@@ -348,6 +394,8 @@ fn main() {
             }
             kinematics!(Ur5, "ur5");
             kinematics!(Panda, "panda");
+            kinematics!(Kinova, "kinova");
+            kinematics!(Iiwa14, "iiwa14");
         }
         "f32" => {
             if wants("nsk") {
@@ -369,6 +417,7 @@ fn main() {
             }
             if wants("iiwa14") {
                 run_pairs(&Iiwa14, "iiwa14", &o, &mut rng);
+                run_two_arms(&Iiwa14, &Kinova, "iiwa14", &o, &mut rng);
             }
         }
         other => {
