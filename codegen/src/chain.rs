@@ -304,6 +304,33 @@ pub struct Chain {
     pub slide_weighed: Option<(usize, usize)>,
 }
 
+impl Chain {
+    /// The joints that move no mass, root first: joint k moves bodies k, k + 1, … of the chain, and where
+    /// none of them has mass, constant or time-varying (a URDF whose last link has no `<inertial>`, such as
+    /// Kinova's Gen3 lite), M's row and column k are zero: M is singular and q̈ has no solution, so forward
+    /// dynamics returns `None`. The model is the file's; the header and the type's rustdoc say so.
+    pub fn joints_moving_no_mass(&self) -> Vec<usize> {
+        let massless = |b: &Body| {
+            b.varying.is_empty() && b.constant.m == 0.0 && b.constant.i.iter().all(|&x| x == 0.0)
+        };
+        let moving = self.bodies.iter().rposition(|b| !massless(b));
+        (moving.map_or(0, |k| k + 1)..self.bodies.len()).collect()
+    }
+
+    /// One line per joint of [`Chain::joints_moving_no_mass`], for the header and the rustdoc.
+    pub fn no_mass_lines(&self) -> Vec<String> {
+        self.joints_moving_no_mass()
+            .into_iter()
+            .map(|k| {
+                format!(
+                    "joint {:?} moves no mass (link {:?} and what follows it have none): M is singular, `forward_dynamics` returns `None`",
+                    self.joints[k].name, self.bodies[k].name
+                )
+            })
+            .collect()
+    }
+}
+
 /// Where a link visited by [`build`] hangs.
 enum Attach {
     /// Fixed to the root, at this pose in the root frame: it never moves.
@@ -463,6 +490,45 @@ fn add_link(checked: &Checked<'_>, body: &mut Body, l: usize, pose: &Pose) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A joint that moves no mass (the last link without `<inertial>`, as in Kinova's Gen3 lite) is named
+    /// in the header and the type's rustdoc; a massless link before a massive one is not such a joint.
+    #[test]
+    fn a_joint_moving_no_mass_is_named() {
+        let arm = |tip: &str, middle: &str| {
+            format!(
+                r#"<robot name="r">
+  <link name="base"/>
+  <link name="a"><inertial><mass value="1"/><origin xyz="0.1 0 0"/>
+    <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="b">{middle}</link>
+  <link name="tip">{tip}</link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/><limit effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0.3 0 0"/><axis xyz="0 1 0"/><limit effort="1" velocity="1"/></joint>
+  <joint name="j3" type="revolute"><parent link="b"/><child link="tip"/><origin xyz="0.3 0 0"/><axis xyz="0 0 1"/><limit effort="1" velocity="1"/></joint>
+</robot>"#
+            )
+        };
+        let mass = r#"<inertial><mass value="0.5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>"#;
+        let chain = |text: &str| {
+            let urdf = crate::urdf::parse("r.urdf", text).unwrap();
+            build(&crate::check::check(&urdf).unwrap())
+        };
+        assert_eq!(chain(&arm("", "")).joints_moving_no_mass(), vec![1, 2]);
+        assert_eq!(chain(&arm("", mass)).joints_moving_no_mass(), vec![2]);
+        assert_eq!(
+            chain(&arm(mass, "")).joints_moving_no_mass(),
+            Vec::<usize>::new()
+        );
+        let code =
+            crate::generate("r.urdf", &arm("", mass), "R", &crate::Options::default()).unwrap();
+        let line = r#"joint "j3" moves no mass (link "tip" and what follows it have none): M is singular, `forward_dynamics` returns `None`"#;
+        assert!(code.contains(&format!("// The {line}.")), "{code}");
+        assert!(code.contains(&format!("/// The {line}.")), "{code}");
+        let massive =
+            crate::generate("r.urdf", &arm(mass, ""), "R", &crate::Options::default()).unwrap();
+        assert!(!massive.contains("moves no mass"), "{massive}");
+    }
 
     #[test]
     fn rpy_is_z_y_x() {

@@ -170,6 +170,12 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
             model.chain.slid.iter().map(|s| s.to_string()).collect::<Vec<_>>().join(", ")
         ),
     };
+    let no_mass: String = model
+        .chain
+        .no_mass_lines()
+        .iter()
+        .map(|l| format!("// The {l}.\n"))
+        .collect();
     let frames_slid = if model.frames_slid.is_empty() {
         String::new()
     } else {
@@ -188,7 +194,7 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
          // Robot \"{}\": {} joints, φ0 {} constant parameters, φ1 {} time-varying; the type is `{type_name}`.\n\
          // Operations: {}.\n\
          // Frames ({} links), each set together: {}.{frames_slid}\n\
-         {snapped}{slid}\
+         {snapped}{slid}{no_mass}\
          // Each term in the exact form with the fewest operations (the other forms' counts in parentheses):\n\
          {forms}\n",
         env!("CARGO_PKG_VERSION"),

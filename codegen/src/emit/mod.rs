@@ -94,19 +94,28 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> Result<String, EmitE
 /// The doc of the inherent impl where `snap_angles` took angles as quarter turns: the list the `@generated`
 /// header prints, in the one place a derive's user sees it (rustdoc of the type), since the derive's
 /// expansion has no comments. Empty where nothing was snapped, so that the code is the same to the byte.
+/// The joints that move no mass ([`crate::chain::Chain::joints_moving_no_mass`]) are listed there too.
 fn snapped_doc(chain: &crate::chain::Chain) -> String {
-    if chain.snapped.is_empty() {
+    let no_mass = chain.no_mass_lines();
+    if chain.snapped.is_empty() && no_mass.is_empty() {
         return String::new();
     }
-    let mut lines = vec![
-        format!(
+    let mut lines = Vec::new();
+    if !chain.snapped.is_empty() {
+        lines.push(format!(
             "`<origin rpy>` angles taken as the quarter turns they are within {} rad of (`snap_angles`): \
              the robot as its user stated it, not as written.",
             chain.snap_tolerance
-        ),
-        String::new(),
-    ];
-    lines.extend(chain.snapped.iter().map(|s| format!("- {s}")));
+        ));
+        lines.push(String::new());
+        lines.extend(chain.snapped.iter().map(|s| format!("- {s}")));
+    }
+    for line in no_mass {
+        if !lines.is_empty() {
+            lines.push(String::new());
+        }
+        lines.push(format!("The {line}."));
+    }
     lines
         .iter()
         .map(|l| {
