@@ -1,8 +1,9 @@
-//! Five more real arms with fixed frames and rpy offsets against Pinocchio 4.1 (issue 14, point 1): the
+//! Six more real arms with fixed frames and rpy offsets against Pinocchio 4.1 (issue 14, point 1): the
 //! Kinova Jaco2 j2s6s200 (three continuous joints, five fixed links on the hand), the Unitree Z1 (with its
-//! jaw, on a fixed stator), the UR10, the KUKA LBR iiwa 14 and the Kinova Gen3 7-DoF (its rpy written
-//! 1.5708 and 3.1416, so its joint axes are 4·10⁻⁶ rad from perpendicular: the general rotations), unmodified
-//! but for visuals (tests/fixtures/reference/README.md).
+//! jaw, on a fixed stator), the UR10, the KUKA LBR iiwa 14, the Kinova Gen3 7-DoF (its rpy written
+//! 1.5708 and 3.1416, so its joint axes are 4·10⁻⁶ rad from perpendicular: the general rotations) and the
+//! Kinova Jaco2 j2s7s300 7-DoF (Drake's, without its hand; added after the generator's tuning, its first
+//! check an arm it had never seen), unmodified but for visuals (tests/fixtures/reference/README.md).
 //! Each agrees with Pinocchio on M, C, g, M q̈ + C q̇ + g, every standard regressor column and φ0, on every
 //! frame's pose, Jacobian and J̇ q̇, the centre of mass, the energies and aba; its base parameters reproduce
 //! Y0 φ0; and it passes the property checks of chapter 2.
@@ -113,6 +114,22 @@ arm!(
         "SphericalWrist1_Link",
         "SphericalWrist2_Link",
         "Bracelet_Link",
+    ]
+);
+
+arm!(
+    jaco7,
+    "fixtures/reference/jaco7.urdf",
+    "jaco7",
+    46,
+    [
+        "j2s7s300_link_1",
+        "j2s7s300_link_2",
+        "j2s7s300_link_3",
+        "j2s7s300_link_4",
+        "j2s7s300_link_5",
+        "j2s7s300_link_6",
+        "j2s7s300_link_7",
     ]
 );
 

@@ -46,6 +46,12 @@ pub struct Gen3;
 #[tvdyn(urdf = "../tests/fixtures/reference/gen3.urdf", snap_angles = 1e-4)]
 pub struct Gen3Snapped;
 
+/// The Kinova Jaco2 j2s7s300 7-DoF of the reference set (Drake's, without its hand; rpy written with 11
+/// digits of π): the arm added after the generator's tuning (eleventh session).
+#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+#[tvdyn(urdf = "../tests/fixtures/reference/jaco7.urdf")]
+pub struct Jaco7;
+
 /// States cycled through.
 pub const K: usize = 256;
 
