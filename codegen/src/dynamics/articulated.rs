@@ -12,7 +12,7 @@
 //!
 //! The articulated inertias are symmetric 6 × 6, held as three 3 × 3 blocks [[A, B], [Bᵀ, C]] (f = I (ω, v):
 //! n = A ω + B v, f = Bᵀ ω + C v) and carried to the parent frame by the joint's rotation, then the
-//! constant origin's, then its offset p: A' = A + [p] Bᵀ − B [p] − [p] C [p], B' = B + [p] C, C' = C.
+//! constant origin's, then its offset p: A' = A + \[p\] Bᵀ − B \[p\] − \[p\] C \[p\], B' = B + \[p\] C, C' = C.
 //! Every intermediate is sealed, so that a step costs a fixed number of operations.
 
 use super::recursive::Link;
@@ -28,7 +28,7 @@ struct Inertia6 {
 }
 
 impl Inertia6 {
-    /// The rigid body's: A = I_o, B = [h], C = m 1.
+    /// The rigid body's: A = I_o, B = \[h\], C = m 1.
     fn of(g: &mut Builder, p: &BodyParams) -> Inertia6 {
         let zero = g.g.zero();
         let mut c = [[zero; 3]; 3];
@@ -142,7 +142,7 @@ impl Inertia6 {
     }
 }
 
-/// [x]×.
+/// \[x\]×.
 fn skew(g: &mut Builder, x: &Vec3) -> Mat3 {
     let zero = g.g.zero();
     let neg = x.map(|e| g.g.neg(e));

@@ -57,7 +57,7 @@ impl Builder {
         };
         [comp(1, 2), comp(2, 0), comp(0, 1)]
     }
-    /// Rotation by angle `q` about unit `k`: cos q 1 + sin q [k]× + (1 − cos q) k kᵀ (Rodrigues).
+    /// Rotation by angle `q` about unit `k`: cos q 1 + sin q \[k\]× + (1 − cos q) k kᵀ (Rodrigues).
     pub(super) fn rotation(&mut self, k: [f64; 3], q: Expr) -> Mat3 {
         let c = self.g.cos(q);
         let s = self.g.sin(q);
