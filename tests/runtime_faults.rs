@@ -602,3 +602,57 @@ fn a_diverging_loop_is_reported_at_the_speed_limit_and_a_non_finite_one_without_
         "{err}"
     );
 }
+
+/// A last joint that moves no mass (a last link without `<inertial>`, as Kinova's Gen3 lite writes): the
+/// model is the file's, M's row and column of that joint are zero and the rest positive definite, forward
+/// dynamics has no solution and says so (`None`), and the simulator reports the mass matrix rather than
+/// integrating a NaN. The generated header and rustdoc name the joint (`codegen/src/chain.rs`).
+mod massless_tip {
+    use super::*;
+
+    #[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+    #[tvdyn(urdf = "fixtures/massless_tip.urdf")]
+    struct Arm;
+
+    #[test]
+    fn m_is_singular_there_and_forward_dynamics_says_so() {
+        let mut rng = tvdyn_tests::properties::Rng::new(7);
+        let none = Vector::<0>::zeros();
+        for _ in 0..20 {
+            let q = Vector::<3>::from_fn(|_, _| rng.uniform(-3.0, 3.0));
+            let qd = Vector::<3>::from_fn(|_, _| rng.uniform(-2.0, 2.0));
+            let tau = Vector::<3>::from_fn(|_, _| rng.uniform(-5.0, 5.0));
+            let m = Arm.mass_matrix(&q, &none);
+            for k in 0..3 {
+                assert_eq!(
+                    (m[(2, k)], m[(k, 2)]),
+                    (0.0, 0.0),
+                    "M's wrist row at q = {q}:\n{m}"
+                );
+            }
+            let moving = m.fixed_view::<2, 2>(0, 0).into_owned();
+            assert!(
+                moving.cholesky().is_some(),
+                "the moving joints' M at q = {q}:\n{m}"
+            );
+            assert_eq!(
+                Arm.forward_dynamics(&q, &qd, &tau, &none, &none),
+                None,
+                "q = {q}"
+            );
+        }
+        let plant = Plant::new(Arm, Constant(Vector::<0>::zeros()));
+        let q0 = Vector::<3>::new(0.2, -0.4, 0.1);
+        let mut sim = Simulator::new(plant, TS, 2, q0);
+        let mut pd = Pd::new(Gains::diagonal([5.0; 3], [1.0; 3])).unwrap();
+        let hold = Reference {
+            q: q0,
+            qd: Vector::zeros(),
+            qdd: Vector::zeros(),
+        };
+        assert!(matches!(
+            sim.step(&mut pd, &hold).unwrap_err(),
+            SimError::NotPositiveDefinite { .. }
+        ));
+    }
+}
