@@ -185,7 +185,7 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
             .map(|(set, slid, written)| format!("{set} {slid} operations against {written}"))
             .collect();
         format!(
-            " Through the slid body frames, where that is shorter: {}.",
+            " Through the slid body frames, where that is a tenth shorter or more: {}.",
             sets.join(", ")
         )
     };

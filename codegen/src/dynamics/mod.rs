@@ -129,8 +129,8 @@ pub struct SymbolicModel {
     outputs: HashMap<Term, Vec<Vec<Expr>>>,
     /// The kinematics of every link of the URDF, in file order (`chain.frames`' order).
     pub(crate) frames: Vec<frames::FrameExprs>,
-    /// The sets of [`SymbolicModel::frame_op_counts`] derived through the slid body frames, where that is
-    /// shorter, with their operations and those as written.
+    /// The sets of [`SymbolicModel::frame_op_counts`] taken through the slid body frames, where that has a
+    /// tenth fewer operations or more, with their operations and those as written.
     pub frames_slid: Vec<(&'static str, usize, usize)>,
     /// The joint torques τ, the input of forward dynamics.
     pub tau: Vec<Var>,

@@ -93,8 +93,9 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> Result<String, EmitE
 
 /// The doc of the inherent impl where `snap_angles` took angles as quarter turns: the list the `@generated`
 /// header prints, in the one place a derive's user sees it (rustdoc of the type), since the derive's
-/// expansion has no comments. Empty where nothing was snapped, so that the code is the same to the byte.
-/// The joints that move no mass ([`crate::chain::Chain::joints_moving_no_mass`]) are listed there too.
+/// expansion has no comments; the joints that move no mass ([`crate::chain::Chain::joints_moving_no_mass`])
+/// are named there too. Empty where nothing was snapped and every joint moves mass, so that the code is the
+/// same to the byte.
 fn snapped_doc(chain: &crate::chain::Chain) -> String {
     let no_mass = chain.no_mass_lines();
     if chain.snapped.is_empty() && no_mass.is_empty() {
