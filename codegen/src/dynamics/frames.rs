@@ -12,7 +12,7 @@
 use super::kinematics::Kinematics;
 use super::spatial::{BodyParams, Builder, Vec3};
 use crate::chain::{Chain, Motion};
-use crate::sym::{Expr, Graph};
+use crate::sym::{Expr, Graph, OpCount};
 
 /// One frame's kinematics.
 #[derive(Debug)]
@@ -47,45 +47,65 @@ impl FrameExprs {
 const SLID_FRAMES_NUM: usize = 9;
 const SLID_FRAMES_DEN: usize = 10;
 
-/// The links' frames of `written` with each set of [`super::SymbolicModel::frame_op_counts`] (poses,
-/// Jacobians, J̇ q̇) taken from `slid` where its expressions have a tenth fewer operations or more, and the
-/// sets so taken with both counts. Both are the same frames (the slid chain moves its links' poses with
-/// the origins): the iiwa 14's J̇ q̇ has 294 operations through the slid frames against 380, the Gen3's
-/// poses more.
+/// A set of the links' frames that the generated code evaluates together (`frame_poses`,
+/// `frame_jacobians`, every J̇ q̇): its name in the header, its expressions in a frame, and how a frame takes
+/// them from another derivation of the same frame.
+pub(super) struct FrameSet {
+    pub(super) name: &'static str,
+    pub(super) exprs: fn(&FrameExprs) -> Vec<Expr>,
+    take: fn(&mut FrameExprs, &FrameExprs),
+}
+
+/// The three sets, in the header's order.
+pub(super) const SETS: [FrameSet; 3] = [
+    FrameSet {
+        name: "poses",
+        exprs: |f| [f.position.clone(), f.rotation.clone()].concat(),
+        take: |o, f| {
+            o.position.clone_from(&f.position);
+            o.rotation.clone_from(&f.rotation);
+        },
+    },
+    FrameSet {
+        name: "Jacobians",
+        exprs: |f| f.jacobian.clone(),
+        take: |o, f| o.jacobian.clone_from(&f.jacobian),
+    },
+    FrameSet {
+        name: "J̇q̇",
+        exprs: |f| f.bias.clone(),
+        take: |o, f| o.bias.clone_from(&f.bias),
+    },
+];
+
+/// The arithmetic of `set` over every frame of `frames`, shared subexpressions once.
+pub(super) fn set_ops(g: &Graph, frames: &[FrameExprs], set: &FrameSet) -> OpCount {
+    let es: Vec<Expr> = frames.iter().flat_map(set.exprs).collect();
+    g.op_count(&es)
+}
+
+/// The links' frames of `written` with each of [`SETS`] taken from `slid` where its expressions have a
+/// tenth fewer operations or more, and the sets so taken with both counts. Both are the same frames (the
+/// slid chain moves its links' poses with the origins): the iiwa 14's J̇ q̇ has 294 operations through the
+/// slid frames against 380, the Gen3's poses more.
 pub(super) fn shorter_sets(
     g: &Graph,
     mut written: Vec<FrameExprs>,
     slid: Vec<FrameExprs>,
 ) -> (Vec<FrameExprs>, Vec<(&'static str, usize, usize)>) {
-    type Part = fn(&FrameExprs) -> Vec<Expr>;
-    let sets: [(&'static str, Part); 3] = [
-        ("poses", |f| {
-            [f.position.clone(), f.rotation.clone()].concat()
-        }),
-        ("Jacobians", |f| f.jacobian.clone()),
-        ("J̇q̇", |f| f.bias.clone()),
-    ];
-    let ops = |frames: &[FrameExprs], part: Part| {
-        let es: Vec<Expr> = frames.iter().flat_map(part).collect();
-        let c = g.op_count(&es);
+    let ops = |frames: &[FrameExprs], set: &FrameSet| {
+        let c = set_ops(g, frames, set);
         c.adds + c.muls + c.divs + c.trig
     };
     let mut taken = Vec::new();
-    for (k, (name, part)) in sets.into_iter().enumerate() {
-        let (s, w) = (ops(&slid, part), ops(&written, part));
+    for set in &SETS {
+        let (s, w) = (ops(&slid, set), ops(&written, set));
         if s * SLID_FRAMES_DEN > w * SLID_FRAMES_NUM {
             continue;
         }
-        taken.push((name, s, w));
+        taken.push((set.name, s, w));
         for (o, f) in written.iter_mut().zip(&slid) {
-            match k {
-                0 => {
-                    o.position.clone_from(&f.position);
-                    o.rotation.clone_from(&f.rotation);
-                }
-                1 => o.jacobian.clone_from(&f.jacobian),
-                _ => o.bias.clone_from(&f.bias),
-            }
+            (set.take)(o, f);
         }
     }
     (written, taken)

@@ -223,18 +223,9 @@ impl SymbolicModel {
     /// Arithmetic of every frame's pose, of every Jacobian and of every J̇ q̇, each set together (what
     /// `frame_poses` and `frame_jacobians` evaluate, and all the biases).
     pub fn frame_op_counts(&self) -> [(&'static str, OpCount); 3] {
-        let all = |f: fn(&frames::FrameExprs) -> Vec<Expr>| -> OpCount {
-            let es: Vec<Expr> = self.frames.iter().flat_map(f).collect();
-            self.graph.op_count(&es)
-        };
-        [
-            (
-                "poses",
-                all(|f| [f.position.clone(), f.rotation.clone()].concat()),
-            ),
-            ("Jacobians", all(|f| f.jacobian.clone())),
-            ("J̇q̇", all(|f| f.bias.clone())),
-        ]
+        frames::SETS
+            .each_ref()
+            .map(|set| (set.name, frames::set_ops(&self.graph, &self.frames, set)))
     }
 
     /// The arithmetic of the generated code: every term's method and every frame's, each counted alone (as
