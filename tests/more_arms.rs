@@ -1,17 +1,20 @@
-//! Six more real arms with fixed frames and rpy offsets against Pinocchio 4.1 (issue 14, point 1): the
+//! Seven more real arms with fixed frames and rpy offsets against Pinocchio 4.1 (issue 14, point 1): the
 //! Kinova Jaco2 j2s6s200 (three continuous joints, five fixed links on the hand), the Unitree Z1 (with its
 //! jaw, on a fixed stator), the UR10, the KUKA LBR iiwa 14, the Kinova Gen3 7-DoF (its rpy written
 //! 1.5708 and 3.1416, so its joint axes are 4·10⁻⁶ rad from perpendicular: the general rotations) and the
 //! Kinova Jaco2 j2s7s300 7-DoF (Drake's, without its hand; added after the generator's tuning, its first
-//! check an arm it had never seen), unmodified but for visuals (tests/fixtures/reference/README.md).
+//! check an arm it had never seen) and the Kinova Gen3 lite (6 joints, its last link without `<inertial>`,
+//! so joint J5 moves no mass and M is singular: aba has no solution, and forward dynamics says so),
+//! unmodified but for visuals (tests/fixtures/reference/README.md).
 //! Each agrees with Pinocchio on M, C, g, M q̈ + C q̇ + g, every standard regressor column and φ0, on every
 //! frame's pose, Jacobian and J̇ q̇, the centre of mass, the energies and aba; its base parameters reproduce
 //! Y0 φ0; and it passes the property checks of chapter 2.
 
 /// The tests of one arm, in a module of its own: `$bodies` are its moving bodies, the child links of its
-/// moving joints in chain order (the links on fixed joints are lumped into them).
+/// moving joints in chain order (the links on fixed joints are lumped into them); `still` the index of a
+/// joint that moves no mass, if one does.
 macro_rules! arm {
-    ($module:ident, $file:literal, $name:literal, $seed:literal, $bodies:expr) => {
+    ($module:ident, $file:literal, $name:literal, $seed:literal, $bodies:expr $(, still = $still:expr)?) => {
         mod $module {
             #[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
             #[tvdyn(urdf = $file)]
@@ -40,7 +43,13 @@ macro_rules! arm {
 
             #[test]
             fn properties() {
-                tvdyn_tests::properties::check_model(&Arm, $seed, 500, std::f64::consts::PI);
+                tvdyn_tests::properties::check_model_with_joints_moving_no_mass(
+                    &Arm,
+                    $seed,
+                    500,
+                    std::f64::consts::PI,
+                    &[$($still)?],
+                );
             }
         }
     };
@@ -131,6 +140,22 @@ arm!(
         "j2s7s300_link_6",
         "j2s7s300_link_7",
     ]
+);
+
+arm!(
+    gen3_lite,
+    "fixtures/reference/gen3_lite.urdf",
+    "gen3_lite",
+    47,
+    [
+        "SHOULDER",
+        "ARM",
+        "FOREARM",
+        "LOWER_WRIST",
+        "UPPER_WRIST",
+        "END_EFFECTOR",
+    ],
+    still = 5
 );
 
 /// The Gen3 with `snap_angles = 1e-4`: its seven joints' rpy `1.5708`, `-1.5708` and `3.1416` taken as the

@@ -655,4 +655,16 @@ mod massless_tip {
             SimError::NotPositiveDefinite { .. }
         ));
     }
+
+    /// Every property of chapter 2 but forward dynamics holds with a joint that moves no mass.
+    #[test]
+    fn properties() {
+        tvdyn_tests::properties::check_model_with_joints_moving_no_mass(
+            &Arm,
+            8,
+            200,
+            std::f64::consts::PI,
+            &[2],
+        );
+    }
 }

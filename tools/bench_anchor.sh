@@ -11,7 +11,7 @@
 #                   run there once if their products are missing)
 #        CARGO_TARGET_DIR (default target/) -- ours is built in $CARGO_TARGET_DIR/anchor-native with
 #                   RUSTFLAGS="-C target-cpu=native", to match the harness's -O3 -march=native.
-#        ROBOTS     which of them (default all nine, and gen3_snapped: the Gen3 with snap_angles = 1e-4)
+#        ROBOTS     which of them (default all ten, and gen3_snapped: the Gen3 with snap_angles = 1e-4)
 #        OUT        where the raw lines go (default $CARGO_TARGET_DIR/bench_anchor)
 #        PIN_CPU    the CPU both sides run on (default 0; empty: wherever the scheduler puts them). On the
 #                   2-vCPU VM of BENCHMARKS.md (2026-12-20), the generated code once ran 1.6 x slower on vCPU 1
@@ -58,8 +58,9 @@ declare -A URDF=(
   [gen3]=tests/fixtures/reference/gen3.urdf
   [gen3_snapped]=tests/fixtures/reference/gen3.urdf
   [jaco7]=tests/fixtures/reference/jaco7.urdf
+  [gen3_lite]=tests/fixtures/reference/gen3_lite.urdf
 )
-ROBOTS=${ROBOTS:-"nsk ur5 panda kinova z1 ur10 iiwa14 gen3 gen3_snapped jaco7"}
+ROBOTS=${ROBOTS:-"nsk ur5 panda kinova z1 ur10 iiwa14 gen3 gen3_snapped jaco7 gen3_lite"}
 PIN_CPU=${PIN_CPU-0}
 ON_CPU=()
 WHERE="any CPU (unpinned)"

@@ -26,6 +26,9 @@ Conventions (the README beside the fixtures repeats them):
     LOCAL_WORLD_ALIGNED).
   * com: [3] world; com_jacobian: 3 x nv; kinetic_energy = 1/2 qd^T M qd; potential_energy =
     -sum_i m_i g^T c_i, zero at the root link's origin; qdd = aba(q, qd, tau); M = crba, symmetrised.
+  * a joint whose column of M is exactly zero at every state moves no mass (a last link without <inertial>,
+    as on Kinova's Gen3 lite): M is singular, aba has no solution, so qdd is null and the joint is listed in
+    joints_moving_no_mass.  Any other singular M stops the script.
   * com, com_jacobian and potential_energy cover the MOVING bodies only: Pinocchio leaves the links rigidly
     attached to the root (listed as root_fixed_links, total root_fixed_mass) out of them; they are constant.
   * links on fixed joints are lumped into their moving parent by Pinocchio for the dynamics, but each keeps a
@@ -196,6 +199,7 @@ def run(path, n, seed, outdir):
                          % (path, m_pin, model.inertias[0].mass, m_urdf, m_root))
 
     rng = np.random.default_rng(seed)
+    moving_no_mass = None   # the joints whose column of M is zero, found at the first state
     names = ("placement_vs_urdf_chain", "qdd_aba_vs_Minv", "bias_vs_fd", "jacobian_qd_vs_fd", "com_jacobian_qd_vs_fd",
              "kinetic_vs_half_qdMqd", "potential_vs_sum_m_g_c", "potential_vs_urdf_links", "com_vs_urdf_links")
     E = {key: 0.0 for key in names}        # max relative error: |err|_inf / max(1, |reference|_inf)
@@ -231,13 +235,22 @@ def run(path, n, seed, outdir):
         T = pin.computeKineticEnergy(model, data, q, qd)
         V = pin.computePotentialEnergy(model, data, q)
         # forward dynamics and M
-        qdd = pin.aba(model, data, q, qd, tau).copy()
         M = sym(pin.crba(model, data, q).copy())
         h = pin.rnea(model, data, q, qd, np.zeros(nv)).copy()
-
+        still = [j for j in range(nv) if not M[:, j].any()]
+        moving_no_mass = still if moving_no_mass is None else moving_no_mass
+        if still != moving_no_mass:
+            raise SystemExit("%s: the joints whose column of M is zero are %s at state %d, %s at the first"
+                             % (path, still, k, moving_no_mass))
+        qdd = None
+        if not still:
+            qdd = pin.aba(model, data, q, qd, tau).copy()
+            # ---- checks
+            # qdd = M^-1 (tau - h), h = rnea(q, qd, 0) = C qd + g
+            record("qdd_aba_vs_Minv", np.abs(qdd - np.linalg.solve(M, tau - h)).max(), qdd)
+        elif np.linalg.matrix_rank(np.delete(np.delete(M, still, 0), still, 1)) < nv - len(still):
+            raise SystemExit("%s: M is singular at state %d beyond the joints moving no mass %s" % (path, k, still))
         # ---- checks
-        # qdd = M^-1 (tau - h), h = rnea(q, qd, 0) = C qd + g
-        record("qdd_aba_vs_Minv", np.abs(qdd - np.linalg.solve(M, tau - h)).max(), qdd)
         # T = 1/2 qd^T M qd
         record("kinetic_vs_half_qdMqd", abs(T - 0.5 * qd @ M @ qd), T)
         # V: Pinocchio's computePotentialEnergy is -sum_i m_i g^T c_i over its (lumped) bodies, with c_i the
@@ -278,7 +291,7 @@ def run(path, n, seed, outdir):
             frames[l] = dict(position=p.tolist(), rotation=R.tolist(), jacobian=J.tolist(), bias=bias[fid[l]].tolist())
         states.append(dict(q=th.tolist(), qd=qd.tolist(), tau=tau.tolist(), frames=frames, com=com.tolist(),
                            com_jacobian=Jcom.tolist(), kinetic_energy=float(T), potential_energy=float(V),
-                           qdd=qdd.tolist(), M=M.tolist()))
+                           qdd=None if qdd is None else qdd.tolist(), M=M.tolist()))
 
     checks = {key: dict(max_abs=A[key], max_rel=E[key]) for key in names}
     checks.update(scale="max_abs: max over states (and links) of |error|_inf; max_rel: of "
@@ -295,6 +308,8 @@ def run(path, n, seed, outdir):
                seed=seed, sampling=dict(q="U(-pi,pi)", qd="U(-%g,%g)" % (QD_MAX, QD_MAX),
                                         tau="U(-%g,%g)" % (TAU_MAX, TAU_MAX)),
                states=states, checks=checks)
+    if moving_no_mass:  # only then, so that the files of the other arms stay as they were
+        doc["joints_moving_no_mass"] = [model.names[j + 1] for j in moving_no_mass]
     os.makedirs(outdir, exist_ok=True)
     out = os.path.join(outdir, stem + ".json")
     with open(out, "w") as fh:

@@ -52,6 +52,13 @@ pub struct Gen3Snapped;
 #[tvdyn(urdf = "../tests/fixtures/reference/jaco7.urdf")]
 pub struct Jaco7;
 
+/// The Kinova Gen3 lite of the reference set (6 joints, rpy written `1.5708`, full inertia tensors; its
+/// last link has no `<inertial>`, so joint J5 moves no mass and forward dynamics has no solution): an arm
+/// from a vendor's file with nothing edited but the visuals (twelfth session).
+#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+#[tvdyn(urdf = "../tests/fixtures/reference/gen3_lite.urdf")]
+pub struct Gen3Lite;
+
 /// States cycled through.
 pub const K: usize = 256;
 

@@ -128,8 +128,18 @@ pub fn check_against_pinocchio<
             &scalar(want_v),
             &at("V"),
         );
-        let qdd = model.forward_dynamics(&q, &qd, &tau, &phi1, &phi2).unwrap();
-        close(&qdd, &vector::<N>(&state["qdd"]), &at("q̈ (aba)"));
+        // Where a joint moves no mass M is singular: Pinocchio's aba has no solution (the fixture's q̈ is
+        // null), and forward dynamics must say so rather than return one.
+        let qdd = model.forward_dynamics(&q, &qd, &tau, &phi1, &phi2);
+        if state["qdd"].is_null() {
+            assert_eq!(qdd, None, "{}", at("q̈ where M is singular"));
+        } else {
+            close(
+                &qdd.expect("M is positive definite"),
+                &vector::<N>(&state["qdd"]),
+                &at("q̈ (aba)"),
+            );
+        }
     }
 }
 

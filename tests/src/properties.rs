@@ -59,6 +59,29 @@ pub fn plausible_phi2<const N: usize, const P0: usize, const P1: usize, M: Model
     Vector::<P1>::from_fn(|i, _| M::PHI1_NOMINAL[i] * rng.uniform(-1.0, 1.0))
 }
 
+/// Property 1: M symmetric and positive definite; where the joints `still` move no mass, their rows and
+/// columns exactly zero (nothing they move has inertia) and M positive definite on the others.
+fn check_positive_definite<const N: usize>(m: &Matrix<N, N>, still: &[usize], at: &str) {
+    assert_eq!(*m, m.transpose(), "M is not symmetric at {at}");
+    let mut moving = Vec::new();
+    for j in 0..N {
+        if still.contains(&j) {
+            assert!(
+                m.row(j).iter().chain(m.column(j).iter()).all(|x| *x == 0.0),
+                "joint {j} moves no mass, but its row or column of M is not zero at {at}:\n{m}"
+            );
+        } else {
+            moving.push(j);
+        }
+    }
+    let k = moving.len();
+    let reduced = tvdyn::nalgebra::DMatrix::from_fn(k, k, |r, c| m[(moving[r], moving[c])]);
+    assert!(
+        reduced.cholesky().is_some(),
+        "M is not positive definite on the joints {moving:?} at {at}:\n{m}"
+    );
+}
+
 /// ∂M/∂q_i at fixed φ1 by a fourth-order central difference.
 fn dm_dq<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
     model: &M,
@@ -96,6 +119,25 @@ pub fn check_model<const N: usize, const P0: usize, const P1: usize, M: Model<N,
     samples: usize,
     q_range: f64,
 ) -> FluxFound<P1> {
+    check_model_with_joints_moving_no_mass(model, seed, samples, q_range, &[])
+}
+
+/// [`check_model`] for an arm on which the joints `still` move no mass (a last link without `<inertial>`,
+/// as on Kinova's Gen3 lite): their rows and columns of M are exactly zero and the rest of M is positive
+/// definite (Property 1 on the joints that move mass), and forward dynamics returns `None`, since M q̈ = …
+/// has no unique solution. Every other property holds as stated.
+pub fn check_model_with_joints_moving_no_mass<
+    const N: usize,
+    const P0: usize,
+    const P1: usize,
+    M: Model<N, P0, P1>,
+>(
+    model: &M,
+    seed: u64,
+    samples: usize,
+    q_range: f64,
+    still: &[usize],
+) -> FluxFound<P1> {
     let mut rng = Rng::new(seed);
     let mut f_seen = 0.0f64;
     let mut found = FluxFound {
@@ -111,13 +153,8 @@ pub fn check_model<const N: usize, const P0: usize, const P1: usize, M: Model<N,
         let phi1 = plausible_phi1::<N, P0, P1, M>(&mut rng);
         let phi2 = plausible_phi2::<N, P0, P1, M>(&mut rng);
 
-        // Property 1: M symmetric positive definite.
         let m = model.mass_matrix(&q, &phi1);
-        assert_eq!(m, m.transpose(), "M is not symmetric at q = {q}");
-        assert!(
-            m.cholesky().is_some(),
-            "M is not positive definite at q = {q}, φ1 = {phi1}:\n{m}"
-        );
+        check_positive_definite(&m, still, &format!("q = {q}, φ1 = {phi1}"));
         let x: Vector<N> = rng.vector(1.0);
         assert!((x.transpose() * m * x)[0] > 0.0, "xᵀ M x ≤ 0 at q = {q}");
 
@@ -256,18 +293,21 @@ pub fn check_model<const N: usize, const P0: usize, const P1: usize, M: Model<N,
         );
         // Forward dynamics inverts the dynamics: τ = M q̈ + C q̇ + F q̇ + g − Q at q̈ = forward_dynamics(τ).
         let tau_in: Vector<N> = rng.vector(10.0);
-        let qdd = model
-            .forward_dynamics(&q, &qd, &tau_in, &phi1, &phi2)
-            .expect("M is positive definite at a plausible φ1");
-        let tau_back = model.inverse_dynamics(&q, &qd, &qd, &qdd, &phi1, &phi2);
-        let scale = tau_in.amax() + max_abs(&m) * qdd.amax();
-        assert_close(
-            &tau_back,
-            &tau_in,
-            1e-10,
-            scale,
-            "inverse_dynamics(forward_dynamics(τ)) vs τ",
-        );
+        let qdd = model.forward_dynamics(&q, &qd, &tau_in, &phi1, &phi2);
+        if still.is_empty() {
+            let qdd = qdd.expect("M is positive definite at a plausible φ1");
+            let tau_back = model.inverse_dynamics(&q, &qd, &qd, &qdd, &phi1, &phi2);
+            let scale = tau_in.amax() + max_abs(&m) * qdd.amax();
+            assert_close(
+                &tau_back,
+                &tau_in,
+                1e-10,
+                scale,
+                "inverse_dynamics(forward_dynamics(τ)) vs τ",
+            );
+        } else {
+            assert_eq!(qdd, None, "q̈ where joints {still:?} move no mass");
+        }
         // ... and says so where M is not positive definite.
         let negative = -Vector::from(M::PHI1_NOMINAL) * 1e6;
         if P1 > 0 && model.mass_matrix(&q, &negative).cholesky().is_none() {
@@ -297,7 +337,7 @@ pub fn check_model<const N: usize, const P0: usize, const P1: usize, M: Model<N,
         assert_eq!(step.gravity, model.gravity(&q, &phi1));
         assert_eq!(step.flux_force, model.flux_force(&q, &phi2));
         assert_eq!(step.regressor(), y);
-        assert_eq!(step.qdd, Some(qdd));
+        assert_eq!(step.qdd, qdd);
     }
     assert!(
         P1 == 0 || f_seen > 0.0,
