@@ -61,10 +61,7 @@ pub fn run(
     let fail = |message: String| CliError::Input(format!("{states_path}: {message}"));
     let text = decode(input).map_err(fail)?;
     let gravity = walk_states(text, states_path, &mut |_, _| Ok(()))?;
-    let mut options = Options {
-        snap_angles,
-        ..Options::default()
-    };
+    let mut options = Options::default().with_snap_angles(snap_angles);
     if let Some(g) = gravity {
         // Finite, and within what any planet's surface (or a test rig) exerts: 1e308 would overflow later.
         if !g.iter().all(|x| x.is_finite() && x.abs() <= 1e4) {
@@ -72,7 +69,7 @@ pub fn run(
                 "gravity {g:?}: expected three finite components of at most 1e4 m/s²"
             )));
         }
-        options.gravity = g;
+        options = options.with_gravity(g);
     }
     let model = tvdyn_codegen::load(urdf_path, urdf, &options)
         .map_err(|e| CliError::Input(e.to_string()))?;

@@ -139,14 +139,13 @@ pub fn run(args: &[String], out: &mut dyn Write) -> Result<(), CliError> {
 
 /// `tvdyn generate`.
 fn generate(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
-    let options = Options {
-        gravity: m
-            .get_one::<[f64; 3]>("gravity")
-            .copied()
-            .unwrap_or(Options::default().gravity),
-        snap_angles: snap_angles_of(m),
-        ..Options::default()
-    };
+    let options = Options::default()
+        .with_gravity(
+            m.get_one::<[f64; 3]>("gravity")
+                .copied()
+                .unwrap_or(Options::default().gravity),
+        )
+        .with_snap_angles(snap_angles_of(m));
     let type_name = m.get_one::<String>("type");
     if let Some(name) = type_name {
         check_type_name(name)?;

@@ -32,10 +32,7 @@ pub fn compare_text<const N: usize, const P0: usize, const P1: usize, const NF: 
 ) where
     M: Model<N, P0, P1> + Kinematics<N, P1, NF>,
 {
-    let options = tvdyn_codegen::Options {
-        gravity: M::GRAVITY,
-        ..Default::default()
-    };
+    let options = tvdyn_codegen::Options::default().with_gravity(M::GRAVITY);
     let symbolic = tvdyn_codegen::load(urdf, text, &options).unwrap();
     let names = |ps: &[tvdyn_codegen::dynamics::Parameter]| {
         ps.iter().map(|p| p.name.clone()).collect::<Vec<_>>()

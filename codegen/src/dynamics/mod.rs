@@ -44,8 +44,19 @@ use spatial::Builder;
 
 pub use christoffel::coriolis as christoffel_coriolis;
 
-/// Options of a derivation.
+/// Options of a derivation. Non-exhaustive, so that an option added later is not a breaking change: build
+/// one from [`Options::default`] and the `with_*` methods.
+///
+/// ```
+/// use tvdyn_codegen::{Formulation, Options};
+/// let options = Options::default()
+///     .with_gravity([0.0, 0.0, -1.62])
+///     .with_snap_angles(1e-4);
+/// assert_eq!((options.gravity[2], options.snap_angles), (-1.62, 1e-4));
+/// assert_eq!(options.formulation, Formulation::Auto);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub struct Options {
     /// Gravity in the root frame, m/s².
     pub gravity: [f64; 3],
@@ -67,8 +78,31 @@ impl Default for Options {
     }
 }
 
+impl Options {
+    /// With gravity `g` in the root frame, m/s².
+    pub fn with_gravity(self, g: [f64; 3]) -> Self {
+        Options { gravity: g, ..self }
+    }
+    /// With C and the regressor formed as `formulation` says.
+    pub fn with_formulation(self, formulation: Formulation) -> Self {
+        Options {
+            formulation,
+            ..self
+        }
+    }
+    /// With angles within `tolerance` rad of a multiple of π/2 taken as that multiple ([`crate::snap`]).
+    pub fn with_snap_angles(self, tolerance: f64) -> Self {
+        Options {
+            snap_angles: tolerance,
+            ..self
+        }
+    }
+}
+
 /// Exact forms of C and of the regressor's τ, equal as functions (tested), different in cost.
+/// Non-exhaustive: a form may be added.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Formulation {
     /// The literal Christoffel symbols of (2.35), differentiating M: compact for short chains (the NSK
     /// arm's C is the thesis' four terms), but its cost grows like n⁵.
