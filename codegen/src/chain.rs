@@ -528,6 +528,33 @@ mod tests {
         let massive =
             crate::generate("r.urdf", &arm(mass, ""), "R", &crate::Options::default()).unwrap();
         assert!(!massive.contains("moves no mass"), "{massive}");
+        // Forward dynamics is `None` without computing anything (Form::Singular)...
+        let body = |code: &str| {
+            let at = code.find("fn forward_dynamics").unwrap();
+            let open = at + code[at..].find("> {").unwrap() + 3;
+            code[open..open + code[open..].find('}').unwrap()]
+                .trim()
+                .to_string()
+        };
+        assert_eq!(body(&code), "None");
+        assert!(code.contains("FD: none, M being singular, 0 operations ("));
+        assert!(code.contains("qdd: None"), "control_step's q̈");
+        assert_ne!(body(&massive), "None");
+        // ... as every form it weighed would have found: the pivot of the joint moving no mass is never
+        // positive.
+        let options = crate::Options::default();
+        let model = crate::load("r.urdf", &arm("", mass), &options).unwrap();
+        let mut rng = crate::SplitMix64::new(5);
+        for (form, exprs) in &model.forward_dynamics_forms {
+            let tape = model.graph.tape(exprs);
+            for _ in 0..20 {
+                let vars: Vec<f64> = (0..model.graph.var_count())
+                    .map(|_| rng.uniform(-2.0, 2.0))
+                    .collect();
+                let pivot = tape.eval(&vars)[3 + 2];
+                assert!(!(pivot > 0.0), "{form}: pivot of j3 {pivot}");
+            }
+        }
     }
 
     #[test]

@@ -39,7 +39,7 @@ use crate::terms::{Emit, Input, Sizes, Term, TERMS};
 use kinematics::Kinematics;
 use params::Parameters;
 pub use params::{Parameter, INERTIA_FIELDS};
-use select::{cheapest, cheapest_alongside, Candidate, Choice, Form, MassForm};
+use select::{cheapest, cheapest_alongside, Candidate, Choice, Cost, Form, MassForm};
 use spatial::Builder;
 
 pub use christoffel::coriolis as christoffel_coriolis;
@@ -854,9 +854,14 @@ fn kinematic_terms(
         .map(|c| (c.form, c.exprs.clone()))
         .collect();
     let (kept, choice) = cheapest(&b.g, Term::ForwardDynamics, candidates);
-    forms.push(choice);
     let n = tau.len();
-    let (qdd, pivots) = (kept.exprs[..n].to_vec(), kept.exprs[n..].to_vec());
+    let (kept, choice) = if d.chain.joints_moving_no_mass().is_empty() {
+        (kept.exprs, choice)
+    } else {
+        singular(&mut b.g, n, choice)
+    };
+    forms.push(choice);
+    let (qdd, pivots) = (kept[..n].to_vec(), kept[n..].to_vec());
     KinematicTerms {
         frames,
         potential,
@@ -865,6 +870,21 @@ fn kinematic_terms(
         forward_forms,
         tau,
     }
+}
+
+/// Forward dynamics where a joint moves no mass: M's row and column of it are zero at every state, so q̈
+/// has no solution and every form's pivot of that joint is zero; rather than compute the others to find
+/// it, q̈ is zero and every pivot too, which the emitter writes as `None` (the Gen3 lite's `control_step`
+/// computed its 1666 operations of LDLᵀ to return `None`). The forms weighed stay in the header.
+fn singular(g: &mut Graph, n: usize, weighed: Choice) -> (Vec<Expr>, Choice) {
+    let mut costs = weighed.costs;
+    costs.push((Form::Singular, Cost::Gathered(0)));
+    let choice = Choice {
+        form: Form::Singular,
+        costs,
+        ..weighed
+    };
+    (vec![g.zero(); 2 * n], choice)
 }
 
 /// C (with φ0) and the regressor's columns in every form the formulation may weigh: Newton–Euler first, then

@@ -72,6 +72,9 @@ pub enum Form {
     Ldlt,
     /// q̈ by the articulated-body recursion.
     ArticulatedBodies,
+    /// No q̈: a joint moves no mass, so M is singular at every state and forward dynamics is `None`
+    /// ([`crate::chain::Chain::joints_moving_no_mass`]).
+    Singular,
 }
 
 impl fmt::Display for Form {
@@ -93,6 +96,7 @@ impl fmt::Display for Form {
             Form::SubtreeSums => write!(f, "subtree sums"),
             Form::Ldlt => write!(f, "LDLᵀ of M"),
             Form::ArticulatedBodies => write!(f, "articulated bodies"),
+            Form::Singular => write!(f, "none, M being singular"),
         }
     }
 }

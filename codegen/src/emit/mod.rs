@@ -277,7 +277,8 @@ impl<'m> Emitter<'m> {
                     match spec.returns {
                         Returns::IfPositive => {
                             let field = spec.blocks[0].field;
-                            let value = if_positive(&values[k], &parts[k + 1], scalar);
+                            let never = self.never_positive(blocks[k + 1].1);
+                            let value = if_positive(&values[k], &parts[k + 1], scalar, never);
                             fields.push(format!("{field}: {value}"));
                             last.push(format!("{OUT}.{field} = {value};"));
                         }
@@ -347,7 +348,12 @@ impl<'m> Emitter<'m> {
             |values, parts, in_place| match returns {
                 _ if in_place => OUT.to_string(),
                 Returns::Block => values[0].clone(),
-                Returns::IfPositive => if_positive(&values[0], &parts[1], scalar),
+                Returns::IfPositive => if_positive(
+                    &values[0],
+                    &parts[1],
+                    scalar,
+                    self.never_positive(blocks[1].1),
+                ),
                 Returns::Struct { path, .. } => struct_value(path, fields, values),
             },
         )
@@ -447,6 +453,14 @@ impl<'m> Emitter<'m> {
                 vars,
             })
             .collect()
+    }
+
+    /// Whether one of `pivots` is a constant at most zero, so that [`if_positive`] is always `None`.
+    fn never_positive(&self, pivots: &[Expr]) -> bool {
+        let graph = &self.model.graph;
+        pivots
+            .iter()
+            .any(|&e| graph.as_const(e).is_some_and(|x| x <= 0.0))
     }
 
     /// `fn name(&self, inputs…) -> ret` computing `blocks`, for `role`; `assemble` makes the result from the
@@ -588,8 +602,12 @@ impl<'m> Emitter<'m> {
     }
 }
 
-/// `Some(value)` if every pivot is positive and every entry of the value finite, else `None`.
-fn if_positive(value: &str, pivots: &str, scalar: Scalar) -> String {
+/// `Some(value)` if every pivot is positive and every entry of the value finite, else `None`; `None` alone
+/// where a pivot is a constant that is not (`never`: a joint moving no mass, `Form::Singular`).
+fn if_positive(value: &str, pivots: &str, scalar: Scalar, never: bool) -> String {
+    if never {
+        return "None".into();
+    }
     let zero = scalar.literal(0.0);
     format!(
         "{{ let value = {value}; if [{pivots}].iter().all(|d| *d > {zero}) && value.iter().all(|x| ::tvdyn::Real::is_finite(*x)) {{ Some(value) }} else {{ None }} }}"
