@@ -405,9 +405,17 @@ impl<'m, 'o> Results<'m, 'o> {
             }
         }
         if has_tau && !e["pivots"].iter().all(|&d| d > 0.0) {
-            return Err(at(
-                "M is not positive definite at this state: no forward dynamics".into(),
-            ));
+            let chain = &self.model.chain;
+            let why = match chain.joints_moving_no_mass().first() {
+                Some(&k) => format!(
+                    " (joint {:?} moves no mass: M is singular at every state)",
+                    chain.joints[k].name
+                ),
+                None => String::new(),
+            };
+            return Err(at(format!(
+                "M is not positive definite at this state: no forward dynamics{why}"
+            )));
         }
         result.insert("frames".into(), self.frames(&e).map_err(at)?);
         let phi0: Vec<f64> = self.model.phi0.iter().map(|p| p.value).collect();

@@ -576,3 +576,38 @@ fn snap_angles_is_opt_in_and_listed() {
         }
     }
 }
+
+/// `tvdyn eval` with τ on an arm whose last joint moves no mass: forward dynamics has no solution at any
+/// state, and the error names the joint (status 1); without τ the terms evaluate.
+#[test]
+fn eval_names_a_joint_moving_no_mass() {
+    let dir = workspace().join("target/tvdyn-eval-massless");
+    std::fs::create_dir_all(&dir).unwrap();
+    let state = r#"{"q": [0.3, 1.1, -0.4], "qd": [0.5, -0.7, 0.2]"#;
+    std::fs::write(
+        dir.join("tau.json"),
+        format!(r#"{{"states": [{state}, "tau": [1, 2, 3]}}]}}"#),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("terms.json"),
+        format!(r#"{{"states": [{state}}}]}}"#),
+    )
+    .unwrap();
+    let urdf = "tests/fixtures/massless_tip.urdf";
+    let out = tvdyn(&["eval", urdf, "target/tvdyn-eval-massless/tau.json"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains(
+            "M is not positive definite at this state: no forward dynamics (joint \"wrist\" moves no mass"
+        ),
+        "{err}"
+    );
+    let out = tvdyn(&["eval", urdf, "target/tvdyn-eval-massless/terms.json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

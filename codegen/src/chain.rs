@@ -552,7 +552,10 @@ mod tests {
                     .map(|_| rng.uniform(-2.0, 2.0))
                     .collect();
                 let pivot = tape.eval(&vars)[3 + 2];
-                assert!(pivot <= 0.0 || pivot.is_nan(), "{form}: pivot of j3 {pivot}");
+                assert!(
+                    pivot <= 0.0 || pivot.is_nan(),
+                    "{form}: pivot of j3 {pivot}"
+                );
             }
         }
     }

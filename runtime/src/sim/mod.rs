@@ -55,7 +55,8 @@ pub enum SimError {
         /// The controller's error.
         error: ControlError,
     },
-    /// M(q, φ1) was not positive definite (Cholesky failed) at time t.
+    /// M(q, φ1) was not positive definite (forward dynamics `None`) at time t: φ1 unphysical, or a joint
+    /// that moves no mass, whose row and column of M are zero.
     NotPositiveDefinite {
         /// Time.
         t: f64,
@@ -84,7 +85,12 @@ impl fmt::Display for SimError {
         match self {
             SimError::Control { t, error } => write!(f, "controller failed at t = {t} s: {error}"),
             SimError::NotPositiveDefinite { t } => {
-                write!(f, "mass matrix not positive definite at t = {t} s")
+                write!(
+                    f,
+                    "mass matrix not positive definite at t = {t} s: an unphysical φ1 (a negative \
+                     mass), or a joint that moves no mass (a last link without <inertial>; the \
+                     generated model's header names it)"
+                )
             }
             SimError::NonFinite { t } => write!(f, "non-finite plant state at t = {t} s"),
             SimError::Diverged { t } => {
