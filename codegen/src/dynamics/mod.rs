@@ -874,8 +874,9 @@ fn kinematic_terms(
 
 /// Forward dynamics where a joint moves no mass: M's row and column of it are zero at every state, so q̈
 /// has no solution and every form's pivot of that joint is zero; rather than compute the others to find
-/// it, q̈ is zero and every pivot too, which the emitter writes as `None` (the Gen3 lite's `control_step`
-/// computed its 1666 operations of LDLᵀ to return `None`). The forms weighed stay in the header.
+/// it, q̈ is zero and every pivot too, which the emitter writes as `None` (the Gen3 lite's source computed
+/// 1658 operations of LDLᵀ to return `None`: dead code that LLVM drops in a release build, but which the
+/// compiler and a debug build pay for; 3,939 of its 26,528 lines). The forms weighed stay in the header.
 fn singular(g: &mut Graph, n: usize, weighed: Choice) -> (Vec<Expr>, Choice) {
     let mut costs = weighed.costs;
     costs.push((Form::Singular, Cost::Gathered(0)));
