@@ -423,249 +423,48 @@ pub fn derive(chain: &Chain, options: &Options) -> SymbolicModel {
 /// and the centre of mass) in the body frames of `moved` where given (the same chain with frames slid along
 /// the joints' axes, [`crate::slide`]), its regressors in `chain`'s, and each set of the links' frames in
 /// whichever is shorter: the same functions of the same φ either way.
+///
+/// The phases run in this order, each adding to one graph: the order fixes the graph's node ids and so the
+/// generated code, which the snapshots pin.
 pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> SymbolicModel {
     let n = chain.joints.len();
     let mut b = Builder { g: Graph::new() };
-    let state = State::new(&mut b, chain);
-    let params = Parameters::new(&mut b, chain);
-    let kin = Kinematics::new(&mut b, chain, &state.q_e);
-    let moved_params;
-    let moved_kin;
-    let (dchain, dparams, dkin) = match moved {
-        None => (chain, &params, &kin),
-        Some(c) => {
-            moved_params = params.moved(&mut b, c);
-            moved_kin = Kinematics::new(&mut b, c, &state.q_e);
-            (c, &moved_params, &moved_kin)
-        }
-    };
+    let s = Setting::new(&mut b, chain, moved, options);
     let mut forms = Vec::new();
-
-    // M in each form, weighed with φ0 folded in.
-    let m_forms = vec![
-        mass_matrix::jacobians(&mut b, &dparams.bodies, dkin),
-        mass_matrix::composite(
-            &mut b,
-            dchain,
-            &dparams.bodies,
-            &dkin.local_r,
-            &dkin.local_p,
-            false,
-        ),
-        mass_matrix::composite(
-            &mut b,
-            dchain,
-            &dparams.bodies,
-            &dkin.local_r,
-            &dkin.local_p,
-            true,
-        ),
-    ];
-    let m_index = {
-        let mut fold = Fold::new(&mut b, &params);
-        let candidates = MassForm::ALL
-            .iter()
-            .zip(&m_forms)
-            .map(|(&f, m)| Candidate::new(Form::Mass(f), fold.apply(&mut b.g, m)))
-            .collect();
-        let (kept, choice) = cheapest(&b.g, Term::MassMatrix, candidates);
-        forms.push(choice);
-        MassForm::ALL
-            .iter()
-            .position(|&f| Form::Mass(f) == kept.form)
-            .expect("a form of M")
-    };
-    let m_full = m_forms[m_index].clone();
-
-    // g = ∂V/∂q or by the static recursion.
-    let grav = b.cvec(options.gravity);
-    let potential = energy::potential(&mut b, &dparams.bodies, dkin, &grav);
-    let (gravity_general, choice) =
-        gravity(&mut b, dchain, options, dparams, &state, potential, &m_full);
-    forms.push(choice);
-
-    // F from whichever form of M gives the cheaper F (F holds no φ0), over the elements whose matter
-    // joins and leaves at rest.
-    let (at_rest1, at_rest2) = params.at_rest_pairs();
-    let (mass_rate_general, mass_rate_forms) = {
-        let mut candidates: Vec<Candidate> = MassForm::ALL
-            .iter()
-            .zip(&m_forms)
-            .map(|(&f, m)| {
-                let exprs = mass_matrix::mass_rate_term(&mut b, m, &at_rest1, &at_rest2);
-                Candidate::new(Form::MassRate(f), exprs)
-            })
-            .collect();
-        // F = Σ_b J_bᵀ İ_b J_b is M of the bodies' rates: one composite recursion, where ∂M/∂φ1ᵢ φ2ᵢ
-        // repeats M's for every φ1ᵢ.
-        let rates = dparams.rates(&mut b);
-        let exprs =
-            mass_matrix::composite(&mut b, dchain, &rates, &dkin.local_r, &dkin.local_p, true);
-        candidates.push(Candidate::new(Form::RatesComposite, exprs));
-        let weighed = candidates
-            .iter()
-            .map(|c| (c.form, c.exprs.clone()))
-            .collect();
-        let (kept, choice) = cheapest(&b.g, Term::MassRateTerm, candidates);
-        forms.push(choice);
-        (kept.exprs, weighed)
-    };
-
-    let mut derived = candidates_of_c_and_tau(
-        &mut b,
-        dchain,
-        options,
-        &state,
-        dparams,
-        dkin,
-        &m_forms,
-        &mass_rate_general,
-        &gravity_general,
-        &grav,
-    );
-    if moved.is_some() {
-        // The regressor in the file's frames, where φ0 is stated: its columns are the slid bodies'
-        // combined otherwise.
-        let written = candidates_of_c_and_tau(
-            &mut b,
-            chain,
-            options,
-            &state,
-            &params,
-            &kin,
-            &m_forms,
-            &mass_rate_general,
-            &gravity_general,
-            &grav,
-        );
-        derived.columns = written.columns;
-    }
-    // The jets' thrust Q, linear in φ2: M a + C v + F v + g − Q = Y φ, so each jet's ṁ column of Y2 loses
-    // its thrust per unit ṁ. Nothing is built for a robot without jets.
-    let jets = flux::jets(&mut b, dchain, dparams, dkin);
-    for (_, columns) in &mut derived.columns {
-        subtract_thrust(&mut b, columns, &jets, &params);
-    }
-    // Drop parameters whose column is identically zero: structurally, or (trigonometric identities the
-    // graph does not apply) at every one of many random states.
-    // Any form's columns serve (they are equal as functions): the first derived.
-    let first = &derived.columns[0].1;
-    let keep0 = nonzero_columns(&b.g, &first.phi0, &state.all());
-    let mut keep1 = nonzero_columns(&b.g, &first.phi1, &state.all());
-    if !jets.is_empty() {
-        // A jet's mass may not enter M (a point mass on a joint axis) and still push through its rate.
-        let thrust = nonzero_columns(&b.g, &first.phi2, &state.all());
-        for (k, t) in keep1.iter_mut().zip(thrust) {
-            *k |= t;
-        }
-    }
-
-    // Fold the constant parameters into M, C, F, g, and keep the cheapest C and regressor.
-    let mut fold = Fold::new(&mut b, &params);
-    let mass_matrix = fold.apply(&mut b.g, &m_full);
-    let mut coriolis = Vec::with_capacity(derived.coriolis.len());
-    coriolis.push({
-        let (form, c) = &derived.coriolis[0];
-        Candidate::new(*form, fold.apply(&mut b.g, c))
-    });
-    let mass_rate_term = fold.apply(&mut b.g, &mass_rate_general);
-    let gravity_term = fold.apply(&mut b.g, &gravity_general);
-    for (form, c) in &derived.coriolis[1..] {
-        coriolis.push(Candidate::new(*form, fold.apply(&mut b.g, c)));
-    }
-    coriolis.retain(|c| options.formulation.admits(c.form));
-    let coriolis_forms = coriolis.iter().map(|c| (c.form, c.exprs.clone())).collect();
-    let alongside: Vec<Expr> = [&mass_matrix, &mass_rate_term, &gravity_term]
-        .into_iter()
-        .flatten()
-        .copied()
-        .collect();
-    let (coriolis, choice) = cheapest_alongside(
-        &b.g,
-        Term::Coriolis,
-        coriolis,
-        Some(("M, F and g", &alongside)),
-    );
-    forms.push(choice);
-    let regressor = derived
-        .columns
-        .iter()
-        .filter(|(form, _)| options.formulation.admits(*form))
-        .map(|(form, cols)| Candidate::new(*form, cols.regressor(n, &keep0, &keep1)))
-        .collect();
-    let (regressor, choice) = cheapest(&b.g, Term::Regressor, regressor);
-    forms.push(choice);
-
-    let pick = |ps: &[Parameter], keep: &[bool]| -> Vec<Parameter> {
-        ps.iter()
-            .zip(keep)
-            .filter(|(_, &k)| k)
-            .map(|(p, _)| p.clone())
-            .collect()
-    };
-    let (phi0, phi1) = (pick(&params.phi0, &keep0), pick(&params.phi1, &keep1));
-    let phi2 = pick(&params.phi2, &keep1);
-    let (p0, p1) = (phi0.len(), phi1.len());
-    let y = regressor.exprs;
-    let y_blocks = vec![
-        y[..n * p0].to_vec(),
-        y[n * p0..n * (p0 + p1)].to_vec(),
-        y[n * (p0 + p1)..].to_vec(),
-    ];
-
-    // The terms added since: derived from the others, so that the graph of the earlier ones (and the code
-    // generated from it) does not change.
-    let links = recursive::links(&mut b, dchain, &state.q_e);
-    let kinetic = {
-        let twists = recursive::kinetic_energy(&mut b, &links, &dparams.bodies, &state.qd_e);
-        let twists = fold.apply(&mut b.g, &[twists]);
-        let quadratic = energy::kinetic(&mut b, &mass_matrix, &state.qd_e);
-        let candidates = vec![
-            Candidate::new(Form::QuadraticForm, vec![quadratic]),
-            Candidate::new(Form::BodyTwists, twists),
-        ];
-        let (kept, choice) = cheapest(&b.g, Term::KineticEnergy, candidates);
-        forms.push(choice);
-        kept.exprs
-    };
+    let u = unfolded(&mut b, &s, &mut forms);
+    let (derived, jets) = c_and_tau_candidates(&mut b, &s, &u);
+    let (keep0, keep1) = kept_columns(&b.g, &derived.columns[0].1, &s.state, &jets);
+    let mut fold = Fold::new(&mut b, &s.params);
+    let dynamics = folded_dynamics(&mut b, &mut fold, &s, &u, &derived.coriolis, &mut forms);
+    let (phi, y_blocks) = chosen_regressor(&b.g, &s, &derived, (&keep0, &keep1), &mut forms);
+    let kinetic = kinetic_energy(&mut b, &mut fold, &s, &dynamics.mass_matrix, &mut forms);
     let flux_force = flux::flux_force(&mut b, &jets, n);
-    let tau: Vec<Expr> = christoffel::torque(
-        &mut b.g,
-        &mass_matrix,
-        &coriolis.exprs,
-        &mass_rate_term,
-        &gravity_term,
-        &state.a_e,
-        &state.v_e,
-    )
-    .into_iter()
-    .zip(&flux_force)
-    .map(|(t, &q)| b.g.sub(t, q))
-    .collect();
+    let tau = inverse_dynamics(&mut b, &s.state, &dynamics, &flux_force);
+    let (dchain, dparams, dkin) = s.dynamics();
     let later = Later {
         chain: dchain,
-        written: (chain, &kin),
+        written: (chain, &s.kin),
         options,
-        state: &state,
+        state: &s.state,
         params: dparams,
         kin: dkin,
-        mass_matrix: &mass_matrix,
+        mass_matrix: &dynamics.mass_matrix,
         flux_force: &flux_force,
-        potential,
+        potential: u.potential,
     };
     let kinematic = kinematic_terms(&mut b, &mut fold, &mut forms, &later);
-
+    let state = &s.state;
     let base = crate::base::base_parameters(
         &b.g,
         [&state.q, &state.qd, &state.v, &state.a],
         &y_blocks[0],
-        &phi0,
+        &phi.0,
     );
     let outputs = [
-        (Term::MassMatrix, vec![mass_matrix]),
-        (Term::Coriolis, vec![coriolis.exprs]),
-        (Term::MassRateTerm, vec![mass_rate_term]),
-        (Term::Gravity, vec![gravity_term]),
+        (Term::MassMatrix, vec![dynamics.mass_matrix]),
+        (Term::Coriolis, vec![dynamics.coriolis]),
+        (Term::MassRateTerm, vec![dynamics.mass_rate_term]),
+        (Term::Gravity, vec![dynamics.gravity_term]),
         (Term::Regressor, y_blocks),
         (Term::KineticEnergy, vec![kinetic]),
         (Term::FluxForce, vec![flux_force]),
@@ -674,85 +473,432 @@ pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> Sym
         (Term::CenterOfMass, kinematic.com),
         (Term::ForwardDynamics, kinematic.forward),
     ];
-    // Sums gathered for evaluation, once nothing more is derived from them (each candidate near the cheapest
-    // was weighed so, on a copy of the graph); in this order, so that the graph grows the same way on
-    // every run, and the frames' kinematics last, so that the terms' code does not depend on them.
     let mut factor = factor::Factor::default();
-    let mut outputs: HashMap<Term, Vec<Vec<Expr>>> = outputs
-        .into_iter()
-        .map(|(term, blocks)| {
-            let blocks = blocks.iter().map(|es| factor.apply(&mut b.g, es)).collect();
-            (term, blocks)
-        })
-        .collect();
-    let frames = kinematic
-        .frames
-        .iter()
-        .map(|f| f.map(|es| factor.apply(&mut b.g, es)))
-        .collect();
-    let (torque_y, choice) = torque_regressor::derive(
-        &mut b,
-        &torque_regressor::Inputs {
-            chain,
-            options,
-            state: &state,
-            params: &params,
-            kin: &kin,
-            m_forms: &m_forms,
-            mass_rate: &mass_rate_general,
-            gravity: &gravity_general,
-            derived: &derived,
-            jets: &jets,
-            keep0: &keep0,
-            keep1: &keep1,
-            regressor: &outputs[&Term::Regressor].concat(),
-        },
-        &mut factor,
-    );
-    forms.extend(choice);
-    let blocks = vec![
-        torque_y[..n * p0].to_vec(),
-        torque_y[n * p0..n * (p0 + p1)].to_vec(),
-        torque_y[n * (p0 + p1)..].to_vec(),
-    ];
-    outputs.insert(Term::TorqueRegressor, blocks);
-    debug_assert!(TERMS.iter().all(|s| outputs.contains_key(&s.term)));
-    // Last, so that nothing before depends on them: the links' frames through the slid body frames too,
-    // each set kept where it is shorter (the frames are the same; their expressions are not).
-    let (frames, frames_slid) = match moved {
-        None => (frames, Vec::new()),
-        Some(_) => {
-            let slid: Vec<frames::FrameExprs> = frames::frames(&mut b, dchain, dkin, &state.qd_e)
-                .iter()
-                .map(|f| f.map(|es| factor.apply(&mut b.g, es)))
-                .collect();
-            frames::shorter_sets(&b.g, frames, slid)
-        }
+    let (mut outputs, frames) = gathered(&mut b.g, &mut factor, outputs, &kinematic.frames);
+    let torque = torque_regressor::Inputs {
+        chain,
+        options,
+        state,
+        params: &s.params,
+        kin: &s.kin,
+        m_forms: &u.m_forms,
+        mass_rate: &u.mass_rate,
+        gravity: &u.gravity,
+        derived: &derived,
+        jets: &jets,
+        keep0: &keep0,
+        keep1: &keep1,
+        regressor: &outputs[&Term::Regressor].concat(),
     };
+    let (torque_y, choice) = torque_regressor::derive(&mut b, &torque, &mut factor);
+    forms.extend(choice);
+    let sizes = (n, phi.0.len(), phi.1.len());
+    outputs.insert(Term::TorqueRegressor, regressor_blocks(&torque_y, sizes));
+    debug_assert!(TERMS.iter().all(|s| outputs.contains_key(&s.term)));
+    let (frames, frames_slid) = frames_either_way(&mut b, &s, &mut factor, frames);
+    let dynamics_chain = dchain.clone();
     SymbolicModel {
         robot: chain.robot.clone(),
         joints: chain.joints.iter().map(|j| j.name.clone()).collect(),
-        q: state.q,
-        qd: state.qd,
-        v: state.v,
-        a: state.a,
-        phi0,
-        phi1,
-        phi2,
-        phi0_all: params.phi0,
+        q: s.state.q,
+        qd: s.state.qd,
+        v: s.state.v,
+        a: s.state.a,
+        phi0: phi.0,
+        phi1: phi.1,
+        phi2: phi.2,
+        phi0_all: s.params.phi0,
         gravity: options.gravity,
         outputs,
         frames,
         frames_slid,
         tau: kinematic.tau,
         forms,
-        mass_matrix_forms: m_forms,
+        mass_matrix_forms: u.m_forms,
         forward_dynamics_forms: kinematic.forward_forms,
-        coriolis_forms,
-        mass_rate_forms,
+        coriolis_forms: dynamics.coriolis_forms,
+        mass_rate_forms: u.mass_rate_forms,
         base,
-        chain: dchain.clone(),
+        chain: dynamics_chain,
         graph: b.g,
+    }
+}
+
+/// What a derivation reads: the chain as written (where φ0 and the links' frames are stated) and, where
+/// its dynamics are slid ([`crate::slide`]), the slid chain with its parameters and kinematics.
+struct Setting<'a> {
+    chain: &'a Chain,
+    options: &'a Options,
+    state: State,
+    params: Parameters,
+    kin: Kinematics,
+    moved: Option<(&'a Chain, Parameters, Kinematics)>,
+}
+
+impl<'a> Setting<'a> {
+    fn new(
+        b: &mut Builder,
+        chain: &'a Chain,
+        moved: Option<&'a Chain>,
+        options: &'a Options,
+    ) -> Setting<'a> {
+        let state = State::new(b, chain);
+        let params = Parameters::new(b, chain);
+        let kin = Kinematics::new(b, chain, &state.q_e);
+        let moved = moved.map(|c| {
+            let moved_params = params.moved(b, c);
+            let moved_kin = Kinematics::new(b, c, &state.q_e);
+            (c, moved_params, moved_kin)
+        });
+        Setting {
+            chain,
+            options,
+            state,
+            params,
+            kin,
+            moved,
+        }
+    }
+
+    /// The chain, parameters and kinematics the dynamics are derived in.
+    fn dynamics(&self) -> (&Chain, &Parameters, &Kinematics) {
+        match &self.moved {
+            None => (self.chain, &self.params, &self.kin),
+            Some((c, p, k)) => (c, p, k),
+        }
+    }
+}
+
+/// M in each form, F and g as derived, φ0 not yet folded: what the candidates of C and τ are built from.
+struct Unfolded {
+    /// M by Jacobians, by composite rigid bodies, and sealed ([`MassForm::ALL`]).
+    m_forms: Vec<Vec<Expr>>,
+    /// The form of M kept.
+    m_full: Vec<Expr>,
+    /// F in the form kept, and every form weighed.
+    mass_rate: Vec<Expr>,
+    mass_rate_forms: Vec<(Form, Vec<Expr>)>,
+    /// g in the form kept.
+    gravity: Vec<Expr>,
+    /// The gravity vector, and the potential energy V(q, φ0, φ1).
+    grav: spatial::Vec3,
+    potential: Expr,
+}
+
+/// M, g and F, each in the form with the fewest operations (M and g weighed with φ0 folded in).
+fn unfolded(b: &mut Builder, s: &Setting<'_>, forms: &mut Vec<Choice>) -> Unfolded {
+    let (dchain, dparams, dkin) = s.dynamics();
+    let m_forms = mass_matrix_forms(b, s);
+    let m_full = m_forms[cheapest_mass_matrix(b, s, &m_forms, forms)].clone();
+    // g = ∂V/∂q or by the static recursion.
+    let grav = b.cvec(s.options.gravity);
+    let potential = energy::potential(b, &dparams.bodies, dkin, &grav);
+    let (gravity, choice) = gravity(b, dchain, s.options, dparams, &s.state, potential, &m_full);
+    forms.push(choice);
+    let (mass_rate, mass_rate_forms) = mass_rate_term(b, s, &m_forms, forms);
+    Unfolded {
+        m_forms,
+        m_full,
+        mass_rate,
+        mass_rate_forms,
+        gravity,
+        grav,
+        potential,
+    }
+}
+
+/// M by Jacobians, by composite rigid bodies, and by composite rigid bodies sealed, in the dynamics' frames.
+fn mass_matrix_forms(b: &mut Builder, s: &Setting<'_>) -> Vec<Vec<Expr>> {
+    let (dchain, dparams, dkin) = s.dynamics();
+    let (r, p) = (&dkin.local_r, &dkin.local_p);
+    vec![
+        mass_matrix::jacobians(b, &dparams.bodies, dkin),
+        mass_matrix::composite(b, dchain, &dparams.bodies, r, p, false),
+        mass_matrix::composite(b, dchain, &dparams.bodies, r, p, true),
+    ]
+}
+
+/// The index of the form of M with the fewest operations once φ0 is folded in.
+fn cheapest_mass_matrix(
+    b: &mut Builder,
+    s: &Setting<'_>,
+    m_forms: &[Vec<Expr>],
+    forms: &mut Vec<Choice>,
+) -> usize {
+    let mut fold = Fold::new(b, &s.params);
+    let candidates = MassForm::ALL
+        .iter()
+        .zip(m_forms)
+        .map(|(&f, m)| Candidate::new(Form::Mass(f), fold.apply(&mut b.g, m)))
+        .collect();
+    let (kept, choice) = cheapest(&b.g, Term::MassMatrix, candidates);
+    forms.push(choice);
+    MassForm::ALL
+        .iter()
+        .position(|&f| Form::Mass(f) == kept.form)
+        .expect("a form of M")
+}
+
+/// F from whichever form of M gives the cheaper F (F holds no φ0), over the elements whose matter joins and
+/// leaves at rest, or as M of the bodies' rates; with every form weighed.
+fn mass_rate_term(
+    b: &mut Builder,
+    s: &Setting<'_>,
+    m_forms: &[Vec<Expr>],
+    forms: &mut Vec<Choice>,
+) -> (Vec<Expr>, Vec<(Form, Vec<Expr>)>) {
+    let (dchain, dparams, dkin) = s.dynamics();
+    let (at_rest1, at_rest2) = s.params.at_rest_pairs();
+    let mut candidates: Vec<Candidate> = MassForm::ALL
+        .iter()
+        .zip(m_forms)
+        .map(|(&f, m)| {
+            let exprs = mass_matrix::mass_rate_term(b, m, &at_rest1, &at_rest2);
+            Candidate::new(Form::MassRate(f), exprs)
+        })
+        .collect();
+    // F = Σ_b J_bᵀ İ_b J_b is M of the bodies' rates: one composite recursion, where ∂M/∂φ1ᵢ φ2ᵢ repeats
+    // M's for every φ1ᵢ.
+    let rates = dparams.rates(b);
+    let exprs = mass_matrix::composite(b, dchain, &rates, &dkin.local_r, &dkin.local_p, true);
+    candidates.push(Candidate::new(Form::RatesComposite, exprs));
+    let weighed = candidates
+        .iter()
+        .map(|c| (c.form, c.exprs.clone()))
+        .collect();
+    let (kept, choice) = cheapest(&b.g, Term::MassRateTerm, candidates);
+    forms.push(choice);
+    (kept.exprs, weighed)
+}
+
+/// C's candidates in the dynamics' frames and the regressor's columns in the file's, each jet's thrust
+/// taken from its rate's column; and the jets.
+fn c_and_tau_candidates(
+    b: &mut Builder,
+    s: &Setting<'_>,
+    u: &Unfolded,
+) -> (Candidates, Vec<flux::Jet>) {
+    let (dchain, dparams, dkin) = s.dynamics();
+    let (m, f, g) = (&u.m_forms, &u.mass_rate, &u.gravity);
+    let state = &s.state;
+    let mut derived =
+        candidates_of_c_and_tau(b, dchain, s.options, state, dparams, dkin, m, f, g, &u.grav);
+    if s.moved.is_some() {
+        // The regressor in the file's frames, where φ0 is stated: its columns are the slid bodies'
+        // combined otherwise.
+        let (chain, params, kin) = (s.chain, &s.params, &s.kin);
+        let written =
+            candidates_of_c_and_tau(b, chain, s.options, state, params, kin, m, f, g, &u.grav);
+        derived.columns = written.columns;
+    }
+    // The jets' thrust Q, linear in φ2: M a + C v + F v + g − Q = Y φ, so each jet's ṁ column of Y2 loses
+    // its thrust per unit ṁ. Nothing is built for a robot without jets.
+    let jets = flux::jets(b, dchain, dparams, dkin);
+    for (_, columns) in &mut derived.columns {
+        subtract_thrust(b, columns, &jets, &s.params);
+    }
+    (derived, jets)
+}
+
+/// Which parameters of φ0 and of φ1 (and φ2) to keep: those whose column is not identically zero,
+/// structurally or (trigonometric identities the graph does not apply) at every one of many random states.
+/// Any form's columns serve (they are equal as functions).
+fn kept_columns(
+    g: &Graph,
+    columns: &Columns,
+    state: &State,
+    jets: &[flux::Jet],
+) -> (Vec<bool>, Vec<bool>) {
+    let keep0 = nonzero_columns(g, &columns.phi0, &state.all());
+    let mut keep1 = nonzero_columns(g, &columns.phi1, &state.all());
+    if !jets.is_empty() {
+        // A jet's mass may not enter M (a point mass on a joint axis) and still push through its rate.
+        let thrust = nonzero_columns(g, &columns.phi2, &state.all());
+        for (k, t) in keep1.iter_mut().zip(thrust) {
+            *k |= t;
+        }
+    }
+    (keep0, keep1)
+}
+
+/// M, C, F and g with φ0 folded in, C in the form with the fewest operations beside the others.
+struct Folded {
+    mass_matrix: Vec<Expr>,
+    coriolis: Vec<Expr>,
+    mass_rate_term: Vec<Expr>,
+    gravity_term: Vec<Expr>,
+    /// Every form of C weighed.
+    coriolis_forms: Vec<(Form, Vec<Expr>)>,
+}
+
+/// Folds the constant parameters into M, C, F and g (in this order: the folds add to the graph), and keeps
+/// the cheapest C the formulation admits.
+fn folded_dynamics(
+    b: &mut Builder,
+    fold: &mut Fold,
+    s: &Setting<'_>,
+    u: &Unfolded,
+    coriolis_candidates: &[(Form, Vec<Expr>)],
+    forms: &mut Vec<Choice>,
+) -> Folded {
+    let mass_matrix = fold.apply(&mut b.g, &u.m_full);
+    let mut coriolis = Vec::with_capacity(coriolis_candidates.len());
+    coriolis.push({
+        let (form, c) = &coriolis_candidates[0];
+        Candidate::new(*form, fold.apply(&mut b.g, c))
+    });
+    let mass_rate_term = fold.apply(&mut b.g, &u.mass_rate);
+    let gravity_term = fold.apply(&mut b.g, &u.gravity);
+    for (form, c) in &coriolis_candidates[1..] {
+        coriolis.push(Candidate::new(*form, fold.apply(&mut b.g, c)));
+    }
+    coriolis.retain(|c| s.options.formulation.admits(c.form));
+    let coriolis_forms = coriolis.iter().map(|c| (c.form, c.exprs.clone())).collect();
+    let alongside: Vec<Expr> = [&mass_matrix, &mass_rate_term, &gravity_term]
+        .into_iter()
+        .flatten()
+        .copied()
+        .collect();
+    let alongside = Some(("M, F and g", alongside.as_slice()));
+    let (coriolis, choice) = cheapest_alongside(&b.g, Term::Coriolis, coriolis, alongside);
+    forms.push(choice);
+    Folded {
+        mass_matrix,
+        coriolis: coriolis.exprs,
+        mass_rate_term,
+        gravity_term,
+        coriolis_forms,
+    }
+}
+
+/// The kept φ0, φ1, φ2 and the regressor's blocks Y0, Y1, Y2 (row-major) in the form with the fewest
+/// operations the formulation admits.
+fn chosen_regressor(
+    g: &Graph,
+    s: &Setting<'_>,
+    derived: &Candidates,
+    (keep0, keep1): (&[bool], &[bool]),
+    forms: &mut Vec<Choice>,
+) -> (PhiSets, Vec<Vec<Expr>>) {
+    let n = s.chain.joints.len();
+    let regressor = derived
+        .columns
+        .iter()
+        .filter(|(form, _)| s.options.formulation.admits(*form))
+        .map(|(form, cols)| Candidate::new(*form, cols.regressor(n, keep0, keep1)))
+        .collect();
+    let (regressor, choice) = cheapest(g, Term::Regressor, regressor);
+    forms.push(choice);
+    let pick = |ps: &[Parameter], keep: &[bool]| -> Vec<Parameter> {
+        ps.iter()
+            .zip(keep)
+            .filter(|(_, &k)| k)
+            .map(|(p, _)| p.clone())
+            .collect()
+    };
+    let params = &s.params;
+    let phi = (
+        pick(&params.phi0, keep0),
+        pick(&params.phi1, keep1),
+        pick(&params.phi2, keep1),
+    );
+    let sizes = (n, phi.0.len(), phi.1.len());
+    let blocks = regressor_blocks(&regressor.exprs, sizes);
+    (phi, blocks)
+}
+
+/// The kept φ0, φ1 and φ2.
+type PhiSets = (Vec<Parameter>, Vec<Parameter>, Vec<Parameter>);
+
+/// Y0, Y1, Y2 of a regressor given as one row-major sequence, for `(n, p0, p1)` = (joints, φ0, φ1).
+fn regressor_blocks(y: &[Expr], (n, p0, p1): (usize, usize, usize)) -> Vec<Vec<Expr>> {
+    vec![
+        y[..n * p0].to_vec(),
+        y[n * p0..n * (p0 + p1)].to_vec(),
+        y[n * (p0 + p1)..].to_vec(),
+    ]
+}
+
+/// T by the body twists or as ½ q̇ᵀ M q̇, whichever has fewer operations: the first of the terms added
+/// since, derived from the others so that the graph of the earlier ones (and the code generated from it)
+/// does not change.
+fn kinetic_energy(
+    b: &mut Builder,
+    fold: &mut Fold,
+    s: &Setting<'_>,
+    mass_matrix: &[Expr],
+    forms: &mut Vec<Choice>,
+) -> Vec<Expr> {
+    let (dchain, dparams, _) = s.dynamics();
+    let links = recursive::links(b, dchain, &s.state.q_e);
+    let twists = recursive::kinetic_energy(b, &links, &dparams.bodies, &s.state.qd_e);
+    let twists = fold.apply(&mut b.g, &[twists]);
+    let quadratic = energy::kinetic(b, mass_matrix, &s.state.qd_e);
+    let candidates = vec![
+        Candidate::new(Form::QuadraticForm, vec![quadratic]),
+        Candidate::new(Form::BodyTwists, twists),
+    ];
+    let (kept, choice) = cheapest(&b.g, Term::KineticEnergy, candidates);
+    forms.push(choice);
+    kept.exprs
+}
+
+/// M a + C v + F v + g − Q (2.44), from the folded terms.
+fn inverse_dynamics(b: &mut Builder, state: &State, d: &Folded, flux_force: &[Expr]) -> Vec<Expr> {
+    let (m, c, f, g) = (
+        &d.mass_matrix,
+        &d.coriolis,
+        &d.mass_rate_term,
+        &d.gravity_term,
+    );
+    christoffel::torque(&mut b.g, m, c, f, g, &state.a_e, &state.v_e)
+        .into_iter()
+        .zip(flux_force)
+        .map(|(t, &q)| b.g.sub(t, q))
+        .collect()
+}
+
+/// Sums gathered for evaluation, once nothing more is derived from them (each candidate near the cheapest
+/// was weighed so, on a copy of the graph); in the order given, so that the graph grows the same way on
+/// every run, and the frames' kinematics last, so that the terms' code does not depend on them.
+fn gathered<const K: usize>(
+    g: &mut Graph,
+    factor: &mut factor::Factor,
+    outputs: [(Term, Vec<Vec<Expr>>); K],
+    frames: &[frames::FrameExprs],
+) -> (HashMap<Term, Vec<Vec<Expr>>>, Vec<frames::FrameExprs>) {
+    let outputs = outputs
+        .into_iter()
+        .map(|(term, blocks)| {
+            let blocks = blocks.iter().map(|es| factor.apply(g, es)).collect();
+            (term, blocks)
+        })
+        .collect();
+    let frames = frames
+        .iter()
+        .map(|f| f.map(|es| factor.apply(g, es)))
+        .collect();
+    (outputs, frames)
+}
+
+/// The links' frames as derived in the file's body frames and, where the dynamics are slid, through the
+/// slid ones too, each set kept where it is shorter (the frames are the same; their expressions are not).
+/// Last, so that nothing before depends on them.
+fn frames_either_way(
+    b: &mut Builder,
+    s: &Setting<'_>,
+    factor: &mut factor::Factor,
+    frames: Vec<frames::FrameExprs>,
+) -> (Vec<frames::FrameExprs>, Vec<(&'static str, usize, usize)>) {
+    match &s.moved {
+        None => (frames, Vec::new()),
+        Some((dchain, _, dkin)) => {
+            let slid: Vec<frames::FrameExprs> = frames::frames(b, dchain, dkin, &s.state.qd_e)
+                .iter()
+                .map(|f| f.map(|es| factor.apply(&mut b.g, es)))
+                .collect();
+            frames::shorter_sets(&b.g, frames, slid)
+        }
     }
 }
 
