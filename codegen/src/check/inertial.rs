@@ -32,32 +32,44 @@ pub(super) fn check_origin(errors: &mut Errors, origin: &Origin, what: &str) {
 }
 
 /// Inertial data must describe a physical body, or M is not positive definite and every controller built on
-/// it is wrong: a finite mass ≥ 0, finite moments of a robot's size, none for a massless body, and a tensor
-/// about the centre of mass that is positive semi-definite with principal moments obeying the triangle
-/// inequality (each ≤ the sum of the other two), as for any distribution of mass.
+/// it is wrong. The rules in turn, each checked only where the ones before hold (a NaN mass has no tensor
+/// to judge): [`check_mass`], [`check_inertia_values`], [`check_massless`], [`check_tensor`].
 pub(super) fn check_inertial(errors: &mut Errors, link: &str, inertial: &Inertial) {
     check_origin(
         errors,
         &inertial.origin,
         &format!("the <inertial> of link \"{link}\""),
     );
+    let _ = check_mass(errors, link, inertial)
+        && check_inertia_values(errors, link, inertial)
+        && check_massless(errors, link, inertial)
+        && check_tensor(errors, link, inertial);
+}
+
+/// A mass is finite, ≥ 0 and of a robot's size (see [`MAX_MAGNITUDE`]): a negative mass makes M indefinite.
+/// Whether the rules after it can be checked.
+fn check_mass(errors: &mut Errors, link: &str, inertial: &Inertial) -> bool {
     let m = inertial.mass;
-    // Mass is finite and non-negative.
     if !m.is_finite() || m < 0.0 {
         errors.error(
             inertial.mass_pos,
             format!("<mass> of link \"{link}\" is {m}; expected a finite mass ≥ 0"),
         );
-        return;
+        return false;
     }
     if m > MAX_MAGNITUDE {
         errors.error(
             inertial.mass_pos,
             format!("<mass> of link \"{link}\" is {m:e} kg; expected at most {MAX_MAGNITUDE:e} kg"),
         );
-        return;
+        return false;
     }
-    let [ixx, ixy, ixz, iyy, iyz, izz] = inertial.inertia;
+    true
+}
+
+/// The moments are finite and of a robot's size: a NaN propagates into every term. Whether the rules after
+/// it can be checked.
+fn check_inertia_values(errors: &mut Errors, link: &str, inertial: &Inertial) -> bool {
     if !inertial.inertia.iter().all(|x| x.is_finite()) {
         errors.error(
             inertial.inertia_pos,
@@ -66,16 +78,9 @@ pub(super) fn check_inertial(errors: &mut Errors, link: &str, inertial: &Inertia
                 inertial.inertia
             ),
         );
-        return;
+        return false;
     }
-    let scale = ixx
-        .abs()
-        .max(iyy.abs())
-        .max(izz.abs())
-        .max(ixy.abs())
-        .max(ixz.abs())
-        .max(iyz.abs());
-    if scale > MAX_MAGNITUDE {
+    if largest_moment(inertial) > MAX_MAGNITUDE {
         errors.error(
             inertial.inertia_pos,
             format!(
@@ -83,18 +88,30 @@ pub(super) fn check_inertial(errors: &mut Errors, link: &str, inertial: &Inertia
                 inertial.inertia
             ),
         );
-        return;
+        return false;
     }
-    // A massless body has no rotational inertia either.
-    if m == 0.0 {
-        if scale > 0.0 {
-            errors.error(
-                inertial.mass_pos,
-                format!("link \"{link}\" has zero mass but a non-zero <inertia>; a massless body has no inertia"),
-            );
-        }
-        return;
+    true
+}
+
+/// A massless body has no rotational inertia either (every particle of a distribution of mass adds to
+/// both). Whether the tensor is left to check: not for a massless body, whose tensor is zero or wrong.
+fn check_massless(errors: &mut Errors, link: &str, inertial: &Inertial) -> bool {
+    if inertial.mass != 0.0 {
+        return true;
     }
+    if largest_moment(inertial) > 0.0 {
+        errors.error(
+            inertial.mass_pos,
+            format!("link \"{link}\" has zero mass but a non-zero <inertia>; a massless body has no inertia"),
+        );
+    }
+    false
+}
+
+/// The tensor about the centre of mass is positive semi-definite with principal moments obeying the
+/// triangle inequality (each ≤ the sum of the other two), as for any distribution of mass
+/// ([`tensor_problem`]).
+fn check_tensor(errors: &mut Errors, link: &str, inertial: &Inertial) -> bool {
     match tensor_problem(inertial.inertia) {
         Some(TensorProblem::NotPositiveSemiDefinite(eig)) => errors.error(
             inertial.inertia_pos,
@@ -110,8 +127,14 @@ pub(super) fn check_inertial(errors: &mut Errors, link: &str, inertial: &Inertia
                 eig[0], eig[1], eig[2]
             ),
         ),
-        None => {}
+        None => return true,
     }
+    false
+}
+
+/// The largest magnitude of the six moments.
+fn largest_moment(inertial: &Inertial) -> f64 {
+    inertial.inertia.iter().fold(0.0f64, |m, x| m.max(x.abs()))
 }
 
 /// What makes a (finite) inertia tensor impossible for a body, with its principal moments, ascending.
