@@ -36,10 +36,33 @@ pub fn base_parameters(
     y0: &[Expr],
     phi0: &[Parameter],
 ) -> BaseParameters {
-    let n = state[0].len();
     let p0 = phi0.len();
+    let rows = SAMPLES * state[0].len();
+    let mut w = stacked(graph, state, y0, p0);
+    let (perm, rank) = pivoted_qr(&mut w, rows, p0);
+    let map = dependences(&w, rows, &perm, rank);
+    // Base parameters in the order of their leading standard parameter.
+    let mut order: Vec<usize> = (0..rank).collect();
+    order.sort_by_key(|&r| perm[r]);
+    let map: Vec<Vec<f64>> = order.iter().map(|&r| map[r].clone()).collect();
+    let independent: Vec<usize> = order.iter().map(|&r| perm[r]).collect();
+    let names = map.iter().map(|row| combination(row, phi0)).collect();
+    let values = map
+        .iter()
+        .map(|row| row.iter().zip(phi0).map(|(x, p)| x * p.value).sum())
+        .collect();
+    BaseParameters {
+        columns: independent,
+        map,
+        names,
+        values,
+    }
+}
+
+/// W: Y0 at [`SAMPLES`] random states stacked, (SAMPLES·n) × P0, column-major.
+fn stacked(graph: &Graph, state: [&[Var]; 4], y0: &[Expr], p0: usize) -> Vec<f64> {
+    let n = state[0].len();
     let rows = SAMPLES * n;
-    // W, rows × p0, column-major.
     let mut w = vec![0.0; rows * p0];
     let tape = graph.tape(y0);
     let mut vars = vec![0.0; graph.var_count()];
@@ -58,9 +81,15 @@ pub fn base_parameters(
             }
         }
     }
-    // Householder QR with column pivoting.
+    w
+}
+
+/// Householder QR of `w` (rows × p0, column-major) with column pivoting, in place: W P = Q R, R in the upper
+/// triangle of `w`. The permutation and the rank, the pivots below [`RANK_TOL`] of the first counting as
+/// zero.
+fn pivoted_qr(w: &mut [f64], rows: usize, p0: usize) -> (Vec<usize>, usize) {
     let mut perm: Vec<usize> = (0..p0).collect();
-    let mut norms: Vec<f64> = (0..p0).map(|c| col_norm2(&w, rows, c, 0)).collect();
+    let mut norms: Vec<f64> = (0..p0).map(|c| col_norm2(w, rows, c, 0)).collect();
     let mut rank = 0;
     let mut first_pivot = 0.0;
     for k in 0..p0.min(rows) {
@@ -76,32 +105,42 @@ pub fn base_parameters(
         if best_norm.sqrt() <= RANK_TOL * first_pivot || best_norm == 0.0 {
             break;
         }
-        swap_cols(&mut w, rows, k, best);
+        swap_cols(w, rows, k, best);
         perm.swap(k, best);
         norms.swap(k, best);
-        // Reflector for column k below row k.
-        let alpha = col_norm2(&w, rows, k, k).sqrt();
-        let x0 = w[k * rows + k];
-        let alpha = if x0 > 0.0 { -alpha } else { alpha };
-        let mut v: Vec<f64> = (k..rows).map(|r| w[k * rows + r]).collect();
-        v[0] -= alpha;
-        let vnorm2: f64 = v.iter().map(|x| x * x).sum();
-        if vnorm2 > 0.0 {
-            for c in k..p0 {
-                let dot: f64 = (k..rows).map(|r| v[r - k] * w[c * rows + r]).sum();
-                let f = 2.0 * dot / vnorm2;
-                for r in k..rows {
-                    w[c * rows + r] -= f * v[r - k];
-                }
-            }
-        }
+        reflect(w, rows, p0, k);
         for c in k + 1..p0 {
-            norms[c] = col_norm2(&w, rows, c, k + 1);
+            norms[c] = col_norm2(w, rows, c, k + 1);
         }
         rank += 1;
     }
-    // W P = Q [R11 R12; 0 0]: the dependent columns are W_D = W_B K with K = R11⁻¹ R12 (back substitution
-    // on the triangular factor, which keeps the accuracy of the QR rather than squaring its condition).
+    (perm, rank)
+}
+
+/// The Householder reflector that zeroes column k below row k, applied to columns k … p0−1.
+fn reflect(w: &mut [f64], rows: usize, p0: usize, k: usize) {
+    let alpha = col_norm2(w, rows, k, k).sqrt();
+    let x0 = w[k * rows + k];
+    let alpha = if x0 > 0.0 { -alpha } else { alpha };
+    let mut v: Vec<f64> = (k..rows).map(|r| w[k * rows + r]).collect();
+    v[0] -= alpha;
+    let vnorm2: f64 = v.iter().map(|x| x * x).sum();
+    if vnorm2 > 0.0 {
+        for c in k..p0 {
+            let dot: f64 = (k..rows).map(|r| v[r - k] * w[c * rows + r]).sum();
+            let f = 2.0 * dot / vnorm2;
+            for r in k..rows {
+                w[c * rows + r] -= f * v[r - k];
+            }
+        }
+    }
+}
+
+/// φ0_base = map · φ0, one row per independent column of the factored `w` (in pivot order): W P = Q [R11
+/// R12; 0 0], so the dependent columns are W_D = W_B K with K = R11⁻¹ R12 (back substitution on the
+/// triangular factor, which keeps the accuracy of the QR rather than squaring its condition).
+fn dependences(w: &[f64], rows: usize, perm: &[usize], rank: usize) -> Vec<Vec<f64>> {
+    let p0 = perm.len();
     let r_at = |i: usize, j: usize| w[j * rows + i];
     let mut map = vec![vec![0.0; p0]; rank];
     for (r, row) in map.iter_mut().enumerate() {
@@ -118,47 +157,33 @@ pub fn base_parameters(
             map[r][perm[d]] = if x.abs() < 1e-11 { 0.0 } else { x };
         }
     }
-    // Base parameters in the order of their leading standard parameter.
-    let mut order: Vec<usize> = (0..rank).collect();
-    order.sort_by_key(|&r| perm[r]);
-    let map: Vec<Vec<f64>> = order.iter().map(|&r| map[r].clone()).collect();
-    let independent: Vec<usize> = order.iter().map(|&r| perm[r]).collect();
-    let names = map
-        .iter()
-        .map(|row| {
-            let mut s = String::new();
-            for (c, &x) in row.iter().enumerate() {
-                if x == 0.0 {
-                    continue;
-                }
-                let name = &phi0[c].name;
-                if s.is_empty() {
-                    s = if x == 1.0 {
-                        name.clone()
-                    } else {
-                        format!("{} {name}", short(x))
-                    };
-                } else if x == 1.0 {
-                    s += &format!(" + {name}");
-                } else if x < 0.0 {
-                    s += &format!(" - {} {name}", short(-x));
-                } else {
-                    s += &format!(" + {} {name}", short(x));
-                }
-            }
-            s
-        })
-        .collect();
-    let values = map
-        .iter()
-        .map(|row| row.iter().zip(phi0).map(|(x, p)| x * p.value).sum())
-        .collect();
-    BaseParameters {
-        columns: independent,
-        map,
-        names,
-        values,
+    map
+}
+
+/// The name of a base parameter: its row of the map as a sum of named standard parameters, e.g.
+/// `link1.izz + 0.1444 link2.m`.
+fn combination(row: &[f64], phi0: &[Parameter]) -> String {
+    let mut s = String::new();
+    for (c, &x) in row.iter().enumerate() {
+        if x == 0.0 {
+            continue;
+        }
+        let name = &phi0[c].name;
+        if s.is_empty() {
+            s = if x == 1.0 {
+                name.clone()
+            } else {
+                format!("{} {name}", short(x))
+            };
+        } else if x == 1.0 {
+            s += &format!(" + {name}");
+        } else if x < 0.0 {
+            s += &format!(" - {} {name}", short(-x));
+        } else {
+            s += &format!(" + {} {name}", short(x));
+        }
     }
+    s
 }
 
 fn short(x: f64) -> String {
