@@ -679,16 +679,11 @@ fn c_and_tau_candidates(
     u: &Unfolded,
 ) -> (Candidates, Vec<flux::Jet>) {
     let (dchain, dparams, dkin) = s.dynamics();
-    let (m, f, g) = (&u.m_forms, &u.mass_rate, &u.gravity);
-    let state = &s.state;
-    let mut derived =
-        candidates_of_c_and_tau(b, dchain, s.options, state, dparams, dkin, m, f, g, &u.grav);
+    let mut derived = candidates_of_c_and_tau(b, (dchain, dparams, dkin), s, u);
     if s.moved.is_some() {
         // The regressor in the file's frames, where φ0 is stated: its columns are the slid bodies'
         // combined otherwise.
-        let (chain, params, kin) = (s.chain, &s.params, &s.kin);
-        let written =
-            candidates_of_c_and_tau(b, chain, s.options, state, params, kin, m, f, g, &u.grav);
+        let written = candidates_of_c_and_tau(b, (s.chain, &s.params, &s.kin), s, u);
         derived.columns = written.columns;
     }
     // The jets' thrust Q, linear in φ2: M a + C v + F v + g − Q = Y φ, so each jet's ṁ column of Y2 loses
@@ -940,6 +935,25 @@ fn kinematic_terms(
 ) -> KinematicTerms {
     let frames = frames::frames(b, d.written.0, d.written.1, &d.state.qd_e);
     let potential = fold.apply(&mut b.g, &[d.potential])[0];
+    let com = center_of_mass(b, fold, forms, d);
+    let (tau, forward, forward_forms) = forward_dynamics(b, fold, forms, d);
+    KinematicTerms {
+        frames,
+        potential,
+        com,
+        forward,
+        forward_forms,
+        tau,
+    }
+}
+
+/// The centre of mass and its Jacobian, differentiated or by subtree sums, whichever has fewer operations.
+fn center_of_mass(
+    b: &mut Builder,
+    fold: &mut Fold,
+    forms: &mut Vec<Choice>,
+    d: &Later<'_>,
+) -> Vec<Vec<Expr>> {
     let forms_of_com = frames::center_of_mass(b, d.chain, &d.params.bodies, d.kin, &d.state.q);
     let candidates = [Form::Differentiated, Form::SubtreeSums]
         .into_iter()
@@ -948,49 +962,42 @@ fn kinematic_terms(
         .collect();
     let (kept, choice) = cheapest(&b.g, Term::CenterOfMass, candidates);
     forms.push(choice);
-    let com = vec![kept.exprs[..3].to_vec(), kept.exprs[3..].to_vec()];
-    // q̈ = M⁻¹ (τ + Q − h), with h = C q̇ + F q̇ + g the regressor's recursion at v = q̇, a = 0.
+    vec![kept.exprs[..3].to_vec(), kept.exprs[3..].to_vec()]
+}
+
+/// q̈ = M⁻¹ (τ + Q − h), with h = C q̇ + F q̇ + g the regressor's recursion at v = q̇, a = 0, by the LDLᵀ of
+/// M or by articulated bodies, whichever has fewer operations, with its pivots (all positive exactly when M
+/// is positive definite); and τ's variables, and every form weighed.
+#[allow(clippy::type_complexity)]
+fn forward_dynamics(
+    b: &mut Builder,
+    fold: &mut Fold,
+    forms: &mut Vec<Choice>,
+    d: &Later<'_>,
+) -> (Vec<Var>, Vec<Vec<Expr>>, Vec<(Form, Vec<Expr>)>) {
     let (tau, tau_e): (Vec<Var>, Vec<Expr>) = d
         .chain
         .joints
         .iter()
         .map(|j| b.g.var(format!("tau:{}", j.name)))
         .unzip();
+    let n = tau.len();
     let links = recursive::links(b, d.chain, &d.state.q_e);
     let rates = d.params.rates(b);
-    let zero = vec![b.g.zero(); tau.len()];
-    let bias = recursive::regressor_torque(
-        b,
-        &links,
-        &d.params.bodies,
-        &rates,
-        &d.state.qd_e,
-        &d.state.qd_e,
-        &zero,
-        d.options.gravity,
-    );
+    let zero = vec![b.g.zero(); n];
+    let (qd, bodies, gravity) = (&d.state.qd_e, &d.params.bodies, d.options.gravity);
+    let bias = recursive::regressor_torque(b, &links, bodies, &rates, qd, qd, &zero, gravity);
     let bias = fold.apply(&mut b.g, &bias);
-    let rhs: Vec<Expr> = (0..tau.len())
+    let rhs: Vec<Expr> = (0..n)
         .map(|i| {
             let pushed = b.g.add(tau_e[i], d.flux_force[i]);
             b.g.sub(pushed, bias[i])
         })
         .collect();
     let (qdd, pivots) = forward::ldlt_solve(b, d.mass_matrix, &rhs);
-    let drive: Vec<Expr> = (0..tau.len())
-        .map(|i| b.g.add(tau_e[i], d.flux_force[i]))
-        .collect();
-    let aba = articulated::forward_dynamics(
-        b,
-        &links,
-        &d.params.bodies,
-        &rates,
-        &d.state.qd_e,
-        &drive,
-        d.options.gravity,
-    );
+    let drive: Vec<Expr> = (0..n).map(|i| b.g.add(tau_e[i], d.flux_force[i])).collect();
+    let aba = articulated::forward_dynamics(b, &links, bodies, &rates, qd, &drive, gravity);
     let aba = fold.apply(&mut b.g, &[aba.0, aba.1].concat());
-    // Each form returns its pivots, all positive exactly when M is positive definite.
     let candidates = vec![
         Candidate::new(Form::Ldlt, [qdd, pivots].concat()),
         Candidate::new(Form::ArticulatedBodies, aba),
@@ -1000,22 +1007,14 @@ fn kinematic_terms(
         .map(|c| (c.form, c.exprs.clone()))
         .collect();
     let (kept, choice) = cheapest(&b.g, Term::ForwardDynamics, candidates);
-    let n = tau.len();
     let (kept, choice) = if d.chain.joints_moving_no_mass().is_empty() {
         (kept.exprs, choice)
     } else {
         singular(&mut b.g, n, choice)
     };
     forms.push(choice);
-    let (qdd, pivots) = (kept[..n].to_vec(), kept[n..].to_vec());
-    KinematicTerms {
-        frames,
-        potential,
-        com,
-        forward: vec![qdd, pivots],
-        forward_forms,
-        tau,
-    }
+    let forward = vec![kept[..n].to_vec(), kept[n..].to_vec()];
+    (tau, forward, forward_forms)
 }
 
 /// Forward dynamics where a joint moves no mass: M's row and column of it are zero at every state, so q̈
@@ -1039,20 +1038,14 @@ fn singular(g: &mut Graph, n: usize, weighed: Choice) -> (Vec<Expr>, Choice) {
 /// τ = M a + C v + F v + g built from that M, the (unfolded) F and g. The forms that cost more than O(n²)
 /// (all but the recursion's τ and composite bodies' C) are derived for chains of at most
 /// [`CHRISTOFFEL_MAX_DOF`] joints, or when asked for.
-#[allow(clippy::too_many_arguments)]
 fn candidates_of_c_and_tau(
     b: &mut Builder,
-    chain: &Chain,
-    options: &Options,
-    state: &State,
-    params: &Parameters,
-    kin: &Kinematics,
-    m_forms: &[Vec<Expr>],
-    mass_rate: &[Expr],
-    gravity: &[Expr],
-    grav: &spatial::Vec3,
+    (chain, params, kin): (&Chain, &Parameters, &Kinematics),
+    s: &Setting<'_>,
+    u: &Unfolded,
 ) -> Candidates {
     let n = chain.joints.len();
+    let formulation = s.options.formulation;
     let rates = params.rates(b);
     let mut candidates = Candidates {
         coriolis: Vec::new(),
@@ -1061,67 +1054,73 @@ fn candidates_of_c_and_tau(
     // The expanded Newton–Euler form costs O(n³) (C) and O(n⁴) (τ's columns) to derive and never wins
     // past a few joints (the Panda's C: 10,026 against the recursion's 8,136 operations): it is derived
     // up to CHRISTOFFEL_MAX_DOF joints, or when asked for.
-    if options.formulation == Formulation::NewtonEuler || n <= CHRISTOFFEL_MAX_DOF {
-        let (c_ne, tau_ne) = newton_euler::coriolis_and_torque(
-            b,
-            &params.bodies,
-            &rates,
-            kin,
-            &state.qd_e,
-            &state.v_e,
-            &state.a_e,
-            grav,
-        );
+    if formulation == Formulation::NewtonEuler || n <= CHRISTOFFEL_MAX_DOF {
+        let (qd, v, a) = (&s.state.qd_e, &s.state.v_e, &s.state.a_e);
+        let (c_ne, tau_ne) =
+            newton_euler::coriolis_and_torque(b, &params.bodies, &rates, kin, qd, v, a, &u.grav);
         candidates.coriolis.push((Form::NewtonEuler, c_ne));
         let columns = Columns::of(b, &tau_ne, params);
         candidates.columns.push((Form::NewtonEuler, columns));
     }
-    let links = recursive::links(b, chain, &state.q_e);
-    let tau_rec = recursive::regressor_torque(
-        b,
-        &links,
-        &params.bodies,
-        &rates,
-        &state.qd_e,
-        &state.v_e,
-        &state.a_e,
-        options.gravity,
-    );
-    candidates
-        .columns
-        .push((Form::Recursion, Columns::of(b, &tau_rec, params)));
-    // The recursion's C is O(n³) and lost to composite bodies' O(n²) on every arm and chain measured
-    // (BENCHMARKS.md §4): it is derived up to CHRISTOFFEL_MAX_DOF joints, or when asked for.
-    if options.formulation == Formulation::Recursive || n <= CHRISTOFFEL_MAX_DOF {
-        let c_rec = recursive::coriolis(b, &links, &params.bodies, &state.qd_e);
-        candidates.coriolis.push((Form::Recursion, c_rec));
-    }
-    let c_comp = composite_coriolis::coriolis(
-        b,
-        &links,
-        &params.bodies,
-        &kin.local_r,
-        &kin.local_p,
-        &state.qd_e,
-    );
-    candidates.coriolis.push((Form::CompositeBodies, c_comp));
-    let christoffel = match options.formulation {
+    recursions(b, &mut candidates, (chain, params, kin), &rates, s);
+    let christoffel = match formulation {
         Formulation::NewtonEuler | Formulation::Recursive => false,
         Formulation::Auto => n <= CHRISTOFFEL_MAX_DOF,
         Formulation::Christoffel => true,
     };
     if christoffel {
-        for (&f, m) in MassForm::ALL.iter().zip(m_forms) {
-            let c = christoffel::coriolis(&mut b.g, m, &state.q, &state.qd);
-            let tau =
-                christoffel::torque(&mut b.g, m, &c, mass_rate, gravity, &state.a_e, &state.v_e);
-            candidates
-                .columns
-                .push((Form::Christoffel(f), Columns::of(b, &tau, params)));
-            candidates.coriolis.push((Form::Christoffel(f), c));
-        }
+        christoffel_symbols(b, &mut candidates, params, &s.state, u);
     }
     candidates
+}
+
+/// The recursion's τ (its columns) and, for short chains, its C; C by composite bodies.
+fn recursions(
+    b: &mut Builder,
+    candidates: &mut Candidates,
+    (chain, params, kin): (&Chain, &Parameters, &Kinematics),
+    rates: &[spatial::BodyParams],
+    s: &Setting<'_>,
+) {
+    let n = chain.joints.len();
+    let state = &s.state;
+    let links = recursive::links(b, chain, &state.q_e);
+    let (qd, v, a) = (&state.qd_e, &state.v_e, &state.a_e);
+    let bodies = &params.bodies;
+    let gravity = s.options.gravity;
+    let tau_rec = recursive::regressor_torque(b, &links, bodies, rates, qd, v, a, gravity);
+    candidates
+        .columns
+        .push((Form::Recursion, Columns::of(b, &tau_rec, params)));
+    // The recursion's C is O(n³) and lost to composite bodies' O(n²) on every arm and chain measured
+    // (BENCHMARKS.md §4): it is derived up to CHRISTOFFEL_MAX_DOF joints, or when asked for.
+    if s.options.formulation == Formulation::Recursive || n <= CHRISTOFFEL_MAX_DOF {
+        let c_rec = recursive::coriolis(b, &links, bodies, qd);
+        candidates.coriolis.push((Form::Recursion, c_rec));
+    }
+    let (r, p) = (&kin.local_r, &kin.local_p);
+    let c_comp = composite_coriolis::coriolis(b, &links, bodies, r, p, qd);
+    candidates.coriolis.push((Form::CompositeBodies, c_comp));
+}
+
+/// C from the Christoffel symbols of each form of M, and τ = M a + C v + F v + g built from that M and the
+/// (unfolded) F and g.
+fn christoffel_symbols(
+    b: &mut Builder,
+    candidates: &mut Candidates,
+    params: &Parameters,
+    state: &State,
+    u: &Unfolded,
+) {
+    for (&f, m) in MassForm::ALL.iter().zip(&u.m_forms) {
+        let c = christoffel::coriolis(&mut b.g, m, &state.q, &state.qd);
+        let (fv, g) = (&u.mass_rate, &u.gravity);
+        let tau = christoffel::torque(&mut b.g, m, &c, fv, g, &state.a_e, &state.v_e);
+        candidates
+            .columns
+            .push((Form::Christoffel(f), Columns::of(b, &tau, params)));
+        candidates.coriolis.push((Form::Christoffel(f), c));
+    }
 }
 
 /// g(q, φ) in the form `options.formulation` asks for (the Christoffel form's ∂V/∂q of (2.24), the
