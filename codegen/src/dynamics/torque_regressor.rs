@@ -13,13 +13,14 @@
 
 use std::collections::HashMap;
 
+use super::derive::{subtract_thrust, Candidates, Columns, State};
 use super::factor::Factor;
 use super::flux::Jet;
 use super::select::{cheapest, Candidate, Choice, Form, MassForm};
 use super::spatial::Builder;
 use super::{
-    christoffel, newton_euler, recursive, subtract_thrust, Candidates, Columns, Formulation,
-    Kinematics, Options, Parameters, State, CHRISTOFFEL_MAX_DOF,
+    christoffel, newton_euler, recursive, Formulation, Kinematics, Options, Parameters,
+    CHRISTOFFEL_MAX_DOF,
 };
 use crate::chain::Chain;
 use crate::sym::{Expr, Var};
