@@ -365,27 +365,7 @@ pub fn build(checked: &Checked<'_>) -> Chain {
             Attach::Body(b, pose) => (Some(b), pose),
             Attach::NewBody(j, origin) => {
                 let joint = &urdf.joints[j];
-                let (axis, _) = joint.axis;
-                // Check has refused a zero or non-finite axis. When its Euclidean norm under- or
-                // overflows (tiny or huge components), scale by the largest component first.
-                let norm = axis.iter().map(|x| x * x).sum::<f64>().sqrt();
-                let (axis, norm) = if norm.is_finite() && norm > 1e-150 {
-                    (axis, norm)
-                } else {
-                    let largest = axis.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-                    let scaled = axis.map(|x| x / largest);
-                    (scaled, scaled.iter().map(|x| x * x).sum::<f64>().sqrt())
-                };
-                chain.joints.push(ChainJoint {
-                    name: joint.name.clone(),
-                    motion: if joint.kind == JointKind::Prismatic {
-                        Motion::Prismatic
-                    } else {
-                        Motion::Revolute
-                    },
-                    origin,
-                    axis: axis.map(|x| x / norm),
-                });
+                chain.joints.push(moving_joint(joint, origin));
                 chain.bodies.push(Body {
                     name: urdf.links[l].name.clone(),
                     constant: StdParams::default(),
@@ -405,15 +385,7 @@ pub fn build(checked: &Checked<'_>) -> Chain {
             pose,
         });
         for &j in checked.child_joints[l].iter().rev() {
-            let joint = &urdf.joints[j];
-            let child = checked.link_index[joint.child.0.as_str()];
-            let to_joint = pose.then(&Pose::from_origin(&joint.origin));
-            let next = match (joint.kind, body) {
-                (JointKind::Fixed, Some(b)) => Attach::Body(b, to_joint),
-                (JointKind::Fixed, None) => Attach::Root(to_joint),
-                _ => Attach::NewBody(j, to_joint),
-            };
-            stack.push((child, next));
+            stack.push(attached(checked, j, body, &pose));
         }
     }
     // check: every link is reachable from the root.
@@ -424,6 +396,45 @@ pub fn build(checked: &Checked<'_>) -> Chain {
         "check::MAX_MAGNITUDE keeps every lumped parameter finite"
     );
     chain
+}
+
+/// A moving joint of the chain, its axis made a unit vector. Check has refused a zero or non-finite axis;
+/// where its Euclidean norm under- or overflows (tiny or huge components), it is scaled by its largest
+/// component first.
+fn moving_joint(joint: &crate::urdf::Joint, origin: Pose) -> ChainJoint {
+    let (axis, _) = joint.axis;
+    let norm = axis.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let (axis, norm) = if norm.is_finite() && norm > 1e-150 {
+        (axis, norm)
+    } else {
+        let largest = axis.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let scaled = axis.map(|x| x / largest);
+        (scaled, scaled.iter().map(|x| x * x).sum::<f64>().sqrt())
+    };
+    ChainJoint {
+        name: joint.name.clone(),
+        motion: if joint.kind == JointKind::Prismatic {
+            Motion::Prismatic
+        } else {
+            Motion::Revolute
+        },
+        origin,
+        axis: axis.map(|x| x / norm),
+    }
+}
+
+/// The child link of joint `j` and how it attaches, the joint leaving a link at `pose` in `body`'s frame:
+/// to the same body (or the root) through a fixed joint, as a new body through a moving one.
+fn attached(checked: &Checked<'_>, j: usize, body: Option<usize>, pose: &Pose) -> (usize, Attach) {
+    let joint = &checked.urdf.joints[j];
+    let child = checked.link_index[joint.child.0.as_str()];
+    let to_joint = pose.then(&Pose::from_origin(&joint.origin));
+    let next = match (joint.kind, body) {
+        (JointKind::Fixed, Some(b)) => Attach::Body(b, to_joint),
+        (JointKind::Fixed, None) => Attach::Root(to_joint),
+        _ => Attach::NewBody(j, to_joint),
+    };
+    (child, next)
 }
 
 impl Body {
