@@ -170,36 +170,82 @@ pub(super) fn forward_dynamics(
     drive: &[Expr],
     gravity: [f64; 3],
 ) -> (Vec<Expr>, Vec<Expr>) {
+    let bodies = velocities(b, links, params, rates, qd);
+    let articulated = articulated(b, links, bodies, drive);
+    let qdd = accelerations(b, links, &articulated, gravity);
+    (qdd, articulated.pivots)
+}
+
+/// What the pass from the root finds of each body: its velocity-product acceleration, its rigid-body
+/// inertia and its bias force (which the pass from the tip turns into the articulated ones).
+struct Bodies {
+    bias_accel: Vec<Twist>,
+    inertia: Vec<Inertia6>,
+    force: Vec<Twist>,
+}
+
+/// From the root: the velocities, and each body's velocity-product acceleration, inertia and bias force.
+fn velocities(
+    b: &mut Builder,
+    links: &[Link],
+    params: &[BodyParams],
+    rates: &[BodyParams],
+    qd: &[Expr],
+) -> Bodies {
     let n = links.len();
-    // Velocity-product accelerations, and the rigid bodies' inertias and bias forces.
-    let mut bias_accel = Vec::with_capacity(n);
-    let mut inertia = Vec::with_capacity(n);
-    let mut force = Vec::with_capacity(n);
+    let mut out = Bodies {
+        bias_accel: Vec::with_capacity(n),
+        inertia: Vec::with_capacity(n),
+        force: Vec::with_capacity(n),
+    };
     let mut v = Twist::zero(b);
     for (k, link) in links.iter().enumerate() {
         let sq = link.axis.scale(b, qd[k]);
         let moved = link.to_child(b, &v);
         v = moved.add(b, &sq).sealed(b);
-        bias_accel.push(v.cross(b, &sq).sealed(b));
+        out.bias_accel.push(v.cross(b, &sq).sealed(b));
         let body = Inertia6::of(b, &params[k]);
         let iv = body.apply(b, &v);
         let vxiv = v.cross_force(b, &iv);
         let rate = rates[k].apply(b, &v);
-        force.push(vxiv.add(b, &rate).sealed(b));
-        inertia.push(body);
+        out.force.push(vxiv.add(b, &rate).sealed(b));
+        out.inertia.push(body);
     }
-    // From the tip: the articulated inertias and bias forces.
-    let mut u_vec = Vec::with_capacity(n);
-    let mut inv_d = Vec::with_capacity(n);
-    let mut u_scalar = Vec::with_capacity(n);
-    let mut pivots = Vec::with_capacity(n);
+    out
+}
+
+/// What the pass from the tip leaves for the accelerations, root first: each joint's U = I^A S, 1/D with
+/// D = Sᵀ U (the pivot), u = τ − Sᵀ p^A, and the bodies' velocity-product accelerations.
+struct Articulated {
+    u_vec: Vec<Twist>,
+    inv_d: Vec<Expr>,
+    u_scalar: Vec<Expr>,
+    pivots: Vec<Expr>,
+    bias_accel: Vec<Twist>,
+}
+
+/// From the tip: the articulated inertias and bias forces, each moved into its parent.
+fn articulated(b: &mut Builder, links: &[Link], bodies: Bodies, drive: &[Expr]) -> Articulated {
+    let n = links.len();
+    let Bodies {
+        bias_accel,
+        mut inertia,
+        mut force,
+    } = bodies;
+    let mut out = Articulated {
+        u_vec: Vec::with_capacity(n),
+        inv_d: Vec::with_capacity(n),
+        u_scalar: Vec::with_capacity(n),
+        pivots: Vec::with_capacity(n),
+        bias_accel: Vec::new(),
+    };
     for k in (0..n).rev() {
         let s = links[k].axis;
         let u = inertia[k].apply(b, &s).sealed(b);
         let d = s.dot(b, &u);
         let d = b.g.seal(d);
         let inv = b.g.recip(d);
-        pivots.push(d);
+        out.pivots.push(d);
         let sp = s.dot(b, &force[k]);
         let uk = b.g.sub(drive[k], sp);
         let uk = b.g.seal(uk);
@@ -213,33 +259,44 @@ pub(super) fn forward_dynamics(
             inertia[k - 1] = inertia[k - 1].add(b, &moved_i).sealed(b);
             force[k - 1] = force[k - 1].add(b, &moved_f).sealed(b);
         }
-        u_vec.push(u);
-        inv_d.push(inv);
-        u_scalar.push(uk);
+        out.u_vec.push(u);
+        out.inv_d.push(inv);
+        out.u_scalar.push(uk);
     }
-    u_vec.reverse();
-    inv_d.reverse();
-    u_scalar.reverse();
-    pivots.reverse();
-    // From the root: the accelerations.
+    out.u_vec.reverse();
+    out.inv_d.reverse();
+    out.u_scalar.reverse();
+    out.pivots.reverse();
+    out.bias_accel = bias_accel;
+    out
+}
+
+/// From the root: the accelerations, q̈_k = (u_k − U_kᵀ a_k) / D_k with a_k the body's acceleration before
+/// its joint's (gravity entering as the base's acceleration upwards).
+fn accelerations(
+    b: &mut Builder,
+    links: &[Link],
+    art: &Articulated,
+    gravity: [f64; 3],
+) -> Vec<Expr> {
     let g = b.cvec(gravity);
     let mut accel = Twist {
         w: [b.g.zero(); 3],
         v: g.map(|e| b.g.neg(e)),
     };
-    let mut qdd = Vec::with_capacity(n);
+    let mut qdd = Vec::with_capacity(links.len());
     for (k, link) in links.iter().enumerate() {
         let moved = link.to_child(b, &accel);
-        let a = moved.add(b, &bias_accel[k]).sealed(b);
-        let ua = u_vec[k].dot(b, &a);
-        let num = b.g.sub(u_scalar[k], ua);
-        let x = b.g.mul(num, inv_d[k]);
+        let a = moved.add(b, &art.bias_accel[k]).sealed(b);
+        let ua = art.u_vec[k].dot(b, &a);
+        let num = b.g.sub(art.u_scalar[k], ua);
+        let x = b.g.mul(num, art.inv_d[k]);
         let x = b.g.seal(x);
         let sx = link.axis.scale(b, x);
         accel = a.add(b, &sx).sealed(b);
         qdd.push(x);
     }
-    (qdd, pivots)
+    qdd
 }
 
 impl Link {
