@@ -266,42 +266,28 @@ fn link_values(
             format!(": {urdf_path} has no link \"{link}\"")
         });
     };
-    let mut set = |field: &str, value: f64, rate: bool| {
-        let name = format!("{link}.{field}");
-        if let Some(i) = model.phi1.iter().position(|p| p.name == name) {
-            if rate {
-                phi2[i] = value;
-            } else {
-                phi1[i] = value;
-            }
-        }
-    };
-    let not_varying = |field: &str, what: &str| {
-        format!(
-            ".{field}: the {what} of link \"{link}\" is not annotated time-varying in {urdf_path}"
-        )
+    let mut w = Writer {
+        model,
+        urdf_path,
+        link,
+        phi1,
+        phi2,
     };
     if let Some(m) = v.mass {
-        if element.mass.is_none() {
-            return Err(not_varying("mass", "mass"));
-        }
+        w.varying(element.mass.is_some(), "mass", "mass")?;
         check_magnitude(m).map_err(|why| format!(".mass: {why}"))?;
         if m < 0.0 {
             return Err(format!(".mass: {m} is negative; expected a mass ≥ 0"));
         }
-        set("m", m, false);
+        w.set("m", m, false);
     }
     if let Some(r) = v.mass_rate {
-        if element.mass.is_none() {
-            return Err(not_varying("mass_rate", "mass"));
-        }
+        w.varying(element.mass.is_some(), "mass_rate", "mass")?;
         check_magnitude(r).map_err(|why| format!(".mass_rate: {why}"))?;
-        set("m", r, true);
+        w.set("m", r, true);
     }
     if let Some(i) = v.inertia {
-        if element.inertia.is_none() {
-            return Err(not_varying("inertia", "inertia"));
-        }
+        w.varying(element.inertia.is_some(), "inertia", "inertia")?;
         check_inertia(&i).map_err(|why| format!(".inertia: {why}"))?;
         let massless = v.mass.or(element.mass) == Some(0.0);
         if massless && i.iter().any(|x| *x != 0.0) {
@@ -309,22 +295,57 @@ fn link_values(
                 ": zero mass but a non-zero inertia; a massless body has no inertia".into(),
             );
         }
-        for (field, x) in INERTIA_FIELDS.iter().zip(i) {
-            set(field, x, false);
-        }
+        w.set_inertia(i, false);
     }
     if let Some(r) = v.inertia_rate {
-        if element.inertia.is_none() {
-            return Err(not_varying("inertia_rate", "inertia"));
-        }
+        w.varying(element.inertia.is_some(), "inertia_rate", "inertia")?;
         for (k, x) in r.iter().enumerate() {
             check_magnitude(*x).map_err(|why| format!(".inertia_rate[{k}]: {why}"))?;
         }
-        for (field, x) in INERTIA_FIELDS.iter().zip(r) {
-            set(field, x, true);
-        }
+        w.set_inertia(r, true);
     }
     Ok(())
+}
+
+/// Writes one annotated link's values into φ1 and φ2.
+struct Writer<'a> {
+    model: &'a SymbolicModel,
+    urdf_path: &'a str,
+    link: &'a str,
+    phi1: &'a mut [f64],
+    phi2: &'a mut [f64],
+}
+
+impl Writer<'_> {
+    /// `link.field` of φ1 (or of φ2, its rate), where the model has it.
+    fn set(&mut self, field: &str, value: f64, rate: bool) {
+        let name = format!("{}.{field}", self.link);
+        if let Some(i) = self.model.phi1.iter().position(|p| p.name == name) {
+            if rate {
+                self.phi2[i] = value;
+            } else {
+                self.phi1[i] = value;
+            }
+        }
+    }
+
+    /// The six moments (or their rates), in [`INERTIA_FIELDS`] order.
+    fn set_inertia(&mut self, values: [f64; 6], rate: bool) {
+        for (field, x) in INERTIA_FIELDS.iter().zip(values) {
+            self.set(field, x, rate);
+        }
+    }
+
+    /// A value given for `key` needs the link's `what` annotated time-varying.
+    fn varying(&self, annotated: bool, key: &str, what: &str) -> Result<(), String> {
+        if annotated {
+            return Ok(());
+        }
+        Err(format!(
+            ".{key}: the {what} of link \"{}\" is not annotated time-varying in {}",
+            self.link, self.urdf_path
+        ))
+    }
 }
 
 /// An inertia about the centre of mass, [ixx, ixy, ixz, iyy, iyz, izz]: as the URDF's `<inertia>`.

@@ -194,3 +194,44 @@ fn the_file_is_walked_in_any_key_order_and_its_schema_kept() {
         "trailing characters at line 1 column 16",
     );
 }
+
+/// A value for a quantity of an annotated link that its `<time_varying>` does not make time-varying (the
+/// pouring arm's tank: its mass only; the lift's spinner: its inertia only) is refused, naming the key.
+#[test]
+fn values_of_quantities_not_annotated_are_refused() {
+    let cases = [
+        (
+            "robots/pouring_arm.urdf",
+            r#""q": [0.1, 0.2, 0.3, 0.4], "qd": [0, 0, 0, 0]"#,
+            r#""tank": {"inertia": [0.001, 0, 0, 0.001, 0, 0.0008]}"#,
+            "states[0].links.tank.inertia: the inertia of link \"tank\" is not annotated time-varying in robots/pouring_arm.urdf",
+        ),
+        (
+            "robots/pouring_arm.urdf",
+            r#""q": [0.1, 0.2, 0.3, 0.4], "qd": [0, 0, 0, 0]"#,
+            r#""tank": {"inertia_rate": [0, 0, 0, 0, 0, 0]}"#,
+            "states[0].links.tank.inertia_rate: the inertia of link \"tank\" is not annotated time-varying in robots/pouring_arm.urdf",
+        ),
+        (
+            "robots/lift_leaker.urdf",
+            r#""q": [0.1, 0.2, 0.3], "qd": [0, 0, 0]"#,
+            r#""spinner": {"mass": 0.7}"#,
+            "states[0].links.spinner.mass: the mass of link \"spinner\" is not annotated time-varying in robots/lift_leaker.urdf",
+        ),
+        (
+            "robots/lift_leaker.urdf",
+            r#""q": [0.1, 0.2, 0.3], "qd": [0, 0, 0]"#,
+            r#""spinner": {"mass_rate": -0.1}"#,
+            "states[0].links.spinner.mass_rate: the mass of link \"spinner\" is not annotated time-varying in robots/lift_leaker.urdf",
+        ),
+    ];
+    for (k, (urdf, q, links, want)) in cases.into_iter().enumerate() {
+        let body = format!(r#"{{"states": [{{{q}, "links": {{{links}}}}}]}}"#);
+        let path = states_file(&format!("not_annotated_{k}.json"), body.as_bytes());
+        let out = tvdyn(&["eval", urdf, &path]);
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(out.status.code(), Some(1), "{urdf}: {err}");
+        assert!(out.stdout.is_empty(), "{urdf}: printed something");
+        assert_eq!(err.trim_end(), format!("{path}: {want}"));
+    }
+}
