@@ -35,6 +35,15 @@ fn close<const R: usize, const C: usize>(got: &Matrix<R, C>, want: &Matrix<R, C>
     );
 }
 
+/// The strings of a fixture's list (its links, its joints).
+fn names(list: &Value) -> Vec<&str> {
+    list.as_array()
+        .unwrap()
+        .iter()
+        .map(|l| l.as_str().unwrap())
+        .collect()
+}
+
 /// Every state of fixture `name` against `model` at its nominal φ1 (what Pinocchio reads from the URDF)
 /// with zero rates.
 pub fn check_against_pinocchio<
@@ -50,96 +59,91 @@ pub fn check_against_pinocchio<
     M: Model<N, P0, P1> + Kinematics<N, P1, NF>,
 {
     let r = fixture(name);
-    let links: Vec<&str> = r["links"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|l| l.as_str().unwrap())
-        .collect();
+    let links = names(&r["links"]);
     assert_eq!(
         links,
         M::FRAME_NAMES.to_vec(),
         "{name}: a frame for every link, in file order"
     );
-    let joints: Vec<&str> = r["joints"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|j| j.as_str().unwrap())
-        .collect();
-    assert_eq!(joints, M::JOINT_NAMES.to_vec());
-    let (phi1, phi2) = (model.phi1_nominal(), Vector::<P1>::zeros());
+    assert_eq!(names(&r["joints"]), M::JOINT_NAMES.to_vec());
     let states = r["states"].as_array().unwrap();
     assert!(states.len() >= 20);
     for (s, state) in states.iter().enumerate() {
-        let (q, qd, tau) = (
-            vector::<N>(&state["q"]),
-            vector::<N>(&state["qd"]),
-            vector::<N>(&state["tau"]),
-        );
         let at = |what: &str| format!("{name} state {s}: {what}");
+        let q = vector::<N>(&state["q"]);
+        let qd = vector::<N>(&state["qd"]);
         for (k, link) in links.iter().enumerate() {
-            let want = &state["frames"][link];
-            let pose = model.frame_pose_at(&q, k).unwrap();
-            close(
-                &pose.position,
-                &vector::<3>(&want["position"]),
-                &at(&format!("{link} position")),
-            );
-            close(
-                &pose.rotation,
-                &matrix::<3, 3>(&want["rotation"]),
-                &at(&format!("{link} rotation")),
-            );
-            let jac = model.frame_jacobian_at(&q, k).unwrap();
-            close(
-                &jac,
-                &matrix::<6, N>(&want["jacobian"]),
-                &at(&format!("{link} Jacobian")),
-            );
-            let bias = model.frame_bias_at(&q, &qd, k).unwrap();
-            close(
-                &bias,
-                &vector::<6>(&want["bias"]),
-                &at(&format!("{link} J̇ q̇")),
-            );
+            check_frame(model, (&q, &qd), k, &state["frames"][link], &|w| {
+                at(&format!("{link} {w}"))
+            });
         }
-        let com = model.center_of_mass(&q, &phi1);
-        close(
-            &com.position,
-            &vector::<3>(&state["com"]),
-            &at("centre of mass"),
-        );
-        close(
-            &com.jacobian,
-            &matrix::<3, N>(&state["com_jacobian"]),
-            &at("its Jacobian"),
-        );
-        let scalar = |x: f64| Vector::<1>::new(x);
-        let want_t = state["kinetic_energy"].as_f64().unwrap();
-        close(
-            &scalar(model.kinetic_energy(&q, &qd, &phi1)),
-            &scalar(want_t),
-            &at("T"),
-        );
-        let want_v = state["potential_energy"].as_f64().unwrap();
-        close(
-            &scalar(model.potential_energy(&q, &phi1)),
-            &scalar(want_v),
-            &at("V"),
-        );
-        // Where a joint moves no mass M is singular: Pinocchio's aba has no solution (the fixture's q̈ is
-        // null), and forward dynamics must say so rather than return one.
-        let qdd = model.forward_dynamics(&q, &qd, &tau, &phi1, &phi2);
-        if state["qdd"].is_null() {
-            assert_eq!(qdd, None, "{}", at("q̈ where M is singular"));
-        } else {
-            close(
-                &qdd.expect("M is positive definite"),
-                &vector::<N>(&state["qdd"]),
-                &at("q̈ (aba)"),
-            );
-        }
+        check_mass_terms(model, state, &at);
+    }
+}
+
+/// Frame `k`'s pose, Jacobian and J̇ q̇ at (q, q̇) against the fixture's `want`.
+fn check_frame<const N: usize, const P1: usize, const NF: usize, M: Kinematics<N, P1, NF>>(
+    model: &M,
+    (q, qd): (&Vector<N>, &Vector<N>),
+    k: usize,
+    want: &Value,
+    at: &dyn Fn(&str) -> String,
+) {
+    let pose = model.frame_pose_at(q, k).unwrap();
+    close(
+        &pose.position,
+        &vector::<3>(&want["position"]),
+        &at("position"),
+    );
+    close(
+        &pose.rotation,
+        &matrix::<3, 3>(&want["rotation"]),
+        &at("rotation"),
+    );
+    let jac = model.frame_jacobian_at(q, k).unwrap();
+    close(&jac, &matrix::<6, N>(&want["jacobian"]), &at("Jacobian"));
+    let bias = model.frame_bias_at(q, qd, k).unwrap();
+    close(&bias, &vector::<6>(&want["bias"]), &at("J̇ q̇"));
+}
+
+/// The centre of mass and its Jacobian, T, V and q̈ (aba) of one fixture state, at the nominal φ1 and
+/// zero rates.
+fn check_mass_terms<const N: usize, const P0: usize, const P1: usize, const NF: usize, M>(
+    model: &M,
+    state: &Value,
+    at: &dyn Fn(&str) -> String,
+) where
+    M: Model<N, P0, P1> + Kinematics<N, P1, NF>,
+{
+    let (q, qd, tau) = (
+        vector::<N>(&state["q"]),
+        vector::<N>(&state["qd"]),
+        vector::<N>(&state["tau"]),
+    );
+    let (phi1, phi2) = (model.phi1_nominal(), Vector::<P1>::zeros());
+    let com = model.center_of_mass(&q, &phi1);
+    close(
+        &com.position,
+        &vector::<3>(&state["com"]),
+        &at("centre of mass"),
+    );
+    let com_jacobian = matrix::<3, N>(&state["com_jacobian"]);
+    close(&com.jacobian, &com_jacobian, &at("its Jacobian"));
+    let scalar = |x: f64| Vector::<1>::new(x);
+    let want_t = state["kinetic_energy"].as_f64().unwrap();
+    let t = model.kinetic_energy(&q, &qd, &phi1);
+    close(&scalar(t), &scalar(want_t), &at("T"));
+    let want_v = state["potential_energy"].as_f64().unwrap();
+    let v = model.potential_energy(&q, &phi1);
+    close(&scalar(v), &scalar(want_v), &at("V"));
+    // Where a joint moves no mass M is singular: Pinocchio's aba has no solution (the fixture's q̈ is
+    // null), and forward dynamics must say so rather than return one.
+    let qdd = model.forward_dynamics(&q, &qd, &tau, &phi1, &phi2);
+    if state["qdd"].is_null() {
+        assert_eq!(qdd, None, "{}", at("q̈ where M is singular"));
+    } else {
+        let qdd = qdd.expect("M is positive definite");
+        close(&qdd, &vector::<N>(&state["qdd"]), &at("q̈ (aba)"));
     }
 }
 
