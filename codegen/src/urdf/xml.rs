@@ -180,25 +180,7 @@ pub(super) fn scan_tags(text: &str, limit: usize) -> Scan<'_> {
         } else if rest.starts_with("<!") {
             skip_to(">")
         } else {
-            // A tag: find its end outside quotes.
-            let mut quote = None;
-            let mut end = None;
-            for (j, c) in rest.char_indices().skip(1) {
-                match (quote, c) {
-                    (None, '"' | '\'') => quote = Some(c),
-                    (Some(q), c) if c == q => quote = None,
-                    (None, '>') => {
-                        end = Some(j);
-                        break;
-                    }
-                    _ => {}
-                }
-            }
-            let name_of = |t: &'_ str| -> usize {
-                t.find(|c: char| c.is_whitespace() || c == '/' || c == '>')
-                    .unwrap_or(t.len())
-            };
-            match end {
+            match tag_end(rest) {
                 Some(j) => {
                     let tag = &rest[1..j];
                     if let Some(closing) = tag.strip_prefix('/') {
@@ -207,7 +189,7 @@ pub(super) fn scan_tags(text: &str, limit: usize) -> Scan<'_> {
                             open.truncate(k);
                         }
                     } else if !tag.ends_with('/') {
-                        open.push((&tag[..name_of(tag)], start));
+                        open.push((&tag[..tag_name_len(tag)], start));
                         if open.len() > limit {
                             return Scan {
                                 open,
@@ -220,7 +202,7 @@ pub(super) fn scan_tags(text: &str, limit: usize) -> Scan<'_> {
                 None => {
                     // The file ends inside this tag.
                     let tag = &rest[1..];
-                    open.push((&tag[..name_of(tag)], start));
+                    open.push((&tag[..tag_name_len(tag)], start));
                     None
                 }
             }
@@ -234,6 +216,26 @@ pub(super) fn scan_tags(text: &str, limit: usize) -> Scan<'_> {
         open,
         too_deep: None,
     }
+}
+
+/// Where the tag that `rest` starts with ends: its `>` outside quotes, if the text has one.
+fn tag_end(rest: &str) -> Option<usize> {
+    let mut quote = None;
+    for (j, c) in rest.char_indices().skip(1) {
+        match (quote, c) {
+            (None, '"' | '\'') => quote = Some(c),
+            (Some(q), c) if c == q => quote = None,
+            (None, '>') => return Some(j),
+            _ => {}
+        }
+    }
+    None
+}
+
+/// The length of a tag's name, up to the first space, `/` or `>`.
+fn tag_name_len(tag: &str) -> usize {
+    tag.find(|c: char| c.is_whitespace() || c == '/' || c == '>')
+        .unwrap_or(tag.len())
 }
 
 /// roxmltree appends "at 3:5" to its messages; the diagnostic already starts with the position.
