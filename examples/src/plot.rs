@@ -109,86 +109,76 @@ pub fn plot_run(dir: &Path, run: &Run) -> PlotResult {
             v.name()
         ),
     };
-    panel(
-        &areas[0],
-        &format!("{title}: e1"),
-        "e1 [rad]",
-        t_end,
-        &[("e1", decimate(run, |r| r.e[0]))],
-    )?;
-    panel(
-        &areas[1],
-        &format!("{title}: e2"),
-        "e2 [rad]",
-        t_end,
-        &[("e2", decimate(run, |r| r.e[1]))],
-    )?;
-    panel(
-        &areas[2],
-        "torque 1",
-        "τ1 [N·m]",
-        t_end,
-        &[("τ1", decimate(run, |r| r.tau[0]))],
-    )?;
-    panel(
-        &areas[3],
-        "torque 2",
-        "τ2 [N·m]",
-        t_end,
-        &[("τ2", decimate(run, |r| r.tau[1]))],
-    )?;
+    let e1 = format!("{title}: e1");
+    let e2 = format!("{title}: e2");
+    let tracking: [(&str, &str, &str, usize, fn(&experiment::Row, usize) -> f64); 4] = [
+        (&e1, "e1 [rad]", "e1", 0, |r, j| r.e[j]),
+        (&e2, "e2 [rad]", "e2", 1, |r, j| r.e[j]),
+        ("torque 1", "τ1 [N·m]", "τ1", 0, |r, j| r.tau[j]),
+        ("torque 2", "τ2 [N·m]", "τ2", 1, |r, j| r.tau[j]),
+    ];
+    for (area, (caption, unit, label, j, value)) in areas.iter().zip(tracking) {
+        panel(
+            area,
+            caption,
+            unit,
+            t_end,
+            &[(label, decimate(run, |r| value(r, j)))],
+        )?;
+    }
     if n_est > 0 {
-        let names = run.case.estimate_names();
-        match run.case {
-            Case::Adaptive => {
-                // φ̂1(t) − φ̂1,nom = k̂0 + k̂1 t against the truth m_p, I_p (deviation from the nominal 0).
-                panel(
-                    &areas[4],
-                    "m_p: true and estimated (k̂0 + k̂1 t)",
-                    "kg",
-                    t_end,
-                    &[
-                        ("m_p true", decimate(run, |r| r.phi1[0])),
-                        (
-                            "m̂_p",
-                            decimate(run, |r| r.estimates[0] + r.estimates[2] * r.t),
-                        ),
-                        ("k̂1 (m)", decimate(run, |r| r.estimates[2])),
-                    ],
-                )?;
-                panel(
-                    &areas[5],
-                    "I_p: true and estimated (k̂0 + k̂1 t)",
-                    "kg·m²",
-                    t_end,
-                    &[
-                        ("I_p true", decimate(run, |r| r.phi1[1])),
-                        (
-                            "Î_p",
-                            decimate(run, |r| r.estimates[1] + r.estimates[3] * r.t),
-                        ),
-                    ],
-                )?;
-            }
-            _ => {
-                panel(
-                    &areas[4],
-                    names[0],
-                    "ρ̂1",
-                    t_end,
-                    &[(names[0], decimate(run, |r| r.estimates[0]))],
-                )?;
-                panel(
-                    &areas[5],
-                    names[1],
-                    "ρ̂1",
-                    t_end,
-                    &[(names[1], decimate(run, |r| r.estimates[1]))],
-                )?;
+        plot_estimates(&areas[4..6], run, t_end)?;
+    }
+    root.present()?;
+    Ok(())
+}
+
+/// The last row of [`plot_run`]: the adaptive controller's polynomial estimates against the truth, or
+/// the bound estimates of the others.
+fn plot_estimates(
+    areas: &[DrawingArea<SVGBackend<'_>, plotters::coord::Shift>],
+    run: &Run,
+    t_end: f64,
+) -> PlotResult {
+    let names = run.case.estimate_names();
+    match run.case {
+        Case::Adaptive => {
+            // φ̂1(t) − φ̂1,nom = k̂0 + k̂1 t against the truth m_p, I_p (deviation from the nominal 0).
+            panel(
+                &areas[0],
+                "m_p: true and estimated (k̂0 + k̂1 t)",
+                "kg",
+                t_end,
+                &[
+                    ("m_p true", decimate(run, |r| r.phi1[0])),
+                    (
+                        "m̂_p",
+                        decimate(run, |r| r.estimates[0] + r.estimates[2] * r.t),
+                    ),
+                    ("k̂1 (m)", decimate(run, |r| r.estimates[2])),
+                ],
+            )?;
+            panel(
+                &areas[1],
+                "I_p: true and estimated (k̂0 + k̂1 t)",
+                "kg·m²",
+                t_end,
+                &[
+                    ("I_p true", decimate(run, |r| r.phi1[1])),
+                    (
+                        "Î_p",
+                        decimate(run, |r| r.estimates[1] + r.estimates[3] * r.t),
+                    ),
+                ],
+            )?;
+        }
+        _ => {
+            for (k, area) in areas.iter().enumerate() {
+                let series = [(names[k], decimate(run, |r| r.estimates[k]))];
+                panel(area, names[k], "ρ̂1", t_end, &series)?;
             }
         }
     }
-    root.present()?;
     Ok(())
 }
 
