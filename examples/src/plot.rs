@@ -91,6 +91,15 @@ fn decimate(run: &Run, f: impl Fn(&experiment::Row) -> f64) -> Vec<(f64, f64)> {
     run.rows.iter().step_by(4).map(|r| (r.t, f(r))).collect()
 }
 
+/// A tracking panel of [`plot_run`]: caption, y axis, series label, joint, and the joint's value in a row.
+type Tracking<'a> = (
+    &'a str,
+    &'a str,
+    &'a str,
+    usize,
+    fn(&experiment::Row, usize) -> f64,
+);
+
 /// Figs. 5.1–5.13: errors, torques and (for adaptive cases) the estimates of one run.
 pub fn plot_run(dir: &Path, run: &Run) -> PlotResult {
     let path = dir.join(format!("{}.svg", run.stem()));
@@ -111,7 +120,7 @@ pub fn plot_run(dir: &Path, run: &Run) -> PlotResult {
     };
     let e1 = format!("{title}: e1");
     let e2 = format!("{title}: e2");
-    let tracking: [(&str, &str, &str, usize, fn(&experiment::Row, usize) -> f64); 4] = [
+    let tracking: [Tracking<'_>; 4] = [
         (&e1, "e1 [rad]", "e1", 0, |r, j| r.e[j]),
         (&e2, "e2 [rad]", "e2", 1, |r, j| r.e[j]),
         ("torque 1", "τ1 [N·m]", "τ1", 0, |r, j| r.tau[j]),
