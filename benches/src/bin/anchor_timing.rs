@@ -7,7 +7,9 @@
 //!
 //! Method (the harness's): 256 random states (θ = π·U(−1, 1), q̇ = 2·U, q̈ = 5·U, and for the NSK arm's
 //! time-varying parameters φ1 = nominal·(1 + 0.5·U), φ2 = U), cycled through in the timed loop; every input
-//! passes through `black_box` and every output is consumed by `black_box`. Batches of B calls are timed; each
+//! passes through `black_box` and every output is consumed by `black_box` by reference, as the harness hands
+//! its outputs' data to `do_not_optimize` by pointer: by value, `black_box` copied each result once more
+//! (3.5 kB for the Gen3's regressor, 60 ns of its 730, BENCHMARKS.md §1). Batches of B calls are timed; each
 //! prints `RESULT label=.. fn=.. dof=.. median_ns=.. min_ns=.. p90_ns=.. calls=..` with ns per call over the
 //! batches. Functions: `M` (full symmetric matrix; Pinocchio's crba fills only the upper triangle), `C`, `F`,
 //! `g`, `Y` (the split regressor Y0, Y1, Y2 with q̇ = v), `Y_torque` (`torque_regressor`, the regressor at
@@ -89,48 +91,48 @@ fn run<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
     let st = states::<N, P0, P1, M>(rng);
     let m = black_box(model);
     bench(label, "M", N, o, &st, |s| {
-        black_box(m.mass_matrix(&s.q, &s.phi1));
+        black_box(&m.mass_matrix(&s.q, &s.phi1));
     });
     bench(label, "C", N, o, &st, |s| {
-        black_box(m.coriolis(&s.q, &s.qd, &s.phi1));
+        black_box(&m.coriolis(&s.q, &s.qd, &s.phi1));
     });
     bench(label, "F", N, o, &st, |s| {
-        black_box(m.mass_rate_term(&s.q, &s.phi2));
+        black_box(&m.mass_rate_term(&s.q, &s.phi2));
     });
     bench(label, "g", N, o, &st, |s| {
-        black_box(m.gravity(&s.q, &s.phi1));
+        black_box(&m.gravity(&s.q, &s.phi1));
     });
     bench(label, "Y", N, o, &st, |s| {
-        black_box(m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+        black_box(&m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
     });
     bench(label, "Y_torque", N, o, &st, |s| {
-        black_box(m.torque_regressor(&s.q, &s.qd, &s.qdd));
+        black_box(&m.torque_regressor(&s.q, &s.qd, &s.qdd));
     });
     bench(label, "M+C+g+Y", N, o, &st, |s| {
-        black_box(m.mass_matrix(&s.q, &s.phi1));
-        black_box(m.coriolis(&s.q, &s.qd, &s.phi1));
-        black_box(m.gravity(&s.q, &s.phi1));
-        black_box(m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+        black_box(&m.mass_matrix(&s.q, &s.phi1));
+        black_box(&m.coriolis(&s.q, &s.qd, &s.phi1));
+        black_box(&m.gravity(&s.q, &s.phi1));
+        black_box(&m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
     });
     bench(label, "M+C+g+Y_torque", N, o, &st, |s| {
-        black_box(m.mass_matrix(&s.q, &s.phi1));
-        black_box(m.coriolis(&s.q, &s.qd, &s.phi1));
-        black_box(m.gravity(&s.q, &s.phi1));
-        black_box(m.torque_regressor(&s.q, &s.qd, &s.qdd));
+        black_box(&m.mass_matrix(&s.q, &s.phi1));
+        black_box(&m.coriolis(&s.q, &s.qd, &s.phi1));
+        black_box(&m.gravity(&s.q, &s.phi1));
+        black_box(&m.torque_regressor(&s.q, &s.qd, &s.qdd));
     });
     bench(label, "M+C+F+g+Y", N, o, &st, |s| {
-        black_box(m.terms(&s.q, &s.qd, &s.phi1, &s.phi2));
-        black_box(m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+        black_box(&m.terms(&s.q, &s.qd, &s.phi1, &s.phi2));
+        black_box(&m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
     });
     // One control step: what `control_step` returns, by the separate calls and in one pass.
     bench(label, "step_separate", N, o, &st, |s| {
-        black_box(m.terms(&s.q, &s.qd, &s.phi1, &s.phi2));
-        black_box(m.flux_force(&s.q, &s.phi2));
-        black_box(m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
-        black_box(m.forward_dynamics(&s.q, &s.qd, &(s.qdd * 4.0), &s.phi1, &s.phi2));
+        black_box(&m.terms(&s.q, &s.qd, &s.phi1, &s.phi2));
+        black_box(&m.flux_force(&s.q, &s.phi2));
+        black_box(&m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+        black_box(&m.forward_dynamics(&s.q, &s.qd, &(s.qdd * 4.0), &s.phi1, &s.phi2));
     });
     bench(label, "step_one_pass", N, o, &st, |s| {
-        black_box(m.control_step(&s.q, &s.qd, &s.qd, &s.qdd, &(s.qdd * 4.0), &s.phi1, &s.phi2));
+        black_box(&m.control_step(&s.q, &s.qd, &s.qd, &s.qdd, &(s.qdd * 4.0), &s.phi1, &s.phi2));
     });
     if N == 2 {
         // The yardstick of the NSK target: one sin_cos on the same cycling joint angles.
@@ -152,19 +154,19 @@ fn run_pairs<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P
     let st = states::<N, P0, P1, M>(rng);
     let m = black_box(model);
     let mass = |s: &State<N, P1>| {
-        black_box(m.mass_matrix(&s.q, &s.phi1));
+        black_box(&m.mass_matrix(&s.q, &s.phi1));
     };
     let coriolis = |s: &State<N, P1>| {
-        black_box(m.coriolis(&s.q, &s.qd, &s.phi1));
+        black_box(&m.coriolis(&s.q, &s.qd, &s.phi1));
     };
     let gravity = |s: &State<N, P1>| {
-        black_box(m.gravity(&s.q, &s.phi1));
+        black_box(&m.gravity(&s.q, &s.phi1));
     };
     let regressor = |s: &State<N, P1>| {
-        black_box(m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+        black_box(&m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
     };
     let torque = |s: &State<N, P1>| {
-        black_box(m.torque_regressor(&s.q, &s.qd, &s.qdd));
+        black_box(&m.torque_regressor(&s.q, &s.qd, &s.qdd));
     };
     bench(label, "M", N, o, &st, mass);
     bench(label, "C", N, o, &st, coriolis);
@@ -205,22 +207,22 @@ fn run_two_arms<
     let both: Vec<(State<N, P1>, State<NO, P1O>)> = st.into_iter().zip(so).collect();
     let (m, t) = (black_box(model), black_box(other));
     let mass = |(s, _): &(State<N, P1>, State<NO, P1O>)| {
-        black_box(m.mass_matrix(&s.q, &s.phi1));
+        black_box(&m.mass_matrix(&s.q, &s.phi1));
     };
     let mass_other = |(_, s): &(State<N, P1>, State<NO, P1O>)| {
-        black_box(t.mass_matrix(&s.q, &s.phi1));
+        black_box(&t.mass_matrix(&s.q, &s.phi1));
     };
     let coriolis = |(s, _): &(State<N, P1>, State<NO, P1O>)| {
-        black_box(m.coriolis(&s.q, &s.qd, &s.phi1));
+        black_box(&m.coriolis(&s.q, &s.qd, &s.phi1));
     };
     let coriolis_other = |(_, s): &(State<N, P1>, State<NO, P1O>)| {
-        black_box(t.coriolis(&s.q, &s.qd, &s.phi1));
+        black_box(&t.coriolis(&s.q, &s.qd, &s.phi1));
     };
     let regressor = |(s, _): &(State<N, P1>, State<NO, P1O>)| {
-        black_box(m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+        black_box(&m.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
     };
     let regressor_other = |(_, s): &(State<N, P1>, State<NO, P1O>)| {
-        black_box(t.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
+        black_box(&t.regressor(&s.q, &s.qd, &s.qd, &s.qdd));
     };
     bench(label, "M_other", N, o, &both, mass_other);
     bench(label, "C_other", N, o, &both, coriolis_other);
@@ -249,11 +251,11 @@ fn run_f32<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>
         .collect();
     let m = black_box(model);
     bench(label, "M+C+F+g+Y", N, o, &st, |s| {
-        black_box(m.terms(&s.0, &s.1, &s.3, &s.4));
-        black_box(m.regressor(&s.0, &s.1, &s.1, &s.2));
+        black_box(&m.terms(&s.0, &s.1, &s.3, &s.4));
+        black_box(&m.regressor(&s.0, &s.1, &s.1, &s.2));
     });
     bench(label, "step_one_pass", N, o, &st, |s| {
-        black_box(m.control_step(&s.0, &s.1, &s.1, &s.2, &(s.2 * 4.0), &s.3, &s.4));
+        black_box(&m.control_step(&s.0, &s.1, &s.1, &s.2, &(s.2 * 4.0), &s.3, &s.4));
     });
 }
 
@@ -276,29 +278,29 @@ fn run_kinematics<
     let st = states::<N, P0, P1, M>(rng);
     let m = black_box(model);
     bench(label, "fk_frames", N, o, &st, |s| {
-        black_box(m.frame_poses(&s.q));
+        black_box(&m.frame_poses(&s.q));
     });
     bench(label, "jacobians", N, o, &st, |s| {
-        black_box(m.frame_jacobians(&s.q));
+        black_box(&m.frame_jacobians(&s.q));
     });
     bench(label, "bias", N, o, &st, |s| {
-        black_box(m.frame_biases(&s.q, &s.qd));
+        black_box(&m.frame_biases(&s.q, &s.qd));
     });
     // One frame chosen by a constant index (the last link), which a task-space controller calls.
     bench(label, "tip_pose", N, o, &st, |s| {
-        black_box(m.frame_pose::<TIP>(&s.q));
+        black_box(&m.frame_pose::<TIP>(&s.q));
     });
     bench(label, "tip_jacobian", N, o, &st, |s| {
-        black_box(m.frame_jacobian::<TIP>(&s.q));
+        black_box(&m.frame_jacobian::<TIP>(&s.q));
     });
     bench(label, "tip_bias", N, o, &st, |s| {
-        black_box(m.frame_bias::<TIP>(&s.q, &s.qd));
+        black_box(&m.frame_bias::<TIP>(&s.q, &s.qd));
     });
     bench(label, "com", N, o, &st, |s| {
-        black_box(m.center_of_mass(&s.q, &s.phi1));
+        black_box(&m.center_of_mass(&s.q, &s.phi1));
     });
     bench(label, "aba", N, o, &st, |s| {
-        black_box(m.forward_dynamics(&s.q, &s.qd, &(s.qdd * 4.0), &s.phi1, &s.phi2));
+        black_box(&m.forward_dynamics(&s.q, &s.qd, &(s.qdd * 4.0), &s.phi1, &s.phi2));
     });
 }
 
