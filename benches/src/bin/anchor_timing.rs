@@ -8,8 +8,9 @@
 //! Method (the harness's): 256 random states (θ = π·U(−1, 1), q̇ = 2·U, q̈ = 5·U, and for the NSK arm's
 //! time-varying parameters φ1 = nominal·(1 + 0.5·U), φ2 = U), cycled through in the timed loop; every input
 //! passes through `black_box` and every output is consumed by `black_box` by reference, as the harness hands
-//! its outputs' data to `do_not_optimize` by pointer: by value, `black_box` copied each result once more
-//! (3.5 kB for the Gen3's regressor, 60 ns of its 730, BENCHMARKS.md §1). Batches of B calls are timed; each
+//! its outputs' data to `do_not_optimize` by pointer. (Here LLVM had elided the copy of a result passed by
+//! value too, the same instructions either way; a caller where it did not paid 60 ns of 730 for the Gen3's
+//! 3.5 kB regressor, BENCHMARKS.md §1.) Batches of B calls are timed; each
 //! prints `RESULT label=.. fn=.. dof=.. median_ns=.. min_ns=.. p90_ns=.. calls=..` with ns per call over the
 //! batches. Functions: `M` (full symmetric matrix; Pinocchio's crba fills only the upper triangle), `C`, `F`,
 //! `g`, `Y` (the split regressor Y0, Y1, Y2 with q̇ = v), `Y_torque` (`torque_regressor`, the regressor at
