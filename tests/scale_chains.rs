@@ -35,9 +35,9 @@ chains!(
 );
 
 /// The 12-joint chain, compiled in the dev profile, equals the library's evaluation of the symbolic model:
-/// its regressor (2,053 temporaries) declares its temporaries up front in groups, its other large terms
+/// its regressor (1,899 temporaries) declares its temporaries up front in groups, its other large terms
 /// keep them in an array (`tvdyn-codegen`'s `Storage`; the unit test
-/// `the_twelve_joint_chain_declares_the_regressors_temporaries` pins which is which).
+/// `the_twelve_joint_chain_has_its_regressor_in_segments` pins which is which).
 #[test]
 fn compiled_chain12_equals_symbolic_evaluation() {
     compare(&Chain12, "tests/fixtures/chains/chain12.urdf", 14, 20);

@@ -15,10 +15,12 @@ const MAX_LETS: usize = 400;
 
 /// Temporaries from which a function declares them up front rather than keeping them in an array (see
 /// [`Storage::Declared`]), in [`depth_first`] order: above every six- and seven-joint arm's largest function
-/// (the Panda's `control_step`, 1,908), whose code therefore stays what it was; the 12-joint chain's
-/// regressor (2,053) and every large function of longer chains are declared, and those that are methods
-/// are printed in segments (`super::segments`), each segment's temporaries declared.
-const DECLARED_FROM: usize = 2000;
+/// (the Gen3's `control_step`, 1,866), whose code therefore keeps the array; the 12-joint chain's regressor
+/// (1,899), which `tests/scale_chains.rs` compiles and evaluates, and every large function of longer chains
+/// are declared, and those that are methods are printed in segments (`super::segments`), each segment's
+/// temporaries declared. (It was 2,000 until a product that is a term of a sum was fused whether or not it
+/// is bound, which bound fewer temporaries: the Gen3's largest had 1,930, the chain's regressor 2,033.)
+const DECLARED_FROM: usize = 1880;
 
 /// Where a function keeps its temporaries.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -135,18 +137,50 @@ fn is_leaf(g: &Graph, e: Expr) -> bool {
 }
 
 /// Uses of each node by the other reachable nodes (`order`) and by the outputs (an output counts twice: it
-/// is always bound once).
+/// is always bound once). A product that is a term of a sum after its first reads its factors, not itself:
+/// the printer fuses it into a multiply-add whether or not it is bound ([`fused_products`]), so that its
+/// rounding is the same in every function that computes the sum. A node read only so is never evaluated
+/// whole, and its own children count no use. `order` is children first.
 fn use_counts(g: &Graph, order: &[Expr], roots: &[Expr]) -> Vec<u32> {
     let mut uses = vec![0u32; g.len()];
-    for &e in order {
-        for c in g.children(e) {
-            uses[c.index()] += 1;
-        }
-    }
     for &e in roots {
         uses[e.index()] += 2;
     }
+    for &e in order.iter().rev() {
+        if uses[e.index()] == 0 {
+            continue;
+        }
+        let fused = fused_products(g, e);
+        for c in g.children(e) {
+            match g.node(c) {
+                Node::Mul(a, b) if fused.contains(&c) => {
+                    uses[a.index()] += 1;
+                    uses[b.index()] += 1;
+                }
+                _ => uses[c.index()] += 1,
+            }
+        }
+    }
     uses
+}
+
+/// The terms of `e`, if it is a sum, that the printer fuses into multiply-adds: each product of coefficient
+/// ±1 after the first term (or after a non-zero constant), as `mul_add(a, b, acc)` on the factors of
+/// `a · b` (`super::rust::Printer::sum`).
+pub(super) fn fused_products(g: &Graph, e: Expr) -> Vec<Expr> {
+    let Node::Sum {
+        constant, terms, ..
+    } = g.node(e)
+    else {
+        return Vec::new();
+    };
+    let skip = usize::from(constant.get() == 0.0);
+    terms
+        .iter()
+        .skip(skip)
+        .filter(|(k, t)| k.get().abs() == 1.0 && matches!(g.node(*t), Node::Mul(..)))
+        .map(|&(_, t)| t)
+        .collect()
 }
 
 /// The sines and cosines of joint coordinates that are reachable (flagged in `reach`, listed in `order`),
@@ -191,7 +225,8 @@ fn temporaries(g: &Graph, order: &[Expr], uses: &[u32], bound: &mut [bool]) -> V
             .map(|c| depth[c.index()])
             .max()
             .unwrap_or(0);
-        if uses[i] >= 2 || depth[i] > MAX_DEPTH {
+        // A node read only as the factors of a multiply-add (no use of its own) is never printed whole.
+        if uses[i] >= 2 || (uses[i] > 0 && depth[i] > MAX_DEPTH) {
             out.push(e);
             bound[i] = true;
             depth[i] = 0;

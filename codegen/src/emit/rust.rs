@@ -651,14 +651,15 @@ impl Printer<'_> {
     }
 
     /// The factors of the term `k·t` of a sum, if it is a product: `k` and `t` for k ≠ 1, the factors of
-    /// `t` if it is a product printed inline; the first with how tightly it binds.
+    /// `t` if it is a product, bound or not (so that the multiply-add rounds the same in every function
+    /// that computes the sum, as [`super::plan`] counts); the first with how tightly it binds.
     fn factors(&self, bound: &Bindings, k: f64, t: Expr) -> Result<Option<Factors>, EmitError> {
         if k != 1.0 {
             let (y, _) = self.render(bound, t, false)?;
             return Ok(Some(((self.scalar.literal(k), Prec::Atom), y)));
         }
         match self.g.node(t) {
-            Node::Mul(a, b) if bound.get(&t).is_none() => {
+            Node::Mul(a, b) => {
                 let x = self.render(bound, *a, false)?;
                 let (y, _) = self.render(bound, *b, false)?;
                 Ok(Some((x, y)))
@@ -806,6 +807,42 @@ mod tests {
             assert!(flat.contains(expected), "{expected} in {printed}");
         }
         assert!(!printed.contains("(::tvdyn"), "{printed}");
+    }
+
+    /// A product that is a later term of a sum is fused into its multiply-add whether or not the plan binds
+    /// it: `a + b·c` prints the same alone and beside `(b·c)·a`, which makes `b·c` a temporary, so that the
+    /// sum rounds the same in every function that computes it (`terms` equals the separate methods to the
+    /// bit). The bound product's factors are bound too rather than computed twice.
+    #[test]
+    fn a_bound_product_is_still_fused_into_its_sum() {
+        let urdf = include_str!("../../../robots/nsk_two_link.urdf");
+        let mut model = crate::load("nsk.urdf", urdf, &Default::default()).unwrap();
+        let names = Names::new(&model);
+        let g = &mut model.graph;
+        let [a, b, c] = [model.q[0], model.qd[0], model.qd[1]].map(|v| g.var_expr(v));
+        let sb = g.sin(b);
+        let bc = g.mul(sb, c);
+        let e = g.add(a, bc);
+        let (others_a, others_b) = (g.mul(bc, a), g.mul(bc, b));
+        let flat = |plan: &Plan| {
+            gravity(g, &names, plan, |p| p.join(", "))
+                .unwrap()
+                .replace(char::is_whitespace, "")
+        };
+        let alone = flat(&Plan::new(g, &[(1, &[e][..])], &Default::default()));
+        let fused =
+            "::tvdyn::dispatch::mul_add(qd_elbow,::tvdyn::Real::sin(qd_shoulder),q_shoulder)";
+        assert!(alone.contains(fused), "{fused} in {alone}");
+        let outputs = [e, others_a, others_b];
+        let beside = flat(&Plan::new(g, &[(3, &outputs[..])], &Default::default()));
+        for expected in [
+            "lett0=::tvdyn::Real::sin(qd_shoulder);",
+            "lett1=qd_elbow*t0;",
+            "::tvdyn::dispatch::mul_add(qd_elbow,t0,q_shoulder)",
+        ] {
+            assert!(beside.contains(expected), "{expected} in {beside}");
+        }
+        assert!(!beside.contains("q_shoulder+t1"), "{beside}");
     }
 
     /// Written in place, each entry goes where nalgebra stores it (column-major: entry (i, j) of the 2×2

@@ -501,9 +501,9 @@ mod tests {
     }
 
     /// Which methods are printed in segments, for `tests/scale_chains.rs`, which compiles the 12-joint
-    /// chain in the dev profile (debug info on) and compares it with the evaluation: its regressor (2,033
-    /// temporaries) is, in three, each declaring its temporaries in groups of 256 and assigning each once,
-    /// the last building the result; its Coriolis matrix (1,832) is whole and keeps the array.
+    /// chain in the dev profile (debug info on) and compares it with the evaluation: its regressor (1,899
+    /// temporaries) is, in two, each declaring its temporaries in groups of 256 and assigning each once,
+    /// the last building the result; its Coriolis matrix (1,745) is whole and keeps the array.
     #[test]
     fn the_twelve_joint_chain_has_its_regressor_in_segments() {
         let urdf = include_str!("../../../tests/fixtures/chains/chain12.urdf");
@@ -514,20 +514,20 @@ mod tests {
             code[start..start + end].to_string()
         };
         let regressor = body("regressor");
-        assert!(regressor.contains("let x1 = ::tvdyn::dispatch::run_outlined(Segment1 {"));
-        assert!(regressor.contains("::tvdyn::dispatch::run_outlined(Segment2 {"));
-        assert!(!regressor.contains("Segment3"));
+        assert!(regressor.contains("let x0 = ::tvdyn::dispatch::run_outlined(Segment0 {"));
+        assert!(regressor.contains("::tvdyn::dispatch::run_outlined(Segment1 {"));
+        assert!(!regressor.contains("Segment2"));
         assert!(regressor.contains("type Output = ::tvdyn::Regressor<12,"));
         assert!(regressor.contains("x0: &'a [T; "));
         let groups = regressor.matches(": [T; 256];").count();
         assert!(
             (5..=8).contains(&groups),
-            "2,033 in three segments, each in groups of 256 and one fewer: {groups}"
+            "1,899 in two segments, each in groups of 256 and one fewer: {groups}"
         );
         assert!(regressor.contains("\n                t0 = ") && !regressor.contains("t[0]"));
         let coriolis = body("coriolis");
         assert!(!coriolis.contains("run_outlined"));
-        assert!(coriolis.contains("let mut t = [T::from_f64(0.0); 1832];"));
+        assert!(coriolis.contains("let mut t = [T::from_f64(0.0); 1745];"));
         assert!(coriolis.contains("::tvdyn::dispatch::run(Kernel"));
     }
 }
