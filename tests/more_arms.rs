@@ -5,16 +5,19 @@
 //! Kinova Jaco2 j2s7s300 7-DoF (Drake's, without its hand; added after the generator's tuning, its first
 //! check an arm it had never seen) and the Kinova Gen3 lite (6 joints, its last link without `<inertial>`,
 //! so joint J5 moves no mass and M is singular: aba has no solution, and forward dynamics says so),
-//! unmodified but for visuals (tests/fixtures/reference/README.md).
+//! unmodified but for visuals (tests/fixtures/reference/README.md); and a six-joint arm written for these
+//! tests whose half and quarter turns are written to 10 digits (`ten_digit_arm`).
 //! Each agrees with Pinocchio on M, C, g, M q̈ + C q̇ + g, every standard regressor column and φ0, on every
 //! frame's pose, Jacobian and J̇ q̇, the centre of mass, the energies and aba; its base parameters reproduce
 //! Y0 φ0; and it passes the property checks of chapter 2.
 
 /// The tests of one arm, in a module of its own: `$bodies` are its moving bodies, the child links of its
 /// moving joints in chain order (the links on fixed joints are lumped into them); `still` the index of a
-/// joint that moves no mass, if one does.
+/// joint that moves no mass, if one does; `base_within` the tolerance of Y0 φ0 = Y0_base φ0_base where it
+/// is not rounding (`tvdyn_tests::reference::check_base_within`).
 macro_rules! arm {
-    ($module:ident, $file:literal, $name:literal, $seed:literal, $bodies:expr $(, still = $still:expr)?) => {
+    ($module:ident, $file:literal, $name:literal, $seed:literal, $bodies:expr $(, still = $still:expr)?
+     $(, base_within = $base:expr)?) => {
         mod $module {
             #[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
             #[tvdyn(urdf = $file)]
@@ -32,7 +35,9 @@ macro_rules! arm {
 
             #[test]
             fn base_parameters() {
-                tvdyn_tests::reference::check_base(&Arm, $name);
+                let tolerance: f64 = 1e-10;
+                $(let tolerance = tolerance.max($base);)?
+                tvdyn_tests::reference::check_base_within(&Arm, $name, tolerance);
             }
 
             #[test]
@@ -157,6 +162,66 @@ arm!(
     ],
     still = 5
 );
+
+// Written for these tests: π and π/2 to 10 significant digits, kept as written (`ten_digit_angles` below).
+// Its geometry is 4.1·10⁻¹⁰ rad from one whose columns of Y0 are dependent, which the generator's rank
+// tolerance (1e-9) counts as dependences: Y0 φ0 = Y0_base φ0_base to about that, 3·10⁻¹⁰ relative measured,
+// where the arm taken as exact turns holds it to rounding (`ten_digit_angles`).
+arm!(
+    ten_digit_arm,
+    "fixtures/reference/ten_digit_arm.urdf",
+    "ten_digit_arm",
+    49,
+    ["link1", "link2", "link3", "link4", "link5", "link6"],
+    base_within = 1e-9
+);
+
+/// `ten_digit_arm.urdf` writes π and π/2 to 10 significant digits (`3.141592654`, 4.1·10⁻¹⁰ rad off, on six
+/// joints and four inertials; `1.570796327`, 2.1·10⁻¹⁰ off, on the tool), as some real descriptions do. The
+/// generator keeps them as written, so `ten_digit_arm` agrees with Pinocchio to 1e-9 (to 2·10⁻¹⁵ measured).
+/// Taken as the exact turns, as every angle within 1e-9 rad was until 2026-12-24 (what `snap_angles = 1e-9`
+/// does now), the arm parts from Pinocchio's by more than the 1e-9 of the reference tests: why only angles
+/// within 1e-11 are snapped without the option (`tvdyn_codegen::snap::DEFAULT`).
+mod ten_digit_angles {
+    use tvdyn::Model;
+    use tvdyn_tests::reference::{matrix, reference, rel_err, vector};
+
+    #[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+    #[tvdyn(urdf = "fixtures/reference/ten_digit_arm.urdf", snap_angles = 1e-9)]
+    struct TakenAsExactTurns;
+
+    #[test]
+    fn taken_as_exact_turns_they_part_from_pinocchio_past_1e_9() {
+        let r = reference("ten_digit_arm.json");
+        let none = tvdyn::Vector::<0>::zeros();
+        let mut worst = [0.0f64; 3];
+        for s in r["states"].as_array().unwrap() {
+            let (q, qd) = (vector::<6>(&s["q"]), vector::<6>(&s["qd"]));
+            let t = TakenAsExactTurns.terms(&q, &qd, &none, &none);
+            let errs = [
+                rel_err(&t.mass_matrix, &matrix::<6, 6>(&s["M"])),
+                rel_err(&t.coriolis, &matrix::<6, 6>(&s["C"])),
+                rel_err(&t.gravity, &vector::<6>(&s["g"])),
+            ];
+            for (w, e) in worst.iter_mut().zip(errs) {
+                *w = w.max(e);
+            }
+        }
+        println!("ten_digit_arm taken as exact turns against Pinocchio (M, C, g): {worst:?}");
+        let largest = worst.iter().fold(0.0f64, |m, &e| m.max(e));
+        assert!(largest > 1e-9, "within {largest:.1e} of Pinocchio's");
+        // The angles moved 4.1e-10 rad each (ten of them) and 2.1e-10 (two): the terms move as much, times
+        // the levers, no more.
+        assert!(largest < 1e-8, "{largest:.1e} from Pinocchio's");
+    }
+
+    /// With its dependences exact, the base parameters reproduce Y0 φ0 to rounding: what parts the arm as
+    /// written from it, to 3·10⁻¹⁰, is its geometry's distance from them.
+    #[test]
+    fn taken_as_exact_turns_the_base_parameters_are_exact() {
+        tvdyn_tests::reference::check_base(&TakenAsExactTurns, "ten_digit_arm as exact turns");
+    }
+}
 
 /// The Gen3 with `snap_angles = 1e-4`: its seven joints' rpy `1.5708`, `-1.5708` and `3.1416` taken as the
 /// quarter turns they round (3.7·10⁻⁶ and 7.3·10⁻⁶ rad off), which is the user's statement that the file's

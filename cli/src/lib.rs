@@ -72,7 +72,7 @@ fn snap_angles() -> Arg {
         .value_name("RAD")
         .allow_hyphen_values(true)
         .value_parser(parse_snap_angles)
-        .help("Take <origin rpy> angles within RAD of a multiple of π/2 as that multiple, listed in the header (opt-in; 1e-9 to 0.01)")
+        .help("Take <origin rpy> angles within RAD of a multiple of π/2 as that multiple, listed in the header (opt-in; 1e-11 to 0.01)")
 }
 
 fn parse_snap_angles(s: &str) -> Result<f64, String> {

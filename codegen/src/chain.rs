@@ -46,16 +46,18 @@ impl Pose {
     }
 }
 
-/// Rotation matrix of roll, pitch, yaw about fixed x, y, z. An angle within 1e-9 rad of a multiple of π/2 is
-/// taken as that multiple, its sine and cosine exactly 0 and ±1, so that an axis-aligned frame stays exactly
-/// axis-aligned and the generator does not emit terms of size 1e-12: real URDFs write π/2 with 11 digits
-/// (`1.57079632679`, the UR and Kinova descriptions), whose cosine is 5e-12, and without the snap every
-/// product through that frame is carried as a sum (the Kinova arm's code doubles). The change is below what
-/// such a file's digits can say, and far below the 1e-9 to which the models are tested against Pinocchio on
-/// those very files. The angles are snapped, not the matrix's entries: an angle further off, such as the
-/// Kinova Gen3's `1.5708` (3.7e-6 rad from π/2), has a cosine far from 0 and a sine within 1e-11 of 1, and
-/// snapping only the entries near 0 and ±1 made a matrix that is not a rotation (its columns' norms off by
-/// 7e-12, enough that Y φ and M a + C v + g parted by 2.5e-11 relative); such an angle is kept as written.
+/// Rotation matrix of roll, pitch, yaw about fixed x, y, z. An angle within [`crate::snap::DEFAULT`]
+/// (1e-11 rad) of a multiple of π/2 is taken as that multiple, its sine and cosine exactly 0 and ±1, so that
+/// an axis-aligned frame stays exactly axis-aligned and the generator does not emit terms of size 1e-12:
+/// real URDFs write π/2 with 11 digits (`1.57079632679`, the UR and Kinova descriptions), whose cosine is
+/// 5e-12, and without the snap every product through that frame is carried as a sum (the Kinova arm's code
+/// doubles). The change is below what such a file's digits can say, and far below the 1e-9 to which the
+/// models are tested against Pinocchio on those very files. π written to 10 digits (`3.141592654`, 4.1e-10
+/// off) is kept as written: snapped, it moved a real arm's terms by 2e-9 (see [`crate::snap::DEFAULT`]).
+/// The angles are snapped, not the matrix's entries: an angle further off, such as the Kinova Gen3's
+/// `1.5708` (3.7e-6 rad from π/2), has a cosine far from 0 and a sine within 1e-11 of 1, and snapping only
+/// the entries near 0 and ±1 made a matrix that is not a rotation (its columns' norms off by 7e-12, enough
+/// that Y φ and M a + C v + g parted by 2.5e-11 relative); such an angle is kept as written.
 pub fn rpy_matrix([roll, pitch, yaw]: [f64; 3]) -> [[f64; 3]; 3] {
     let (sr, cr) = sin_cos_snapped(roll);
     let (sp, cp) = sin_cos_snapped(pitch);
@@ -69,7 +71,7 @@ pub fn rpy_matrix([roll, pitch, yaw]: [f64; 3]) -> [[f64; 3]; 3] {
     r.map(|row| row.map(|x| if x == 0.0 { 0.0 } else { x }))
 }
 
-/// The sine and cosine of an angle, exact for an angle within 1e-9 rad of a multiple of π/2.
+/// The sine and cosine of an angle, exact for an angle within [`crate::snap::DEFAULT`] rad of a multiple of π/2.
 fn sin_cos_snapped(angle: f64) -> (f64, f64) {
     let (quarters, off) = crate::snap::nearest_quarter_turn(angle);
     if off < crate::snap::DEFAULT {

@@ -282,7 +282,7 @@ mod tests {
             (quote! { struct Arm; }, "missing #[tvdyn(urdf"),
             (
                 quote! { #[tvdyn(urdf = "nsk_two_link.urdf", snap_angles = 0.5)] struct Arm; },
-                "snap_angles: expected a tolerance in radians from 1e-9",
+                "snap_angles: expected a tolerance in radians from 1e-11",
             ),
             (
                 quote! { #[tvdyn(urdf = "nsk_two_link.urdf", snap_angles = "1e-4")] struct Arm; },

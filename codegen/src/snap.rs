@@ -8,7 +8,7 @@
 //! `snap_angles = tol` the user states what the digits meant: an angle within `tol` of a multiple of π/2 is
 //! taken as that multiple, and the `@generated` header lists every angle so taken, with how far it moved.
 //!
-//! Without the option the tolerance is [`DEFAULT`], 1e-9 rad, and nothing here changes or is listed:
+//! Without the option the tolerance is [`DEFAULT`], 1e-11 rad, and nothing here changes or is listed:
 //! [`crate::chain::rpy_matrix`] takes the angles within it exactly, as it always does. The derive's
 //! expansion carries no comments: the same list is the doc of the type's inherent impl, which rustdoc shows.
 
@@ -18,8 +18,13 @@ use std::fmt;
 use crate::diag::Pos;
 use crate::urdf::{Origin, Urdf};
 
-/// The tolerance without the option, rad: what [`crate::chain::rpy_matrix`] snaps on its own.
-pub const DEFAULT: f64 = 1e-9;
+/// The tolerance without the option, rad: what [`crate::chain::rpy_matrix`] snaps on its own. π/2 and π
+/// written to 11 or more significant digits (`1.57079632679`, 4.9e-12 off; `3.14159265359`, 2.1e-13) are
+/// within it; to 10 (`3.141592654`, 4.1e-10 off; `1.570796327`, 2.1e-10) they are not, and are kept as
+/// written: a snap of 4.1e-10 rad on each of six origins moved a real six-joint arm's C and g by 1.5e-9 and
+/// 1.9e-9 relative (`tests/more_arms.rs`, `ten_digit_angles`), past the 1e-9 to which the models agree with
+/// Pinocchio, which keeps every angle as written. A snap within 1e-11 moves the terms by ~1e-10 at most.
+pub const DEFAULT: f64 = 1e-11;
 
 /// The largest tolerance accepted, rad (0.57°): a file that writes π/2 as `1.57` (8e-4 off) is within it,
 /// and an angle further off is a design, not a rounding.
@@ -173,7 +178,7 @@ mod tests {
         assert_eq!(snapped[0].quarters, -2);
     }
 
-    /// Without the option nothing moves, and angles the chain snaps on its own (within 1e-9) are not listed.
+    /// Without the option nothing moves, and angles the chain snaps on its own (within 1e-11) are not listed.
     #[test]
     fn the_default_changes_nothing() {
         let mut u = urdf("1.5708 1.57079632679 0");
@@ -233,7 +238,7 @@ mod tests {
         }
         for bad in [0.0, -1e-4, 0.02, f64::NAN, f64::INFINITY] {
             let message = check_tolerance(bad).unwrap();
-            let want = "expected a tolerance in radians from 1e-9 (what is taken without the option) to 0.01";
+            let want = "expected a tolerance in radians from 1e-11 (what is taken without the option) to 0.01";
             assert!(message.starts_with(want), "{message}");
             assert!(message.ends_with(&format!("found {bad}")), "{message}");
         }

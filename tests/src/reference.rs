@@ -163,8 +163,8 @@ fn regressor_err<const N: usize, const P0: usize>(
     e
 }
 
-/// Base parameters (issue 4, must-show 3): Y0 φ0 = Y0_base φ0_base for any φ0, and Y0_base stacked over
-/// random states has full column rank.
+/// Base parameters (issue 4, must-show 3): Y0 φ0 = Y0_base φ0_base for any φ0 to 1e-10 relative, and
+/// Y0_base stacked over random states has full column rank.
 pub fn check_base<
     const N: usize,
     const P0: usize,
@@ -173,6 +173,23 @@ pub fn check_base<
 >(
     model: &M,
     what: &str,
+) {
+    check_base_within(model, what, 1e-10);
+}
+
+/// [`check_base`] with Y0 φ0 = Y0_base φ0_base to `tolerance` relative: for a robot whose columns of Y0
+/// are dependent but for effects below the generator's rank tolerance (1e-9 of the largest pivot), which
+/// it counts as dependences (`tvdyn_codegen::base`), so that the identity holds to about that tolerance
+/// and not to rounding.
+pub fn check_base_within<
+    const N: usize,
+    const P0: usize,
+    const PB: usize,
+    M: Model<N, P0, 0> + BaseParameters<N, P0, PB>,
+>(
+    model: &M,
+    what: &str,
+    tolerance: f64,
 ) {
     let mut rng = Rng::new(31);
     let map = model.base_map();
@@ -190,7 +207,7 @@ pub fn check_base<
         let phi: Vector<P0> = rng.vector(1.0);
         let (lhs, rhs) = (y0 * phi, yb * (map * phi));
         assert!(
-            (lhs - rhs).amax() <= 1e-10 * lhs.amax().max(1.0),
+            (lhs - rhs).amax() <= tolerance * lhs.amax().max(1.0),
             "{what}: Y0 φ0 {lhs} vs Y0_base φ0_base {rhs}"
         );
         stacked.view_mut((s * N, 0), (N, PB)).copy_from(&yb);

@@ -64,7 +64,7 @@ pub struct Options {
     /// How C and the regressor are formed.
     pub formulation: Formulation,
     /// `<origin rpy>` angles within this many radians of a multiple of π/2 are taken as that multiple
-    /// ([`crate::snap`]); the default, [`crate::snap::DEFAULT`] = 1e-9 rad, changes nothing. [`crate::load`]
+    /// ([`crate::snap`]); the default, [`crate::snap::DEFAULT`] = 1e-11 rad, changes nothing. [`crate::load`]
     /// refuses a value outside [`crate::snap::check_tolerance`]'s range, as the derive and the CLI do.
     pub snap_angles: f64,
 }
