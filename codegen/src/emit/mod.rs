@@ -16,9 +16,10 @@ use std::collections::HashSet;
 
 use crate::dynamics::SymbolicModel;
 use crate::sym::{Expr, Var};
-use crate::terms::{Bundle, Input, Owner, Returns, Shape, Sizes, Spec, BUNDLES};
-use plan::Plan;
+use crate::terms::{Bundle, Input, Owner, Returns, Shape, Sizes, Spec, Term, BUNDLES};
+use plan::{Contract, Fusion, Plan};
 use rust::{dispatches, function, literal, segmented, Arg, Names, Places, Role, Scalar, OUT};
+use std::sync::Arc;
 
 pub use rust::EmitError;
 
@@ -72,6 +73,30 @@ const LINT_ALLOWS: &str =
     "#[automatically_derived]\n#[allow(clippy::all, clippy::pedantic, clippy::nursery)]\n";
 /// The same for an inherent impl, which `automatically_derived` does not apply to.
 const LINT_ALLOW_CLIPPY: &str = "#[allow(clippy::all, clippy::pedantic, clippy::nursery)]\n";
+
+/// The outputs of the emitted bundles' members and their [`Contract`], if a bundle is emitted: a method
+/// whose outputs are all among them (a member or a bundle) fuses its sums' products as the contract says,
+/// and every other one those it does not bind.
+fn contract(model: &SymbolicModel) -> Option<(HashSet<Expr>, Arc<Contract>)> {
+    let g = &model.graph;
+    let mut members: Vec<Term> = BUNDLES
+        .iter()
+        .filter(|b| {
+            let together: Vec<Expr> = b.members.iter().flat_map(|t| model.exprs(*t)).collect();
+            let ops = g.op_count(&together);
+            ops.adds + ops.muls <= b.max_ops
+        })
+        .flat_map(|b| b.members.iter().copied())
+        .collect();
+    members.sort_unstable_by_key(|t| t.spec().method);
+    members.dedup();
+    if members.is_empty() {
+        return None;
+    }
+    let outputs: Vec<Vec<Expr>> = members.iter().map(|t| model.exprs(*t)).collect();
+    let contract = Contract::new(g, &outputs);
+    Some((outputs.into_iter().flatten().collect(), Arc::new(contract)))
+}
 
 /// Rust code of `impl tvdyn::Model` and `impl tvdyn::BaseParameters` for `type_name`, unformatted (see
 /// [`crate::format()`]).
@@ -138,6 +163,8 @@ struct Emitter<'m> {
     sizes: Sizes,
     /// The joint coordinates, whose sines and cosines are paired.
     joints: HashSet<Var>,
+    /// What the bundles and their members share to the bit, if a bundle is emitted ([`contract`]).
+    contract: Option<(HashSet<Expr>, Arc<Contract>)>,
 }
 
 impl<'m> Emitter<'m> {
@@ -147,6 +174,7 @@ impl<'m> Emitter<'m> {
             names: Names::new(model),
             sizes: model.sizes(),
             joints: model.q.iter().copied().collect(),
+            contract: contract(model),
         }
     }
 
@@ -430,7 +458,17 @@ impl<'m> Emitter<'m> {
             .iter()
             .map(|&(shape, es)| (shape.rows_cols(&self.sizes).0, es))
             .collect();
-        Plan::new(&self.model.graph, &rows, &self.joints)
+        let fusion = match &self.contract {
+            Some((outputs, contract))
+                if blocks
+                    .iter()
+                    .all(|(_, es)| es.iter().all(|e| outputs.contains(e))) =>
+            {
+                Fusion::Contract(Arc::clone(contract))
+            }
+            _ => Fusion::Unbound,
+        };
+        Plan::with_fusion(&self.model.graph, &rows, &self.joints, fusion)
     }
 
     /// The variables of each input, in order.

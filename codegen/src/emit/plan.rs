@@ -6,6 +6,7 @@
 //! everything it uses, and the schedule is deterministic.
 
 use std::collections::{HashMap, HashSet};
+use std::sync::Arc;
 
 use crate::sym::{Expr, Graph, Node, Var};
 
@@ -15,12 +16,10 @@ const MAX_LETS: usize = 400;
 
 /// Temporaries from which a function declares them up front rather than keeping them in an array (see
 /// [`Storage::Declared`]), in [`depth_first`] order: above every six- and seven-joint arm's largest function
-/// (the Gen3's `control_step`, 1,866), whose code therefore keeps the array; the 12-joint chain's regressor
-/// (1,899), which `tests/scale_chains.rs` compiles and evaluates, and every large function of longer chains
-/// are declared, and those that are methods are printed in segments (`super::segments`), each segment's
-/// temporaries declared. (It was 2,000 until a product that is a term of a sum was fused whether or not it
-/// is bound, which bound fewer temporaries: the Gen3's largest had 1,930, the chain's regressor 2,033.)
-const DECLARED_FROM: usize = 1880;
+/// (the Gen3's `control_step`, 1,930), whose code therefore stays what it was; the 12-joint chain's
+/// regressor (2,033) and every large function of longer chains are declared, and those that are methods
+/// are printed in segments (`super::segments`), each segment's temporaries declared.
+const DECLARED_FROM: usize = 2000;
 
 /// Where a function keeps its temporaries.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -78,18 +77,107 @@ pub struct Plan {
     pub storage: Storage,
     /// The output blocks: each block's entries in storage order (column-major).
     pub blocks: Vec<Vec<Expr>>,
+    /// Which products this function's sums fuse ([`Fusion`]).
+    pub fusion: Fusion,
+}
+
+/// Which products of coefficient ±1 after a sum's first term the printer fuses into `mul_add(a, b, acc)`.
+#[derive(Clone, Debug)]
+pub enum Fusion {
+    /// Each that the function does not bind (a bound one is added after its own rounding).
+    Unbound,
+    /// Each that the [`Contract`] fuses into that sum, bound or not.
+    Contract(Arc<Contract>),
+}
+
+impl Fusion {
+    /// The products of `sum` the printer fuses whether or not they are bound, reading their factors where
+    /// the sum is printed: those of [`Fusion::Contract`]; none under [`Fusion::Unbound`], which fuses only
+    /// what is printed inline anyway.
+    pub(super) fn fused_bound_or_not(&self, g: &Graph, sum: Expr) -> Vec<Expr> {
+        match self {
+            Fusion::Unbound => Vec::new(),
+            Fusion::Contract(c) => fused_products(g, sum, c),
+        }
+    }
+
+    /// Whether the printer fuses the product `product` of the sum `sum`, `bound` or not.
+    pub fn fuses(&self, sum: Expr, product: Expr, bound: bool) -> bool {
+        match self {
+            Fusion::Unbound => !bound,
+            Fusion::Contract(c) => c.fuses(sum, product),
+        }
+    }
+}
+
+/// What keeps a bundle of methods (`terms`, `control_step`) equal to its members to the bit: a sum rounds
+/// the same in every one of them that computes it. A method alone fuses a product into a sum where it does
+/// not bind it, and binds what it reads twice, so the same sum could round differently in a member and in
+/// a bundle that also reads the product elsewhere (or in two members, when one reads the product twice).
+/// Here the decision is the pair's: the sum's product is fused wherever the sum is computed, bound or not,
+/// if in some member that computes the sum the sum is the product's only reader (where that member alone
+/// fused it), and added after its own rounding everywhere otherwise (where every member alone bound it).
+/// Requiring every member instead made M 1.03–1.07 × the instructions on six arms (its sums' products
+/// read again by C); with some member, M, C and the regressor are within 1.5 % of the rule it replaces.
+#[derive(Debug)]
+pub struct Contract {
+    /// Per member: by node index, whether it computes the node, and how often it reads it (an output
+    /// counting twice, saturating).
+    members: Vec<(Vec<bool>, Vec<u8>)>,
+}
+
+impl Contract {
+    /// The contract of members returning these outputs.
+    pub fn new(g: &Graph, members: &[Vec<Expr>]) -> Contract {
+        let members = members
+            .iter()
+            .map(|roots| {
+                let (reach, order) = g.reached(roots);
+                let mut reads = vec![0u8; g.len()];
+                for &e in roots {
+                    reads[e.index()] = 2;
+                }
+                for &e in &order {
+                    for c in g.children(e) {
+                        reads[c.index()] = reads[c.index()].saturating_add(1);
+                    }
+                }
+                (reach, reads)
+            })
+            .collect();
+        Contract { members }
+    }
+
+    /// Whether `product`, a term of `sum`, is fused into it: in some member computing `sum`, `sum` reads it
+    /// once and nothing else does.
+    fn fuses(&self, sum: Expr, product: Expr) -> bool {
+        self.members
+            .iter()
+            .filter(|(reach, _)| reach[sum.index()])
+            .any(|(_, reads)| reads[product.index()] == 1)
+    }
 }
 
 impl Plan {
     /// The plan of a function returning `blocks`, each given row-major with its number of rows; `joints`
     /// are the joint coordinates, whose sines and cosines are computed as pairs.
     pub fn new(g: &Graph, blocks: &[(usize, &[Expr])], joints: &HashSet<Var>) -> Plan {
+        Plan::with_fusion(g, blocks, joints, Fusion::Unbound)
+    }
+
+    /// [`Plan::new`], its sums' products fused as `fusion` says.
+    pub fn with_fusion(
+        g: &Graph,
+        blocks: &[(usize, &[Expr])],
+        joints: &HashSet<Var>,
+        fusion: Fusion,
+    ) -> Plan {
         let roots: Vec<Expr> = blocks
             .iter()
             .flat_map(|(_, es)| es.iter().copied())
             .collect();
         let (reach, order) = g.reached(&roots);
-        let uses = use_counts(g, &order, &roots);
+        let uses = use_counts(g, &order, &roots, &fusion);
         let used_vars: HashSet<Var> = order
             .iter()
             .filter_map(|&e| match g.node(e) {
@@ -128,6 +216,7 @@ impl Plan {
             temporaries,
             storage,
             blocks,
+            fusion,
         }
     }
 }
@@ -137,11 +226,11 @@ fn is_leaf(g: &Graph, e: Expr) -> bool {
 }
 
 /// Uses of each node by the other reachable nodes (`order`) and by the outputs (an output counts twice: it
-/// is always bound once). A product that is a term of a sum after its first reads its factors, not itself:
-/// the printer fuses it into a multiply-add whether or not it is bound ([`fused_products`]), so that its
-/// rounding is the same in every function that computes the sum. A node read only so is never evaluated
-/// whole, and its own children count no use. `order` is children first.
-fn use_counts(g: &Graph, order: &[Expr], roots: &[Expr]) -> Vec<u32> {
+/// is always bound once). Under [`Fusion::Contract`] a product that the printer fuses into a sum reads its
+/// factors, not itself, whether or not it is bound ([`fused_products`]): its uses are those of its
+/// factors, so that a factor is bound rather than computed twice, and a product read only so is never
+/// evaluated whole (its own children count no use). `order` is children first.
+fn use_counts(g: &Graph, order: &[Expr], roots: &[Expr], fusion: &Fusion) -> Vec<u32> {
     let mut uses = vec![0u32; g.len()];
     for &e in roots {
         uses[e.index()] += 2;
@@ -150,7 +239,7 @@ fn use_counts(g: &Graph, order: &[Expr], roots: &[Expr]) -> Vec<u32> {
         if uses[e.index()] == 0 {
             continue;
         }
-        let fused = fused_products(g, e);
+        let fused = fusion.fused_bound_or_not(g, e);
         for c in g.children(e) {
             match g.node(c) {
                 Node::Mul(a, b) if fused.contains(&c) => {
@@ -164,10 +253,10 @@ fn use_counts(g: &Graph, order: &[Expr], roots: &[Expr]) -> Vec<u32> {
     uses
 }
 
-/// The terms of `e`, if it is a sum, that the printer fuses into multiply-adds: each product of coefficient
-/// ±1 after the first term (or after a non-zero constant), as `mul_add(a, b, acc)` on the factors of
-/// `a · b` (`super::rust::Printer::sum`).
-pub(super) fn fused_products(g: &Graph, e: Expr) -> Vec<Expr> {
+/// The terms of `e`, if it is a sum, that the printer fuses into multiply-adds under [`Fusion::Contract`]:
+/// each product of coefficient ±1 after the first term (or after a non-zero constant) that the contract
+/// fuses, as `mul_add(a, b, acc)` on the factors of `a · b` (`super::rust::Printer::sum`).
+fn fused_products(g: &Graph, e: Expr, contract: &Contract) -> Vec<Expr> {
     let Node::Sum {
         constant, terms, ..
     } = g.node(e)
@@ -178,7 +267,9 @@ pub(super) fn fused_products(g: &Graph, e: Expr) -> Vec<Expr> {
     terms
         .iter()
         .skip(skip)
-        .filter(|(k, t)| k.get().abs() == 1.0 && matches!(g.node(*t), Node::Mul(..)))
+        .filter(|(k, t)| {
+            k.get().abs() == 1.0 && matches!(g.node(*t), Node::Mul(..)) && contract.fuses(e, *t)
+        })
         .map(|&(_, t)| t)
         .collect()
 }

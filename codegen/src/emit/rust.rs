@@ -6,7 +6,7 @@ use std::collections::{HashMap, HashSet};
 use std::fmt::{self, Write as _};
 use std::ops::Range;
 
-use super::plan::{Bindings, Plan, Storage, Trig};
+use super::plan::{Bindings, Fusion, Plan, Storage, Trig};
 use super::segments;
 use crate::dynamics::{Parameter, SymbolicModel};
 use crate::format::{BEGIN, END};
@@ -322,6 +322,7 @@ pub fn function(
         } else {
             "::tvdyn::dispatch"
         },
+        fusion: &plan.fusion,
     };
     let segmented = segmented(plan, role, dispatch);
     let body = if segmented {
@@ -566,6 +567,8 @@ pub(super) struct Printer<'a> {
     /// (`{evaluator}::sin_cos_all`): `A`, the kernel's `tvdyn::dispatch::MulAdd`, chosen per copy, in a
     /// dispatched method; `tvdyn::dispatch`'s functions (the compiled copy's) elsewhere.
     evaluator: &'static str,
+    /// Which products the sums fuse ([`Plan::fusion`]).
+    fusion: &'a Fusion,
 }
 
 impl Printer<'_> {
@@ -618,7 +621,7 @@ impl Printer<'_> {
             Node::Var(v) => (self.var(*v)?, Prec::Atom),
             Node::Sum {
                 constant, terms, ..
-            } => self.sum(bound, constant.get(), terms)?,
+            } => self.sum(bound, e, constant.get(), terms)?,
             Node::Mul(a, b) => {
                 let (x, xp) = self.render(bound, *a, false)?;
                 let (y, yp) = self.render(bound, *b, false)?;
@@ -651,15 +654,20 @@ impl Printer<'_> {
     }
 
     /// The factors of the term `k·t` of a sum, if it is a product: `k` and `t` for k ≠ 1, the factors of
-    /// `t` if it is a product, bound or not (so that the multiply-add rounds the same in every function
-    /// that computes the sum, as [`super::plan`] counts); the first with how tightly it binds.
-    fn factors(&self, bound: &Bindings, k: f64, t: Expr) -> Result<Option<Factors>, EmitError> {
+    /// `t` if it is a product the plan fuses ([`Fusion`]); the first with how tightly it binds.
+    fn factors(
+        &self,
+        bound: &Bindings,
+        sum: Expr,
+        k: f64,
+        t: Expr,
+    ) -> Result<Option<Factors>, EmitError> {
         if k != 1.0 {
             let (y, _) = self.render(bound, t, false)?;
             return Ok(Some(((self.scalar.literal(k), Prec::Atom), y)));
         }
         match self.g.node(t) {
-            Node::Mul(a, b) => {
+            Node::Mul(a, b) if self.fusion.fuses(sum, t, bound.contains_key(&t)) => {
                 let x = self.render(bound, *a, false)?;
                 let (y, _) = self.render(bound, *b, false)?;
                 Ok(Some((x, y)))
@@ -674,6 +682,7 @@ impl Printer<'_> {
     fn sum(
         &self,
         bound: &Bindings,
+        e: Expr,
         c: f64,
         terms: &[(crate::sym::Num, Expr)],
     ) -> Result<(String, Prec), EmitError> {
@@ -687,7 +696,7 @@ impl Printer<'_> {
         for (k, &(coef, t)) in terms.iter().enumerate() {
             let coef = coef.get();
             if !s.is_empty() {
-                if let Some((x, y)) = self.factors(bound, coef.abs(), t)? {
+                if let Some((x, y)) = self.factors(bound, e, coef.abs(), t)? {
                     let x = if coef < 0.0 { negated(x) } else { x.0 };
                     let acc = acc.take().unwrap_or(s);
                     s = format!("{}::mul_add({x}, {y}, {acc})", self.evaluator);
@@ -809,10 +818,14 @@ mod tests {
         assert!(!printed.contains("(::tvdyn"), "{printed}");
     }
 
-    /// A product that is a later term of a sum is fused into its multiply-add whether or not the plan binds
-    /// it: `a + b·c` prints the same alone and beside `(b·c)·a`, which makes `b·c` a temporary, so that the
-    /// sum rounds the same in every function that computes it (`terms` equals the separate methods to the
-    /// bit). The bound product's factors are bound too rather than computed twice.
+    /// Under a contract (the bundles and their members, `super::plan::Contract`) a product that is a later
+    /// term of a sum is fused into its multiply-add whether or not the plan binds it, if the sum is its only
+    /// reader in some member computing the sum: `a + b·c` prints the same alone and beside `(b·c)·a` and
+    /// `(b·c)·b` of another member, which make `b·c` a temporary, so that the sum rounds the same in every
+    /// function that computes it (`terms` equals the separate methods to the bit); the bound product's
+    /// factors are bound too rather than computed twice. Read twice in the sum's only member, it is added
+    /// after its own rounding everywhere; under [`Fusion::Unbound`] (the other methods) it is fused where
+    /// unbound.
     #[test]
     fn a_bound_product_is_still_fused_into_its_sum() {
         let urdf = include_str!("../../../robots/nsk_two_link.urdf");
@@ -829,12 +842,21 @@ mod tests {
                 .unwrap()
                 .replace(char::is_whitespace, "")
         };
-        let alone = flat(&Plan::new(g, &[(1, &[e][..])], &Default::default()));
+        let none = std::collections::HashSet::new();
+        let plan = |outputs: &[crate::sym::Expr], members: &[Vec<crate::sym::Expr>]| {
+            let contract = super::Fusion::Contract(std::sync::Arc::new(
+                crate::emit::plan::Contract::new(g, members),
+            ));
+            Plan::with_fusion(g, &[(outputs.len(), outputs)], &none, contract)
+        };
+        let outputs = [e, others_a, others_b];
+        // Members {e} and {b·c·a, b·c·b}: in e's only member, e is b·c's only reader.
+        let apart = [vec![e], vec![others_a, others_b]];
         let fused =
             "::tvdyn::dispatch::mul_add(qd_elbow,::tvdyn::Real::sin(qd_shoulder),q_shoulder)";
+        let alone = flat(&plan(&[e], &apart));
         assert!(alone.contains(fused), "{fused} in {alone}");
-        let outputs = [e, others_a, others_b];
-        let beside = flat(&Plan::new(g, &[(3, &outputs[..])], &Default::default()));
+        let beside = flat(&plan(&outputs, &apart));
         for expected in [
             "lett0=::tvdyn::Real::sin(qd_shoulder);",
             "lett1=qd_elbow*t0;",
@@ -843,6 +865,17 @@ mod tests {
             assert!(beside.contains(expected), "{expected} in {beside}");
         }
         assert!(!beside.contains("q_shoulder+t1"), "{beside}");
+        // The sum's only member reading b·c twice: added after its rounding, alone and beside.
+        let together = [vec![e, others_a]];
+        let alone = flat(&plan(&[e], &together));
+        assert!(
+            alone.contains("q_shoulder+qd_elbow*::tvdyn::Real::sin(qd_shoulder)"),
+            "{alone}"
+        );
+        assert!(flat(&plan(&outputs, &together)).contains("q_shoulder+t0"));
+        // Fusion::Unbound (the other methods): fused alone, not where bound.
+        assert!(flat(&Plan::new(g, &[(1, &[e][..])], &none)).contains(fused));
+        assert!(flat(&Plan::new(g, &[(3, &outputs[..])], &none)).contains("q_shoulder+t0"));
     }
 
     /// Written in place, each entry goes where nalgebra stores it (column-major: entry (i, j) of the 2×2

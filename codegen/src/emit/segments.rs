@@ -25,7 +25,7 @@
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::fmt::Write as _;
 
-use super::plan::{Bindings, Plan};
+use super::plan::{Bindings, Fusion, Plan};
 use super::rust::{declare, trigonometry, Arg, EmitError, Names, Printer, Scalar};
 use crate::sym::{Expr, Graph, Node, Var};
 
@@ -51,9 +51,17 @@ struct Reads {
     vars: BTreeSet<Var>,
 }
 
-/// The bound values (temporaries and trigonometry) and variables `e` reads, not looking inside bound
-/// values other than `e` itself (`top`).
-fn reads(g: &Graph, owner: &HashMap<Expr, usize>, e: Expr, top: bool, out: &mut Reads) {
+/// The bound values (temporaries and trigonometry) and variables `e` reads as printed, not looking inside
+/// bound values other than `e` itself (`top`): a product its sum fuses, bound or not, is read as its
+/// factors ([`Fusion::fused_bound_or_not`]).
+fn reads(
+    g: &Graph,
+    fusion: &Fusion,
+    owner: &HashMap<Expr, usize>,
+    e: Expr,
+    top: bool,
+    out: &mut Reads,
+) {
     if !top && owner.contains_key(&e) {
         out.values.insert(e);
         return;
@@ -64,8 +72,15 @@ fn reads(g: &Graph, owner: &HashMap<Expr, usize>, e: Expr, top: bool, out: &mut 
         }
         Node::Const(_) => {}
         _ => {
+            let fused = fusion.fused_bound_or_not(g, e);
             for c in g.children(e) {
-                reads(g, owner, c, false, out);
+                if fused.contains(&c) {
+                    for factor in g.children(c) {
+                        reads(g, fusion, owner, factor, false, out);
+                    }
+                } else {
+                    reads(g, fusion, owner, c, false, out);
+                }
             }
         }
     }
@@ -111,7 +126,7 @@ fn crossings(g: &Graph, plan: &Plan, order: &[Expr]) -> Vec<usize> {
     let outputs = plan.blocks.iter().flatten().map(|&e| (e, false, n + 1));
     for (e, top, at) in readers.chain(outputs) {
         let mut r = Reads::default();
-        reads(g, &defined, e, top, &mut r);
+        reads(g, &plan.fusion, &defined, e, top, &mut r);
         for v in r.values {
             last.insert(v, at);
         }
@@ -147,11 +162,11 @@ fn segments<'p>(g: &Graph, plan: &'p Plan) -> Vec<Segment<'p>> {
     let mut read: Vec<Reads> = chunks.iter().map(|_| Reads::default()).collect();
     for (s, chunk) in chunks.iter().enumerate() {
         for &e in *chunk {
-            reads(g, &owner, e, true, &mut read[s]);
+            reads(g, &plan.fusion, &owner, e, true, &mut read[s]);
         }
     }
     for &e in plan.blocks.iter().flatten() {
-        reads(g, &owner, e, false, &mut read[last]);
+        reads(g, &plan.fusion, &owner, e, false, &mut read[last]);
     }
     read[0].vars.extend(plan.trig.iter().map(|t| t.var));
     let mut handed: Vec<BTreeSet<Expr>> = chunks.iter().map(|_| BTreeSet::new()).collect();
@@ -440,7 +455,7 @@ mod tests {
             }
             for (k, &e) in segment.temporaries.iter().enumerate() {
                 let mut r = Reads::default();
-                reads(&g, &owner, e, true, &mut r);
+                reads(&g, &plan.fusion, &owner, e, true, &mut r);
                 for v in &r.values {
                     let own_before = segment.temporaries[..k].contains(v);
                     assert!(
@@ -501,9 +516,9 @@ mod tests {
     }
 
     /// Which methods are printed in segments, for `tests/scale_chains.rs`, which compiles the 12-joint
-    /// chain in the dev profile (debug info on) and compares it with the evaluation: its regressor (1,899
-    /// temporaries) is, in two, each declaring its temporaries in groups of 256 and assigning each once,
-    /// the last building the result; its Coriolis matrix (1,745) is whole and keeps the array.
+    /// chain in the dev profile (debug info on) and compares it with the evaluation: its regressor (2,033
+    /// temporaries) is, in three, each declaring its temporaries in groups of 256 and assigning each once,
+    /// the last building the result; its Coriolis matrix (1,832) is whole and keeps the array.
     #[test]
     fn the_twelve_joint_chain_has_its_regressor_in_segments() {
         let urdf = include_str!("../../../tests/fixtures/chains/chain12.urdf");
@@ -514,20 +529,20 @@ mod tests {
             code[start..start + end].to_string()
         };
         let regressor = body("regressor");
-        assert!(regressor.contains("let x0 = ::tvdyn::dispatch::run_outlined(Segment0 {"));
-        assert!(regressor.contains("::tvdyn::dispatch::run_outlined(Segment1 {"));
-        assert!(!regressor.contains("Segment2"));
+        assert!(regressor.contains("let x1 = ::tvdyn::dispatch::run_outlined(Segment1 {"));
+        assert!(regressor.contains("::tvdyn::dispatch::run_outlined(Segment2 {"));
+        assert!(!regressor.contains("Segment3"));
         assert!(regressor.contains("type Output = ::tvdyn::Regressor<12,"));
         assert!(regressor.contains("x0: &'a [T; "));
         let groups = regressor.matches(": [T; 256];").count();
         assert!(
             (5..=8).contains(&groups),
-            "1,899 in two segments, each in groups of 256 and one fewer: {groups}"
+            "2,033 in three segments, each in groups of 256 and one fewer: {groups}"
         );
         assert!(regressor.contains("\n                t0 = ") && !regressor.contains("t[0]"));
         let coriolis = body("coriolis");
         assert!(!coriolis.contains("run_outlined"));
-        assert!(coriolis.contains("let mut t = [T::from_f64(0.0); 1745];"));
+        assert!(coriolis.contains("let mut t = [T::from_f64(0.0); 1832];"));
         assert!(coriolis.contains("::tvdyn::dispatch::run(Kernel"));
     }
 }
