@@ -18,9 +18,9 @@
 //! value, 5.4e-15 and 9.9e-7 measured (test `robots/tests/dispatch.rs`); fusing took 0.82–0.91 × the
 //! instructions of the six- and seven-joint arms' C and regressor (BENCHMARKS.md §1). A build for a CPU with
 //! FMA (`-C target-cpu=native`) fuses everywhere ([`CompiledMulAdd`]); within one copy every method rounds
-//! alike (a product in a sum is fused wherever the sum is computed, whether or not the method also keeps
-//! the product as a temporary), so `terms()` still equals the separate methods to the bit where both are
-//! dispatched, as every method of a chain of three or more joints is. [`force_portable`] selects the baseline copy at run
+//! alike (a product in a sum is fused, or not, alike in every method that computes the sum, whatever each
+//! keeps as a temporary: the generator's fusion contract), so `terms()` still equals the separate methods
+//! to the bit where both are dispatched, as every method of a chain of three or more joints is. [`force_portable`] selects the baseline copy at run
 //! time, to measure the difference or to rule it out. Without the feature, on other architectures, in a
 //! build that already targets AVX2 and FMA, or one that does not optimise for speed (opt-level 0, 1, s or
 //! z, as the runtime crate is built: a debug build would pay three times the compile time of a large model
