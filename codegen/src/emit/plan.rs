@@ -118,7 +118,8 @@ impl Fusion {
 /// if in some member that computes the sum the sum is the product's only reader (where that member alone
 /// fused it), and added after its own rounding everywhere otherwise (where every member alone bound it).
 /// Requiring every member instead made M 1.03–1.07 × the instructions on six arms (its sums' products
-/// read again by C); with some member, M, C and the regressor are within 1.5 % of the rule it replaces.
+/// read again by C); with some member, M and the regressor are within 2 % of the rule it replaces and C
+/// within 2.5 % but the Z1's, 6.9 % (BENCHMARKS.md §1, "instructions_contract").
 #[derive(Debug)]
 pub struct Contract {
     /// Per member: by node index, whether it computes the node, and how often it reads it (an output
