@@ -6,7 +6,7 @@
 //! pivoting, and express the dependent columns D as Y0_D = Y0_B K (least squares, exact up to rounding).
 //! Then Y0 φ0 = Y0_B (φ0_B + K φ0_D): φ0_base = [1 | K] φ0 (columns reordered), Y0_base = Y0_B.
 //!
-//! A column independent of the others only by less than [`RANK_TOL`] of the largest pivot counts as
+//! A column independent of the others only by less than `RANK_TOL` (1e-9) of the largest pivot counts as
 //! dependent, so that Y0_base stays well conditioned: an effect that small cannot be identified. A robot
 //! whose geometry is that near one with exact dependences then has its identity to about that tolerance
 //! rather than to rounding (`tests/fixtures/reference/ten_digit_arm.urdf`, its half turns written
