@@ -81,11 +81,7 @@ fn contract(model: &SymbolicModel) -> Option<(HashSet<Expr>, Arc<Contract>)> {
     let g = &model.graph;
     let mut members: Vec<Term> = BUNDLES
         .iter()
-        .filter(|b| {
-            let together: Vec<Expr> = b.members.iter().flat_map(|t| model.exprs(*t)).collect();
-            let ops = g.op_count(&together);
-            ops.adds + ops.muls <= b.max_ops
-        })
+        .filter(|b| is_emitted(model, b))
         .flat_map(|b| b.members.iter().copied())
         .collect();
     members.sort_unstable_by_key(|t| t.spec().method);
@@ -96,6 +92,18 @@ fn contract(model: &SymbolicModel) -> Option<(HashSet<Expr>, Arc<Contract>)> {
     let outputs: Vec<Vec<Expr>> = members.iter().map(|t| model.exprs(*t)).collect();
     let contract = Contract::new(g, &outputs);
     Some((outputs.into_iter().flatten().collect(), Arc::new(contract)))
+}
+
+/// Whether `bundle` is emitted: its members are small enough to share one function (at most its
+/// `max_ops` operations together).
+fn is_emitted(model: &SymbolicModel, bundle: &Bundle) -> bool {
+    let together: Vec<Expr> = bundle
+        .members
+        .iter()
+        .flat_map(|t| model.exprs(*t))
+        .collect();
+    let ops = model.graph.op_count(&together);
+    ops.adds + ops.muls <= bundle.max_ops
 }
 
 /// Rust code of `impl tvdyn::Model` and `impl tvdyn::BaseParameters` for `type_name`, unformatted (see
@@ -264,13 +272,7 @@ impl<'m> Emitter<'m> {
 
     /// The method of a bundle, if its members are small enough to share one function.
     fn bundle(&self, bundle: &Bundle) -> Result<String, EmitError> {
-        let together: Vec<Expr> = bundle
-            .members
-            .iter()
-            .flat_map(|t| self.model.exprs(*t))
-            .collect();
-        let ops = self.model.graph.op_count(&together);
-        if ops.adds + ops.muls > bundle.max_ops {
+        if !is_emitted(self.model, bundle) {
             return Ok(String::new());
         }
         let mut blocks: Vec<(Shape, &[Expr])> = Vec::new();
