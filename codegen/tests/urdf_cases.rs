@@ -230,11 +230,14 @@ fn fixed_chains_are_lumped() {
 fn mimic_joints_are_refused_at_their_line() {
     let e =
         tvdyn_codegen::load("mimic.urdf", &fixture("mimic.urdf"), &Options::default()).unwrap_err();
+    let e = e.to_string();
     assert!(
-        e.to_string()
-            .starts_with("mimic.urdf:7:5: joint \"j2\" has <mimic>"),
+        e.starts_with("mimic.urdf:7:5: joint \"j2\" has <mimic>"),
         "{e}"
     );
+    // The way out a gripper needs, and the joint followed.
+    assert!(e.contains("(it follows joint \"j1\")"), "{e}");
+    assert!(e.contains("make it type=\"fixed\""), "{e}");
 }
 
 #[test]

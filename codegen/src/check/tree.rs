@@ -142,10 +142,17 @@ pub(super) fn check_joint_kind(joint: &Joint, errors: &mut Errors) {
             ),
         );
     }
-    if let (Some(p), true) = (joint.mimic, moves(joint)) {
+    if let (Some(mimic), true) = (&joint.mimic, moves(joint)) {
+        let follows = match &mimic.joint {
+            Some(other) => format!(" (it follows joint \"{other}\")"),
+            None => String::new(),
+        };
         errors.error(
-            p,
-            format!("joint \"{}\" has <mimic>: coupled joints are not supported; model the coupling as one joint", joint.name),
+            mimic.pos,
+            format!(
+                "joint \"{}\" has <mimic>{follows}: coupled joints are not supported; make it type=\"fixed\" if it may be held still (a gripper's finger), or model the coupling as one joint",
+                joint.name
+            ),
         );
     }
 }

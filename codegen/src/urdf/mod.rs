@@ -126,8 +126,17 @@ pub struct Joint {
     pub origin: Origin,
     /// `<axis xyz>` as written (default 1 0 0) and where it is.
     pub axis: ([f64; 3], Pos),
-    /// Where `<mimic>` is, if present.
-    pub mimic: Option<Pos>,
+    /// `<mimic>`, if present.
+    pub mimic: Option<Mimic>,
+}
+
+/// `<mimic joint>`: the joint follows another one's coordinate (a gripper's second finger, a parallelogram).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mimic {
+    /// The joint followed, as written (`None` if the attribute is missing).
+    pub joint: Option<String>,
+    /// Where `<mimic>` is.
+    pub pos: Pos,
 }
 
 /// `<time_varying>`: the link's mass and/or inertia tensor (about its fixed centre of mass) vary in time.

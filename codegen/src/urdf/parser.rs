@@ -2,7 +2,7 @@
 
 use super::near_miss::near_miss;
 use super::xml::{is_non_finite_word, LineIndex};
-use super::{Annotation, FluxKind, Inertial, Joint, JointKind, Link, Origin, Urdf};
+use super::{Annotation, FluxKind, Inertial, Joint, JointKind, Link, Mimic, Origin, Urdf};
 use crate::diag::{Errors, Pos};
 
 /// Where `node` is, for a message: `joint "j"`, `the <inertial> of link "a"`, `<visual>`.
@@ -644,7 +644,10 @@ impl<'a, 'input> Parser<'a, 'input> {
             }
             None => ([1.0, 0.0, 0.0], pos),
         };
-        let mimic = self.named(node, "mimic").next().map(|m| self.pos(m));
+        let mimic = self.named(node, "mimic").next().map(|m| Mimic {
+            joint: m.attribute("joint").map(str::to_owned),
+            pos: self.pos(m),
+        });
         Some(Joint {
             name,
             pos,
