@@ -46,6 +46,27 @@ pub(super) fn check_inertial(errors: &mut Errors, link: &str, inertial: &Inertia
         && check_tensor(errors, link, inertial);
 }
 
+/// The inertial data of a link of the fixed base (the root and the links fixed to it) enter no term, the base
+/// never moving: only what no reader could take as numbers is refused (non-finite or absurdly large values),
+/// not whether they describe a body. Real URDFs give their base a zero mass with a non-zero tensor (Bullet's
+/// KUKA iiwa `model.urdf`) or a tensor past the triangle inequality, and their dynamics are sound.
+pub(super) fn check_base_inertial(errors: &mut Errors, link: &str, inertial: &Inertial) {
+    check_origin(
+        errors,
+        &inertial.origin,
+        &format!("the <inertial> of link \"{link}\""),
+    );
+    let m = inertial.mass;
+    if !m.is_finite() || m.abs() > MAX_MAGNITUDE {
+        errors.error(
+            inertial.mass_pos,
+            format!("<mass> of link \"{link}\" is {m:e}; expected a finite mass of at most {MAX_MAGNITUDE:e} kg"),
+        );
+        return;
+    }
+    let _ = check_inertia_values(errors, link, inertial);
+}
+
 /// A mass is finite, ≥ 0 and of a robot's size (see [`MAX_MAGNITUDE`]): a negative mass makes M indefinite.
 /// Whether the rules after it can be checked.
 fn check_mass(errors: &mut Errors, link: &str, inertial: &Inertial) -> bool {

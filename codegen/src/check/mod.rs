@@ -87,9 +87,17 @@ pub fn check(urdf: &Urdf) -> Result<Checked<'_>, Diagnostics> {
         tree::check_serial(urdf, &link_index, &tree, root, &mut errors);
         tree::check_joint_count(urdf, &mut errors);
     }
-    for link in &urdf.links {
-        if let Some(inertial) = &link.inertial {
-            inertial::check_inertial(&mut errors, &link.name, inertial);
+    let base = match single_root {
+        true => tree::fixed_to_root(urdf, &link_index, &tree, root),
+        false => vec![false; urdf.links.len()],
+    };
+    for (link, &fixed) in urdf.links.iter().zip(&base) {
+        match (&link.inertial, fixed) {
+            (Some(inertial), false) => inertial::check_inertial(&mut errors, &link.name, inertial),
+            (Some(inertial), true) => {
+                inertial::check_base_inertial(&mut errors, &link.name, inertial)
+            }
+            (None, _) => {}
         }
     }
     let annotation =
@@ -241,5 +249,48 @@ mod tests {
             assert!(e.starts_with("r.urdf:"), "{e}");
             assert!(e.contains(want), "{want:?} not in {e:?}");
         }
+    }
+
+    /// The base (the root and what is fixed to it) never moves: whether its inertial data describe a body
+    /// does not matter, and real URDFs (Bullet's KUKA iiwa) give it a zero mass with a tensor; the same data
+    /// on a link that moves are refused, and non-finite values are refused anywhere.
+    #[test]
+    fn the_bases_inertial_data_need_only_be_numbers() {
+        let massless_tensor = r#"<inertial><mass value="0"/><inertia ixx="0.05" ixy="0" ixz="0" iyy="0.06" iyz="0" izz="0.03"/></inertial>"#;
+        let triangle = r#"<inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="3"/></inertial>"#;
+        let link = |n: &str, inertial: &str| format!(r#"<link name="{n}">{inertial}</link>"#);
+        // root a, fixed to it f (and, through f, g), then the moving joint j to b.
+        let robot = |a: &str, f: &str, g: &str, b: &str| {
+            [
+                link("a", a),
+                link("f", f),
+                link("g", g),
+                link("b", b),
+                joint("af", "fixed", "a", "f"),
+                joint("fg", "fixed", "f", "g"),
+                joint("j", "revolute", "g", "b"),
+            ]
+            .concat()
+        };
+        assert_eq!(
+            errors(&robot(massless_tensor, triangle, massless_tensor, INERTIAL)),
+            ""
+        );
+        let moving = errors(&robot(INERTIAL, INERTIAL, INERTIAL, massless_tensor));
+        assert!(
+            moving.contains("link \"b\" has zero mass but a non-zero <inertia>"),
+            "{moving}"
+        );
+        let moving = errors(&robot(INERTIAL, INERTIAL, INERTIAL, triangle));
+        assert!(
+            moving.contains("<inertia> of link \"b\" violates the triangle inequality"),
+            "{moving}"
+        );
+        let nan = INERTIAL.replace(r#"mass value="1""#, r#"mass value="NaN""#);
+        let e = errors(&robot(&nan, INERTIAL, INERTIAL, INERTIAL));
+        assert!(e.contains("<mass> of link \"a\" is NaN"), "{e}");
+        let inf = INERTIAL.replace(r#"izz="1""#, r#"izz="inf""#);
+        let e = errors(&robot(INERTIAL, &inf, INERTIAL, INERTIAL));
+        assert!(e.contains("<inertia> of link \"f\""), "{e}");
     }
 }

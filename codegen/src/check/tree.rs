@@ -260,6 +260,31 @@ fn children<'t>(
         .map(move |&j| link_index[urdf.joints[j].child.0.as_str()])
 }
 
+/// The links of the fixed base: the root and every link fixed to it through fixed joints only. They never
+/// move, so their inertial data enter no term ([`crate::chain`] drops them). A `visited` guard keeps the
+/// walk finite on a tree that [`check_reachable`] has found cyclic.
+pub(super) fn fixed_to_root(
+    urdf: &Urdf,
+    link_index: &HashMap<&str, usize>,
+    tree: &Tree,
+    root: usize,
+) -> Vec<bool> {
+    let mut base = vec![false; urdf.links.len()];
+    let mut stack = vec![root];
+    while let Some(l) = stack.pop() {
+        if std::mem::replace(&mut base[l], true) {
+            continue;
+        }
+        stack.extend(
+            tree.child_joints[l]
+                .iter()
+                .filter(|&&j| !moves(&urdf.joints[j]))
+                .map(|&j| link_index[urdf.joints[j].child.0.as_str()]),
+        );
+    }
+    base
+}
+
 /// Every link is reachable from the root: links that are not lie on a cycle (each has a parent, yet no path
 /// leads to the root).
 pub(super) fn check_reachable(
