@@ -408,9 +408,10 @@ impl<'m, 'o> Results<'m, 'o> {
         })
     }
 
-    /// Evaluates state `k` and writes its terms; a term that overflows is an error, never a `null`.
     /// Evaluates state `k` and writes its terms; a term that overflows is an error, never a `null`. `qdd`
-    /// is written when the state gives `tau`.
+    /// is written when the state gives `tau`. The one `null`: the centre of mass (`com`, `com_jacobian`)
+    /// of links without mass, which have none (a URDF without `<inertial>`, whose frames and regressor are
+    /// what its user wants).
     fn write(&mut self, k: usize, state: &State, has_tau: bool) -> Result<(), CliError> {
         let at =
             |what: String| CliError::Input(format!("{}: states[{k}]: {what}", self.states_path));
@@ -418,6 +419,12 @@ impl<'m, 'o> Results<'m, 'o> {
         let mut result = serde_json::Map::new();
         for spec in &TERMS {
             if spec.term == Term::ForwardDynamics && !has_tau {
+                continue;
+            }
+            if spec.term == Term::CenterOfMass && self.model.total_mass(&state.phi1) == 0.0 {
+                for block in spec.blocks.iter().filter(|b| b.json) {
+                    result.insert(block.key.into(), Value::Null);
+                }
                 continue;
             }
             for block in spec.blocks.iter().filter(|b| b.json) {

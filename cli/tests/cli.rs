@@ -611,3 +611,79 @@ fn eval_names_a_joint_moving_no_mass() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+/// A URDF without `<inertial>` (as the ros-industrial support packages publish their arms) describes
+/// kinematics, and its regressor is what identifying its dynamics needs: `eval` writes them, with the
+/// centre of mass, which links without mass do not have, as `null`; where a time-varying mass is the
+/// only one, so at the states where it is zero.
+#[test]
+fn eval_gives_a_robot_without_mass_its_frames_and_regressor() {
+    // Two links of 1 m along x, joints about y: the elbow at (cos q1, 0, −sin q1).
+    let planar = |tip: &str| {
+        format!(
+            r#"<robot name="planar">
+  <link name="base"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 1 0"/><limit effort="1" velocity="1" lower="-3" upper="3"/></joint>
+  <link name="l1"/>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="1 0 0"/><axis xyz="0 1 0"/><limit effort="1" velocity="1" lower="-3" upper="3"/></joint>
+  {tip}
+</robot>"#
+        )
+    };
+    let bare = scratch_file("massless", "bare.urdf", &planar(r#"<link name="l2"/>"#));
+    let vessel = r#"<link name="l2"><inertial><origin xyz="1 0 0"/><mass value="2"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial><time_varying mass="true"/></link>"#;
+    let filled = scratch_file("massless", "vessel.urdf", &planar(vessel));
+    let states = scratch_file(
+        "massless",
+        "states.json",
+        r#"{"states": [{"q": [0.4, 0.0], "qd": [0, 0]}]}"#,
+    );
+    let out = tvdyn(&["eval", &pathdiff(&bare), &pathdiff(&states)]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let r = &json["results"][0];
+    let num = |v: &Value| v.as_f64().unwrap();
+    assert_eq!(r["com"], Value::Null, "{r}");
+    assert_eq!(r["com_jacobian"], Value::Null, "{r}");
+    assert_eq!(r["M"], serde_json::json!([[0.0, 0.0], [0.0, 0.0]]));
+    let elbow = &r["frames"]["l2"]["position"];
+    assert!((num(&elbow[0]) - 0.4f64.cos()).abs() < 1e-15, "{elbow}");
+    assert!((num(&elbow[2]) + 0.4f64.sin()).abs() < 1e-15, "{elbow}");
+    // At rest, ∂τ1/∂m of l2 is ∂V/∂q1 with V = m·9.81·z of the elbow: −9.81 cos q1.
+    let names: Vec<&str> = json["phi0_names"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n.as_str().unwrap())
+        .collect();
+    let m2 = names.iter().position(|&n| n == "l2.m").expect("l2.m in φ0");
+    assert!(
+        (num(&r["Y0"][0][m2]) + 9.81 * 0.4f64.cos()).abs() < 1e-12,
+        "{}",
+        r["Y0"]
+    );
+
+    // The vessel empty: no mass at that state; filled: its centre.
+    let states = scratch_file(
+        "massless",
+        "vessel_states.json",
+        r#"{"states": [{"q": [0.4, 0.0], "qd": [0, 0], "links": {"l2": {"mass": 0}}},
+                       {"q": [0.4, 0.0], "qd": [0, 0], "links": {"l2": {"mass": 3}}}]}"#,
+    );
+    let out = tvdyn(&["eval", &pathdiff(&filled), &pathdiff(&states)]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(json["results"][0]["com"], Value::Null);
+    let com = &json["results"][1]["com"];
+    // At (1, 0, 0) of l2, 2 m from the shoulder along the stretched arm.
+    assert!((num(&com[0]) - 2.0 * 0.4f64.cos()).abs() < 1e-14, "{com}");
+    assert!((num(&com[2]) + 2.0 * 0.4f64.sin()).abs() < 1e-14, "{com}");
+}

@@ -353,7 +353,8 @@ pub trait Kinematics<const N: usize, const P1: usize, const NF: usize> {
     /// g = ∂V/∂q.
     fn potential_energy(&self, q: &Vector<N>, phi1: &Vector<P1>) -> f64;
 
-    /// The centre of mass of the moving links and its Jacobian.
+    /// The centre of mass of the moving links and its Jacobian; not finite where they have no mass (a URDF
+    /// without `<inertial>`, or its only mass time-varying and zero), which have no centre.
     fn center_of_mass(&self, q: &Vector<N>, phi1: &Vector<P1>) -> CenterOfMass<N>;
 
     /// The index of the frame of link `name`, if there is one.

@@ -230,6 +230,22 @@ impl SymbolicModel {
         self.chain.bodies.iter().flat_map(|b| &b.varying)
     }
 
+    /// The moving links' total mass at `phi1` (in [`SymbolicModel::phi1`]'s order): the constant masses and
+    /// the time-varying ones. Where it is zero the centre of mass is undefined, as for a URDF without
+    /// `<inertial>` (a robot described for its kinematics, whose regressor is still the identification's).
+    pub fn total_mass(&self, phi1: &[f64]) -> f64 {
+        let constant: f64 = self.chain.bodies.iter().map(|b| b.constant.m).sum();
+        let varying = self
+            .varying_links()
+            .filter(|el| el.mass.is_some())
+            .map(|el| {
+                let name = format!("{}.m", el.link);
+                let k = self.phi1.iter().position(|p| p.name == name);
+                phi1[k.expect("a varying mass is a parameter of φ1")]
+            });
+        constant + varying.sum::<f64>()
+    }
+
     /// Whether the generated impl writes the method of `spec` for this robot.
     pub fn emits(&self, spec: &crate::terms::Spec) -> bool {
         match spec.emit {
