@@ -24,7 +24,8 @@ Conventions (the README beside the fixtures repeats them):
   * frames[link].bias: [6], J'q' = the classical acceleration of the link frame's origin (linear, then
     angular) in world axes at qdd = 0 (forwardKinematics(q, qd, 0), getFrameClassicalAcceleration,
     LOCAL_WORLD_ALIGNED).
-  * com: [3] world; com_jacobian: 3 x nv; kinetic_energy = 1/2 qd^T M qd; potential_energy =
+  * com: [3] world; com_jacobian: 3 x nv (both null where the moving links have no mass, a URDF without
+    <inertial>: no centre); kinetic_energy = 1/2 qd^T M qd; potential_energy =
     -sum_i m_i g^T c_i, zero at the root link's origin; qdd = aba(q, qd, tau); M = crba, symmetrised.
   * a joint whose column of M is exactly zero at every state moves no mass (a last link without <inertial>,
     as on Kinova's Gen3 lite): M is singular, aba has no solution, so qdd is null and the joint is listed in
@@ -229,8 +230,10 @@ def run(path, n, seed, outdir):
         bias = {f: pin.getFrameClassicalAcceleration(model, data, f, pin.LOCAL_WORLD_ALIGNED).vector.copy()
                 for f in fid.values()}
         # centre of mass
-        com = pin.centerOfMass(model, data, q).copy()
-        Jcom = pin.jacobianCenterOfMass(model, data, q).copy()
+        # (links without mass have no centre: null, as tvdyn eval writes it)
+        massless = m_urdf == 0.0
+        com = None if massless else pin.centerOfMass(model, data, q).copy()
+        Jcom = None if massless else pin.jacobianCenterOfMass(model, data, q).copy()
         # energies
         T = pin.computeKineticEnergy(model, data, q, qd)
         V = pin.computePotentialEnergy(model, data, q)
@@ -262,10 +265,11 @@ def run(path, n, seed, outdir):
         pin.framesForwardKinematics(model, data, q)
         c_links = {l: data.oMf[fid[l]].act(c) for l, (m, c) in moving_inertial.items()}
         V_links = -sum(m * GRAVITY @ c_links[l] for l, (m, c) in moving_inertial.items())
-        com_links = sum(m * c_links[l] for l, (m, c) in moving_inertial.items()) / m_urdf
         record("potential_vs_sum_m_g_c", abs(V - V_bodies), V)
         record("potential_vs_urdf_links", abs(V - V_links), V)
-        record("com_vs_urdf_links", np.abs(com - com_links).max(), com)
+        if not massless:
+            com_links = sum(m * c_links[l] for l, (m, c) in moving_inertial.items()) / m_urdf
+            record("com_vs_urdf_links", np.abs(com - com_links).max(), com)
 
         # central differences along q(t) = q + t qd (qdd = 0), at t = +-h
         qp = pin.integrate(model, q, FD_STEP * qd)
@@ -282,15 +286,17 @@ def run(path, n, seed, outdir):
             w_fd = np.array([W[2, 1] - W[1, 2], W[0, 2] - W[2, 0], W[1, 0] - W[0, 1]]) / 2
             Jqd = J0 @ qd
             record("jacobian_qd_vs_fd", np.abs(Jqd - np.r_[v_fd, w_fd]).max(), Jqd)
-        d_com = (pin.centerOfMass(model, data, qp) - pin.centerOfMass(model, data, qm)) / (2 * FD_STEP)
-        record("com_jacobian_qd_vs_fd", np.abs(Jcom @ qd - d_com).max(), Jcom @ qd)
+        if not massless:
+            d_com = (pin.centerOfMass(model, data, qp) - pin.centerOfMass(model, data, qm)) / (2 * FD_STEP)
+            record("com_jacobian_qd_vs_fd", np.abs(Jcom @ qd - d_com).max(), Jcom @ qd)
 
         frames = {}
         for l in links:
             p, R, J = fq[fid[l]]
             frames[l] = dict(position=p.tolist(), rotation=R.tolist(), jacobian=J.tolist(), bias=bias[fid[l]].tolist())
-        states.append(dict(q=th.tolist(), qd=qd.tolist(), tau=tau.tolist(), frames=frames, com=com.tolist(),
-                           com_jacobian=Jcom.tolist(), kinetic_energy=float(T), potential_energy=float(V),
+        states.append(dict(q=th.tolist(), qd=qd.tolist(), tau=tau.tolist(), frames=frames,
+                           com=None if massless else com.tolist(),
+                           com_jacobian=None if massless else Jcom.tolist(), kinetic_energy=float(T), potential_energy=float(V),
                            qdd=None if qdd is None else qdd.tolist(), M=M.tolist()))
 
     checks = {key: dict(max_abs=A[key], max_rel=E[key]) for key in names}
