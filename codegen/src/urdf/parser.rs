@@ -47,6 +47,9 @@ const ROBOT_CHILDREN: &[&str] = &[
 ];
 const LINK_CHILDREN: &[&str] = &["inertial", "visual", "collision", "time_varying"];
 /// The attributes of `<time_varying>` (`link` only directly inside `<robot>`).
+/// The attributes of `<inertia>`, in the order of [`crate::urdf::Inertial::inertia`].
+const MOMENTS: [&str; 6] = ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"];
+
 const ANNOTATION_ATTRIBUTES: &[&str] = &["mass", "inertia", "flux", "port", "velocity", "link"];
 const INERTIAL_CHILDREN: &[&str] = &["origin", "mass", "inertia"];
 const JOINT_CHILDREN: &[&str] = &[
@@ -330,10 +333,43 @@ impl<'a, 'input> Parser<'a, 'input> {
 
     fn annotation(&mut self, node: XmlNode<'a, 'input>, link: String) -> Option<Annotation> {
         let pos = self.pos(node);
+        let ok = self.annotation_is_attributes(node, &link);
+        let mass = self.annotation_flag(node, "mass", &link);
+        let inertia = self.annotation_flag(node, "inertia", &link);
+        let flux = self.flux(node, &link);
+        let what = format!("<time_varying> of link \"{link}\"");
+        let mut located = |key: &str| -> Result<Option<([f64; 3], Pos)>, ()> {
+            node.attribute(key)
+                .map(|_| {
+                    let at = self.attr_pos(node, key);
+                    self.numbers::<3>(node, key, &what)
+                        .map(|v| (v, at))
+                        .ok_or(())
+                })
+                .transpose()
+        };
+        let (port, velocity) = (located("port"), located("velocity"));
+        match (mass, inertia, flux, port, velocity) {
+            (Some(mass), Some(inertia), Some(flux), Ok(port), Ok(velocity)) if ok => {
+                Some(Annotation {
+                    link,
+                    pos,
+                    mass,
+                    inertia,
+                    flux,
+                    port,
+                    velocity,
+                })
+            }
+            _ => None,
+        }
+    }
+
+    /// `<time_varying>`'s settings are its attributes, each a known one: a child element, or an attribute
+    /// misspelt, would be silently ignored. Whether it is so.
+    fn annotation_is_attributes(&mut self, node: XmlNode<'a, 'input>, link: &str) -> bool {
         let mut ok = true;
-        // Its settings are attributes: a child element would be silently ignored.
-        let children: Vec<_> = node.children().filter(|n| n.is_element()).collect();
-        for child in children {
+        for child in node.children().filter(|n| n.is_element()) {
             let p = self.pos(child);
             self.errors.error(
                 p,
@@ -361,54 +397,32 @@ impl<'a, 'input> Parser<'a, 'input> {
                 ok = false;
             }
         }
-        let lines = &self.lines;
-        let flag = |key: &str, errors: &mut Errors| -> Option<bool> {
-            match node.attribute(key) {
-                None => Some(false),
-                Some("true") => Some(true),
-                Some("false") => Some(false),
-                Some(other) => {
-                    let at = node
-                        .attributes()
-                        .find(|a| a.name() == key)
-                        .map_or(node.range().start, |a| a.range().start);
-                    let p = lines.pos(at);
-                    errors.error(
-                        p,
-                        format!("<time_varying> of link \"{link}\": {key}=\"{other}\", expected \"true\" or \"false\""),
-                    );
-                    None
-                }
+        ok
+    }
+
+    /// `mass` or `inertia`: `"true"` or `"false"` (default false); `None` after reporting anything else.
+    fn annotation_flag(
+        &mut self,
+        node: XmlNode<'a, 'input>,
+        key: &str,
+        link: &str,
+    ) -> Option<bool> {
+        match node.attribute(key) {
+            None => Some(false),
+            Some("true") => Some(true),
+            Some("false") => Some(false),
+            Some(other) => {
+                let at = node
+                    .attributes()
+                    .find(|a| a.name() == key)
+                    .map_or(node.range().start, |a| a.range().start);
+                let p = self.lines.pos(at);
+                self.errors.error(
+                    p,
+                    format!("<time_varying> of link \"{link}\": {key}=\"{other}\", expected \"true\" or \"false\""),
+                );
+                None
             }
-        };
-        let mass = flag("mass", &mut self.errors);
-        let inertia = flag("inertia", &mut self.errors);
-        let flux = self.flux(node, &link);
-        let what = format!("<time_varying> of link \"{link}\"");
-        let mut located = |key: &str| -> Result<Option<([f64; 3], Pos)>, ()> {
-            node.attribute(key)
-                .map(|_| {
-                    let at = self.attr_pos(node, key);
-                    self.numbers::<3>(node, key, &what)
-                        .map(|v| (v, at))
-                        .ok_or(())
-                })
-                .transpose()
-        };
-        let (port, velocity) = (located("port"), located("velocity"));
-        match (mass, inertia, flux, port, velocity) {
-            (Some(mass), Some(inertia), Some(flux), Ok(port), Ok(velocity)) if ok => {
-                Some(Annotation {
-                    link,
-                    pos,
-                    mass,
-                    inertia,
-                    flux,
-                    port,
-                    velocity,
-                })
-            }
-            _ => None,
         }
     }
 
@@ -535,11 +549,7 @@ impl<'a, 'input> Parser<'a, 'input> {
             self.known_attributes(m, &["value"], &format!("<mass> of {what}"));
         }
         if let Some(i) = inertia_node {
-            self.known_attributes(
-                i,
-                &["ixx", "ixy", "ixz", "iyy", "iyz", "izz"],
-                &format!("<inertia> of {what}"),
-            );
+            self.known_attributes(i, &MOMENTS, &format!("<inertia> of {what}"));
         }
         let (mass, mass_pos) = match mass_node {
             Some(m) => (
@@ -555,24 +565,10 @@ impl<'a, 'input> Parser<'a, 'input> {
             }
         };
         let (inertia, inertia_pos) = match inertia_node {
-            Some(i) => {
-                let label = format!("<inertia> of {what}");
-                let mut out = [0.0; 6];
-                let mut ok = true;
-                for (k, key) in ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"]
-                    .iter()
-                    .enumerate()
-                {
-                    match self.number(i, key, &label) {
-                        Some(x) => out[k] = x,
-                        None => ok = false,
-                    }
-                }
-                if !ok {
-                    return None;
-                }
-                (out, self.pos(i))
-            }
+            Some(i) => (
+                self.moments(i, &format!("<inertia> of {what}"))?,
+                self.pos(i),
+            ),
             None => {
                 if !meant.contains(&"inertia") {
                     self.errors
@@ -589,6 +585,15 @@ impl<'a, 'input> Parser<'a, 'input> {
             inertia,
             inertia_pos,
         })
+    }
+
+    /// The six moments of `<inertia>`, each reported where it is missing or not a number: `None` if any is.
+    fn moments(&mut self, node: XmlNode<'a, 'input>, label: &str) -> Option<[f64; 6]> {
+        let values = MOMENTS.map(|key| self.number(node, key, label));
+        values
+            .iter()
+            .all(Option::is_some)
+            .then(|| values.map(Option::unwrap_or_default))
     }
 
     fn joint(&mut self, node: XmlNode<'a, 'input>) -> Option<Joint> {
