@@ -111,89 +111,46 @@ fn steps<C: Controller<2>>(c: &mut C) -> (usize, f64) {
     (n, sum)
 }
 
-#[test]
-fn control_steps_and_simulator_steps_allocate_nothing() {
-    // the counter sees an allocation when there is one
-    let seen = allocations_in(|| drop(std::hint::black_box(Vec::<f64>::with_capacity(3))));
-    assert_eq!(seen, 1, "the counting allocator must count");
+/// What a case reports: its name, the allocations counted and a checksum of what it computed.
+type Row = (&'static str, usize, f64);
 
+/// The rig's torque limits, N m.
+const LIMIT: Vector<2> = Vector::<2>::new(245.0, 39.2);
+
+type Law = InnerLaw<Nsk, 2, 5, 2>;
+
+fn law(kd: [f64; 2], lambda: [f64; 2]) -> Law {
     let nominal = NominalModel::new(
         Nsk,
         Nsk.phi0(),
         Vector::<2>::zeros(),
         Vector::<2>::new(0.01, 0.001),
     );
-    let law = |kd: [f64; 2], lambda: [f64; 2]| {
-        InnerLaw::new(nominal, Gains::diagonal(kd, lambda)).unwrap()
-    };
-    let case3_law = law([12.0, 1.0], [150.0, 40.0]);
-    let bound = AdaptiveRobustGains {
+    InnerLaw::new(nominal, Gains::diagonal(kd, lambda)).unwrap()
+}
+
+/// Section 4.4's inner law of Case 3, the base of several cases.
+fn case3_law() -> Law {
+    law([12.0, 1.0], [150.0, 40.0])
+}
+
+fn bound() -> AdaptiveRobustGains<2> {
+    AdaptiveRobustGains {
         kr: 2.0,
         eps: 0.08,
         gamma: Vector::<2>::new(2.0, 1.0),
         norm: RegressorNorm::TimeVarying,
-    };
-    let limit = Vector::<2>::new(245.0, 39.2);
-    // Section 4.4's adaptive robust law (Case 3), the base of three of the variants below.
-    let case3 = || AdaptiveRobust::new(case3_law, bound, TS).unwrap();
-    let mut results: Vec<(&str, usize, f64)> = Vec::with_capacity(32);
+    }
+}
 
-    let mut pd = Pd::new(Gains::diagonal([15.0, 8.0], [150.0, 40.0])).unwrap();
-    let (n, s) = steps(&mut pd);
-    results.push(("pd", n, s));
-    let mut ct = ComputedTorque::new(law([22.0, 14.0], [150.0, 40.0])).with_mass_rate(true);
-    let (n, s) = steps(&mut ct);
-    results.push(("computed torque", n, s));
-    for (name, compensator) in [
-        ("robust discontinuous", Compensator::Discontinuous),
-        ("robust saturation", Compensator::Saturation { eps: 0.08 }),
-        ("robust smooth", Compensator::Smooth { a: 10.0, b: 1.0 }),
-    ] {
-        let bound = BoundingFunction::Regressor {
-            kr: 2.0,
-            norm: RegressorNorm::Full,
-        };
-        let mut c = Robust::new(case3_law, compensator, bound).unwrap();
-        let (n, s) = steps(&mut c);
-        results.push((name, n, s));
-    }
-    let mut poly_bound = Robust::new(
-        case3_law,
-        Compensator::Saturation { eps: 0.08 },
-        BoundingFunction::Polynomial {
-            c0: 1.0,
-            c1: 2.0,
-            c2: 0.5,
-        },
-    )
-    .unwrap();
-    let (n, s) = steps(&mut poly_bound);
-    results.push(("robust polynomial bound", n, s));
-    for (name, form) in [
-        ("adaptive robust thm 3.2", AdaptiveRobustForm::Theorem32),
-        ("adaptive robust sec 4.4", AdaptiveRobustForm::Section44),
-    ] {
-        let mut c = case3()
-            .with_form(form)
-            .with_projection(Vector::zeros(), Vector::<2>::new(50.0, 25.0))
-            .unwrap();
-        let (n, s) = steps(&mut c);
-        results.push((name, n, s));
-    }
-    // t_ε = 10 s: both phases of Theorem 3.4 within the 20 s of steps
-    let is_gains = IntegralSaturationGains {
-        adaptive: bound,
-        ki: case3_law.gains().kd,
-        t_eps: 10.0,
-    };
-    let mut is = IntegralSaturation::new(case3_law, is_gains, TS)
-        .unwrap()
-        .with_projection(Vector::zeros(), Vector::<2>::new(50.0, 25.0))
-        .unwrap();
-    let (n, s) = steps(&mut is);
-    results.push(("integral saturation", n, s));
-    assert!(is.integral().norm() > 0.0, "the integral phase ran");
-    let mut case4 = PolynomialAdaptive::<_, 2, 5, 2, 2>::new(
+/// Section 4.4's adaptive robust law (Case 3).
+fn case3() -> AdaptiveRobust<Nsk, 2, 5, 2> {
+    AdaptiveRobust::new(case3_law(), bound(), TS).unwrap()
+}
+
+/// Section 4.4's polynomial-in-time adaptive law (Case 4), with its projection.
+fn case4() -> PolynomialAdaptive<Nsk, 2, 5, 2, 2> {
+    PolynomialAdaptive::<_, 2, 5, 2, 2>::new(
         law([15.0, 8.0], [50.0, 20.0]),
         [
             Vector::<2>::new(0.045, 0.0014),
@@ -206,26 +163,90 @@ fn control_steps_and_simulator_steps_allocate_nothing() {
         [Vector::<2>::new(0.0, 0.0), Vector::<2>::new(-0.5, -0.005)],
         [Vector::<2>::new(6.0, 0.02), Vector::<2>::new(0.5, 0.005)],
     )
-    .unwrap();
-    let (n, s) = steps(&mut case4);
-    results.push(("polynomial adaptive (case 4)", n, s));
-    let mut order3 = PolynomialAdaptive::<_, 2, 5, 2, 4>::new(
+    .unwrap()
+}
+
+/// [`steps`] of `c`, as a row named `name`.
+fn row<C: Controller<2>>(name: &'static str, mut c: C) -> Row {
+    let (n, s) = steps(&mut c);
+    (name, n, s)
+}
+
+/// Every controller of chapter 3 and its variants.
+fn controllers() -> Vec<Row> {
+    let pd = Pd::new(Gains::diagonal([15.0, 8.0], [150.0, 40.0])).unwrap();
+    let ct = ComputedTorque::new(law([22.0, 14.0], [150.0, 40.0])).with_mass_rate(true);
+    let mut rows = vec![row("pd", pd), row("computed torque", ct)];
+    for (name, compensator) in [
+        ("robust discontinuous", Compensator::Discontinuous),
+        ("robust saturation", Compensator::Saturation { eps: 0.08 }),
+        ("robust smooth", Compensator::Smooth { a: 10.0, b: 1.0 }),
+    ] {
+        let bound = BoundingFunction::Regressor {
+            kr: 2.0,
+            norm: RegressorNorm::Full,
+        };
+        rows.push(row(
+            name,
+            Robust::new(case3_law(), compensator, bound).unwrap(),
+        ));
+    }
+    let polynomial = BoundingFunction::Polynomial {
+        c0: 1.0,
+        c1: 2.0,
+        c2: 0.5,
+    };
+    let saturation = Compensator::Saturation { eps: 0.08 };
+    let poly_bound = Robust::new(case3_law(), saturation, polynomial).unwrap();
+    rows.push(row("robust polynomial bound", poly_bound));
+    for (name, form) in [
+        ("adaptive robust thm 3.2", AdaptiveRobustForm::Theorem32),
+        ("adaptive robust sec 4.4", AdaptiveRobustForm::Section44),
+    ] {
+        let c = case3()
+            .with_form(form)
+            .with_projection(Vector::zeros(), Vector::<2>::new(50.0, 25.0))
+            .unwrap();
+        rows.push(row(name, c));
+    }
+    rows.push(integral_saturation());
+    rows.push(row("polynomial adaptive (case 4)", case4()));
+    let order3 = PolynomialAdaptive::<_, 2, 5, 2, 4>::new(
         law([15.0, 8.0], [50.0, 20.0]),
         [Vector::<2>::new(0.01, 0.001); 4],
         TS,
     )
     .unwrap();
-    let (n, s) = steps(&mut order3);
-    results.push(("polynomial adaptive K=4", n, s));
-    let mut sat = Saturate::new(case3(), limit);
-    let (n, s) = steps(&mut sat);
-    results.push(("saturated adaptive robust", n, s));
-    let mut boxed: Box<dyn Controller<2>> = Box::new(ComputedTorque::new(case3_law));
-    let (n, s) = steps(&mut boxed);
-    results.push(("boxed computed torque", n, s));
+    rows.push(row("polynomial adaptive K=4", order3));
+    rows.push(row(
+        "saturated adaptive robust",
+        Saturate::new(case3(), LIMIT),
+    ));
+    let boxed: Box<dyn Controller<2>> = Box::new(ComputedTorque::new(case3_law()));
+    rows.push(row("boxed computed torque", boxed));
+    rows
+}
 
-    // the simulator: rig sensing (resolver, backward difference, limits, DAC), friction, a time-varying
-    // schedule, RK4 sub-steps; each sample is written into a buffer allocated beforehand
+/// Theorem 3.4's law with t_ε = 10 s: both its phases within the 20 s of steps.
+fn integral_saturation() -> Row {
+    let gains = IntegralSaturationGains {
+        adaptive: bound(),
+        ki: case3_law().gains().kd,
+        t_eps: 10.0,
+    };
+    let mut is = IntegralSaturation::new(case3_law(), gains, TS)
+        .unwrap()
+        .with_projection(Vector::zeros(), Vector::<2>::new(50.0, 25.0))
+        .unwrap();
+    let (n, s) = steps(&mut is);
+    assert!(is.integral().norm() > 0.0, "the integral phase ran");
+    ("integral saturation", n, s)
+}
+
+/// The simulator: rig sensing (resolver, backward difference, limits, DAC), friction, a time-varying
+/// schedule, RK4 sub-steps; each sample written into a buffer allocated beforehand. Run whole, then step by
+/// step.
+fn simulators() -> [Row; 2] {
     let r2 = 0.0508_f64 * 0.0508;
     let schedule = FnSchedule(move |t: f64| {
         let mw = (0.206 * t).min(3.289);
@@ -236,11 +257,11 @@ fn control_steps_and_simulator_steps_allocate_nothing() {
         )
     });
     let plant = Plant::new(Nsk, schedule).with_coulomb(Vector::<2>::new(7.84, 2.94), 0.01);
-    let mut sim = Simulator::new(plant, TS, 2, reference(0.0).q).with_sensing(Sensing::rig(limit));
+    let mut sim = Simulator::new(plant, TS, 2, reference(0.0).q).with_sensing(Sensing::rig(LIMIT));
     let mut case3 = case3();
     let mut log: Vec<Sample<2, 2>> = Vec::with_capacity(STEPS);
     let mut est = [0.0; 4];
-    let n = allocations_in(|| {
+    let whole = allocations_in(|| {
         sim.run(&mut case3, reference, STEPS, |s, c| {
             c.estimates(&mut est);
             log.push(*s);
@@ -252,20 +273,24 @@ fn control_steps_and_simulator_steps_allocate_nothing() {
         .iter()
         .map(|s| s.q[1] - s.reference.q[1])
         .fold(0.0f64, |a, e| a.max(e.abs()));
-    results.push(("simulator with rig sensing (case 3)", n, worst));
-    // and step by step with every controller type wrapped in the rig's limits
-    let mut sim = Simulator::new(plant, TS, 2, reference(0.0).q).with_sensing(Sensing::rig(limit));
-    let mut case4 = Saturate::new(case4, limit);
-    let n = allocations_in(|| {
+    // Step by step, with a controller wrapped in the rig's limits.
+    let mut sim = Simulator::new(plant, TS, 2, reference(0.0).q).with_sensing(Sensing::rig(LIMIT));
+    let mut case4 = Saturate::new(case4(), LIMIT);
+    let by_step = allocations_in(|| {
         for _ in 0..STEPS {
             let r = reference(sim.time());
             sim.step(&mut case4, &r).unwrap();
         }
     });
-    results.push(("simulator step by step (case 4)", n, sim.state().0[1]));
+    [
+        ("simulator with rig sensing (case 3)", whole, worst),
+        ("simulator step by step (case 4)", by_step, sim.state().0[1]),
+    ]
+}
 
-    // The kinematics and forward dynamics (issue 13): every frame, one frame by constant index and at run
-    // time, the centre of mass, both energies, q̈.
+/// The kinematics and forward dynamics (issue 13): every frame, one frame by constant index and at run
+/// time, the centre of mass, both energies, q̈.
+fn kinematics() -> Row {
     let mut check = 0.0;
     let n = allocations_in(|| {
         for k in 0..STEPS {
@@ -290,8 +315,17 @@ fn control_steps_and_simulator_steps_allocate_nothing() {
                 + qdd[0];
         }
     });
-    results.push(("kinematics and forward dynamics", n, check));
+    ("kinematics and forward dynamics", n, check)
+}
 
+#[test]
+fn control_steps_and_simulator_steps_allocate_nothing() {
+    // the counter sees an allocation when there is one
+    let seen = allocations_in(|| drop(std::hint::black_box(Vec::<f64>::with_capacity(3))));
+    assert_eq!(seen, 1, "the counting allocator must count");
+    let mut results = controllers();
+    results.extend(simulators());
+    results.push(kinematics());
     for (name, n, check) in &results {
         eprintln!("{name}: {n} allocations in {STEPS} steps (checksum {check:.6e})");
     }
