@@ -638,13 +638,7 @@ fn eval_gives_a_robot_without_mass_its_frames_and_regressor() {
         "states.json",
         r#"{"states": [{"q": [0.4, 0.0], "qd": [0, 0]}]}"#,
     );
-    let out = tvdyn(&["eval", &pathdiff(&bare), &pathdiff(&states)]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let json = eval(&bare, &states);
     let r = &json["results"][0];
     let num = |v: &Value| v.as_f64().unwrap();
     assert_eq!(r["com"], Value::Null, "{r}");
@@ -674,16 +668,21 @@ fn eval_gives_a_robot_without_mass_its_frames_and_regressor() {
         r#"{"states": [{"q": [0.4, 0.0], "qd": [0, 0], "links": {"l2": {"mass": 0}}},
                        {"q": [0.4, 0.0], "qd": [0, 0], "links": {"l2": {"mass": 3}}}]}"#,
     );
-    let out = tvdyn(&["eval", &pathdiff(&filled), &pathdiff(&states)]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let json = eval(&filled, &states);
     assert_eq!(json["results"][0]["com"], Value::Null);
     let com = &json["results"][1]["com"];
     // At (1, 0, 0) of l2, 2 m from the shoulder along the stretched arm.
     assert!((num(&com[0]) - 2.0 * 0.4f64.cos()).abs() < 1e-14, "{com}");
     assert!((num(&com[2]) + 2.0 * 0.4f64.sin()).abs() < 1e-14, "{com}");
+}
+
+/// `tvdyn eval urdf states`, which must succeed, as JSON.
+fn eval(urdf: &std::path::Path, states: &std::path::Path) -> Value {
+    let out = tvdyn(&["eval", &pathdiff(urdf), &pathdiff(states)]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
 }
