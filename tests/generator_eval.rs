@@ -2,7 +2,8 @@
 //! must-show 4), and the annotated URDFs stay valid URDF for other tools.
 
 use tvdyn_robots::{LiftLeaker, NskTwoLink, PouringArm};
-use tvdyn_tests::evaluation::compare;
+use tvdyn_tests::evaluation::{compare, compare_text};
+use tvdyn_tests::properties::check_model;
 
 #[test]
 fn compiled_nsk_equals_symbolic_evaluation() {
@@ -17,6 +18,36 @@ fn compiled_pouring_arm_equals_symbolic_evaluation() {
 #[test]
 fn compiled_lift_leaker_equals_symbolic_evaluation() {
     compare(&LiftLeaker, "robots/lift_leaker.urdf", 13, 300);
+}
+
+/// A gripper arm with its fingers held still by the derive's `lock` (refused as written: a `<mimic>`
+/// finger, two moving fingers on the hand).
+#[derive(Clone, Copy, Debug, Default, tvdyn::Model)]
+#[tvdyn(
+    urdf = "../codegen/tests/fixtures/urdf_cases/gripper.urdf",
+    lock = ["finger_left", "finger_right"]
+)]
+struct LockedGripper;
+
+/// Compiled, the locked model equals the evaluation of the file with the fingers written fixed, and passes
+/// the properties of every model.
+#[test]
+fn compiled_locked_joints_equal_the_file_with_them_fixed() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../codegen/tests/fixtures/urdf_cases/gripper.urdf"
+    );
+    let text = std::fs::read_to_string(path).unwrap();
+    let fixed = text.replace(r#"type="prismatic""#, r#"type="fixed""#);
+    assert_eq!(LockedGripper::JOINT_NAMES, ["shoulder", "elbow"]);
+    compare_text(
+        &LockedGripper,
+        "gripper.urdf, fingers fixed",
+        &fixed,
+        14,
+        300,
+    );
+    check_model(&LockedGripper, 15, 200, 3.0);
 }
 
 /// The annotation keeps each file a valid URDF for other tools: urdf-rs parses every robot.

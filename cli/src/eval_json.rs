@@ -45,7 +45,7 @@ struct LinkValues {
 }
 
 /// Evaluates `input` (the states file's bytes); `urdf_path`/`states_path` name the files in messages;
-/// `snap_angles` is `--snap-angles` (the default [`tvdyn_codegen::snap::DEFAULT`] without it).
+/// `options` are the command line's (`--snap-angles`, `--lock`), to which the states' gravity is added.
 ///
 /// The states are walked three times, each time holding one state at most: for the gravity (which the
 /// model needs, wherever it stands in the object), to check every state before anything is printed, and to
@@ -55,13 +55,13 @@ pub fn run(
     urdf: &str,
     states_path: &str,
     input: &[u8],
-    snap_angles: f64,
+    options: Options,
     out: &mut dyn Write,
 ) -> Result<(), CliError> {
     let fail = |message: String| CliError::Input(format!("{states_path}: {message}"));
     let text = decode(input).map_err(fail)?;
     let gravity = walk_states(text, states_path, &mut |_, _| Ok(()))?;
-    let mut options = Options::default().with_snap_angles(snap_angles);
+    let mut options = options;
     if let Some(g) = gravity {
         // Finite, and within what any planet's surface (or a test rig) exerts: 1e308 would overflow later.
         if !g.iter().all(|x| x.is_finite() && x.abs() <= 1e4) {
@@ -531,7 +531,7 @@ mod tests {
             urdf,
             "s.json",
             input,
-            tvdyn_codegen::snap::DEFAULT,
+            Options::default(),
             &mut out,
         )
         .unwrap();
@@ -545,7 +545,7 @@ mod tests {
             urdf,
             "s.json",
             br#"{"states": []}"#,
-            tvdyn_codegen::snap::DEFAULT,
+            Options::default(),
             &mut out,
         )
         .unwrap();

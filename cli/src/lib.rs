@@ -2,8 +2,8 @@
 //! tests can call exactly what the binary does.
 //!
 //! ```text
-//! tvdyn generate <URDF> [--type <NAME>] [--gravity <GX,GY,GZ>] [--snap-angles <RAD>]
-//! tvdyn eval <URDF> <STATES> [--snap-angles <RAD>]
+//! tvdyn generate <URDF> [--type <NAME>] [--gravity <GX,GY,GZ>] [--snap-angles <RAD>] [--lock <JOINT>]...
+//! tvdyn eval <URDF> <STATES> [--snap-angles <RAD>] [--lock <JOINT>]...
 //! ```
 //! Input errors go to stderr as `file:line:col: message` (URDF) or `file: states[i]…: message` (states), with
 //! exit status 1; usage errors name the bad argument, with status 2.
@@ -48,7 +48,8 @@ pub fn command() -> Command {
                         .value_parser(parse_gravity)
                         .help("Gravity in the root frame, m/s² (default 0,0,-9.81)"),
                 )
-                .arg(snap_angles()),
+                .arg(snap_angles())
+                .arg(lock()),
         )
         .subcommand(
             Command::new("eval")
@@ -61,8 +62,18 @@ pub fn command() -> Command {
                         .value_parser(value_parser!(PathBuf))
                         .help("The states: `{\"gravity\": [..], \"states\": [{\"q\": [..], \"qd\": [..], …}]}` (see the README)"),
                 )
-                .arg(snap_angles()),
+                .arg(snap_angles())
+                .arg(lock()),
         )
+}
+
+/// `--lock JOINT`, repeatable, both commands: the derive's `lock`.
+fn lock() -> Arg {
+    Arg::new("lock")
+        .long("lock")
+        .value_name("JOINT")
+        .action(clap::ArgAction::Append)
+        .help("Hold JOINT still at q = 0, as a fixed joint at its <origin> (a gripper's fingers, a branch off the chain; opt-in, repeatable, listed in the header)")
 }
 
 /// `--snap-angles RAD`, both commands: the derive's `snap_angles`.
@@ -145,7 +156,8 @@ fn generate(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
                 .copied()
                 .unwrap_or(Options::default().gravity),
         )
-        .with_snap_angles(snap_angles_of(m));
+        .with_snap_angles(snap_angles_of(m))
+        .with_lock(lock_of(m));
     let type_name = m.get_one::<String>("type");
     if let Some(name) = type_name {
         check_type_name(name)?;
@@ -169,7 +181,17 @@ fn eval(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
     let states_label = states.display().to_string();
     let input = std::fs::read(states)
         .map_err(|e| CliError::Input(format!("{states_label}: cannot read: {}", io_reason(&e))))?;
-    eval_json::run(&label, &text, &states_label, &input, snap_angles_of(m), out)
+    let options = Options::default()
+        .with_snap_angles(snap_angles_of(m))
+        .with_lock(lock_of(m));
+    eval_json::run(&label, &text, &states_label, &input, options, out)
+}
+
+/// `--lock`'s joints, in the order given.
+fn lock_of(m: &ArgMatches) -> Vec<String> {
+    m.get_many::<String>("lock")
+        .map(|joints| joints.cloned().collect())
+        .unwrap_or_default()
 }
 
 /// `--snap-angles`, or the default.

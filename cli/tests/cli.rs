@@ -678,11 +678,54 @@ fn eval_gives_a_robot_without_mass_its_frames_and_regressor() {
 
 /// `tvdyn eval urdf states`, which must succeed, as JSON.
 fn eval(urdf: &std::path::Path, states: &std::path::Path) -> Value {
-    let out = tvdyn(&["eval", &pathdiff(urdf), &pathdiff(states)]);
+    serde_json::from_slice(&succeeded(&["eval", &pathdiff(urdf), &pathdiff(states)])).unwrap()
+}
+
+/// What `tvdyn args` prints, which must succeed.
+fn succeeded(args: &[&str]) -> Vec<u8> {
+    let out = tvdyn(args);
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    serde_json::from_slice(&out.stdout).unwrap()
+    out.stdout
+}
+
+/// `--lock JOINT` (repeatable) holds joints still in both commands, as the derive's `lock` does: the
+/// gripper generates with its fingers locked, lists them in its header, and `eval` reports the arm's two
+/// joints; a joint the file does not have is an input error.
+#[test]
+fn lock_holds_joints_still_in_both_commands() {
+    let urdf = "codegen/tests/fixtures/urdf_cases/gripper.urdf";
+    let fingers = ["--lock", "finger_left", "--lock", "finger_right"];
+    let code = String::from_utf8(succeeded(&[&["generate", urdf][..], &fingers].concat())).unwrap();
+    assert!(
+        code.contains("//   joint \"finger_left\" (line 11) held at 0"),
+        "{}",
+        &code[..900]
+    );
+    assert!(code.contains("impl ::tvdyn::Model<2,"), "{}", &code[..900]);
+    let states = scratch_file(
+        "lock",
+        "states.json",
+        r#"{"states": [{"q": [0.1, 0.2], "qd": [0, 0]}]}"#,
+    );
+    let states = pathdiff(&states);
+    let json: Value = serde_json::from_slice(&succeeded(
+        &[&["eval", urdf, &states][..], &fingers].concat(),
+    ))
+    .unwrap();
+    assert_eq!(json["joints"], serde_json::json!(["shoulder", "elbow"]));
+    let out = tvdyn(&["generate", urdf, "--lock", "wrist"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.starts_with(&format!(
+            "{urdf}:1:1: lock: robot \"gripper_arm\" has no joint \"wrist\""
+        )),
+        "{err}"
+    );
+    let out = tvdyn(&["generate", urdf]);
+    assert_eq!(out.status.code(), Some(1), "refused as written");
 }

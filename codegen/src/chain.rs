@@ -296,6 +296,8 @@ pub struct Chain {
     pub bodies: Vec<Body>,
     /// Every link of the URDF, in file order.
     pub frames: Vec<Frame>,
+    /// The joints held still by the opt-in `lock` ([`crate::lock`]), for the header.
+    pub locked: Vec<crate::lock::Locked>,
     /// The angles taken as quarter turns by the opt-in `snap_angles` ([`crate::snap`]), for the header.
     pub snapped: Vec<crate::snap::Snapped>,
     /// The tolerance they were taken within, rad.
@@ -352,6 +354,7 @@ pub fn build(checked: &Checked<'_>) -> Chain {
         joints: Vec::new(),
         bodies: Vec::new(),
         frames: Vec::with_capacity(urdf.links.len()),
+        locked: Vec::new(),
         snapped: Vec::new(),
         snap_tolerance: crate::snap::DEFAULT,
         slid: Vec::new(),

@@ -8,7 +8,8 @@
 //! ```
 //!
 //! `snap_angles = 1e-4` (opt-in, rad) takes the `<origin rpy>` angles within it of a quarter turn as that
-//! turn ([`crate::snap`]); the angles so taken are listed in the doc of the type's inherent impl.
+//! turn ([`crate::snap`]); `lock = ["finger_joint1", "finger_joint2"]` (opt-in) holds those joints still at
+//! q = 0 ([`crate::lock`]). What either changed is listed in the doc of the type's inherent impl.
 
 use std::path::Path;
 
@@ -103,9 +104,12 @@ impl Request {
                 }
                 options.snap_angles = tolerance;
                 Ok(())
+            } else if meta.path.is_ident("lock") {
+                options.lock = joint_names(&meta.value()?.parse()?)?;
+                Ok(())
             } else {
                 Err(meta.error(
-                    "unknown key: expected `urdf = \"...\"`, `gravity = [gx, gy, gz]` or `snap_angles = rad`",
+                    "unknown key: expected `urdf = \"...\"`, `gravity = [gx, gy, gz]`, `snap_angles = rad` or `lock = [\"joint\", ...]`",
                 ))
             }
         })?;
@@ -217,6 +221,24 @@ impl Request {
     }
 }
 
+/// `["a", "b"]`: the joints of `lock`.
+fn joint_names(array: &syn::ExprArray) -> syn::Result<Vec<String>> {
+    array
+        .elems
+        .iter()
+        .map(|e| match e {
+            syn::Expr::Lit(syn::ExprLit {
+                lit: syn::Lit::Str(s),
+                ..
+            }) => Ok(s.value()),
+            other => Err(syn::Error::new(
+                other.span(),
+                "lock = [\"joint\", ...] takes joint names as strings",
+            )),
+        })
+        .collect()
+}
+
 fn number(e: &syn::Expr) -> syn::Result<f64> {
     match e {
         syn::Expr::Lit(syn::ExprLit {
@@ -288,6 +310,14 @@ mod tests {
                 quote! { #[tvdyn(urdf = "nsk_two_link.urdf", snap_angles = "1e-4")] struct Arm; },
                 "expected a number",
             ),
+            (
+                quote! { #[tvdyn(urdf = "nsk_two_link.urdf", lock = [elbow])] struct Arm; },
+                "lock = [\\\"joint\\\", ...] takes joint names as strings",
+            ),
+            (
+                quote! { #[tvdyn(urdf = "nsk_two_link.urdf", lock = ["elbw"])] struct Arm; },
+                "nsk_two_link.urdf:1:1: lock: robot \\\"nsk_two_link\\\" has no joint \\\"elbw\\\"; did you mean \\\"elbow\\\"?",
+            ),
         ];
         for (input, want) in cases {
             let out = expand(input, &robots()).to_string();
@@ -335,6 +365,19 @@ mod tests {
         let input = quote! { #[tvdyn(urdf = "a.urdf")] struct Arm; };
         let default = Request::parse(input).unwrap().options.snap_angles;
         assert_eq!(default, crate::snap::DEFAULT);
+    }
+
+    /// `lock` reaches the options, and the joints it held are the doc of the type, the robot a joint
+    /// shorter.
+    #[test]
+    fn locked_joints_are_documented_on_the_type() {
+        let input = quote! { #[tvdyn(urdf = "a.urdf", lock = ["j1", "j2"])] struct Arm; };
+        assert_eq!(Request::parse(input).unwrap().options.lock, ["j1", "j2"]);
+        let input = quote! { #[tvdyn(urdf = "nsk_two_link.urdf", lock = ["elbow"])] struct Arm; };
+        let out = expand(input, &robots()).to_string();
+        let doc = "# [doc = \" - joint \\\"elbow\\\" (line";
+        assert!(out.contains(doc), "{doc} not in {out}");
+        assert!(out.contains("impl :: tvdyn :: Model < 1 ,"), "{out}");
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! tvdyn-codegen: annotated URDF → time-varying Lagrangian model → specialised Rust.
 //!
 //! The data flow is one way, one module a stage:
-//! [`urdf`] (parse, with positions) → [`snap`] (opt-in) → [`check`] (every rule, all errors collected) →
+//! [`urdf`] (parse, with positions) → [`lock`] and [`snap`] (opt-in) → [`check`] (every rule, all errors collected) →
 //! [`chain`] (bodies, lumping) → [`slide`] (weighed) → [`dynamics`] (the symbolic model, on the expression
 //! graph of [`sym`], with its [`base`] parameters) → [`emit`] (Rust) or [`eval`] (numbers). What the model
 //! delivers — its terms, their inputs and shapes — is the table of [`terms`]. The derive macro, `build.rs`
@@ -16,6 +16,7 @@ pub mod dynamics;
 pub mod emit;
 pub mod eval;
 pub mod format;
+pub mod lock;
 pub mod slide;
 pub mod snap;
 pub mod sym;
@@ -28,9 +29,11 @@ pub use dynamics::{Formulation, Options, SymbolicModel};
 /// Parses, checks and derives the model of URDF `text`; `file` names it in messages.
 pub fn load(file: &str, text: &str, options: &Options) -> Result<SymbolicModel, Diagnostics> {
     let mut urdf = urdf::parse(file, text)?;
+    let locked = lock::lock_joints(file, &mut urdf, &options.lock)?;
     let snapped = snap_checked(file, &mut urdf, options.snap_angles)?;
     let checked = check::check(&urdf)?;
     let mut chain = chain::build(&checked);
+    chain.locked = locked;
     chain.snapped = snapped;
     chain.snap_tolerance = options.snap_angles;
     Ok(derive_weighing_slides(&chain, options))
@@ -138,6 +141,7 @@ fn internal_error(file: &str, what: String) -> Diagnostics {
 /// The `@generated` header: where the code comes from, the sizes, the operations of each term and the form
 /// each was derived in.
 pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
+    let locked = locked_lines(model);
     let forms: String = model.forms.iter().map(|c| format!("//   {c}\n")).collect();
     let no_mass: String = model
         .chain
@@ -150,7 +154,7 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
          // Robot \"{}\": {} joints, φ0 {} constant parameters, φ1 {} time-varying; the type is `{type_name}`.\n\
          // Operations: {}.\n\
          // Frames ({} links), each set together: {}.{}\n\
-         {}{}{no_mass}\
+         {locked}{}{}{no_mass}\
          // Each term in the exact form with the fewest operations (the other forms' counts in parentheses):\n\
          {forms}\n",
         env!("CARGO_PKG_VERSION"),
@@ -166,6 +170,16 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
         snapped_lines(model),
         slid_line(model),
     )
+}
+
+/// The header's lines of the joints `lock` held still, if any.
+fn locked_lines(model: &SymbolicModel) -> String {
+    let locked = &model.chain.locked;
+    if locked.is_empty() {
+        return String::new();
+    }
+    let lines: String = locked.iter().map(|l| format!("//   {l}\n")).collect();
+    format!("// Joints held still (`lock`), each taken as a fixed joint at its <origin>: the robot as its user stated it, not as written:\n{lines}")
 }
 
 /// `M 94+ 119* 10trig, …`: each term's additions, multiplications, divisions (where any) and sines and

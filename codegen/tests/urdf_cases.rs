@@ -237,7 +237,7 @@ fn mimic_joints_are_refused_at_their_line() {
     );
     // The way out a gripper needs, and the joint followed.
     assert!(e.contains("(it follows joint \"j1\")"), "{e}");
-    assert!(e.contains("make it type=\"fixed\""), "{e}");
+    assert!(e.contains("`lock` it and the joint it follows"), "{e}");
 }
 
 #[test]
@@ -262,5 +262,47 @@ fn elements_of_other_namespaces_are_ignored() {
     assert_eq!(
         code("a", &fixture("namespaced.urdf")),
         code("a", &fixture("revolute.urdf"))
+    );
+}
+
+/// `lock` holds joints still at q = 0: the gripper, refused as written (two moving fingers on the hand,
+/// one a `<mimic>`), is with both fingers locked the same robot as the file with them written fixed; with
+/// the mimicking finger alone locked, the other still moves; a name that is no joint is refused.
+#[test]
+fn locked_joints_are_fixed_joints() {
+    let text = fixture("gripper.urdf");
+    let locked = |names: &[&str]| {
+        let options = Options::default().with_lock(names.iter().map(|s| s.to_string()).collect());
+        tvdyn_codegen::load("gripper.urdf", &text, &options)
+    };
+    let refused = tvdyn_codegen::load("gripper.urdf", &text, &Options::default()).unwrap_err();
+    assert!(refused.to_string().contains("has <mimic>"), "{refused}");
+    let both = locked(&["finger_left", "finger_right"]).unwrap();
+    let fixed = text.replace(r#"type="prismatic""#, r#"type="fixed""#);
+    let written = load("gripper_fixed.urdf", &fixed);
+    assert_eq!(both.joints, ["shoulder", "elbow"]);
+    assert_eq!(both.joints, written.joints);
+    same_numbers(&both, &written, "locked fingers");
+    let names = |m: &SymbolicModel| {
+        m.chain
+            .locked
+            .iter()
+            .map(|l| l.joint.clone())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(names(&both), ["finger_left", "finger_right"]);
+    let header = tvdyn_codegen::header("gripper.urdf", &both, "Case");
+    assert!(
+        header.contains("//   joint \"finger_right\" (line 13) held at 0"),
+        "{header}"
+    );
+    let one = locked(&["finger_right"]).unwrap();
+    assert_eq!(one.joints, ["shoulder", "elbow", "finger_left"]);
+    let e = locked(&["finger_middle"]).unwrap_err().to_string();
+    assert!(
+        e.starts_with(
+            "gripper.urdf:1:1: lock: robot \"gripper_arm\" has no joint \"finger_middle\""
+        ),
+        "{e}"
     );
 }

@@ -56,7 +56,7 @@ pub use derive::{derive, derive_in};
 /// assert_eq!((options.gravity[2], options.snap_angles), (-1.62, 1e-4));
 /// assert_eq!(options.formulation, Formulation::Auto);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
 pub struct Options {
     /// Gravity in the root frame, m/s².
@@ -67,6 +67,8 @@ pub struct Options {
     /// ([`crate::snap`]); the default, [`crate::snap::DEFAULT`] = 1e-11 rad, changes nothing. [`crate::load`]
     /// refuses a value outside [`crate::snap::check_tolerance`]'s range, as the derive and the CLI do.
     pub snap_angles: f64,
+    /// Joints held still at q = 0 ([`crate::lock`]): each taken as a fixed joint at its `<origin>`.
+    pub lock: Vec<String>,
 }
 
 impl Default for Options {
@@ -75,6 +77,7 @@ impl Default for Options {
             gravity: [0.0, 0.0, -9.81],
             formulation: Formulation::Auto,
             snap_angles: crate::snap::DEFAULT,
+            lock: Vec::new(),
         }
     }
 }
@@ -95,6 +98,13 @@ impl Options {
     pub fn with_snap_angles(self, tolerance: f64) -> Self {
         Options {
             snap_angles: tolerance,
+            ..self
+        }
+    }
+    /// With the joints `names` held still at q = 0 ([`crate::lock`]).
+    pub fn with_lock(self, names: Vec<String>) -> Self {
+        Options {
+            lock: names,
             ..self
         }
     }

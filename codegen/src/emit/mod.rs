@@ -124,33 +124,43 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> Result<String, EmitE
     Ok(out)
 }
 
-/// The doc of the inherent impl where `snap_angles` took angles as quarter turns: the list the `@generated`
-/// header prints, in the one place a derive's user sees it (rustdoc of the type), since the derive's
-/// expansion has no comments; the joints that move no mass ([`crate::chain::Chain::joints_moving_no_mass`])
-/// are named there too. Empty where nothing was snapped and every joint moves mass, so that the code is the
-/// same to the byte.
+/// The doc of the inherent impl where `lock` held joints still or `snap_angles` took angles as quarter
+/// turns: the lists the `@generated` header prints, in the one place a derive's user sees them (rustdoc of
+/// the type), since the derive's expansion has no comments; the joints that move no mass
+/// ([`crate::chain::Chain::joints_moving_no_mass`]) are named there too. Empty where nothing was locked or
+/// snapped and every joint moves mass, so that the code is the same to the byte.
 fn snapped_doc(chain: &crate::chain::Chain) -> String {
-    let no_mass = chain.no_mass_lines();
-    if chain.snapped.is_empty() && no_mass.is_empty() {
-        return String::new();
+    let mut sections: Vec<Vec<String>> = Vec::new();
+    if !chain.locked.is_empty() {
+        let mut lines = vec![
+            "Joints held still (`lock`), each taken as a fixed joint at its `<origin>`: the robot as its \
+             user stated it, not as written."
+                .to_string(),
+            String::new(),
+        ];
+        lines.extend(chain.locked.iter().map(|l| format!("- {l}")));
+        sections.push(lines);
     }
-    let mut lines = Vec::new();
     if !chain.snapped.is_empty() {
-        lines.push(format!(
-            "`<origin rpy>` angles taken as the quarter turns they are within {} rad of (`snap_angles`): \
-             the robot as its user stated it, not as written.",
-            chain.snap_tolerance
-        ));
-        lines.push(String::new());
+        let mut lines = vec![
+            format!(
+                "`<origin rpy>` angles taken as the quarter turns they are within {} rad of \
+                 (`snap_angles`): the robot as its user stated it, not as written.",
+                chain.snap_tolerance
+            ),
+            String::new(),
+        ];
         lines.extend(chain.snapped.iter().map(|s| format!("- {s}")));
+        sections.push(lines);
     }
-    for line in no_mass {
-        if !lines.is_empty() {
-            lines.push(String::new());
-        }
-        lines.push(format!("The {line}."));
-    }
-    lines
+    sections.extend(
+        chain
+            .no_mass_lines()
+            .into_iter()
+            .map(|l| vec![format!("The {l}.")]),
+    );
+    sections
+        .join(&String::new())
         .iter()
         .map(|l| {
             // `/// text` is `#[doc = " text"]`; an empty line, `#[doc = ""]`.

@@ -5,7 +5,7 @@
 /// The name among `known` that `name` is a near miss of: the same but for case or `-` for `_`, or within
 /// one edit (two for names of eight or more letters) of a name of at least four letters. An exact match is
 /// not a near miss.
-pub(super) fn near_miss(name: &str, known: &[&'static str]) -> Option<&'static str> {
+pub(crate) fn near_miss<'k>(name: &str, known: &[&'k str]) -> Option<&'k str> {
     if known.contains(&name) {
         return None;
     }

@@ -1,0 +1,60 @@
+#!/usr/bin/env python3
+"""`lock` against Pinocchio's buildReducedModel at the zero configuration (docs/outside_checks.md).
+
+Run with the Pinocchio venv's python, from the repository's root, after `cargo build --release -p tvdyn-cli`:
+
+  $HOME/.cache/pinocchio-anchor/venv/bin/python tools/lock_check.py ROBOT.urdf JOINT [JOINT ...]
+
+Builds the URDF's model (buildModelFromUrdf: a <mimic> joint is a joint of its own), locks JOINT ... at
+q = 0, and compares its M (crba, symmetrised), C (computeCoriolisMatrix) and g at 10 seeded states with
+`tvdyn eval --lock JOINT ...`, as |tvdyn - Pinocchio| / max(1, |Pinocchio|); exits 1 past 1e-9.
+"""
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pinocchio as pin
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+TVDYN = os.path.join(REPO, "target", "release", "tvdyn")
+
+
+def main(urdf, locked):
+    full = pin.buildModelFromUrdf(urdf)
+    model = pin.buildReducedModel(full, [full.getJointId(n) for n in locked], pin.neutral(full))
+    data = model.createData()
+    rng = np.random.default_rng(0)
+    states = []
+    for _ in range(10):
+        th, qd = rng.uniform(-np.pi, np.pi, model.nv), rng.uniform(-2, 2, model.nv)
+        q = np.zeros(model.nq)
+        for j in model.joints[1:]:
+            if j.nq == j.nv:
+                q[j.idx_q] = th[j.idx_v]
+            else:  # continuous: (cos, sin)
+                q[j.idx_q], q[j.idx_q + 1] = np.cos(th[j.idx_v]), np.sin(th[j.idx_v])
+        M = pin.crba(model, data, q)
+        M = np.triu(M) + np.triu(M, 1).T
+        states.append(dict(q=th.tolist(), qd=qd.tolist(), M=M, C=pin.computeCoriolisMatrix(model, data, q, qd),
+                           g=pin.computeGeneralizedGravity(model, data, q)))
+    path = os.path.join(REPO, "target", "lock_check_states.json")
+    with open(path, "w") as f:
+        json.dump({"states": [dict(q=s["q"], qd=s["qd"]) for s in states]}, f)
+    args = [TVDYN, "eval", urdf, path] + [a for n in locked for a in ("--lock", n)]
+    ours = json.loads(subprocess.run(args, capture_output=True, text=True, check=True).stdout)
+    joints = [model.names[i] for i in range(1, model.njoints)]
+    if ours["joints"] != joints:
+        sys.exit("joints %s, Pinocchio's %s" % (ours["joints"], joints))
+    worst = {k: max(np.abs(np.asarray(r[k]) - s[k]).max() / max(1.0, np.abs(s[k]).max())
+                    for r, s in zip(ours["results"], states)) for k in ("M", "C", "g")}
+    print("%s, %s locked: %d joints; %s" % (os.path.basename(urdf), ", ".join(locked), model.nv,
+                                          " ".join("%s %.1e" % kv for kv in worst.items())))
+    return 1 if max(worst.values()) > 1e-9 else 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    sys.exit(main(sys.argv[1], sys.argv[2:]))
