@@ -5,7 +5,9 @@ use proc_macro::TokenStream;
 /// Derives `tvdyn::Model` for a unit struct from the URDF named by `#[tvdyn(urdf = "...")]` (relative to
 /// the crate's `CARGO_MANIFEST_DIR`); optional `gravity = [gx, gy, gz]` (default `[0.0, 0.0, -9.81]`) and
 /// `snap_angles = rad` (opt-in, 1e-11 to 0.01: `<origin rpy>` angles within it of a quarter turn are taken as
-/// that turn; `tvdyn generate --snap-angles` lists them in its header; see `tvdyn_codegen::snap`).
+/// that turn; `tvdyn generate --snap-angles` lists them in its header; see `tvdyn_codegen::snap`) and
+/// `lock = ["joint", ...]` (opt-in: those joints held still at q = 0, as fixed joints; see
+/// `tvdyn_codegen::lock`).
 #[proc_macro_derive(Model, attributes(tvdyn))]
 pub fn derive_model(input: TokenStream) -> TokenStream {
     let manifest_dir = std::env::var_os("CARGO_MANIFEST_DIR").unwrap_or_default();
