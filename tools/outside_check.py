@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The generator on URDFs it was never tuned on, against Pinocchio (docs/outside_checks.md).
 
-Run with the Pinocchio venv's python (../shared/tools/pinocchio/setup.sh installs it), from the repository's
-root, after `cargo build --release -p tvdyn-cli`:
+Run with the Pinocchio venv's python (../shared/tools/pinocchio/setup.sh installs it; PIN_TOOLS names that
+directory if it is not beside the repository), after `cargo build --release -p tvdyn-cli`:
 
   $HOME/.cache/pinocchio-anchor/venv/bin/python tools/outside_check.py [--out DIR] ROBOT.urdf ...
 
@@ -27,7 +27,10 @@ import numpy as np
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TVDYN = os.path.join(REPO, "target", "release", "tvdyn")
-REF_DATA = os.path.join(REPO, "..", "shared", "tools", "pinocchio", "ref_data.py")
+# The shared Pinocchio harness, used, never copied (as tools/bench_anchor.sh: PIN_TOOLS, default beside the
+# repository).
+PIN_TOOLS = os.environ.get("PIN_TOOLS", os.path.join(REPO, "..", "shared", "tools", "pinocchio"))
+REF_DATA = os.path.join(PIN_TOOLS, "ref_data.py")
 KINEMATICS = os.path.join(REPO, "tools", "kinematics_reference.py")
 FIELDS = ["m", "mx", "my", "mz", "ixx", "ixy", "iyy", "ixz", "iyz", "izz"]
 TOL = 1e-9
@@ -136,6 +139,9 @@ def main():
     p.add_argument("--out", default=os.path.join(REPO, "target", "outside_check"))
     p.add_argument("urdfs", nargs="+")
     args = p.parse_args()
+    for needed in TVDYN, REF_DATA:
+        if not os.path.exists(needed):
+            sys.exit("%s not found (the CLI: cargo build --release -p tvdyn-cli; the harness: set PIN_TOOLS)" % needed)
     for sub in "dynamics", "kinematics":
         os.makedirs(os.path.join(args.out, sub), exist_ok=True)
     outcome, refusals, worst, past, bugs = collections.Counter(), collections.Counter(), {}, [], []
