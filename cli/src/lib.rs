@@ -150,14 +150,11 @@ pub fn run(args: &[String], out: &mut dyn Write) -> Result<(), CliError> {
 
 /// `tvdyn generate`.
 fn generate(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
-    let options = Options::default()
-        .with_gravity(
-            m.get_one::<[f64; 3]>("gravity")
-                .copied()
-                .unwrap_or(Options::default().gravity),
-        )
-        .with_snap_angles(snap_angles_of(m))
-        .with_lock(lock_of(m));
+    let options = shared_options(m).with_gravity(
+        m.get_one::<[f64; 3]>("gravity")
+            .copied()
+            .unwrap_or(Options::default().gravity),
+    );
     let type_name = m.get_one::<String>("type");
     if let Some(name) = type_name {
         check_type_name(name)?;
@@ -181,24 +178,23 @@ fn eval(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
     let states_label = states.display().to_string();
     let input = std::fs::read(states)
         .map_err(|e| CliError::Input(format!("{states_label}: cannot read: {}", io_reason(&e))))?;
-    let options = Options::default()
-        .with_snap_angles(snap_angles_of(m))
-        .with_lock(lock_of(m));
-    eval_json::run(&label, &text, &states_label, &input, options, out)
+    eval_json::run(&label, &text, &states_label, &input, shared_options(m), out)
 }
 
-/// `--lock`'s joints, in the order given.
-fn lock_of(m: &ArgMatches) -> Vec<String> {
-    m.get_many::<String>("lock")
-        .map(|joints| joints.cloned().collect())
-        .unwrap_or_default()
-}
-
-/// `--snap-angles`, or the default.
-fn snap_angles_of(m: &ArgMatches) -> f64 {
-    m.get_one::<f64>("snap_angles")
+/// The options both commands take: `--snap-angles` (or the default) and `--lock`'s joints, in the order
+/// given.
+fn shared_options(m: &ArgMatches) -> Options {
+    let snap_angles = m
+        .get_one::<f64>("snap_angles")
         .copied()
-        .unwrap_or(Options::default().snap_angles)
+        .unwrap_or(Options::default().snap_angles);
+    let lock = m
+        .get_many::<String>("lock")
+        .map(|joints| joints.cloned().collect())
+        .unwrap_or_default();
+    Options::default()
+        .with_snap_angles(snap_angles)
+        .with_lock(lock)
 }
 
 /// A required path argument.
