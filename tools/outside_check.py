@@ -12,7 +12,8 @@ M, C, g and the regressor, 20 seeded states) and kinematics (tools/kinematics_re
 pose and Jacobian, the centre of mass, the energies, aba's qdd), and `tvdyn eval` at the same states. Prints
 one line a URDF and a summary: how many generate, the refusals by kind, the worst relative difference of
 each quantity (relative to max(1, |Pinocchio's|), as the reference tests measure it), and every URDF past
-the reference tests' 1e-9.
+the reference tests' 1e-9; exits 1 on either. A URDF that generates but that Pinocchio's scripts cannot take
+(ref_data.py fails on a single joint) is listed as not checked.
 """
 import argparse
 import collections
@@ -120,13 +121,17 @@ def kinematics(urdf, stem):
     return e, with_fd, S[0]["com"] is None
 
 
+class Unchecked(Exception):
+    """Pinocchio's scripts could not compute the reference (a limit of theirs, not a fault of tvdyn)."""
+
+
 def reference(script, urdf, sub):
     """Pinocchio's data for `urdf`, computed once into OUT/sub (delete OUT to recompute)."""
     if os.path.exists(os.path.join(args.out, sub, stem_of(urdf) + ".json")):
         return
     out = run([sys.executable, script, "--n", "20", "--seed", "0", "--out", os.path.join(args.out, sub), urdf])
     if out is None or not os.path.exists(os.path.join(args.out, sub, stem_of(urdf) + ".json")):
-        raise RuntimeError("%s failed: %s" % (os.path.basename(script), "timeout" if out is None else out.stderr[-300:]))
+        raise Unchecked("%s failed: %s" % (os.path.basename(script), "timeout" if out is None else out.stderr[-300:]))
 
 
 def stem_of(urdf):
@@ -144,7 +149,7 @@ def main():
             sys.exit("%s not found (the CLI: cargo build --release -p tvdyn-cli; the harness: set PIN_TOOLS)" % needed)
     for sub in "dynamics", "kinematics":
         os.makedirs(os.path.join(args.out, sub), exist_ok=True)
-    outcome, refusals, worst, past, bugs = collections.Counter(), collections.Counter(), {}, [], []
+    outcome, refusals, worst, past, bugs, unchecked = collections.Counter(), collections.Counter(), {}, [], [], []
     kinds = collections.Counter()
     for urdf in args.urdfs:
         stem = stem_of(urdf)
@@ -161,6 +166,11 @@ def main():
         try:
             reference(REF_DATA, urdf, "dynamics")
             reference(KINEMATICS, urdf, "kinematics")
+        except Unchecked as why:
+            unchecked.append((stem, str(why).splitlines()[-1]))
+            print("%s: generated, not checked: %s" % (stem, unchecked[-1][1]))
+            continue
+        try:
             e = dynamics(urdf, stem)
             k, with_fd, massless = kinematics(urdf, stem)
         except RuntimeError as err:
@@ -176,9 +186,9 @@ def main():
         if max(e.values()) > TOL:
             past.append((stem, max(e.items(), key=lambda kv: kv[1])))
         print("%s: generated; %s" % (stem, " ".join("%s %.1e" % kv for kv in sorted(e.items()))))
-    print("\n%d URDFs: %d generated (%s), %d refused, %d bugs"
+    print("\n%d URDFs: %d generated (%s; %d not checked: Pinocchio's scripts failed), %d refused, %d bugs"
           % (len(args.urdfs), outcome["generated"], ", ".join("%d %s" % (n, kind) for kind, n in sorted(kinds.items())),
-             outcome["refused"], outcome["bug"]))
+             len(unchecked), outcome["refused"], len(bugs)))
     for kind, count in refusals.most_common():
         print("  refused %3d × %s" % (count, kind))
     print("worst relative difference from Pinocchio:")
@@ -186,6 +196,8 @@ def main():
         print("  %-17s %.1e  (%s)" % (key, v, stem))
     for stem, (key, v) in past:
         print("PAST %.0e: %s %s %.1e" % (TOL, stem, key, v))
+    for stem, what in unchecked:
+        print("NOT CHECKED: %s: %s" % (stem, what))
     for stem, what in bugs:
         print("BUG: %s: %s" % (stem, what))
     return 1 if bugs or past else 0
