@@ -50,6 +50,43 @@ fn compiled_locked_joints_equal_the_file_with_them_fixed() {
     check_model(&LockedGripper, 15, 200, 3.0);
 }
 
+/// The left arm of a torso with two arms and a head, picked out of the tree by the derive's `tip` (refused
+/// as written: three moving branches on the torso).
+#[derive(Clone, Copy, Debug, Default, tvdyn::Model)]
+#[tvdyn(
+    urdf = "../codegen/tests/fixtures/urdf_cases/two_arms.urdf",
+    tip = "left_tool"
+)]
+struct LeftArm;
+
+/// Compiled, the chain to the tip equals the evaluation of the file with the head and the right arm written
+/// fixed, and passes the properties of every model.
+#[test]
+fn compiled_chain_to_a_tip_equals_the_file_with_the_rest_fixed() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../codegen/tests/fixtures/urdf_cases/two_arms.urdf"
+    );
+    let mut text = std::fs::read_to_string(path).unwrap();
+    for joint in ["head_pan", "right_shoulder", "right_elbow"] {
+        let at = text.find(&format!("<joint name=\"{joint}\"")).unwrap();
+        let line = at + text[at..].find('\n').unwrap();
+        let fixed = text[at..line].replace(r#"type="revolute""#, r#"type="fixed""#);
+        let fixed = fixed.replace(r#"type="continuous""#, r#"type="fixed""#);
+        text.replace_range(at..line, &fixed);
+    }
+    let joints = ["torso", "left_shoulder", "left_elbow", "left_wrist"];
+    assert_eq!(LeftArm::JOINT_NAMES, joints);
+    compare_text(
+        &LeftArm,
+        "two_arms.urdf, off the chain fixed",
+        &text,
+        16,
+        300,
+    );
+    check_model(&LeftArm, 17, 200, 3.0);
+}
+
 /// The annotation keeps each file a valid URDF for other tools: urdf-rs parses every robot.
 #[test]
 fn annotated_urdfs_parse_with_urdf_rs() {

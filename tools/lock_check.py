@@ -3,11 +3,12 @@
 
 Run with the Pinocchio venv's python, from the repository's root, after `cargo build --release -p tvdyn-cli`:
 
-  $HOME/.cache/pinocchio-anchor/venv/bin/python tools/lock_check.py ROBOT.urdf JOINT [JOINT ...]
+  $HOME/.cache/pinocchio-anchor/venv/bin/python tools/lock_check.py ROBOT.urdf [--tip LINK] [JOINT[=Q] ...]
 
 Builds the URDF's model (buildModelFromUrdf: a <mimic> joint is a joint of its own), locks JOINT ... at
-q = 0, and compares its M (crba, symmetrised), C (computeCoriolisMatrix) and g at 10 seeded states with
-`tvdyn eval --lock JOINT ...`, as |tvdyn - Pinocchio| / max(1, |Pinocchio|); exits 1 past 1e-9.
+q = Q (default 0; the reference configuration of buildReducedModel) (and with --tip every joint that does not support LINK's frame: `tvdyn --tip LINK`), and compares its
+M (crba, symmetrised), C (computeCoriolisMatrix) and g at 10 seeded states with
+`tvdyn eval --lock JOINT[=Q] ... [--tip LINK]`, as |tvdyn - Pinocchio| / max(1, |Pinocchio|); exits 1 past 1e-9.
 """
 import json
 import os
@@ -21,9 +22,21 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TVDYN = os.path.join(REPO, "target", "release", "tvdyn")
 
 
-def main(urdf, locked):
+def main(urdf, locked, tip=None):
     full = pin.buildModelFromUrdf(urdf)
-    model = pin.buildReducedModel(full, [full.getJointId(n) for n in locked], pin.neutral(full))
+    reference = pin.neutral(full)
+    for lock in locked:
+        name, _, at = lock.partition("=")
+        j = full.joints[full.getJointId(name)]
+        if j.nq == j.nv:
+            reference[j.idx_q] = float(at or 0)
+        else:  # continuous: (cos, sin)
+            reference[j.idx_q], reference[j.idx_q + 1] = np.cos(float(at or 0)), np.sin(float(at or 0))
+    ids = {full.getJointId(n.partition("=")[0]) for n in locked}
+    if tip is not None:
+        supports = set(full.supports[full.frames[full.getFrameId(tip, pin.FrameType.BODY)].parentJoint])
+        ids |= set(range(1, full.njoints)) - supports
+    model = pin.buildReducedModel(full, sorted(ids), reference)
     data = model.createData()
     rng = np.random.default_rng(0)
     states = []
@@ -43,18 +56,26 @@ def main(urdf, locked):
     with open(path, "w") as f:
         json.dump({"states": [dict(q=s["q"], qd=s["qd"]) for s in states]}, f)
     args = [TVDYN, "eval", urdf, path] + [a for n in locked for a in ("--lock", n)]
+    args += ["--tip", tip] if tip is not None else []
     ours = json.loads(subprocess.run(args, capture_output=True, text=True, check=True).stdout)
     joints = [model.names[i] for i in range(1, model.njoints)]
     if ours["joints"] != joints:
         sys.exit("joints %s, Pinocchio's %s" % (ours["joints"], joints))
     worst = {k: max(np.abs(np.asarray(r[k]) - s[k]).max() / max(1.0, np.abs(s[k]).max())
                     for r, s in zip(ours["results"], states)) for k in ("M", "C", "g")}
-    print("%s, %s locked: %d joints; %s" % (os.path.basename(urdf), ", ".join(locked), model.nv,
+    held = ", ".join(locked + (["off the chain to " + tip] if tip is not None else []))
+    print("%s, %s locked: %d joints; %s" % (os.path.basename(urdf), held, model.nv,
                                           " ".join("%s %.1e" % kv for kv in worst.items())))
     return 1 if max(worst.values()) > 1e-9 else 0
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 3:
+    args = sys.argv[1:]
+    tip = None
+    if "--tip" in args[1:-1]:
+        at = args.index("--tip")
+        tip = args[at + 1]
+        del args[at:at + 2]
+    if len(args) < 1 or (len(args) < 2 and tip is None):
         sys.exit(__doc__)
-    sys.exit(main(sys.argv[1], sys.argv[2:]))
+    sys.exit(main(args[0], args[1:], tip))

@@ -2,8 +2,8 @@
 //! tests can call exactly what the binary does.
 //!
 //! ```text
-//! tvdyn generate <URDF> [--type <NAME>] [--gravity <GX,GY,GZ>] [--snap-angles <RAD>] [--lock <JOINT>]...
-//! tvdyn eval <URDF> <STATES> [--snap-angles <RAD>] [--lock <JOINT>]...
+//! tvdyn generate <URDF> [--type <NAME>] [--gravity <GX,GY,GZ>] [--snap-angles <RAD>] [--lock <JOINT[=Q]>]... [--tip <LINK>]
+//! tvdyn eval <URDF> <STATES> [--snap-angles <RAD>] [--lock <JOINT[=Q]>]... [--tip <LINK>]
 //! ```
 //! Input errors go to stderr as `file:line:col: message` (URDF) or `file: states[i]…: message` (states), with
 //! exit status 1; usage errors name the bad argument, with status 2.
@@ -14,6 +14,7 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use clap::{value_parser, Arg, ArgMatches, Command};
+use tvdyn_codegen::lock::Lock;
 use tvdyn_codegen::Options;
 
 /// The command line, on clap's builder (its derive would compile a second `syn` for a dozen lines).
@@ -49,7 +50,8 @@ pub fn command() -> Command {
                         .help("Gravity in the root frame, m/s² (default 0,0,-9.81)"),
                 )
                 .arg(snap_angles())
-                .arg(lock()),
+                .arg(lock())
+                .arg(tip()),
         )
         .subcommand(
             Command::new("eval")
@@ -63,17 +65,45 @@ pub fn command() -> Command {
                         .help("The states: `{\"gravity\": [..], \"states\": [{\"q\": [..], \"qd\": [..], …}]}` (see the README)"),
                 )
                 .arg(snap_angles())
-                .arg(lock()),
+                .arg(lock())
+                .arg(tip()),
         )
 }
 
-/// `--lock JOINT`, repeatable, both commands: the derive's `lock`.
+/// `--lock JOINT[=Q]`, repeatable, both commands: the derive's `lock`, a name alone held at 0.
 fn lock() -> Arg {
     Arg::new("lock")
         .long("lock")
-        .value_name("JOINT")
+        .value_name("JOINT[=Q]")
         .action(clap::ArgAction::Append)
-        .help("Hold JOINT still at q = 0, as a fixed joint at its <origin> (a gripper's fingers, a branch off the chain; opt-in, repeatable, listed in the header)")
+        .value_parser(parse_lock)
+        .help("Hold JOINT still at q = Q (rad or m, default 0), as a fixed joint at its <origin> moved by Q (a gripper's fingers, a branch off the chain, a torso at its height; opt-in, repeatable, listed in the header)")
+}
+
+/// `JOINT` or `JOINT=Q`: split at the last `=` where what follows is a number, so that a name with an `=`
+/// in it can still be held at 0.
+fn parse_lock(s: &str) -> Result<Lock, String> {
+    match s.rsplit_once('=') {
+        Some((joint, at)) => match at.trim().parse::<f64>() {
+            Ok(at) if at.is_finite() => Ok(Lock {
+                joint: joint.to_string(),
+                at,
+            }),
+            Ok(_) => Err(format!(
+                "expected a finite coordinate after `=`, found {at:?}"
+            )),
+            Err(_) => Ok(Lock::at_zero(s)),
+        },
+        None => Ok(Lock::at_zero(s)),
+    }
+}
+
+/// `--tip LINK`, both commands: the derive's `tip`.
+fn tip() -> Arg {
+    Arg::new("tip")
+        .long("tip")
+        .value_name("LINK")
+        .help("End the chain at LINK: every joint off the path from the root to it held still at q = 0, as --lock holds one (an arm of a tree: a humanoid's, a mobile manipulator's; opt-in, listed in the header)")
 }
 
 /// `--snap-angles RAD`, both commands: the derive's `snap_angles`.
@@ -181,20 +211,21 @@ fn eval(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
     eval_json::run(&label, &text, &states_label, &input, shared_options(m), out)
 }
 
-/// The options both commands take: `--snap-angles` (or the default) and `--lock`'s joints, in the order
-/// given.
+/// The options both commands take: `--snap-angles` (or the default), `--lock`'s joints, in the order
+/// given, and `--tip`.
 fn shared_options(m: &ArgMatches) -> Options {
     let snap_angles = m
         .get_one::<f64>("snap_angles")
         .copied()
         .unwrap_or(Options::default().snap_angles);
-    let lock = m
-        .get_many::<String>("lock")
-        .map(|joints| joints.cloned().collect())
+    let locks = m
+        .get_many::<Lock>("lock")
+        .map(|locks| locks.cloned().collect())
         .unwrap_or_default();
     Options::default()
         .with_snap_angles(snap_angles)
-        .with_lock(lock)
+        .with_locks(locks)
+        .with_tip(m.get_one::<String>("tip").cloned())
 }
 
 /// A required path argument.

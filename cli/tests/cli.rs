@@ -694,7 +694,8 @@ fn succeeded(args: &[&str]) -> Vec<u8> {
 
 /// `--lock JOINT` (repeatable) holds joints still in both commands, as the derive's `lock` does: the
 /// gripper generates with its fingers locked, lists them in its header, and `eval` reports the arm's two
-/// joints; a joint the file does not have is an input error.
+/// joints; a joint the file does not have is an input error; `--lock JOINT=Q` holds it at Q, listed, and a
+/// coordinate that is not a finite number is a usage error.
 #[test]
 fn lock_holds_joints_still_in_both_commands() {
     let urdf = "codegen/tests/fixtures/urdf_cases/gripper.urdf";
@@ -728,4 +729,53 @@ fn lock_holds_joints_still_in_both_commands() {
     );
     let out = tvdyn(&["generate", urdf]);
     assert_eq!(out.status.code(), Some(1), "refused as written");
+    let open = ["--lock", "finger_left=0.02", "--lock", "finger_right= 0.02"];
+    let code = String::from_utf8(succeeded(&[&["generate", urdf][..], &open].concat())).unwrap();
+    assert!(
+        code.contains("//   joint \"finger_right\" (line 13) held at 0.02\n"),
+        "{}",
+        &code[..900]
+    );
+    let out = tvdyn(&["generate", urdf, "--lock", "finger_left=NaN"]);
+    assert_eq!(out.status.code(), Some(2), "a usage error");
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains("expected a finite coordinate after `=`, found \"NaN\""),
+        "{err}"
+    );
+}
+
+/// `--tip` ends the chain at a link in both commands: the two-armed torso, refused as written, generates
+/// its left arm, the joints off it listed, and evaluates with those four joints; a link not in the file is
+/// refused with the one meant.
+#[test]
+fn tip_ends_the_chain_at_a_link_in_both_commands() {
+    let urdf = "codegen/tests/fixtures/urdf_cases/two_arms.urdf";
+    let tip = ["--tip", "left_tool"];
+    let code = String::from_utf8(succeeded(&[&["generate", urdf][..], &tip].concat())).unwrap();
+    assert!(
+        code.contains("//   joint \"head_pan\" (line 8) held at 0, off the chain to link \"left_tool\" (`tip`)"),
+        "{}",
+        &code[..1200]
+    );
+    assert!(code.contains("impl ::tvdyn::Model<4,"), "{}", &code[..1200]);
+    let states = scratch_file(
+        "tip",
+        "states.json",
+        r#"{"states": [{"q": [0.1, 0.2, 0.3, 0.4], "qd": [0, 0, 0, 0]}]}"#,
+    );
+    let states = pathdiff(&states);
+    let json: Value =
+        serde_json::from_slice(&succeeded(&[&["eval", urdf, &states][..], &tip].concat())).unwrap();
+    let joints = ["torso", "left_shoulder", "left_elbow", "left_wrist"];
+    assert_eq!(json["joints"], serde_json::json!(joints));
+    let out = tvdyn(&["eval", urdf, &states, "--tip", "left_tol"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.starts_with(&format!(
+            "{urdf}:1:1: tip: robot \"two_arms\" has no link \"left_tol\"; did you mean \"left_tool\"?"
+        )),
+        "{err}"
+    );
 }

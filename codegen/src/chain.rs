@@ -434,12 +434,50 @@ fn attached(checked: &Checked<'_>, j: usize, body: Option<usize>, pose: &Pose) -
     let joint = &checked.urdf.joints[j];
     let child = checked.link_index[joint.child.0.as_str()];
     let to_joint = pose.then(&Pose::from_origin(&joint.origin));
+    let to_joint = match joint.held {
+        Some((kind, at)) if at != 0.0 => to_joint.then(&held_motion(joint, kind, at)),
+        _ => to_joint,
+    };
     let next = match (joint.kind, body) {
         (JointKind::Fixed, Some(b)) => Attach::Body(b, to_joint),
         (JointKind::Fixed, None) => Attach::Root(to_joint),
         _ => Attach::NewBody(j, to_joint),
     };
     (child, next)
+}
+
+/// The motion of a joint `lock` holds at coordinate `at` (rad about, or m along, its unit axis): the pose of
+/// its child at `at` in its frame at q = 0, Rodrigues' rotation or a translation.
+fn held_motion(joint: &crate::urdf::Joint, kind: JointKind, at: f64) -> Pose {
+    let a = moving_joint(joint, Pose::IDENTITY).axis;
+    if kind == JointKind::Prismatic {
+        return Pose {
+            r: Pose::IDENTITY.r,
+            p: a.map(|x| x * at),
+        };
+    }
+    let (s, c) = at.sin_cos();
+    let k = 1.0 - c;
+    Pose {
+        r: [
+            [
+                c + k * a[0] * a[0],
+                k * a[0] * a[1] - s * a[2],
+                k * a[0] * a[2] + s * a[1],
+            ],
+            [
+                k * a[1] * a[0] + s * a[2],
+                c + k * a[1] * a[1],
+                k * a[1] * a[2] - s * a[0],
+            ],
+            [
+                k * a[2] * a[0] - s * a[1],
+                k * a[2] * a[1] + s * a[0],
+                c + k * a[2] * a[2],
+            ],
+        ],
+        p: [0.0; 3],
+    }
 }
 
 impl Body {

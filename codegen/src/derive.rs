@@ -9,7 +9,9 @@
 //!
 //! `snap_angles = 1e-4` (opt-in, rad) takes the `<origin rpy>` angles within it of a quarter turn as that
 //! turn ([`crate::snap`]); `lock = ["finger_joint1", "finger_joint2"]` (opt-in) holds those joints still at
-//! q = 0 ([`crate::lock`]). What either changed is listed in the doc of the type's inherent impl.
+//! q = 0 ([`crate::lock`]); `tip = "left_gripper"` (opt-in) holds every joint off the path from the root to
+//! that link still, the chain ending there (a tree's arm). What they changed is listed in the doc of the
+//! type's inherent impl.
 
 use std::path::Path;
 
@@ -17,6 +19,7 @@ use proc_macro2::TokenStream;
 use quote::quote;
 use syn::spanned::Spanned;
 
+use crate::lock::Lock;
 use crate::Options;
 
 /// Expands the derive on `input`; `manifest_dir` is the deriving crate's `CARGO_MANIFEST_DIR`, against
@@ -105,11 +108,15 @@ impl Request {
                 options.snap_angles = tolerance;
                 Ok(())
             } else if meta.path.is_ident("lock") {
-                options.lock = joint_names(&meta.value()?.parse()?)?;
+                options.lock = locks(&meta.value()?.parse()?)?;
+                Ok(())
+            } else if meta.path.is_ident("tip") {
+                let link: syn::LitStr = meta.value()?.parse()?;
+                options.tip = Some(link.value());
                 Ok(())
             } else {
                 Err(meta.error(
-                    "unknown key: expected `urdf = \"...\"`, `gravity = [gx, gy, gz]`, `snap_angles = rad` or `lock = [\"joint\", ...]`",
+                    "unknown key: expected `urdf = \"...\"`, `gravity = [gx, gy, gz]`, `snap_angles = rad`, `lock = [\"joint\", (\"joint\", coordinate), ...]` or `tip = \"link\"`",
                 ))
             }
         })?;
@@ -221,20 +228,26 @@ impl Request {
     }
 }
 
-/// `["a", "b"]`: the joints of `lock`.
-fn joint_names(array: &syn::ExprArray) -> syn::Result<Vec<String>> {
+/// `["a", ("b", 0.25)]`: the joints of `lock`, each a name (held at 0) or a name and its coordinate.
+fn locks(array: &syn::ExprArray) -> syn::Result<Vec<Lock>> {
+    const TAKES: &str =
+        "lock = [\"joint\", (\"joint\", coordinate), ...] takes joint names as strings, each alone or with its coordinate";
+    let name = |e: &syn::Expr| match e {
+        syn::Expr::Lit(syn::ExprLit {
+            lit: syn::Lit::Str(s),
+            ..
+        }) => Ok(s.value()),
+        other => Err(syn::Error::new(other.span(), TAKES)),
+    };
     array
         .elems
         .iter()
         .map(|e| match e {
-            syn::Expr::Lit(syn::ExprLit {
-                lit: syn::Lit::Str(s),
-                ..
-            }) => Ok(s.value()),
-            other => Err(syn::Error::new(
-                other.span(),
-                "lock = [\"joint\", ...] takes joint names as strings",
-            )),
+            syn::Expr::Tuple(t) if t.elems.len() == 2 => Ok(Lock {
+                joint: name(&t.elems[0])?,
+                at: number(&t.elems[1])?,
+            }),
+            other => name(other).map(Lock::at_zero),
         })
         .collect()
 }
@@ -312,7 +325,15 @@ mod tests {
             ),
             (
                 quote! { #[tvdyn(urdf = "nsk_two_link.urdf", lock = [elbow])] struct Arm; },
-                "lock = [\\\"joint\\\", ...] takes joint names as strings",
+                "lock = [\\\"joint\\\", (\\\"joint\\\", coordinate), ...] takes joint names as strings",
+            ),
+            (
+                quote! { #[tvdyn(urdf = "nsk_two_link.urdf", lock = [("elbow", "0.3")])] struct Arm; },
+                "expected a number",
+            ),
+            (
+                quote! { #[tvdyn(urdf = "nsk_two_link.urdf", lock = [("elbow", 0.3), ("elbow", 0.4)])] struct Arm; },
+                "nsk_two_link.urdf:1:1: lock: joint \\\"elbow\\\" is held at 0.3 and at 0.4: expected one coordinate",
             ),
             (
                 quote! { #[tvdyn(urdf = "nsk_two_link.urdf", lock = ["elbw"])] struct Arm; },
@@ -367,17 +388,40 @@ mod tests {
         assert_eq!(default, crate::snap::DEFAULT);
     }
 
-    /// `lock` reaches the options, and the joints it held are the doc of the type, the robot a joint
-    /// shorter.
+    /// `lock` reaches the options, a name alone held at 0, a name with its coordinate at that, and the
+    /// joints it held are the doc of the type, the robot a joint shorter.
     #[test]
     fn locked_joints_are_documented_on_the_type() {
-        let input = quote! { #[tvdyn(urdf = "a.urdf", lock = ["j1", "j2"])] struct Arm; };
-        assert_eq!(Request::parse(input).unwrap().options.lock, ["j1", "j2"]);
+        let input = quote! { #[tvdyn(urdf = "a.urdf", lock = ["j1", ("j2", -0.5), ("j3", 2)])] struct Arm; };
+        let locks = Request::parse(input).unwrap().options.lock;
+        let want = [("j1", 0.0), ("j2", -0.5), ("j3", 2.0)].map(|(j, at)| Lock {
+            joint: j.to_string(),
+            at,
+        });
+        assert_eq!(locks, want);
         let input = quote! { #[tvdyn(urdf = "nsk_two_link.urdf", lock = ["elbow"])] struct Arm; };
         let out = expand(input, &robots()).to_string();
         let doc = "# [doc = \" - joint \\\"elbow\\\" (line";
         assert!(out.contains(doc), "{doc} not in {out}");
         assert!(out.contains("impl :: tvdyn :: Model < 1 ,"), "{out}");
+    }
+
+    /// `tip` reaches the options, and the joints off the chain to it are the doc of the type: on the NSK arm
+    /// with its tip at the upper arm, the elbow is held still, the robot a joint shorter. A tip that is not
+    /// a string is refused at the value.
+    #[test]
+    fn the_tip_reaches_the_options_and_the_doc_of_the_type() {
+        let input = quote! { #[tvdyn(urdf = "a.urdf", tip = "tool")] struct Arm; };
+        let tip = Request::parse(input).unwrap().options.tip;
+        assert_eq!(tip.as_deref(), Some("tool"));
+        let input = quote! { #[tvdyn(urdf = "nsk_two_link.urdf", tip = "link1")] struct Arm; };
+        let out = expand(input, &robots()).to_string();
+        let doc = "off the chain to link \\\"link1\\\" (`tip`)";
+        assert!(out.contains(doc), "{doc} not in {out}");
+        assert!(out.contains("impl :: tvdyn :: Model < 1 ,"), "{out}");
+        let input = quote! { #[tvdyn(urdf = "a.urdf", tip = link1)] struct Arm; };
+        let e = Request::parse(input).err().expect("refused").to_string();
+        assert!(e.contains("expected string literal"), "{e}");
     }
 
     #[test]

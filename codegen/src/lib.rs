@@ -29,7 +29,7 @@ pub use dynamics::{Formulation, Options, SymbolicModel};
 /// Parses, checks and derives the model of URDF `text`; `file` names it in messages.
 pub fn load(file: &str, text: &str, options: &Options) -> Result<SymbolicModel, Diagnostics> {
     let mut urdf = urdf::parse(file, text)?;
-    let locked = lock::lock_joints(file, &mut urdf, &options.lock)?;
+    let locked = lock::lock_joints(file, &mut urdf, &options.lock, options.tip.as_deref())?;
     let snapped = snap_checked(file, &mut urdf, options.snap_angles)?;
     let checked = check::check(&urdf)?;
     let mut chain = chain::build(&checked);
@@ -179,7 +179,7 @@ fn locked_lines(model: &SymbolicModel) -> String {
         return String::new();
     }
     let lines: String = locked.iter().map(|l| format!("//   {l}\n")).collect();
-    format!("// Joints held still (`lock`), each taken as a fixed joint at its <origin>: the robot as its user stated it, not as written:\n{lines}")
+    format!("// Joints held still (`lock`, `tip`), each taken as a fixed joint at its <origin> moved to the coordinate it is held at: the robot as its user stated it, not as written:\n{lines}")
 }
 
 /// `M 94+ 119* 10trig, …`: each term's additions, multiplications, divisions (where any) and sines and

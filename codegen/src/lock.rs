@@ -1,17 +1,42 @@
-//! The opt-in `lock`: joints held still at q = 0, between parsing and checks.
+//! The opt-in `lock` and `tip`: joints held still, between parsing and checks.
 //!
-//! Each locked joint is taken as a fixed joint at its `<origin>`, so that the links beyond it are lumped
-//! into the body it hangs from, as Pinocchio's `buildReducedModel` does at the zero configuration. What it
+//! Each locked joint is taken as a fixed joint at its `<origin>` followed by its motion to the coordinate it
+//! is held at (0 unless given: a torso at its working height, a gripper half open), so that the links
+//! beyond it are lumped into the body it hangs from, as Pinocchio's `buildReducedModel` does at its
+//! reference configuration. What it
 //! is for: a gripper whose second finger `<mimic>`s the first (the fingers of most arms' URDFs: the ARX5,
 //! the Piper, the Panda's hand), the branches of a tree around the chain one wants (a mobile base's wheels,
-//! a head, the other arm), or a joint a task never moves. The `@generated` header and the type's rustdoc
-//! list the joints so held: the robot as its user stated it, not as written.
+//! a head, the other arm), or a joint a task never moves. `tip` names the link a chain ends at and locks
+//! every joint off the path from the root to it, as KDL's `Tree::getChain` picks a chain out of a tree: an
+//! arm of a humanoid or of a mobile manipulator without listing the forty joints around it. The
+//! `@generated` header and the type's rustdoc list the joints so held: the robot as its user stated it, not
+//! as written.
 
+use std::collections::{HashMap, HashSet};
 use std::fmt;
 
 use crate::diag::{Diagnostic, Diagnostics, Pos};
 use crate::urdf::near_miss::near_miss;
 use crate::urdf::{JointKind, Urdf};
+
+/// A joint to hold still, as the user names it: `lock`'s entry.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Lock {
+    /// The joint's name.
+    pub joint: String,
+    /// The coordinate it is held at: rad for a revolute or continuous joint, m for a prismatic one.
+    pub at: f64,
+}
+
+impl Lock {
+    /// `joint` held at q = 0.
+    pub fn at_zero(joint: impl Into<String>) -> Lock {
+        Lock {
+            joint: joint.into(),
+            at: 0.0,
+        }
+    }
+}
 
 /// A joint held still.
 #[derive(Clone, Debug, PartialEq)]
@@ -20,55 +45,166 @@ pub struct Locked {
     pub joint: String,
     /// Where it is.
     pub pos: Pos,
+    /// The coordinate it is held at, rad or m.
+    pub at: f64,
+    /// Why: named by `lock`, or off the chain to `tip`'s link.
+    pub off_chain_to: Option<String>,
 }
 
 impl fmt::Display for Locked {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "joint {:?} (line {}) held at 0",
-            self.joint, self.pos.line
-        )
+            "joint {:?} (line {}) held at {}",
+            self.joint, self.pos.line, self.at
+        )?;
+        match &self.off_chain_to {
+            Some(tip) => write!(f, ", off the chain to link {tip:?} (`tip`)"),
+            None => Ok(()),
+        }
     }
 }
 
-/// Takes every joint named in `names` as fixed. A name that is no joint of the file is an error, naming
-/// the option and, where one is close, the joint meant: a lock that silently locks nothing leaves the
-/// robot moving where its user thinks it still. A joint named twice, or fixed already, is held once.
+/// Takes every joint named in `locks`, and where `tip` names a link every joint off the path from the root
+/// to it (at 0), as fixed. A name that is no joint (or link) of the file is an error, naming the option and,
+/// where one is close, the one meant: a lock that silently locks nothing leaves the robot moving where its
+/// user thinks it still. So is a coordinate that cannot be held (`check_hold`). A joint named twice at
+/// the same coordinate, or fixed already and held at 0, is held once.
 pub fn lock_joints(
     file: &str,
     urdf: &mut Urdf,
-    names: &[String],
+    locks: &[Lock],
+    tip: Option<&str>,
 ) -> Result<Vec<Locked>, Diagnostics> {
-    let mut errors = Vec::new();
-    for name in names {
-        if !urdf.joints.iter().any(|j| &j.name == name) {
-            let joints: Vec<&str> = urdf.joints.iter().map(|j| j.name.as_str()).collect();
-            let hint = match near_miss(name, &joints) {
-                Some(meant) => format!("; did you mean {meant:?}?"),
-                None => String::new(),
-            };
-            errors.push(Diagnostic {
-                file: file.into(),
-                pos: Pos { line: 1, col: 1 },
-                message: format!("lock: robot {:?} has no joint {name:?}{hint}", urdf.robot),
-            });
+    let mut errors: Vec<Diagnostic> = Vec::new();
+    for message in locks
+        .iter()
+        .filter_map(|lock| check_hold(urdf, locks, lock))
+    {
+        let error = at_start(file, message);
+        if !errors.contains(&error) {
+            errors.push(error);
         }
     }
+    let off_chain = match tip {
+        Some(tip) => off_chain(file, urdf, tip).unwrap_or_else(|e| {
+            errors.push(e);
+            HashSet::new()
+        }),
+        None => HashSet::new(),
+    };
     if !errors.is_empty() {
         return Err(Diagnostics(errors));
     }
     let mut locked = Vec::new();
-    for joint in urdf.joints.iter_mut().filter(|j| names.contains(&j.name)) {
-        if joint.kind != JointKind::Fixed {
-            joint.kind = JointKind::Fixed;
-            locked.push(Locked {
-                joint: joint.name.clone(),
-                pos: joint.pos,
-            });
+    for (k, joint) in urdf.joints.iter_mut().enumerate() {
+        let named = locks.iter().find(|l| l.joint == joint.name);
+        if joint.kind == JointKind::Fixed || !(named.is_some() || off_chain.contains(&k)) {
+            continue;
         }
+        let at = named.map_or(0.0, |l| l.at);
+        joint.held = Some((joint.kind, at));
+        joint.kind = JointKind::Fixed;
+        locked.push(Locked {
+            joint: joint.name.clone(),
+            pos: joint.pos,
+            at,
+            off_chain_to: match (named, tip) {
+                (None, Some(tip)) => Some(tip.to_string()),
+                _ => None,
+            },
+        });
     }
     Ok(locked)
+}
+
+/// What is wrong with holding `lock.joint` at `lock.at`, if anything: the joint must be in the file (the
+/// one meant is named where one is close); the coordinate must be a finite number, the same wherever the
+/// joint is named; a fixed joint has no coordinate but 0; and a joint held elsewhere than 0 needs an axis
+/// to move along (the checks, which see it fixed, no longer look at its axis).
+fn check_hold(urdf: &Urdf, locks: &[Lock], lock: &Lock) -> Option<String> {
+    let name = &lock.joint;
+    let Some(joint) = urdf.joints.iter().find(|j| &j.name == name) else {
+        let joints: Vec<&str> = urdf.joints.iter().map(|j| j.name.as_str()).collect();
+        let hint = match near_miss(name, &joints) {
+            Some(meant) => format!("; did you mean {meant:?}?"),
+            None => String::new(),
+        };
+        return Some(format!(
+            "lock: robot {:?} has no joint {name:?}{hint}",
+            urdf.robot
+        ));
+    };
+    if !lock.at.is_finite() {
+        return Some(format!(
+            "lock: joint {name:?} held at {}: expected a finite coordinate",
+            lock.at
+        ));
+    }
+    let mut ats = locks.iter().filter(|l| &l.joint == name).map(|l| l.at);
+    let first = ats.next().unwrap_or(lock.at);
+    if let Some(other) = ats.find(|&at| at != first && !(at.is_nan() && first.is_nan())) {
+        return Some(format!(
+            "lock: joint {name:?} is held at {first} and at {other}: expected one coordinate"
+        ));
+    }
+    let axis = joint.axis.0;
+    if lock.at != 0.0 && joint.kind == JointKind::Fixed {
+        return Some(format!(
+            "lock: joint {name:?} is fixed: it has no coordinate to hold at {}",
+            lock.at
+        ));
+    }
+    if lock.at != 0.0 && (axis.iter().all(|&x| x == 0.0) || !axis.iter().all(|x| x.is_finite())) {
+        return Some(format!(
+            "lock: joint {name:?} has axis {axis:?}: expected a direction to hold it at {} along",
+            lock.at
+        ));
+    }
+    None
+}
+
+/// The indices of the joints off the path from the root to link `tip`: every joint of another branch and
+/// every joint beyond `tip`. The walk goes up from `tip` through the joints whose child each link is, and
+/// stops at a link it has seen, so that a cycle, which the checks report later, cannot hold it.
+fn off_chain(file: &str, urdf: &Urdf, tip: &str) -> Result<HashSet<usize>, Diagnostic> {
+    if !urdf.links.iter().any(|l| l.name == tip) {
+        let links: Vec<&str> = urdf.links.iter().map(|l| l.name.as_str()).collect();
+        let hint = match near_miss(tip, &links) {
+            Some(meant) => format!("; did you mean {meant:?}?"),
+            None => String::new(),
+        };
+        return Err(at_start(
+            file,
+            format!("tip: robot {:?} has no link {tip:?}{hint}", urdf.robot),
+        ));
+    }
+    let mut parent_joint: HashMap<&str, usize> = HashMap::new();
+    for (k, j) in urdf.joints.iter().enumerate() {
+        parent_joint.entry(j.child.0.as_str()).or_insert(k);
+    }
+    let mut on_path = HashSet::new();
+    let mut seen = HashSet::new();
+    let mut link = tip;
+    while let Some(&k) = parent_joint.get(link) {
+        if !seen.insert(link) {
+            break;
+        }
+        on_path.insert(k);
+        link = urdf.joints[k].parent.0.as_str();
+    }
+    Ok((0..urdf.joints.len())
+        .filter(|k| !on_path.contains(k))
+        .collect())
+}
+
+/// An error of an option, not of a place in the file: reported at its start.
+fn at_start(file: &str, message: String) -> Diagnostic {
+    Diagnostic {
+        file: file.into(),
+        pos: Pos { line: 1, col: 1 },
+        message,
+    }
 }
 
 #[cfg(test)]
@@ -87,8 +223,8 @@ mod tests {
 
     fn lock(names: &[&str]) -> (Urdf, Result<Vec<Locked>, Diagnostics>) {
         let mut urdf = crate::urdf::parse("r.urdf", ARM).unwrap();
-        let names: Vec<String> = names.iter().map(|s| s.to_string()).collect();
-        let locked = lock_joints("r.urdf", &mut urdf, &names);
+        let locks: Vec<Lock> = names.iter().map(|&s| Lock::at_zero(s)).collect();
+        let locked = lock_joints("r.urdf", &mut urdf, &locks, None);
         (urdf, locked)
     }
 
@@ -114,5 +250,43 @@ mod tests {
             "{e}"
         );
         assert!(e.contains("has no joint \"elbow\""), "{e}");
+    }
+
+    /// A coordinate given is kept with the joint's type before, for the chain to move its child by; the
+    /// holds that cannot be are refused, each once: a fixed joint away from 0, a coordinate not finite, a
+    /// joint held at two.
+    #[test]
+    fn a_joint_is_held_at_its_coordinate_or_refused() {
+        let mut urdf = crate::urdf::parse("r.urdf", ARM).unwrap();
+        let at = |joint: &str, at: f64| Lock {
+            joint: joint.into(),
+            at,
+        };
+        let locked = lock_joints("r.urdf", &mut urdf, &[at("finger", 0.02)], None).unwrap();
+        assert_eq!(
+            locked[0].to_string(),
+            "joint \"finger\" (line 5) held at 0.02"
+        );
+        let finger = urdf.joints.iter().find(|j| j.name == "finger").unwrap();
+        assert_eq!(finger.held, Some((JointKind::Prismatic, 0.02)));
+        let mut urdf = crate::urdf::parse("r.urdf", ARM).unwrap();
+        let locks = [
+            at("flange", 0.1),
+            at("shoulder", f64::NAN),
+            at("finger", 0.01),
+            at("finger", 0.03),
+            at("shoulder", 0.5),
+        ];
+        let e = lock_joints("r.urdf", &mut urdf, &locks, None).unwrap_err();
+        let messages: Vec<&str> = e.0.iter().map(|d| d.message.as_str()).collect();
+        assert_eq!(
+            messages,
+            [
+                "lock: joint \"flange\" is fixed: it has no coordinate to hold at 0.1",
+                "lock: joint \"shoulder\" held at NaN: expected a finite coordinate",
+                "lock: joint \"finger\" is held at 0.01 and at 0.03: expected one coordinate",
+                "lock: joint \"shoulder\" is held at NaN and at 0.5: expected one coordinate",
+            ]
+        );
     }
 }

@@ -2,6 +2,7 @@
 //! Each case is a fixture in tests/fixtures/urdf_cases, compared with an equivalent plain URDF.
 
 use tvdyn_codegen::eval::{Evaluation, Evaluator, State};
+use tvdyn_codegen::lock::Lock;
 use tvdyn_codegen::SplitMix64;
 use tvdyn_codegen::{Options, SymbolicModel};
 
@@ -305,4 +306,143 @@ fn locked_joints_are_fixed_joints() {
         ),
         "{e}"
     );
+}
+
+/// `tip` picks a chain out of a tree: the torso with two arms and a head, refused as written (moving
+/// branches, and the message says how out), is with `tip = "left_tool"` the same robot as the file with the
+/// head and the right arm written fixed, and those joints are listed as off the chain; a tip inside the arm
+/// holds the joints beyond it still too; `tip` and `lock` add up; a link that is not in the file is refused
+/// with the one meant.
+#[test]
+fn a_tip_is_the_chain_to_it_with_every_other_joint_fixed() {
+    let text = fixture("two_arms.urdf");
+    let with = |tip: &str, lock: &[&str]| {
+        let options = Options::default()
+            .with_tip(Some(tip.to_string()))
+            .with_lock(lock.iter().map(|s| s.to_string()).collect());
+        tvdyn_codegen::load("two_arms.urdf", &text, &options)
+    };
+    let refused = tvdyn_codegen::load("two_arms.urdf", &text, &Options::default()).unwrap_err();
+    assert!(
+        refused.to_string().contains(
+            "only serial chains are supported: end the chain at a link (`tip`) or hold the other branch still (`lock`)"
+        ),
+        "{refused}"
+    );
+    let fix = |text: &str, joints: &[&str]| {
+        joints.iter().fold(text.to_string(), |t, j| {
+            let at = t.find(&format!("<joint name=\"{j}\" type=")).unwrap();
+            let end = at + t[at..].find("type=\"").unwrap() + 6;
+            let close = end + t[end..].find('"').unwrap();
+            format!("{}fixed{}", &t[..end], &t[close..])
+        })
+    };
+    let left = with("left_tool", &[]).unwrap();
+    let written = load(
+        "left.urdf",
+        &fix(&text, &["head_pan", "right_shoulder", "right_elbow"]),
+    );
+    assert_eq!(
+        left.joints,
+        ["torso", "left_shoulder", "left_elbow", "left_wrist"]
+    );
+    assert_eq!(left.joints, written.joints);
+    same_numbers(&left, &written, "the left arm");
+    let header = tvdyn_codegen::header("two_arms.urdf", &left, "Case");
+    assert!(
+        header.contains(
+            "//   joint \"right_elbow\" (line 20) held at 0, off the chain to link \"left_tool\" (`tip`)"
+        ),
+        "{header}"
+    );
+    let short = with("left_fore", &["torso"]).unwrap();
+    assert_eq!(short.joints, ["left_shoulder", "left_elbow"]);
+    let written = load(
+        "short.urdf",
+        &fix(
+            &text,
+            &[
+                "torso",
+                "head_pan",
+                "left_wrist",
+                "right_shoulder",
+                "right_elbow",
+            ],
+        ),
+    );
+    same_numbers(
+        &short,
+        &written,
+        "the left arm to its forearm, the torso locked",
+    );
+    let locked: Vec<(&str, bool)> = short
+        .chain
+        .locked
+        .iter()
+        .map(|l| (l.joint.as_str(), l.off_chain_to.is_some()))
+        .collect();
+    assert_eq!(
+        locked,
+        [
+            ("torso", false),
+            ("head_pan", true),
+            ("left_wrist", true),
+            ("right_shoulder", true),
+            ("right_elbow", true)
+        ]
+    );
+    let e = with("left_tol", &[]).unwrap_err().to_string();
+    assert_eq!(
+        e.trim_end(),
+        "two_arms.urdf:1:1: tip: robot \"two_arms\" has no link \"left_tol\"; did you mean \"left_tool\"?"
+    );
+}
+
+/// `lock` at a coordinate moves the child by the joint's motion: the gripper's fingers held 2 cm open are
+/// the file with the fingers fixed 2 cm out along their axes (±y), and the two-armed torso's left elbow held
+/// at 0.5 rad, the arm picked by `tip`, is the file with the elbow fixed at `rpy="0 0.9 0"` for `"0 0.4 0"`
+/// (its axis is y).
+#[test]
+fn a_joint_locked_at_a_coordinate_is_fixed_there() {
+    let at = |joint: &str, at: f64| Lock {
+        joint: joint.into(),
+        at,
+    };
+    let text = fixture("gripper.urdf");
+    let options =
+        Options::default().with_locks(vec![at("finger_left", 0.02), at("finger_right", 0.02)]);
+    let open = tvdyn_codegen::load("gripper.urdf", &text, &options).unwrap();
+    let fixed = text
+        .replace(r#"type="prismatic""#, r#"type="fixed""#)
+        .replace(r#"xyz="0.1 0.02 0""#, r#"xyz="0.1 0.04 0""#)
+        .replace(r#"xyz="0.1 -0.02 0""#, r#"xyz="0.1 -0.04 0""#);
+    same_numbers(&open, &load("open.urdf", &fixed), "fingers held open");
+    let header = tvdyn_codegen::header("gripper.urdf", &open, "Case");
+    assert!(
+        header.contains("//   joint \"finger_left\" (line 11) held at 0.02"),
+        "{header}"
+    );
+    let text = fixture("two_arms.urdf");
+    let options = Options::default()
+        .with_locks(vec![at("left_elbow", 0.5)])
+        .with_tip(Some("left_tool".into()));
+    let turned = tvdyn_codegen::load("two_arms.urdf", &text, &options).unwrap();
+    let mut fixed = text.clone();
+    for (joint, kind) in [
+        ("left_elbow", "revolute"),
+        ("head_pan", "continuous"),
+        ("right_shoulder", "revolute"),
+        ("right_elbow", "revolute"),
+    ] {
+        let was = format!(r#"<joint name="{joint}" type="{kind}">"#);
+        assert!(fixed.contains(&was), "{was}");
+        fixed = fixed.replace(&was, &format!(r#"<joint name="{joint}" type="fixed">"#));
+    }
+    let fixed = fixed.replace(
+        r#"<origin xyz="0 0.01 0.28" rpy="0 0.4 0"/>"#,
+        r#"<origin xyz="0 0.01 0.28" rpy="0 0.9 0"/>"#,
+    );
+    let written = load("turned.urdf", &fixed);
+    assert_eq!(turned.joints, ["torso", "left_shoulder", "left_wrist"]);
+    same_numbers(&turned, &written, "the elbow held at 0.5 rad");
 }

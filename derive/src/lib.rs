@@ -7,7 +7,8 @@ use proc_macro::TokenStream;
 /// `snap_angles = rad` (opt-in, 1e-11 to 0.01: `<origin rpy>` angles within it of a quarter turn are taken as
 /// that turn; `tvdyn generate --snap-angles` lists them in its header; see `tvdyn_codegen::snap`) and
 /// `lock = ["joint", ...]` (opt-in: those joints held still at q = 0, as fixed joints; see
-/// `tvdyn_codegen::lock`).
+/// `tvdyn_codegen::lock`) and `tip = "link"` (opt-in: the chain ends at that link, every joint off the path
+/// from the root to it held still, as `lock` holds one).
 #[proc_macro_derive(Model, attributes(tvdyn))]
 pub fn derive_model(input: TokenStream) -> TokenStream {
     let manifest_dir = std::env::var_os("CARGO_MANIFEST_DIR").unwrap_or_default();

@@ -348,7 +348,7 @@ pub(super) fn check_serial(
             errors.error(
                 b.pos,
                 format!(
-                    "moving branch at link \"{}\": joint \"{}\" starts a second chain of moving joints besides joint \"{}\"; only serial chains are supported",
+                    "moving branch at link \"{}\": joint \"{}\" starts a second chain of moving joints besides joint \"{}\"; only serial chains are supported: end the chain at a link (`tip`) or hold the other branch still (`lock`)",
                     urdf.links[l].name, b.name, a.name
                 ),
             );
@@ -373,7 +373,7 @@ pub(super) fn check_joint_count(urdf: &Urdf, errors: &mut Errors) {
         errors.error(
             urdf.robot_pos,
             format!(
-                "robot \"{}\" has {dof} moving joints; the generator's limit is {MAX_DOF} (the generated code grows about as n², and longer chains build too slowly): fix some joints or split the model",
+                "robot \"{}\" has {dof} moving joints; the generator's limit is {MAX_DOF} (the generated code grows about as n², and longer chains build too slowly): hold some still (`lock`), or end the chain at a link (`tip`)",
                 urdf.robot
             ),
         );

@@ -67,8 +67,12 @@ pub struct Options {
     /// ([`crate::snap`]); the default, [`crate::snap::DEFAULT`] = 1e-11 rad, changes nothing. [`crate::load`]
     /// refuses a value outside [`crate::snap::check_tolerance`]'s range, as the derive and the CLI do.
     pub snap_angles: f64,
-    /// Joints held still at q = 0 ([`crate::lock`]): each taken as a fixed joint at its `<origin>`.
-    pub lock: Vec<String>,
+    /// Joints held still ([`crate::lock`]): each taken as a fixed joint at its `<origin>` followed by its
+    /// motion to the coordinate it is held at.
+    pub lock: Vec<crate::lock::Lock>,
+    /// The link the chain ends at ([`crate::lock`]): every joint off the path from the root to it held
+    /// still at q = 0, as `lock` holds a joint. `None`, the default, takes the file's chain as it is.
+    pub tip: Option<String>,
 }
 
 impl Default for Options {
@@ -78,6 +82,7 @@ impl Default for Options {
             formulation: Formulation::Auto,
             snap_angles: crate::snap::DEFAULT,
             lock: Vec::new(),
+            tip: None,
         }
     }
 }
@@ -103,10 +108,18 @@ impl Options {
     }
     /// With the joints `names` held still at q = 0 ([`crate::lock`]).
     pub fn with_lock(self, names: Vec<String>) -> Self {
+        self.with_locks(names.into_iter().map(crate::lock::Lock::at_zero).collect())
+    }
+    /// With each joint of `locks` held still at its coordinate ([`crate::lock`]).
+    pub fn with_locks(self, locks: Vec<crate::lock::Lock>) -> Self {
         Options {
-            lock: names,
+            lock: locks,
             ..self
         }
+    }
+    /// With the chain ending at link `tip`, every joint off the path to it held still ([`crate::lock`]).
+    pub fn with_tip(self, tip: Option<String>) -> Self {
+        Options { tip, ..self }
     }
 }
 

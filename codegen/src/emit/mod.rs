@@ -133,8 +133,8 @@ fn snapped_doc(chain: &crate::chain::Chain) -> String {
     let mut sections: Vec<Vec<String>> = Vec::new();
     if !chain.locked.is_empty() {
         let mut lines = vec![
-            "Joints held still (`lock`), each taken as a fixed joint at its `<origin>`: the robot as its \
-             user stated it, not as written."
+            "Joints held still (`lock`, `tip`), each taken as a fixed joint at its `<origin>` moved to \
+             the coordinate it is held at: the robot as its user stated it, not as written."
                 .to_string(),
             String::new(),
         ];

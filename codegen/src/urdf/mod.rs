@@ -128,6 +128,10 @@ pub struct Joint {
     pub axis: ([f64; 3], Pos),
     /// `<mimic>`, if present.
     pub mimic: Option<Mimic>,
+    /// Where `lock` made the joint fixed ([`crate::lock`]): its type before and the coordinate it is held
+    /// at, rad or m, so that its fixed transform is the `<origin>` followed by that motion. `None` as
+    /// parsed.
+    pub held: Option<(JointKind, f64)>,
 }
 
 /// `<mimic joint>`: the joint follows another one's coordinate (a gripper's second finger, a parallelogram).

@@ -662,6 +662,7 @@ impl<'a, 'input> Parser<'a, 'input> {
             origin,
             axis,
             mimic,
+            held: None,
         })
     }
 
