@@ -120,8 +120,11 @@ pub fn lock_joints(
 
 /// What is wrong with holding `lock.joint` at `lock.at`, if anything: the joint must be in the file (the
 /// one meant is named where one is close); the coordinate must be a finite number, the same wherever the
-/// joint is named; a fixed joint has no coordinate but 0; and a joint held elsewhere than 0 needs an axis
-/// to move along (the checks, which see it fixed, no longer look at its axis).
+/// joint is named, and, where one is given, within the travel of the joint's `<limit>` (a lift held at 2 m
+/// of its 0.86 is a slip of the user's, not a pose of the robot's; a name alone is held at 0 as before,
+/// wherever its limits are, the meaning `lock` has always had); a fixed joint has no coordinate but 0; and
+/// a joint held elsewhere than 0 needs an axis to move along (the checks, which see it fixed, no longer look
+/// at its axis).
 fn check_hold(urdf: &Urdf, locks: &[Lock], lock: &Lock) -> Option<String> {
     let name = &lock.joint;
     let Some(joint) = urdf.joints.iter().find(|j| &j.name == name) else {
@@ -154,6 +157,15 @@ fn check_hold(urdf: &Urdf, locks: &[Lock], lock: &Lock) -> Option<String> {
             "lock: joint {name:?} is fixed: it has no coordinate to hold at {}",
             lock.at
         ));
+    }
+    let limited = matches!(joint.kind, JointKind::Revolute | JointKind::Prismatic);
+    if let (true, Some((lower, upper, at))) = (limited, joint.limit) {
+        if lock.at != 0.0 && lower <= upper && !(lower..=upper).contains(&lock.at) {
+            return Some(format!(
+                "lock: joint {name:?} held at {} is outside its <limit> (line {}), from {lower} to {upper}",
+                lock.at, at.line
+            ));
+        }
     }
     if lock.at != 0.0 && (axis.iter().all(|&x| x == 0.0) || !axis.iter().all(|x| x.is_finite())) {
         return Some(format!(
@@ -219,6 +231,9 @@ mod tests {
   <link name="c"/>
   <joint name="flange" type="fixed"><parent link="b"/><child link="d"/></joint>
   <link name="d"/>
+  <joint name="elbow_x" type="revolute"><parent link="d"/><child link="e"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <link name="e"/>
 </robot>"#;
 
     fn lock(names: &[&str]) -> (Urdf, Result<Vec<Locked>, Diagnostics>) {
@@ -254,7 +269,7 @@ mod tests {
 
     /// A coordinate given is kept with the joint's type before, for the chain to move its child by; the
     /// holds that cannot be are refused, each once: a fixed joint away from 0, a coordinate not finite, a
-    /// joint held at two.
+    /// joint held at two, a coordinate past the joint's `<limit>`.
     #[test]
     fn a_joint_is_held_at_its_coordinate_or_refused() {
         let mut urdf = crate::urdf::parse("r.urdf", ARM).unwrap();
@@ -276,6 +291,7 @@ mod tests {
             at("finger", 0.01),
             at("finger", 0.03),
             at("shoulder", 0.5),
+            at("elbow_x", 4.0),
         ];
         let e = lock_joints("r.urdf", &mut urdf, &locks, None).unwrap_err();
         let messages: Vec<&str> = e.0.iter().map(|d| d.message.as_str()).collect();
@@ -286,6 +302,7 @@ mod tests {
                 "lock: joint \"shoulder\" held at NaN: expected a finite coordinate",
                 "lock: joint \"finger\" is held at 0.01 and at 0.03: expected one coordinate",
                 "lock: joint \"shoulder\" is held at NaN and at 0.5: expected one coordinate",
+                "lock: joint \"elbow_x\" held at 4 is outside its <limit> (line 10), from -3 to 3",
             ]
         );
     }

@@ -128,6 +128,10 @@ pub struct Joint {
     pub axis: ([f64; 3], Pos),
     /// `<mimic>`, if present.
     pub mimic: Option<Mimic>,
+    /// `<limit lower upper>` where both are numbers (the URDF's travel of a revolute or prismatic joint),
+    /// and where `<limit>` is. Read for `lock`'s check of a coordinate only: no term depends on it, so a
+    /// limit that is not numbers is left as before, unread.
+    pub limit: Option<(f64, f64, Pos)>,
     /// Where `lock` made the joint fixed ([`crate::lock`]): its type before and the coordinate it is held
     /// at, rad or m, so that its fixed transform is the `<origin>` followed by that motion. `None` as
     /// parsed.

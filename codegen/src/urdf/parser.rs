@@ -653,10 +653,15 @@ impl<'a, 'input> Parser<'a, 'input> {
             joint: m.attribute("joint").map(str::to_owned),
             pos: self.pos(m),
         });
+        let limit = self.named(node, "limit").next().and_then(|l| {
+            let number = |key| l.attribute(key).and_then(|v| v.trim().parse::<f64>().ok());
+            Some((number("lower")?, number("upper")?, self.pos(l)))
+        });
         Some(Joint {
             name,
             pos,
             kind,
+            limit,
             parent: parent?,
             child: child?,
             origin,
