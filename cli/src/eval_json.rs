@@ -353,7 +353,7 @@ fn check_inertia(i: &[f64; 6]) -> Result<(), String> {
     for (k, x) in i.iter().enumerate() {
         check_magnitude(*x).map_err(|why| format!("[{k}] {why}"))?;
     }
-    match tensor_problem(*i) {
+    match tensor_problem(*i, 0.0) {
         Some(TensorProblem::NotPositiveSemiDefinite(e)) => Err(format!(
             "{i:?} is not positive semi-definite: principal moments {:.6e}, {:.6e}, {:.6e}",
             e[0], e[1], e[2]

@@ -133,7 +133,7 @@ fn check_massless(errors: &mut Errors, link: &str, inertial: &Inertial) -> bool 
 /// triangle inequality (each ≤ the sum of the other two), as for any distribution of mass
 /// ([`tensor_problem`]).
 fn check_tensor(errors: &mut Errors, link: &str, inertial: &Inertial) -> bool {
-    match tensor_problem(inertial.inertia) {
+    match tensor_problem(inertial.inertia, inertial.mass) {
         Some(TensorProblem::NotPositiveSemiDefinite(eig)) => errors.error(
             inertial.inertia_pos,
             format!(
@@ -167,13 +167,23 @@ pub enum TensorProblem {
     Triangle([f64; 3]),
 }
 
-/// The inertia tensor about the centre of mass (xx, xy, xz, yy, yz, zz, finite) is positive semi-definite
-/// and its principal moments satisfy the triangle inequality (each ≤ the sum of the other two), as for any
-/// distribution of mass; `None` if it is so (to 1e-9 of its largest entry).
-pub fn tensor_problem(inertia: [f64; 6]) -> Option<TensorProblem> {
+/// Below this length a body's extent is rounding, not geometry, m: an inertia tensor of mass m is held to
+/// its rules only past m · `POINT_EXTENT`² (the tensor moved by less than the mass moved by a micrometre),
+/// so that a point mass written with rounding noise (the iCub's head, 1.34 kg with `ixz="2.40741e-35"` and
+/// nothing else; its ankles, `1.35525e-20`; its upper legs, 2.175 kg with `iyy="4.07592e-18"`) is the point
+/// mass it means, while a rod of 1e-6 kg with one moment of 1e-6 kg·m² (the HyQ's feet) is still
+/// impossible.
+pub const POINT_EXTENT: f64 = 1e-6;
+
+/// The inertia tensor about the centre of mass (xx, xy, xz, yy, yz, zz, finite) of a body of `mass` kg is
+/// positive semi-definite and its principal moments satisfy the triangle inequality (each ≤ the sum of the
+/// other two), as for any distribution of mass; `None` if it is so to 1e-9 of its largest entry or to
+/// `mass` · [`POINT_EXTENT`]², whichever is larger (0 where the mass is not known).
+pub fn tensor_problem(inertia: [f64; 6], mass: f64) -> Option<TensorProblem> {
     let [ixx, ixy, ixz, iyy, iyz, izz] = inertia;
     let scale = inertia.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    let tol = 1e-9 * scale.max(f64::MIN_POSITIVE);
+    let point = mass.abs() * POINT_EXTENT * POINT_EXTENT;
+    let tol = (1e-9 * scale.max(f64::MIN_POSITIVE)).max(point);
     // Eigenvalues of the tensor scaled to entries ≤ 1, so that the squares in the rotations cannot overflow.
     let unit = if scale > 0.0 { scale } else { 1.0 };
     let s = |x: f64| x / unit;
@@ -253,5 +263,40 @@ mod tests {
         for (x, y) in e.iter().zip(d) {
             assert!((x - y).abs() < 1e-12, "{e:?}");
         }
+    }
+
+    /// A point mass written with rounding noise is the point mass it means; an impossible tensor is refused
+    /// however light its body, and on a body of unknown mass the tolerance is relative alone.
+    #[test]
+    fn rounding_below_a_micrometre_of_extent_is_a_point_mass() {
+        let point_noise = |ixz| [0.0, 0.0, ixz, 0.0, 0.0, 0.0];
+        assert_eq!(
+            tensor_problem(point_noise(2.40741e-35), 1.33687),
+            None,
+            "iCub's head"
+        );
+        assert_eq!(
+            tensor_problem(point_noise(1.35525e-20), 0.2675),
+            None,
+            "iCub's ankle"
+        );
+        let leg = [0.0, 0.0, 0.0, 4.07592e-18, -2.71051e-20, 0.0];
+        assert_eq!(tensor_problem(leg, 2.175), None, "iCub's upper leg");
+        assert!(matches!(
+            tensor_problem(point_noise(1.35525e-20), 0.0),
+            Some(TensorProblem::NotPositiveSemiDefinite(_))
+        ));
+        assert!(matches!(
+            tensor_problem(point_noise(1e-8), 0.01),
+            Some(TensorProblem::NotPositiveSemiDefinite(_))
+        ));
+        assert!(
+            matches!(
+                tensor_problem([1e-6; 6], 1e-6),
+                Some(TensorProblem::Triangle(_))
+            ),
+            "HyQ's foot: one moment of 3e-6 and two of 0"
+        );
+        assert_eq!(tensor_problem([0.02, 0.0, 0.0, 0.02, 0.0, 0.01], 2.0), None);
     }
 }
