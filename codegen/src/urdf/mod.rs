@@ -229,19 +229,32 @@ pub fn parse(file: &str, text: &str) -> Result<Urdf, Diagnostics> {
         );
         return Err(errors.fail());
     }
-    let doc = match roxmltree::Document::parse_with_options(text, xml::parsing_options()) {
-        Ok(doc) => doc,
-        Err(e) => {
-            let (pos, message) = xml::xml_error(text, &e);
-            errors.error(pos, message);
-            return Err(errors.fail());
+    let e = match roxmltree::Document::parse_with_options(text, xml::parsing_options()) {
+        Ok(doc) => return read(file, &doc, LineIndex::new(text), errors),
+        Err(e) => e,
+    };
+    // A namespace prefix used undeclared (Gazebo's, in old ROS descriptions) is declared and the parse
+    // redone, its positions those of the file as written.
+    if let Some(declared) = xml::declare_prefixes(text, &e) {
+        if let Ok(doc) =
+            roxmltree::Document::parse_with_options(&declared.text, xml::parsing_options())
+        {
+            return read(file, &doc, LineIndex::skipping(text, &declared), errors);
         }
-    };
-    let mut parser = Parser {
-        doc: &doc,
-        lines: LineIndex::new(text),
-        errors,
-    };
+    }
+    let (pos, message) = xml::xml_error(text, &e);
+    errors.error(pos, message);
+    Err(errors.fail())
+}
+
+/// Reads the robot of a parsed document, every error collected.
+fn read(
+    file: &str,
+    doc: &roxmltree::Document<'_>,
+    lines: LineIndex<'_>,
+    errors: Errors,
+) -> Result<Urdf, Diagnostics> {
+    let mut parser = Parser { doc, lines, errors };
     let urdf = parser.robot(file);
     parser.errors.finish()?;
     Ok(urdf)
@@ -407,5 +420,51 @@ mod tests {
         assert!(e.0[0].message.contains("\"heavy\" is not a number"));
         assert!(e.0[1].message.contains("type \"screw\""));
         assert!(e.0[2].message.contains("mass=\"yes\""));
+    }
+
+    /// Gazebo's prefixes written undeclared, as old ROS descriptions do, are declared and their elements
+    /// ignored as every tool's extension is: the robot is the one without them, and an error after them,
+    /// on the root's line or below, is at its place in the file as written.
+    #[test]
+    fn undeclared_prefixes_are_declared_and_positions_kept() {
+        let gazebo = r#"<?xml version="1.0"?>
+<!-- a <comment> first -->
+<robot name="fetch"><link name="base"/>
+  <gazebo reference="base"><sensor:camera name="c"><controller:gazebo_ros_camera/></sensor:camera></gazebo>
+  <link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
+    <sensor:ray/></link>
+  <joint name="j" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/></joint>
+</robot>"#;
+        let plain = r#"<?xml version="1.0"?>
+<!-- a <comment> first -->
+<robot name="fetch"><link name="base"/>
+  <link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
+    </link>
+  <joint name="j" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/></joint>
+</robot>"#;
+        let (a, b) = (
+            parse("f.urdf", gazebo).unwrap(),
+            parse("f.urdf", plain).unwrap(),
+        );
+        assert_eq!(a.joints[0].axis.0, b.joints[0].axis.0);
+        assert_eq!((a.links.len(), a.joints.len()), (2, 1));
+        assert_eq!(a.joints[0].pos, Pos { line: 7, col: 3 });
+        let bad = gazebo
+            .replace(
+                r#"<link name="base"/>"#,
+                r#"<link name="base"><inertial><mass value="x"/></inertial></link>"#,
+            )
+            .replace(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 q"/>"#);
+        let e = parse("f.urdf", &bad).unwrap_err().to_string();
+        let col = bad.lines().nth(2).unwrap().find("value=").unwrap() + 1;
+        assert!(e.contains(&format!("f.urdf:3:{col}: ")), "{e}");
+        let col = bad.lines().nth(6).unwrap().find("xyz=\"0 0 q").unwrap() + 1;
+        assert!(e.contains(&format!("f.urdf:7:{col}: ")), "{e}");
+        let unclosed = gazebo.replace("</sensor:camera>", "");
+        let e = parse("f.urdf", &unclosed).unwrap_err().to_string();
+        assert!(
+            e.starts_with("f.urdf:4:"),
+            "the error of the file as written: {e}"
+        );
     }
 }

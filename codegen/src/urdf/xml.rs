@@ -25,6 +25,9 @@ pub(super) struct LineIndex<'t> {
     /// The number of characters before every `STRIDE`-th byte offset (on a character boundary at or
     /// before it): `(offset, chars)`.
     checkpoints: Vec<(usize, usize)>,
+    /// Bytes inserted into the text the offsets are of, `(at, len)`, which positions skip: the namespace
+    /// declarations of [`declare_prefixes`].
+    inserted: Option<(usize, usize)>,
 }
 
 impl<'t> LineIndex<'t> {
@@ -48,6 +51,16 @@ impl<'t> LineIndex<'t> {
             text,
             line_starts,
             checkpoints,
+            inserted: None,
+        }
+    }
+
+    /// The index of `text`, for offsets into the text with `declared`'s bytes inserted: a position is the
+    /// one in `text` (an offset inside the insertion, the place it was inserted at).
+    pub(super) fn skipping(text: &'t str, declared: &Declared) -> Self {
+        LineIndex {
+            inserted: Some((declared.at, declared.text.len() - text.len())),
+            ..Self::new(text)
         }
     }
 
@@ -60,6 +73,11 @@ impl<'t> LineIndex<'t> {
 
     /// The position of byte `offset` (clamped into the text, and back to a character boundary).
     pub(super) fn pos(&self, offset: usize) -> Pos {
+        let offset = match self.inserted {
+            Some((at, len)) if offset >= at + len => offset - len,
+            Some((at, _)) if offset >= at => at,
+            _ => offset,
+        };
         let mut offset = offset.min(self.text.len());
         while !self.text.is_char_boundary(offset) {
             offset -= 1;
@@ -70,6 +88,70 @@ impl<'t> LineIndex<'t> {
         Pos {
             line: u32::try_from(line).unwrap_or(u32::MAX),
             col: u32::try_from(col + 1).unwrap_or(u32::MAX),
+        }
+    }
+}
+
+/// A text with namespace prefixes declared that it uses without declaring them.
+#[derive(Debug)]
+pub(super) struct Declared {
+    /// The text, declarations inserted.
+    pub(super) text: String,
+    /// Where they were inserted: after the root element's name.
+    pub(super) at: usize,
+}
+
+/// Most prefixes declared for a file, each found by a parse of its own.
+const MAX_DECLARED: usize = 16;
+
+/// `text` with every namespace prefix it uses undeclared declared on its root element (as
+/// `urn:tvdyn:undeclared:PREFIX`), where `error`, the parse's, is such a prefix; `None` where it is another
+/// error or the root is not found. Old ROS descriptions write Gazebo's `<sensor:camera>` and
+/// `<controller:gazebo_ros_camera>` without declaring them (the Fetch, the PR2): TinyXML, under urdfdom,
+/// reads them; a namespace-aware parser refuses the file. Declared, those elements are in a namespace of
+/// their own, which the URDF reader ignores as it ignores every tool's extension (`Parser::elements`), and
+/// nothing the robot is made of changes.
+pub(super) fn declare_prefixes(text: &str, error: &roxmltree::Error) -> Option<Declared> {
+    let roxmltree::Error::UnknownNamespace(first, _) = error else {
+        return None;
+    };
+    let at = root_name_end(text)?;
+    let mut prefixes = vec![first.clone()];
+    for _ in 0..MAX_DECLARED {
+        let declarations: String = prefixes
+            .iter()
+            .map(|p| format!(" xmlns:{p}=\"urn:tvdyn:undeclared:{p}\""))
+            .collect();
+        let declared = Declared {
+            text: format!("{}{declarations}{}", &text[..at], &text[at..]),
+            at,
+        };
+        match roxmltree::Document::parse_with_options(&declared.text, parsing_options()) {
+            Err(roxmltree::Error::UnknownNamespace(next, _)) if !prefixes.contains(&next) => {
+                prefixes.push(next)
+            }
+            _ => return Some(declared),
+        }
+    }
+    None
+}
+
+/// The byte offset just after the root element's name: past the prolog's declaration, processing
+/// instructions and comments, the first `<` that opens an element.
+fn root_name_end(text: &str) -> Option<usize> {
+    let mut rest = 0;
+    loop {
+        let open = rest + text[rest..].find('<')?;
+        let after = &text[open + 1..];
+        if let Some(comment) = after.strip_prefix("!--") {
+            rest = open + 4 + comment.find("-->")? + 3;
+        } else if after.starts_with('?') || after.starts_with('!') {
+            rest = open + 1 + after.find('>')? + 1;
+        } else {
+            let name = after
+                .find(|c: char| c.is_whitespace() || c == '>' || c == '/')
+                .unwrap_or(after.len());
+            return (name > 0).then_some(open + 1 + name);
         }
     }
 }
