@@ -1,19 +1,22 @@
 #!/usr/bin/env python3
-"""`lock` against Pinocchio's buildReducedModel at the zero configuration (docs/outside_checks.md).
+"""`lock` and `tip` against Pinocchio's buildReducedModel (docs/outside_checks.md).
 
 Run with the Pinocchio venv's python, from the repository's root, after `cargo build --release -p tvdyn-cli`:
 
   $HOME/.cache/pinocchio-anchor/venv/bin/python tools/lock_check.py ROBOT.urdf [--tip LINK] [JOINT[=Q] ...]
 
 Builds the URDF's model (buildModelFromUrdf: a <mimic> joint is a joint of its own), locks JOINT ... at
-q = Q (default 0; the reference configuration of buildReducedModel) (and with --tip every joint that does not support LINK's frame: `tvdyn --tip LINK`), and compares its
-M (crba, symmetrised), C (computeCoriolisMatrix) and g at 10 seeded states with
+q = Q (default 0; the reference configuration of buildReducedModel), with --tip every joint that does not
+support LINK's frame (`tvdyn --tip LINK`), and, as tvdyn does, every joint whose <mimic> follows a held one
+where the coupling puts it; and compares its M (crba, symmetrised), C (computeCoriolisMatrix) and g at 10
+seeded states with
 `tvdyn eval --lock JOINT[=Q] ... [--tip LINK]`, as |tvdyn - Pinocchio| / max(1, |Pinocchio|); exits 1 past 1e-9.
 """
 import json
 import os
 import subprocess
 import sys
+import xml.etree.ElementTree as ET
 
 import numpy as np
 import pinocchio as pin
@@ -22,20 +25,39 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TVDYN = os.path.join(REPO, "target", "release", "tvdyn")
 
 
+def mimics(urdf):
+    """{follower: (leader, multiplier, offset)} of the URDF's moving joints with a <mimic>."""
+    out = {}
+    for joint in ET.parse(urdf).getroot().iter("joint"):
+        m = joint.find("mimic")
+        if m is not None and joint.get("type") not in ("fixed", None):
+            out[joint.get("name")] = (m.get("joint"), float(m.get("multiplier", 1)), float(m.get("offset", 0)))
+    return out
+
+
 def main(urdf, locked, tip=None):
     full = pin.buildModelFromUrdf(urdf)
-    reference = pin.neutral(full)
-    for lock in locked:
-        name, _, at = lock.partition("=")
-        j = full.joints[full.getJointId(name)]
-        if j.nq == j.nv:
-            reference[j.idx_q] = float(at or 0)
-        else:  # continuous: (cos, sin)
-            reference[j.idx_q], reference[j.idx_q + 1] = np.cos(float(at or 0)), np.sin(float(at or 0))
-    ids = {full.getJointId(n.partition("=")[0]) for n in locked}
+    held = {n.partition("=")[0]: float(n.partition("=")[2] or 0) for n in locked}
+    ids = {full.getJointId(n) for n in held}
     if tip is not None:
         supports = set(full.supports[full.frames[full.getFrameId(tip, pin.FrameType.BODY)].parentJoint])
         ids |= set(range(1, full.njoints)) - supports
+    # tvdyn's rule: a follower of a held joint is held where its <mimic> puts it, unless named.
+    at = {full.names[i]: held.get(full.names[i], 0.0) for i in ids}
+    named = set(held)
+    coupled = mimics(urdf)
+    for _ in range(len(coupled) + 1):
+        for follower, (leader, k, o) in coupled.items():
+            if leader in at and follower not in named:
+                at[follower] = k * at[leader] + o
+                ids.add(full.getJointId(follower))
+    reference = pin.neutral(full)
+    for name, value in at.items():
+        j = full.joints[full.getJointId(name)]
+        if j.nq == j.nv:
+            reference[j.idx_q] = value
+        else:  # continuous: (cos, sin)
+            reference[j.idx_q], reference[j.idx_q + 1] = np.cos(value), np.sin(value)
     model = pin.buildReducedModel(full, sorted(ids), reference)
     data = model.createData()
     rng = np.random.default_rng(0)

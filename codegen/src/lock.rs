@@ -17,7 +17,7 @@ use std::fmt;
 
 use crate::diag::{Diagnostic, Diagnostics, Pos};
 use crate::urdf::near_miss::near_miss;
-use crate::urdf::{JointKind, Urdf};
+use crate::urdf::{JointKind, Mimic, Urdf};
 
 /// A joint to hold still, as the user names it: `lock`'s entry.
 #[derive(Clone, Debug, PartialEq)]
@@ -47,8 +47,19 @@ pub struct Locked {
     pub pos: Pos,
     /// The coordinate it is held at, rad or m.
     pub at: f64,
-    /// Why: named by `lock`, or off the chain to `tip`'s link.
-    pub off_chain_to: Option<String>,
+    /// Why it is held.
+    pub why: Why,
+}
+
+/// Why a joint is held still.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Why {
+    /// `lock` names it.
+    Named,
+    /// It is off the chain to `tip`'s link, named here.
+    OffChain(String),
+    /// Its `<mimic>` follows this joint, which is held: it is held where the coupling puts it.
+    Following(String),
 }
 
 impl fmt::Display for Locked {
@@ -58,15 +69,17 @@ impl fmt::Display for Locked {
             "joint {:?} (line {}) held at {}",
             self.joint, self.pos.line, self.at
         )?;
-        match &self.off_chain_to {
-            Some(tip) => write!(f, ", off the chain to link {tip:?} (`tip`)"),
-            None => Ok(()),
+        match &self.why {
+            Why::Named => Ok(()),
+            Why::OffChain(tip) => write!(f, ", off the chain to link {tip:?} (`tip`)"),
+            Why::Following(leader) => write!(f, ", following joint {leader:?} by its <mimic>"),
         }
     }
 }
 
-/// Takes every joint named in `locks`, and where `tip` names a link every joint off the path from the root
-/// to it (at 0), as fixed. A name that is no joint (or link) of the file is an error, naming the option and,
+/// Takes every joint named in `locks`, where `tip` names a link every joint off the path from the root to
+/// it (at 0), and every joint whose `<mimic>` follows one of those (where the coupling puts it,
+/// [`follow_mimics`]), as fixed. A name that is no joint (or link) of the file is an error, naming the option and,
 /// where one is close, the one meant: a lock that silently locks nothing leaves the robot moving where its
 /// user thinks it still. So is a coordinate that cannot be held (`check_hold`). A joint named twice at
 /// the same coordinate, or fixed already and held at 0, is held once.
@@ -93,29 +106,99 @@ pub fn lock_joints(
         }),
         None => HashSet::new(),
     };
+    let mut holds: Vec<Option<(f64, Why)>> = urdf
+        .joints
+        .iter()
+        .enumerate()
+        .map(
+            |(k, joint)| match (locks.iter().find(|l| l.joint == joint.name), tip) {
+                (Some(lock), _) => Some((lock.at, Why::Named)),
+                (None, Some(tip)) if off_chain.contains(&k) => {
+                    Some((0.0, Why::OffChain(tip.into())))
+                }
+                _ => None,
+            },
+        )
+        .collect();
+    errors.extend(
+        follow_mimics(urdf, &mut holds)
+            .into_iter()
+            .map(|m| at_start(file, m)),
+    );
     if !errors.is_empty() {
         return Err(Diagnostics(errors));
     }
     let mut locked = Vec::new();
-    for (k, joint) in urdf.joints.iter_mut().enumerate() {
-        let named = locks.iter().find(|l| l.joint == joint.name);
-        if joint.kind == JointKind::Fixed || !(named.is_some() || off_chain.contains(&k)) {
+    for (joint, hold) in urdf.joints.iter_mut().zip(holds) {
+        let Some((at, why)) = hold else { continue };
+        if joint.kind == JointKind::Fixed {
             continue;
         }
-        let at = named.map_or(0.0, |l| l.at);
         joint.held = Some((joint.kind, at));
         joint.kind = JointKind::Fixed;
         locked.push(Locked {
             joint: joint.name.clone(),
             pos: joint.pos,
             at,
-            off_chain_to: match (named, tip) {
-                (None, Some(tip)) => Some(tip.to_string()),
-                _ => None,
-            },
+            why,
         });
     }
     Ok(locked)
+}
+
+/// Holds every moving joint that `<mimic>`s a held one where the coupling puts it (q = multiplier ·
+/// q_held + offset) unless `lock` names it (its user's coordinate stands): holding a gripper's driving
+/// finger holds the fingers that follow it, and off the chain to a tip each follower sits where its
+/// leader's 0 puts it. A follower of a follower is reached by passes (at most one a joint). The errors: a
+/// `<mimic>` whose multiplier or offset is not a number, where it is so read.
+fn follow_mimics(urdf: &Urdf, holds: &mut [Option<(f64, Why)>]) -> Vec<String> {
+    let index: HashMap<&str, usize> = urdf
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(k, j)| (j.name.as_str(), k))
+        .collect();
+    let mut errors = Vec::new();
+    for _pass in 0..urdf.joints.len() {
+        let mut changed = false;
+        for (k, joint) in urdf.joints.iter().enumerate() {
+            let Some(Mimic {
+                joint: Some(leader),
+                multiplier,
+                offset,
+                pos,
+            }) = &joint.mimic
+            else {
+                continue;
+            };
+            let held_leader = index.get(leader.as_str()).and_then(|&l| holds[l].as_ref());
+            let (Some((at_leader, _)), false) =
+                (held_leader, matches!(holds[k], Some((_, Why::Named))))
+            else {
+                continue;
+            };
+            let at = multiplier * at_leader + offset;
+            if !at.is_finite() {
+                let e = format!(
+                    "lock: joint {:?} follows joint {leader:?} by its <mimic> (line {}), whose multiplier and offset must be numbers to hold it there; name it in lock to hold it yourself",
+                    joint.name, pos.line
+                );
+                if !errors.contains(&e) {
+                    errors.push(e);
+                }
+                continue;
+            }
+            let hold = Some((at, Why::Following(leader.clone())));
+            if holds[k] != hold {
+                holds[k] = hold;
+                changed = true;
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    errors
 }
 
 /// What is wrong with holding `lock.joint` at `lock.at`, if anything: the joint must be in the file (the

@@ -2,7 +2,7 @@
 //! Each case is a fixture in tests/fixtures/urdf_cases, compared with an equivalent plain URDF.
 
 use tvdyn_codegen::eval::{Evaluation, Evaluator, State};
-use tvdyn_codegen::lock::Lock;
+use tvdyn_codegen::lock::{Lock, Why};
 use tvdyn_codegen::SplitMix64;
 use tvdyn_codegen::{Options, SymbolicModel};
 
@@ -238,7 +238,10 @@ fn mimic_joints_are_refused_at_their_line() {
     );
     // The way out a gripper needs, and the joint followed.
     assert!(e.contains("(it follows joint \"j1\")"), "{e}");
-    assert!(e.contains("`lock` it and the joint it follows"), "{e}");
+    assert!(
+        e.contains("`lock` the joint it follows, and its <mimic> holds it too"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -379,7 +382,7 @@ fn a_tip_is_the_chain_to_it_with_every_other_joint_fixed() {
         .chain
         .locked
         .iter()
-        .map(|l| (l.joint.as_str(), l.off_chain_to.is_some()))
+        .map(|l| (l.joint.as_str(), matches!(l.why, Why::OffChain(_))))
         .collect();
     assert_eq!(
         locked,
@@ -445,4 +448,86 @@ fn a_joint_locked_at_a_coordinate_is_fixed_there() {
     let written = load("turned.urdf", &fixed);
     assert_eq!(turned.joints, ["torso", "left_shoulder", "left_wrist"]);
     same_numbers(&turned, &written, "the elbow held at 0.5 rad");
+}
+
+/// Holding the joint a `<mimic>` follows holds the follower where the coupling puts it: the gripper with its
+/// driving finger alone held 2 cm open is the gripper with both held there (the follower's multiplier 1,
+/// offset 0), listed as following; with multiplier 2 and offset -0.01 written in, the follower is held at
+/// 0.03; a follower named in `lock` keeps its user's coordinate; a multiplier that is not a number is
+/// refused where it is read.
+#[test]
+fn a_mimic_follows_the_joint_it_mimics_when_that_is_held() {
+    let at = |joint: &str, at: f64| Lock {
+        joint: joint.into(),
+        at,
+    };
+    let text = fixture("gripper.urdf");
+    let load_with = |text: &str, locks: Vec<Lock>| {
+        tvdyn_codegen::load("gripper.urdf", text, &Options::default().with_locks(locks))
+    };
+    let leader = load_with(&text, vec![at("finger_left", 0.02)]).unwrap();
+    let both = load_with(
+        &text,
+        vec![at("finger_left", 0.02), at("finger_right", 0.02)],
+    )
+    .unwrap();
+    assert_eq!(leader.joints, ["shoulder", "elbow"]);
+    same_numbers(&leader, &both, "the follower held by its <mimic>");
+    let follower = leader
+        .chain
+        .locked
+        .iter()
+        .find(|l| l.joint == "finger_right")
+        .unwrap();
+    assert_eq!(follower.why, Why::Following("finger_left".into()));
+    assert_eq!(
+        follower.to_string(),
+        "joint \"finger_right\" (line 13) held at 0.02, following joint \"finger_left\" by its <mimic>"
+    );
+    let coupled = text.replace(
+        r#"multiplier="1" offset="0""#,
+        r#"multiplier="2" offset="-0.01""#,
+    );
+    assert_ne!(coupled, text);
+    let leader = load_with(&coupled, vec![at("finger_left", 0.02)]).unwrap();
+    let both = load_with(
+        &coupled,
+        vec![at("finger_left", 0.02), at("finger_right", 0.03)],
+    )
+    .unwrap();
+    same_numbers(&leader, &both, "multiplier 2, offset -0.01");
+    let named = load_with(
+        &coupled,
+        vec![at("finger_left", 0.02), at("finger_right", 0.0)],
+    )
+    .unwrap();
+    let fixed = load_with(
+        &coupled,
+        vec![at("finger_left", 0.02), at("finger_right", 0.03)],
+    )
+    .unwrap();
+    let (e_named, e_fixed) = (Evaluator::new(&named), Evaluator::new(&fixed));
+    let state = State {
+        q: vec![0.3, 0.5],
+        qd: vec![0.0; 2],
+        v: vec![0.0; 2],
+        a: vec![0.0; 2],
+        tau: vec![0.0; 2],
+        phi1: vec![],
+        phi2: vec![],
+    };
+    let m = |e: &Evaluator<'_>| e.eval(&state).unwrap()["M"].to_vec();
+    assert_ne!(
+        m(&e_named),
+        m(&e_fixed),
+        "the follower named at 0 is not at 0.03"
+    );
+    let broken = coupled.replace(r#"multiplier="2""#, r#"multiplier="two""#);
+    let e = load_with(&broken, vec![at("finger_left", 0.02)])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("lock: joint \"finger_right\" follows joint \"finger_left\" by its <mimic> (line 14), whose multiplier and offset must be numbers"),
+        "{e}"
+    );
 }

@@ -150,7 +150,7 @@ pub(super) fn check_joint_kind(joint: &Joint, errors: &mut Errors) {
         errors.error(
             mimic.pos,
             format!(
-                "joint \"{}\" has <mimic>{follows}: coupled joints are not supported; hold it still if it may be (a gripper's finger: `lock` it and the joint it follows, or make it type=\"fixed\"), or model the coupling as one joint",
+                "joint \"{}\" has <mimic>{follows}: coupled joints are not supported; hold it still if it may be (a gripper's finger: `lock` the joint it follows, and its <mimic> holds it too, or make it type=\"fixed\"), or model the coupling as one joint",
                 joint.name
             ),
         );

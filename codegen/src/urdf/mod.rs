@@ -143,6 +143,11 @@ pub struct Joint {
 pub struct Mimic {
     /// The joint followed, as written (`None` if the attribute is missing).
     pub joint: Option<String>,
+    /// `multiplier` and `offset` (defaults 1 and 0): q = multiplier · q_followed + offset. NaN where one is
+    /// not a number; read only where `lock` holds the joint followed ([`crate::lock`]), which says so.
+    pub multiplier: f64,
+    /// See `multiplier`.
+    pub offset: f64,
     /// Where `<mimic>` is.
     pub pos: Pos,
 }

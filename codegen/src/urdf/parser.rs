@@ -649,9 +649,18 @@ impl<'a, 'input> Parser<'a, 'input> {
             }
             None => ([1.0, 0.0, 0.0], pos),
         };
-        let mimic = self.named(node, "mimic").next().map(|m| Mimic {
-            joint: m.attribute("joint").map(str::to_owned),
-            pos: self.pos(m),
+        let mimic = self.named(node, "mimic").next().map(|m| {
+            let number = |key, default| {
+                m.attribute(key)
+                    .map_or(Some(default), |v| v.trim().parse::<f64>().ok())
+                    .unwrap_or(f64::NAN)
+            };
+            Mimic {
+                joint: m.attribute("joint").map(str::to_owned),
+                multiplier: number("multiplier", 1.0),
+                offset: number("offset", 0.0),
+                pos: self.pos(m),
+            }
         });
         let limit = self.named(node, "limit").next().and_then(|l| {
             let number = |key| l.attribute(key).and_then(|v| v.trim().parse::<f64>().ok());
