@@ -11,9 +11,20 @@ support LINK's frame (`tvdyn --tip LINK`), and, as tvdyn does, every joint whose
 where the coupling puts it; and compares its M (crba, symmetrised), C (computeCoriolisMatrix) and g at 10
 seeded states with
 `tvdyn eval --lock JOINT[=Q] ... [--tip LINK]`, as |tvdyn - Pinocchio| / max(1, |Pinocchio|); exits 1 past 1e-9.
+
+  $HOME/.cache/pinocchio-anchor/venv/bin/python tools/lock_check.py --every-leaf ROBOT.urdf ...
+
+does so with --tip at every leaf link of each URDF (one a last moving joint) that two moving joints or more
+support: every chain a tree holds. Prints a line a chain that generates and a summary: how many agree, the
+refusals by rule (tvdyn's, positioned), the chains Pinocchio cannot reduce (a link and a joint of one name),
+the worst difference; exits 1 on a difference past 1e-9 or a bug (an error without a position, a panic).
 """
+import collections
+import contextlib
+import io
 import json
 import os
+import re
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -91,8 +102,58 @@ def main(urdf, locked, tip=None):
     return 1 if max(worst.values()) > 1e-9 else 0
 
 
+def leaves(urdf):
+    """The chains of every leaf of a URDF: one leaf link per last moving joint, two joints or more."""
+    full = pin.buildModelFromUrdf(urdf)
+    parents = {f.parentFrame for f in full.frames}
+    out = {}
+    for i, f in enumerate(full.frames):
+        if f.type == pin.FrameType.BODY and i not in parents and len(full.supports[f.parentJoint]) > 2:
+            out.setdefault(f.parentJoint, f.name)
+    return [out[k] for k in sorted(out)]
+
+
+def every_leaf(urdfs):
+    seen, worst, bad = collections.Counter(), 0.0, 0
+    for urdf in urdfs:
+        try:
+            tips = leaves(urdf)
+        except Exception:
+            seen["Pinocchio cannot read the file"] += 1
+            continue
+        for tip in tips:
+            gen = subprocess.run([TVDYN, "generate", urdf, "--tip", tip], capture_output=True, text=True)
+            if gen.returncode == 1 and re.match(r"^[^\n]*:\d+:\d+: ", gen.stderr):
+                first = gen.stderr.split("\n")[0].split(": ", 1)[-1]
+                rule = re.sub(r"\"[^\"]*\"|-?\d[\d.]*(e[-+]?\d+)?", "_", first)
+                seen["refused: " + rule[:70]] += 1
+                continue
+            if gen.returncode != 0:
+                print("BUG", urdf, tip, gen.returncode, gen.stderr[:300])
+                bad += 1
+                continue
+            out = io.StringIO()
+            try:
+                with contextlib.redirect_stdout(out):
+                    rc = main(urdf, [], tip)
+            except ValueError:  # buildReducedModel: "Several frames match the filter"
+                seen["Pinocchio cannot reduce it"] += 1
+                continue
+            line = out.getvalue().strip()
+            print(line)
+            worst = max([worst] + [float(x) for x in line.split()[-5::2]])
+            seen["agree" if rc == 0 else "DISAGREE"] += 1
+            bad += rc
+    for k, v in sorted(seen.items(), key=lambda kv: -kv[1]):
+        print("%5d %s" % (v, k))
+    print("worst %.1e" % worst)
+    return 1 if bad else 0
+
+
 if __name__ == "__main__":
     args = sys.argv[1:]
+    if args[:1] == ["--every-leaf"]:
+        sys.exit(every_leaf(args[1:]))
     tip = None
     if "--tip" in args[1:-1]:
         at = args.index("--tip")

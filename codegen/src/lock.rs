@@ -79,7 +79,7 @@ impl fmt::Display for Locked {
 
 /// Takes every joint named in `locks`, where `tip` names a link every joint off the path from the root to
 /// it (at 0), and every joint whose `<mimic>` follows one of those (where the coupling puts it,
-/// [`follow_mimics`]), as fixed. A name that is no joint (or link) of the file is an error, naming the option and,
+/// `follow_mimics`), as fixed. A name that is no joint (or link) of the file is an error, naming the option and,
 /// where one is close, the one meant: a lock that silently locks nothing leaves the robot moving where its
 /// user thinks it still. So is a coordinate that cannot be held (`check_hold`). A joint named twice at
 /// the same coordinate, or fixed already and held at 0, is held once.

@@ -17,7 +17,7 @@ use std::collections::HashMap;
 use crate::diag::{Diagnostics, Errors};
 use crate::urdf::Urdf;
 
-pub use inertial::{symmetric_eigenvalues, tensor_problem, TensorProblem};
+pub use inertial::{symmetric_eigenvalues, tensor_problem, TensorProblem, POINT_EXTENT};
 
 /// Most moving joints accepted. The generated code grows faster than n (C and the regressor about as n²),
 /// and past this neither generation nor a release build keeps its budget (3 s; 60 s and 1.5 GB): at 30
