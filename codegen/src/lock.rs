@@ -106,20 +106,7 @@ pub fn lock_joints(
         }),
         None => HashSet::new(),
     };
-    let mut holds: Vec<Option<(f64, Why)>> = urdf
-        .joints
-        .iter()
-        .enumerate()
-        .map(
-            |(k, joint)| match (locks.iter().find(|l| l.joint == joint.name), tip) {
-                (Some(lock), _) => Some((lock.at, Why::Named)),
-                (None, Some(tip)) if off_chain.contains(&k) => {
-                    Some((0.0, Why::OffChain(tip.into())))
-                }
-                _ => None,
-            },
-        )
-        .collect();
+    let mut holds = first_holds(urdf, locks, tip.zip(Some(&off_chain)));
     errors.extend(
         follow_mimics(urdf, &mut holds)
             .into_iter()
@@ -128,6 +115,30 @@ pub fn lock_joints(
     if !errors.is_empty() {
         return Err(Diagnostics(errors));
     }
+    Ok(hold(urdf, holds))
+}
+
+/// Each joint's hold before the `<mimic>`s are followed: where `lock` names it, at its coordinate; off the
+/// chain to the tip (`(tip, off_chain)`), at 0; else none.
+fn first_holds(
+    urdf: &Urdf,
+    locks: &[Lock],
+    tip: Option<(&str, &HashSet<usize>)>,
+) -> Vec<Option<(f64, Why)>> {
+    let hold = |(k, joint): (usize, &crate::urdf::Joint)| match (
+        locks.iter().find(|l| l.joint == joint.name),
+        tip,
+    ) {
+        (Some(lock), _) => Some((lock.at, Why::Named)),
+        (None, Some((tip, off))) if off.contains(&k) => Some((0.0, Why::OffChain(tip.into()))),
+        _ => None,
+    };
+    urdf.joints.iter().enumerate().map(hold).collect()
+}
+
+/// Makes each moving joint with a hold fixed, remembering its type and coordinate for the chain, and lists
+/// them in file order.
+fn hold(urdf: &mut Urdf, holds: Vec<Option<(f64, Why)>>) -> Vec<Locked> {
     let mut locked = Vec::new();
     for (joint, hold) in urdf.joints.iter_mut().zip(holds) {
         let Some((at, why)) = hold else { continue };
@@ -143,7 +154,7 @@ pub fn lock_joints(
             why,
         });
     }
-    Ok(locked)
+    locked
 }
 
 /// Holds every moving joint that `<mimic>`s a held one where the coupling puts it (q = multiplier ·
