@@ -472,4 +472,41 @@ mod tests {
             "the error of the file as written: {e}"
         );
     }
+
+    /// Redundant data that other readers take is accepted where it agrees with what it repeats, and
+    /// refused where it does not: `<axis rpy="0 0 0">`, and the lower entries of a symmetric `<inertia>`.
+    #[test]
+    fn a_zero_axis_rpy_and_equal_lower_entries_are_accepted_others_refused() {
+        let robot = |axis: &str, inertia: &str| {
+            format!(
+                r#"<robot name="r"><link name="base"/>
+  <link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0.1" ixz="0" iyy="1" iyz="0" izz="1" {inertia}/></inertial></link>
+  <joint name="j" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 1 0" {axis}/></joint>
+</robot>"#
+            )
+        };
+        let plain = parse("r.urdf", &robot("", "")).unwrap();
+        let redundant = parse(
+            "r.urdf",
+            &robot(r#"rpy="0 0 0""#, r#"iyx="0.1" izx="0" izy="0""#),
+        );
+        assert_eq!(redundant.unwrap(), plain);
+        let text = robot(r#"rpy="0 0 1.57""#, r#"iyx="0.2" izy="x""#);
+        let e = parse("r.urdf", &text).unwrap_err().to_string();
+        let col = |what: &str| {
+            text.lines()
+                .find(|l| l.contains(what))
+                .unwrap()
+                .find(what)
+                .unwrap()
+                + 1
+        };
+        for want in [
+            format!("r.urdf:3:{}: <axis> of joint \"j\" has rpy=\"0 0 1.57\", which no URDF reader applies to an axis; write the direction it means in xyz", col("rpy=")),
+            format!("r.urdf:2:{}: <inertia> of link \"a\": iyx=\"0.2\" is not ixy=\"0.1\"; the tensor is symmetric", col("iyx=")),
+            format!("r.urdf:2:{}: <inertia> of link \"a\": izy=\"x\": \"x\" is not a number", col("izy=")),
+        ] {
+            assert!(e.contains(&want), "{want}\nnot in\n{e}");
+        }
+    }
 }

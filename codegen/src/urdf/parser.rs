@@ -49,6 +49,13 @@ const LINK_CHILDREN: &[&str] = &["inertial", "visual", "collision", "time_varyin
 /// The attributes of `<time_varying>` (`link` only directly inside `<robot>`).
 /// The attributes of `<inertia>`, in the order of [`crate::urdf::Inertial::inertia`].
 const MOMENTS: [&str; 6] = ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"];
+/// The tensor's lower entries, which some exporters write too (MATLAB's, the Robotiq FT 300's file), each
+/// with its twin among [`MOMENTS`].
+const TRANSPOSED: [(&str, &str); 3] = [("iyx", "ixy"), ("izx", "ixz"), ("izy", "iyz")];
+/// What `<inertia>` may carry: the six moments and, where they equal their twins, the lower entries.
+const INERTIA_ATTRIBUTES: [&str; 9] = [
+    "ixx", "ixy", "ixz", "iyy", "iyz", "izz", "iyx", "izx", "izy",
+];
 
 const ANNOTATION_ATTRIBUTES: &[&str] = &["mass", "inertia", "flux", "port", "velocity", "link"];
 const INERTIAL_CHILDREN: &[&str] = &["origin", "mass", "inertia"];
@@ -549,7 +556,7 @@ impl<'a, 'input> Parser<'a, 'input> {
             self.known_attributes(m, &["value"], &format!("<mass> of {what}"));
         }
         if let Some(i) = inertia_node {
-            self.known_attributes(i, &MOMENTS, &format!("<inertia> of {what}"));
+            self.known_attributes(i, &INERTIA_ATTRIBUTES, &format!("<inertia> of {what}"));
         }
         let (mass, mass_pos) = match mass_node {
             Some(m) => (
@@ -588,12 +595,69 @@ impl<'a, 'input> Parser<'a, 'input> {
     }
 
     /// The six moments of `<inertia>`, each reported where it is missing or not a number: `None` if any is.
+    /// A lower entry written too (`iyx`) must be its twin (`ixy`): the tensor is symmetric, and a file whose
+    /// two differ states two tensors (`transposed_twins`).
     fn moments(&mut self, node: XmlNode<'a, 'input>, label: &str) -> Option<[f64; 6]> {
         let values = MOMENTS.map(|key| self.number(node, key, label));
-        values
+        let values = values
             .iter()
             .all(Option::is_some)
-            .then(|| values.map(Option::unwrap_or_default))
+            .then(|| values.map(Option::unwrap_or_default))?;
+        self.transposed_twins(node, &values, label)
+            .then_some(values)
+    }
+
+    /// Whether each lower entry `<inertia>` writes equals its twin among `moments` (to 1e-9 of the largest
+    /// moment); an error at each that does not, or is not a number.
+    fn transposed_twins(
+        &mut self,
+        node: XmlNode<'a, 'input>,
+        moments: &[f64; 6],
+        label: &str,
+    ) -> bool {
+        let scale = moments.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let mut same = true;
+        for (lower, twin) in TRANSPOSED {
+            if node.attribute(lower).is_none() {
+                continue;
+            }
+            let Some([value]) = self.numbers::<1>(node, lower, label) else {
+                same = false;
+                continue;
+            };
+            let expected = moments[MOMENTS.iter().position(|m| *m == twin).unwrap_or(0)];
+            if (value - expected).abs() > 1e-9 * scale {
+                let p = self.attr_pos(node, lower);
+                self.errors.error(
+                    p,
+                    format!(
+                        "{label}: {lower}=\"{value}\" is not {twin}=\"{expected}\"; the tensor is symmetric, so a lower entry, where written, must equal its twin"
+                    ),
+                );
+                same = false;
+            }
+        }
+        same
+    }
+
+    /// `<axis rpy>`, which no URDF reader applies (urdfdom ignores it; some exporters write `rpy="0 0 0"`):
+    /// accepted where it is zero, which says nothing, and refused elsewhere, where a reader would silently
+    /// turn the axis the file means into the one its `xyz` says.
+    fn axis_rpy(&mut self, node: XmlNode<'a, 'input>, what: &str) {
+        let Some(text) = node.attribute("rpy") else {
+            return;
+        };
+        if let Some(rpy) = self.numbers::<3>(node, "rpy", what) {
+            if rpy.iter().any(|&x| x != 0.0) {
+                let p = self.attr_pos(node, "rpy");
+                self.errors.error(
+                    p,
+                    format!(
+                        "{what} has rpy=\"{text}\", which no URDF reader applies to an axis; write the direction it means in xyz"
+                    ),
+                );
+            }
+        }
     }
 
     fn joint(&mut self, node: XmlNode<'a, 'input>) -> Option<Joint> {
@@ -634,7 +698,8 @@ impl<'a, 'input> Parser<'a, 'input> {
         let axis = match self.named(node, "axis").next() {
             Some(a) => {
                 let p = self.pos(a);
-                self.known_attributes(a, &["xyz"], &format!("<axis> of {what}"));
+                self.known_attributes(a, &["xyz", "rpy"], &format!("<axis> of {what}"));
+                self.axis_rpy(a, &format!("<axis> of {what}"));
                 match a.attribute("xyz") {
                     Some(_) => (
                         self.numbers::<3>(a, "xyz", &format!("<axis> of {what}"))?,
