@@ -222,11 +222,7 @@ fn follow_mimics(urdf: &Urdf, holds: &mut [Option<(f64, Why)>]) -> Vec<String> {
 fn check_hold(urdf: &Urdf, locks: &[Lock], lock: &Lock) -> Option<String> {
     let name = &lock.joint;
     let Some(joint) = urdf.joints.iter().find(|j| &j.name == name) else {
-        let joints: Vec<&str> = urdf.joints.iter().map(|j| j.name.as_str()).collect();
-        let hint = match near_miss(name, &joints) {
-            Some(meant) => format!("; did you mean {meant:?}?"),
-            None => String::new(),
-        };
+        let hint = did_you_mean(name, urdf.joints.iter().map(|j| j.name.as_str()));
         return Some(format!(
             "lock: robot {:?} has no joint {name:?}{hint}",
             urdf.robot
@@ -275,11 +271,7 @@ fn check_hold(urdf: &Urdf, locks: &[Lock], lock: &Lock) -> Option<String> {
 /// stops at a link it has seen, so that a cycle, which the checks report later, cannot hold it.
 fn off_chain(file: &str, urdf: &Urdf, tip: &str) -> Result<HashSet<usize>, Diagnostic> {
     if !urdf.links.iter().any(|l| l.name == tip) {
-        let links: Vec<&str> = urdf.links.iter().map(|l| l.name.as_str()).collect();
-        let hint = match near_miss(tip, &links) {
-            Some(meant) => format!("; did you mean {meant:?}?"),
-            None => String::new(),
-        };
+        let hint = did_you_mean(tip, urdf.links.iter().map(|l| l.name.as_str()));
         return Err(at_start(
             file,
             format!("tip: robot {:?} has no link {tip:?}{hint}", urdf.robot),
@@ -302,6 +294,14 @@ fn off_chain(file: &str, urdf: &Urdf, tip: &str) -> Result<HashSet<usize>, Diagn
     Ok((0..urdf.joints.len())
         .filter(|k| !on_path.contains(k))
         .collect())
+}
+
+/// `; did you mean "…"?` where one of `names` is close to `name`, else nothing.
+fn did_you_mean<'n>(name: &str, names: impl Iterator<Item = &'n str>) -> String {
+    match near_miss(name, &names.collect::<Vec<_>>()) {
+        Some(meant) => format!("; did you mean {meant:?}?"),
+        None => String::new(),
+    }
 }
 
 /// An error of an option, not of a place in the file: reported at its start.
