@@ -2,7 +2,7 @@
 //! must-show 4), and the annotated URDFs stay valid URDF for other tools.
 
 use tvdyn_robots::{LiftLeaker, NskTwoLink, PouringArm};
-use tvdyn_tests::evaluation::{compare, compare_text};
+use tvdyn_tests::evaluation::{compare, compare_text, compare_text_with};
 use tvdyn_tests::properties::check_model;
 
 #[test]
@@ -85,6 +85,38 @@ fn compiled_chain_to_a_tip_equals_the_file_with_the_rest_fixed() {
         300,
     );
     check_model(&LeftArm, 17, 200, 3.0);
+}
+
+/// A planar arm whose upper link's tensor is past the triangle inequality and whose hand is massless with an
+/// inertia, both taken as written by the derive's `accept_inertia` (refused without it).
+#[derive(Clone, Copy, Debug, Default, tvdyn::Model)]
+#[tvdyn(
+    urdf = "../codegen/tests/fixtures/urdf_cases/no_body_inertia.urdf",
+    accept_inertia = ["upper", "hand"]
+)]
+struct NoBodyInertia;
+
+/// Compiled, the inertias taken as written equal the evaluation under the same statement (itself the closed
+/// form of the planar arm: `codegen/tests/urdf_cases.rs`), and the model passes the properties of every
+/// model: M positive definite, Ṁ − 2C − F skew, Y·φ = τ, for the annotated link's φ1 drawn about its
+/// nominal past the triangle inequality too.
+#[test]
+fn compiled_inertias_no_body_has_pass_the_properties() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../codegen/tests/fixtures/urdf_cases/no_body_inertia.urdf"
+    );
+    let text = std::fs::read_to_string(path).unwrap();
+    let accept = vec!["upper".to_string(), "hand".to_string()];
+    compare_text_with(
+        &NoBodyInertia,
+        "no_body_inertia.urdf",
+        &text,
+        tvdyn_codegen::Options::default().with_accept_inertia(accept),
+        18,
+        300,
+    );
+    check_model(&NoBodyInertia, 19, 200, 3.0);
 }
 
 /// The annotation keeps each file a valid URDF for other tools: urdf-rs parses every robot.

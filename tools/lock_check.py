@@ -15,7 +15,9 @@ seeded states with
   $HOME/.cache/pinocchio-anchor/venv/bin/python tools/lock_check.py --every-leaf ROBOT.urdf ...
 
 does so with --tip at every leaf link of each URDF (one a last moving joint) that two moving joints or more
-support: every chain a tree holds. Prints a line a chain that generates and a summary: how many agree, the
+support: every chain a tree holds. With --accept-refused-inertia, a chain refused only for inertias past the
+triangle inequality or massless links with an inertia is generated again with `--accept-inertia` for each
+(and `--accept-inertia LINK` passes one through in the single-file form). Prints a line a chain that generates and a summary: how many agree, the
 refusals by rule (tvdyn's, positioned), the chains Pinocchio cannot reduce (a link and a joint of one name),
 the worst difference; exits 1 on a difference past 1e-9 or a bug (an error without a position, a panic).
 """
@@ -46,7 +48,7 @@ def mimics(urdf):
     return out
 
 
-def main(urdf, locked, tip=None):
+def main(urdf, locked, tip=None, accept=()):
     full = pin.buildModelFromUrdf(urdf)
     held = {n.partition("=")[0]: float(n.partition("=")[2] or 0) for n in locked}
     ids = {full.getJointId(n) for n in held}
@@ -90,6 +92,7 @@ def main(urdf, locked, tip=None):
         json.dump({"states": [dict(q=s["q"], qd=s["qd"]) for s in states]}, f)
     args = [TVDYN, "eval", urdf, path] + [a for n in locked for a in ("--lock", n)]
     args += ["--tip", tip] if tip is not None else []
+    args += [a for link in accept for a in ("--accept-inertia", link)]
     ours = json.loads(subprocess.run(args, capture_output=True, text=True, check=True).stdout)
     joints = [model.names[i] for i in range(1, model.njoints)]
     if ours["joints"] != joints:
@@ -97,8 +100,9 @@ def main(urdf, locked, tip=None):
     worst = {k: max(np.abs(np.asarray(r[k]) - s[k]).max() / max(1.0, np.abs(s[k]).max())
                     for r, s in zip(ours["results"], states)) for k in ("M", "C", "g")}
     held = ", ".join(locked + (["off the chain to " + tip] if tip is not None else []))
-    print("%s, %s locked: %d joints; %s" % (os.path.basename(urdf), held, model.nv,
-                                          " ".join("%s %.1e" % kv for kv in worst.items())))
+    taken = " (inertia of %s accepted)" % ", ".join(accept) if accept else ""
+    print("%s, %s locked%s: %d joints; %s" % (os.path.basename(urdf), held, taken, model.nv,
+                                            " ".join("%s %.1e" % kv for kv in worst.items())))
     return 1 if max(worst.values()) > 1e-9 else 0
 
 
@@ -113,7 +117,21 @@ def leaves(urdf):
     return [out[k] for k in sorted(out)]
 
 
-def every_leaf(urdfs):
+# The refusals `--accept-inertia` answers: a tensor past the triangle inequality, a massless link's inertia.
+ACCEPTABLE = re.compile(r'^[^\n]*:\d+:\d+: (<inertia> of link "([^"]*)" violates the triangle inequality'
+                        r'|link "([^"]*)" has zero mass but a non-zero <inertia>)')
+
+
+def acceptable(stderr):
+    """The links of a refusal made only of what `--accept-inertia` answers, or None."""
+    lines = [l for l in stderr.strip().split("\n") if l]
+    found = [ACCEPTABLE.match(l) for l in lines]
+    if not lines or not all(found):
+        return None
+    return [m.group(2) or m.group(3) for m in found]
+
+
+def every_leaf(urdfs, accept_refused=False):
     seen, worst, bad = collections.Counter(), 0.0, 0
     for urdf in urdfs:
         try:
@@ -123,6 +141,11 @@ def every_leaf(urdfs):
             continue
         for tip in tips:
             gen = subprocess.run([TVDYN, "generate", urdf, "--tip", tip], capture_output=True, text=True)
+            accept = acceptable(gen.stderr) if accept_refused and gen.returncode == 1 else None
+            if accept:
+                gen = subprocess.run([TVDYN, "generate", urdf, "--tip", tip]
+                                     + [a for link in accept for a in ("--accept-inertia", link)],
+                                     capture_output=True, text=True)
             if gen.returncode == 1 and re.match(r"^[^\n]*:\d+:\d+: ", gen.stderr):
                 first = gen.stderr.split("\n")[0].split(": ", 1)[-1]
                 rule = re.sub(r"\"[^\"]*\"|-?\d[\d.]*(e[-+]?\d+)?", "_", first)
@@ -135,14 +158,14 @@ def every_leaf(urdfs):
             out = io.StringIO()
             try:
                 with contextlib.redirect_stdout(out):
-                    rc = main(urdf, [], tip)
+                    rc = main(urdf, [], tip, accept or ())
             except ValueError:  # buildReducedModel: "Several frames match the filter"
                 seen["Pinocchio cannot reduce it"] += 1
                 continue
             line = out.getvalue().strip()
             print(line)
             worst = max([worst] + [float(x) for x in line.split()[-5::2]])
-            seen["agree" if rc == 0 else "DISAGREE"] += 1
+            seen[("agree" if rc == 0 else "DISAGREE") + (" (inertia accepted)" if accept else "")] += 1
             bad += rc
     for k, v in sorted(seen.items(), key=lambda kv: -kv[1]):
         print("%5d %s" % (v, k))
@@ -153,7 +176,13 @@ def every_leaf(urdfs):
 if __name__ == "__main__":
     args = sys.argv[1:]
     if args[:1] == ["--every-leaf"]:
-        sys.exit(every_leaf(args[1:]))
+        accept_refused = "--accept-refused-inertia" in args
+        sys.exit(every_leaf([a for a in args[1:] if a != "--accept-refused-inertia"], accept_refused))
+    accept = []
+    while "--accept-inertia" in args[1:-1]:
+        at = args.index("--accept-inertia")
+        accept.append(args[at + 1])
+        del args[at:at + 2]
     tip = None
     if "--tip" in args[1:-1]:
         at = args.index("--tip")
@@ -161,4 +190,4 @@ if __name__ == "__main__":
         del args[at:at + 2]
     if len(args) < 1 or (len(args) < 2 and tip is None):
         sys.exit(__doc__)
-    sys.exit(main(args[0], args[1:], tip))
+    sys.exit(main(args[0], args[1:], tip, accept))

@@ -1,7 +1,7 @@
 //! `tvdyn eval`: the derived model evaluated at the states of a JSON file.
 //!
 //! A state is held to the same rules as the URDF: masses finite and ≥ 0, inertias finite, positive
-//! semi-definite and obeying the triangle inequality, every magnitude within [`MAX_MAGNITUDE`], links that
+//! semi-definite and obeying the triangle inequality (unless `--accept-inertia` named the link), every magnitude within [`MAX_MAGNITUDE`], links that
 //! exist and are annotated; what breaks a rule is refused as `file: states[i].links.<name>.<field>: what is
 //! wrong`, before anything is printed. The output is written as it is computed, one state at a time, so
 //! that memory stays bounded however many states there are; no non-finite number is ever printed.
@@ -45,7 +45,8 @@ struct LinkValues {
 }
 
 /// Evaluates `input` (the states file's bytes); `urdf_path`/`states_path` name the files in messages;
-/// `options` are the command line's (`--snap-angles`, `--lock`), to which the states' gravity is added.
+/// `options` are the command line's (`--snap-angles`, `--lock`, `--tip`, `--accept-inertia`), to which the
+/// states' gravity is added.
 ///
 /// The states are walked three times, each time holding one state at most: for the gravity (which the
 /// model needs, wherever it stands in the object), to check every state before anything is printed, and to
@@ -288,9 +289,11 @@ fn link_values(
     }
     if let Some(i) = v.inertia {
         w.varying(element.inertia.is_some(), "inertia", "inertia")?;
-        check_inertia(&i).map_err(|why| format!(".inertia: {why}"))?;
+        // A link whose URDF data `--accept-inertia` took as written is held to the same rules here.
+        let accepted = model.chain.accepted_inertia.iter().any(|a| a.link == link);
+        check_inertia(&i, accepted).map_err(|why| format!(".inertia: {why}"))?;
         let massless = v.mass.or(element.mass) == Some(0.0);
-        if massless && i.iter().any(|x| *x != 0.0) {
+        if massless && !accepted && i.iter().any(|x| *x != 0.0) {
             return Err(
                 ": zero mass but a non-zero inertia; a massless body has no inertia".into(),
             );
@@ -348,8 +351,9 @@ impl Writer<'_> {
     }
 }
 
-/// An inertia about the centre of mass, [ixx, ixy, ixz, iyy, iyz, izz]: as the URDF's `<inertia>`.
-fn check_inertia(i: &[f64; 6]) -> Result<(), String> {
+/// An inertia about the centre of mass, [ixx, ixy, ixz, iyy, iyz, izz]: as the URDF's `<inertia>`, the
+/// triangle inequality waived where the link's were `accepted` (`--accept-inertia`).
+fn check_inertia(i: &[f64; 6], accepted: bool) -> Result<(), String> {
     for (k, x) in i.iter().enumerate() {
         check_magnitude(*x).map_err(|why| format!("[{k}] {why}"))?;
     }
@@ -358,6 +362,7 @@ fn check_inertia(i: &[f64; 6]) -> Result<(), String> {
             "{i:?} is not positive semi-definite: principal moments {:.6e}, {:.6e}, {:.6e}",
             e[0], e[1], e[2]
         )),
+        Some(TensorProblem::Triangle(_)) if accepted => Ok(()),
         Some(TensorProblem::Triangle(e)) => Err(format!(
             "{i:?} violates the triangle inequality: principal moments {:.6e} + {:.6e} < {:.6e}",
             e[0], e[1], e[2]

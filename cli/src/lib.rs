@@ -2,8 +2,8 @@
 //! tests can call exactly what the binary does.
 //!
 //! ```text
-//! tvdyn generate <URDF> [--type <NAME>] [--gravity <GX,GY,GZ>] [--snap-angles <RAD>] [--lock <JOINT[=Q]>]... [--tip <LINK>]
-//! tvdyn eval <URDF> <STATES> [--snap-angles <RAD>] [--lock <JOINT[=Q]>]... [--tip <LINK>]
+//! tvdyn generate <URDF> [--type <NAME>] [--gravity <GX,GY,GZ>] [--snap-angles <RAD>] [--lock <JOINT[=Q]>]... [--tip <LINK>] [--accept-inertia <LINK>]...
+//! tvdyn eval <URDF> <STATES> [--snap-angles <RAD>] [--lock <JOINT[=Q]>]... [--tip <LINK>] [--accept-inertia <LINK>]...
 //! ```
 //! Input errors go to stderr as `file:line:col: message` (URDF) or `file: states[i]…: message` (states), with
 //! exit status 1; usage errors name the bad argument, with status 2.
@@ -51,7 +51,8 @@ pub fn command() -> Command {
                 )
                 .arg(snap_angles())
                 .arg(lock())
-                .arg(tip()),
+                .arg(tip())
+                .arg(accept_inertia()),
         )
         .subcommand(
             Command::new("eval")
@@ -66,7 +67,8 @@ pub fn command() -> Command {
                 )
                 .arg(snap_angles())
                 .arg(lock())
-                .arg(tip()),
+                .arg(tip())
+                .arg(accept_inertia()),
         )
 }
 
@@ -104,6 +106,15 @@ fn tip() -> Arg {
         .long("tip")
         .value_name("LINK")
         .help("End the chain at LINK: every joint off the path from the root to it held still at q = 0, as --lock holds one (an arm of a tree: a humanoid's, a mobile manipulator's; opt-in, listed in the header)")
+}
+
+/// `--accept-inertia LINK`, repeatable, both commands: the derive's `accept_inertia`.
+fn accept_inertia() -> Arg {
+    Arg::new("accept_inertia")
+        .long("accept-inertia")
+        .value_name("LINK")
+        .action(clap::ArgAction::Append)
+        .help("Take LINK's inertial data as written where no body has them though they leave M positive definite (a tensor past the triangle inequality, a massless body's inertia; opt-in, repeatable, listed in the header)")
 }
 
 /// `--snap-angles RAD`, both commands: the derive's `snap_angles`.
@@ -212,7 +223,7 @@ fn eval(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
 }
 
 /// The options both commands take: `--snap-angles` (or the default), `--lock`'s joints, in the order
-/// given, and `--tip`.
+/// given, `--tip` and `--accept-inertia`'s links.
 fn shared_options(m: &ArgMatches) -> Options {
     let snap_angles = m
         .get_one::<f64>("snap_angles")
@@ -226,6 +237,11 @@ fn shared_options(m: &ArgMatches) -> Options {
         .with_snap_angles(snap_angles)
         .with_locks(locks)
         .with_tip(m.get_one::<String>("tip").cloned())
+        .with_accept_inertia(
+            m.get_many::<String>("accept_inertia")
+                .map(|links| links.cloned().collect())
+                .unwrap_or_default(),
+        )
 }
 
 /// A required path argument.

@@ -779,3 +779,60 @@ fn tip_ends_the_chain_at_a_link_in_both_commands() {
         "{err}"
     );
 }
+
+#[test]
+fn accept_inertia_takes_named_links_as_written_in_both_commands() {
+    let urdf = "codegen/tests/fixtures/urdf_cases/no_body_inertia.urdf";
+    let out = tvdyn(&["generate", urdf]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.starts_with(&format!(
+            "{urdf}:11:7: <inertia> of link \"upper\" violates the triangle inequality"
+        )),
+        "{err}"
+    );
+    assert!(
+        err.contains("(`--accept-inertia hand`) takes it as written"),
+        "{err}"
+    );
+    let accept = ["--accept-inertia", "upper", "--accept-inertia", "hand"];
+    let code = String::from_utf8(succeeded(&[&["generate", urdf][..], &accept].concat())).unwrap();
+    assert!(
+        code.contains("//   link \"upper\" (line 11): principal moments 1.000000e-2 + 2.000000e-2 < 5.000000e-2, past the triangle inequality by 66.7 %\n//   link \"hand\" (line 18): zero mass"),
+        "{}",
+        &code[..1500]
+    );
+    let states = scratch_file(
+        "accept_inertia",
+        "states.json",
+        r#"{"states": [{"q": [0.0, 0.0], "qd": [0, 0]},
+                       {"q": [0.0, 0.0], "qd": [0, 0], "links": {"upper": {"inertia": [0.01, 0, 0, 0.02, 0, 0.06]}}}]}"#,
+    );
+    let states = pathdiff(&states);
+    let json: Value = serde_json::from_slice(&succeeded(
+        &[&["eval", urdf, &states][..], &accept].concat(),
+    ))
+    .unwrap();
+    // M11 at q = 0: upper's izz + m r² and hand's moment about the shoulder's z, its izz; the runtime
+    // inertia of the accepted (and annotated) link past the triangle inequality too.
+    for (state, izz) in [(0, 0.05), (1, 0.06)] {
+        let m11 = json["results"][state]["M"][0][0].as_f64().unwrap();
+        assert!((m11 - (izz + 2.0 * 0.09 + 0.004)).abs() < 1e-14, "{m11}");
+    }
+    let not_psd = scratch_file(
+        "accept_inertia",
+        "not_psd.json",
+        r#"{"states": [{"q": [0.0, 0.0], "qd": [0, 0], "links": {"upper": {"inertia": [0.01, 0.05, 0, 0.02, 0, 0.06]}}}]}"#,
+    );
+    let out = tvdyn(&[&["eval", urdf, &pathdiff(&not_psd)][..], &accept].concat());
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("states[0].links.upper.inertia: [0.01, 0.05, 0.0, 0.02, 0.0, 0.06] is not positive semi-definite"), "{err}");
+    let out = tvdyn(&["eval", urdf, &states, "--accept-inertia", "uper"]);
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains(&format!("{urdf}:1:1: accept_inertia: robot \"no_body_inertia\" has no link \"uper\"; did you mean \"upper\"?")),
+        "{err}"
+    );
+}

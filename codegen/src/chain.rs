@@ -300,6 +300,8 @@ pub struct Chain {
     pub locked: Vec<crate::lock::Locked>,
     /// The angles taken as quarter turns by the opt-in `snap_angles` ([`crate::snap`]), for the header.
     pub snapped: Vec<crate::snap::Snapped>,
+    /// The inertial data `accept_inertia` took as written.
+    pub accepted_inertia: Vec<crate::check::AcceptedInertia>,
     /// The tolerance they were taken within, rad.
     pub snap_tolerance: f64,
     /// The body frames [`crate::slide`] slid along their joints' axes, for the header.
@@ -356,6 +358,7 @@ pub fn build(checked: &Checked<'_>) -> Chain {
         frames: Vec::with_capacity(urdf.links.len()),
         locked: Vec::new(),
         snapped: Vec::new(),
+        accepted_inertia: checked.accepted_inertia.clone(),
         snap_tolerance: crate::snap::DEFAULT,
         slid: Vec::new(),
         slide_weighed: None,

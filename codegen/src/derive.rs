@@ -10,8 +10,9 @@
 //! `snap_angles = 1e-4` (opt-in, rad) takes the `<origin rpy>` angles within it of a quarter turn as that
 //! turn ([`crate::snap`]); `lock = ["finger_joint1", "finger_joint2"]` (opt-in) holds those joints still at
 //! q = 0 ([`crate::lock`]); `tip = "left_gripper"` (opt-in) holds every joint off the path from the root to
-//! that link still, the chain ending there (a tree's arm). What they changed is listed in the doc of the
-//! type's inherent impl.
+//! that link still, the chain ending there (a tree's arm); `accept_inertia = ["right_hand"]` (opt-in) takes
+//! those links' inertial data as written where no body has them though they leave M positive definite
+//! ([`crate::check::check_accepting`]). What they changed is listed in the doc of the type's inherent impl.
 
 use std::path::Path;
 
@@ -114,9 +115,12 @@ impl Request {
                 let link: syn::LitStr = meta.value()?.parse()?;
                 options.tip = Some(link.value());
                 Ok(())
+            } else if meta.path.is_ident("accept_inertia") {
+                options.accept_inertia = links(&meta.value()?.parse()?)?;
+                Ok(())
             } else {
                 Err(meta.error(
-                    "unknown key: expected `urdf = \"...\"`, `gravity = [gx, gy, gz]`, `snap_angles = rad`, `lock = [\"joint\", (\"joint\", coordinate), ...]` or `tip = \"link\"`",
+                    "unknown key: expected `urdf = \"...\"`, `gravity = [gx, gy, gz]`, `snap_angles = rad`, `lock = [\"joint\", (\"joint\", coordinate), ...]`, `tip = \"link\"` or `accept_inertia = [\"link\", ...]`",
                 ))
             }
         })?;
@@ -248,6 +252,24 @@ fn locks(array: &syn::ExprArray) -> syn::Result<Vec<Lock>> {
                 at: number(&t.elems[1])?,
             }),
             other => name(other).map(Lock::at_zero),
+        })
+        .collect()
+}
+
+/// `accept_inertia = ["link", ...]`: link names as strings.
+fn links(array: &syn::ExprArray) -> syn::Result<Vec<String>> {
+    array
+        .elems
+        .iter()
+        .map(|e| match e {
+            syn::Expr::Lit(syn::ExprLit {
+                lit: syn::Lit::Str(s),
+                ..
+            }) => Ok(s.value()),
+            other => Err(syn::Error::new(
+                other.span(),
+                "accept_inertia = [\"link\", ...] takes link names as strings",
+            )),
         })
         .collect()
 }
@@ -422,6 +444,38 @@ mod tests {
         let input = quote! { #[tvdyn(urdf = "a.urdf", tip = link1)] struct Arm; };
         let e = Request::parse(input).err().expect("refused").to_string();
         assert!(e.contains("expected string literal"), "{e}");
+    }
+
+    /// `accept_inertia` reaches the options, and what it took is listed in the doc of the type; without it
+    /// the file is refused, its message naming the statement.
+    #[test]
+    fn accepted_inertias_reach_the_options_and_the_doc_of_the_type() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/urdf_cases");
+        let input = quote! { #[tvdyn(urdf = "no_body_inertia.urdf", accept_inertia = ["upper", "hand"])] struct Arm; };
+        let accept = Request::parse(input.clone())
+            .unwrap()
+            .options
+            .accept_inertia;
+        assert_eq!(accept, ["upper", "hand"]);
+        let out = expand(input, &dir).to_string();
+        for doc in [
+            "Inertial data no body has, taken as written (`accept_inertia`",
+            "- link \\\"upper\\\" (line 11): principal moments 1.000000e-2 + 2.000000e-2 < 5.000000e-2, past the triangle inequality by 66.7 %",
+            "- link \\\"hand\\\" (line 18): zero mass with principal moments",
+        ] {
+            assert!(out.contains(doc), "{doc} not in {out}");
+        }
+        assert!(out.contains("impl :: tvdyn :: Model < 2 ,"), "{out}");
+        let input = quote! { #[tvdyn(urdf = "no_body_inertia.urdf", accept_inertia = ["upper"])] struct Arm; };
+        let out = expand(input, &dir).to_string();
+        assert!(out.contains("compile_error"), "{out}");
+        assert!(out.contains("accept_inertia = [\\\"hand\\\"]"), "{out}");
+        let input = quote! { #[tvdyn(urdf = "a.urdf", accept_inertia = [upper])] struct Arm; };
+        let e = Request::parse(input).err().expect("refused").to_string();
+        assert!(
+            e.contains("accept_inertia = [\"link\", ...] takes link names as strings"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -30,8 +30,8 @@ pub use dynamics::{Formulation, Options, SymbolicModel};
 pub fn load(file: &str, text: &str, options: &Options) -> Result<SymbolicModel, Diagnostics> {
     let mut urdf = urdf::parse(file, text)?;
     let locked = lock::lock_joints(file, &mut urdf, &options.lock, options.tip.as_deref())?;
-    let snapped = snap_checked(file, &mut urdf, options.snap_angles)?;
-    let checked = check::check(&urdf)?;
+    let snapped = snap_checked(file, &mut urdf, options)?;
+    let checked = check::check_accepting(&urdf, &options.accept_inertia)?;
     let mut chain = chain::build(&checked);
     chain.locked = locked;
     chain.snapped = snapped;
@@ -75,8 +75,9 @@ fn derive_weighing_slides(chain: &chain::Chain, options: &Options) -> SymbolicMo
 fn snap_checked(
     file: &str,
     urdf: &mut urdf::Urdf,
-    tolerance: f64,
+    options: &Options,
 ) -> Result<Vec<snap::Snapped>, Diagnostics> {
+    let tolerance = options.snap_angles;
     if tolerance <= snap::DEFAULT {
         return Ok(Vec::new());
     }
@@ -87,7 +88,7 @@ fn snap_checked(
             message: format!("snap_angles: {message}"),
         }]));
     }
-    check::check(urdf)?;
+    check::check_accepting(urdf, &options.accept_inertia)?;
     Ok(snap::snap_angles(urdf, tolerance))
 }
 
@@ -154,7 +155,7 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
          // Robot \"{}\": {} joints, φ0 {} constant parameters, φ1 {} time-varying; the type is `{type_name}`.\n\
          // Operations: {}.\n\
          // Frames ({} links), each set together: {}.{}\n\
-         {locked}{}{}{no_mass}\
+         {locked}{}{}{}{no_mass}\
          // Each term in the exact form with the fewest operations (the other forms' counts in parentheses):\n\
          {forms}\n",
         env!("CARGO_PKG_VERSION"),
@@ -168,18 +169,26 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
         op_counts(&model.frame_op_counts()),
         frames_slid_note(model),
         snapped_lines(model),
+        accepted_lines(model),
         slid_line(model),
     )
 }
 
 /// The header's lines of the joints `lock` held still, if any.
 fn locked_lines(model: &SymbolicModel) -> String {
-    let locked = &model.chain.locked;
-    if locked.is_empty() {
+    statement_lines(
+        "Joints held still (`lock`, `tip`), each taken as a fixed joint at its <origin> moved to the coordinate it is held at: the robot as its user stated it, not as written",
+        &model.chain.locked,
+    )
+}
+
+/// `// title:` and a line for each item of an opt-in's statement, or nothing where it changed nothing.
+fn statement_lines<T: std::fmt::Display>(title: &str, items: &[T]) -> String {
+    if items.is_empty() {
         return String::new();
     }
-    let lines: String = locked.iter().map(|l| format!("//   {l}\n")).collect();
-    format!("// Joints held still (`lock`, `tip`), each taken as a fixed joint at its <origin> moved to the coordinate it is held at: the robot as its user stated it, not as written:\n{lines}")
+    let lines: String = items.iter().map(|i| format!("//   {i}\n")).collect();
+    format!("// {title}:\n{lines}")
 }
 
 /// `M 94+ 119* 10trig, …`: each term's additions, multiplications, divisions (where any) and sines and
@@ -201,14 +210,18 @@ fn op_counts(counts: &[(&str, sym::OpCount)]) -> String {
 
 /// The header's lines of the angles `snap_angles` took as quarter turns, if any.
 fn snapped_lines(model: &SymbolicModel) -> String {
-    let snapped = &model.chain.snapped;
-    if snapped.is_empty() {
-        return String::new();
-    }
-    let lines: String = snapped.iter().map(|s| format!("//   {s}\n")).collect();
-    format!(
-        "// Angles taken as the quarter turns they are within {} rad of (`snap_angles`): the robot as its user stated it, not as written:\n{lines}",
+    let title = format!(
+        "Angles taken as the quarter turns they are within {} rad of (`snap_angles`): the robot as its user stated it, not as written",
         model.chain.snap_tolerance
+    );
+    statement_lines(&title, &model.chain.snapped)
+}
+
+/// The header's lines of the inertial data `accept_inertia` took as written, if any.
+fn accepted_lines(model: &SymbolicModel) -> String {
+    statement_lines(
+        "Inertial data no body has, taken as written (`accept_inertia`; none makes M indefinite): the robot as its user stated it",
+        &model.chain.accepted_inertia,
     )
 }
 

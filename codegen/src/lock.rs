@@ -297,7 +297,7 @@ fn off_chain(file: &str, urdf: &Urdf, tip: &str) -> Result<HashSet<usize>, Diagn
 }
 
 /// `; did you mean "…"?` where one of `names` is close to `name`, else nothing.
-fn did_you_mean<'n>(name: &str, names: impl Iterator<Item = &'n str>) -> String {
+pub(crate) fn did_you_mean<'n>(name: &str, names: impl Iterator<Item = &'n str>) -> String {
     match near_miss(name, &names.collect::<Vec<_>>()) {
         Some(meant) => format!("; did you mean {meant:?}?"),
         None => String::new(),

@@ -531,3 +531,92 @@ fn a_mimic_follows_the_joint_it_mimics_when_that_is_held() {
         "{e}"
     );
 }
+
+/// `accept_inertia` takes as written what no body has, though it leaves M positive definite: a planar arm whose
+/// first link's tensor is past the triangle inequality (izz 0.05 > 0.01 + 0.02) and whose second is either
+/// past it too or massless with an inertia has the closed-form M, C and g of the planar two-link arm with
+/// those moments about the joint axes; without the statement the file is refused.
+#[test]
+fn inertia_no_body_has_is_the_closed_form_when_accepted() {
+    let (m1, lc1, l1, lc2, c1) = (2.0, 0.3, 0.7, 0.25, 0.05);
+    for (m2, tensor2, c2) in [
+        (1.5, r#"ixx="0.001" iyy="0.002" izz="0.004""#, 0.004),
+        (0.0, r#"ixx="0.003" iyy="0.003" izz="0.004""#, 0.004),
+    ] {
+        let text = format!(
+            r#"<robot name="planar">
+  <link name="base"/>
+  <link name="upper"><inertial><origin xyz="{lc1} 0 0"/><mass value="{m1}"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="{c1}"/></inertial></link>
+  <link name="fore"><inertial><origin xyz="{lc2} 0 0"/><mass value="{m2}"/><inertia {tensor2} ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="upper"/><axis xyz="0 0 1"/></joint>
+  <joint name="elbow" type="revolute"><origin xyz="{l1} 0 0"/><parent link="upper"/><child link="fore"/><axis xyz="0 0 1"/></joint>
+</robot>"#
+        );
+        let options = Options::default().with_gravity([0.0, -9.81, 0.0]);
+        let refused = tvdyn_codegen::load("p", &text, &options)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            refused.contains("accept_inertia = [\"upper\"]"),
+            "{refused}"
+        );
+        let accept = vec!["upper".to_string(), "fore".to_string()];
+        let model = tvdyn_codegen::load("p", &text, &options.with_accept_inertia(accept))
+            .unwrap_or_else(|e| panic!("{e}"));
+        let taken: Vec<String> = model
+            .chain
+            .accepted_inertia
+            .iter()
+            .map(|a| a.to_string())
+            .collect();
+        assert!(
+            taken[0].starts_with("link \"upper\" (line 3): principal moments"),
+            "{taken:?}"
+        );
+        let second = if m2 == 0.0 {
+            "zero mass"
+        } else {
+            "past the triangle inequality"
+        };
+        assert!(taken[1].contains(second), "{taken:?}");
+        let evaluator = Evaluator::new(&model);
+        let mut rng = SplitMix64::new(7);
+        for _ in 0..20 {
+            let mut v = || vec![rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)];
+            let (q, qd) = (v(), v());
+            let state = State {
+                q: q.clone(),
+                qd: qd.clone(),
+                v: v(),
+                a: v(),
+                tau: v(),
+                phi1: vec![],
+                phi2: vec![],
+            };
+            let x = evaluator.eval(&state).unwrap();
+            let (c, s) = (q[1].cos(), q[1].sin());
+            let m12 = c2 + m2 * (lc2 * lc2 + l1 * lc2 * c);
+            let m = [
+                c1 + m1 * lc1 * lc1 + c2 + m2 * (l1 * l1 + lc2 * lc2 + 2.0 * l1 * lc2 * c),
+                m12,
+                m12,
+                c2 + m2 * lc2 * lc2,
+            ];
+            let h = -m2 * l1 * lc2 * s;
+            let cor = [h * qd[1], h * (qd[0] + qd[1]), -h * qd[0], 0.0];
+            let q12 = (q[0] + q[1]).cos();
+            let g = [
+                9.81 * ((m1 * lc1 + m2 * l1) * q[0].cos() + m2 * lc2 * q12),
+                9.81 * m2 * lc2 * q12,
+            ];
+            for (term, want) in [("M", &m[..]), ("C", &cor[..]), ("g", &g[..])] {
+                for (got, want) in x[term].iter().zip(want) {
+                    assert!(
+                        (got - want).abs() < 1e-12,
+                        "m2 {m2}: {term} {got} against {want}"
+                    );
+                }
+            }
+        }
+    }
+}

@@ -32,7 +32,29 @@ pub fn compare_text<const N: usize, const P0: usize, const P1: usize, const NF: 
 ) where
     M: Model<N, P0, P1> + Kinematics<N, P1, NF>,
 {
-    let options = tvdyn_codegen::Options::default().with_gravity(M::GRAVITY);
+    compare_text_with(
+        model,
+        urdf,
+        text,
+        tvdyn_codegen::Options::default(),
+        seed,
+        samples,
+    );
+}
+
+/// [`compare_text`] with the model derived under `options` (their gravity replaced by `model`'s): the
+/// opt-ins a derive states.
+pub fn compare_text_with<const N: usize, const P0: usize, const P1: usize, const NF: usize, M>(
+    model: &M,
+    urdf: &str,
+    text: &str,
+    options: tvdyn_codegen::Options,
+    seed: u64,
+    samples: usize,
+) where
+    M: Model<N, P0, P1> + Kinematics<N, P1, NF>,
+{
+    let options = options.with_gravity(M::GRAVITY);
     let symbolic = tvdyn_codegen::load(urdf, text, &options).unwrap();
     let names = |ps: &[tvdyn_codegen::dynamics::Parameter]| {
         ps.iter().map(|p| p.name.clone()).collect::<Vec<_>>()

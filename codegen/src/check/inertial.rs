@@ -1,8 +1,8 @@
 //! The rules of physical data: origins finite and of a robot's size, inertial data that describe a body.
 
 use super::MAX_MAGNITUDE;
-use crate::diag::Errors;
-use crate::urdf::{Inertial, Origin};
+use crate::diag::{Errors, Pos};
+use crate::urdf::{Inertial, Link, Origin, Urdf};
 
 /// Origins must be finite: a NaN pose propagates into every term. And of a robot's size (see
 /// [`MAX_MAGNITUDE`]).
@@ -34,16 +34,119 @@ pub(super) fn check_origin(errors: &mut Errors, origin: &Origin, what: &str) {
 /// Inertial data must describe a physical body, or M is not positive definite and every controller built on
 /// it is wrong. The rules in turn, each checked only where the ones before hold (a NaN mass has no tensor
 /// to judge): [`check_mass`], [`check_inertia_values`], [`check_massless`], [`check_tensor`].
-pub(super) fn check_inertial(errors: &mut Errors, link: &str, inertial: &Inertial) {
+///
+/// Where the user `accept`s the link's inertia as written (`accept_inertia`), the two rules a positive
+/// semi-definite tensor can still fail — a massless body's inertia, the triangle inequality — say only that
+/// no distribution of mass has the tensor, not that M loses its definiteness (each body adds J_bᵀ I_b J_b,
+/// positive semi-definite, to it): they are waived and what they found returned, for the header to list.
+/// Every other rule holds as for any link.
+pub(super) fn check_inertial(
+    errors: &mut Errors,
+    link: &str,
+    inertial: &Inertial,
+    accept: bool,
+) -> Option<Accepted> {
     check_origin(
         errors,
         &inertial.origin,
         &format!("the <inertial> of link \"{link}\""),
     );
-    let _ = check_mass(errors, link, inertial)
-        && check_inertia_values(errors, link, inertial)
-        && check_massless(errors, link, inertial)
-        && check_tensor(errors, link, inertial);
+    if !(check_mass(errors, link, inertial) && check_inertia_values(errors, link, inertial)) {
+        return None;
+    }
+    if !accept {
+        let _ = check_massless(errors, link, inertial)
+            && check_tensor(errors, link, inertial, false).is_ok();
+        return None;
+    }
+    let massless = inertial.mass == 0.0 && largest_moment(inertial) > 0.0;
+    let nothing = inertial.mass == 0.0 && !massless;
+    let triangle = match nothing {
+        true => None,
+        false => check_tensor(errors, link, inertial, true).ok()?,
+    };
+    match triangle {
+        Some(eig) => Some(Accepted::Triangle(eig)),
+        None if massless => Some(Accepted::Massless(principal_moments(inertial))),
+        None => {
+            let [a, b, c] = principal_moments(inertial);
+            errors.error(
+                inertial.inertia_pos,
+                format!("accept_inertia names link \"{link}\", whose <inertia> is a body's (mass {}, principal moments {a:.6e}, {b:.6e}, {c:.6e}): nothing to accept", inertial.mass),
+            );
+            None
+        }
+    }
+}
+
+/// A link named in `accept_inertia` is one whose data are judged: a link fixed to the root is not (its data
+/// enter no term), and a statement about it says nothing, which is likelier a mistake (a link of another
+/// file, of the chain before a `tip`) than meant.
+pub(super) fn check_accepted_moves(errors: &mut Errors, link: &str, inertial: &Inertial) {
+    errors.error(
+        inertial.pos,
+        format!("accept_inertia names link \"{link}\", which is fixed to the root: its inertial data enter no term and are not held to a body's rules, so there is nothing to accept"),
+    );
+}
+
+/// A link named in `accept_inertia` has inertial data to take as written.
+pub(super) fn check_accepted_has_inertial(errors: &mut Errors, link: &Link) {
+    errors.error(
+        link.pos,
+        format!(
+            "accept_inertia names link \"{}\", which has no <inertial>: nothing to accept",
+            link.name
+        ),
+    );
+}
+
+/// Every name in `accept_inertia` is a link of the file: a misspelt name would accept nothing and leave the
+/// refusal it was meant to answer.
+pub(super) fn check_accepted_links_exist(errors: &mut Errors, urdf: &Urdf, names: &[String]) {
+    for name in names {
+        if !urdf.links.iter().any(|l| &l.name == name) {
+            let hint = crate::lock::did_you_mean(name, urdf.links.iter().map(|l| l.name.as_str()));
+            errors.error(
+                Pos { line: 1, col: 1 },
+                format!(
+                    "accept_inertia: robot {:?} has no link {name:?}{hint}",
+                    urdf.robot
+                ),
+            );
+        }
+    }
+}
+
+/// What `accept_inertia` took as written of a link's inertial data (see [`check_inertial`]): the tensor's
+/// principal moments, ascending.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Accepted {
+    /// A tensor past the triangle inequality.
+    Triangle([f64; 3]),
+    /// A non-zero tensor on a body of zero mass (and within the triangle inequality).
+    Massless([f64; 3]),
+}
+
+impl std::fmt::Display for Accepted {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Accepted::Triangle([a, b, c]) => write!(
+                f,
+                "principal moments {a:.6e} + {b:.6e} < {c:.6e}, past the triangle inequality by {:.1} %",
+                100.0 * (c - a - b) / (a + b).max(f64::MIN_POSITIVE)
+            ),
+            Accepted::Massless([a, b, c]) => write!(
+                f,
+                "zero mass with principal moments {a:.6e}, {b:.6e}, {c:.6e}"
+            ),
+        }
+    }
+}
+
+/// The principal moments of a link's tensor, ascending.
+fn principal_moments(inertial: &Inertial) -> [f64; 3] {
+    let [ixx, ixy, ixz, iyy, iyz, izz] = inertial.inertia;
+    symmetric_eigenvalues([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
 }
 
 /// The inertial data of a link of the fixed base (the root and the links fixed to it) enter no term, the base
@@ -123,7 +226,7 @@ fn check_massless(errors: &mut Errors, link: &str, inertial: &Inertial) -> bool 
     if largest_moment(inertial) > 0.0 {
         errors.error(
             inertial.mass_pos,
-            format!("link \"{link}\" has zero mass but a non-zero <inertia>; a massless body has no inertia"),
+            format!("link \"{link}\" has zero mass but a non-zero <inertia>; a massless body has no inertia: if the file means it, `accept_inertia = [\"{link}\"]` (`--accept-inertia {link}`) takes it as written"),
         );
     }
     false
@@ -131,26 +234,43 @@ fn check_massless(errors: &mut Errors, link: &str, inertial: &Inertial) -> bool 
 
 /// The tensor about the centre of mass is positive semi-definite with principal moments obeying the
 /// triangle inequality (each ≤ the sum of the other two), as for any distribution of mass
-/// ([`tensor_problem`]).
-fn check_tensor(errors: &mut Errors, link: &str, inertial: &Inertial) -> bool {
+/// ([`tensor_problem`]). `Err` where it is refused; the principal moments where it is past the triangle
+/// inequality and `accept`ed.
+fn check_tensor(
+    errors: &mut Errors,
+    link: &str,
+    inertial: &Inertial,
+    accept: bool,
+) -> Result<Option<[f64; 3]>, ()> {
     match tensor_problem(inertial.inertia, inertial.mass) {
-        Some(TensorProblem::NotPositiveSemiDefinite(eig)) => errors.error(
-            inertial.inertia_pos,
-            format!(
-                "<inertia> of link \"{link}\" is not positive semi-definite: principal moments {:.6e}, {:.6e}, {:.6e}",
-                eig[0], eig[1], eig[2]
-            ),
-        ),
-        Some(TensorProblem::Triangle(eig)) => errors.error(
-            inertial.inertia_pos,
-            format!(
-                "<inertia> of link \"{link}\" violates the triangle inequality: principal moments {:.6e} + {:.6e} < {:.6e}",
-                eig[0], eig[1], eig[2]
-            ),
-        ),
-        None => return true,
+        Some(TensorProblem::NotPositiveSemiDefinite(eig)) => {
+            let why = if accept {
+                " (`accept_inertia` takes a tensor past the triangle inequality, not a negative moment, which makes M indefinite)"
+            } else {
+                ""
+            };
+            errors.error(
+                inertial.inertia_pos,
+                format!(
+                    "<inertia> of link \"{link}\" is not positive semi-definite: principal moments {:.6e}, {:.6e}, {:.6e}{why}",
+                    eig[0], eig[1], eig[2]
+                ),
+            );
+            Err(())
+        }
+        Some(TensorProblem::Triangle(eig)) if accept => Ok(Some(eig)),
+        Some(TensorProblem::Triangle(eig)) => {
+            errors.error(
+                inertial.inertia_pos,
+                format!(
+                    "<inertia> of link \"{link}\" violates the triangle inequality: principal moments {:.6e} + {:.6e} < {:.6e}; no body has it, though it leaves M positive definite: if the file means it, `accept_inertia = [\"{link}\"]` (`--accept-inertia {link}`) takes it as written",
+                    eig[0], eig[1], eig[2]
+                ),
+            );
+            Err(())
+        }
+        None => Ok(None),
     }
-    false
 }
 
 /// The largest magnitude of the six moments.

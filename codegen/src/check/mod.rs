@@ -17,7 +17,7 @@ use std::collections::HashMap;
 use crate::diag::{Diagnostics, Errors};
 use crate::urdf::Urdf;
 
-pub use inertial::{symmetric_eigenvalues, tensor_problem, TensorProblem, POINT_EXTENT};
+pub use inertial::{symmetric_eigenvalues, tensor_problem, Accepted, TensorProblem, POINT_EXTENT};
 
 /// Most moving joints accepted. The generated code grows faster than n (C and the regressor about as n²),
 /// and past this neither generation nor a release build keeps its budget (3 s; 60 s and 1.5 GB): at 30
@@ -48,6 +48,29 @@ pub struct Checked<'a> {
     pub link_index: HashMap<&'a str, usize>,
     /// For each link, its annotation (index into `urdf.annotations`).
     pub annotation: Vec<Option<usize>>,
+    /// The inertial data `accept_inertia` took as written, in file order.
+    pub accepted_inertia: Vec<AcceptedInertia>,
+}
+
+/// A link's inertial data taken as written by `accept_inertia` ([`check_accepting`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct AcceptedInertia {
+    /// The link.
+    pub link: String,
+    /// The line of its `<inertia>`.
+    pub line: u32,
+    /// What no body has, though it leaves M positive definite.
+    pub accepted: Accepted,
+}
+
+impl std::fmt::Display for AcceptedInertia {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "link {:?} (line {}): {}",
+            self.link, self.line, self.accepted
+        )
+    }
 }
 
 /// The tree of links and joints as far as the joints could be resolved.
@@ -61,6 +84,17 @@ struct Tree {
 
 /// Runs every check.
 pub fn check(urdf: &Urdf) -> Result<Checked<'_>, Diagnostics> {
+    check_accepting(urdf, &[])
+}
+
+/// Runs every check, taking the inertial data of the links named in `accept_inertia` as written where they
+/// are positive semi-definite but no body's (a massless body's inertia, a tensor past the triangle
+/// inequality: each body adds J_bᵀ I_b J_b ⪰ 0 to M all the same); a name that is no link, or whose data need no such
+/// statement, is refused, so that the statement cannot outlive the file it was made of.
+pub fn check_accepting<'a>(
+    urdf: &'a Urdf,
+    accept_inertia: &[String],
+) -> Result<Checked<'a>, Diagnostics> {
     let mut errors = Errors::new(urdf.file.clone());
     let link_index = tree::check_unique_names(urdf, &mut errors);
     if !tree::check_has_links(urdf, &mut errors) {
@@ -91,15 +125,32 @@ pub fn check(urdf: &Urdf) -> Result<Checked<'_>, Diagnostics> {
         true => tree::fixed_to_root(urdf, &link_index, &tree, root),
         false => vec![false; urdf.links.len()],
     };
+    let mut accepted_inertia = Vec::new();
     for (link, &fixed) in urdf.links.iter().zip(&base) {
+        let accept = accept_inertia.contains(&link.name);
         match (&link.inertial, fixed) {
-            (Some(inertial), false) => inertial::check_inertial(&mut errors, &link.name, inertial),
-            (Some(inertial), true) => {
-                inertial::check_base_inertial(&mut errors, &link.name, inertial)
+            (Some(inertial), false) => {
+                if let Some(accepted) =
+                    inertial::check_inertial(&mut errors, &link.name, inertial, accept)
+                {
+                    accepted_inertia.push(AcceptedInertia {
+                        link: link.name.clone(),
+                        line: inertial.inertia_pos.line,
+                        accepted,
+                    });
+                }
             }
+            (Some(inertial), true) => {
+                inertial::check_base_inertial(&mut errors, &link.name, inertial);
+                if accept {
+                    inertial::check_accepted_moves(&mut errors, &link.name, inertial);
+                }
+            }
+            (None, _) if accept => inertial::check_accepted_has_inertial(&mut errors, link),
             (None, _) => {}
         }
     }
+    inertial::check_accepted_links_exist(&mut errors, urdf, accept_inertia);
     let annotation =
         annotation::check_annotations(urdf, &link_index, single_root.then_some(root), &mut errors);
     // Where an annotated link hangs is only meaningful once the tree is sound.
@@ -121,6 +172,7 @@ pub fn check(urdf: &Urdf) -> Result<Checked<'_>, Diagnostics> {
         child_joints: tree.child_joints,
         link_index,
         annotation,
+        accepted_inertia,
     })
 }
 
@@ -292,5 +344,90 @@ mod tests {
         let inf = INERTIAL.replace(r#"izz="1""#, r#"izz="inf""#);
         let e = errors(&robot(INERTIAL, &inf, INERTIAL, INERTIAL));
         assert!(e.contains("<inertia> of link \"f\""), "{e}");
+    }
+
+    /// `accept_inertia` waives the two rules that say no body has a tensor (the triangle inequality, a
+    /// massless body's inertia) and records what it took; every other rule still holds on the named link,
+    /// and a name that is no link, or whose data need no such statement, is refused.
+    #[test]
+    fn accept_inertia_takes_what_no_body_has_and_refuses_the_rest() {
+        let inertial = |m: &str, izz: &str, ixy: &str| {
+            format!(
+                r#"<inertial><mass value="{m}"/><inertia ixx="1" ixy="{ixy}" ixz="0" iyy="1" iyz="0" izz="{izz}"/></inertial>"#
+            )
+        };
+        let robot = |b: &str, c: &str| {
+            let text = format!(
+                "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\">{b}</link>\n<link name=\"c\">{c}</link>\n{}\n{}\n</robot>",
+                joint("j", "revolute", "a", "b"),
+                joint("k", "revolute", "b", "c")
+            );
+            crate::urdf::parse("r.urdf", &text).unwrap()
+        };
+        let names = |n: &[&str]| n.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        let triangle = inertial("1", "3", "0");
+        let massless = inertial("0", "1", "0");
+        let urdf = robot(&triangle, &massless);
+        let refused = check(&urdf).unwrap_err().to_string();
+        assert!(refused.contains("r.urdf:3:"), "{refused}");
+        assert!(
+            refused
+                .contains("`accept_inertia = [\"b\"]` (`--accept-inertia b`) takes it as written"),
+            "{refused}"
+        );
+        assert!(refused.contains("`accept_inertia = [\"c\"]`"), "{refused}");
+        let checked = check_accepting(&urdf, &names(&["c", "b"])).unwrap();
+        let taken: Vec<(String, u32, Accepted)> = checked
+            .accepted_inertia
+            .iter()
+            .map(|a| (a.link.clone(), a.line, a.accepted))
+            .collect();
+        assert_eq!(
+            taken,
+            [
+                ("b".to_string(), 3, Accepted::Triangle([1.0, 1.0, 3.0])),
+                ("c".to_string(), 4, Accepted::Massless([1.0, 1.0, 1.0])),
+            ]
+        );
+        assert!(checked.accepted_inertia[0]
+            .to_string()
+            .contains("past the triangle inequality by 50.0 %"));
+        // Accepting one leaves the other refused.
+        let e = check_accepting(&urdf, &names(&["b"]))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("link \"c\" has zero mass") && !e.contains("link \"b\""),
+            "{e}"
+        );
+        let cases = [
+            (robot(&inertial("1", "1", "2"), ""), names(&["b"]), "not positive semi-definite: principal moments -1.000000e0, 1.000000e0, 3.000000e0 (`accept_inertia` takes a tensor past the triangle inequality, not a negative moment"),
+            (robot(&inertial("0", "1", "2"), ""), names(&["b"]), "<inertia> of link \"b\" is not positive semi-definite"),
+            (robot(&inertial("1", "1", "0"), ""), names(&["b"]), "r.urdf:3:43: accept_inertia names link \"b\", whose <inertia> is a body's (mass 1, principal moments 1.000000e0, 1.000000e0, 1.000000e0): nothing to accept"),
+            (robot(&inertial("0", "0", "0").replace("ixx=\"1\"", "ixx=\"0\"").replace("iyy=\"1\"", "iyy=\"0\""), ""), names(&["b"]), "accept_inertia names link \"b\", whose <inertia> is a body's (mass 0,"),
+            (robot(&triangle, ""), names(&["b", "cc"]), "r.urdf:1:1: accept_inertia: robot \"r\" has no link \"cc\""),
+            (robot(&triangle, ""), names(&["b", "c"]), "r.urdf:4:1: accept_inertia names link \"c\", which has no <inertial>: nothing to accept"),
+            (robot(&triangle, ""), names(&["b", "a"]), "accept_inertia names link \"a\", which has no <inertial>"),
+        ];
+        for (urdf, accept, want) in cases {
+            let e = check_accepting(&urdf, &accept).unwrap_err().to_string();
+            assert!(e.contains(want), "{want:?} not in {e:?}");
+        }
+        // A link fixed to the root enters no term: naming it accepts nothing.
+        let text = format!(
+            "<robot name=\"r\"><link name=\"a\"/><link name=\"f\">{triangle}</link><link name=\"b\">{}</link>{}{}</robot>",
+            inertial("1", "1", "0"),
+            joint("af", "fixed", "a", "f"),
+            joint("j", "revolute", "f", "b")
+        );
+        let urdf = crate::urdf::parse("r.urdf", &text).unwrap();
+        assert!(check(&urdf).is_ok());
+        let e = check_accepting(&urdf, &names(&["f"]))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("accept_inertia names link \"f\", which is fixed to the root"),
+            "{e}"
+        );
     }
 }

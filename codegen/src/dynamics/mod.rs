@@ -73,6 +73,11 @@ pub struct Options {
     /// The link the chain ends at ([`crate::lock`]): every joint off the path from the root to it held
     /// still at q = 0, as `lock` holds a joint. `None`, the default, takes the file's chain as it is.
     pub tip: Option<String>,
+    /// Links whose inertial data are taken as written where no body has them though they leave M
+    /// positive definite
+    /// (a tensor past the triangle inequality, a massless body's inertia; [`crate::check::check_accepting`]).
+    /// Empty, the default, holds every moving link to a body's rules.
+    pub accept_inertia: Vec<String>,
 }
 
 impl Default for Options {
@@ -83,6 +88,7 @@ impl Default for Options {
             snap_angles: crate::snap::DEFAULT,
             lock: Vec::new(),
             tip: None,
+            accept_inertia: Vec::new(),
         }
     }
 }
@@ -120,6 +126,14 @@ impl Options {
     /// With the chain ending at link `tip`, every joint off the path to it held still ([`crate::lock`]).
     pub fn with_tip(self, tip: Option<String>) -> Self {
         Options { tip, ..self }
+    }
+    /// With the inertial data of the links `names` taken as written where no body has them
+    /// ([`crate::check::check_accepting`]).
+    pub fn with_accept_inertia(self, names: Vec<String>) -> Self {
+        Options {
+            accept_inertia: names,
+            ..self
+        }
     }
 }
 

@@ -124,11 +124,12 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> Result<String, EmitE
     Ok(out)
 }
 
-/// The doc of the inherent impl where `lock` held joints still or `snap_angles` took angles as quarter
-/// turns: the lists the `@generated` header prints, in the one place a derive's user sees them (rustdoc of
-/// the type), since the derive's expansion has no comments; the joints that move no mass
-/// ([`crate::chain::Chain::joints_moving_no_mass`]) are named there too. Empty where nothing was locked or
-/// snapped and every joint moves mass, so that the code is the same to the byte.
+/// The doc of the inherent impl where `lock` held joints still, `snap_angles` took angles as quarter
+/// turns or `accept_inertia` took inertial data as written: the lists the `@generated` header prints, in
+/// the one place a derive's user sees them (rustdoc of the type), since the derive's expansion has no
+/// comments; the joints that move no mass ([`crate::chain::Chain::joints_moving_no_mass`]) are named there
+/// too. Empty where nothing was locked, snapped or accepted and every joint moves mass, so that the code is
+/// the same to the byte.
 fn snapped_doc(chain: &crate::chain::Chain) -> String {
     let mut sections: Vec<Vec<String>> = Vec::new();
     if !chain.locked.is_empty() {
@@ -151,6 +152,16 @@ fn snapped_doc(chain: &crate::chain::Chain) -> String {
             String::new(),
         ];
         lines.extend(chain.snapped.iter().map(|s| format!("- {s}")));
+        sections.push(lines);
+    }
+    if !chain.accepted_inertia.is_empty() {
+        let mut lines = vec![
+            "Inertial data no body has, taken as written (`accept_inertia`; none makes M \
+             indefinite): the robot as its user stated it."
+                .to_string(),
+            String::new(),
+        ];
+        lines.extend(chain.accepted_inertia.iter().map(|a| format!("- {a}")));
         sections.push(lines);
     }
     sections.extend(
