@@ -3,11 +3,12 @@
 
 Run with the Pinocchio venv's python, from the repository's root, after `cargo build --release -p tvdyn-cli`:
 
-  $HOME/.cache/pinocchio-anchor/venv/bin/python tools/lock_check.py ROBOT.urdf [--tip LINK] [JOINT[=Q] ...]
+  $HOME/.cache/pinocchio-anchor/venv/bin/python tools/lock_check.py ROBOT.urdf [--tip LINK [--root LINK]] [JOINT[=Q] ...]
 
 Builds the URDF's model (buildModelFromUrdf: a <mimic> joint is a joint of its own), locks JOINT ... at
 q = Q (default 0; the reference configuration of buildReducedModel), with --tip every joint that does not
-support LINK's frame (`tvdyn --tip LINK`), and, as tvdyn does, every joint whose <mimic> follows a held one
+support LINK's frame (`tvdyn --tip LINK`), with --root every joint that supports its link's frame
+(`tvdyn --root LINK`), and, as tvdyn does, every joint whose <mimic> follows a held one
 where the coupling puts it; and compares its M (crba, symmetrised), C (computeCoriolisMatrix) and g at 10
 seeded states with
 `tvdyn eval --lock JOINT[=Q] ... [--tip LINK]`, as |tvdyn - Pinocchio| / max(1, |Pinocchio|); exits 1 past 1e-9.
@@ -38,23 +39,37 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TVDYN = os.path.join(REPO, "target", "release", "tvdyn")
 
 
+def parse_xml(urdf):
+    """The URDF's root element; namespace prefixes a file uses undeclared (Gazebo's `<sensor:camera>`, which
+    urdfdom and tvdyn read) declared first, as tvdyn does."""
+    text = open(urdf, encoding="utf-8", errors="replace").read()
+    try:
+        return ET.fromstring(text)
+    except ET.ParseError:
+        prefixes = sorted(set(re.findall(r"</?([A-Za-z_][\w.-]*):", text)) - {"xml"})
+        declared = " ".join('xmlns:%s="urn:undeclared:%s"' % (p, p) for p in prefixes)
+        return ET.fromstring(re.sub(r"<robot\b", "<robot " + declared, text, count=1))
+
+
 def mimics(urdf):
     """{follower: (leader, multiplier, offset)} of the URDF's moving joints with a <mimic>."""
     out = {}
-    for joint in ET.parse(urdf).getroot().iter("joint"):
+    for joint in parse_xml(urdf).iter("joint"):
         m = joint.find("mimic")
         if m is not None and joint.get("type") not in ("fixed", None):
             out[joint.get("name")] = (m.get("joint"), float(m.get("multiplier", 1)), float(m.get("offset", 0)))
     return out
 
 
-def main(urdf, locked, tip=None, accept=()):
+def main(urdf, locked, tip=None, accept=(), root=None):
     full = pin.buildModelFromUrdf(urdf)
     held = {n.partition("=")[0]: float(n.partition("=")[2] or 0) for n in locked}
     ids = {full.getJointId(n) for n in held}
+    supports = lambda link: set(full.supports[full.frames[full.getFrameId(link, pin.FrameType.BODY)].parentJoint])
     if tip is not None:
-        supports = set(full.supports[full.frames[full.getFrameId(tip, pin.FrameType.BODY)].parentJoint])
-        ids |= set(range(1, full.njoints)) - supports
+        ids |= set(range(1, full.njoints)) - supports(tip)
+    if root is not None:  # with a tip: the joints above the root's body
+        ids |= supports(root) - {0}
     # tvdyn's rule: a follower of a held joint is held where its <mimic> puts it, unless named.
     at = {full.names[i]: held.get(full.names[i], 0.0) for i in ids}
     named = set(held)
@@ -92,6 +107,7 @@ def main(urdf, locked, tip=None, accept=()):
         json.dump({"states": [dict(q=s["q"], qd=s["qd"]) for s in states]}, f)
     args = [TVDYN, "eval", urdf, path] + [a for n in locked for a in ("--lock", n)]
     args += ["--tip", tip] if tip is not None else []
+    args += ["--root", root] if root is not None else []
     args += [a for link in accept for a in ("--accept-inertia", link)]
     ours = json.loads(subprocess.run(args, capture_output=True, text=True, check=True).stdout)
     joints = [model.names[i] for i in range(1, model.njoints)]
@@ -99,7 +115,8 @@ def main(urdf, locked, tip=None, accept=()):
         sys.exit("joints %s, Pinocchio's %s" % (ours["joints"], joints))
     worst = {k: max(np.abs(np.asarray(r[k]) - s[k]).max() / max(1.0, np.abs(s[k]).max())
                     for r, s in zip(ours["results"], states)) for k in ("M", "C", "g")}
-    held = ", ".join(locked + (["off the chain to " + tip] if tip is not None else []))
+    held = ", ".join(locked + (["off the chain to " + tip] if tip is not None else [])
+                     + (["above " + root] if root is not None else []))
     taken = " (inertia of %s accepted)" % ", ".join(accept) if accept else ""
     print("%s, %s locked%s: %d joints; %s" % (os.path.basename(urdf), held, taken, model.nv,
                                             " ".join("%s %.1e" % kv for kv in worst.items())))
@@ -183,11 +200,15 @@ if __name__ == "__main__":
         at = args.index("--accept-inertia")
         accept.append(args[at + 1])
         del args[at:at + 2]
-    tip = None
-    if "--tip" in args[1:-1]:
-        at = args.index("--tip")
-        tip = args[at + 1]
-        del args[at:at + 2]
+    ends = {}
+    for flag in ("--tip", "--root"):
+        if flag in args[1:-1]:
+            at = args.index(flag)
+            ends[flag] = args[at + 1]
+            del args[at:at + 2]
+    tip, root = ends.get("--tip"), ends.get("--root")
+    if root is not None and tip is None:
+        sys.exit("--root is checked with a --tip")
     if len(args) < 1 or (len(args) < 2 and tip is None):
         sys.exit(__doc__)
-    sys.exit(main(args[0], args[1:], tip, accept))
+    sys.exit(main(args[0], args[1:], tip, accept, root))

@@ -2,8 +2,8 @@
 //! tests can call exactly what the binary does.
 //!
 //! ```text
-//! tvdyn generate <URDF> [--type <NAME>] [--gravity <GX,GY,GZ>] [--snap-angles <RAD>] [--lock <JOINT[=Q]>]... [--tip <LINK>] [--accept-inertia <LINK>]...
-//! tvdyn eval <URDF> <STATES> [--snap-angles <RAD>] [--lock <JOINT[=Q]>]... [--tip <LINK>] [--accept-inertia <LINK>]...
+//! tvdyn generate <URDF> [--type <NAME>] [--gravity <GX,GY,GZ>] [--snap-angles <RAD>] [--lock <JOINT[=Q]>]... [--tip <LINK>] [--root <LINK>] [--accept-inertia <LINK>]...
+//! tvdyn eval <URDF> <STATES> [--snap-angles <RAD>] [--lock <JOINT[=Q]>]... [--tip <LINK>] [--root <LINK>] [--accept-inertia <LINK>]...
 //! ```
 //! Input errors go to stderr as `file:line:col: message` (URDF) or `file: states[i]…: message` (states), with
 //! exit status 1; usage errors name the bad argument, with status 2.
@@ -52,6 +52,7 @@ pub fn command() -> Command {
                 .arg(snap_angles())
                 .arg(lock())
                 .arg(tip())
+                .arg(root())
                 .arg(accept_inertia()),
         )
         .subcommand(
@@ -68,6 +69,7 @@ pub fn command() -> Command {
                 .arg(snap_angles())
                 .arg(lock())
                 .arg(tip())
+                .arg(root())
                 .arg(accept_inertia()),
         )
 }
@@ -106,6 +108,14 @@ fn tip() -> Arg {
         .long("tip")
         .value_name("LINK")
         .help("End the chain at LINK: every joint off the path from the root to it held still at q = 0, as --lock holds one (an arm of a tree: a humanoid's, a mobile manipulator's; opt-in, listed in the header)")
+}
+
+/// `--root LINK`, both commands: the derive's `root`.
+fn root() -> Arg {
+    Arg::new("root")
+        .long("root")
+        .value_name("LINK")
+        .help("Start the chain at LINK: every joint on the path from the file's root to it held still at q = 0 (and, without --tip, every joint outside its subtree), as --lock holds one (a torso-mounted arm without its waist, MoveIt's chain base_link; gravity and frames stay in the file's root frame; opt-in, listed in the header)")
 }
 
 /// `--accept-inertia LINK`, repeatable, both commands: the derive's `accept_inertia`.
@@ -223,7 +233,7 @@ fn eval(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
 }
 
 /// The options both commands take: `--snap-angles` (or the default), `--lock`'s joints, in the order
-/// given, `--tip` and `--accept-inertia`'s links.
+/// given, `--tip`, `--root` and `--accept-inertia`'s links.
 fn shared_options(m: &ArgMatches) -> Options {
     let snap_angles = m
         .get_one::<f64>("snap_angles")
@@ -237,6 +247,7 @@ fn shared_options(m: &ArgMatches) -> Options {
         .with_snap_angles(snap_angles)
         .with_locks(locks)
         .with_tip(m.get_one::<String>("tip").cloned())
+        .with_root(m.get_one::<String>("root").cloned())
         .with_accept_inertia(
             m.get_many::<String>("accept_inertia")
                 .map(|links| links.cloned().collect())

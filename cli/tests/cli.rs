@@ -749,7 +749,7 @@ fn lock_holds_joints_still_in_both_commands() {
 /// its left arm, the joints off it listed, and evaluates with those four joints; a link not in the file is
 /// refused with the one meant.
 #[test]
-fn tip_ends_the_chain_at_a_link_in_both_commands() {
+fn tip_and_root_end_and_start_the_chain_at_links_in_both_commands() {
     let urdf = "codegen/tests/fixtures/urdf_cases/two_arms.urdf";
     let tip = ["--tip", "left_tool"];
     let code = String::from_utf8(succeeded(&[&["generate", urdf][..], &tip].concat())).unwrap();
@@ -769,6 +769,26 @@ fn tip_ends_the_chain_at_a_link_in_both_commands() {
         serde_json::from_slice(&succeeded(&[&["eval", urdf, &states][..], &tip].concat())).unwrap();
     let joints = ["torso", "left_shoulder", "left_elbow", "left_wrist"];
     assert_eq!(json["joints"], serde_json::json!(joints));
+    let root = ["--root", "chest", "--tip", "left_fore"];
+    let code = String::from_utf8(succeeded(&[&["generate", urdf][..], &root].concat())).unwrap();
+    assert!(
+        code.contains("//   joint \"torso\" (line 6) held at 0, above the chain's root link \"chest\" (`root`)"),
+        "{}",
+        &code[..1200]
+    );
+    let short = scratch_file(
+        "tip",
+        "short.json",
+        r#"{"states": [{"q": [0.1, 0.2], "qd": [0, 0]}]}"#,
+    );
+    let json: Value = serde_json::from_slice(&succeeded(
+        &[&["eval", urdf, &pathdiff(&short)][..], &root].concat(),
+    ))
+    .unwrap();
+    assert_eq!(
+        json["joints"],
+        serde_json::json!(["left_shoulder", "left_elbow"])
+    );
     let out = tvdyn(&["eval", urdf, &states, "--tip", "left_tol"]);
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8(out.stderr).unwrap();

@@ -10,7 +10,8 @@
 //! `snap_angles = 1e-4` (opt-in, rad) takes the `<origin rpy>` angles within it of a quarter turn as that
 //! turn ([`crate::snap`]); `lock = ["finger_joint1", "finger_joint2"]` (opt-in) holds those joints still at
 //! q = 0 ([`crate::lock`]); `tip = "left_gripper"` (opt-in) holds every joint off the path from the root to
-//! that link still, the chain ending there (a tree's arm); `accept_inertia = ["right_hand"]` (opt-in) takes
+//! that link still, the chain ending there (a tree's arm); `root = "torso"` (opt-in) holds every joint
+//! above that link still, the chain starting there; `accept_inertia = ["right_hand"]` (opt-in) takes
 //! those links' inertial data as written where no body has them though they leave M positive definite
 //! ([`crate::check::check_accepting`]). What they changed is listed in the doc of the type's inherent impl.
 
@@ -115,12 +116,16 @@ impl Request {
                 let link: syn::LitStr = meta.value()?.parse()?;
                 options.tip = Some(link.value());
                 Ok(())
+            } else if meta.path.is_ident("root") {
+                let link: syn::LitStr = meta.value()?.parse()?;
+                options.root = Some(link.value());
+                Ok(())
             } else if meta.path.is_ident("accept_inertia") {
                 options.accept_inertia = links(&meta.value()?.parse()?)?;
                 Ok(())
             } else {
                 Err(meta.error(
-                    "unknown key: expected `urdf = \"...\"`, `gravity = [gx, gy, gz]`, `snap_angles = rad`, `lock = [\"joint\", (\"joint\", coordinate), ...]`, `tip = \"link\"` or `accept_inertia = [\"link\", ...]`",
+                    "unknown key: expected `urdf = \"...\"`, `gravity = [gx, gy, gz]`, `snap_angles = rad`, `lock = [\"joint\", (\"joint\", coordinate), ...]`, `tip = \"link\"`, `root = \"link\"` or `accept_inertia = [\"link\", ...]`",
                 ))
             }
         })?;
@@ -432,13 +437,21 @@ mod tests {
     /// with its tip at the upper arm, the elbow is held still, the robot a joint shorter. A tip that is not
     /// a string is refused at the value.
     #[test]
-    fn the_tip_reaches_the_options_and_the_doc_of_the_type() {
+    fn the_tip_and_the_root_reach_the_options_and_the_doc_of_the_type() {
         let input = quote! { #[tvdyn(urdf = "a.urdf", tip = "tool")] struct Arm; };
         let tip = Request::parse(input).unwrap().options.tip;
         assert_eq!(tip.as_deref(), Some("tool"));
         let input = quote! { #[tvdyn(urdf = "nsk_two_link.urdf", tip = "link1")] struct Arm; };
         let out = expand(input, &robots()).to_string();
         let doc = "off the chain to link \\\"link1\\\" (`tip`)";
+        assert!(out.contains(doc), "{doc} not in {out}");
+        assert!(out.contains("impl :: tvdyn :: Model < 1 ,"), "{out}");
+        let input = quote! { #[tvdyn(urdf = "a.urdf", tip = "tool", root = "chest")] struct Arm; };
+        let options = Request::parse(input).unwrap().options;
+        assert_eq!(options.root.as_deref(), Some("chest"));
+        let input = quote! { #[tvdyn(urdf = "nsk_two_link.urdf", root = "link1")] struct Arm; };
+        let out = expand(input, &robots()).to_string();
+        let doc = "above the chain's root link \\\"link1\\\" (`root`)";
         assert!(out.contains(doc), "{doc} not in {out}");
         assert!(out.contains("impl :: tvdyn :: Model < 1 ,"), "{out}");
         let input = quote! { #[tvdyn(urdf = "a.urdf", tip = link1)] struct Arm; };

@@ -29,7 +29,13 @@ pub use dynamics::{Formulation, Options, SymbolicModel};
 /// Parses, checks and derives the model of URDF `text`; `file` names it in messages.
 pub fn load(file: &str, text: &str, options: &Options) -> Result<SymbolicModel, Diagnostics> {
     let mut urdf = urdf::parse(file, text)?;
-    let locked = lock::lock_joints(file, &mut urdf, &options.lock, options.tip.as_deref())?;
+    let locked = lock::lock_joints(
+        file,
+        &mut urdf,
+        &options.lock,
+        options.tip.as_deref(),
+        options.root.as_deref(),
+    )?;
     let snapped = snap_checked(file, &mut urdf, options)?;
     let checked = check::check_accepting(&urdf, &options.accept_inertia)?;
     let mut chain = chain::build(&checked);
@@ -177,7 +183,7 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
 /// The header's lines of the joints `lock` held still, if any.
 fn locked_lines(model: &SymbolicModel) -> String {
     statement_lines(
-        "Joints held still (`lock`, `tip`), each taken as a fixed joint at its <origin> moved to the coordinate it is held at: the robot as its user stated it, not as written",
+        "Joints held still (`lock`, `tip`, `root`), each taken as a fixed joint at its <origin> moved to the coordinate it is held at: the robot as its user stated it, not as written",
         &model.chain.locked,
     )
 }

@@ -10,7 +10,9 @@
 //! every joint off the path from the root to it, as KDL's `Tree::getChain` picks a chain out of a tree: an
 //! arm of a humanoid or of a mobile manipulator without listing the forty joints around it. The
 //! `@generated` header and the type's rustdoc list the joints so held: the robot as its user stated it, not
-//! as written.
+//! as written. `root` names the link a chain starts at and locks every joint above it, as MoveIt's
+//! `<chain base_link tip_link>` groups and KDL's `getChain(root, tip)` take a chain between two links: the
+//! torso-mounted arm of a humanoid without its waist.
 
 use std::collections::{HashMap, HashSet};
 use std::fmt;
@@ -58,6 +60,10 @@ pub enum Why {
     Named,
     /// It is off the chain to `tip`'s link, named here.
     OffChain(String),
+    /// It is on the path from the file's root to `root`'s link, named here: above the chain.
+    AboveRoot(String),
+    /// It hangs outside the subtree of `root`'s link, named here (no `tip` given).
+    OutsideRoot(String),
     /// Its `<mimic>` follows this joint, which is held: it is held where the coupling puts it.
     Following(String),
 }
@@ -72,13 +78,18 @@ impl fmt::Display for Locked {
         match &self.why {
             Why::Named => Ok(()),
             Why::OffChain(tip) => write!(f, ", off the chain to link {tip:?} (`tip`)"),
+            Why::AboveRoot(root) => write!(f, ", above the chain's root link {root:?} (`root`)"),
+            Why::OutsideRoot(root) => {
+                write!(f, ", outside the subtree of link {root:?} (`root`)")
+            }
             Why::Following(leader) => write!(f, ", following joint {leader:?} by its <mimic>"),
         }
     }
 }
 
 /// Takes every joint named in `locks`, where `tip` names a link every joint off the path from the root to
-/// it (at 0), and every joint whose `<mimic>` follows one of those (where the coupling puts it,
+/// it, where `root` names a link every joint on the path to it and (without `tip`) outside its subtree (all
+/// at 0, `held_by_ends`), and every joint whose `<mimic>` follows one of those (where the coupling puts it,
 /// `follow_mimics`), as fixed. A name that is no joint (or link) of the file is an error, naming the option and,
 /// where one is close, the one meant: a lock that silently locks nothing leaves the robot moving where its
 /// user thinks it still. So is a coordinate that cannot be held (`check_hold`). A joint named twice at
@@ -88,6 +99,7 @@ pub fn lock_joints(
     urdf: &mut Urdf,
     locks: &[Lock],
     tip: Option<&str>,
+    root: Option<&str>,
 ) -> Result<Vec<Locked>, Diagnostics> {
     let mut errors: Vec<Diagnostic> = Vec::new();
     for message in locks
@@ -99,14 +111,11 @@ pub fn lock_joints(
             errors.push(error);
         }
     }
-    let off_chain = match tip {
-        Some(tip) => off_chain(file, urdf, tip).unwrap_or_else(|e| {
-            errors.push(e);
-            HashSet::new()
-        }),
-        None => HashSet::new(),
-    };
-    let mut holds = first_holds(urdf, locks, tip.zip(Some(&off_chain)));
+    let ends = held_by_ends(file, urdf, tip, root).unwrap_or_else(|e| {
+        errors.extend(e);
+        HashMap::new()
+    });
+    let mut holds = first_holds(urdf, locks, &ends);
     errors.extend(
         follow_mimics(urdf, &mut holds)
             .into_iter()
@@ -118,20 +127,16 @@ pub fn lock_joints(
     Ok(hold(urdf, holds))
 }
 
-/// Each joint's hold before the `<mimic>`s are followed: where `lock` names it, at its coordinate; off the
-/// chain to the tip (`(tip, off_chain)`), at 0; else none.
-fn first_holds(
-    urdf: &Urdf,
-    locks: &[Lock],
-    tip: Option<(&str, &HashSet<usize>)>,
-) -> Vec<Option<(f64, Why)>> {
+/// Each joint's hold before the `<mimic>`s are followed: where `lock` names it, at its coordinate; where the
+/// chain's ends leave it out (`ends`), at 0; else none.
+fn first_holds(urdf: &Urdf, locks: &[Lock], ends: &HashMap<usize, Why>) -> Vec<Option<(f64, Why)>> {
     let hold = |(k, joint): (usize, &crate::urdf::Joint)| match (
         locks.iter().find(|l| l.joint == joint.name),
-        tip,
+        ends.get(&k),
     ) {
         (Some(lock), _) => Some((lock.at, Why::Named)),
-        (None, Some((tip, off))) if off.contains(&k) => Some((0.0, Why::OffChain(tip.into()))),
-        _ => None,
+        (None, Some(why)) => Some((0.0, why.clone())),
+        (None, None) => None,
     };
     urdf.joints.iter().enumerate().map(hold).collect()
 }
@@ -266,34 +271,117 @@ fn check_hold(urdf: &Urdf, locks: &[Lock], lock: &Lock) -> Option<String> {
     None
 }
 
-/// The indices of the joints off the path from the root to link `tip`: every joint of another branch and
-/// every joint beyond `tip`. The walk goes up from `tip` through the joints whose child each link is, and
-/// stops at a link it has seen, so that a cycle, which the checks report later, cannot hold it.
-fn off_chain(file: &str, urdf: &Urdf, tip: &str) -> Result<HashSet<usize>, Diagnostic> {
-    if !urdf.links.iter().any(|l| l.name == tip) {
-        let hint = did_you_mean(tip, urdf.links.iter().map(|l| l.name.as_str()));
-        return Err(at_start(
-            file,
-            format!("tip: robot {:?} has no link {tip:?}{hint}", urdf.robot),
-        ));
+/// The joints the chain's ends hold, with why: with `tip`, every joint off the path from the file's root to
+/// it (another branch, beyond the tip); with `root`, every joint on the path to it (above the chain: the
+/// chain starts at that link, fixed where the joints above hold it, in the file's root frame, where gravity
+/// and the frames stay) and, without `tip`, every joint outside its subtree. A `root` off the path to `tip`
+/// is an error: the chain between them would run down one branch and up another.
+fn held_by_ends(
+    file: &str,
+    urdf: &Urdf,
+    tip: Option<&str>,
+    root: Option<&str>,
+) -> Result<HashMap<usize, Why>, Vec<Diagnostic>> {
+    let known = |what: &str, link: &str| {
+        let found = urdf.links.iter().any(|l| l.name == link);
+        let hint = || did_you_mean(link, urdf.links.iter().map(|l| l.name.as_str()));
+        (!found).then(|| {
+            at_start(
+                file,
+                format!(
+                    "{what}: robot {:?} has no link {link:?}{}",
+                    urdf.robot,
+                    hint()
+                ),
+            )
+        })
+    };
+    let errors: Vec<Diagnostic> = [("tip", tip), ("root", root)]
+        .into_iter()
+        .filter_map(|(what, link)| known(what, link?))
+        .collect();
+    if !errors.is_empty() {
+        return Err(errors);
     }
-    let mut parent_joint: HashMap<&str, usize> = HashMap::new();
+    let all = 0..urdf.joints.len();
+    let mut held = HashMap::new();
+    if let Some(tip) = tip {
+        let on_path = path_to(urdf, tip);
+        held.extend(
+            all.clone()
+                .filter(|k| !on_path.contains(k))
+                .map(|k| (k, Why::OffChain(tip.into()))),
+        );
+    }
+    let Some(root) = root else { return Ok(held) };
+    let above = path_to(urdf, root);
+    if let Some(tip) = tip {
+        if !links_up_from(urdf, tip).contains(&root) {
+            return Err(vec![at_start(
+                file,
+                format!("root: link {root:?} is not on the path from the file's root to the tip {tip:?}: a chain runs from its root down to its tip"),
+            )]);
+        }
+    } else {
+        let below = subtree(urdf, root);
+        held.extend(
+            all.filter(|k| !above.contains(k) && !below.contains(k))
+                .map(|k| (k, Why::OutsideRoot(root.into()))),
+        );
+    }
+    held.extend(above.into_iter().map(|k| (k, Why::AboveRoot(root.into()))));
+    Ok(held)
+}
+
+/// Each joint whose child a link is, by the link's name (the first, where the checks will refuse two).
+fn parent_joints(urdf: &Urdf) -> HashMap<&str, usize> {
+    let mut parent_joint = HashMap::new();
     for (k, j) in urdf.joints.iter().enumerate() {
         parent_joint.entry(j.child.0.as_str()).or_insert(k);
     }
-    let mut on_path = HashSet::new();
-    let mut seen = HashSet::new();
-    let mut link = tip;
+    parent_joint
+}
+
+/// The links from `link` up to the file's root, `link` first. The walk goes up through the joints whose
+/// child each link is, and stops at a link it has seen, so that a cycle, which the checks report later,
+/// cannot hold it.
+fn links_up_from<'u>(urdf: &'u Urdf, link: &'u str) -> Vec<&'u str> {
+    let parent_joint = parent_joints(urdf);
+    let mut links = vec![link];
+    let mut link = link;
     while let Some(&k) = parent_joint.get(link) {
-        if !seen.insert(link) {
+        link = urdf.joints[k].parent.0.as_str();
+        if links.contains(&link) {
             break;
         }
-        on_path.insert(k);
-        link = urdf.joints[k].parent.0.as_str();
+        links.push(link);
     }
-    Ok((0..urdf.joints.len())
-        .filter(|k| !on_path.contains(k))
-        .collect())
+    links
+}
+
+/// The indices of the joints on the path from the file's root to `link`.
+fn path_to(urdf: &Urdf, link: &str) -> HashSet<usize> {
+    let parent_joint = parent_joints(urdf);
+    links_up_from(urdf, link)
+        .iter()
+        .filter_map(|l| parent_joint.get(l).copied())
+        .collect()
+}
+
+/// The indices of the joints below `link`: those whose parent is `link` or a link below it (each link
+/// visited once, so that a cycle cannot hold the walk).
+fn subtree(urdf: &Urdf, link: &str) -> HashSet<usize> {
+    let mut joints = HashSet::new();
+    let mut seen = HashSet::from([link]);
+    let mut todo = vec![link];
+    while let Some(parent) = todo.pop() {
+        for (k, j) in urdf.joints.iter().enumerate() {
+            if j.parent.0 == parent && joints.insert(k) && seen.insert(j.child.0.as_str()) {
+                todo.push(j.child.0.as_str());
+            }
+        }
+    }
+    joints
 }
 
 /// `; did you mean "…"?` where one of `names` is close to `name`, else nothing.
@@ -333,7 +421,7 @@ mod tests {
     fn lock(names: &[&str]) -> (Urdf, Result<Vec<Locked>, Diagnostics>) {
         let mut urdf = crate::urdf::parse("r.urdf", ARM).unwrap();
         let locks: Vec<Lock> = names.iter().map(|&s| Lock::at_zero(s)).collect();
-        let locked = lock_joints("r.urdf", &mut urdf, &locks, None);
+        let locked = lock_joints("r.urdf", &mut urdf, &locks, None, None);
         (urdf, locked)
     }
 
@@ -371,7 +459,7 @@ mod tests {
             joint: joint.into(),
             at,
         };
-        let locked = lock_joints("r.urdf", &mut urdf, &[at("finger", 0.02)], None).unwrap();
+        let locked = lock_joints("r.urdf", &mut urdf, &[at("finger", 0.02)], None, None).unwrap();
         assert_eq!(
             locked[0].to_string(),
             "joint \"finger\" (line 5) held at 0.02"
@@ -387,7 +475,7 @@ mod tests {
             at("shoulder", 0.5),
             at("elbow_x", 4.0),
         ];
-        let e = lock_joints("r.urdf", &mut urdf, &locks, None).unwrap_err();
+        let e = lock_joints("r.urdf", &mut urdf, &locks, None, None).unwrap_err();
         let messages: Vec<&str> = e.0.iter().map(|d| d.message.as_str()).collect();
         assert_eq!(
             messages,
@@ -399,5 +487,64 @@ mod tests {
                 "lock: joint \"elbow_x\" held at 4 is outside its <limit> (line 10), from -3 to 3",
             ]
         );
+    }
+
+    /// `root` holds the joints above its link (a fixed one stays as it is), and without `tip` those outside
+    /// its subtree; with `tip`, the joints off the path to the tip; a root off that path, or a name that is
+    /// no link, is refused.
+    #[test]
+    fn the_ends_hold_the_joints_above_the_root_and_off_the_tip() {
+        let ends = |tip: Option<&str>, root: Option<&str>| {
+            let mut urdf = crate::urdf::parse("r.urdf", ARM).unwrap();
+            lock_joints("r.urdf", &mut urdf, &[], tip, root)
+                .map(|locked| locked.iter().map(|l| l.to_string()).collect::<Vec<_>>())
+        };
+        assert_eq!(
+            ends(None, Some("b")).unwrap(),
+            ["joint \"shoulder\" (line 3) held at 0, above the chain's root link \"b\" (`root`)"]
+        );
+        assert_eq!(
+            ends(None, Some("d")).unwrap(),
+            [
+                "joint \"shoulder\" (line 3) held at 0, above the chain's root link \"d\" (`root`)",
+                "joint \"finger\" (line 5) held at 0, outside the subtree of link \"d\" (`root`)",
+            ]
+        );
+        assert_eq!(
+            ends(Some("e"), Some("d")).unwrap(),
+            [
+                "joint \"shoulder\" (line 3) held at 0, above the chain's root link \"d\" (`root`)",
+                "joint \"finger\" (line 5) held at 0, off the chain to link \"e\" (`tip`)",
+            ]
+        );
+        assert_eq!(
+            ends(Some("e"), Some("a")).unwrap().len(),
+            1,
+            "the file's root: nothing above"
+        );
+        assert_eq!(
+            ends(Some("e"), Some("e")).unwrap().len(),
+            3,
+            "root = tip: no joint moves"
+        );
+        // A joint above the root that `lock` names keeps its coordinate.
+        let mut urdf = crate::urdf::parse("r.urdf", ARM).unwrap();
+        let shoulder = Lock {
+            joint: "shoulder".into(),
+            at: 0.3,
+        };
+        let locked = lock_joints("r.urdf", &mut urdf, &[shoulder], None, Some("b")).unwrap();
+        assert_eq!(
+            locked[0].to_string(),
+            "joint \"shoulder\" (line 3) held at 0.3"
+        );
+        let e = ends(Some("e"), Some("c")).unwrap_err().to_string();
+        assert!(
+            e.contains("r.urdf:1:1: root: link \"c\" is not on the path from the file's root to the tip \"e\""),
+            "{e}"
+        );
+        let e = ends(Some("ee"), Some("dd")).unwrap_err().to_string();
+        assert!(e.contains("tip: robot \"r\" has no link \"ee\""), "{e}");
+        assert!(e.contains("root: robot \"r\" has no link \"dd\""), "{e}");
     }
 }

@@ -22,6 +22,16 @@ fn code(label: &str, text: &str) -> String {
     tvdyn_codegen::emit_code(label, &load(label, text), "Case").unwrap()
 }
 
+/// `text` with each of `joints` written `type="fixed"`.
+fn written_fixed(text: &str, joints: &[&str]) -> String {
+    joints.iter().fold(text.to_string(), |t, j| {
+        let at = t.find(&format!("<joint name=\"{j}\" type=")).unwrap();
+        let end = at + t[at..].find("type=\"").unwrap() + 6;
+        let close = end + t[end..].find('"').unwrap();
+        format!("{}fixed{}", &t[..end], &t[close..])
+    })
+}
+
 /// Every term of two models at the same random states, to 1e-12 relative.
 fn same_numbers(a: &SymbolicModel, b: &SymbolicModel, what: &str) {
     assert_eq!(a.dof(), b.dof());
@@ -332,14 +342,7 @@ fn a_tip_is_the_chain_to_it_with_every_other_joint_fixed() {
         ),
         "{refused}"
     );
-    let fix = |text: &str, joints: &[&str]| {
-        joints.iter().fold(text.to_string(), |t, j| {
-            let at = t.find(&format!("<joint name=\"{j}\" type=")).unwrap();
-            let end = at + t[at..].find("type=\"").unwrap() + 6;
-            let close = end + t[end..].find('"').unwrap();
-            format!("{}fixed{}", &t[..end], &t[close..])
-        })
-    };
+    let fix = written_fixed;
     let left = with("left_tool", &[]).unwrap();
     let written = load(
         "left.urdf",
@@ -398,6 +401,69 @@ fn a_tip_is_the_chain_to_it_with_every_other_joint_fixed() {
     assert_eq!(
         e.trim_end(),
         "two_arms.urdf:1:1: tip: robot \"two_arms\" has no link \"left_tol\"; did you mean \"left_tool\"?"
+    );
+}
+
+/// A `root` starts the chain at its link: with a tip, the two-armed torso's left arm from the chest to the
+/// forearm is the file with the torso (above the chest) and every joint off the path written fixed; without
+/// one, the left arm below its upper link is the file with every joint above it and outside its subtree
+/// fixed.
+#[test]
+fn a_root_starts_the_chain_with_every_joint_above_it_fixed() {
+    let text = fixture("two_arms.urdf");
+    let with = |root: &str, tip: Option<&str>| {
+        let options = Options::default()
+            .with_root(Some(root.to_string()))
+            .with_tip(tip.map(str::to_string));
+        tvdyn_codegen::load("two_arms.urdf", &text, &options).unwrap_or_else(|e| panic!("{e}"))
+    };
+    let fix = |joints: &[&str]| written_fixed(&text, joints);
+    let arm = with("chest", Some("left_fore"));
+    assert_eq!(arm.joints, ["left_shoulder", "left_elbow"]);
+    let written = load(
+        "arm.urdf",
+        &fix(&[
+            "torso",
+            "head_pan",
+            "left_wrist",
+            "right_shoulder",
+            "right_elbow",
+        ]),
+    );
+    same_numbers(&arm, &written, "the left arm from the chest to its forearm");
+    let why: Vec<(&str, &Why)> = arm
+        .chain
+        .locked
+        .iter()
+        .map(|l| (l.joint.as_str(), &l.why))
+        .collect();
+    assert_eq!(why[0], ("torso", &Why::AboveRoot("chest".into())));
+    assert_eq!(why[1], ("head_pan", &Why::OffChain("left_fore".into())));
+    let lower = with("left_upper", None);
+    assert_eq!(lower.joints, ["left_elbow", "left_wrist"]);
+    let written = load(
+        "lower.urdf",
+        &fix(&[
+            "torso",
+            "head_pan",
+            "left_shoulder",
+            "right_shoulder",
+            "right_elbow",
+        ]),
+    );
+    same_numbers(&lower, &written, "the left arm below its upper link");
+    let outside: Vec<&str> = lower
+        .chain
+        .locked
+        .iter()
+        .filter(|l| l.why == Why::OutsideRoot("left_upper".into()))
+        .map(|l| l.joint.as_str())
+        .collect();
+    assert_eq!(outside, ["head_pan", "right_shoulder", "right_elbow"]);
+    let header = tvdyn_codegen::header("two_arms.urdf", &lower, "Case");
+    assert!(
+        header.contains("//   joint \"left_shoulder\" (line 10) held at 0, above the chain's root link \"left_upper\" (`root`)"),
+        "{header}"
     );
 }
 

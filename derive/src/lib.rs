@@ -8,7 +8,8 @@ use proc_macro::TokenStream;
 /// that turn; `tvdyn generate --snap-angles` lists them in its header; see `tvdyn_codegen::snap`) and
 /// `lock = ["joint", ...]` (opt-in: those joints held still at q = 0, as fixed joints; see
 /// `tvdyn_codegen::lock`) and `tip = "link"` (opt-in: the chain ends at that link, every joint off the path
-/// from the root to it held still, as `lock` holds one) and `accept_inertia = ["link", ...]` (opt-in: those
+/// from the root to it held still, as `lock` holds one) and `root = "link"` (opt-in: the chain starts at that
+/// link, every joint above it held still) and `accept_inertia = ["link", ...]` (opt-in: those
 /// links' inertial data taken as written where no body has them though they leave M positive definite: a tensor past
 /// the triangle inequality, a massless body's inertia; see `tvdyn_codegen::check::check_accepting`).
 #[proc_macro_derive(Model, attributes(tvdyn))]

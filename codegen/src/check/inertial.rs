@@ -59,9 +59,15 @@ pub(super) fn check_inertial(
             && check_tensor(errors, link, inertial, false).is_ok();
         return None;
     }
+    check_accepted_tensor(errors, link, inertial)
+}
+
+/// The tensor of a link named in `accept_inertia`: positive semi-definite, and no body's (past the triangle
+/// inequality, or on a massless body), else there is nothing to accept and the name is refused.
+fn check_accepted_tensor(errors: &mut Errors, link: &str, inertial: &Inertial) -> Option<Accepted> {
     let massless = inertial.mass == 0.0 && largest_moment(inertial) > 0.0;
-    let nothing = inertial.mass == 0.0 && !massless;
-    let triangle = match nothing {
+    let zero = inertial.mass == 0.0 && !massless;
+    let triangle = match zero {
         true => None,
         false => check_tensor(errors, link, inertial, true).ok()?,
     };
@@ -130,10 +136,14 @@ pub enum Accepted {
 impl std::fmt::Display for Accepted {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Accepted::Triangle([a, b, c]) => write!(
+            Accepted::Triangle([a, b, c]) if a + b > 0.0 => write!(
                 f,
                 "principal moments {a:.6e} + {b:.6e} < {c:.6e}, past the triangle inequality by {:.1} %",
-                100.0 * (c - a - b) / (a + b).max(f64::MIN_POSITIVE)
+                100.0 * (c - a - b) / (a + b)
+            ),
+            Accepted::Triangle([a, b, c]) => write!(
+                f,
+                "principal moments {a:.6e} + {b:.6e} < {c:.6e}, past the triangle inequality with the two smaller zero"
             ),
             Accepted::Massless([a, b, c]) => write!(
                 f,

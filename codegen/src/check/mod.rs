@@ -392,6 +392,11 @@ mod tests {
         assert!(checked.accepted_inertia[0]
             .to_string()
             .contains("past the triangle inequality by 50.0 %"));
+        let rod = Accepted::Triangle([0.0, 0.0, 3e-6]).to_string();
+        assert!(
+            rod.ends_with("past the triangle inequality with the two smaller zero"),
+            "{rod}"
+        );
         // Accepting one leaves the other refused.
         let e = check_accepting(&urdf, &names(&["b"]))
             .unwrap_err()

@@ -73,6 +73,11 @@ pub struct Options {
     /// The link the chain ends at ([`crate::lock`]): every joint off the path from the root to it held
     /// still at q = 0, as `lock` holds a joint. `None`, the default, takes the file's chain as it is.
     pub tip: Option<String>,
+    /// The link the chain starts at ([`crate::lock`]): every joint on the path from the file's root to it
+    /// held still at q = 0 (and, without a `tip`, every joint outside its subtree), so that it is fixed where
+    /// they hold it; gravity and the frames stay in the file's root frame. `None`, the default, starts at
+    /// the file's root.
+    pub root: Option<String>,
     /// Links whose inertial data are taken as written where no body has them though they leave M
     /// positive definite
     /// (a tensor past the triangle inequality, a massless body's inertia; [`crate::check::check_accepting`]).
@@ -88,6 +93,7 @@ impl Default for Options {
             snap_angles: crate::snap::DEFAULT,
             lock: Vec::new(),
             tip: None,
+            root: None,
             accept_inertia: Vec::new(),
         }
     }
@@ -126,6 +132,10 @@ impl Options {
     /// With the chain ending at link `tip`, every joint off the path to it held still ([`crate::lock`]).
     pub fn with_tip(self, tip: Option<String>) -> Self {
         Options { tip, ..self }
+    }
+    /// With the chain starting at link `root`, every joint above it held still ([`crate::lock`]).
+    pub fn with_root(self, root: Option<String>) -> Self {
+        Options { root, ..self }
     }
     /// With the inertial data of the links `names` taken as written where no body has them
     /// ([`crate::check::check_accepting`]).

@@ -134,7 +134,7 @@ fn snapped_doc(chain: &crate::chain::Chain) -> String {
     let mut sections: Vec<Vec<String>> = Vec::new();
     if !chain.locked.is_empty() {
         let mut lines = vec![
-            "Joints held still (`lock`, `tip`), each taken as a fixed joint at its `<origin>` moved to \
+            "Joints held still (`lock`, `tip`, `root`), each taken as a fixed joint at its `<origin>` moved to \
              the coordinate it is held at: the robot as its user stated it, not as written."
                 .to_string(),
             String::new(),
