@@ -282,24 +282,7 @@ fn held_by_ends(
     tip: Option<&str>,
     root: Option<&str>,
 ) -> Result<HashMap<usize, Why>, Vec<Diagnostic>> {
-    let known = |what: &str, link: &str| {
-        let found = urdf.links.iter().any(|l| l.name == link);
-        let hint = || did_you_mean(link, urdf.links.iter().map(|l| l.name.as_str()));
-        (!found).then(|| {
-            at_start(
-                file,
-                format!(
-                    "{what}: robot {:?} has no link {link:?}{}",
-                    urdf.robot,
-                    hint()
-                ),
-            )
-        })
-    };
-    let errors: Vec<Diagnostic> = [("tip", tip), ("root", root)]
-        .into_iter()
-        .filter_map(|(what, link)| known(what, link?))
-        .collect();
+    let errors = check_end_links(file, urdf, tip, root);
     if !errors.is_empty() {
         return Err(errors);
     }
@@ -331,6 +314,25 @@ fn held_by_ends(
     }
     held.extend(above.into_iter().map(|k| (k, Why::AboveRoot(root.into()))));
     Ok(held)
+}
+
+/// `tip` and `root` name links of the file: a misspelt end would pick another chain, or none. Each that
+/// does not is an error naming the one meant, where one is close.
+fn check_end_links(
+    file: &str,
+    urdf: &Urdf,
+    tip: Option<&str>,
+    root: Option<&str>,
+) -> Vec<Diagnostic> {
+    let unknown = |what: &str, link: &str| {
+        let hint = did_you_mean(link, urdf.links.iter().map(|l| l.name.as_str()));
+        let message = format!("{what}: robot {:?} has no link {link:?}{hint}", urdf.robot);
+        (!urdf.links.iter().any(|l| l.name == link)).then(|| at_start(file, message))
+    };
+    [("tip", tip), ("root", root)]
+        .into_iter()
+        .filter_map(|(what, link)| unknown(what, link?))
+        .collect()
 }
 
 /// Each joint whose child a link is, by the link's name (the first, where the checks will refuse two).
