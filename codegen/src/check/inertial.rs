@@ -123,8 +123,8 @@ pub(super) fn check_accepted_links_exist(errors: &mut Errors, urdf: &Urdf, names
     }
 }
 
-/// What `accept_inertia` took as written of a link's inertial data (see [`check_inertial`]): the tensor's
-/// principal moments, ascending.
+/// What `accept_inertia` took as written of a link's inertial data
+/// (see [`crate::check::check_accepting`]): the tensor's principal moments, ascending.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Accepted {
     /// A tensor past the triangle inequality.
