@@ -1,7 +1,8 @@
 //! `tvdyn eval`: the derived model evaluated at the states of a JSON file.
 //!
 //! A state is held to the same rules as the URDF: masses finite and ≥ 0, inertias finite, positive
-//! semi-definite and obeying the triangle inequality (unless `--accept-inertia` named the link), every magnitude within [`MAX_MAGNITUDE`], links that
+//! semi-definite and obeying the triangle inequality, none on a zero mass (those two waived for a link whose
+//! URDF data `--accept-inertia` took as written), every magnitude within [`MAX_MAGNITUDE`], links that
 //! exist and are annotated; what breaks a rule is refused as `file: states[i].links.<name>.<field>: what is
 //! wrong`, before anything is printed. The output is written as it is computed, one state at a time, so
 //! that memory stays bounded however many states there are; no non-finite number is ever printed.

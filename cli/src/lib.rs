@@ -107,7 +107,7 @@ fn tip() -> Arg {
     Arg::new("tip")
         .long("tip")
         .value_name("LINK")
-        .help("End the chain at LINK: every joint off the path from the root to it held still at q = 0, as --lock holds one (an arm of a tree: a humanoid's, a mobile manipulator's; opt-in, listed in the header)")
+        .help("End the chain at LINK: every joint off the path from the file's root to it held still at q = 0, as --lock holds one (an arm of a tree: a humanoid's, a mobile manipulator's; opt-in, listed in the header)")
 }
 
 /// `--root LINK`, both commands: the derive's `root`.
@@ -115,7 +115,7 @@ fn root() -> Arg {
     Arg::new("root")
         .long("root")
         .value_name("LINK")
-        .help("Start the chain at LINK: every joint on the path from the file's root to it held still at q = 0 (and, without --tip, every joint outside its subtree), as --lock holds one (a torso-mounted arm without its waist, MoveIt's chain base_link; gravity and frames stay in the file's root frame; opt-in, listed in the header)")
+        .help("Start the chain at LINK: every joint on the path from the file's root to it held still at q = 0 or where --lock puts it (and, without --tip, every joint outside its subtree), as --lock holds one (a torso-mounted arm without its waist, MoveIt's chain base_link; gravity and frames stay in the file's root frame; opt-in, listed in the header)")
 }
 
 /// `--accept-inertia LINK`, repeatable, both commands: the derive's `accept_inertia`.
@@ -124,7 +124,7 @@ fn accept_inertia() -> Arg {
         .long("accept-inertia")
         .value_name("LINK")
         .action(clap::ArgAction::Append)
-        .help("Take LINK's inertial data as written where no body has them though they leave M positive definite (a tensor past the triangle inequality, a massless body's inertia; opt-in, repeatable, listed in the header)")
+        .help("Take LINK's inertial data as written where no body has them though they cannot make M indefinite (a tensor past the triangle inequality, a massless body's inertia; opt-in, repeatable, listed in the header)")
 }
 
 /// `--snap-angles RAD`, both commands: the derive's `snap_angles`.

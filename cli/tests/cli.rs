@@ -823,6 +823,8 @@ fn accept_inertia_takes_named_links_as_written_in_both_commands() {
         "{}",
         &code[..1500]
     );
+    // The file is checked before `--snap-angles` too, under the same statement.
+    succeeded(&[&["generate", urdf, "--snap-angles", "1e-4"][..], &accept].concat());
     let states = scratch_file(
         "accept_inertia",
         "states.json",

@@ -315,12 +315,20 @@ impl Chain {
     /// none of them has mass, constant or time-varying (a URDF whose last link has no `<inertial>`, such as
     /// Kinova's Gen3 lite), M's row and column k are zero: M is singular and q̈ has no solution, so forward
     /// dynamics returns `None`. The model is the file's; the header and the type's rustdoc say so.
+    ///
+    /// A prismatic joint moves none either where the bodies after it have a rotational inertia but no mass
+    /// (`accept_inertia`'s massless links): a translation turns no body, so its row and column are zero too.
     pub fn joints_moving_no_mass(&self) -> Vec<usize> {
-        let massless = |b: &Body| {
-            b.varying.is_empty() && b.constant.m == 0.0 && b.constant.i.iter().all(|&x| x == 0.0)
+        let massless = |b: &Body, translated: bool| {
+            b.varying.is_empty()
+                && b.constant.m == 0.0
+                && (translated || b.constant.i.iter().all(|&x| x == 0.0))
         };
-        let moving = self.bodies.iter().rposition(|b| !massless(b));
-        (moving.map_or(0, |k| k + 1)..self.bodies.len()).collect()
+        let moves_none = |k: &usize| {
+            let translated = self.joints[*k].motion == Motion::Prismatic;
+            self.bodies[*k..].iter().all(|b| massless(b, translated))
+        };
+        (0..self.bodies.len()).filter(moves_none).collect()
     }
 
     /// One line per joint of [`Chain::joints_moving_no_mass`], for the header and the rustdoc.
@@ -577,6 +585,23 @@ mod tests {
             chain(&arm(mass, "")).joints_moving_no_mass(),
             Vec::<usize>::new()
         );
+        // A massless tip with an inertia (`accept_inertia`): turned by a revolute joint, it moves; slid by a
+        // prismatic one, it does not.
+        let spinning = r#"<inertial><mass value="0"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>"#;
+        let accepted = |text: &str| {
+            let urdf = crate::urdf::parse("r.urdf", text).unwrap();
+            build(&crate::check::check_accepting(&urdf, &["tip".to_string()]).unwrap())
+        };
+        let revolute = arm(spinning, mass);
+        assert_eq!(
+            accepted(&revolute).joints_moving_no_mass(),
+            Vec::<usize>::new()
+        );
+        let slid = revolute.replace(
+            r#"<joint name="j3" type="revolute">"#,
+            r#"<joint name="j3" type="prismatic">"#,
+        );
+        assert_eq!(accepted(&slid).joints_moving_no_mass(), vec![2]);
         let code =
             crate::generate("r.urdf", &arm("", mass), "R", &crate::Options::default()).unwrap();
         let line = r#"joint "j3" moves no mass (link "tip" and what follows it have none): M is singular, `forward_dynamics` returns `None`"#;

@@ -12,7 +12,7 @@
 //! q = 0 ([`crate::lock`]); `tip = "left_gripper"` (opt-in) holds every joint off the path from the root to
 //! that link still, the chain ending there (a tree's arm); `root = "torso"` (opt-in) holds every joint
 //! above that link still, the chain starting there; `accept_inertia = ["right_hand"]` (opt-in) takes
-//! those links' inertial data as written where no body has them though they leave M positive definite
+//! those links' inertial data as written where no body has them though they cannot make M indefinite
 //! ([`crate::check::check_accepting`]). What they changed is listed in the doc of the type's inherent impl.
 
 use std::path::Path;

@@ -297,6 +297,14 @@ fn held_by_ends(
         );
     }
     let Some(root) = root else { return Ok(held) };
+    if tip == Some(root) {
+        return Err(vec![at_start(
+            file,
+            format!(
+                "root: link {root:?} is the tip too: a chain from a link to itself has no joint"
+            ),
+        )]);
+    }
     let above = path_to(urdf, root);
     if let Some(tip) = tip {
         if !links_up_from(urdf, tip).contains(&root) {
@@ -525,9 +533,14 @@ mod tests {
             "the file's root: nothing above"
         );
         assert_eq!(
-            ends(Some("e"), Some("e")).unwrap().len(),
-            3,
-            "root = tip: no joint moves"
+            ends(None, Some("a")).unwrap(),
+            Vec::<String>::new(),
+            "the file's root: nothing held"
+        );
+        let e = ends(Some("e"), Some("e")).unwrap_err().to_string();
+        assert!(
+            e.contains("r.urdf:1:1: root: link \"e\" is the tip too"),
+            "{e}"
         );
         // A joint above the root that `lock` names keeps its coordinate.
         let mut urdf = crate::urdf::parse("r.urdf", ARM).unwrap();

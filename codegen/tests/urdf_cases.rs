@@ -598,7 +598,7 @@ fn a_mimic_follows_the_joint_it_mimics_when_that_is_held() {
     );
 }
 
-/// `accept_inertia` takes as written what no body has, though it leaves M positive definite: a planar arm whose
+/// `accept_inertia` takes as written what no body has, though it cannot make M indefinite: a planar arm whose
 /// first link's tensor is past the triangle inequality (izz 0.05 > 0.01 + 0.02) and whose second is either
 /// past it too or massless with an inertia has the closed-form M, C and g of the planar two-link arm with
 /// those moments about the joint axes; without the statement the file is refused.

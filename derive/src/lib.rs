@@ -10,7 +10,7 @@ use proc_macro::TokenStream;
 /// `tvdyn_codegen::lock`) and `tip = "link"` (opt-in: the chain ends at that link, every joint off the path
 /// from the root to it held still, as `lock` holds one) and `root = "link"` (opt-in: the chain starts at that
 /// link, every joint above it held still) and `accept_inertia = ["link", ...]` (opt-in: those
-/// links' inertial data taken as written where no body has them though they leave M positive definite: a tensor past
+/// links' inertial data taken as written where no body has them though they cannot make M indefinite: a tensor past
 /// the triangle inequality, a massless body's inertia; see `tvdyn_codegen::check::check_accepting`).
 #[proc_macro_derive(Model, attributes(tvdyn))]
 pub fn derive_model(input: TokenStream) -> TokenStream {

@@ -37,8 +37,10 @@ pub(super) fn check_origin(errors: &mut Errors, origin: &Origin, what: &str) {
 ///
 /// Where the user `accept`s the link's inertia as written (`accept_inertia`), the two rules a positive
 /// semi-definite tensor can still fail — a massless body's inertia, the triangle inequality — say only that
-/// no distribution of mass has the tensor, not that M loses its definiteness (each body adds J_bᵀ I_b J_b,
-/// positive semi-definite, to it): they are waived and what they found returned, for the header to list.
+/// no distribution of mass has the tensor, not that M can become indefinite (each body adds J_bᵀ I_b J_b,
+/// positive semi-definite, to it; singular it can be, as where no mass moves at all, which
+/// [`crate::chain::Chain::joints_moving_no_mass`] names): they are waived and what they found returned, for
+/// the header to list.
 /// Every other rule holds as for any link.
 pub(super) fn check_inertial(
     errors: &mut Errors,
@@ -71,32 +73,34 @@ fn check_accepted_tensor(errors: &mut Errors, link: &str, inertial: &Inertial) -
         true => None,
         false => check_tensor(errors, link, inertial, true).ok()?,
     };
-    match triangle {
-        Some(eig) => Some(Accepted::Triangle(eig)),
-        None if massless => Some(Accepted::Massless(principal_moments(inertial))),
-        None => {
-            let [a, b, c] = principal_moments(inertial);
-            errors.error(
-                inertial.inertia_pos,
-                format!("accept_inertia names link \"{link}\", whose <inertia> is a body's (mass {}, principal moments {a:.6e}, {b:.6e}, {c:.6e}): nothing to accept", inertial.mass),
-            );
-            None
-        }
+    if triangle.is_none() && !massless {
+        let [a, b, c] = principal_moments(inertial);
+        errors.error(
+            inertial.inertia_pos,
+            format!("accept_inertia names link \"{link}\", whose <inertia> is a body's (mass {}, principal moments {a:.6e}, {b:.6e}, {c:.6e}): nothing to accept", inertial.mass),
+        );
+        return None;
     }
+    Some(Accepted {
+        moments: triangle.unwrap_or_else(|| principal_moments(inertial)),
+        massless,
+        past_triangle: triangle.is_some(),
+    })
 }
 
-/// A link named in `accept_inertia` is one whose data are judged: a link fixed to the root is not (its data
-/// enter no term), and a statement about it says nothing, which is likelier a mistake (a link of another
-/// file, of the chain before a `tip`) than meant.
-pub(super) fn check_accepted_moves(errors: &mut Errors, link: &str, inertial: &Inertial) {
+/// The refusal of a link named in `accept_inertia` whose data are not judged: a link of the fixed base (the
+/// root and what is fixed to it, by the file or by the joints `lock`, `tip` and `root` hold) enters no
+/// term, and a statement about it says nothing, which is likelier a mistake (a link of another file, or
+/// above the chain's `root`) than meant.
+pub(super) fn refuse_accepted_on_base(errors: &mut Errors, link: &str, inertial: &Inertial) {
     errors.error(
         inertial.pos,
-        format!("accept_inertia names link \"{link}\", which is fixed to the root: its inertial data enter no term and are not held to a body's rules, so there is nothing to accept"),
+        format!("accept_inertia names link \"{link}\", which is fixed to the base (the file's root link, with what its fixed joints and those held by `lock`, `tip` or `root` fix to it): its inertial data enter no term and are not held to a body's rules, so there is nothing to accept"),
     );
 }
 
-/// A link named in `accept_inertia` has inertial data to take as written.
-pub(super) fn check_accepted_has_inertial(errors: &mut Errors, link: &Link) {
+/// The refusal of a link named in `accept_inertia` without inertial data to take as written.
+pub(super) fn refuse_accepted_without_inertial(errors: &mut Errors, link: &Link) {
     errors.error(
         link.pos,
         format!(
@@ -124,30 +128,34 @@ pub(super) fn check_accepted_links_exist(errors: &mut Errors, urdf: &Urdf, names
 }
 
 /// What `accept_inertia` took as written of a link's inertial data
-/// (see [`crate::check::check_accepting`]): the tensor's principal moments, ascending.
+/// (see [`crate::check::check_accepting`]): the tensor's principal moments, ascending, and which of the two
+/// rules no body's data break it breaks (one at least).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Accepted {
-    /// A tensor past the triangle inequality.
-    Triangle([f64; 3]),
-    /// A non-zero tensor on a body of zero mass (and within the triangle inequality).
-    Massless([f64; 3]),
+pub struct Accepted {
+    /// The principal moments, ascending.
+    pub moments: [f64; 3],
+    /// A non-zero tensor on a body of zero mass.
+    pub massless: bool,
+    /// One principal moment larger than the sum of the other two.
+    pub past_triangle: bool,
 }
 
 impl std::fmt::Display for Accepted {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Accepted::Triangle([a, b, c]) if a + b > 0.0 => write!(
+        let [a, b, c] = self.moments;
+        if self.massless {
+            write!(f, "zero mass with ")?;
+        }
+        match (self.past_triangle, a + b > 0.0) {
+            (false, _) => write!(f, "principal moments {a:.6e}, {b:.6e}, {c:.6e}"),
+            (true, true) => write!(
                 f,
                 "principal moments {a:.6e} + {b:.6e} < {c:.6e}, past the triangle inequality by {:.1} %",
                 100.0 * (c - a - b) / (a + b)
             ),
-            Accepted::Triangle([a, b, c]) => write!(
+            (true, false) => write!(
                 f,
                 "principal moments {a:.6e} + {b:.6e} < {c:.6e}, past the triangle inequality with the two smaller zero"
-            ),
-            Accepted::Massless([a, b, c]) => write!(
-                f,
-                "zero mass with principal moments {a:.6e}, {b:.6e}, {c:.6e}"
             ),
         }
     }
@@ -233,12 +241,19 @@ fn check_massless(errors: &mut Errors, link: &str, inertial: &Inertial) -> bool 
     if inertial.mass != 0.0 {
         return true;
     }
-    if largest_moment(inertial) > 0.0 {
-        errors.error(
-            inertial.mass_pos,
-            format!("link \"{link}\" has zero mass but a non-zero <inertia>; a massless body has no inertia: if the file means it, `accept_inertia = [\"{link}\"]` (`--accept-inertia {link}`) takes it as written"),
-        );
+    if largest_moment(inertial) == 0.0 {
+        return false;
     }
+    let way_out = match tensor_problem(inertial.inertia, 0.0) {
+        Some(TensorProblem::NotPositiveSemiDefinite([a, b, c])) => {
+            format!(", nor is this one positive semi-definite (principal moments {a:.6e}, {b:.6e}, {c:.6e})")
+        }
+        _ => format!(": if the file means it, `accept_inertia = [\"{link}\"]` (`--accept-inertia {link}`) takes it as written"),
+    };
+    errors.error(
+        inertial.mass_pos,
+        format!("link \"{link}\" has zero mass but a non-zero <inertia>; a massless body has no inertia{way_out}"),
+    );
     false
 }
 
@@ -273,7 +288,7 @@ fn check_tensor(
             errors.error(
                 inertial.inertia_pos,
                 format!(
-                    "<inertia> of link \"{link}\" violates the triangle inequality: principal moments {:.6e} + {:.6e} < {:.6e}; no body has it, though it leaves M positive definite: if the file means it, `accept_inertia = [\"{link}\"]` (`--accept-inertia {link}`) takes it as written",
+                    "<inertia> of link \"{link}\" violates the triangle inequality: principal moments {:.6e} + {:.6e} < {:.6e}; no body has it, though it cannot make M indefinite: if the file means it, `accept_inertia = [\"{link}\"]` (`--accept-inertia {link}`) takes it as written",
                     eig[0], eig[1], eig[2]
                 ),
             );

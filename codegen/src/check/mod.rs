@@ -59,7 +59,7 @@ pub struct AcceptedInertia {
     pub link: String,
     /// The line of its `<inertia>`.
     pub line: u32,
-    /// What no body has, though it leaves M positive definite.
+    /// What no body has, though it cannot make M indefinite.
     pub accepted: Accepted,
 }
 
@@ -143,10 +143,10 @@ pub fn check_accepting<'a>(
             (Some(inertial), true) => {
                 inertial::check_base_inertial(&mut errors, &link.name, inertial);
                 if accept {
-                    inertial::check_accepted_moves(&mut errors, &link.name, inertial);
+                    inertial::refuse_accepted_on_base(&mut errors, &link.name, inertial);
                 }
             }
-            (None, _) if accept => inertial::check_accepted_has_inertial(&mut errors, link),
+            (None, _) if accept => inertial::refuse_accepted_without_inertial(&mut errors, link),
             (None, _) => {}
         }
     }
@@ -385,14 +385,35 @@ mod tests {
         assert_eq!(
             taken,
             [
-                ("b".to_string(), 3, Accepted::Triangle([1.0, 1.0, 3.0])),
-                ("c".to_string(), 4, Accepted::Massless([1.0, 1.0, 1.0])),
+                (
+                    "b".to_string(),
+                    3,
+                    Accepted {
+                        moments: [1.0, 1.0, 3.0],
+                        massless: false,
+                        past_triangle: true
+                    }
+                ),
+                (
+                    "c".to_string(),
+                    4,
+                    Accepted {
+                        moments: [1.0, 1.0, 1.0],
+                        massless: true,
+                        past_triangle: false
+                    }
+                ),
             ]
         );
         assert!(checked.accepted_inertia[0]
             .to_string()
             .contains("past the triangle inequality by 50.0 %"));
-        let rod = Accepted::Triangle([0.0, 0.0, 3e-6]).to_string();
+        let rod = Accepted {
+            moments: [0.0, 0.0, 3e-6],
+            massless: false,
+            past_triangle: true,
+        }
+        .to_string();
         assert!(
             rod.ends_with("past the triangle inequality with the two smaller zero"),
             "{rod}"
@@ -418,7 +439,22 @@ mod tests {
             let e = check_accepting(&urdf, &accept).unwrap_err().to_string();
             assert!(e.contains(want), "{want:?} not in {e:?}");
         }
-        // A link fixed to the root enters no term: naming it accepts nothing.
+        // A massless link past the triangle inequality breaks both rules, and both are listed.
+        let both = robot(&inertial("0", "3", "0"), "");
+        let checked = check_accepting(&both, &names(&["b"])).unwrap();
+        assert_eq!(
+            checked.accepted_inertia[0].to_string(),
+            "link \"b\" (line 3): zero mass with principal moments 1.000000e0 + 1.000000e0 < 3.000000e0, past the triangle inequality by 50.0 %"
+        );
+        // Where accepting cannot help (a massless tensor with a negative moment), the refusal does not offer it.
+        let e = check(&robot(&inertial("0", "1", "2"), ""))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("nor is this one positive semi-definite") && !e.contains("accept_inertia"),
+            "{e}"
+        );
+        // A link fixed to the base enters no term: naming it accepts nothing.
         let text = format!(
             "<robot name=\"r\"><link name=\"a\"/><link name=\"f\">{triangle}</link><link name=\"b\">{}</link>{}{}</robot>",
             inertial("1", "1", "0"),
@@ -431,7 +467,7 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(
-            e.contains("accept_inertia names link \"f\", which is fixed to the root"),
+            e.contains("accept_inertia names link \"f\", which is fixed to the base"),
             "{e}"
         );
     }

@@ -74,13 +74,13 @@ pub struct Options {
     /// still at q = 0, as `lock` holds a joint. `None`, the default, takes the file's chain as it is.
     pub tip: Option<String>,
     /// The link the chain starts at ([`crate::lock`]): every joint on the path from the file's root to it
-    /// held still at q = 0 (and, without a `tip`, every joint outside its subtree), so that it is fixed where
+    /// held still at q = 0 or where `lock` puts it (and, without a `tip`, every joint outside its subtree), so that it is fixed where
     /// they hold it; gravity and the frames stay in the file's root frame. `None`, the default, starts at
     /// the file's root.
     pub root: Option<String>,
-    /// Links whose inertial data are taken as written where no body has them though they leave M
-    /// positive definite
-    /// (a tensor past the triangle inequality, a massless body's inertia; [`crate::check::check_accepting`]).
+    /// Links whose inertial data are taken as written where no body has them though they cannot make M
+    /// indefinite (a tensor past the triangle inequality, a massless body's inertia;
+    /// [`crate::check::check_accepting`]).
     /// Empty, the default, holds every moving link to a body's rules.
     pub accept_inertia: Vec<String>,
 }
