@@ -83,7 +83,15 @@ impl Request {
             })?;
         let mut urdf: Option<syn::LitStr> = None;
         let mut options = Options::default();
+        let mut seen: Vec<String> = Vec::new();
         attr.parse_nested_meta(|meta| {
+            // A key given twice would silently replace the first: refused, naming it.
+            if let Some(key) = meta.path.get_ident().map(|i| i.to_string()) {
+                if seen.contains(&key) {
+                    return Err(meta.error(format!("`{key}` is given twice; give it once")));
+                }
+                seen.push(key);
+            }
             if meta.path.is_ident("urdf") {
                 urdf = Some(meta.value()?.parse()?);
                 Ok(())
@@ -342,6 +350,10 @@ mod tests {
                 "unknown key",
             ),
             (quote! { struct Arm; }, "missing #[tvdyn(urdf"),
+            (
+                quote! { #[tvdyn(urdf = "nsk_two_link.urdf", lock = ["a"], lock = ["b"])] struct Arm; },
+                "`lock` is given twice; give it once",
+            ),
             (
                 quote! { #[tvdyn(urdf = "nsk_two_link.urdf", snap_angles = 0.5)] struct Arm; },
                 "snap_angles: expected a tolerance in radians from 1e-11",
