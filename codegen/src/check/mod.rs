@@ -89,8 +89,8 @@ pub fn check(urdf: &Urdf) -> Result<Checked<'_>, Diagnostics> {
 
 /// Runs every check, taking the inertial data of the links named in `accept_inertia` as written where they
 /// are positive semi-definite but no body's (a massless body's inertia, a tensor past the triangle
-/// inequality: each body adds J_bᵀ I_b J_b ⪰ 0 to M all the same); a name that is no link, or whose data need no such
-/// statement, is refused, so that the statement cannot outlive the file it was made of.
+/// inequality: each body adds J_bᵀ I_b J_b ⪰ 0 to M all the same); a name that is no link, or whose data
+/// need no such statement, is refused, so that the statement cannot outlive the file it was made of.
 pub fn check_accepting<'a>(
     urdf: &'a Urdf,
     accept_inertia: &[String],
