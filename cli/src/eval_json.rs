@@ -212,8 +212,9 @@ fn state(model: &SymbolicModel, urdf_path: &str, s: &InputState) -> Result<State
             return Ok(vec![0.0; n]);
         };
         if xs.len() != n {
+            let values = if xs.len() == 1 { "value" } else { "values" };
             return Err(format!(
-                ".{name}: {} values, expected {n} (one per joint: {joints})",
+                ".{name}: {} {values}, expected {n} (one per joint: {joints})",
                 xs.len()
             ));
         }

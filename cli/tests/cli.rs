@@ -154,7 +154,7 @@ fn eval_refuses_bad_input_with_status_1() {
         (
             "short_q.json",
             r#"{"states": [{"q": [0], "qd": [0, 0]}]}"#,
-            "states[0].q: 1 values, expected 2 (one per joint: shoulder, elbow)",
+            "states[0].q: 1 value, expected 2 (one per joint: shoulder, elbow)",
         ),
         (
             "not_json.json",

@@ -167,6 +167,17 @@ pub fn one_line(s: &str) -> String {
         .collect()
 }
 
+/// A number for a message: as Rust writes it where that is short (`0.3`, `-1`, `100`), in scientific notation
+/// where it is not, since Rust's `Display` of `f64` never uses an exponent and writes 1e300 in 301 digits.
+pub fn number(x: f64) -> String {
+    let plain = x.to_string();
+    if plain.len() <= 20 {
+        plain
+    } else {
+        format!("{x:e}")
+    }
+}
+
 fn breaks_line(c: char) -> bool {
     c.is_control() || c == '\u{2028}' || c == '\u{2029}'
 }
@@ -174,6 +185,16 @@ fn breaks_line(c: char) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn numbers_are_short_at_any_magnitude() {
+        assert_eq!(number(0.3), "0.3");
+        assert_eq!(number(-1.0), "-1");
+        assert_eq!(number(100.0), "100");
+        assert_eq!(number(1e300), "1e300");
+        assert_eq!(number(-2.5e-320), "-2.5e-320");
+        assert_eq!(number(f64::NAN), "NaN");
+    }
 
     #[test]
     fn errors_come_sorted_and_once() {

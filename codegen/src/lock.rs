@@ -17,7 +17,7 @@
 use std::collections::{HashMap, HashSet};
 use std::fmt;
 
-use crate::diag::{Diagnostic, Diagnostics, Pos};
+use crate::diag::{number, Diagnostic, Diagnostics, Pos};
 use crate::urdf::near_miss::near_miss;
 use crate::urdf::{JointKind, Mimic, Urdf};
 
@@ -73,7 +73,9 @@ impl fmt::Display for Locked {
         write!(
             f,
             "joint {:?} (line {}) held at {}",
-            self.joint, self.pos.line, self.at
+            self.joint,
+            self.pos.line,
+            number(self.at)
         )?;
         match &self.why {
             Why::Named => Ok(()),
@@ -236,36 +238,41 @@ fn check_hold(urdf: &Urdf, locks: &[Lock], lock: &Lock) -> Option<String> {
     if !lock.at.is_finite() {
         return Some(format!(
             "lock: joint {name:?} held at {}: expected a finite coordinate",
-            lock.at
+            number(lock.at)
         ));
     }
     let mut ats = locks.iter().filter(|l| &l.joint == name).map(|l| l.at);
     let first = ats.next().unwrap_or(lock.at);
     if let Some(other) = ats.find(|&at| at != first && !(at.is_nan() && first.is_nan())) {
         return Some(format!(
-            "lock: joint {name:?} is held at {first} and at {other}: expected one coordinate"
+            "lock: joint {name:?} is held at {} and at {}: expected one coordinate",
+            number(first),
+            number(other)
         ));
     }
     let axis = joint.axis.0;
     if lock.at != 0.0 && joint.kind == JointKind::Fixed {
         return Some(format!(
             "lock: joint {name:?} is fixed: it has no coordinate to hold at {}",
-            lock.at
+            number(lock.at)
         ));
     }
     let limited = matches!(joint.kind, JointKind::Revolute | JointKind::Prismatic);
     if let (true, Some((lower, upper, at))) = (limited, joint.limit) {
         if lock.at != 0.0 && lower <= upper && !(lower..=upper).contains(&lock.at) {
             return Some(format!(
-                "lock: joint {name:?} held at {} is outside its <limit> (line {}), from {lower} to {upper}",
-                lock.at, at.line
+                "lock: joint {name:?} held at {} is outside its <limit> (line {}), from {} to {}",
+                number(lock.at),
+                at.line,
+                number(lower),
+                number(upper)
             ));
         }
     }
     if lock.at != 0.0 && (axis.iter().all(|&x| x == 0.0) || !axis.iter().all(|x| x.is_finite())) {
         return Some(format!(
             "lock: joint {name:?} has axis {axis:?}: expected a direction to hold it at {} along",
-            lock.at
+            number(lock.at)
         ));
     }
     None
@@ -461,7 +468,7 @@ mod tests {
 
     /// A coordinate given is kept with the joint's type before, for the chain to move its child by; the
     /// holds that cannot be are refused, each once: a fixed joint away from 0, a coordinate not finite, a
-    /// joint held at two, a coordinate past the joint's `<limit>`.
+    /// joint held at two, a coordinate past the joint's `<limit>` (written short however large).
     #[test]
     fn a_joint_is_held_at_its_coordinate_or_refused() {
         let mut urdf = crate::urdf::parse("r.urdf", ARM).unwrap();
@@ -483,7 +490,7 @@ mod tests {
             at("finger", 0.01),
             at("finger", 0.03),
             at("shoulder", 0.5),
-            at("elbow_x", 4.0),
+            at("elbow_x", 4e300),
         ];
         let e = lock_joints("r.urdf", &mut urdf, &locks, None, None).unwrap_err();
         let messages: Vec<&str> = e.0.iter().map(|d| d.message.as_str()).collect();
@@ -494,7 +501,7 @@ mod tests {
                 "lock: joint \"shoulder\" held at NaN: expected a finite coordinate",
                 "lock: joint \"finger\" is held at 0.01 and at 0.03: expected one coordinate",
                 "lock: joint \"shoulder\" is held at NaN and at 0.5: expected one coordinate",
-                "lock: joint \"elbow_x\" held at 4 is outside its <limit> (line 10), from -3 to 3",
+                "lock: joint \"elbow_x\" held at 4e300 is outside its <limit> (line 10), from -3 to 3",
             ]
         );
     }
