@@ -603,6 +603,75 @@ fn a_diverging_loop_is_reported_at_the_speed_limit_and_a_non_finite_one_without_
     );
 }
 
+/// A three-joint `arm` whose M is singular at every state: at 20 seeded states `m_there` checks M and
+/// forward dynamics is `None`; the simulator reports the mass matrix rather than integrating a NaN.
+fn no_forward_dynamics<const P0: usize, A: Model<3, P0, 0>>(
+    arm: A,
+    seed: u64,
+    m_there: impl Fn(&Matrix<3, 3>, &Vector<3>),
+) {
+    let mut rng = tvdyn_tests::properties::Rng::new(seed);
+    let none = Vector::<0>::zeros();
+    for _ in 0..20 {
+        let q = Vector::<3>::from_fn(|_, _| rng.uniform(-3.0, 3.0));
+        let qd = Vector::<3>::from_fn(|_, _| rng.uniform(-2.0, 2.0));
+        let tau = Vector::<3>::from_fn(|_, _| rng.uniform(-5.0, 5.0));
+        m_there(&arm.mass_matrix(&q, &none), &q);
+        assert_eq!(
+            arm.forward_dynamics(&q, &qd, &tau, &none, &none),
+            None,
+            "q = {q}"
+        );
+    }
+    let plant = Plant::new(arm, Constant(Vector::<0>::zeros()));
+    let q0 = Vector::<3>::new(0.2, -0.4, 0.1);
+    let mut sim = Simulator::new(plant, TS, 2, q0);
+    let mut pd = Pd::new(Gains::diagonal([5.0; 3], [1.0; 3])).unwrap();
+    let hold = Reference {
+        q: q0,
+        qd: Vector::zeros(),
+        qdd: Vector::zeros(),
+    };
+    assert!(matches!(
+        sim.step(&mut pd, &hold).unwrap_err(),
+        SimError::NotPositiveDefinite { .. }
+    ));
+}
+
+/// Two revolute joints on one axis with a massless link between them: each joint moves mass, but
+/// q̇ ∝ (1, −1, 0) turns that link alone, so M is singular along it at every configuration while positive
+/// definite across it; forward dynamics says so (`None`) rather than leave q̈ to the rounding of a zero
+/// pivot, and the simulator reports the mass matrix. The header and rustdoc name the two joints
+/// (`codegen/src/dynamics/singular.rs`).
+mod coaxial_massless {
+    use super::*;
+
+    #[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+    #[tvdyn(urdf = "fixtures/coaxial_massless.urdf")]
+    struct Arm;
+
+    #[test]
+    fn m_is_singular_along_the_motion_and_forward_dynamics_says_so() {
+        let null = Vector::<3>::new(1.0, -1.0, 0.0);
+        let across = [
+            Vector::<3>::new(1.0, 1.0, 0.0),
+            Vector::<3>::new(0.0, 0.0, 1.0),
+        ];
+        no_forward_dynamics(Arm, 11, |m, q| {
+            assert!(
+                (m * null).amax() <= 1e-14 * m.amax(),
+                "M (1, −1, 0) at q = {q}:\n{m}"
+            );
+            let m_across =
+                Matrix::<2, 2>::from_fn(|i, j| (across[i].transpose() * m * across[j])[0]);
+            assert!(
+                m_across.cholesky().is_some(),
+                "M across the motion at q = {q}:\n{m}"
+            );
+        });
+    }
+}
+
 /// A last joint that moves no mass (a last link without `<inertial>`, as Kinova's Gen3 lite writes): the
 /// model is the file's, M's row and column of that joint are zero and the rest positive definite, forward
 /// dynamics has no solution and says so (`None`), and the simulator reports the mass matrix rather than
@@ -616,13 +685,7 @@ mod massless_tip {
 
     #[test]
     fn m_is_singular_there_and_forward_dynamics_says_so() {
-        let mut rng = tvdyn_tests::properties::Rng::new(7);
-        let none = Vector::<0>::zeros();
-        for _ in 0..20 {
-            let q = Vector::<3>::from_fn(|_, _| rng.uniform(-3.0, 3.0));
-            let qd = Vector::<3>::from_fn(|_, _| rng.uniform(-2.0, 2.0));
-            let tau = Vector::<3>::from_fn(|_, _| rng.uniform(-5.0, 5.0));
-            let m = Arm.mass_matrix(&q, &none);
+        no_forward_dynamics(Arm, 7, |m, q| {
             for k in 0..3 {
                 assert_eq!(
                     (m[(2, k)], m[(k, 2)]),
@@ -635,25 +698,7 @@ mod massless_tip {
                 moving.cholesky().is_some(),
                 "the moving joints' M at q = {q}:\n{m}"
             );
-            assert_eq!(
-                Arm.forward_dynamics(&q, &qd, &tau, &none, &none),
-                None,
-                "q = {q}"
-            );
-        }
-        let plant = Plant::new(Arm, Constant(Vector::<0>::zeros()));
-        let q0 = Vector::<3>::new(0.2, -0.4, 0.1);
-        let mut sim = Simulator::new(plant, TS, 2, q0);
-        let mut pd = Pd::new(Gains::diagonal([5.0; 3], [1.0; 3])).unwrap();
-        let hold = Reference {
-            q: q0,
-            qd: Vector::zeros(),
-            qdd: Vector::zeros(),
-        };
-        assert!(matches!(
-            sim.step(&mut pd, &hold).unwrap_err(),
-            SimError::NotPositiveDefinite { .. }
-        ));
+        });
     }
 
     /// Every property of chapter 2 but forward dynamics holds with a joint that moves no mass.

@@ -441,12 +441,18 @@ impl<'m, 'o> Results<'m, 'o> {
         }
         if has_tau && !e["pivots"].iter().all(|&d| d > 0.0) {
             let chain = &self.model.chain;
-            let why = match chain.joints_moving_no_mass().first() {
-                Some(&k) => format!(
+            let why = match (
+                chain.joints_moving_no_mass().first(),
+                self.model.massless_motions.first(),
+            ) {
+                (Some(&k), _) => format!(
                     " (joint {:?} moves no mass: M is singular at every state)",
                     chain.joints[k].name
                 ),
-                None => String::new(),
+                (None, Some(motion)) => {
+                    format!(" ({}: M is singular at every state)", motion.what())
+                }
+                (None, None) => String::new(),
             };
             return Err(at(format!(
                 "M is not positive definite at this state: no forward dynamics{why}"

@@ -612,6 +612,37 @@ fn eval_names_a_joint_moving_no_mass() {
     );
 }
 
+/// `tvdyn eval` with τ on an arm whose first two joints turn about one axis with a massless link between
+/// them: no joint moves no mass alone, but together they do, and the error names them and their rates'
+/// combination; `generate` names them in the header.
+#[test]
+fn eval_names_joints_that_together_move_no_mass() {
+    let dir = workspace().join("target/tvdyn-eval-coaxial");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("tau.json"),
+        r#"{"states": [{"q": [0.3, 1.1, -0.4], "qd": [0.5, -0.7, 0.2], "tau": [1, 2, 3]}]}"#,
+    )
+    .unwrap();
+    let urdf = "tests/fixtures/coaxial_massless.urdf";
+    let out = tvdyn(&["eval", urdf, "target/tvdyn-eval-coaxial/tau.json"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains(
+            "no forward dynamics (joints \"turret\", \"shoulder\" together move no mass along q̇ ∝ (turret 1, shoulder −1): M is singular at every state)"
+        ),
+        "{err}"
+    );
+    let out = tvdyn(&["generate", urdf]);
+    assert!(out.status.success());
+    let code = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        code.contains("// The joints \"turret\", \"shoulder\" together move no mass"),
+        "{code}"
+    );
+}
+
 /// A URDF without `<inertial>` (as the ros-industrial support packages publish their arms) describes
 /// kinematics, and its regressor is what identifying its dynamics needs: `eval` writes them, with the
 /// centre of mass, which links without mass do not have, as `null`; where a time-varying mass is the

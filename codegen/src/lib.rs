@@ -151,7 +151,6 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
     let locked = locked_lines(model);
     let forms: String = model.forms.iter().map(|c| format!("//   {c}\n")).collect();
     let no_mass: String = model
-        .chain
         .no_mass_lines()
         .iter()
         .map(|l| format!("// The {l}.\n"))

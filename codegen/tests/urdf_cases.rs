@@ -32,6 +32,20 @@ fn written_fixed(text: &str, joints: &[&str]) -> String {
     })
 }
 
+/// A state with every input within ±2 and no φ1.
+fn random_state(rng: &mut SplitMix64, n: usize) -> State {
+    let mut v = || (0..n).map(|_| rng.uniform(-2.0, 2.0)).collect::<Vec<f64>>();
+    State {
+        q: v(),
+        qd: v(),
+        v: v(),
+        a: v(),
+        tau: v(),
+        phi1: vec![],
+        phi2: vec![],
+    }
+}
+
 /// Every term of two models at the same random states, to 1e-12 relative.
 fn same_numbers(a: &SymbolicModel, b: &SymbolicModel, what: &str) {
     assert_eq!(a.dof(), b.dof());
@@ -40,16 +54,7 @@ fn same_numbers(a: &SymbolicModel, b: &SymbolicModel, what: &str) {
     let mut rng = SplitMix64::new(42);
     let n = a.dof();
     for _ in 0..50 {
-        let mut v = || (0..n).map(|_| rng.uniform(-2.0, 2.0)).collect::<Vec<f64>>();
-        let state = State {
-            q: v(),
-            qd: v(),
-            v: v(),
-            a: v(),
-            tau: v(),
-            phi1: vec![],
-            phi2: vec![],
-        };
+        let state = random_state(&mut rng, n);
         let x: Evaluation = ea.eval(&state).unwrap();
         let y: Evaluation = eb.eval(&state).unwrap();
         for term in ["M", "C", "g", "tau", "kinetic_energy"] {
@@ -685,4 +690,90 @@ fn inertia_no_body_has_is_the_closed_form_when_accepted() {
             }
         }
     }
+}
+
+/// Joints that together move no mass, though each alone moves some (a lift's two stages along one axis
+/// with a massless stage between them, a wrist turning a point mass on its axis): M is singular along
+/// those directions at every state, the header names them, and forward dynamics has no solution
+/// (`None`, its pivots zero); with mass where the motions had none, nothing is named and q̈ is M⁻¹'s.
+#[test]
+fn combinations_of_joints_that_move_no_mass_are_named() {
+    let text = fixture("massless_motions.urdf");
+    let model = load("massless_motions.urdf", &text);
+    let named: Vec<(Vec<(&str, f64)>, bool)> = model
+        .massless_motions
+        .iter()
+        .map(|m| {
+            let joints = m.joints.iter().map(|(_, n, x)| (n.as_str(), *x)).collect();
+            (joints, m.constant)
+        })
+        .collect();
+    assert_eq!(named.len(), 2, "{named:?}");
+    let ((lift, lift_constant), (wrist, _)) = (&named[0], &named[1]);
+    assert!(*lift_constant);
+    assert_eq!(
+        lift.iter().map(|j| j.0).collect::<Vec<_>>(),
+        ["lift_low", "lift_high"]
+    );
+    assert!(
+        (lift[0].1 - 1.0).abs() < 1e-12 && (lift[1].1 + 1.0).abs() < 1e-12,
+        "{lift:?}"
+    );
+    assert_eq!(wrist.iter().map(|j| j.0).collect::<Vec<_>>(), ["wrist"]);
+    let generated = tvdyn_codegen::header("massless_motions.urdf", &model, "Case");
+    assert!(generated.contains(
+        "// The joints \"lift_low\", \"lift_high\" together move no mass along q̇ ∝ (lift_low 1, lift_high −1): \
+         M is singular at each of 6 configurations drawn, `forward_dynamics` returns `None`."
+    ), "{generated}");
+    assert!(generated
+        .contains("// The joint \"wrist\" moves no mass (what it turns has no mass off its axis"));
+    assert!(generated.contains("FD: none, M being singular"));
+    let rustdoc = code("massless_motions.urdf", &text);
+    assert!(
+        rustdoc.contains("#[doc = \" The joint \\\"wrist\\\" moves no mass"),
+        "{rustdoc}"
+    );
+    let evaluator = Evaluator::new(&model);
+    let mut rng = SplitMix64::new(5);
+    for _ in 0..20 {
+        let state = random_state(&mut rng, 4);
+        let e = evaluator.eval(&state).unwrap();
+        let m = &e["M"];
+        let scale = m.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+        for null in [[1.0, -1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]] {
+            for i in 0..4 {
+                let mv: f64 = (0..4).map(|j| m[i * 4 + j] * null[j]).sum();
+                assert!(
+                    mv.abs() <= 1e-14 * scale,
+                    "M·{null:?} at {:?}: {m:?}",
+                    state.q
+                );
+            }
+        }
+        assert!(e["pivots"].iter().all(|&d| d == 0.0), "{:?}", &e["pivots"]);
+    }
+    // A gram on the stage and the hand's mass off its axis: every motion moves mass.
+    let massive = text
+        .replace("<link name=\"stage\"/>", "<link name=\"stage\"><inertial><mass value=\"0.001\"/><inertia ixx=\"1e-7\" ixy=\"0\" ixz=\"0\" iyy=\"1e-7\" iyz=\"0\" izz=\"1e-7\"/></inertial></link>")
+        .replace("<origin xyz=\"0 0 0.04\"/><mass value=\"0.4\"/>", "<origin xyz=\"0.01 0 0.04\"/><mass value=\"0.4\"/>");
+    let model = load("massive.urdf", &massive);
+    assert!(
+        model.massless_motions.is_empty(),
+        "{:?}",
+        model.massless_motions
+    );
+    assert!(!tvdyn_codegen::header("massive.urdf", &model, "Case").contains("no mass"));
+    assert!(!code("massive.urdf", &massive).contains("no mass"));
+    let e = Evaluator::new(&model)
+        .eval(&State {
+            q: vec![0.1, 0.2, 0.3, 0.4],
+            qd: vec![0.0; 4],
+            v: vec![0.0; 4],
+            a: vec![0.0; 4],
+            tau: vec![1.0; 4],
+            phi1: vec![],
+            phi2: vec![],
+        })
+        .unwrap();
+    assert!(e["pivots"].iter().all(|&d| d > 0.0), "{:?}", &e["pivots"]);
 }

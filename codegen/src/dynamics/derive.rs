@@ -17,8 +17,8 @@ use super::select::{cheapest, cheapest_alongside, Candidate, Choice, Cost, Form,
 use super::spatial::{self, Builder};
 use super::{
     articulated, christoffel, composite_coriolis, energy, factor, flux, forward, frames,
-    mass_matrix, newton_euler, recursive, torque_regressor, Formulation, Options, SymbolicModel,
-    CHRISTOFFEL_MAX_DOF,
+    mass_matrix, newton_euler, recursive, singular, torque_regressor, Formulation, Options,
+    SymbolicModel, CHRISTOFFEL_MAX_DOF,
 };
 use crate::chain::Chain;
 use crate::sym::{Expr, Graph, Var};
@@ -243,6 +243,7 @@ pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> Sym
         frames,
         frames_slid,
         tau: kinematic.tau,
+        massless_motions: kinematic.massless_motions,
         forms,
         mass_matrix_forms: u.m_forms,
         forward_dynamics_forms: kinematic.forward_forms,
@@ -653,6 +654,7 @@ struct KinematicTerms {
     forward: Vec<Vec<Expr>>,
     forward_forms: Vec<(Form, Vec<Expr>)>,
     tau: Vec<Var>,
+    massless_motions: Vec<singular::MasslessMotion>,
 }
 
 /// The frames of every link, the centre of mass, the potential energy and forward dynamics: derived after
@@ -666,7 +668,14 @@ fn kinematic_terms(
     let frames = frames::frames(b, d.written.0, d.written.1, &d.state.qd_e);
     let potential = fold.apply(&mut b.g, &[d.potential])[0];
     let com = center_of_mass(b, fold, forms, d);
-    let (tau, forward, forward_forms) = forward_dynamics(b, fold, forms, d);
+    let massless_motions = if d.chain.joints_moving_no_mass().is_empty() {
+        let phi1: Vec<(Var, f64)> = d.params.phi1.iter().map(|p| (p.var, p.value)).collect();
+        singular::massless_motions(&b.g, d.chain, d.mass_matrix, &d.state.q, &phi1)
+    } else {
+        Vec::new()
+    };
+    let massless = !massless_motions.is_empty();
+    let (tau, forward, forward_forms) = forward_dynamics(b, fold, forms, d, massless);
     KinematicTerms {
         frames,
         potential,
@@ -674,6 +683,7 @@ fn kinematic_terms(
         forward,
         forward_forms,
         tau,
+        massless_motions,
     }
 }
 
@@ -697,13 +707,16 @@ fn center_of_mass(
 
 /// q̈ = M⁻¹ (τ + Q − h), with h = C q̇ + F q̇ + g the regressor's recursion at v = q̇, a = 0, by the LDLᵀ of
 /// M or by articulated bodies, whichever has fewer operations, with its pivots (all positive exactly when M
-/// is positive definite); and τ's variables, and every form weighed.
+/// is positive definite); and τ's variables, and every form weighed. Where a joint or a combination of
+/// joints moves no mass (`massless`, [`mod@singular`]), q̈ has no solution and the form kept is
+/// [`Form::Singular`].
 #[allow(clippy::type_complexity)]
 fn forward_dynamics(
     b: &mut Builder,
     fold: &mut Fold,
     forms: &mut Vec<Choice>,
     d: &Later<'_>,
+    massless: bool,
 ) -> (Vec<Var>, Vec<Vec<Expr>>, Vec<(Form, Vec<Expr>)>) {
     let (tau, tau_e): (Vec<Var>, Vec<Expr>) = d
         .chain
@@ -737,7 +750,7 @@ fn forward_dynamics(
         .map(|c| (c.form, c.exprs.clone()))
         .collect();
     let (kept, choice) = cheapest(&b.g, Term::ForwardDynamics, candidates);
-    let (kept, choice) = if d.chain.joints_moving_no_mass().is_empty() {
+    let (kept, choice) = if d.chain.joints_moving_no_mass().is_empty() && !massless {
         (kept.exprs, choice)
     } else {
         singular(&mut b.g, n, choice)

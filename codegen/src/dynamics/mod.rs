@@ -28,6 +28,7 @@ mod newton_euler;
 mod params;
 mod recursive;
 pub mod select;
+pub mod singular;
 mod spatial;
 mod torque_regressor;
 
@@ -230,6 +231,9 @@ pub struct SymbolicModel {
     pub mass_rate_forms: Vec<(Form, Vec<Expr>)>,
     /// The identifiable combinations of φ0.
     pub base: BaseParameters,
+    /// The combinations of joints that move no mass where each joint alone does ([`singular`]); none
+    /// where a joint moves none alone ([`Chain::joints_moving_no_mass`], which says so already).
+    pub massless_motions: Vec<singular::MasslessMotion>,
     /// The chain the model was derived from: its links, bodies and time-varying elements.
     pub chain: Chain,
 }
@@ -238,6 +242,14 @@ impl SymbolicModel {
     /// Degrees of freedom.
     pub fn dof(&self) -> usize {
         self.joints.len()
+    }
+
+    /// One line for each joint that moves no mass ([`Chain::no_mass_lines`]) and each combination of joints
+    /// that moves none ([`SymbolicModel::massless_motions`]), for the header and the rustdoc.
+    pub fn no_mass_lines(&self) -> Vec<String> {
+        let mut lines = self.chain.no_mass_lines();
+        lines.extend(self.massless_motions.iter().map(|m| m.to_string()));
+        lines
     }
 
     /// The sizes N, P0, P1.

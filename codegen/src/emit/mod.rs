@@ -127,10 +127,11 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> Result<String, EmitE
 /// The doc of the inherent impl where `lock` held joints still, `snap_angles` took angles as quarter
 /// turns or `accept_inertia` took inertial data as written: the lists the `@generated` header prints, in
 /// the one place a derive's user sees them (rustdoc of the type), since the derive's expansion has no
-/// comments; the joints that move no mass ([`crate::chain::Chain::joints_moving_no_mass`]) are named there
-/// too. Empty where nothing was locked, snapped or accepted and every joint moves mass, so that the code is
-/// the same to the byte.
-fn snapped_doc(chain: &crate::chain::Chain) -> String {
+/// comments; the joints that move no mass, alone or together ([`SymbolicModel::no_mass_lines`]), are named
+/// there too. Empty where nothing was locked, snapped or accepted and every motion moves mass, so that the
+/// code is the same to the byte.
+fn snapped_doc(model: &SymbolicModel) -> String {
+    let chain = &model.chain;
     let mut sections: Vec<Vec<String>> = Vec::new();
     if !chain.locked.is_empty() {
         let mut lines = vec![
@@ -165,7 +166,7 @@ fn snapped_doc(chain: &crate::chain::Chain) -> String {
         sections.push(lines);
     }
     sections.extend(
-        chain
+        model
             .no_mass_lines()
             .into_iter()
             .map(|l| vec![format!("The {l}.")]),
@@ -235,7 +236,7 @@ impl<'m> Emitter<'m> {
              pub const PHI2_NAMES: [&'static str; {p1}] = [{phi2_names}];\n\
              }}\n",
             robot = m.robot,
-            snapped = snapped_doc(&m.chain),
+            snapped = snapped_doc(m),
             joints = strs(m.joints.iter().map(String::as_str)),
             phi0_names = strs(m.phi0.iter().map(|p| p.name.as_str())),
             phi1_names = strs(m.phi1.iter().map(|p| p.name.as_str())),

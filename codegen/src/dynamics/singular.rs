@@ -1,0 +1,285 @@
+//! Motions that move no mass: a q̇ along which M(q) is singular at every configuration, where the joints
+//! together move no body though each alone may (two revolute joints on one axis with a massless link
+//! between them, q̇ ∝ (1, −1); a link whose mass is on its joint's axis with no inertia about it).
+//!
+//! [`crate::chain::Chain::joints_moving_no_mass`] names a joint whose bodies have no mass at all, from the
+//! data. A combination of joints cannot be read off the data so simply: M = Σ_b J_bᵀ I_b J_b is singular
+//! along q̇ exactly where every body's I_b J_b q̇ vanishes, which depends on the configuration. So M is
+//! evaluated at configurations drawn (seeded, the generated code the same on every run) and its
+//! eigenvectors with an eigenvalue below [`RELATIVE`] of its largest are taken at every one of them. A
+//! structural zero comes out at the rounding of the sums, about 10⁻¹⁶ of the largest; a real robot's
+//! smallest eigenvalue, however light its last link, is many orders above that (a 10 g finger at 1 cm on
+//! a 100 kg arm: about 10⁻⁸). Where every draw has such a direction, q̈ has no solution at any state, and
+//! forward dynamics is `None` as for a joint that moves no mass (the pivots' signs would otherwise be
+//! left to the rounding).
+
+use std::fmt;
+
+use crate::chain::{Chain, Motion};
+use crate::sym::{Expr, Graph, Var};
+use crate::SplitMix64;
+
+/// An eigenvalue of M at most this fraction of its largest counts as zero.
+pub const RELATIVE: f64 = 1e-12;
+
+/// The configurations M is evaluated at.
+pub const DRAWS: usize = 6;
+
+/// A component of a unit direction below this is taken as the joint not moving in it.
+const COMPONENT: f64 = 1e-6;
+
+/// A direction of q̇ that moves no mass at any configuration drawn.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MasslessMotion {
+    /// The joints that move in it: (index in the chain, name, component), the largest component 1; where
+    /// the direction changes with q, its components at the first configuration drawn.
+    pub joints: Vec<(usize, String, f64)>,
+    /// Whether the direction is the same at every draw (a constant combination of the joints' rates).
+    pub constant: bool,
+}
+
+impl MasslessMotion {
+    /// What moves no mass: the joint, or the joints and (where constant) their rates' combination.
+    pub fn what(&self) -> String {
+        let names: Vec<String> = self
+            .joints
+            .iter()
+            .map(|(_, name, _)| format!("{name:?}"))
+            .collect();
+        if let [one] = names.as_slice() {
+            return format!(
+                "joint {one} moves no mass (what it turns has no mass off its axis and no inertia about it)"
+            );
+        }
+        let mut what = format!("joints {} together move no mass", names.join(", "));
+        if self.constant {
+            let rates: Vec<String> = self
+                .joints
+                .iter()
+                .map(|(_, name, x)| format!("{name} {}", rounded(*x)))
+                .collect();
+            what += &format!(" along q̇ ∝ ({})", rates.join(", "));
+        }
+        what
+    }
+}
+
+impl fmt::Display for MasslessMotion {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{}: M is singular at each of {DRAWS} configurations drawn, `forward_dynamics` returns `None`",
+            self.what()
+        )
+    }
+}
+
+/// A component to six digits, with the minus sign of the text.
+fn rounded(x: f64) -> String {
+    let r = (x * 1e6).round() / 1e6;
+    let r = if r == 0.0 { 0.0 } else { r };
+    r.to_string().replace('-', "−")
+}
+
+/// The directions of q̇ that move no mass at every configuration drawn, from M's expressions (row-major,
+/// φ0 folded) in the variables `q` and `phi1` (at their nominal values).
+pub fn massless_motions(
+    g: &Graph,
+    chain: &Chain,
+    mass_matrix: &[Expr],
+    q: &[Var],
+    phi1: &[(Var, f64)],
+) -> Vec<MasslessMotion> {
+    let n = q.len();
+    let tape = g.tape(mass_matrix);
+    let mut vars = vec![0.0; g.var_count()];
+    for &(v, value) in phi1 {
+        vars[v.0 as usize] = value;
+    }
+    let mut rng = SplitMix64::new(0x7476_6479_6e00_0001);
+    let mut null_spaces = Vec::with_capacity(DRAWS);
+    for _ in 0..DRAWS {
+        for (v, joint) in q.iter().zip(&chain.joints) {
+            let span = match joint.motion {
+                Motion::Prismatic => 1.0,
+                _ => std::f64::consts::PI,
+            };
+            vars[v.0 as usize] = rng.uniform(-span, span);
+        }
+        let m = tape.eval(&vars);
+        let null = null_space(&m, n);
+        if null.is_empty() {
+            return Vec::new();
+        }
+        null_spaces.push(null);
+    }
+    let constant = |v: &Vec<f64>| null_spaces.iter().all(|basis| within(v, basis));
+    echelon(&null_spaces[0], n)
+        .iter()
+        .map(|v| motion(chain, v, constant(v)))
+        .collect()
+}
+
+/// Whether the direction `v` lies in the span of the orthonormal `basis`, to the rounding.
+fn within(v: &[f64], basis: &[Vec<f64>]) -> bool {
+    let norm = dot(v, v).sqrt();
+    let projected: f64 = basis.iter().map(|w| dot(v, w).powi(2)).sum::<f64>().sqrt();
+    projected >= norm * (1.0 - 1e-9)
+}
+
+/// The reduced row echelon form of a basis (its vectors as rows): the same space, written with as few
+/// joints in each vector as it allows, so that motions apart (a lift's two stages, a wrist elsewhere on
+/// the arm) are named apart however the eigenvectors of a repeated zero mix them.
+fn echelon(basis: &[Vec<f64>], n: usize) -> Vec<Vec<f64>> {
+    let mut rows = basis.to_vec();
+    let mut lead = 0;
+    for col in 0..n {
+        if lead == rows.len() {
+            break;
+        }
+        let pivot = (lead..rows.len())
+            .max_by(|&a, &b| rows[a][col].abs().total_cmp(&rows[b][col].abs()))
+            .unwrap_or(lead);
+        if rows[pivot][col].abs() < COMPONENT {
+            continue;
+        }
+        rows.swap(lead, pivot);
+        let p = rows[lead][col];
+        rows[lead].iter_mut().for_each(|x| *x /= p);
+        for r in 0..rows.len() {
+            if r != lead {
+                let k = rows[r][col];
+                let lead_row = rows[lead].clone();
+                rows[r]
+                    .iter_mut()
+                    .zip(&lead_row)
+                    .for_each(|(x, l)| *x -= k * l);
+            }
+        }
+        lead += 1;
+    }
+    rows
+}
+
+/// The joints of direction `v`, scaled so that its largest component is 1.
+fn motion(chain: &Chain, v: &[f64], constant: bool) -> MasslessMotion {
+    let largest = v
+        .iter()
+        .copied()
+        .fold(0.0, |a: f64, x| if x.abs() > a.abs() { x } else { a });
+    let joints = v
+        .iter()
+        .enumerate()
+        .filter(|(_, x)| x.abs() >= COMPONENT)
+        .map(|(k, x)| (k, chain.joints[k].name.clone(), x / largest))
+        .collect();
+    MasslessMotion { joints, constant }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// The unit eigenvectors of the symmetric `m` (n×n, row-major) whose eigenvalues are at most
+/// [`RELATIVE`] of the largest in magnitude; none where M is zero (no mass at all, refused before).
+fn null_space(m: &[f64], n: usize) -> Vec<Vec<f64>> {
+    let (values, vectors) = jacobi(m, n);
+    let largest = values.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    if largest == 0.0 || !largest.is_finite() {
+        return Vec::new();
+    }
+    (0..n)
+        .filter(|&k| values[k] <= RELATIVE * largest)
+        .map(|k| (0..n).map(|i| vectors[i * n + k]).collect())
+        .collect()
+}
+
+/// The eigenvalues and eigenvectors (columns, row-major) of the symmetric `m` by cyclic Jacobi rotations:
+/// accurate to the rounding for the small matrices of a chain (n ≤ 24).
+fn jacobi(m: &[f64], n: usize) -> (Vec<f64>, Vec<f64>) {
+    let mut a = m.to_vec();
+    let mut v = vec![0.0; n * n];
+    for i in 0..n {
+        v[i * n + i] = 1.0;
+    }
+    for _sweep in 0..100 {
+        let off: f64 = (0..n)
+            .flat_map(|i| (0..n).filter(move |&j| j != i).map(move |j| (i, j)))
+            .map(|(i, j)| a[i * n + j] * a[i * n + j])
+            .sum();
+        let diag: f64 = (0..n).map(|i| a[i * n + i] * a[i * n + i]).sum();
+        if off <= 1e-36 * diag || off == 0.0 {
+            break;
+        }
+        for p in 0..n {
+            for q in p + 1..n {
+                rotate(&mut a, &mut v, n, p, q);
+            }
+        }
+    }
+    ((0..n).map(|i| a[i * n + i]).collect(), v)
+}
+
+/// One Jacobi rotation zeroing a_pq (Golub and Van Loan, algorithm 8.5.2).
+fn rotate(a: &mut [f64], v: &mut [f64], n: usize, p: usize, q: usize) {
+    let apq = a[p * n + q];
+    if apq == 0.0 {
+        return;
+    }
+    let tau = (a[q * n + q] - a[p * n + p]) / (2.0 * apq);
+    let t = tau.signum() / (tau.abs() + (1.0 + tau * tau).sqrt());
+    let t = if tau == 0.0 { 1.0 } else { t };
+    let c = 1.0 / (1.0 + t * t).sqrt();
+    let s = t * c;
+    for k in 0..n {
+        let (akp, akq) = (a[k * n + p], a[k * n + q]);
+        a[k * n + p] = c * akp - s * akq;
+        a[k * n + q] = s * akp + c * akq;
+    }
+    for k in 0..n {
+        let (apk, aqk) = (a[p * n + k], a[q * n + k]);
+        a[p * n + k] = c * apk - s * aqk;
+        a[q * n + k] = s * apk + c * aqk;
+    }
+    for k in 0..n {
+        let (vkp, vkq) = (v[k * n + p], v[k * n + q]);
+        v[k * n + p] = c * vkp - s * vkq;
+        v[k * n + q] = s * vkp + c * vkq;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn jacobi_finds_the_eigenvalues_and_a_null_direction() {
+        // [[2, 2, 0], [2, 2, 0], [0, 0, 3]]: eigenvalues 0, 3, 4, null direction (1, −1, 0)/√2.
+        let m = [2.0, 2.0, 0.0, 2.0, 2.0, 0.0, 0.0, 0.0, 3.0];
+        let (mut values, _) = jacobi(&m, 3);
+        values.sort_by(f64::total_cmp);
+        for (got, want) in values.iter().zip([0.0, 3.0, 4.0]) {
+            assert!((got - want).abs() < 1e-14, "{values:?}");
+        }
+        let null = null_space(&m, 3);
+        assert_eq!(null.len(), 1);
+        let v = &null[0];
+        assert!((v[0] + v[1]).abs() < 1e-14 && v[2].abs() < 1e-14, "{v:?}");
+        assert!((v[0].abs() - 0.5_f64.sqrt()).abs() < 1e-14, "{v:?}");
+    }
+
+    #[test]
+    fn a_light_but_real_direction_is_not_null() {
+        // A 10 g finger at 1 cm beside a 100 kg·m² base: 10⁻⁶ / 100 = 10⁻⁸ of the largest.
+        let m = [100.0, 0.0, 0.0, 1e-6];
+        assert!(null_space(&m, 2).is_empty());
+        assert_eq!(null_space(&[100.0, 0.0, 0.0, 1e-15], 2).len(), 1);
+    }
+
+    #[test]
+    fn components_are_written_to_six_digits() {
+        assert_eq!(rounded(-1.0), "−1");
+        assert_eq!(rounded(0.50000000001), "0.5");
+        assert_eq!(rounded(-1e-9), "0");
+    }
+}
