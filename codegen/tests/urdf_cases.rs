@@ -752,6 +752,20 @@ fn combinations_of_joints_that_move_no_mass_are_named() {
         }
         assert!(e["pivots"].iter().all(|&d| d == 0.0), "{:?}", &e["pivots"]);
     }
+    // The hand's inertia time-varying, nominally zero (a tank filled as it turns): its joint moves mass
+    // once it holds some, so only the lift is named.
+    let filling = text.replace(
+        "izz=\"0\"/></inertial>",
+        "izz=\"0\"/></inertial><time_varying mass=\"false\" inertia=\"true\"/>",
+    );
+    let model = load("filling.urdf", &filling);
+    assert_eq!(model.phi1.len(), 1, "{:?}", model.phi1);
+    let named: Vec<Vec<&str>> = model
+        .massless_motions
+        .iter()
+        .map(|m| m.joints.iter().map(|j| j.1.as_str()).collect())
+        .collect();
+    assert_eq!(named, [["lift_low", "lift_high"]]);
     // A gram on the stage and the hand's mass off its axis: every motion moves mass.
     let massive = text
         .replace("<link name=\"stage\"/>", "<link name=\"stage\"><inertial><mass value=\"0.001\"/><inertia ixx=\"1e-7\" ixy=\"0\" ixz=\"0\" iyy=\"1e-7\" iyz=\"0\" izz=\"1e-7\"/></inertial></link>")

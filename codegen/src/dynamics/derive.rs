@@ -669,8 +669,7 @@ fn kinematic_terms(
     let potential = fold.apply(&mut b.g, &[d.potential])[0];
     let com = center_of_mass(b, fold, forms, d);
     let massless_motions = if d.chain.joints_moving_no_mass().is_empty() {
-        let phi1: Vec<(Var, f64)> = d.params.phi1.iter().map(|p| (p.var, p.value)).collect();
-        singular::massless_motions(&b.g, d.chain, d.mass_matrix, &d.state.q, &phi1)
+        singular::massless_motions(&b.g, d.chain, d.mass_matrix, &d.state.q, &d.params.phi1)
     } else {
         Vec::new()
     };

@@ -9,12 +9,13 @@
 //! eigenvectors with an eigenvalue below [`RELATIVE`] of its largest are taken at every one of them. A
 //! structural zero comes out at the rounding of the sums, about 10⁻¹⁶ of the largest; a real robot's
 //! smallest eigenvalue, however light its last link, is many orders above that (a 10 g finger at 1 cm on
-//! a 100 kg arm: about 10⁻⁸). Where every draw has such a direction, q̈ has no solution at any state, and
-//! forward dynamics is `None` as for a joint that moves no mass (the pivots' signs would otherwise be
-//! left to the rounding).
+//! a 100 kg arm: about 10⁻⁸). Where every draw has such a direction (with the time-varying elements full,
+//! [`with_matter`]), q̈ has no solution at any state, and forward dynamics is `None` as for a joint that
+//! moves no mass (the pivots' signs would otherwise be left to the rounding).
 
 use std::fmt;
 
+use super::params::Parameter;
 use crate::chain::{Chain, Motion};
 use crate::sym::{Expr, Graph, Var};
 use crate::SplitMix64;
@@ -82,19 +83,19 @@ fn rounded(x: f64) -> String {
 }
 
 /// The directions of q̇ that move no mass at every configuration drawn, from M's expressions (row-major,
-/// φ0 folded) in the variables `q` and `phi1` (at their nominal values).
+/// φ0 folded) in the variables `q` and those of `phi1`, each at [`with_matter`].
 pub fn massless_motions(
     g: &Graph,
     chain: &Chain,
     mass_matrix: &[Expr],
     q: &[Var],
-    phi1: &[(Var, f64)],
+    phi1: &[Parameter],
 ) -> Vec<MasslessMotion> {
     let n = q.len();
     let tape = g.tape(mass_matrix);
     let mut vars = vec![0.0; g.var_count()];
-    for &(v, value) in phi1 {
-        vars[v.0 as usize] = value;
+    for p in phi1 {
+        vars[p.var.0 as usize] = with_matter(p);
     }
     let mut rng = SplitMix64::new(0x7476_6479_6e00_0001);
     let mut null_spaces = Vec::with_capacity(DRAWS);
@@ -159,6 +160,18 @@ fn echelon(basis: &[Vec<f64>], n: usize) -> Vec<Vec<f64>> {
         lead += 1;
     }
     rows
+}
+
+/// A time-varying parameter with matter in it: its nominal value, plus 1 kg for a mass and 1 kg m² for a
+/// moment of inertia. A vessel may start empty, and M without its matter may be singular where M with it
+/// is not; adding matter only adds J_eᵀ ΔI_e J_e ⪰ 0, so a direction that moves no mass with this much
+/// moves none with any matter the elements can hold, and forward dynamics has no solution at any state.
+fn with_matter(p: &Parameter) -> f64 {
+    let field = p.name.rsplit('.').next().unwrap_or("");
+    match field {
+        "m" | "ixx" | "iyy" | "izz" => p.value + 1.0,
+        _ => p.value,
+    }
 }
 
 /// The joints of direction `v`, scaled so that its largest component is 1.
