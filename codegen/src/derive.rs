@@ -56,21 +56,7 @@ struct Failure {
 impl Request {
     fn parse(input: TokenStream) -> syn::Result<Request> {
         let item: syn::DeriveInput = syn::parse2(input)?;
-        match &item.data {
-            syn::Data::Struct(s) if matches!(s.fields, syn::Fields::Unit) => {}
-            _ => {
-                return Err(syn::Error::new(
-                    item.ident.span(),
-                    "#[derive(tvdyn::Model)] expects a unit struct: `struct Arm;`",
-                ))
-            }
-        }
-        if !item.generics.params.is_empty() {
-            return Err(syn::Error::new(
-                item.generics.span(),
-                "#[derive(tvdyn::Model)] does not take generic parameters",
-            ));
-        }
+        check_item(&item)?;
         let attr = item
             .attrs
             .iter()
@@ -92,50 +78,7 @@ impl Request {
                 }
                 seen.push(key);
             }
-            if meta.path.is_ident("urdf") {
-                urdf = Some(meta.value()?.parse()?);
-                Ok(())
-            } else if meta.path.is_ident("gravity") {
-                let array: syn::ExprArray = meta.value()?.parse()?;
-                let values: Vec<f64> =
-                    array.elems.iter().map(number).collect::<syn::Result<_>>()?;
-                match values.as_slice() {
-                    [x, y, z] => options.gravity = [*x, *y, *z],
-                    _ => {
-                        return Err(syn::Error::new(
-                            array.span(),
-                            "gravity = [gx, gy, gz] takes three numbers",
-                        ))
-                    }
-                }
-                Ok(())
-            } else if meta.path.is_ident("snap_angles") {
-                let value: syn::Expr = meta.value()?.parse()?;
-                let tolerance = number(&value)?;
-                if let Some(message) = crate::snap::check_tolerance(tolerance) {
-                    return Err(syn::Error::new(value.span(), format!("snap_angles: {message}")));
-                }
-                options.snap_angles = tolerance;
-                Ok(())
-            } else if meta.path.is_ident("lock") {
-                options.lock = locks(&meta.value()?.parse()?)?;
-                Ok(())
-            } else if meta.path.is_ident("tip") {
-                let link: syn::LitStr = meta.value()?.parse()?;
-                options.tip = Some(link.value());
-                Ok(())
-            } else if meta.path.is_ident("root") {
-                let link: syn::LitStr = meta.value()?.parse()?;
-                options.root = Some(link.value());
-                Ok(())
-            } else if meta.path.is_ident("accept_inertia") {
-                options.accept_inertia = links(&meta.value()?.parse()?)?;
-                Ok(())
-            } else {
-                Err(meta.error(
-                    "unknown key: expected `urdf = \"...\"`, `gravity = [gx, gy, gz]`, `snap_angles = rad`, `lock = [\"joint\", (\"joint\", coordinate), ...]`, `tip = \"link\"`, `root = \"link\"` or `accept_inertia = [\"link\", ...]`",
-                ))
-            }
+            key(&meta, &mut urdf, &mut options)
         })?;
         let urdf = urdf.ok_or_else(|| {
             syn::Error::new(attr.span(), "missing `urdf = \"path/to/robot.urdf\"`")
@@ -285,6 +228,74 @@ fn links(array: &syn::ExprArray) -> syn::Result<Vec<String>> {
             )),
         })
         .collect()
+}
+
+/// The derive is for a unit struct without generic parameters: the model is its type, and its data are
+/// the URDF's, not the struct's.
+fn check_item(item: &syn::DeriveInput) -> syn::Result<()> {
+    match &item.data {
+        syn::Data::Struct(s) if matches!(s.fields, syn::Fields::Unit) => {}
+        _ => {
+            return Err(syn::Error::new(
+                item.ident.span(),
+                "#[derive(tvdyn::Model)] expects a unit struct: `struct Arm;`",
+            ))
+        }
+    }
+    if !item.generics.params.is_empty() {
+        return Err(syn::Error::new(
+            item.generics.span(),
+            "#[derive(tvdyn::Model)] does not take generic parameters",
+        ));
+    }
+    Ok(())
+}
+
+/// One `key = value` of `#[tvdyn(...)]`, into the URDF's path or the options.
+fn key(
+    meta: &syn::meta::ParseNestedMeta<'_>,
+    urdf: &mut Option<syn::LitStr>,
+    options: &mut Options,
+) -> syn::Result<()> {
+    let name = meta
+        .path
+        .get_ident()
+        .map(|i| i.to_string())
+        .unwrap_or_default();
+    match name.as_str() {
+        "urdf" => *urdf = Some(meta.value()?.parse()?),
+        "gravity" => options.gravity = gravity(&meta.value()?.parse()?)?,
+        "snap_angles" => {
+            let value: syn::Expr = meta.value()?.parse()?;
+            let tolerance = number(&value)?;
+            if let Some(message) = crate::snap::check_tolerance(tolerance) {
+                return Err(syn::Error::new(value.span(), format!("snap_angles: {message}")));
+            }
+            options.snap_angles = tolerance;
+        }
+        "lock" => options.lock = locks(&meta.value()?.parse()?)?,
+        "tip" => options.tip = Some(meta.value()?.parse::<syn::LitStr>()?.value()),
+        "root" => options.root = Some(meta.value()?.parse::<syn::LitStr>()?.value()),
+        "accept_inertia" => options.accept_inertia = links(&meta.value()?.parse()?)?,
+        _ => {
+            return Err(meta.error(
+                "unknown key: expected `urdf = \"...\"`, `gravity = [gx, gy, gz]`, `snap_angles = rad`, `lock = [\"joint\", (\"joint\", coordinate), ...]`, `tip = \"link\"`, `root = \"link\"` or `accept_inertia = [\"link\", ...]`",
+            ))
+        }
+    }
+    Ok(())
+}
+
+/// `gravity = [gx, gy, gz]`.
+fn gravity(array: &syn::ExprArray) -> syn::Result<[f64; 3]> {
+    let values: Vec<f64> = array.elems.iter().map(number).collect::<syn::Result<_>>()?;
+    match values.as_slice() {
+        [x, y, z] => Ok([*x, *y, *z]),
+        _ => Err(syn::Error::new(
+            array.span(),
+            "gravity = [gx, gy, gz] takes three numbers",
+        )),
+    }
 }
 
 fn number(e: &syn::Expr) -> syn::Result<f64> {
