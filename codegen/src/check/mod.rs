@@ -101,15 +101,7 @@ pub fn check_accepting<'a>(
         return Err(errors.fail());
     }
     let tree = tree::check_joints_connect_links(urdf, &link_index, &mut errors);
-    for joint in &urdf.joints {
-        tree::check_joint_kind(joint, &mut errors);
-        tree::check_axis(joint, &mut errors);
-        inertial::check_origin(
-            &mut errors,
-            &joint.origin,
-            &format!("joint \"{}\"", joint.name),
-        );
-    }
+    check_each_joint(urdf, &mut errors);
     let roots = tree::check_one_root(urdf, &link_index, &tree, &mut errors);
     let root = roots.first().copied().unwrap_or(0);
     let single_root = roots.len() == 1;
@@ -125,31 +117,7 @@ pub fn check_accepting<'a>(
         true => tree::fixed_to_root(urdf, &link_index, &tree, root),
         false => vec![false; urdf.links.len()],
     };
-    let mut accepted_inertia = Vec::new();
-    for (link, &fixed) in urdf.links.iter().zip(&base) {
-        let accept = accept_inertia.contains(&link.name);
-        match (&link.inertial, fixed) {
-            (Some(inertial), false) => {
-                if let Some(accepted) =
-                    inertial::check_inertial(&mut errors, &link.name, inertial, accept)
-                {
-                    accepted_inertia.push(AcceptedInertia {
-                        link: link.name.clone(),
-                        line: inertial.inertia_pos.line,
-                        accepted,
-                    });
-                }
-            }
-            (Some(inertial), true) => {
-                inertial::check_base_inertial(&mut errors, &link.name, inertial);
-                if accept {
-                    inertial::refuse_accepted_on_base(&mut errors, &link.name, inertial);
-                }
-            }
-            (None, _) if accept => inertial::refuse_accepted_without_inertial(&mut errors, link),
-            (None, _) => {}
-        }
-    }
+    let accepted_inertia = check_each_inertial(urdf, &base, accept_inertia, &mut errors);
     inertial::check_accepted_links_exist(&mut errors, urdf, accept_inertia);
     let annotation =
         annotation::check_annotations(urdf, &link_index, single_root.then_some(root), &mut errors);
@@ -174,6 +142,52 @@ pub fn check_accepting<'a>(
         annotation,
         accepted_inertia,
     })
+}
+
+/// The rules of a joint alone: its type, its axis, its origin's numbers.
+fn check_each_joint(urdf: &Urdf, errors: &mut Errors) {
+    for joint in &urdf.joints {
+        tree::check_joint_kind(joint, errors);
+        tree::check_axis(joint, errors);
+        inertial::check_origin(errors, &joint.origin, &format!("joint \"{}\"", joint.name));
+    }
+}
+
+/// Each link's inertial data: a body's rules where the link moves (waived for `accept_inertia`'s links
+/// where the data cannot make M indefinite, and listed), numbers alone where it is fixed to the base
+/// (`base`), and an `accept_inertia` that names a link with nothing to accept refused.
+fn check_each_inertial(
+    urdf: &Urdf,
+    base: &[bool],
+    accept_inertia: &[String],
+    errors: &mut Errors,
+) -> Vec<AcceptedInertia> {
+    let mut accepted_inertia = Vec::new();
+    for (link, &fixed) in urdf.links.iter().zip(base) {
+        let accept = accept_inertia.contains(&link.name);
+        match (&link.inertial, fixed) {
+            (Some(inertial), false) => {
+                if let Some(accepted) =
+                    inertial::check_inertial(errors, &link.name, inertial, accept)
+                {
+                    accepted_inertia.push(AcceptedInertia {
+                        link: link.name.clone(),
+                        line: inertial.inertia_pos.line,
+                        accepted,
+                    });
+                }
+            }
+            (Some(inertial), true) => {
+                inertial::check_base_inertial(errors, &link.name, inertial);
+                if accept {
+                    inertial::refuse_accepted_on_base(errors, &link.name, inertial);
+                }
+            }
+            (None, _) if accept => inertial::refuse_accepted_without_inertial(errors, link),
+            (None, _) => {}
+        }
+    }
+    accepted_inertia
 }
 
 #[cfg(test)]

@@ -664,6 +664,33 @@ impl<'a, 'input> Parser<'a, 'input> {
         let name = self.name(node, "joint")?;
         let pos = self.pos(node);
         let what = format!("joint \"{name}\"");
+        let kind = self.joint_kind(node, &what, pos)?;
+        let meant = self.near_misses(node, JOINT_CHILDREN, &what);
+        let parent = self.link_ref(node, "parent", &what, &meant);
+        let child = self.link_ref(node, "child", &what, &meant);
+        let origin = self.origin(node, &what);
+        let axis = self.joint_axis(node, &what, pos)?;
+        let mimic = self.named(node, "mimic").next().map(|m| self.mimic(m));
+        let limit = self.named(node, "limit").next().and_then(|l| {
+            let number = |key| l.attribute(key).and_then(|v| v.trim().parse::<f64>().ok());
+            Some((number("lower")?, number("upper")?, self.pos(l)))
+        });
+        Some(Joint {
+            name,
+            pos,
+            kind,
+            limit,
+            parent: parent?,
+            child: child?,
+            origin,
+            axis,
+            mimic,
+            held: None,
+        })
+    }
+
+    /// The joint's `type`, one of URDF's six.
+    fn joint_kind(&mut self, node: XmlNode<'a, 'input>, what: &str, pos: Pos) -> Option<JointKind> {
         let kind = match node.attribute("type") {
             Some("revolute") => JointKind::Revolute,
             Some("continuous") => JointKind::Continuous,
@@ -687,62 +714,49 @@ impl<'a, 'input> Parser<'a, 'input> {
                 return None;
             }
         };
-        let meant = self.near_misses(node, JOINT_CHILDREN, &what);
-        let parent = self.link_ref(node, "parent", &what, &meant);
-        let child = self.link_ref(node, "child", &what, &meant);
-        let origin = self.origin(node, &what);
+        Some(kind)
+    }
+
+    /// The joint's `<axis xyz>` and where it is written (the joint's position where it is not: URDF's
+    /// default, x); one `<axis>` at most.
+    fn joint_axis(
+        &mut self,
+        node: XmlNode<'a, 'input>,
+        what: &str,
+        pos: Pos,
+    ) -> Option<([f64; 3], Pos)> {
         if let Some(second) = self.named(node, "axis").nth(1) {
             let p = self.pos(second);
             self.errors.error(p, format!("{what} has a second <axis>"));
         }
-        let axis = match self.named(node, "axis").next() {
-            Some(a) => {
-                let p = self.pos(a);
-                self.known_attributes(a, &["xyz", "rpy"], &format!("<axis> of {what}"));
-                self.axis_rpy(a, &format!("<axis> of {what}"));
-                match a.attribute("xyz") {
-                    Some(_) => (
-                        self.numbers::<3>(a, "xyz", &format!("<axis> of {what}"))?,
-                        p,
-                    ),
-                    None => {
-                        self.errors
-                            .error(p, format!("<axis> of {what} has no xyz attribute"));
-                        return None;
-                    }
-                }
-            }
-            None => ([1.0, 0.0, 0.0], pos),
+        let Some(a) = self.named(node, "axis").next() else {
+            return Some(([1.0, 0.0, 0.0], pos));
         };
-        let mimic = self.named(node, "mimic").next().map(|m| {
-            let number = |key, default| {
-                m.attribute(key)
-                    .map_or(Some(default), |v| v.trim().parse::<f64>().ok())
-                    .unwrap_or(f64::NAN)
-            };
-            Mimic {
-                joint: m.attribute("joint").map(str::to_owned),
-                multiplier: number("multiplier", 1.0),
-                offset: number("offset", 0.0),
-                pos: self.pos(m),
-            }
-        });
-        let limit = self.named(node, "limit").next().and_then(|l| {
-            let number = |key| l.attribute(key).and_then(|v| v.trim().parse::<f64>().ok());
-            Some((number("lower")?, number("upper")?, self.pos(l)))
-        });
-        Some(Joint {
-            name,
-            pos,
-            kind,
-            limit,
-            parent: parent?,
-            child: child?,
-            origin,
-            axis,
-            mimic,
-            held: None,
-        })
+        let p = self.pos(a);
+        let of = format!("<axis> of {what}");
+        self.known_attributes(a, &["xyz", "rpy"], &of);
+        self.axis_rpy(a, &of);
+        if a.attribute("xyz").is_none() {
+            self.errors.error(p, format!("{of} has no xyz attribute"));
+            return None;
+        }
+        Some((self.numbers::<3>(a, "xyz", &of)?, p))
+    }
+
+    /// A `<mimic>`: its joint, and its multiplier and offset (URDF's defaults 1 and 0 where absent, NaN
+    /// where not a number, for the lock to refuse by name).
+    fn mimic(&self, m: XmlNode<'a, 'input>) -> Mimic {
+        let number = |key, default| {
+            m.attribute(key)
+                .map_or(Some(default), |v| v.trim().parse::<f64>().ok())
+                .unwrap_or(f64::NAN)
+        };
+        Mimic {
+            joint: m.attribute("joint").map(str::to_owned),
+            multiplier: number("multiplier", 1.0),
+            offset: number("offset", 0.0),
+            pos: self.pos(m),
+        }
     }
 
     fn link_ref(
