@@ -51,6 +51,10 @@ pub struct Locked {
     pub at: f64,
     /// Why it is held.
     pub why: Why,
+    /// The joint its `<mimic>` follows, where that one moves on the chain: the robot moves this joint with
+    /// it, the model holds it (off the chain to `tip`, outside or above `root`, as Pinocchio's reduced model
+    /// holds it).
+    pub leader_moves: Option<String>,
 }
 
 /// Why a joint is held still.
@@ -85,6 +89,13 @@ impl fmt::Display for Locked {
                 write!(f, ", outside the subtree of link {root:?} (`root`)")
             }
             Why::Following(leader) => write!(f, ", following joint {leader:?} by its <mimic>"),
+        }?;
+        match &self.leader_moves {
+            Some(leader) => write!(
+                f,
+                "; its <mimic> follows joint {leader:?}, which moves: the robot moves it, this model holds it"
+            ),
+            None => Ok(()),
         }
     }
 }
@@ -146,8 +157,9 @@ fn first_holds(urdf: &Urdf, locks: &[Lock], ends: &HashMap<usize, Why>) -> Vec<O
 /// Makes each moving joint with a hold fixed, remembering its type and coordinate for the chain, and lists
 /// them in file order.
 fn hold(urdf: &mut Urdf, holds: Vec<Option<(f64, Why)>>) -> Vec<Locked> {
+    let moving_leaders = moving_leaders(urdf, &holds);
     let mut locked = Vec::new();
-    for (joint, hold) in urdf.joints.iter_mut().zip(holds) {
+    for ((joint, hold), leader_moves) in urdf.joints.iter_mut().zip(holds).zip(moving_leaders) {
         let Some((at, why)) = hold else { continue };
         if joint.kind == JointKind::Fixed {
             continue;
@@ -159,9 +171,31 @@ fn hold(urdf: &mut Urdf, holds: Vec<Option<(f64, Why)>>) -> Vec<Locked> {
             pos: joint.pos,
             at,
             why,
+            leader_moves,
         });
     }
     locked
+}
+
+/// For each joint, the joint its `<mimic>` follows where that one moves (a moving joint the holds leave
+/// moving): a follower held off the chain then stays where the robot would move it, which the header says.
+fn moving_leaders(urdf: &Urdf, holds: &[Option<(f64, Why)>]) -> Vec<Option<String>> {
+    let moves = |name: &str| {
+        urdf.joints
+            .iter()
+            .zip(holds)
+            .any(|(j, h)| j.name == name && h.is_none() && j.kind != JointKind::Fixed)
+    };
+    urdf.joints
+        .iter()
+        .map(|j| match &j.mimic {
+            Some(Mimic {
+                joint: Some(leader),
+                ..
+            }) if moves(leader) => Some(leader.clone()),
+            _ => None,
+        })
+        .collect()
 }
 
 /// Holds every moving joint that `<mimic>`s a held one where the coupling puts it (q = multiplier ·

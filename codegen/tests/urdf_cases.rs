@@ -601,6 +601,27 @@ fn a_mimic_follows_the_joint_it_mimics_when_that_is_held() {
         e.contains("lock: joint \"finger_right\" follows joint \"finger_left\" by its <mimic> (line 14), whose multiplier and offset must be numbers"),
         "{e}"
     );
+    // A follower off the chain to a tip whose leader moves on it is held, as Pinocchio's reduced model
+    // holds it, and the header says that the robot moves it; a leader held leaves nothing to say.
+    let to_left = |locks: Vec<Lock>| {
+        let options = Options::default()
+            .with_tip(Some("left".into()))
+            .with_locks(locks);
+        tvdyn_codegen::load("gripper.urdf", &text, &options).unwrap()
+    };
+    let moving = to_left(vec![]);
+    assert_eq!(moving.joints, ["shoulder", "elbow", "finger_left"]);
+    assert_eq!(
+        moving.chain.locked[0].to_string(),
+        "joint \"finger_right\" (line 13) held at 0, off the chain to link \"left\" (`tip`); its <mimic> \
+         follows joint \"finger_left\", which moves: the robot moves it, this model holds it"
+    );
+    let held = to_left(vec![at("finger_left", 0.02)]);
+    assert!(
+        held.chain.locked.iter().all(|l| l.leader_moves.is_none()),
+        "{:?}",
+        held.chain.locked
+    );
 }
 
 /// `accept_inertia` takes as written what no body has, though it cannot make M indefinite: a planar arm whose
