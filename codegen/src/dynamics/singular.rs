@@ -174,17 +174,17 @@ pub fn with_matter(p: &Parameter) -> f64 {
     }
 }
 
-/// The joints of direction `v`, scaled so that its largest component is 1.
+/// The joints of direction `v`, scaled so that its largest component is 1 in magnitude and its first is
+/// positive (a direction and its opposite are one motion).
 fn motion(chain: &Chain, v: &[f64], constant: bool) -> MasslessMotion {
-    let largest = v
-        .iter()
-        .copied()
-        .fold(0.0, |a: f64, x| if x.abs() > a.abs() { x } else { a });
+    let largest = v.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    let first = v.iter().copied().find(|x| x.abs() >= COMPONENT * largest);
+    let scale = largest * first.map_or(1.0, f64::signum);
     let joints = v
         .iter()
         .enumerate()
-        .filter(|(_, x)| x.abs() >= COMPONENT)
-        .map(|(k, x)| (k, chain.joints[k].name.clone(), x / largest))
+        .filter(|(_, x)| x.abs() >= COMPONENT * largest)
+        .map(|(k, x)| (k, chain.joints[k].name.clone(), x / scale))
         .collect();
     MasslessMotion { joints, constant }
 }
@@ -287,6 +287,128 @@ mod tests {
         let m = [100.0, 0.0, 0.0, 1e-6];
         assert!(null_space(&m, 2).is_empty());
         assert_eq!(null_space(&[100.0, 0.0, 0.0, 1e-15], 2).len(), 1);
+    }
+
+    /// A rotation matrix from URDF's rpy: Rz(yaw) Ry(pitch) Rx(roll).
+    fn rpy(r: f64, p: f64, y: f64) -> [[f64; 3]; 3] {
+        let (sr, cr, sp, cp, sy, cy) = (r.sin(), r.cos(), p.sin(), p.cos(), y.sin(), y.cos());
+        [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ]
+    }
+
+    /// A random chain of `n` joints, every body massive; with `twin` = Some(k), body k is massless and
+    /// joint k + 1 is of joint k's kind on the same line (a revolute's axis through its origin, a prismatic's
+    /// direction), so that q̇ ∝ (…, 1, −1, …) moves nothing.
+    fn random_chain(rng: &mut SplitMix64, n: usize, twin: Option<usize>) -> String {
+        let mut text = String::from("<robot name=\"random\">\n  <link name=\"l\"/>\n");
+        let mut previous: Option<(bool, [f64; 3])> = None;
+        for k in 0..n {
+            let twin_of_previous = twin.is_some_and(|t| t + 1 == k);
+            let (revolute, axis, xyz, angles) = match (twin_of_previous, previous) {
+                (true, Some((revolute, axis))) => {
+                    let angles = [0; 3].map(|_| rng.uniform(-3.0, 3.0));
+                    let r = rpy(angles[0], angles[1], angles[2]);
+                    // The axis in the new frame is Rᵀ times the previous one; a revolute's origin on its line.
+                    let moved: [f64; 3] =
+                        [0, 1, 2].map(|c| (0..3).map(|i| r[i][c] * axis[i]).sum());
+                    let t = rng.uniform(-0.3, 0.3);
+                    let xyz = if revolute {
+                        axis.map(|a| t * a)
+                    } else {
+                        [0; 3].map(|_| rng.uniform(-0.3, 0.3))
+                    };
+                    (revolute, moved, xyz, angles)
+                }
+                _ => {
+                    let raw = [0; 3].map(|_| rng.uniform(-1.0, 1.0));
+                    let norm = raw.iter().map(|x| x * x).sum::<f64>().sqrt();
+                    let revolute = rng.uniform(0.0, 1.0) < 0.7;
+                    let xyz = [0; 3].map(|_| rng.uniform(-0.3, 0.3));
+                    (
+                        revolute,
+                        raw.map(|x| x / norm),
+                        xyz,
+                        [0; 3].map(|_| rng.uniform(-3.0, 3.0)),
+                    )
+                }
+            };
+            let kind = if revolute { "revolute" } else { "prismatic" };
+            let f = |v: [f64; 3]| format!("{} {} {}", v[0], v[1], v[2]);
+            let parent = if k == 0 {
+                "l".to_string()
+            } else {
+                format!("l{}", k - 1)
+            };
+            text += &format!(
+                "  <joint name=\"j{k}\" type=\"{kind}\"><parent link=\"{parent}\"/><child link=\"l{k}\"/>\
+                 <origin xyz=\"{}\" rpy=\"{}\"/><axis xyz=\"{}\"/>\
+                 <limit effort=\"1\" velocity=\"1\" lower=\"-1\" upper=\"1\"/></joint>\n",
+                f(xyz),
+                f(angles),
+                f(axis)
+            );
+            if twin == Some(k) {
+                text += &format!("  <link name=\"l{k}\"/>\n");
+            } else {
+                let com = [0; 3].map(|_| rng.uniform(-0.2, 0.2));
+                let moments = [0; 3].map(|_| rng.uniform(0.02, 0.04));
+                let turned = [0; 3].map(|_| rng.uniform(-3.0, 3.0));
+                text += &format!(
+                    "  <link name=\"l{k}\"><inertial><origin xyz=\"{}\" rpy=\"{}\"/><mass value=\"{}\"/>\
+                     <inertia ixx=\"{}\" ixy=\"0\" ixz=\"0\" iyy=\"{}\" iyz=\"0\" izz=\"{}\"/></inertial></link>\n",
+                    f(com),
+                    f(turned),
+                    rng.uniform(0.5, 2.0),
+                    moments[0],
+                    moments[1],
+                    moments[2]
+                );
+            }
+            previous = Some((revolute, axis));
+        }
+        text + "</robot>\n"
+    }
+
+    /// Random chains of 2 to 6 joints: with every body massive, no motion is named; with a massless body
+    /// between two joints on one line, exactly that pair is, as q̇ ∝ (1, −1), and forward dynamics is `None`.
+    #[test]
+    fn random_chains_name_exactly_the_twin_joints() {
+        let mut rng = SplitMix64::new(2026);
+        for case in 0..10 {
+            let n = 2 + case % 5;
+            let massive = random_chain(&mut rng, n, None);
+            let model = crate::load("random.urdf", &massive, &Default::default())
+                .unwrap_or_else(|e| panic!("{e}\n{massive}"));
+            assert!(
+                model.massless_motions.is_empty(),
+                "{:?}\n{massive}",
+                model.massless_motions
+            );
+            let k = (case * 3) % (n - 1);
+            let twinned = random_chain(&mut rng, n, Some(k));
+            let model = crate::load("random.urdf", &twinned, &Default::default())
+                .unwrap_or_else(|e| panic!("{e}\n{twinned}"));
+            let named: Vec<Vec<(usize, f64)>> = model
+                .massless_motions
+                .iter()
+                .map(|m| m.joints.iter().map(|j| (j.0, j.2)).collect())
+                .collect();
+            assert_eq!(named.len(), 1, "{named:?}\n{twinned}");
+            let pair = &named[0];
+            assert_eq!(
+                pair.iter().map(|j| j.0).collect::<Vec<_>>(),
+                [k, k + 1],
+                "{twinned}"
+            );
+            assert!(
+                (pair[0].1 - 1.0).abs() < 1e-9 && (pair[1].1 + 1.0).abs() < 1e-9,
+                "{pair:?}"
+            );
+            assert!(model.massless_motions[0].constant);
+        }
     }
 
     #[test]
