@@ -450,7 +450,10 @@ impl<'m, 'o> Results<'m, 'o> {
                     chain.joints[k].name
                 ),
                 (None, Some(motion)) => {
-                    format!(" ({}: M is singular at every state)", motion.what())
+                    format!(
+                        " ({}: M is singular at every configuration drawn)",
+                        motion.what()
+                    )
                 }
                 (None, None) => String::new(),
             };

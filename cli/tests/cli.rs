@@ -630,7 +630,7 @@ fn eval_names_joints_that_together_move_no_mass() {
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(
         err.contains(
-            "no forward dynamics (joints \"turret\", \"shoulder\" together move no mass along q̇ ∝ (turret 1, shoulder −1): M is singular at every state)"
+            "no forward dynamics (joints \"turret\", \"shoulder\" together move no mass along q̇ ∝ (turret 1, shoulder −1): M is singular at every configuration drawn)"
         ),
         "{err}"
     );

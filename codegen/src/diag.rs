@@ -167,12 +167,10 @@ pub fn one_line(s: &str) -> String {
         .collect()
 }
 
-/// A number for a message, to 12 significant digits (a coordinate computed through a `<mimic>`, 2 · 0.03 −
-/// 0.01, reads 0.05, not 0.049999999999999996): as Rust writes it where that is short (`0.3`, `-1`, `100`),
-/// in scientific notation where it is not, since Rust's `Display` of `f64` never uses an exponent and
-/// writes 1e300 in 301 digits.
+/// A number for a message, exact: as Rust writes it where that is short (`0.3`, `-1`, `100`), in scientific
+/// notation where it is not, since Rust's `Display` of `f64` never uses an exponent and writes 1e300 in 301
+/// digits. Not rounded, so that a refusal never reads "3 is outside … from -3 to 3".
 pub fn number(x: f64) -> String {
-    let x = format!("{x:.11e}").parse::<f64>().unwrap_or(x);
     let plain = x.to_string();
     if plain.len() <= 20 {
         plain
@@ -197,8 +195,8 @@ mod tests {
         assert_eq!(number(1e300), "1e300");
         assert_eq!(number(-2.5e-320), "-2.5e-320");
         assert_eq!(number(f64::NAN), "NaN");
-        assert_eq!(number(2.0 * 0.03 - 0.01), "0.05");
-        assert_eq!(number(0.1234567890123456), "0.123456789012");
+        assert_eq!(number(3.0000000000001), "3.0000000000001");
+        assert_eq!(number(1e-300), "1e-300");
     }
 
     #[test]

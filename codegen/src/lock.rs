@@ -53,7 +53,7 @@ pub struct Locked {
     pub why: Why,
     /// The joint its `<mimic>` follows, where that one moves on the chain: the robot moves this joint with
     /// it, the model holds it (off the chain to `tip`, outside or above `root`, as Pinocchio's reduced model
-    /// holds it).
+    /// holds it, or where `lock` names it).
     pub leader_moves: Option<String>,
 }
 
@@ -93,7 +93,7 @@ impl fmt::Display for Locked {
         match &self.leader_moves {
             Some(leader) => write!(
                 f,
-                "; its <mimic> follows joint {leader:?}, which moves: the robot moves it, this model holds it"
+                "; its <mimic> follows joint {leader:?}, which moves: the robot moves this joint with it, this model holds it"
             ),
             None => Ok(()),
         }
@@ -178,7 +178,8 @@ fn hold(urdf: &mut Urdf, holds: Vec<Option<(f64, Why)>>) -> Vec<Locked> {
 }
 
 /// For each joint, the joint its `<mimic>` follows where that one moves (a moving joint the holds leave
-/// moving): a follower held off the chain then stays where the robot would move it, which the header says.
+/// moving): a follower held (off the chain, or by name) then stays where the robot would move it, which
+/// the header says.
 fn moving_leaders(urdf: &Urdf, holds: &[Option<(f64, Why)>]) -> Vec<Option<String>> {
     let moves = |name: &str| {
         urdf.joints

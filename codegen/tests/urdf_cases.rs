@@ -614,7 +614,7 @@ fn a_mimic_follows_the_joint_it_mimics_when_that_is_held() {
     assert_eq!(
         moving.chain.locked[0].to_string(),
         "joint \"finger_right\" (line 13) held at 0, off the chain to link \"left\" (`tip`); its <mimic> \
-         follows joint \"finger_left\", which moves: the robot moves it, this model holds it"
+         follows joint \"finger_left\", which moves: the robot moves this joint with it, this model holds it"
     );
     let held = to_left(vec![at("finger_left", 0.02)]);
     assert!(
@@ -787,6 +787,36 @@ fn combinations_of_joints_that_move_no_mass_are_named() {
         .map(|m| m.joints.iter().map(|j| j.1.as_str()).collect())
         .collect();
     assert_eq!(named, [["lift_low", "lift_high"]]);
+    // Light but real: a 10⁻¹⁰ kg m² hand centred on its wrist, or a point-mass tool 0.1 mm off it, on a
+    // gantry of 800 kg: weighed by its own load, the wrist moves mass.
+    let gantry = |carriage: f64, hand: &str| {
+        format!(
+            r#"<robot name="gantry"><link name="base"/>
+  <joint name="rail" type="prismatic"><parent link="base"/><child link="carriage"/><axis xyz="1 0 0"/><limit effort="1" velocity="1" lower="-1" upper="1"/></joint>
+  <link name="carriage"><inertial><mass value="{carriage}"/><inertia ixx="50" ixy="0" ixz="0" iyy="60" iyz="0" izz="70"/></inertial></link>
+  <joint name="shoulder" type="revolute"><parent link="carriage"/><child link="arm"/><origin xyz="0 0 0.5"/><axis xyz="0 0 1"/><limit effort="1" velocity="1" lower="-3" upper="3"/></joint>
+  <link name="arm"><inertial><origin xyz="0.3 0 0"/><mass value="5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="wrist" type="revolute"><parent link="arm"/><child link="hand"/><origin xyz="0.6 0 0"/><axis xyz="0 0 1"/><limit effort="1" velocity="1" lower="-3" upper="3"/></joint>
+  <link name="hand">{hand}</link></robot>"#
+        )
+    };
+    for (carriage, hand) in [
+        (
+            800.0,
+            r#"<inertial><mass value="0.05"/><inertia ixx="1e-10" ixy="0" ixz="0" iyy="1e-10" iyz="0" izz="1e-10"/></inertial>"#,
+        ),
+        (
+            2000.0,
+            r#"<inertial><origin xyz="0.0001 0 0"/><mass value="0.1"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>"#,
+        ),
+    ] {
+        let model = load("gantry.urdf", &gantry(carriage, hand));
+        assert!(
+            model.massless_motions.is_empty(),
+            "{carriage} kg: {:?}",
+            model.massless_motions
+        );
+    }
     // A gram on the stage and the hand's mass off its axis: every motion moves mass.
     let massive = text
         .replace("<link name=\"stage\"/>", "<link name=\"stage\"><inertial><mass value=\"0.001\"/><inertia ixx=\"1e-7\" ixy=\"0\" ixz=\"0\" iyy=\"1e-7\" iyz=\"0\" izz=\"1e-7\"/></inertial></link>")

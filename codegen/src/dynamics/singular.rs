@@ -5,13 +5,14 @@
 //! [`crate::chain::Chain::joints_moving_no_mass`] names a joint whose bodies have no mass at all, from the
 //! data. A combination of joints cannot be read off the data so simply: M = Σ_b J_bᵀ I_b J_b is singular
 //! along q̇ exactly where every body's I_b J_b q̇ vanishes, which depends on the configuration. So M is
-//! evaluated at configurations drawn (seeded, the generated code the same on every run) and its
-//! eigenvectors with an eigenvalue below [`RELATIVE`] of its largest are taken at every one of them. A
-//! structural zero comes out at the rounding of the sums, about 10⁻¹⁶ of the largest; a real robot's
-//! smallest eigenvalue, however light its last link, is many orders above that (a 10 g finger at 1 cm on
-//! a 100 kg arm: about 10⁻⁸). Where every draw has such a direction (with the time-varying elements full,
-//! [`with_matter`]), q̈ has no solution at any state, and forward dynamics is `None` as for a joint that
-//! moves no mass (the pivots' signs would otherwise be left to the rounding).
+//! evaluated at configurations drawn (seeded, the generated code the same on every run), scaled to a unit
+//! diagonal so that the test weighs each joint by its own load and not by the robot's heaviest
+//! ([`RELATIVE`], [`ZERO_DIAGONAL`]), and its null directions are taken at every one of them. A structural
+//! zero comes out exactly 0 or at the rounding of the sums, about 10⁻¹⁶; a light but real link (a 10⁻¹⁰
+//! kg m² hand on an 800 kg gantry, a tool 0.1 mm off its wrist's axis) is many orders above it once scaled.
+//! Where every draw has such a direction (with the time-varying elements full, [`with_matter`]), q̈ has no
+//! solution at any state drawn, and forward dynamics is `None` as for a joint that moves no mass (the
+//! pivots' signs would otherwise be left to the rounding).
 
 use std::fmt;
 
@@ -20,8 +21,14 @@ use crate::chain::{Chain, Motion};
 use crate::sym::{Expr, Graph, Var};
 use crate::SplitMix64;
 
-/// An eigenvalue of M at most this fraction of its largest counts as zero.
-pub const RELATIVE: f64 = 1e-12;
+/// An eigenvalue of M scaled to a unit diagonal at most this counts as zero: structural zeros come out near
+/// 10⁻¹⁶, and two joints whose motions are alike to 10⁻¹⁰ at every configuration drawn move the same mass.
+pub const RELATIVE: f64 = 1e-10;
+
+/// A joint whose diagonal of M is at most this fraction of the largest moves nothing: a structural zero
+/// comes out exactly 0 or near 10⁻³² (a point mass on an axis written askew), a placeholder inertia of
+/// 10⁻¹² kg m² on a 1,000 kg gantry 10⁻¹⁵.
+pub const ZERO_DIAGONAL: f64 = 1e-20;
 
 /// The configurations M is evaluated at.
 pub const DRAWS: usize = 6;
@@ -32,8 +39,9 @@ const COMPONENT: f64 = 1e-6;
 /// A direction of q̇ that moves no mass at any configuration drawn.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MasslessMotion {
-    /// The joints that move in it: (index in the chain, name, component), the largest component 1; where
-    /// the direction changes with q, its components at the first configuration drawn.
+    /// The joints that move in it: (index in the chain, name, component), the largest component 1 in
+    /// magnitude and the first positive; where the direction changes with q, its components at the first
+    /// configuration drawn.
     pub joints: Vec<(usize, String, f64)>,
     /// Whether the direction is the same at every draw (a constant combination of the joints' rates).
     pub constant: bool,
@@ -128,9 +136,9 @@ fn within(v: &[f64], basis: &[Vec<f64>]) -> bool {
     projected >= norm * (1.0 - 1e-9)
 }
 
-/// The reduced row echelon form of a basis (its vectors as rows): the same space, written with as few
-/// joints in each vector as it allows, so that motions apart (a lift's two stages, a wrist elsewhere on
-/// the arm) are named apart however the eigenvectors of a repeated zero mix them.
+/// The reduced row echelon form of a basis (its vectors as rows): the same space, written so that motions
+/// on joints apart (a lift's two stages, a wrist elsewhere on the arm) are named apart however the
+/// eigenvectors of a repeated zero mix them.
 fn echelon(basis: &[Vec<f64>], n: usize) -> Vec<Vec<f64>> {
     let mut rows = basis.to_vec();
     let mut lead = 0;
@@ -193,18 +201,54 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-/// The unit eigenvectors of the symmetric `m` (n×n, row-major) whose eigenvalues are at most
-/// [`RELATIVE`] of the largest in magnitude; none where M is zero (no mass at all, refused before).
+/// An orthonormal basis of the null space of the symmetric positive semi-definite `m` (n×n, row-major):
+/// each joint whose diagonal is at most [`ZERO_DIAGONAL`] of the largest (it moves nothing, and neither
+/// does its row), and over the others the eigenvectors of M scaled to a unit diagonal, D^-½ M D^-½, whose
+/// eigenvalue is at most [`RELATIVE`], taken back by D^-½. Scaled, the test has no units (kg for a
+/// prismatic joint, kg m² for a revolute one) and no scale: a 10⁻¹⁰ kg m² hand on an 800 kg gantry has a
+/// unit diagonal as every joint does. None where M is zero (no mass at all, refused before).
 fn null_space(m: &[f64], n: usize) -> Vec<Vec<f64>> {
-    let (values, vectors) = jacobi(m, n);
-    let largest = values.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    let diagonal: Vec<f64> = (0..n).map(|i| m[i * n + i]).collect();
+    let largest = diagonal.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
     if largest == 0.0 || !largest.is_finite() {
         return Vec::new();
     }
-    (0..n)
-        .filter(|&k| values[k] <= RELATIVE * largest)
-        .map(|k| (0..n).map(|i| vectors[i * n + k]).collect())
-        .collect()
+    let (zero, kept): (Vec<usize>, Vec<usize>) =
+        (0..n).partition(|&i| diagonal[i] <= ZERO_DIAGONAL * largest);
+    let mut basis: Vec<Vec<f64>> = zero
+        .iter()
+        .map(|&i| (0..n).map(|j| if j == i { 1.0 } else { 0.0 }).collect())
+        .collect();
+    let k = kept.len();
+    let root: Vec<f64> = kept.iter().map(|&i| diagonal[i].sqrt()).collect();
+    let scaled: Vec<f64> = (0..k * k)
+        .map(|x| m[kept[x / k] * n + kept[x % k]] / (root[x / k] * root[x % k]))
+        .collect();
+    let (values, vectors) = jacobi(&scaled, k);
+    for c in (0..k).filter(|&c| values[c] <= RELATIVE) {
+        let mut v = vec![0.0; n];
+        for (r, &i) in kept.iter().enumerate() {
+            v[i] = vectors[r * k + c] / root[r];
+        }
+        basis.push(v);
+    }
+    orthonormal(basis)
+}
+
+/// `vectors` made orthonormal by Gram and Schmidt (they are independent: eigenvectors of distinct
+/// columns, mapped by a diagonal).
+fn orthonormal(vectors: Vec<Vec<f64>>) -> Vec<Vec<f64>> {
+    let mut out: Vec<Vec<f64>> = Vec::with_capacity(vectors.len());
+    for mut v in vectors {
+        for u in &out {
+            let d = dot(&v, u);
+            v.iter_mut().zip(u).for_each(|(x, y)| *x -= d * y);
+        }
+        let norm = dot(&v, &v).sqrt();
+        v.iter_mut().for_each(|x| *x /= norm);
+        out.push(v);
+    }
+    out
 }
 
 /// The eigenvalues and eigenvectors (columns, row-major) of the symmetric `m` by cyclic Jacobi rotations:
@@ -221,7 +265,7 @@ fn jacobi(m: &[f64], n: usize) -> (Vec<f64>, Vec<f64>) {
             .map(|(i, j)| a[i * n + j] * a[i * n + j])
             .sum();
         let diag: f64 = (0..n).map(|i| a[i * n + i] * a[i * n + i]).sum();
-        if off <= 1e-36 * diag || off == 0.0 {
+        if off <= 1e-30 * diag || off == 0.0 {
             break;
         }
         for p in 0..n {
@@ -259,6 +303,9 @@ fn rotate(a: &mut [f64], v: &mut [f64], n: usize, p: usize, q: usize) {
         v[k * n + p] = c * vkp - s * vkq;
         v[k * n + q] = s * vkp + c * vkq;
     }
+    // Zero by construction; what the products leave is rounding.
+    a[p * n + q] = 0.0;
+    a[q * n + p] = 0.0;
 }
 
 #[cfg(test)]
@@ -281,12 +328,20 @@ mod tests {
         assert!((v[0].abs() - 0.5_f64.sqrt()).abs() < 1e-14, "{v:?}");
     }
 
+    /// Scaled to a unit diagonal, light joints are weighed by their own load: a light hand on a heavy base,
+    /// a placeholder inertia, a weak coupling are real; a zero diagonal, or two rows alike at any scale, are
+    /// not.
     #[test]
     fn a_light_but_real_direction_is_not_null() {
-        // A 10 g finger at 1 cm beside a 100 kg·m² base: 10⁻⁶ / 100 = 10⁻⁸ of the largest.
-        let m = [100.0, 0.0, 0.0, 1e-6];
-        assert!(null_space(&m, 2).is_empty());
-        assert_eq!(null_space(&[100.0, 0.0, 0.0, 1e-15], 2).len(), 1);
+        assert!(null_space(&[800.0, 0.0, 0.0, 1e-10], 2).is_empty());
+        assert!(null_space(&[1000.0, 0.0, 0.0, 1e-12], 2).is_empty());
+        assert!(null_space(&[800.0, 1e-6, 1e-6, 1e-10], 2).is_empty());
+        assert_eq!(null_space(&[1000.0, 0.0, 0.0, 0.0], 2), [[0.0, 1.0]]);
+        assert_eq!(null_space(&[1000.0, 0.0, 0.0, 1e-25], 2).len(), 1);
+        // Rows alike at 10⁻¹⁰: (1, −2·10⁵) moves nothing.
+        let twin = null_space(&[4.0, 2e-5, 2e-5, 1e-10], 2);
+        assert_eq!(twin.len(), 1, "{twin:?}");
+        assert!((twin[0][1] / twin[0][0] + 2e5).abs() < 1e-3, "{twin:?}");
     }
 
     /// A rotation matrix from URDF's rpy: Rz(yaw) Ry(pitch) Rx(roll).
