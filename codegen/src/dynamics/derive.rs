@@ -668,11 +668,8 @@ fn kinematic_terms(
     let frames = frames::frames(b, d.written.0, d.written.1, &d.state.qd_e);
     let potential = fold.apply(&mut b.g, &[d.potential])[0];
     let com = center_of_mass(b, fold, forms, d);
-    let massless_motions = if d.chain.joints_moving_no_mass().is_empty() {
-        singular::massless_motions(&b.g, d.chain, d.mass_matrix, &d.state.q, &d.params.phi1)
-    } else {
-        Vec::new()
-    };
+    let massless_motions =
+        singular::massless_motions(&b.g, d.chain, d.mass_matrix, &d.state.q, &d.params.phi1);
     let massless = !massless_motions.is_empty();
     let (tau, forward, forward_forms) = forward_dynamics(b, fold, forms, d, massless);
     KinematicTerms {

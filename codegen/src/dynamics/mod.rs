@@ -231,8 +231,9 @@ pub struct SymbolicModel {
     pub mass_rate_forms: Vec<(Form, Vec<Expr>)>,
     /// The identifiable combinations of φ0.
     pub base: BaseParameters,
-    /// The combinations of joints that move no mass where each joint alone does ([`singular`]); none
-    /// where a joint moves none alone ([`Chain::joints_moving_no_mass`], which says so already).
+    /// The combinations of joints that move no mass where each joint alone does ([`singular`]), and the
+    /// joints that move none with mass on their bodies (a point mass on the axis); a joint whose bodies
+    /// have no mass is not among them ([`Chain::joints_moving_no_mass`] says so already).
     pub massless_motions: Vec<singular::MasslessMotion>,
     /// The chain the model was derived from: its links, bodies and time-varying elements.
     pub chain: Chain,

@@ -122,18 +122,69 @@ pub fn massless_motions(
         }
         null_spaces.push(null);
     }
-    let constant = |v: &Vec<f64>| null_spaces.iter().all(|basis| within(v, basis));
-    echelon(&null_spaces[0], n)
+    let first = &null_spaces[0];
+    let constant = null_spaces[1..]
         .iter()
-        .map(|v| motion(chain, v, constant(v)))
+        .fold(first.clone(), |u, w| intersection(&u, w));
+    let turning = complement(first, &constant);
+    let alone = chain.joints_moving_no_mass();
+    let named_already =
+        |m: &MasslessMotion| matches!(m.joints.as_slice(), [(k, _, _)] if alone.contains(k));
+    let constant = echelon(&constant, n).into_iter().map(|v| (v, true));
+    let turning = echelon(&turning, n).into_iter().map(|v| (v, false));
+    constant
+        .chain(turning)
+        .map(|(v, constant)| motion(chain, &v, constant))
+        .filter(|m| !named_already(m))
         .collect()
 }
 
-/// Whether the direction `v` lies in the span of the orthonormal `basis`, to the rounding.
-fn within(v: &[f64], basis: &[Vec<f64>]) -> bool {
-    let norm = dot(v, v).sqrt();
-    let projected: f64 = basis.iter().map(|w| dot(v, w).powi(2)).sum::<f64>().sqrt();
-    projected >= norm * (1.0 - 1e-9)
+/// A projection's squared length at least this of the vector's lies in the space, to the rounding.
+const WITHIN: f64 = (1.0 - 1e-9) * (1.0 - 1e-9);
+
+/// An orthonormal basis of the directions in both spans (each orthonormal): the eigenvectors of eigenvalue
+/// 1 of U P_W Uᵀ, P_W the projection on W, taken back by U. The directions that stay null at every draw are
+/// found so even where a draw's basis mixes them with one that turns with q (a wrist's twin pair (1, −1)
+/// sharing a joint with an arm's redundancy), which a test of each basis vector would miss.
+fn intersection(u: &[Vec<f64>], w: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    let k = u.len();
+    let gram: Vec<f64> = (0..k * k)
+        .map(|x| {
+            w.iter()
+                .map(|b| dot(&u[x / k], b) * dot(&u[x % k], b))
+                .sum()
+        })
+        .collect();
+    let (values, vectors) = jacobi(&gram, k);
+    let kept = (0..k).filter(|&c| values[c] >= WITHIN).map(|c| {
+        let mut v = vec![0.0; u.first().map_or(0, Vec::len)];
+        for (r, row) in u.iter().enumerate() {
+            v.iter_mut()
+                .zip(row)
+                .for_each(|(x, y)| *x += vectors[r * k + c] * y);
+        }
+        v
+    });
+    orthonormal(kept.collect())
+}
+
+/// An orthonormal basis of the directions of the span `all` orthogonal to its subspace `part` (both
+/// orthonormal): those that move no mass at the first draw but turn with q.
+fn complement(all: &[Vec<f64>], part: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    let mut out: Vec<Vec<f64>> = part.to_vec();
+    for v in all {
+        let mut v = v.clone();
+        for u in &out {
+            let d = dot(&v, u);
+            v.iter_mut().zip(u).for_each(|(x, y)| *x -= d * y);
+        }
+        let norm = dot(&v, &v).sqrt();
+        if norm > 1e-6 {
+            v.iter_mut().for_each(|x| *x /= norm);
+            out.push(v);
+        }
+    }
+    out.split_off(part.len())
 }
 
 /// The reduced row echelon form of a basis (its vectors as rows): the same space, written so that motions
@@ -464,6 +515,67 @@ mod tests {
             );
             assert!(model.massless_motions[0].constant);
         }
+    }
+
+    /// A planar arm of four revolute joints moving one point mass (massless links, the first two on one
+    /// axis) and a massless flange: the pair (1, −1) moves nothing at every configuration, and a direction
+    /// through all four that turns with q (the arm's redundancy) nothing at each. A draw's basis mixes them
+    /// and its echelon form has neither (rows (1, 0, …) and (0, 1, …)); the intersection of the draws finds
+    /// the pair with its rates. The flange, named by [`Chain::joints_moving_no_mass`], is not named again.
+    #[test]
+    fn a_constant_pair_is_found_beside_a_direction_that_turns() {
+        let joint = |name: &str, parent: &str, child: &str, x: f64| {
+            format!(
+                "<joint name=\"{name}\" type=\"revolute\"><parent link=\"{parent}\"/><child link=\"{child}\"/>\
+                 <origin xyz=\"{x} 0 0\"/><axis xyz=\"0 0 1\"/>\
+                 <limit effort=\"1\" velocity=\"1\" lower=\"-3\" upper=\"3\"/></joint>"
+            )
+        };
+        let text = [
+            "<robot name=\"planar\"><link name=\"base\"/><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>",
+            &joint("j1", "base", "a", 0.0),
+            &joint("j2", "a", "b", 0.0),
+            &joint("j3", "b", "c", 0.4),
+            &joint("j4", "c", "d", 0.3),
+            "<link name=\"d\"><inertial><origin xyz=\"0.2 0 0\"/><mass value=\"2\"/>\
+             <inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/></inertial></link>",
+            &joint("flange", "d", "e", 0.1),
+            "<link name=\"e\"/></robot>",
+        ]
+        .concat();
+        let model = crate::load("planar.urdf", &text, &Default::default())
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(model.chain.joints_moving_no_mass(), [4]);
+        let named: Vec<(Vec<(&str, f64)>, bool)> = model
+            .massless_motions
+            .iter()
+            .map(|m| {
+                (
+                    m.joints.iter().map(|(_, n, x)| (n.as_str(), *x)).collect(),
+                    m.constant,
+                )
+            })
+            .collect();
+        assert_eq!(named.len(), 2, "{named:?}");
+        let (pair, turning) = (&named[0], &named[1]);
+        assert!(pair.1 && !turning.1, "{named:?}");
+        assert_eq!(pair.0.iter().map(|j| j.0).collect::<Vec<_>>(), ["j1", "j2"]);
+        assert!(
+            (pair.0[0].1 - 1.0).abs() < 1e-9 && (pair.0[1].1 + 1.0).abs() < 1e-9,
+            "{pair:?}"
+        );
+        assert_eq!(
+            turning.0.iter().map(|j| j.0).collect::<Vec<_>>(),
+            ["j1", "j2", "j3", "j4"]
+        );
+        // Orthogonal to the pair: the turning direction moves j1 and j2 alike.
+        assert!(
+            (turning.0[0].1 - turning.0[1].1).abs() < 1e-9,
+            "{turning:?}"
+        );
+        assert!(model.massless_motions[0]
+            .to_string()
+            .contains("along q̇ ∝ (j1 1, j2 −1)"));
     }
 
     #[test]
