@@ -240,6 +240,12 @@ fn a_nan_torque_limit_is_refused_and_leaves_the_inner_controller_untouched() {
         ControlError::InvalidLimit.to_string(),
         "a torque limit is nan"
     );
+    // a NaN torque of the inner controller is refused, not clamped through
+    let mut wrapped = Saturate::new(Broken, Vector::<2>::new(245.0, 39.2));
+    assert_eq!(
+        wrapped.step(0.0, &measurement(0.0), &reference(0.0)),
+        Err(ControlError::NonFiniteTorque)
+    );
     // an infinite limit is no limit
     let mut free = Saturate::new(inner, Vector::<2>::repeat(f64::INFINITY));
     let mut bare = inner;
@@ -397,13 +403,87 @@ fn the_simulator_refuses_a_nan_torque_and_unusable_sensing() {
     nan_limit.torque_limit = Some(Vector::<2>::new(f64::NAN, 39.2));
     let mut zero_dac = Sensing::rig(Vector::<2>::new(245.0, 39.2));
     zero_dac.dac.as_mut().unwrap().counts_per_unit[1] = 0.0;
-    for sensing in [nan_limit, zero_dac] {
+    // Resolver counts of 0 make the step Δ = 2π/0 infinite and the reading NaN; ∞ and −1 are no resolver.
+    let resolver = |counts: f64| {
+        let mut s = Sensing::rig(Vector::<2>::new(245.0, 39.2));
+        s.resolver_counts = Some(counts);
+        s
+    };
+    assert!(resolver(153_600.0).is_valid());
+    for sensing in [
+        nan_limit,
+        zero_dac,
+        resolver(0.0),
+        resolver(f64::INFINITY),
+        resolver(-1.0),
+        resolver(f64::NAN),
+    ] {
         assert!(!sensing.is_valid());
         let mut sim = rig_sim(sensing);
         let mut pd = Pd::new(Gains::diagonal([15.0, 8.0], [150.0, 40.0])).unwrap();
         let err = sim.step(&mut pd, &reference(0.0)).unwrap_err();
         assert_eq!(err, SimError::InvalidSensing);
         assert!(err.to_string().starts_with("invalid sensing"));
+    }
+}
+
+/// The simulator's public fields are checked when it runs, not only where it is built: a sample period that
+/// is not finite and positive, or zero RK4 sub-steps (which would hold the plant still while time passes),
+/// stop the run before anything moves; so does friction with a negative or non-finite magnitude or, with
+/// any friction, a velocity scale that is not finite and positive (`tanh(0/0)` at rest).
+#[test]
+fn the_simulator_refuses_unusable_timing_and_friction_before_it_moves() {
+    let pd = || Pd::new(Gains::diagonal([15.0, 8.0], [150.0, 40.0])).unwrap();
+    for (ts, substeps) in [
+        (TS, 0),
+        (0.0, 2),
+        (-TS, 2),
+        (f64::NAN, 2),
+        (f64::INFINITY, 2),
+    ] {
+        let mut sim = rig_sim(Sensing::ideal());
+        (sim.ts, sim.substeps) = (ts, substeps);
+        let before = sim.state();
+        let err = sim.step(&mut pd(), &reference(0.0)).unwrap_err();
+        assert!(
+            matches!(err, SimError::InvalidTiming { substeps: s, .. } if s == substeps),
+            "{err}"
+        );
+        assert!(err.to_string().starts_with("invalid timing"), "{err}");
+        assert_eq!(
+            sim.advance(&Vector::<2>::zeros()).unwrap_err().to_string(),
+            err.to_string()
+        );
+        assert_eq!(sim.state(), before, "the plant did not move");
+    }
+    let payload = Payload {
+        scenario: Scenario::PumpIn,
+        rate: 0.206,
+    };
+    let friction = |fc: [f64; 2], scale: f64| {
+        let plant = Plant::new(NskTwoLink, payload).with_coulomb(Vector::<2>::from(fc), scale);
+        Simulator::new(plant, TS, 2, reference(0.0).q)
+    };
+    for (fc, scale) in [
+        ([7.84, 2.94], 0.0),
+        ([7.84, 2.94], -0.01),
+        ([7.84, 2.94], f64::NAN),
+        ([-7.84, 2.94], 0.01),
+        ([f64::INFINITY, 2.94], 0.01),
+    ] {
+        let mut sim = friction(fc, scale);
+        assert!(!sim.plant.friction_is_valid(), "{fc:?} {scale}");
+        let err = sim.step(&mut pd(), &reference(0.0)).unwrap_err();
+        assert_eq!(err, SimError::InvalidFriction);
+        assert!(err.to_string().starts_with("invalid friction"));
+    }
+    // Without friction the scale is not read; with it, a positive one runs.
+    for (fc, scale) in [([0.0, 0.0], 0.0), ([7.84, 2.94], 0.01)] {
+        let mut sim = friction(fc, scale);
+        assert!(
+            sim.step(&mut pd(), &reference(0.0)).is_ok(),
+            "{fc:?} {scale}"
+        );
     }
 }
 

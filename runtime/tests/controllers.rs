@@ -199,6 +199,15 @@ fn robust_bounding_functions() {
                 TAU0[1] - rho * (-2.0f64).tanh(),
             ],
         );
+        // Before its start (a + b t ≤ 0: t ≤ −2) the gain would push along e_v: refused, as at t = −2.
+        assert_eq!(
+            c.step(-2.0, &meas(), &refr()),
+            Err(ControlError::BeforeStart)
+        );
+        assert!(c.step(-1.999, &meas(), &refr()).is_ok());
+        assert!(ControlError::BeforeStart
+            .to_string()
+            .contains("a + b t > 0"));
     }
     // discontinuous at e_v = 0 gives τ1 = 0: on the reference with q̇ = q̇_d.
     let mut c = Robust::new(

@@ -403,3 +403,27 @@ fn a_nan_face_is_refused() {
         "{e}"
     );
 }
+
+/// A lower face at +∞ or an upper one at −∞ holds no finite estimate: the clip would put ρ̂1 or φ̂ there
+/// and every later torque would be infinite. A one-sided box (0 to +∞) is a box.
+#[test]
+fn a_face_at_infinity_on_the_wrong_side_is_refused() {
+    let inf = Vector::<2>::repeat(f64::INFINITY);
+    let e = case_3().with_projection(inf, inf).unwrap_err();
+    assert_eq!(e.gain, "projection");
+    assert!(
+        e.reason
+            .starts_with("the box needs a finite estimate in it"),
+        "{e}"
+    );
+    let e = case_4()
+        .with_projection([-inf; 2], [Vector::<2>::new(1.0, f64::NEG_INFINITY), inf])
+        .unwrap_err();
+    assert!(
+        e.reason
+            .starts_with("the box needs a finite estimate in it"),
+        "{e}"
+    );
+    let one_sided = case_3().with_projection(Vector::<2>::zeros(), inf).unwrap();
+    assert_eq!(one_sided.rho1(), Vector::<2>::zeros());
+}

@@ -90,7 +90,9 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, T: R
 }
 
 /// Per-joint torque limits around any controller: each joint's torque is clipped to `[−|limit_i|, |limit_i|]`
-/// (an infinite limit leaves the joint free). A NaN limit is refused with [`ControlError::InvalidLimit`].
+/// (an infinite limit leaves the joint free). A NaN limit is refused with [`ControlError::InvalidLimit`], and
+/// a non-finite torque of the inner controller (a user's, which the built-in ones never return) with
+/// [`ControlError::NonFiniteTorque`]: a clamp would pass a NaN on.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Saturate<C, const N: usize, T = f64> {
     /// The controller.
@@ -112,8 +114,7 @@ impl<C: Controller<N, T>, const N: usize, T: Real> Controller<N, T> for Saturate
         if self.limit.iter().any(|l| l != l) {
             return Err(ControlError::InvalidLimit);
         }
-        let tau = self.inner.step(t, m, r)?;
-        let mut out = tau;
+        let mut out = check_torque(self.inner.step(t, m, r)?)?;
         for (u, l) in out.iter_mut().zip(self.limit.iter()) {
             *u = clamp_symmetric(*u, *l).ok_or(ControlError::InvalidLimit)?;
         }

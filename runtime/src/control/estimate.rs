@@ -50,7 +50,8 @@ impl<const R: usize, const K: usize, T: Real> Estimates<R, K, T> {
     }
 
     /// Sets the box `[lower, upper]` (entry-wise; infinite faces allowed) and projects the initial and
-    /// current estimates into it. Refused if a face is NaN or `lower > upper` somewhere, or — for a bound
+    /// current estimates into it. Refused if a face is NaN, `lower > upper`, a lower face +∞ or an upper one
+    /// −∞ somewhere (no finite estimate would be in the box), or — for a bound
     /// estimate, `non_negative` — if a lower face is negative (a bound of a norm is ≥ 0).
     pub(crate) fn set_projection(
         &mut self,
@@ -67,6 +68,18 @@ impl<const R: usize, const K: usize, T: Real> Estimates<R, K, T> {
                         "projection",
                         format_args!(
                             "the box needs lower <= upper and no nan, got [{}, {}] at estimate {j}, entry {i}",
+                            lo[i].to_f64(),
+                            hi[i].to_f64()
+                        ),
+                    ));
+                }
+                // A face at +∞ below or −∞ above holds no finite estimate: the clip would put it there.
+                let beyond = |x: T, sign: T| !x.is_finite() && x * sign > T::zero();
+                if beyond(lo[i], T::one()) || beyond(hi[i], -T::one()) {
+                    return Err(GainError::new(
+                        "projection",
+                        format_args!(
+                            "the box needs a finite estimate in it: lower < inf and upper > -inf, got [{}, {}] at estimate {j}, entry {i}",
                             lo[i].to_f64(),
                             hi[i].to_f64()
                         ),

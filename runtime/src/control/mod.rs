@@ -28,8 +28,10 @@
 //! estimate is clipped into the box, i.e. replaced by its projection onto it. For a box and a diagonal Γ
 //! that clip is the projection in the metric ½ θ̃ᵀΓ⁻¹θ̃ of the Lyapunov function of the theorem;
 //! projecting onto a convex set that holds the true value never moves the estimate away from it
-//! (‖P(θ̂) − θ‖_Γ⁻¹ ≤ ‖θ̂ − θ‖_Γ⁻¹), so the decrease of V shown in the proofs of Theorems 3.2–3.4 is kept,
-//! while noise and unmodelled effects can no longer make the estimates drift without bound.
+//! (‖P(θ̂) − θ‖_Γ⁻¹ ≤ ‖θ̂ − θ‖_Γ⁻¹), so the decrease of V shown in the proofs of Theorems 3.2–3.4 is kept
+//! wherever the law is the theorem's (the bound estimates with unequal γ_i per joint are a variant the
+//! proof of Theorem 3.2 does not cover: [`AdaptiveRobust`]), while noise and unmodelled effects can no
+//! longer make the estimates drift without bound.
 
 mod adaptive;
 mod basic;
@@ -77,6 +79,9 @@ pub enum ControlError {
     NonFiniteTorque,
     /// A torque limit of [`Saturate`] is NaN.
     InvalidLimit,
+    /// The time is before the smooth compensator's start: (3.21)'s gain a + b t is not positive (t ≤ −a/b),
+    /// where tanh((a + b t) e_v) would push along the error instead of against it.
+    BeforeStart,
 }
 
 impl fmt::Display for ControlError {
@@ -90,6 +95,10 @@ impl fmt::Display for ControlError {
                 write!(f, "controller law produced a non-finite torque or state")
             }
             ControlError::InvalidLimit => write!(f, "a torque limit is nan"),
+            ControlError::BeforeStart => write!(
+                f,
+                "time before the smooth compensator's start: (3.21) needs a + b t > 0"
+            ),
         }
     }
 }

@@ -121,7 +121,16 @@ impl Compensator {
         }
     }
 
-    /// τ1 for the bound ρ at time t.
+    /// Whether the law holds at time t: the smooth compensator's gain a + b t must be positive (it is from
+    /// t = 0 on, as the thesis runs it; a caller's earlier time may not be).
+    pub fn admits(&self, t: f64) -> Result<(), ControlError> {
+        match *self {
+            Compensator::Smooth { a, b } if a + b * t <= 0.0 => Err(ControlError::BeforeStart),
+            _ => Ok(()),
+        }
+    }
+
+    /// τ1 for the bound ρ at time t (at a t that [`Compensator::admits`]).
     pub fn torque<const N: usize>(&self, t: f64, e_v: &Vector<N>, rho: f64) -> Vector<N> {
         match *self {
             Compensator::Discontinuous => unit_or_zero(e_v) * (-rho),
@@ -174,6 +183,7 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Cont
     /// (3.10) + (3.19) / (3.20) / (3.21).
     fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
         let (s, y) = self.law.prepare(t, m, r)?;
+        self.compensator.admits(t)?;
         let rho = self.bound.evaluate(&s, &y);
         let tau0 = self.law.torque(&s, &y);
         check_torque(tau0 + self.compensator.torque(t, &s.e_v, rho))
@@ -218,8 +228,14 @@ impl<const N: usize, T: Real> AdaptiveRobustGains<N, T> {
 /// (3.24); or, as an option, the variant (4.17)–(4.19) section 4.4 ran ([`AdaptiveRobustForm::Section44`]).
 ///
 /// Γ = diag(γ_i): ρ̂1 has one entry per joint, and joint i's compensator uses ρ̂1,i
-/// (`τ1,i = −(e_v,i/‖e_v‖)(ρ̂1,i/k_r + ρ2)`); with all γ_i equal this is exactly the scalar law of the
-/// theorem. ρ2 uses the Frobenius norm of the columns chosen by [`RegressorNorm`].
+/// (`τ1,i = −(e_v,i/‖e_v‖)(ρ̂1,i/k_r + ρ2)`). With all γ_i equal (and the ρ̂1,i(0) equal, as ρ̂1(0) = 0
+/// makes them) the entries stay equal and this is exactly the scalar law of the theorem, whose proof's
+/// decrease of V holds. With unequal γ_i (section 4.4's (2, 1)) it is the per-joint variant the
+/// experiment's notes allow, which the theorem does not cover: in V = ½ e_vᵀ M e_v + Σ_i ρ̃_i²/(2γ_i),
+/// ρ̃_i = ρ1 − ρ̂1,i, its V̇ keeps Σ_i ρ̃_i (e_v,i²/‖e_v‖² − 1) ‖e_v‖/k_r, which is ≤ 0 while every ρ̂1,i ≤ ρ1
+/// and may be positive once one exceeds ρ1 (the rate γ_i e_v,i²/(k_r ‖e_v‖) would cancel it, but is not the
+/// theorem's law at equal gains; the estimates only grow either way). ρ2 uses the Frobenius norm of the
+/// columns chosen by [`RegressorNorm`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AdaptiveRobust<M, const N: usize, const P0: usize, const P1: usize, T = f64> {
     law: InnerLaw<M, N, P0, P1, T>,
@@ -287,9 +303,10 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, T: R
     /// Keeps ρ̂1 in the box `[lower, upper]` (entry-wise, `0 ≤ lower ≤ upper`; an infinite upper face is
     /// allowed): the projection modification of (3.24) / (4.19). After each Euler step ρ̂1 is clipped into
     /// the box (also ρ̂1(0)). With Γ diagonal this is the projection in the metric of the ρ̃ part of the
-    /// Lyapunov function of Theorem 3.2, so as long as the true bound ρ1 lies in the box the decrease of V
-    /// is kept (see the [module documentation](super)). Refused if a face is NaN, `lower > upper` or
-    /// `lower < 0` (ρ̂1 bounds a norm).
+    /// Lyapunov function of Theorem 3.2, so as long as the true bound ρ1 lies in the box the projection
+    /// takes nothing from the decrease of V the law has (see the [module documentation](super), and above
+    /// for unequal γ_i). Refused if a face is NaN, `lower > upper`, `lower` +∞ or `lower < 0` (ρ̂1 bounds
+    /// a norm).
     pub fn with_projection(
         mut self,
         lower: Vector<N, T>,
@@ -409,7 +426,8 @@ impl<const N: usize> IntegralSaturationGains<N> {
 ///   ‖e_v‖ > ε and 0 inside (3.36);
 /// * t > t_ε: ρ̂_f = ρ̂1(t_ε) is frozen and `τ1 = −(e_v/ε)(ρ̂_f/k_r + ρ2) − K_I ∫_{t_ε}^t e_v dt`.
 ///
-/// Inner law (3.10); ρ2 = (k_r/4)‖Y‖²_F; Γ = diag(γ_i) per joint as in [`AdaptiveRobust`]. The integral is
+/// Inner law (3.10); ρ2 = (k_r/4)‖Y‖²_F; Γ = diag(γ_i) per joint as in [`AdaptiveRobust`] (the theorem's
+/// scalar law with equal γ_i, the per-joint variant described there with unequal ones). The integral is
 /// advanced by explicit Euler after the torque of the step is computed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IntegralSaturation<M, const N: usize, const P0: usize, const P1: usize> {

@@ -11,8 +11,8 @@
 //! Faults are reported, never hidden ([`SimError`]): a non-finite state (an initial condition, or one the
 //! integration produced), a non-finite φ1/φ2 from the schedule, an M(q, φ1) that Cholesky finds not positive
 //! definite (e.g. a negative payload mass), a joint speed beyond [`Simulator::max_speed`], a controller error
-//! (including a non-finite torque from a user controller) and unusable sensing limits each stop the run with
-//! their own variant and the time.
+//! (including a non-finite torque from a user controller), unusable sensing limits, an unusable sample
+//! period or sub-step count and unusable friction each stop the run with their own variant (and the time).
 
 use crate::control::{ControlError, Controller, Measurement, Reference};
 use crate::{Model, Vector};
@@ -76,8 +76,20 @@ pub enum SimError {
         /// Time.
         t: f64,
     },
-    /// A torque limit or a DAC scale of the [`Sensing`] is NaN, or a DAC scale is not positive.
+    /// A torque limit or a DAC scale of the [`Sensing`] is NaN, a DAC scale is not positive, or the
+    /// resolver's counts are not finite and positive.
     InvalidSensing,
+    /// The sample period is not finite and positive or the RK4 sub-steps are zero
+    /// ([`Simulator::ts`] and [`Simulator::substeps`] are public fields).
+    InvalidTiming {
+        /// The sample period, s.
+        ts: f64,
+        /// The sub-steps per sample.
+        substeps: usize,
+    },
+    /// A Coulomb friction magnitude is negative or not finite, or friction is set with a velocity scale
+    /// that is not finite and positive ([`Plant::with_coulomb`]: `tanh(q̇ / 0)` is NaN at rest).
+    InvalidFriction,
 }
 
 impl fmt::Display for SimError {
@@ -101,7 +113,18 @@ impl fmt::Display for SimError {
             }
             SimError::InvalidSensing => write!(
                 f,
-                "invalid sensing: a torque limit or dac scale is nan, or a dac scale is not positive"
+                "invalid sensing: a torque limit or dac scale is nan, a dac scale is not positive, or \
+                 the resolver counts are not finite and positive"
+            ),
+            SimError::InvalidTiming { ts, substeps } => write!(
+                f,
+                "invalid timing: expected a finite sample period > 0 and at least 1 sub-step, got ts = \
+                 {ts} s and {substeps} sub-steps"
+            ),
+            SimError::InvalidFriction => write!(
+                f,
+                "invalid friction: expected finite magnitudes ≥ 0 and, with any friction, a finite \
+                 velocity scale > 0"
             ),
         }
     }
@@ -133,7 +156,9 @@ impl<M, S, const N: usize> Plant<M, S, N> {
         }
     }
 
-    /// Adds Coulomb friction `f_c tanh(q̇ / v_f)` (an unmodelled disturbance for the controllers).
+    /// Adds Coulomb friction `f_c tanh(q̇ / v_f)` (an unmodelled disturbance for the controllers):
+    /// magnitudes `f_c ≥ 0` and a velocity scale `v_f > 0`, which [`Simulator::step`] checks
+    /// ([`SimError::InvalidFriction`]).
     pub fn with_coulomb(mut self, fc: Vector<N>, velocity_scale: f64) -> Self {
         self.coulomb = fc;
         self.coulomb_velocity = velocity_scale;
@@ -168,6 +193,15 @@ impl<M, S, const N: usize> Plant<M, S, N> {
         } else {
             Err(SimError::NonFinite { t })
         }
+    }
+
+    /// Whether the friction is usable: every magnitude finite and ≥ 0 (a negative one would drive the
+    /// motion), and where any is not zero a finite velocity scale > 0.
+    pub fn friction_is_valid(&self) -> bool {
+        let magnitudes = self.coulomb.iter().all(|f| f.is_finite() && *f >= 0.0);
+        let none = self.coulomb.iter().all(|f| *f == 0.0);
+        let v = self.coulomb_velocity;
+        magnitudes && (none || (v.is_finite() && v > 0.0))
     }
 
     /// Coulomb friction torque `f_c tanh(q̇ / v_f)` (opposes the motion).
@@ -255,9 +289,9 @@ impl<const N: usize> Sensing<N> {
         }
     }
 
-    /// Whether the limits and DAC scales are usable: no NaN limit, positive finite DAC scales and a
-    /// non-negative count range. [`Simulator::step`] refuses a run with [`SimError::InvalidSensing`]
-    /// otherwise.
+    /// Whether the limits, DAC scales and resolver are usable: no NaN limit, positive finite DAC scales, a
+    /// non-negative count range and finite positive resolver counts (0 would make the step Δ infinite and
+    /// the measured q NaN). [`Simulator::step`] refuses a run with [`SimError::InvalidSensing`] otherwise.
     pub fn is_valid(&self) -> bool {
         // `Option::iter().all`: true without limits or DAC (rust-version 1.80 predates `is_none_or`)
         let limit_ok = self
@@ -267,7 +301,11 @@ impl<const N: usize> Sensing<N> {
         let dac_ok = self.dac.iter().all(|d| {
             d.max_counts >= 0.0 && d.counts_per_unit.iter().all(|c| c.is_finite() && *c > 0.0)
         });
-        limit_ok && dac_ok
+        let resolver_ok = self
+            .resolver_counts
+            .iter()
+            .all(|c| c.is_finite() && *c > 0.0);
+        limit_ok && dac_ok && resolver_ok
     }
 
     /// Torque applied for a commanded torque: limited, quantised by the DAC, and limited again, so that
@@ -355,12 +393,10 @@ pub struct Simulator<M, S, const N: usize> {
 }
 
 impl<M, S, const N: usize> Simulator<M, S, N> {
-    /// A simulator starting at rest at q0, t = 0, ideal sensing.
+    /// A simulator starting at rest at q0, t = 0, ideal sensing: sample period `ts` > 0 with `substeps` ≥ 1
+    /// RK4 sub-steps, which [`Simulator::step`] and [`Simulator::advance`] check
+    /// ([`SimError::InvalidTiming`]), as the fields are public.
     pub fn new(plant: Plant<M, S, N>, ts: f64, substeps: usize, q0: Vector<N>) -> Self {
-        assert!(
-            ts > 0.0 && substeps >= 1,
-            "ts must be positive and substeps at least 1"
-        );
         Self {
             plant,
             ts,
@@ -409,9 +445,13 @@ impl<M, S, const N: usize> Simulator<M, S, N> {
         S: Schedule<P1>,
         C: Controller<N> + ?Sized,
     {
+        self.check_timing()?;
         let t = self.time();
         if !self.sensing.is_valid() {
             return Err(SimError::InvalidSensing);
+        }
+        if !self.plant.friction_is_valid() {
+            return Err(SimError::InvalidFriction);
         }
         // a non-finite state (e.g. a NaN initial condition) is the plant's fault, not the controller's
         if !(finite(&self.q) && finite(&self.qd)) {
@@ -459,6 +499,19 @@ impl<M, S, const N: usize> Simulator<M, S, N> {
         Ok(sample)
     }
 
+    /// A finite sample period > 0 and at least one sub-step: zero sub-steps would leave the plant where it
+    /// is while the time advances, a negative period integrate backwards.
+    fn check_timing(&self) -> Result<(), SimError> {
+        if self.ts.is_finite() && self.ts > 0.0 && self.substeps >= 1 {
+            Ok(())
+        } else {
+            Err(SimError::InvalidTiming {
+                ts: self.ts,
+                substeps: self.substeps,
+            })
+        }
+    }
+
     /// Integrates the plant over one sample period with a constant torque (RK4 on the sub-steps).
     pub fn advance<const P0: usize, const P1: usize>(
         &mut self,
@@ -468,6 +521,7 @@ impl<M, S, const N: usize> Simulator<M, S, N> {
         M: Model<N, P0, P1>,
         S: Schedule<P1>,
     {
+        self.check_timing()?;
         let h = self.ts / self.substeps as f64;
         let t_start = self.time();
         let (mut q, mut qd) = (self.q, self.qd);
