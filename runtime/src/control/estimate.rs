@@ -61,29 +61,23 @@ impl<const R: usize, const K: usize, T: Real> Estimates<R, K, T> {
     ) -> Result<(), GainError> {
         for (j, (lo, hi)) in lower.iter().zip(&upper).enumerate() {
             for i in 0..R {
+                let refused = |needs: &str| {
+                    let (lo, hi) = (lo[i].to_f64(), hi[i].to_f64());
+                    let reason =
+                        format_args!("{needs}, got [{lo}, {hi}] at estimate {j}, entry {i}");
+                    Err(GainError::new("projection", reason))
+                };
                 #[allow(clippy::eq_op)]
                 let nan = lo[i] != lo[i] || hi[i] != hi[i];
                 if nan || lo[i] > hi[i] {
-                    return Err(GainError::new(
-                        "projection",
-                        format_args!(
-                            "the box needs lower <= upper and no nan, got [{}, {}] at estimate {j}, entry {i}",
-                            lo[i].to_f64(),
-                            hi[i].to_f64()
-                        ),
-                    ));
+                    return refused("the box needs lower <= upper and no nan");
                 }
                 // A face at +∞ below or −∞ above holds no finite estimate: the clip would put it there.
                 let beyond = |x: T, sign: T| !x.is_finite() && x * sign > T::zero();
                 if beyond(lo[i], T::one()) || beyond(hi[i], -T::one()) {
-                    return Err(GainError::new(
-                        "projection",
-                        format_args!(
-                            "the box needs a finite estimate in it: lower < inf and upper > -inf, got [{}, {}] at estimate {j}, entry {i}",
-                            lo[i].to_f64(),
-                            hi[i].to_f64()
-                        ),
-                    ));
+                    return refused(
+                        "the box needs a finite estimate in it: lower < inf and upper > -inf",
+                    );
                 }
                 if non_negative && lo[i] < T::zero() {
                     return Err(GainError::new(
