@@ -178,6 +178,11 @@ impl<const K: usize> Dual<K> {
     }
 
     /// The `k`-th seeded variable at `re`: derivative 1 along direction k.
+    ///
+    /// # Panics
+    ///
+    /// If `k ≥ K`, as indexing past an array does: a direction the dual number does not carry is a
+    /// mistake in the caller's seeding, not an input.
     pub fn variable(re: f64, k: usize) -> Self {
         let mut du = [0.0; K];
         du[k] = 1.0;
