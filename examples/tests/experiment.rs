@@ -125,7 +125,8 @@ fn table_has_every_run_in_the_json_form() {
             r["cycle_rms_e"].as_array().unwrap().len(),
             experiment::CYCLES
         );
-        // every run tracks (no divergence) and respects the motor limits
+        // every run tracks (no divergence), and the torque applied (after the actuator's clamp, end to end
+        // through the metrics) stays within the motor limits
         let m = &run.metrics;
         assert!(m.max_e[0] < 0.5 && m.max_e[1] < 0.5, "{m:?}");
         assert!(
@@ -170,8 +171,9 @@ fn pumping_in_degrades_pd_and_computed_torque_on_link_2_more_than_pumping_out() 
     }
 }
 
-/// Chapter 5's "pumping in degrades every controller more than pumping out" is not a finding here: Cases 3
-/// and 5 as specified, and Case 4 with the friction feed-forward, end with a smaller link-2 error pumping in.
+/// Chapter 5's "pumping in degrades every controller more than pumping out" is not a finding here: over the
+/// whole run (Case 3's link-2 error scatters by ±15% from cycle to cycle, so a last cycle can say either),
+/// Cases 3 and 5 as specified, and Case 4 with the friction feed-forward, are not worse pumping in, to 2%.
 #[test]
 fn pumping_in_does_not_degrade_every_controller_more() {
     let exceptions = [
@@ -180,9 +182,13 @@ fn pumping_in_does_not_degrade_every_controller_more() {
         (Variant::FrictionFeedforward, Case::Adaptive),
     ];
     for (v, case) in exceptions {
-        let inn = last_e2(get(v, case, Scenario::PumpIn));
-        let out = last_e2(get(v, case, Scenario::PumpOut));
-        assert!(inn < out, "{v:?} {case:?}: pumping in {inn}, out {out}");
+        let inn = get(v, case, Scenario::PumpIn).metrics.rms_e[1];
+        let out = get(v, case, Scenario::PumpOut).metrics.rms_e[1];
+        eprintln!("{v:?} {case:?}: whole-run RMS e2 pumping in {inn:.3e}, out {out:.3e}");
+        assert!(
+            inn < 1.02 * out,
+            "{v:?} {case:?}: pumping in {inn}, out {out}"
+        );
     }
 }
 
@@ -207,13 +213,54 @@ fn at_the_rated_flow_pumping_out_degrades_pd_and_computed_torque_more() {
     }
 }
 
-/// PD's link-1 error is the same every cycle (Fig. 5.1/5.2): its RMS over the run is the same pumping in
-/// and out, to 1%.
+/// The RMS of e1 in each cycle of `run`.
+fn cycle_e1(run: &Run) -> Vec<f64> {
+    run.metrics.cycle_rms_e.iter().map(|c| c[0]).collect()
+}
+
+/// Chapter 5 (Figs. 5.1, 5.2): "the tracking error of the first link is the same for each cycle" under PD:
+/// here, every cycle's RMS e1 within 10% of the first's, in every variant and both scenarios. (The run's
+/// whole RMS is the same pumping in and out, 1.38e-2 rad, but by symmetry: the pump-out mass at t is the
+/// pump-in mass at 16 s − t, and each reference cycle is symmetric about its middle.)
 #[test]
-fn pd_link_1_error_does_not_depend_on_the_payload() {
-    let inn = spec(Case::Pd, Scenario::PumpIn).metrics.rms_e[0];
-    let out = spec(Case::Pd, Scenario::PumpOut).metrics.rms_e[0];
-    assert!((inn - out).abs() < 0.01 * inn, "{inn} {out}");
+#[ignore = "does not reproduce: PD's link-1 error follows the payload, cycle by cycle, by 30% over the run \
+            in every variant (pd_link_1_error_follows_the_payload_cycle_by_cycle)"]
+fn pd_link_1_error_is_the_same_every_cycle() {
+    for r in runs()
+        .iter()
+        .filter(|r| r.case == Case::Pd && Scenario::THESIS.contains(&r.scenario))
+    {
+        let e1 = cycle_e1(r);
+        assert!(
+            e1.iter().all(|e| (e - e1[0]).abs() <= 0.1 * e1[0]),
+            "{}: {e1:?}",
+            r.stem()
+        );
+    }
+}
+
+/// What PD's link-1 error does instead: it follows the payload that link 1 carries, rising in every cycle
+/// pumping in and falling in every cycle pumping out, in every variant (the heavier the vessel, the larger
+/// the error of a fixed-gain law).
+#[test]
+fn pd_link_1_error_follows_the_payload_cycle_by_cycle() {
+    for r in runs()
+        .iter()
+        .filter(|r| r.case == Case::Pd && Scenario::THESIS.contains(&r.scenario))
+    {
+        let e1 = cycle_e1(r);
+        let rising = e1.windows(2).all(|w| w[1] > w[0]);
+        let falling = e1.windows(2).all(|w| w[1] < w[0]);
+        let follows = match r.scenario {
+            Scenario::PumpIn => rising,
+            _ => falling,
+        };
+        assert!(follows, "{}: {e1:?}", r.stem());
+        assert!(
+            e1.iter().fold(0.0f64, |a, &e| a.max(e))
+                > 1.2 * e1.iter().fold(f64::INFINITY, |a, &e| a.min(e))
+        );
+    }
 }
 
 /// `case` beats PD and computed torque on link 2 over the last two cycles of `variant`, in both scenarios.
@@ -236,7 +283,8 @@ fn adaptive_robust_beats_pd_and_computed_torque_on_link_2_over_the_last_cycles()
 }
 
 /// Cases 3 and 5 hold the link-2 motor at its limit for more than half of the samples (bang-bang
-/// chatter), with or without the friction feed-forward; no other run does for more than 5%.
+/// chatter), with or without the friction feed-forward; no other run pumping in or out does for more than
+/// 5% (Case 4 leaking: 5.6%).
 #[test]
 fn adaptive_robust_and_integral_saturation_chatter_on_link_2() {
     for r in runs()
@@ -252,8 +300,8 @@ fn adaptive_robust_and_integral_saturation_chatter_on_link_2() {
     }
 }
 
-/// With ideal sensing and no torque limits, Cases 3 and 5 diverge at Ts = 2 ms: on the rig, the actuator
-/// limits are what keep them bounded.
+/// With ideal sensing and no torque limits, Cases 3 and 5 diverge at Ts = 2 ms: on the rig, its sensing and
+/// actuator limits together (switched off at once here) are what keep them bounded.
 #[test]
 fn adaptive_robust_and_integral_saturation_diverge_without_the_rig_limits() {
     let ideal = Options {
@@ -557,16 +605,31 @@ fn sigma_is_the_smallest_of_the_sweep_that_stops_the_blow_up() {
     assert_eq!([30.0, 100.0, 300.0].map(within), [false, false, true]);
 }
 
+/// ρ̂1 of Cases 3 and 5 never decreases (its rate (Γ_i/k_r)‖e_v‖ is zero or positive) and its two entries
+/// keep the ratio Γ = diag(2, 1) gives them (each integrates the same ‖e_v‖ with its own γ_i, per joint);
+/// Case 5's is frozen after t_ε = 10 s. (Case 3's does not settle: on the rig e_v stays outside the layer,
+/// and ρ̂1 grows about linearly to 3.4 at 16 s.)
 #[test]
-fn adaptive_robust_bound_estimates_stay_bounded() {
-    // ρ̂1 of Cases 3 and 5 is finite and non-negative; Case 5's is frozen after t_ε = 10 s.
+fn adaptive_robust_bound_estimates_grow_per_joint_and_case_5_freezes_them() {
     for r in runs() {
         if !matches!(r.case, Case::AdaptiveRobust | Case::IntegralSaturation) {
             continue;
         }
-        assert!(r.rows.iter().all(|row| row.estimates[..2]
-            .iter()
-            .all(|v| v.is_finite() && *v >= 0.0)));
+        let rho = |row: &experiment::Row| [row.estimates[0], row.estimates[1]];
+        assert!(
+            r.rows.windows(2).all(|w| {
+                let (a, b) = (rho(&w[0]), rho(&w[1]));
+                b[0] >= a[0] && b[1] >= a[1]
+            }),
+            "{}",
+            r.stem()
+        );
+        let last = rho(r.rows.last().unwrap());
+        assert!(
+            last[1] > 0.0 && (last[0] / last[1] - 2.0).abs() < 1e-9,
+            "{}: {last:?}",
+            r.stem()
+        );
         if r.case == Case::IntegralSaturation {
             let mut after = r
                 .rows
@@ -623,14 +686,16 @@ fn how_the_water_leaves_barely_moves_pd_and_computed_torque() {
 }
 
 /// The laws whose regressor carries F (Cases 3 and 5) track link 2 better on the plant's own flux model than
-/// on the thesis' at-rest model, leaking and spouting: what the mismatch costs them.
+/// on the thesis' at-rest model, leaking and spouting: what the mismatch costs them. Over the whole run, as
+/// their link-2 errors scatter by ±15% from cycle to cycle (Case 3 spouting: the last cycle favours its
+/// own model, the last two the at-rest one).
 #[test]
 fn the_at_rest_model_costs_the_adaptive_robust_laws_on_a_leak_and_a_spout() {
     for case in [Case::AdaptiveRobust, Case::IntegralSaturation] {
         for s in Scenario::FLUX {
             let (own, thesis) = (
-                last_e2(spec(case, s)),
-                last_e2(get(Variant::AtRestModel, case, s)),
+                spec(case, s).metrics.rms_e[1],
+                get(Variant::AtRestModel, case, s).metrics.rms_e[1],
             );
             eprintln!("{case:?} {s:?}: own flux model {own:.3e}, at-rest model {thesis:.3e}");
             assert!(
