@@ -5,15 +5,16 @@
 //!   NaN, ∞, −1, huge, tiny or garbage values, elements duplicated, removed or inserted;
 //! * URDFs written from scratch: random trees of random joint kinds, numbers and annotations.
 //!
-//! Every input either generates code, with no NaN or infinite constant in it, or is refused with
-//! diagnostics that each read `file:line:col: message` with a position inside the file.
+//! Every input either generates code, with no NaN or infinite constant in it (but in the centre of mass of
+//! links without mass, which have none: `Model::center_of_mass` is NaN there by its definition), or is
+//! refused with diagnostics that each read `file:line:col: message` with a position inside the file; and a
+//! share of each campaign's inputs generates code, so that those checks run.
 //!
 //! The case count is seeded and small enough for the test suite; `TVDYN_FUZZ_CASES=N` runs a larger
 //! campaign (the seed stays fixed; `TVDYN_FUZZ_SEED=K` changes it). Inputs that once failed are kept in
 //! `tests/fuzz_regressions/` and replayed by `regressions_neither_panic_nor_mislead`.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};
@@ -391,14 +392,50 @@ fn m_is_rare(annotation: &Option<(u8, u8)>) -> bool {
     matches!(annotation, Some((0, 0)))
 }
 
-/// Whether the token stream has an identifier `inf` or `NaN` (how the emitter would print a non-finite
-/// constant) anywhere.
-fn has_non_finite_literal(tokens: proc_macro2::TokenStream) -> bool {
-    tokens.into_iter().any(|t| match t {
-        proc_macro2::TokenTree::Ident(i) => i == "inf" || i == "NaN",
-        proc_macro2::TokenTree::Group(g) => has_non_finite_literal(g.stream()),
-        _ => false,
+/// How the emitter prints a non-finite constant (`f64::NAN`, `f64::INFINITY`, `f64::NEG_INFINITY`:
+/// `tvdyn_codegen::emit::rust::literal`), and how `{:?}` would (`NaN`, `inf`).
+const NON_FINITE: [&str; 5] = ["NAN", "INFINITY", "NEG_INFINITY", "NaN", "inf"];
+
+/// The tokens without the body of `fn center_of_mass`, and that body.
+fn center_of_mass_apart(
+    tokens: proc_macro2::TokenStream,
+) -> (proc_macro2::TokenStream, Option<proc_macro2::TokenStream>) {
+    use proc_macro2::{Delimiter, Group, TokenTree};
+    let (mut kept, mut body, mut after_fn, mut in_signature) = (Vec::new(), None, false, false);
+    for t in tokens {
+        match t {
+            TokenTree::Ident(ref i) if after_fn && i == "center_of_mass" => in_signature = true,
+            TokenTree::Group(ref g) if in_signature && g.delimiter() == Delimiter::Brace => {
+                body = Some(g.stream());
+                in_signature = false;
+                continue;
+            }
+            TokenTree::Group(g) if !in_signature => {
+                let (inner, found) = center_of_mass_apart(g.stream());
+                body = body.or(found);
+                kept.push(TokenTree::Group(Group::new(g.delimiter(), inner)));
+                after_fn = false;
+                continue;
+            }
+            _ => {}
+        }
+        after_fn = matches!(&t, TokenTree::Ident(i) if i == "fn");
+        kept.push(t);
+    }
+    (kept.into_iter().collect(), body)
+}
+
+/// Whether the robot's moving links have no mass at its nominal values.
+fn has_no_mass(text: &str) -> bool {
+    tvdyn_codegen::load(FILE, text, &Options::default()).is_ok_and(|m| {
+        let nominal: Vec<f64> = m.phi1.iter().map(|p| p.value).collect();
+        m.total_mass(&nominal) == 0.0
     })
+}
+
+/// Whether the token stream has an identifier of [`NON_FINITE`] anywhere.
+fn has_non_finite_literal(tokens: proc_macro2::TokenStream) -> bool {
+    has_ident(tokens, &NON_FINITE)
 }
 
 /// Whether the token stream has one of the identifiers `names` anywhere (literals and comments aside).
@@ -410,9 +447,11 @@ fn has_ident(tokens: proc_macro2::TokenStream, names: &[&str]) -> bool {
     })
 }
 
-/// Inputs run, and those that generated code, by every test of this binary (printed with `--nocapture`).
-static RAN: AtomicUsize = AtomicUsize::new(0);
-static GENERATED: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    /// Inputs run, and those that generated code, by the campaign on this thread (proptest runs the cases
+    /// on the calling thread; each test is one campaign).
+    static COUNTS: std::cell::Cell<(usize, usize)> = const { std::cell::Cell::new((0, 0)) };
+}
 
 /// The property: no panic; code without non-finite constants, or positioned diagnostics.
 fn property(text: &str) -> Result<(), String> {
@@ -429,18 +468,24 @@ fn property(text: &str) -> Result<(), String> {
             .unwrap_or_default();
         format!("panicked: {what}")
     })?;
-    RAN.fetch_add(1, Ordering::Relaxed);
+    let generated = usize::from(result.is_ok());
+    COUNTS.with(|c| c.set((c.get().0 + 1, c.get().1 + generated)));
     match result {
         Ok(code) => {
-            GENERATED.fetch_add(1, Ordering::Relaxed);
             if !code.starts_with("// @generated by tvdyn-codegen") {
                 return Err("generated code without its header".into());
             }
             let tokens: proc_macro2::TokenStream = code
                 .parse()
                 .map_err(|e| format!("generated code does not lex: {e}"))?;
-            if has_non_finite_literal(tokens) {
+            let (outside, center) = center_of_mass_apart(tokens);
+            if has_non_finite_literal(outside) {
                 return Err("generated code has a NaN or infinite constant".into());
+            }
+            // The one place a NaN is the answer: the centre of mass of links with no mass, which have
+            // none (`Model::center_of_mass`'s doc; `tvdyn eval` prints null).
+            if center.is_some_and(has_non_finite_literal) && !has_no_mass(text) {
+                return Err("the centre of mass has a NaN or infinite constant with mass".into());
             }
             Ok(())
         }
@@ -516,29 +561,38 @@ fn runner(default_cases: u32, salt: u8) -> TestRunner {
     TestRunner::new_with_rng(config, TestRng::from_seed(RngAlgorithm::ChaCha, &key))
 }
 
-fn run<S: Strategy>(mut runner: TestRunner, strategy: S, text: impl Fn(&S::Value) -> String)
-where
+/// Runs a campaign: every input must hold [`property`], and at least `min_generated` of them must generate
+/// code, so that the checks on the code (its header, that it lexes, no non-finite constant) run on a share
+/// of the inputs and not on none (a campaign whose every input is refused would pass them vacuously).
+fn run<S: Strategy>(
+    mut runner: TestRunner,
+    strategy: S,
+    min_generated: f64,
+    text: impl Fn(&S::Value) -> String,
+) where
     S::Value: std::fmt::Debug,
 {
     quiet_panics_in_properties();
+    COUNTS.with(|c| c.set((0, 0)));
     let result = runner.run(&strategy, |value| {
         let t = text(&value);
         property(&t).map_err(|e| TestCaseError::fail(format!("{e}\n--- input ---\n{t}\n---")))
     });
-    eprintln!(
-        "fuzz: {} inputs so far, {} generated code, no panic",
-        RAN.load(Ordering::Relaxed),
-        GENERATED.load(Ordering::Relaxed)
-    );
+    let (ran, generated) = COUNTS.with(|c| c.get());
+    eprintln!("fuzz: {ran} inputs, {generated} generated code, no panic");
     if let Err(e) = result {
         panic!("{e}");
     }
+    assert!(
+        generated as f64 >= min_generated * ran as f64,
+        "only {generated} of {ran} inputs generated code: the campaign checks too little generated code"
+    );
 }
 
 #[test]
 fn mutated_robots_neither_panic_nor_mislead() {
     let strategy = (0..ROBOTS.len(), prop::collection::vec(mutation(), 1..5));
-    run(runner(500, 1), strategy, |(robot, mutations)| {
+    run(runner(500, 1), strategy, 0.08, |(robot, mutations)| {
         mutations
             .iter()
             .fold(ROBOTS[*robot].to_string(), |t, m| apply(&t, m))
@@ -547,7 +601,7 @@ fn mutated_robots_neither_panic_nor_mislead() {
 
 #[test]
 fn urdfs_from_scratch_neither_panic_nor_mislead() {
-    run(runner(500, 2), scratch(), Scratch::text);
+    run(runner(500, 2), scratch(), 0.04, Scratch::text);
 }
 
 #[test]
@@ -697,4 +751,35 @@ fn hostile_names_never_reach_the_code_raw() {
     if let Err(e) = result {
         panic!("{e}");
     }
+}
+
+/// The check for non-finite constants fires on what the emitter would print for one (else the campaigns'
+/// "no NaN or infinite constant" would hold vacuously), and not on the finite ones.
+#[test]
+fn the_non_finite_check_sees_what_the_emitter_prints() {
+    let code = |x: f64| -> proc_macro2::TokenStream {
+        let literal = tvdyn_codegen::emit::rust::literal(x);
+        format!("fn f() -> f64 {{ 2.0 * {literal} }}")
+            .parse()
+            .unwrap()
+    };
+    for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        assert!(has_non_finite_literal(code(x)), "{x}");
+    }
+    for x in [0.0, -1.5, 1e300, f64::MIN_POSITIVE] {
+        assert!(!has_non_finite_literal(code(x)), "{x}");
+    }
+    // Links without mass have no centre: NaN there and nowhere else; with mass, nowhere.
+    let massless = "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>\
+        <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 1\"/></joint></robot>";
+    let apart = |text: &str| {
+        let code = tvdyn_codegen::generate(FILE, text, "R", &Options::default()).unwrap();
+        center_of_mass_apart(code.parse().unwrap())
+    };
+    let (outside, center) = apart(massless);
+    assert!(has_no_mass(massless) && !has_non_finite_literal(outside));
+    assert!(center.is_some_and(has_non_finite_literal));
+    assert_eq!(property(massless), Ok(()));
+    let (_, center) = apart(ROBOTS[0]);
+    assert!(!has_no_mass(ROBOTS[0]) && !center.is_some_and(has_non_finite_literal));
 }
