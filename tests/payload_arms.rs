@@ -72,15 +72,31 @@ fn same_as_plain<
     }
 }
 
+/// The payload's matter is at rest in the world (the default flux): each of its rates enters F as
+/// `F(eᵢ) = ∂M/∂φ1ᵢ` at every state drawn and none pushes (Q = 0). `check_model` finds which, and checks
+/// `F(eᵢ)` against M's change wherever it is not zero; a payload whose F were lost would pass that alone.
+fn assert_payload_at_rest<const P1: usize>(found: tvdyn_tests::properties::FluxFound<P1>) {
+    assert!(
+        found.in_f.iter().all(|&f| f),
+        "a rate of the payload is missing from F: {:?}",
+        found.in_f
+    );
+    assert!(
+        found.in_q.iter().all(|&q| !q),
+        "a rate of the payload pushes: {:?}",
+        found.in_q
+    );
+}
+
 #[test]
 fn ur5_with_payload() {
-    check_model(&Ur5Payload, 21, 200, 3.0);
+    assert_payload_at_rest(check_model(&Ur5Payload, 21, 200, 3.0));
     same_as_plain(&Ur5Payload, &Ur5);
 }
 
 #[test]
 fn panda_with_payload() {
-    check_model(&PandaPayload, 22, 200, 3.0);
+    assert_payload_at_rest(check_model(&PandaPayload, 22, 200, 3.0));
     same_as_plain(&PandaPayload, &Panda);
 }
 

@@ -73,12 +73,12 @@ fn check_eval<const N: usize, const P0: usize, M: Model<N, P0, 0>>(
     assert_eq!(out["dof"], N);
     assert_eq!(out["phi0_names"].as_array().unwrap().len(), P0);
     let none = Vector::<0>::zeros();
-    for (s, e) in r["states"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .zip(out["results"].as_array().unwrap())
-    {
+    let (states, results) = (
+        r["states"].as_array().unwrap(),
+        out["results"].as_array().unwrap(),
+    );
+    assert_eq!(results.len(), states.len(), "one result per state");
+    for (s, e) in states.iter().zip(results) {
         let (q, qd, qdd) = (
             vector::<N>(&s["q"]),
             vector::<N>(&s["qd"]),

@@ -131,6 +131,7 @@ struct Same<'a> {
 impl Same<'_> {
     fn check<const R: usize, const C: usize>(&self, got: &Matrix<R, C>, want: &[f64], what: &str) {
         let got = row_major(got);
+        assert_eq!(got.len(), want.len(), "{} {what}: entries", self.urdf);
         let scale = want.iter().fold(1.0f64, |s, x| s.max(x.abs()));
         for (k, (g, w)) in got.iter().zip(want).enumerate() {
             assert!(
@@ -217,7 +218,13 @@ fn compare_kinematics<
     let poses = model.frame_poses(q);
     let jacobians = model.frame_jacobians(q);
     let biases = model.frame_biases(q, qd);
-    for (k, f) in e.frames().iter().enumerate() {
+    let frames = e.frames();
+    assert_eq!(
+        frames.len(),
+        NF,
+        "the evaluator's frames against the compiled code's"
+    );
+    for (k, f) in frames.iter().enumerate() {
         assert_eq!(M::FRAME_NAMES[k], f.link);
         let pose = model.frame_pose_at(q, k).unwrap();
         assert_eq!(pose, poses[k], "{} pose: one frame or all", f.link);
