@@ -188,7 +188,7 @@ fn dual_numbers_give_the_exact_partials_of_the_time_varying_dynamics() {
 }
 
 /// ∂τ/∂φ1 and ∂τ/∂φ2 need no differentiation: they are the regressor's Y1 and Y2 (the dynamics are linear in
-/// the parameters); checked here through dual numbers seeded on φ1.
+/// the parameters); checked here through dual numbers seeded on φ1, then on φ2.
 #[test]
 fn the_partials_in_the_time_varying_parameters_are_the_regressor() {
     let arm = Ur5Payload;
@@ -208,10 +208,26 @@ fn the_partials_in_the_time_varying_parameters_are_the_regressor() {
         &phi2.map(Dual::constant),
     );
     let dtau_dphi1 = Matrix::<6, P1>::from_fn(|i, k| tau[i].du[k]);
-    let y1 = arm.regressor(&q, &qd, &qd, &qdd).y1;
+    let y = arm.regressor(&q, &qd, &qd, &qdd);
     assert!(
-        rel(&dtau_dphi1, &y1) <= 1e-12,
+        rel(&dtau_dphi1, &y.y1) <= 1e-12,
         "{:e}",
-        rel(&dtau_dphi1, &y1)
+        rel(&dtau_dphi1, &y.y1)
+    );
+    let seeded = Vector::<P1, Dual<P1>>::from_fn(|i, _| Dual::variable(phi2[i], i));
+    let tau = arm.inverse_dynamics(
+        &c(&q),
+        &c(&qd),
+        &c(&qd),
+        &c(&qdd),
+        &phi1.map(Dual::constant),
+        &seeded,
+    );
+    let dtau_dphi2 = Matrix::<6, P1>::from_fn(|i, k| tau[i].du[k]);
+    assert!(y.y2.amax() > 0.0, "the payload's rates move τ");
+    assert!(
+        rel(&dtau_dphi2, &y.y2) <= 1e-12,
+        "{:e}",
+        rel(&dtau_dphi2, &y.y2)
     );
 }

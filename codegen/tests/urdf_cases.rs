@@ -841,4 +841,48 @@ fn combinations_of_joints_that_move_no_mass_are_named() {
         })
         .unwrap();
     assert!(e["pivots"].iter().all(|&d| d > 0.0), "{:?}", &e["pivots"]);
+    // At rest, M q̈ = τ − g: q̈ solved apart, by Gaussian elimination with partial pivoting.
+    let rhs: Vec<f64> = e["g"].iter().map(|g| 1.0 - g).collect();
+    let want = solve(&e["M"], &rhs);
+    let scale = want.iter().fold(1.0f64, |s, x| s.max(x.abs()));
+    for (got, want) in e["qdd"].iter().zip(&want) {
+        assert!(
+            (got - want).abs() <= 1e-9 * scale,
+            "q̈ {:?} against M⁻¹(τ − g) {want:?}",
+            &e["qdd"]
+        );
+    }
+}
+
+/// x with A x = b (A n×n, row-major), by Gaussian elimination with partial pivoting.
+fn solve(a: &[f64], b: &[f64]) -> Vec<f64> {
+    let n = b.len();
+    let mut m: Vec<Vec<f64>> = (0..n)
+        .map(|i| {
+            a[i * n..(i + 1) * n]
+                .iter()
+                .copied()
+                .chain([b[i]])
+                .collect()
+        })
+        .collect();
+    for c in 0..n {
+        let p = (c..n)
+            .max_by(|&i, &j| m[i][c].abs().total_cmp(&m[j][c].abs()))
+            .unwrap();
+        m.swap(c, p);
+        for r in c + 1..n {
+            let k = m[r][c] / m[c][c];
+            let pivot_row = m[c].clone();
+            m[r].iter_mut()
+                .zip(&pivot_row)
+                .for_each(|(x, y)| *x -= k * y);
+        }
+    }
+    let mut x = vec![0.0; n];
+    for r in (0..n).rev() {
+        let s: f64 = (r + 1..n).map(|c| m[r][c] * x[c]).sum();
+        x[r] = (m[r][n] - s) / m[r][r];
+    }
+    x
 }
