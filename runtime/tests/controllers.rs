@@ -498,37 +498,41 @@ fn saturate_clips_per_joint() {
 #[test]
 fn non_finite_inputs_are_errors_not_nan_torques() {
     let ts = 0.01;
-    let mut ctrls: Vec<Box<dyn Controller<2>>> = vec![
-        Box::new(Pd::new(gains()).unwrap()),
-        Box::new(ComputedTorque::new(law())),
-        Box::new(
-            Robust::new(
-                law(),
-                Compensator::Saturation { eps: 0.1 },
-                BoundingFunction::Regressor {
-                    kr: 2.0,
-                    norm: RegressorNorm::Full,
-                },
-            )
-            .unwrap(),
-        ),
-        Box::new(AdaptiveRobust::new(law(), bound(2.0, 0.1, [1.0, 1.0]), ts).unwrap()),
-        Box::new(
-            IntegralSaturation::new(
-                law(),
-                IntegralSaturationGains {
-                    adaptive: bound(2.0, 0.1, [1.0, 1.0]),
-                    ki: gains().kd,
-                    t_eps: 0.0,
-                },
-                ts,
-            )
-            .unwrap(),
-        ),
-        Box::new(PolynomialAdaptive::new(law(), [Vector::<1>::new(1.0); 2], ts).unwrap()),
-    ];
-    for c in ctrls.iter_mut() {
+    let every = || -> Vec<Box<dyn Controller<2>>> {
+        vec![
+            Box::new(Pd::new(gains()).unwrap()),
+            Box::new(ComputedTorque::new(law())),
+            Box::new(
+                Robust::new(
+                    law(),
+                    Compensator::Saturation { eps: 0.1 },
+                    BoundingFunction::Regressor {
+                        kr: 2.0,
+                        norm: RegressorNorm::Full,
+                    },
+                )
+                .unwrap(),
+            ),
+            Box::new(AdaptiveRobust::new(law(), bound(2.0, 0.1, [1.0, 1.0]), ts).unwrap()),
+            Box::new(
+                IntegralSaturation::new(
+                    law(),
+                    IntegralSaturationGains {
+                        adaptive: bound(2.0, 0.1, [1.0, 1.0]),
+                        ki: gains().kd,
+                        t_eps: 0.0,
+                    },
+                    ts,
+                )
+                .unwrap(),
+            ),
+            Box::new(PolynomialAdaptive::new(law(), [Vector::<1>::new(1.0); 2], ts).unwrap()),
+        ]
+    };
+    // Each controller beside a twin that sees only the good inputs.
+    for (c, twin) in every().iter_mut().zip(every().iter_mut()) {
         let good = c.step(0.0, &meas(), &refr()).unwrap();
+        assert_eq!(twin.step(0.0, &meas(), &refr()).unwrap(), good);
         let mut m = meas();
         m.q[1] = f64::NAN;
         assert_eq!(c.step(0.0, &m, &refr()), Err(ControlError::NonFiniteInput));
@@ -542,10 +546,9 @@ fn non_finite_inputs_are_errors_not_nan_torques() {
             c.step(f64::NAN, &meas(), &refr()),
             Err(ControlError::NonFiniteInput)
         );
-        // the state was not corrupted: a good input still gives a finite torque.
+        // the state was not corrupted: the next good input gives the twin's torque, to the bit.
         let again = c.step(0.0, &meas(), &refr()).unwrap();
-        assert!(again.iter().all(|v| v.is_finite()));
-        let _ = good;
+        assert_eq!(again, twin.step(0.0, &meas(), &refr()).unwrap());
     }
     // a law that overflows reports it instead of returning ∞.
     let huge = NominalModel::new(
