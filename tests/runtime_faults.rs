@@ -594,13 +594,14 @@ fn a_vessel_mass_going_negative_makes_m_indefinite_and_is_reported_when_it_does(
     let eig = NskTwoLink
         .mass_matrix(&last_q, &phi1)
         .symmetric_eigenvalues();
-    // near the reported time M has a non-positive eigenvalue, one sample before it was positive definite
+    // at the reported time M (at the last sample's configuration) has a non-positive eigenvalue; a
+    // sample before, it was positive definite
     let (phi1_before, _) = plant.schedule.0(t - TS);
     let eig_before = NskTwoLink
         .mass_matrix(&last_q, &phi1_before)
         .symmetric_eigenvalues();
     assert!(
-        eig.min() < 1e-2 && eig_before.min() > 0.0,
+        eig.min() <= 0.0 && eig_before.min() > 0.0,
         "eigenvalues at t = {t}: {eig:?}, a sample before: {eig_before:?}"
     );
     assert!(err
@@ -670,17 +671,9 @@ fn a_diverging_loop_is_reported_at_the_speed_limit_and_a_non_finite_one_without_
     let err = sim
         .run(&mut runaway, reference, 100_000, |_, _| {})
         .unwrap_err();
-    assert!(
-        matches!(
-            err,
-            SimError::NonFinite { .. }
-                | SimError::Control {
-                    error: ControlError::NonFiniteTorque | ControlError::NonFiniteInput,
-                    ..
-                }
-        ),
-        "{err}"
-    );
+    // (the integration overflows within a sample, before the controller sees a state it cannot use)
+    assert!(matches!(err, SimError::NonFinite { t } if t > 0.0), "{err}");
+    assert!(err.to_string().starts_with("non-finite plant state"));
 }
 
 /// A three-joint `arm` whose M is singular at every state: at 20 seeded states `m_there` checks M and
