@@ -130,22 +130,22 @@ fn main() {
         };
         let _ = writeln!(
             out,
-            "pub struct {name};\n{code}\n/// What {name} was generated from.\npub const {}: (&str, [&str; 2]) = ({:?}, [{:?}, {:?}]);\n",
+            "pub struct {name};\n{code}\n/// What {name} was generated from: robot, links base, upper, fore, tool, \
+             joints shoulder, elbow, mount.\npub const {}: [&str; 8] = {names:?};\n",
             name.to_uppercase(),
-            names[0],
-            names[5],
-            names[6]
         );
         made += 1;
     }
     let _ = writeln!(
         out,
-        "/// A robot name and two joint names.\npub type Names = (&'static str, [&'static str; 2]);\n\
+        "/// The names a model reports: robot, joints, frames (links), φ0 and φ1.\n\
+         pub type Names = (&'static str, Vec<&'static str>, Vec<&'static str>, Vec<&'static str>, Vec<&'static str>);\n\
          /// Every sample: the names it was given, and the model's own.\n\
-         pub fn samples() -> Vec<(Names, Names)> {{ vec![{}] }}",
+         pub fn samples() -> Vec<([&'static str; 8], Names)> {{ vec![{}] }}",
         (0..made)
             .map(|i| format!(
-                "(HOSTILE{i}, (Hostile{i}::ROBOT, Hostile{i}::JOINT_NAMES))"
+                "(HOSTILE{i}, (Hostile{i}::ROBOT, Hostile{i}::JOINT_NAMES.to_vec(), Hostile{i}::FRAME_NAMES.to_vec(), \
+                 Hostile{i}::PHI0_NAMES.to_vec(), Hostile{i}::PHI1_NAMES.to_vec()))"
             ))
             .collect::<Vec<_>>()
             .join(", ")
