@@ -9,7 +9,8 @@
 //! the part of F_all of the comoving and jet links. Matter leaving at rest takes no kinetic energy with it
 //! (the arm loses ½ q̇ᵀ F q̇ to stopping it); comoving matter takes its own, ½ q̇ᵀ F_moving q̇ < 0 when
 //! draining; a jet's thrust works at q̇ᵀ Q. Checked in simulation for each mode, by the simulator's own
-//! integration of the arm.
+//! integration of the arm, with F and Q in the balance as the mode defines them (not the model's), so that
+//! a model whose F or Q were wrong would not balance: the balance with another mode's F and Q does not.
 //!
 //! **Particles.** The vessel as a rigid body plus pairs of particles at ±r from its centre (so that its
 //! centre of mass stays put and its inertia drops by 2 δm r² a pair), on the thesis' hand-derived model of
@@ -95,8 +96,10 @@ impl tvdyn::control::Controller<2> for OpenLoop {
     fn reset(&mut self) {}
 }
 
-/// ΔT and the integral of the balance's right-hand side over a simulated run of `model` draining.
-fn energy_balance<M: Model<2, 5, 2> + Copy>(model: M) -> (f64, f64, f64) {
+/// ΔT and the integral of the balance's right-hand side over a simulated run of `model` draining, the
+/// right-hand side with F and Q as `mode` defines them, not as the model computes them: at rest F = F_all
+/// and Q = 0; comoving F = 0 and Q = 0; a jet F = 0 and Q = ṁ J_portᵀ R u (the particles' push, below).
+fn energy_balance<M: Model<2, 5, 2> + Copy>(model: M, mode: Flux) -> (f64, f64, f64) {
     let ts = 0.001;
     let plant = Plant::new(model, schedule(DRAIN));
     let mut sim = Simulator::new(plant, ts, 4, Vector::<2>::new(0.3, -0.4))
@@ -109,11 +112,20 @@ fn energy_balance<M: Model<2, 5, 2> + Copy>(model: M) -> (f64, f64, f64) {
     // Over a zero-order-hold interval τ is constant, so ∫ q̇ᵀτ dt = τᵀ Δq exactly; the rest by trapezoids.
     let power = |t: f64, q: &Vector<2>, qd: &Vector<2>| {
         let (phi1, phi2) = schedule(DRAIN).at(t);
-        let f = model.mass_rate_term(q, &phi2);
         let f_all = model.mass_matrix(q, &phi2) - model.mass_matrix(q, &Vector::zeros());
+        let (f, thrust) = match mode {
+            Flux::AtRest => (f_all, Vector::zeros()),
+            Flux::Comoving => (Matrix::zeros(), Vector::zeros()),
+            Flux::Jet => {
+                let port = jacobian(q, L2 + SPOUT[0], SPOUT[1]);
+                (
+                    Matrix::zeros(),
+                    port.transpose() * jet_velocity(q) * DRAIN.rate,
+                )
+            }
+        };
         let quad = |m: Matrix<2, 2>| (qd.transpose() * m * qd)[0];
-        qd.dot(&(model.flux_force(q, &phi2) - model.gravity(q, &phi1))) - 0.5 * quad(f)
-            + 0.5 * quad(f_all - f)
+        qd.dot(&(thrust - model.gravity(q, &phi1))) - 0.5 * quad(f) + 0.5 * quad(f_all - f)
     };
     let (q0, qd0) = sim.state();
     let t0 = plant.kinetic_energy(0.0, &q0, &qd0);
@@ -133,9 +145,12 @@ fn energy_balance<M: Model<2, 5, 2> + Copy>(model: M) -> (f64, f64, f64) {
 #[test]
 fn kinetic_energy_balances_in_every_mode() {
     let runs = [
-        (Flux::AtRest, energy_balance(NskTwoLink)),
-        (Flux::Comoving, energy_balance(NskTwoLinkLeak)),
-        (Flux::Jet, energy_balance(NskTwoLinkSpout)),
+        (Flux::AtRest, energy_balance(NskTwoLink, Flux::AtRest)),
+        (
+            Flux::Comoving,
+            energy_balance(NskTwoLinkLeak, Flux::Comoving),
+        ),
+        (Flux::Jet, energy_balance(NskTwoLinkSpout, Flux::Jet)),
     ];
     for (mode, (delta, balance, flux_terms)) in runs {
         let scale = delta.abs().max(balance.abs());
@@ -146,6 +161,27 @@ fn kinetic_energy_balances_in_every_mode() {
         assert!(
             (delta - balance).abs() < 1e-7 * scale,
             "{mode:?}: ΔT = {delta}, the balance gives {balance}"
+        );
+    }
+    // And with another mode's F and Q a model does not balance: the check tells the modes apart.
+    let crossed = [
+        (
+            "at rest with comoving's",
+            energy_balance(NskTwoLink, Flux::Comoving),
+        ),
+        (
+            "comoving with a jet's",
+            energy_balance(NskTwoLinkLeak, Flux::Jet),
+        ),
+        (
+            "a jet with at rest's",
+            energy_balance(NskTwoLinkSpout, Flux::AtRest),
+        ),
+    ];
+    for (what, (delta, balance, _)) in crossed {
+        assert!(
+            (delta - balance).abs() > 1e-3 * delta.abs().max(balance.abs()),
+            "{what} F and Q balances: ΔT = {delta}, {balance}"
         );
     }
     // The modes are different physics: the three kinetic energies part by far more than the tolerance.
