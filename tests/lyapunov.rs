@@ -422,6 +422,24 @@ fn outer(a: &At, rho1_hat: f64, layer: bool) -> (f64, f64) {
     (ev_tau1, rate)
 }
 
+/// e_vᵀτ1 and ρ̂1' of the controller at this sample: a copy of it stepped on the loop's state, its τ less
+/// the inner law's τ0 (3.10), and its estimate's change over the step divided by Ts.
+fn controllers_outer(
+    lp: &Loop<AdaptiveRobust<NskThesis, 2, 3, 2>>,
+    law: &InnerLaw<NskThesis, 2, 3, 2>,
+    a: &At,
+    ts: f64,
+) -> (f64, f64) {
+    let (q, qd) = lp.sim.state();
+    let (m, r) = (Measurement { q, qd }, reference(a.t));
+    let mut probe = lp.controller;
+    let tau = probe.step(a.t, &m, &r).unwrap();
+    let (s, y) = law.prepare(a.t, &m, &r).unwrap();
+    let tau1 = tau - law.torque(&s, &y);
+    let rate = (scalar(probe.rho1()) - scalar(lp.controller.rho1())) / ts;
+    (a.s.e_v.dot(&tau1), rate)
+}
+
 /// A Theorem 3.2 run pumping at `rate`, sampled at `ts`, booked as `V̇ = −e_vᵀ(K_D + ½F)e_v + R` and
 /// without ½F; at every sample R is held to the proof's bounds.
 fn theorem_3_2(rate: f64, ts: f64) -> [f64; 2] {
@@ -433,7 +451,16 @@ fn theorem_3_2(rate: f64, ts: f64) -> [f64; 2] {
     let b = lp.balance(samples(2.0, ts), |lp, a| {
         let (kinetic, d) = lp.kinetic(a);
         let rho1_hat = scalar(lp.controller.rho1());
-        let (ev_tau1, rho_rate) = outer(a, rho1_hat, true);
+        // The controller's own τ1 and ρ̂1' (a copy stepped at this sample), held to (3.23)–(3.24) as
+        // `outer` writes them; R is booked with the controller's, so that its bounds test the controller.
+        let (ev_tau1, rho_rate) = controllers_outer(lp, &law, a, ts);
+        let (want_tau1, want_rate) = outer(a, rho1_hat, true);
+        let scale = want_tau1.abs().max(1.0);
+        assert!(
+            (ev_tau1 - want_tau1).abs() <= 1e-9 * scale && (rho_rate - want_rate).abs() <= 1e-9 * want_rate.max(1.0),
+            "t = {}: the controller's e_vᵀτ1, ρ̂1' = {ev_tau1}, {rho_rate}; (3.23)–(3.24): {want_tau1}, {want_rate}",
+            a.t
+        );
         let r = a.s.e_v.dot(&a.y_phi) + ev_tau1 - (rho1 - rho1_hat) * rho_rate / GAMMA;
         let n = a.s.e_v.norm();
         let bound = if n > EPS {
