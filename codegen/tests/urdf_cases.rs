@@ -886,3 +886,43 @@ fn solve(a: &[f64], b: &[f64]) -> Vec<f64> {
     }
     x
 }
+
+/// A vessel filled on a turret: its mass sits on the axis of a joint that turns about gravity, so its
+/// regressor column is zero (it moves neither M nor g), yet the centre of mass and V read it. It is kept as
+/// an input (before, the emitter stopped with "variable turret.m has no binding in potential_energy").
+#[test]
+fn a_time_varying_mass_that_moves_neither_m_nor_g_is_still_an_input_of_the_centre_of_mass() {
+    let text = fixture("vessel_on_turret.urdf");
+    let model = load("vessel_on_turret.urdf", &text);
+    let names: Vec<&str> = model.phi1.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(names, ["turret.m"]);
+    code("vessel_on_turret.urdf", &text);
+    let evaluator = Evaluator::new(&model);
+    let at = |m: f64| {
+        let state = State {
+            phi1: vec![m],
+            phi2: vec![0.0],
+            ..random_state(&mut SplitMix64::new(3), 2)
+        };
+        evaluator.eval(&state).unwrap()
+    };
+    let (light, heavy) = (at(1.0), at(3.0));
+    for key in ["M", "g", "C", "tau"] {
+        assert_eq!(
+            light[key], heavy[key],
+            "{key} does not read the turret's mass"
+        );
+    }
+    assert!(heavy["Y1"].iter().all(|&y| y == 0.0), "{:?}", &heavy["Y1"]);
+    // The turret's centre is at (0, 0, 0.1), the arm's elsewhere: the centre of mass moves toward it.
+    let toward = |e: &Evaluation| (e["com"][0].powi(2) + e["com"][1].powi(2)).sqrt();
+    assert!(
+        toward(&heavy) < toward(&light),
+        "{:?} {:?}",
+        &light["com"],
+        &heavy["com"]
+    );
+    // V = −Σ m gᵀc: 2 kg more at 0.1 m height.
+    let dv = heavy["potential_energy"][0] - light["potential_energy"][0];
+    assert!((dv - 2.0 * 9.81 * 0.1).abs() < 1e-12, "{dv}");
+}

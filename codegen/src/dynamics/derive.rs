@@ -163,7 +163,7 @@ pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> Sym
     let mut forms = Vec::new();
     let u = unfolded(&mut b, &s, &mut forms);
     let (derived, jets) = c_and_tau_candidates(&mut b, &s, &u);
-    let (keep0, keep1) = kept_columns(&b.g, &derived.columns[0].1, &s.state, &jets);
+    let (keep0, keep1) = kept_columns(&b.g, &derived.columns[0].1, &s.state, &jets, &s.params.phi1);
     let mut fold = Fold::new(&mut b, &s.params);
     let dynamics = folded_dynamics(&mut b, &mut fold, &s, &u, &derived.coriolis, &mut forms);
     let (phi, y_blocks) = chosen_regressor(&b.g, &s, &derived, (&keep0, &keep1), &mut forms);
@@ -428,15 +428,22 @@ fn c_and_tau_candidates(
 
 /// Which parameters of φ0 and of φ1 (and φ2) to keep: those whose column is not identically zero,
 /// structurally or (trigonometric identities the graph does not apply) at every one of many random states.
-/// Any form's columns serve (they are equal as functions).
+/// Any form's columns serve (they are equal as functions). A time-varying mass is kept whatever its column:
+/// the centre of mass reads every mass (and V every mass off a vertical axis), so a mass on the axis of a
+/// joint that turns about gravity's direction (a vessel on a turret), which moves neither M nor g, is
+/// still an input of `center_of_mass` and `potential_energy`.
 fn kept_columns(
     g: &Graph,
     columns: &Columns,
     state: &State,
     jets: &[flux::Jet],
+    phi1: &[Parameter],
 ) -> (Vec<bool>, Vec<bool>) {
     let keep0 = nonzero_columns(g, &columns.phi0, &state.all());
     let mut keep1 = nonzero_columns(g, &columns.phi1, &state.all());
+    for (k, p) in keep1.iter_mut().zip(phi1) {
+        *k |= p.name.ends_with(".m");
+    }
     if !jets.is_empty() {
         // A jet's mass may not enter M (a point mass on a joint axis) and still push through its rate.
         let thrust = nonzero_columns(g, &columns.phi2, &state.all());
