@@ -202,8 +202,11 @@ fn moving_leaders(urdf: &Urdf, holds: &[Option<(f64, Why)>]) -> Vec<Option<Strin
 /// Holds every moving joint that `<mimic>`s a held one where the coupling puts it (q = multiplier ·
 /// q_held + offset) unless `lock` names it (its user's coordinate stands): holding a gripper's driving
 /// finger holds the fingers that follow it, and off the chain to a tip each follower sits where its
-/// leader's 0 puts it. A follower of a follower is reached by passes (at most one a joint). The errors: a
-/// `<mimic>` whose multiplier or offset is not a number, where it is so read.
+/// leader's 0 puts it. A follower of a follower is reached by passes (at most one a joint, and one more to
+/// see nothing change). The errors: a `<mimic>` whose multiplier or offset is not a number, where it is so
+/// read; a coordinate the follower cannot be held at ([`coordinate_problem`]: too large, a floating joint
+/// off 0, no axis to move along), which the checks, seeing it fixed, would no longer look at; and a cycle
+/// of `<mimic>`s whose offsets move each other at every pass.
 fn follow_mimics(urdf: &Urdf, holds: &mut [Option<(f64, Why)>]) -> Vec<String> {
     let index: HashMap<&str, usize> = urdf
         .joints
@@ -212,7 +215,7 @@ fn follow_mimics(urdf: &Urdf, holds: &mut [Option<(f64, Why)>]) -> Vec<String> {
         .map(|(k, j)| (j.name.as_str(), k))
         .collect();
     let mut errors = Vec::new();
-    for _pass in 0..urdf.joints.len() {
+    for _pass in 0..=urdf.joints.len() {
         let mut changed = false;
         for (k, joint) in urdf.joints.iter().enumerate() {
             let Some(Mimic {
@@ -241,6 +244,21 @@ fn follow_mimics(urdf: &Urdf, holds: &mut [Option<(f64, Why)>]) -> Vec<String> {
                 }
                 continue;
             }
+            if let Some(why) = (joint.kind != JointKind::Fixed)
+                .then(|| coordinate_problem(joint, at))
+                .flatten()
+            {
+                let e = format!(
+                    "lock: joint {:?} follows joint {leader:?} by its <mimic> (line {}) to {}: {why}; name it in lock to hold it yourself",
+                    joint.name,
+                    pos.line,
+                    number(at)
+                );
+                if !errors.contains(&e) {
+                    errors.push(e);
+                }
+                continue;
+            }
             let hold = Some((at, Why::Following(leader.clone())));
             if holds[k] != hold {
                 holds[k] = hold;
@@ -248,10 +266,65 @@ fn follow_mimics(urdf: &Urdf, holds: &mut [Option<(f64, Why)>]) -> Vec<String> {
             }
         }
         if !changed {
-            break;
+            return errors;
         }
     }
+    // Passes that still change the holds after one a joint go round a cycle of <mimic>s (each offset
+    // moving the next), which puts no joint anywhere.
+    errors.push(format!(
+        "lock: the <mimic>s of joints {} follow each other round a cycle: expected each to follow a joint that does not follow it back",
+        mimic_cycle(urdf, &index).join(", ")
+    ));
     errors
+}
+
+/// The joints of a cycle of `<mimic>`s, quoted, in the order they follow each other (none where there is
+/// no cycle).
+fn mimic_cycle(urdf: &Urdf, index: &HashMap<&str, usize>) -> Vec<String> {
+    let leader = |k: usize| match &urdf.joints[k].mimic {
+        Some(Mimic { joint: Some(l), .. }) => index.get(l.as_str()).copied(),
+        _ => None,
+    };
+    for start in 0..urdf.joints.len() {
+        let mut seen = vec![start];
+        let mut k = start;
+        while let Some(next) = leader(k) {
+            if let Some(at) = seen.iter().position(|&j| j == next) {
+                return seen[at..]
+                    .iter()
+                    .map(|&j| format!("{:?}", urdf.joints[j].name))
+                    .collect();
+            }
+            seen.push(next);
+            k = next;
+        }
+    }
+    Vec::new()
+}
+
+/// What is wrong with holding `joint` at `at` beyond its being finite, if anything: the magnitude every
+/// number of a URDF is held to ([`crate::check::MAX_MAGNITUDE`], so that the held pose stays finite); a
+/// floating or planar joint has more than one coordinate, so only 0 holds it at its `<origin>`; and a joint
+/// held elsewhere than 0 needs an axis to move along.
+fn coordinate_problem(joint: &crate::urdf::Joint, at: f64) -> Option<String> {
+    let axis = joint.axis.0;
+    if at.abs() > crate::check::MAX_MAGNITUDE {
+        Some(format!(
+            "expected a coordinate of at most {} in magnitude",
+            number(crate::check::MAX_MAGNITUDE)
+        ))
+    } else if at != 0.0 && matches!(joint.kind, JointKind::Floating | JointKind::Planar) {
+        Some(
+            "a floating or planar joint has more than one coordinate: expected 0, its <origin>"
+                .into(),
+        )
+    } else if at != 0.0 && (axis.iter().all(|&x| x == 0.0) || !axis.iter().all(|x| x.is_finite())) {
+        Some(format!(
+            "its axis is {axis:?}: expected a direction to move along"
+        ))
+    } else {
+        None
+    }
 }
 
 /// What is wrong with holding `lock.joint` at `lock.at`, if anything: the joint must be in the file (the
@@ -310,7 +383,8 @@ fn check_hold(urdf: &Urdf, locks: &[Lock], lock: &Lock) -> Option<String> {
             number(lock.at)
         ));
     }
-    None
+    coordinate_problem(joint, lock.at)
+        .map(|why| format!("lock: joint {name:?} held at {}: {why}", number(lock.at)))
 }
 
 /// The joints the chain's ends hold, with why: with `tip`, every joint off the path from the file's root to
@@ -603,5 +677,144 @@ mod tests {
         let e = ends(Some("ee"), Some("dd")).unwrap_err().to_string();
         assert!(e.contains("tip: robot \"r\" has no link \"ee\""), "{e}");
         assert!(e.contains("root: robot \"r\" has no link \"dd\""), "{e}");
+    }
+
+    /// A gripper: `drive` on the chain's side branch, `follow` `<mimic>`king it with `follower` (its
+    /// attributes and axis), and `spin` the one moving joint of the chain.
+    fn gripper(follower: &str, axis: &str) -> String {
+        format!(
+            r#"<robot name="g"><link name="a"/>
+  <joint name="spin" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>
+  <link name="b"/>
+  <joint name="drive" type="prismatic"><parent link="b"/><child link="c"/><axis xyz="1 0 0"/></joint>
+  <link name="c"/>
+  <joint name="follow" type="prismatic"><parent link="b"/><child link="d"/><axis xyz="{axis}"/>{follower}</joint>
+  <link name="d"/>
+</robot>"#
+        )
+    }
+
+    fn lock_in(text: &str, locks: &[Lock]) -> Result<Vec<Locked>, Diagnostics> {
+        let mut urdf = crate::urdf::parse("g.urdf", text).unwrap();
+        lock_joints("g.urdf", &mut urdf, locks, None, None)
+    }
+
+    /// A follower is held where its `<mimic>` puts it, and there it meets the rules a named joint does
+    /// (the checks see it fixed and no longer look): no axis, or a coordinate past every URDF number's
+    /// magnitude, is refused at the `<mimic>`, naming it; at 0 the same follower is fine.
+    #[test]
+    fn a_follower_is_held_to_the_rules_of_a_named_joint() {
+        let refused = |follower: &str, axis: &str, why: &str| {
+            let e = lock_in(&gripper(follower, axis), &[Lock::at_zero("drive")])
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains(
+                    "lock: joint \"follow\" follows joint \"drive\" by its <mimic> (line 6)"
+                ) && e.contains(why),
+                "{e}"
+            );
+        };
+        refused(
+            r#"<mimic joint="drive" offset="0.5"/>"#,
+            "0 0 0",
+            "its axis is [0.0, 0.0, 0.0]",
+        );
+        refused(
+            r#"<mimic joint="drive" offset="1e300"/>"#,
+            "1 0 0",
+            "to 1e300: expected a coordinate of at most 1000000",
+        );
+        let held = lock_in(
+            &gripper(r#"<mimic joint="drive"/>"#, "0 0 0"),
+            &[Lock::at_zero("drive")],
+        )
+        .unwrap();
+        assert_eq!(held.len(), 2, "{held:?}");
+        // Named in lock, the user's coordinate stands and is checked as theirs.
+        let named = [
+            Lock::at_zero("drive"),
+            Lock {
+                joint: "follow".into(),
+                at: 0.01,
+            },
+        ];
+        let e = lock_in(
+            &gripper(r#"<mimic joint="drive" offset="0.5"/>"#, "0 0 0"),
+            &named,
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("lock: joint \"follow\" has axis"),
+            "{e}"
+        );
+    }
+
+    /// A named coordinate is held to the magnitude of every URDF number, and a floating or planar joint,
+    /// which has more than one coordinate, only at 0.
+    #[test]
+    fn a_named_coordinate_is_bounded_and_a_floating_joint_held_only_at_0() {
+        let text = gripper("", "1 0 0");
+        let e = lock_in(
+            &text,
+            &[Lock {
+                joint: "drive".into(),
+                at: 1e200,
+            }],
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains(
+                "lock: joint \"drive\" held at 1e200: expected a coordinate of at most 1000000"
+            ),
+            "{e}"
+        );
+        assert!(lock_in(
+            &text,
+            &[Lock {
+                joint: "drive".into(),
+                at: 1e6
+            }]
+        )
+        .is_ok());
+        for kind in ["floating", "planar"] {
+            let text = text.replace(
+                r#"name="drive" type="prismatic""#,
+                &format!(r#"name="drive" type="{kind}""#),
+            );
+            let e = lock_in(
+                &text,
+                &[Lock {
+                    joint: "drive".into(),
+                    at: 0.3,
+                }],
+            )
+            .unwrap_err();
+            assert!(
+                e.to_string()
+                    .contains("a floating or planar joint has more than one coordinate"),
+                "{kind}: {e}"
+            );
+            assert!(lock_in(&text, &[Lock::at_zero("drive")]).is_ok(), "{kind}");
+        }
+    }
+
+    /// Two joints that `<mimic>` each other with offsets have no place to be held: each pass moves both.
+    /// With no offset they agree at 0, and nothing is said.
+    #[test]
+    fn a_cycle_of_mimics_is_refused_naming_its_joints() {
+        let cycle = gripper(r#"<mimic joint="drive" offset="0.01"/>"#, "1 0 0").replace(
+            r#"name="drive" type="prismatic"><parent link="b"/><child link="c"/><axis xyz="1 0 0"/>"#,
+            r#"name="drive" type="prismatic"><parent link="b"/><child link="c"/><axis xyz="1 0 0"/><mimic joint="follow" offset="0.01"/>"#,
+        );
+        // Off the chain to `b`, both are held, each where the other's coordinate puts it.
+        let off_chain = |text: &str| {
+            let mut urdf = crate::urdf::parse("g.urdf", text).unwrap();
+            lock_joints("g.urdf", &mut urdf, &[], Some("b"), None)
+        };
+        let e = off_chain(&cycle).unwrap_err().to_string();
+        assert!(e.contains("lock: the <mimic>s of joints \"drive\", \"follow\" follow each other round a cycle"), "{e}");
+        let still = cycle.replace(r#" offset="0.01""#, "");
+        assert!(off_chain(&still).is_ok());
     }
 }
