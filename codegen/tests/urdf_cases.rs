@@ -926,3 +926,37 @@ fn a_time_varying_mass_that_moves_neither_m_nor_g_is_still_an_input_of_the_centr
     let dv = heavy["potential_energy"][0] - light["potential_energy"][0];
     assert!((dv - 2.0 * 9.81 * 0.1).abs() < 1e-12, "{dv}");
 }
+
+/// urdfdom reads `<axis>` only for a joint that moves along one: on a fixed joint an `<axis/>` without xyz,
+/// or with two numbers, is valid URDF (exporters write them) and is not read; on a moving joint it is an
+/// error as before.
+#[test]
+fn a_fixed_joints_axis_is_not_read() {
+    let arm = |flange_axis: &str, elbow_axis: &str| {
+        format!(
+            r#"<robot name="r"><link name="base"/>
+  <link name="arm"><inertial><origin xyz="0.3 0 0"/><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="tool"><inertial><mass value="0.5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="elbow" type="continuous"><parent link="base"/><child link="arm"/>{elbow_axis}</joint>
+  <joint name="flange" type="fixed"><parent link="arm"/><child link="tool"/><origin xyz="0.6 0 0"/>{flange_axis}</joint>
+</robot>"#
+        )
+    };
+    let good = r#"<axis xyz="0 0 1"/>"#;
+    let plain = load("plain.urdf", &arm("", good));
+    for written in [
+        r#"<axis/>"#,
+        r#"<axis xyz="0 0"/>"#,
+        r#"<axis xyz="nan 0 0"/>"#,
+    ] {
+        let model = load("fixed_axis.urdf", &arm(written, good));
+        same_numbers(&plain, &model, written);
+    }
+    for written in [r#"<axis/>"#, r#"<axis xyz="0 0"/>"#] {
+        let e = tvdyn_codegen::load("moving_axis.urdf", &arm("", written), &Options::default())
+            .map(|_| ())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("<axis> of joint \"elbow\""), "{written}: {e}");
+    }
+}

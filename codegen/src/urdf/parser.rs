@@ -669,7 +669,12 @@ impl<'a, 'input> Parser<'a, 'input> {
         let parent = self.link_ref(node, "parent", &what, &meant);
         let child = self.link_ref(node, "child", &what, &meant);
         let origin = self.origin(node, &what);
-        let axis = self.joint_axis(node, &what, pos)?;
+        // urdfdom reads <axis> only for a joint that moves along one: a fixed or floating joint's is not
+        // read (an `<axis/>` without xyz there is valid URDF), and theirs stays the default.
+        let axis = match kind {
+            JointKind::Fixed | JointKind::Floating => ([1.0, 0.0, 0.0], pos),
+            _ => self.joint_axis(node, &what, pos)?,
+        };
         let mimic = self.named(node, "mimic").next().map(|m| self.mimic(m));
         let limit = self.named(node, "limit").next().and_then(|l| {
             let number = |key| l.attribute(key).and_then(|v| v.trim().parse::<f64>().ok());
