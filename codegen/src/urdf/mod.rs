@@ -240,14 +240,17 @@ pub fn parse(file: &str, text: &str) -> Result<Urdf, Diagnostics> {
     };
     // A namespace prefix used undeclared (Gazebo's, in old ROS descriptions) is declared and the parse
     // redone, its positions those of the file as written.
-    if let Some(declared) = xml::declare_prefixes(text, &e) {
-        if let Ok(doc) =
-            roxmltree::Document::parse_with_options(&declared.text, xml::parsing_options())
-        {
-            return read(file, &doc, LineIndex::skipping(text, &declared), errors);
+    // Where the file has another XML error too, that one is reported, at its place in the file as written
+    // (not the prefix, which TinyXML and urdfdom accept).
+    let (pos, message) = match xml::declare_prefixes(text, &e) {
+        Some(declared) => {
+            match roxmltree::Document::parse_with_options(&declared.text, xml::parsing_options()) {
+                Ok(doc) => return read(file, &doc, LineIndex::skipping(text, &declared), errors),
+                Err(other) => xml::declared_error(text, &declared, &other),
+            }
         }
-    }
-    let (pos, message) = xml::xml_error(text, &e);
+        None => xml::xml_error(text, &e),
+    };
     errors.error(pos, message);
     Err(errors.fail())
 }
@@ -471,6 +474,19 @@ mod tests {
             e.starts_with("f.urdf:4:"),
             "the error of the file as written: {e}"
         );
+        // Another XML error beside the prefixes is that error, at its place, not the prefix's: on a line
+        // below the root's, and on the root's line after the declarations' insertion.
+        let typo = gazebo.replace("</link>\n  <joint", "</lnk>\n  <joint");
+        let e = parse("f.urdf", &typo).unwrap_err().to_string();
+        let col = typo.lines().nth(5).unwrap().find("</lnk>").unwrap() + 1;
+        assert!(
+            e.contains(&format!("f.urdf:6:{col}: ")) && e.contains("'lnk'"),
+            "{e}"
+        );
+        let on_root = gazebo.replace(r#"<link name="base"/>"#, r#"<link name="base" x=1/>"#);
+        let e = parse("f.urdf", &on_root).unwrap_err().to_string();
+        let col = on_root.lines().nth(2).unwrap().find("x=1").unwrap() + 3;
+        assert!(e.contains(&format!("f.urdf:3:{col}: ")), "{e}");
     }
 
     /// Redundant data that other readers take is accepted where it agrees with what it repeats, and

@@ -136,6 +136,28 @@ pub(super) fn declare_prefixes(text: &str, error: &roxmltree::Error) -> Option<D
     None
 }
 
+/// [`xml_error`] of the parse of `declared`, placed in `text` as written: the declarations were inserted
+/// on the root element's line (ASCII, one byte a character), so a column past them there moves back by
+/// their length, and every other position is the same.
+pub(super) fn declared_error(
+    text: &str,
+    declared: &Declared,
+    e: &roxmltree::Error,
+) -> (Pos, String) {
+    let (pos, message) = xml_error(&declared.text, e);
+    let root = pos_of_offset(text, declared.at);
+    let inserted = u32::try_from(declared.text.len() - text.len()).unwrap_or(u32::MAX);
+    let pos = if pos.line == root.line && pos.col > root.col {
+        Pos {
+            col: pos.col.saturating_sub(inserted).max(root.col),
+            ..pos
+        }
+    } else {
+        pos
+    };
+    (pos, message)
+}
+
 /// The byte offset just after the root element's name: past the prolog's declaration, processing
 /// instructions and comments, the first `<` that opens an element.
 fn root_name_end(text: &str) -> Option<usize> {
