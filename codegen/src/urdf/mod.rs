@@ -524,5 +524,31 @@ mod tests {
         ] {
             assert!(e.contains(&want), "{want}\nnot in\n{e}");
         }
+        // A NaN lower entry is not its twin either (a comparison with NaN is never within a tolerance).
+        let nan = robot(r#"rpy="0 0 0""#, r#"iyx="nan""#);
+        let e = parse("r.urdf", &nan).unwrap_err().to_string();
+        assert!(e.contains("iyx=\"NaN\" is not ixy=\"0.1\""), "{e}");
+    }
+
+    /// An attribute of another namespace on `<time_varying>` belongs to another tool, as on every element:
+    /// ignored, whatever its local name (before, `x:foo` was refused as an unknown "foo" and `x:inertia`
+    /// passed the check but was not read).
+    #[test]
+    fn a_namespaced_annotation_attribute_belongs_to_another_tool() {
+        let robot = |extra: &str| {
+            format!(
+                r#"<robot name="r" xmlns:x="urn:x"><link name="base"/>
+<link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial><time_varying mass="true"{extra}/></link>
+<joint name="j" type="continuous"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/></joint></robot>"#
+            )
+        };
+        let plain = parse("r.urdf", &robot("")).unwrap();
+        for extra in [r#" x:foo="1""#, r#" x:inertia="true""#] {
+            assert_eq!(parse("r.urdf", &robot(extra)).unwrap(), plain, "{extra}");
+        }
+        let e = parse("r.urdf", &robot(r#" foo="1""#))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("unknown attribute \"foo\""), "{e}");
     }
 }

@@ -387,7 +387,8 @@ impl<'a, 'input> Parser<'a, 'input> {
             );
             ok = false;
         }
-        for a in node.attributes() {
+        // An attribute of another namespace belongs to another tool, as everywhere (`known_attributes`).
+        for a in node.attributes().filter(|a| a.namespace().is_none()) {
             if !ANNOTATION_ATTRIBUTES.contains(&a.name()) {
                 let p = self.attr_pos(node, a.name());
                 let hint = match near_miss(a.name(), ANNOTATION_ATTRIBUTES) {
@@ -626,7 +627,8 @@ impl<'a, 'input> Parser<'a, 'input> {
                 continue;
             };
             let expected = moments[MOMENTS.iter().position(|m| *m == twin).unwrap_or(0)];
-            if (value - expected).abs() > 1e-9 * scale {
+            // Written so that a NaN (never within anything) differs too.
+            if !((value - expected).abs() <= 1e-9 * scale) {
                 let p = self.attr_pos(node, lower);
                 self.errors.error(
                     p,
