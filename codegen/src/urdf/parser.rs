@@ -627,8 +627,9 @@ impl<'a, 'input> Parser<'a, 'input> {
                 continue;
             };
             let expected = moments[MOMENTS.iter().position(|m| *m == twin).unwrap_or(0)];
-            // Written so that a NaN (never within anything) differs too.
-            if !((value - expected).abs() <= 1e-9 * scale) {
+            // A NaN is within nothing, so it differs too.
+            let within = (value - expected).abs() <= 1e-9 * scale;
+            if !within {
                 let p = self.attr_pos(node, lower);
                 self.errors.error(
                     p,
