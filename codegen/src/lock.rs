@@ -332,8 +332,8 @@ fn coordinate_problem(joint: &crate::urdf::Joint, at: f64) -> Option<String> {
 /// joint is named, and, where one is given, within the travel of the joint's `<limit>` (a lift held at 2 m
 /// of its 0.86 is a slip of the user's, not a pose of the robot's; a name alone is held at 0 as before,
 /// wherever its limits are, the meaning `lock` has always had); a fixed joint has no coordinate but 0; and
-/// a joint held elsewhere than 0 needs an axis to move along (the checks, which see it fixed, no longer look
-/// at its axis).
+/// the rest is [`coordinate_problem`]'s, which a `<mimic>` follower is held to too (at most 10⁶, a floating
+/// joint only at 0, an axis to move along: the checks, which see the joint fixed, no longer look at it).
 fn check_hold(urdf: &Urdf, locks: &[Lock], lock: &Lock) -> Option<String> {
     let name = &lock.joint;
     let Some(joint) = urdf.joints.iter().find(|j| &j.name == name) else {
@@ -358,7 +358,6 @@ fn check_hold(urdf: &Urdf, locks: &[Lock], lock: &Lock) -> Option<String> {
             number(other)
         ));
     }
-    let axis = joint.axis.0;
     if lock.at != 0.0 && joint.kind == JointKind::Fixed {
         return Some(format!(
             "lock: joint {name:?} is fixed: it has no coordinate to hold at {}",
@@ -376,12 +375,6 @@ fn check_hold(urdf: &Urdf, locks: &[Lock], lock: &Lock) -> Option<String> {
                 number(upper)
             ));
         }
-    }
-    if lock.at != 0.0 && (axis.iter().all(|&x| x == 0.0) || !axis.iter().all(|x| x.is_finite())) {
-        return Some(format!(
-            "lock: joint {name:?} has axis {axis:?}: expected a direction to hold it at {} along",
-            number(lock.at)
-        ));
     }
     coordinate_problem(joint, lock.at)
         .map(|why| format!("lock: joint {name:?} held at {}: {why}", number(lock.at)))
@@ -745,7 +738,8 @@ mod tests {
         )
         .unwrap_err();
         assert!(
-            e.to_string().contains("lock: joint \"follow\" has axis"),
+            e.to_string()
+                .contains("lock: joint \"follow\" held at 0.01: its axis is [0.0, 0.0, 0.0]"),
             "{e}"
         );
     }
