@@ -442,7 +442,7 @@ fn kept_columns(
     let keep0 = nonzero_columns(g, &columns.phi0, &state.all());
     let mut keep1 = nonzero_columns(g, &columns.phi1, &state.all());
     for (k, p) in keep1.iter_mut().zip(phi1) {
-        *k |= p.name.ends_with(".m");
+        *k |= p.field() == "m";
     }
     if !jets.is_empty() {
         // A jet's mass may not enter M (a point mass on a joint axis) and still push through its rate.

@@ -26,6 +26,13 @@ pub struct Parameter {
     pub value: f64,
 }
 
+impl Parameter {
+    /// The field its name ends with (`m`, `mx`, `izz`, `izz_dot`): what kind of parameter it is.
+    pub fn field(&self) -> &str {
+        self.name.rsplit('.').next().unwrap_or("")
+    }
+}
+
 /// Every parameter, and the bodies' inertial parameters in terms of them.
 pub(super) struct Parameters {
     /// The constant standard parameters of every body, 10 a body.

@@ -226,8 +226,7 @@ fn echelon(basis: &[Vec<f64>], n: usize) -> Vec<Vec<f64>> {
 /// is not; adding matter only adds J_eᵀ ΔI_e J_e ⪰ 0, so a direction that moves no mass with this much
 /// moves none with any matter the elements can hold, and forward dynamics has no solution at any state.
 pub fn with_matter(p: &Parameter) -> f64 {
-    let field = p.name.rsplit('.').next().unwrap_or("");
-    match field {
+    match p.field() {
         "m" | "ixx" | "iyy" | "izz" => p.value + 1.0,
         _ => p.value,
     }
