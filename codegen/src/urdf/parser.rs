@@ -189,11 +189,8 @@ impl<'a, 'input> Parser<'a, 'input> {
             );
             return urdf;
         }
-        match root.attribute("name") {
-            Some(name) if !name.trim().is_empty() => urdf.robot = name.to_string(),
-            _ => self
-                .errors
-                .error(urdf.robot_pos, "<robot> has no name attribute"),
+        if let Some(name) = self.name(root, "robot") {
+            urdf.robot = name;
         }
         self.near_misses(root, ROBOT_CHILDREN, "<robot>");
         self.misplaced_annotations();
