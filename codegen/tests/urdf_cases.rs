@@ -409,6 +409,33 @@ fn a_tip_is_the_chain_to_it_with_every_other_joint_fixed() {
     );
 }
 
+/// A `<time_varying>` link that `tip` and `lock` leave fixed to the root is refused as one written fixed
+/// is, and the message names the joints held that would have moved it (the file moves it: without them
+/// the user cannot see why): the right forearm's vessel with the left arm picked and the torso locked.
+#[test]
+fn an_annotated_link_held_still_names_the_joints_that_hold_it() {
+    let text = fixture("two_arms.urdf").replace(
+        r#"<mass value="1.2"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.002"/></inertial></link>
+</robot>"#,
+        r#"<mass value="1.2"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.002"/></inertial><time_varying mass="true"/></link>
+</robot>"#,
+    );
+    assert!(text.contains("<time_varying"));
+    let options = Options::default()
+        .with_tip(Some("left_tool".to_string()))
+        .with_lock(vec!["torso".to_string()]);
+    let e = tvdyn_codegen::load("two_arms.urdf", &text, &options)
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e.trim_end(),
+        "two_arms.urdf:21:159: link \"right_fore\" is annotated <time_varying> but is fixed to the root link once joints \"right_elbow\", \"right_shoulder\", \"torso\" are held still (lock or tip): it never moves, so its mass does not enter the dynamics"
+    );
+    // With the torso moving, the vessel moves with it and the chain to the left tool is generated.
+    let moving = Options::default().with_tip(Some("left_tool".to_string()));
+    assert!(tvdyn_codegen::load("two_arms.urdf", &text, &moving).is_ok());
+}
+
 /// A `root` starts the chain at its link: with a tip, the two-armed torso's left arm from the chest to the
 /// forearm is the file with the torso (above the chest) and every joint off the path written fixed; without
 /// one, the left arm below its upper link is the file with every joint above it and outside its subtree

@@ -87,20 +87,34 @@ pub(super) fn check_annotated_links_move(
         }
         let mut link = l;
         let mut moves = false;
+        let mut held = Vec::new();
         while let Some(j) = tree.parent_joint[link] {
             let joint = &urdf.joints[j];
             if joint.kind != JointKind::Fixed {
                 moves = true;
                 break;
             }
+            if joint.held.is_some_and(|(kind, _)| kind != JointKind::Fixed) {
+                held.push(format!("{:?}", joint.name));
+            }
             link = link_index[joint.parent.0.as_str()];
         }
         if !moves {
             let a = &urdf.annotations[k];
+            // Where `lock` or `tip` made it so, the joints that would move it say why a link the file
+            // moves is still here.
+            let by = match held.as_slice() {
+                [] => String::new(),
+                [one] => format!(" once joint {one} is held still (lock or tip)"),
+                many => format!(
+                    " once joints {} are held still (lock or tip)",
+                    many.join(", ")
+                ),
+            };
             errors.error(
                 a.pos,
                 format!(
-                    "link \"{}\" is annotated <time_varying> but is fixed to the root link: it never moves, so its mass does not enter the dynamics",
+                    "link \"{}\" is annotated <time_varying> but is fixed to the root link{by}: it never moves, so its mass does not enter the dynamics",
                     a.link
                 ),
             );
