@@ -213,6 +213,9 @@ pub const MAX_BYTES: usize = 16 << 20;
 
 /// Parses URDF text; `file` names it in messages.
 pub fn parse(file: &str, text: &str) -> Result<Urdf, Diagnostics> {
+    // A byte-order mark is no character of the first line as an editor shows it: columns there count
+    // from after it (roxmltree's and the line index's would be one too high).
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut errors = Errors::new(file);
     if text.len() > MAX_BYTES {
         errors.error(
@@ -386,6 +389,29 @@ mod tests {
                 text.len()
             )
         );
+    }
+
+    /// An editor does not count a byte-order mark as a column: the errors on line 1 of a file saved with
+    /// one are where they are without it, the XML parser's and the checks' alike.
+    #[test]
+    fn a_byte_order_mark_is_not_a_column() {
+        for body in [
+            r#"<robot><link name="a"/></robot>"#,
+            r#"<robot name="r"><link name="a"><inertial><mass value="x"/></inertial></link></robot>"#,
+            r#"<robot name="r"><link name="a"/><link name=></robot>"#,
+        ] {
+            let plain = parse("r.urdf", body).unwrap_err().to_string();
+            let marked = parse("r.urdf", &format!("\u{feff}{body}"))
+                .unwrap_err()
+                .to_string();
+            assert_eq!(marked, plain);
+            assert!(plain.starts_with("r.urdf:1:"), "{plain}");
+        }
+        assert!(parse(
+            "r.urdf",
+            "\u{feff}<robot name=\"r\"><link name=\"a\"/></robot>"
+        )
+        .is_ok());
     }
 
     #[test]
