@@ -66,11 +66,7 @@ pub fn run(
     let mut options = options;
     if let Some(g) = gravity {
         // Finite, and within what any planet's surface (or a test rig) exerts: 1e308 would overflow later.
-        if !g.iter().all(|x| x.is_finite() && x.abs() <= 1e4) {
-            return Err(fail(format!(
-                "gravity {g:?}: expected three finite components of at most 1e4 m/s²"
-            )));
-        }
+        tvdyn_codegen::dynamics::check_gravity(g).map_err(fail)?;
         options = options.with_gravity(g);
     }
     let model = tvdyn_codegen::load(urdf_path, urdf, &options)

@@ -297,9 +297,10 @@ fn parse_gravity(s: &str) -> Result<[f64; 3], String> {
         .collect::<Result<_, _>>()
         .map_err(|e| format!("{s}: {e}; expected three numbers gx,gy,gz"))?;
     match parts.as_slice() {
-        [x, y, z] if parts.iter().all(|v| v.is_finite() && v.abs() <= 1e4) => Ok([*x, *y, *z]),
+        &[x, y, z] if tvdyn_codegen::dynamics::check_gravity([x, y, z]).is_ok() => Ok([x, y, z]),
         _ => Err(format!(
-            "{s}: expected three finite numbers gx,gy,gz of at most 1e4 m/s²"
+            "{s}: expected three finite numbers gx,gy,gz of at most {:e} m/s²",
+            tvdyn_codegen::dynamics::MAX_GRAVITY
         )),
     }
 }

@@ -28,6 +28,13 @@ pub use dynamics::{Formulation, Options, SymbolicModel};
 
 /// Parses, checks and derives the model of URDF `text`; `file` names it in messages.
 pub fn load(file: &str, text: &str, options: &Options) -> Result<SymbolicModel, Diagnostics> {
+    dynamics::check_gravity(options.gravity).map_err(|message| {
+        Diagnostics(vec![Diagnostic {
+            file: file.into(),
+            pos: Pos { line: 1, col: 1 },
+            message,
+        }])
+    })?;
     let mut urdf = urdf::parse(file, text)?;
     let locked = lock::lock_joints(
         file,

@@ -987,3 +987,28 @@ fn a_fixed_joints_axis_is_not_read() {
         assert!(e.contains("<axis> of joint \"elbow\""), "{written}: {e}");
     }
 }
+
+/// Gravity is held to the CLI's rule wherever it comes from (a `build.rs` calling [`tvdyn_codegen::load`]
+/// too): a NaN, an infinity or 1e300 would reach the regressor's zero-column test as NaNs and infinities
+/// and drop parameters, or stop the emitter with an internal error.
+#[test]
+fn gravity_that_no_robot_feels_is_refused_by_the_library() {
+    let text = fixture("vessel_on_turret.urdf");
+    for (g, shown) in [
+        ([f64::NAN, 0.0, -9.81], "[NaN, 0.0, -9.81]"),
+        ([0.0, f64::INFINITY, 0.0], "[0.0, inf, 0.0]"),
+        ([0.0, 1e300, 0.0], "[0.0, 1e300, 0.0]"),
+        ([0.0, 0.0, -1.0001e4], "[0.0, 0.0, -10001.0]"),
+    ] {
+        let options = Options::default().with_gravity(g);
+        let e = tvdyn_codegen::load("turret.urdf", &text, &options)
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            e.trim_end(),
+            format!("turret.urdf:1:1: gravity {shown}: expected three finite components of at most 1e4 m/s²")
+        );
+    }
+    let at_the_bound = Options::default().with_gravity([0.0, 0.0, -1e4]);
+    assert!(tvdyn_codegen::load("turret.urdf", &text, &at_the_bound).is_ok());
+}

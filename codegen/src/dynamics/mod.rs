@@ -57,10 +57,27 @@ pub use derive::{derive, derive_in};
 /// assert_eq!((options.gravity[2], options.snap_angles), (-1.62, 1e-4));
 /// assert_eq!(options.formulation, Formulation::Auto);
 /// ```
+/// The largest gravity component taken, m/s² (a thousand g: a centrifuge's, not a robot's). Larger or
+/// non-finite components would reach the regressor's zero-column test as infinities or NaNs and drop
+/// parameters that matter ([`check_gravity`]).
+pub const MAX_GRAVITY: f64 = 1e4;
+
+/// Gravity as [`Options::gravity`] takes it: three finite components of at most [`MAX_GRAVITY`] m/s². The
+/// rule of [`crate::load`], the derive's `gravity = [...]` and the CLI's `--gravity` and `"gravity"`.
+pub fn check_gravity(g: [f64; 3]) -> Result<(), String> {
+    if g.iter().all(|x| x.is_finite() && x.abs() <= MAX_GRAVITY) {
+        Ok(())
+    } else {
+        Err(format!(
+            "gravity {g:?}: expected three finite components of at most {MAX_GRAVITY:e} m/s²"
+        ))
+    }
+}
+
 #[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
 pub struct Options {
-    /// Gravity in the root frame, m/s².
+    /// Gravity in the root frame, m/s²: [`check_gravity`]'s, which [`crate::load`] refuses otherwise.
     pub gravity: [f64; 3],
     /// How C and the regressor are formed.
     pub formulation: Formulation,
