@@ -29,14 +29,31 @@ use crate::Options;
 /// URDF comes with a stand-in implementation of the traits, so that it is the only error the user sees
 /// (the code that uses the model type-checks against the stand-in instead of failing once per use).
 pub fn expand(input: TokenStream, manifest_dir: &Path) -> TokenStream {
-    let request = match Request::parse(input) {
-        Ok(r) => r,
+    let item: syn::DeriveInput = match syn::parse2(input) {
+        Ok(item) => item,
         Err(e) => return e.to_compile_error(),
+    };
+    if let Err(e) = check_item(&item) {
+        return e.to_compile_error();
+    }
+    let request = match Request::parse(&item) {
+        Ok(r) => r,
+        Err(e) => return attribute_stand_in(&item.ident, e),
     };
     match request.expand(manifest_dir) {
         Ok(tokens) => tokens,
         Err(failure) => request.stand_in(failure),
     }
+}
+
+/// An error of the attribute as the URDF's is reported ([`Request::stand_in`]): the first error is the
+/// value of the stand-in's sizes, the others beside it, so that the uses of the model add none.
+fn attribute_stand_in(ty: &syn::Ident, e: syn::Error) -> TokenStream {
+    let mut errors = e.into_iter();
+    let first = errors.next().map(|e| e.to_compile_error());
+    let rest: TokenStream = errors.map(|e| e.to_compile_error()).collect();
+    let sizes = stand_in_items(ty, first.unwrap_or_default());
+    quote! { #rest #sizes }
 }
 
 /// What the attribute asks for.
@@ -54,37 +71,40 @@ struct Failure {
 }
 
 impl Request {
-    fn parse(input: TokenStream) -> syn::Result<Request> {
-        let item: syn::DeriveInput = syn::parse2(input)?;
-        check_item(&item)?;
-        let attr = item
+    fn parse(item: &syn::DeriveInput) -> syn::Result<Request> {
+        // Every `#[tvdyn(...)]` is read, as serde reads every `#[serde(...)]`: keys split over two
+        // attributes are one request (the second was ignored, its gravity or lock silently dropped).
+        let attrs: Vec<&syn::Attribute> = item
             .attrs
             .iter()
-            .find(|a| a.path().is_ident("tvdyn"))
-            .ok_or_else(|| {
-                syn::Error::new(
-                    item.ident.span(),
-                    "missing #[tvdyn(urdf = \"path/to/robot.urdf\")]",
-                )
-            })?;
+            .filter(|a| a.path().is_ident("tvdyn"))
+            .collect();
+        let first = attrs.first().ok_or_else(|| {
+            syn::Error::new(
+                item.ident.span(),
+                "missing #[tvdyn(urdf = \"path/to/robot.urdf\")]",
+            )
+        })?;
         let mut urdf: Option<syn::LitStr> = None;
         let mut options = Options::default();
         let mut seen: Vec<String> = Vec::new();
-        attr.parse_nested_meta(|meta| {
-            // A key given twice would silently replace the first: refused, naming it.
-            if let Some(key) = meta.path.get_ident().map(|i| i.to_string()) {
-                if seen.contains(&key) {
-                    return Err(meta.error(format!("`{key}` is given twice; give it once")));
+        for attr in &attrs {
+            attr.parse_nested_meta(|meta| {
+                // A key given twice, in one attribute or two, would silently replace the first: refused.
+                if let Some(key) = meta.path.get_ident().map(|i| i.to_string()) {
+                    if seen.contains(&key) {
+                        return Err(meta.error(format!("`{key}` is given twice; give it once")));
+                    }
+                    seen.push(key);
                 }
-                seen.push(key);
-            }
-            key(&meta, &mut urdf, &mut options)
-        })?;
+                key(&meta, &mut urdf, &mut options)
+            })?;
+        }
         let urdf = urdf.ok_or_else(|| {
-            syn::Error::new(attr.span(), "missing `urdf = \"path/to/robot.urdf\"`")
+            syn::Error::new(first.span(), "missing `urdf = \"path/to/robot.urdf\"`")
         })?;
         Ok(Request {
-            ident: item.ident,
+            ident: item.ident.clone(),
             urdf,
             options,
         })
@@ -117,72 +137,132 @@ impl Request {
         })
     }
 
-    /// The error as a `compile_error!` at the attribute, and the traits implemented for sizes whose value
-    /// is that error: rustc reports the error once and takes every use of the model as checked.
+    /// The error as a `compile_error!` at the attribute's `urdf`, and the traits implemented for sizes
+    /// whose value is that error ([`stand_in_items`]).
     fn stand_in(&self, failure: Failure) -> TokenStream {
         let span = self.urdf.span();
         let message = failure.message;
-        let ty = &self.ident;
-        let size = quote::format_ident!("__TVDYN_SIZES_OF_{}", ty);
         let tracked = failure.read.map(|full| {
             let full = full.to_string_lossy().into_owned();
             quote! { const _: &[u8] = include_bytes!(#full); }
         });
-        let e = quote! { #size };
-        quote::quote_spanned! {span=>
-            #tracked
-            #[allow(non_upper_case_globals)]
-            #[doc(hidden)]
-            const #size: usize = ::core::compile_error!(#message);
-            #[allow(dead_code)]
-            impl #ty {
-                pub const N: usize = #e;
-                pub const P0: usize = #e;
-                pub const P1: usize = #e;
-                pub const PB: usize = #e;
-                pub const ROBOT: &'static str = "";
-                pub const JOINT_NAMES: [&'static str; #e] = [""; #e];
-                pub const PHI0_NAMES: [&'static str; #e] = [""; #e];
-                pub const PHI1_NAMES: [&'static str; #e] = [""; #e];
-                pub const PHI2_NAMES: [&'static str; #e] = [""; #e];
+        let error = quote::quote_spanned! {span=> ::core::compile_error!(#message) };
+        let items = stand_in_items(&self.ident, error);
+        quote! { #tracked #items }
+    }
+}
+
+/// The inherent items and the traits of the generated type, implemented for sizes whose value is `error`
+/// (a `compile_error!`): rustc reports the error once and takes every use of the model as checked.
+fn stand_in_items(ty: &syn::Ident, error: TokenStream) -> TokenStream {
+    let size = quote::format_ident!("__TVDYN_SIZES_OF_{}", ty);
+    let e = quote! { #size };
+    let kinematics = kinematics_stand_in(ty, &e);
+    quote! {
+        #[allow(non_upper_case_globals)]
+        #[doc(hidden)]
+        const #size: usize = #error;
+        #[allow(dead_code)]
+        impl #ty {
+            pub const N: usize = #e;
+            pub const P0: usize = #e;
+            pub const P1: usize = #e;
+            pub const PB: usize = #e;
+            pub const ROBOT: &'static str = "";
+            pub const JOINT_NAMES: [&'static str; #e] = [""; #e];
+            pub const PHI0_NAMES: [&'static str; #e] = [""; #e];
+            pub const PHI1_NAMES: [&'static str; #e] = [""; #e];
+            pub const PHI2_NAMES: [&'static str; #e] = [""; #e];
+        }
+        #[automatically_derived]
+        #[allow(unused_variables, clippy::all)]
+        impl ::tvdyn::Model<#e, #e, #e> for #ty {
+            const ROBOT: &'static str = "";
+            const JOINT_NAMES: [&'static str; #e] = [""; #e];
+            const PHI0_NAMES: [&'static str; #e] = [""; #e];
+            const PHI1_NAMES: [&'static str; #e] = [""; #e];
+            const PHI2_NAMES: [&'static str; #e] = [""; #e];
+            const PHI0: [f64; #e] = [0.0; #e];
+            const PHI1_NOMINAL: [f64; #e] = [0.0; #e];
+            const GRAVITY: [f64; 3] = [0.0; 3];
+            fn mass_matrix<T: ::tvdyn::Real>(&self, q: &::tvdyn::Vector<#e, T>, phi1: &::tvdyn::Vector<#e, T>) -> ::tvdyn::Matrix<#e, #e, T> {
+                loop {}
             }
-            #[automatically_derived]
-            #[allow(unused_variables, clippy::all)]
-            impl ::tvdyn::Model<#e, #e, #e> for #ty {
-                const ROBOT: &'static str = "";
-                const JOINT_NAMES: [&'static str; #e] = [""; #e];
-                const PHI0_NAMES: [&'static str; #e] = [""; #e];
-                const PHI1_NAMES: [&'static str; #e] = [""; #e];
-                const PHI2_NAMES: [&'static str; #e] = [""; #e];
-                const PHI0: [f64; #e] = [0.0; #e];
-                const PHI1_NOMINAL: [f64; #e] = [0.0; #e];
-                const GRAVITY: [f64; 3] = [0.0; 3];
-                fn mass_matrix<T: ::tvdyn::Real>(&self, q: &::tvdyn::Vector<#e, T>, phi1: &::tvdyn::Vector<#e, T>) -> ::tvdyn::Matrix<#e, #e, T> {
-                    loop {}
-                }
-                fn coriolis<T: ::tvdyn::Real>(&self, q: &::tvdyn::Vector<#e, T>, qd: &::tvdyn::Vector<#e, T>, phi1: &::tvdyn::Vector<#e, T>) -> ::tvdyn::Matrix<#e, #e, T> {
-                    loop {}
-                }
-                fn mass_rate_term<T: ::tvdyn::Real>(&self, q: &::tvdyn::Vector<#e, T>, phi2: &::tvdyn::Vector<#e, T>) -> ::tvdyn::Matrix<#e, #e, T> {
-                    loop {}
-                }
-                fn gravity<T: ::tvdyn::Real>(&self, q: &::tvdyn::Vector<#e, T>, phi1: &::tvdyn::Vector<#e, T>) -> ::tvdyn::Vector<#e, T> {
-                    loop {}
-                }
-                fn regressor<T: ::tvdyn::Real>(&self, q: &::tvdyn::Vector<#e, T>, qd: &::tvdyn::Vector<#e, T>, v: &::tvdyn::Vector<#e, T>, a: &::tvdyn::Vector<#e, T>) -> ::tvdyn::Regressor<#e, #e, #e, T> {
-                    loop {}
-                }
+            fn coriolis<T: ::tvdyn::Real>(&self, q: &::tvdyn::Vector<#e, T>, qd: &::tvdyn::Vector<#e, T>, phi1: &::tvdyn::Vector<#e, T>) -> ::tvdyn::Matrix<#e, #e, T> {
+                loop {}
             }
-            #[automatically_derived]
-            #[allow(unused_variables, clippy::all)]
-            impl ::tvdyn::BaseParameters<#e, #e, #e> for #ty {
-                const BASE_NAMES: [&'static str; #e] = [""; #e];
-                const BASE_COLUMNS: [usize; #e] = [0; #e];
-                const BASE_MAP: [[f64; #e]; #e] = [[0.0; #e]; #e];
-                const PHI0_BASE: [f64; #e] = [0.0; #e];
-                fn base_regressor(&self, q: &::tvdyn::Vector<#e>, qd: &::tvdyn::Vector<#e>, v: &::tvdyn::Vector<#e>, a: &::tvdyn::Vector<#e>) -> ::tvdyn::Matrix<#e, #e> {
-                    loop {}
-                }
+            fn mass_rate_term<T: ::tvdyn::Real>(&self, q: &::tvdyn::Vector<#e, T>, phi2: &::tvdyn::Vector<#e, T>) -> ::tvdyn::Matrix<#e, #e, T> {
+                loop {}
+            }
+            fn gravity<T: ::tvdyn::Real>(&self, q: &::tvdyn::Vector<#e, T>, phi1: &::tvdyn::Vector<#e, T>) -> ::tvdyn::Vector<#e, T> {
+                loop {}
+            }
+            fn regressor<T: ::tvdyn::Real>(&self, q: &::tvdyn::Vector<#e, T>, qd: &::tvdyn::Vector<#e, T>, v: &::tvdyn::Vector<#e, T>, a: &::tvdyn::Vector<#e, T>) -> ::tvdyn::Regressor<#e, #e, #e, T> {
+                loop {}
+            }
+        }
+        #kinematics
+        #[automatically_derived]
+        #[allow(unused_variables, clippy::all)]
+        impl ::tvdyn::BaseParameters<#e, #e, #e> for #ty {
+            const BASE_NAMES: [&'static str; #e] = [""; #e];
+            const BASE_COLUMNS: [usize; #e] = [0; #e];
+            const BASE_MAP: [[f64; #e]; #e] = [[0.0; #e]; #e];
+            const PHI0_BASE: [f64; #e] = [0.0; #e];
+            fn base_regressor(&self, q: &::tvdyn::Vector<#e>, qd: &::tvdyn::Vector<#e>, v: &::tvdyn::Vector<#e>, a: &::tvdyn::Vector<#e>) -> ::tvdyn::Matrix<#e, #e> {
+                loop {}
+            }
+        }
+    }
+}
+
+/// The kinematics' part of [`stand_in_items`]: the frames' constants and `frame`, and `Kinematics`.
+fn kinematics_stand_in(ty: &syn::Ident, e: &TokenStream) -> TokenStream {
+    quote! {
+        #[allow(dead_code)]
+        impl #ty {
+            pub const NF: usize = #e;
+            pub const FRAME_NAMES: [&'static str; #e] = [""; #e];
+            pub const fn frame(name: &str) -> usize {
+                #e
+            }
+        }
+        #[automatically_derived]
+        #[allow(unused_variables, clippy::all)]
+        impl ::tvdyn::Kinematics<#e, #e, #e> for #ty {
+            const FRAME_NAMES: [&'static str; #e] = [""; #e];
+            fn frame_pose<const K: usize>(&self, q: &::tvdyn::Vector<#e>) -> ::tvdyn::Pose {
+                loop {}
+            }
+            fn frame_jacobian<const K: usize>(&self, q: &::tvdyn::Vector<#e>) -> ::tvdyn::Matrix<6, #e> {
+                loop {}
+            }
+            fn frame_bias<const K: usize>(&self, q: &::tvdyn::Vector<#e>, qd: &::tvdyn::Vector<#e>) -> ::tvdyn::Vector<6> {
+                loop {}
+            }
+            fn frame_pose_at(&self, q: &::tvdyn::Vector<#e>, frame: usize) -> Option<::tvdyn::Pose> {
+                loop {}
+            }
+            fn frame_jacobian_at(&self, q: &::tvdyn::Vector<#e>, frame: usize) -> Option<::tvdyn::Matrix<6, #e>> {
+                loop {}
+            }
+            fn frame_bias_at(&self, q: &::tvdyn::Vector<#e>, qd: &::tvdyn::Vector<#e>, frame: usize) -> Option<::tvdyn::Vector<6>> {
+                loop {}
+            }
+            fn frame_poses(&self, q: &::tvdyn::Vector<#e>) -> [::tvdyn::Pose; #e] {
+                loop {}
+            }
+            fn frame_jacobians(&self, q: &::tvdyn::Vector<#e>) -> [::tvdyn::Matrix<6, #e>; #e] {
+                loop {}
+            }
+            fn frame_biases(&self, q: &::tvdyn::Vector<#e>, qd: &::tvdyn::Vector<#e>) -> [::tvdyn::Vector<6>; #e] {
+                loop {}
+            }
+            fn potential_energy(&self, q: &::tvdyn::Vector<#e>, phi1: &::tvdyn::Vector<#e>) -> f64 {
+                loop {}
+            }
+            fn center_of_mass(&self, q: &::tvdyn::Vector<#e>, phi1: &::tvdyn::Vector<#e>) -> ::tvdyn::CenterOfMass<#e> {
+                loop {}
             }
         }
     }
@@ -290,7 +370,9 @@ fn key(
 fn gravity(array: &syn::ExprArray) -> syn::Result<[f64; 3]> {
     let values: Vec<f64> = array.elems.iter().map(number).collect::<syn::Result<_>>()?;
     match values.as_slice() {
-        [x, y, z] => Ok([*x, *y, *z]),
+        &[x, y, z] => crate::dynamics::check_gravity([x, y, z])
+            .map(|()| [x, y, z])
+            .map_err(|message| syn::Error::new(array.span(), message)),
         _ => Err(syn::Error::new(
             array.span(),
             "gravity = [gx, gy, gz] takes three numbers",
@@ -320,6 +402,11 @@ fn number(e: &syn::Expr) -> syn::Result<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// What [`Request::parse`] makes of a derive's input.
+    fn request(input: TokenStream) -> syn::Result<Request> {
+        Request::parse(&syn::parse2(input)?)
+    }
 
     fn robots() -> std::path::PathBuf {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots")
@@ -389,14 +476,42 @@ mod tests {
                 quote! { #[tvdyn(urdf = "nsk_two_link.urdf", lock = ["elbw"])] struct Arm; },
                 "nsk_two_link.urdf:1:1: lock: robot \\\"nsk_two_link\\\" has no joint \\\"elbw\\\"; did you mean \\\"elbow\\\"?",
             ),
+            // Gravity that would reach the derivation as infinities or NaNs (1e400 reads as infinity).
+            (
+                quote! { #[tvdyn(urdf = "nsk_two_link.urdf", gravity = [1e400, 0.0, -9.81])] struct Arm; },
+                "gravity [inf, 0.0, -9.81]: expected three finite components of at most 1e4 m/s²",
+            ),
+            (
+                quote! { #[tvdyn(urdf = "nsk_two_link.urdf", gravity = [0.0, 1e300, 0.0])] struct Arm; },
+                "gravity [0.0, 1e300, 0.0]: expected three finite components of at most 1e4 m/s²",
+            ),
+            // Keys split over two attributes are one request, and a key in both is given twice.
+            (
+                quote! { #[tvdyn(gravity = [0.0, 0.0, -1.62])] #[tvdyn(urdf = "nsk_two_link.urdf", gravity = [0.0, 0.0, -9.81])] struct Arm; },
+                "`gravity` is given twice; give it once",
+            ),
+            (
+                quote! { #[tvdyn(gravity = [0.0, 0.0, -1.62])] struct Arm; },
+                "missing `urdf = \\\"path/to/robot.urdf\\\"`",
+            ),
         ];
         for (input, want) in cases {
             let out = expand(input, &robots()).to_string();
             assert!(out.contains(":: core :: compile_error !"), "{out}");
             assert!(out.contains(want), "{want:?} not in {out}");
-            // Only the URDF's errors come with the stand-in impl; the attribute's are errors alone.
-            let urdf_error = want.contains(".urdf:") || want.starts_with(".:");
-            assert_eq!(out.contains("impl :: tvdyn :: Model"), urdf_error, "{out}");
+            // Every error comes with the stand-in impls, so that it is the only one, but one of an item
+            // that cannot be the model's type.
+            let not_the_item = want.contains("expects a unit struct");
+            assert_eq!(
+                out.contains("impl :: tvdyn :: Model"),
+                !not_the_item,
+                "{out}"
+            );
+            assert_eq!(
+                out.contains("impl :: tvdyn :: Kinematics"),
+                !not_the_item,
+                "{out}"
+            );
         }
     }
 
@@ -432,9 +547,9 @@ mod tests {
     #[test]
     fn snap_angles_is_configurable() {
         let input = quote! { #[tvdyn(urdf = "a.urdf", snap_angles = 1e-4)] struct Arm; };
-        assert_eq!(Request::parse(input).unwrap().options.snap_angles, 1e-4);
+        assert_eq!(request(input).unwrap().options.snap_angles, 1e-4);
         let input = quote! { #[tvdyn(urdf = "a.urdf")] struct Arm; };
-        let default = Request::parse(input).unwrap().options.snap_angles;
+        let default = request(input).unwrap().options.snap_angles;
         assert_eq!(default, crate::snap::DEFAULT);
     }
 
@@ -443,7 +558,7 @@ mod tests {
     #[test]
     fn locked_joints_are_documented_on_the_type() {
         let input = quote! { #[tvdyn(urdf = "a.urdf", lock = ["j1", ("j2", -0.5), ("j3", 2)])] struct Arm; };
-        let locks = Request::parse(input).unwrap().options.lock;
+        let locks = request(input).unwrap().options.lock;
         let want = [("j1", 0.0), ("j2", -0.5), ("j3", 2.0)].map(|(j, at)| Lock {
             joint: j.to_string(),
             at,
@@ -462,7 +577,7 @@ mod tests {
     #[test]
     fn the_tip_and_the_root_reach_the_options_and_the_doc_of_the_type() {
         let input = quote! { #[tvdyn(urdf = "a.urdf", tip = "tool")] struct Arm; };
-        let tip = Request::parse(input).unwrap().options.tip;
+        let tip = request(input).unwrap().options.tip;
         assert_eq!(tip.as_deref(), Some("tool"));
         let input = quote! { #[tvdyn(urdf = "nsk_two_link.urdf", tip = "link1")] struct Arm; };
         let out = expand(input, &robots()).to_string();
@@ -470,7 +585,7 @@ mod tests {
         assert!(out.contains(doc), "{doc} not in {out}");
         assert!(out.contains("impl :: tvdyn :: Model < 1 ,"), "{out}");
         let input = quote! { #[tvdyn(urdf = "a.urdf", tip = "tool", root = "chest")] struct Arm; };
-        let options = Request::parse(input).unwrap().options;
+        let options = request(input).unwrap().options;
         assert_eq!(options.root.as_deref(), Some("chest"));
         let input = quote! { #[tvdyn(urdf = "nsk_two_link.urdf", root = "link1")] struct Arm; };
         let out = expand(input, &robots()).to_string();
@@ -478,7 +593,7 @@ mod tests {
         assert!(out.contains(doc), "{doc} not in {out}");
         assert!(out.contains("impl :: tvdyn :: Model < 1 ,"), "{out}");
         let input = quote! { #[tvdyn(urdf = "a.urdf", tip = link1)] struct Arm; };
-        let e = Request::parse(input).err().expect("refused").to_string();
+        let e = request(input).err().expect("refused").to_string();
         assert!(e.contains("expected string literal"), "{e}");
     }
 
@@ -488,10 +603,7 @@ mod tests {
     fn accepted_inertias_reach_the_options_and_the_doc_of_the_type() {
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/urdf_cases");
         let input = quote! { #[tvdyn(urdf = "no_body_inertia.urdf", accept_inertia = ["upper", "hand"])] struct Arm; };
-        let accept = Request::parse(input.clone())
-            .unwrap()
-            .options
-            .accept_inertia;
+        let accept = request(input.clone()).unwrap().options.accept_inertia;
         assert_eq!(accept, ["upper", "hand"]);
         let out = expand(input, &dir).to_string();
         for doc in [
@@ -507,10 +619,22 @@ mod tests {
         assert!(out.contains("compile_error"), "{out}");
         assert!(out.contains("accept_inertia = [\\\"hand\\\"]"), "{out}");
         let input = quote! { #[tvdyn(urdf = "a.urdf", accept_inertia = [upper])] struct Arm; };
-        let e = Request::parse(input).err().expect("refused").to_string();
+        let e = request(input).err().expect("refused").to_string();
         assert!(
             e.contains("accept_inertia = [\"link\", ...] takes link names as strings"),
             "{e}"
+        );
+    }
+
+    /// Every `#[tvdyn(...)]` is read: gravity in a second attribute is the model's.
+    #[test]
+    fn keys_in_two_attributes_are_one_request() {
+        let input = quote! { #[tvdyn(urdf = "nsk_two_link.urdf")] #[tvdyn(gravity = [0.0, 0.0, -1.62])] struct Arm; };
+        let out = expand(input, &robots()).to_string();
+        assert!(!out.contains("compile_error"), "{out}");
+        assert!(
+            out.contains("const GRAVITY : [f64 ; 3] = [0.0 , 0.0 , - 1.62]"),
+            "{out}"
         );
     }
 

@@ -6,7 +6,7 @@ struct Arm;
 // error: the URDF's error is the only one.
 use tvdyn::control::{ComputedTorque, Controller, Gains, InnerLaw, NominalModel};
 use tvdyn::sim::{Constant, Plant, Simulator};
-use tvdyn::{BaseParameters, Model, Vector};
+use tvdyn::{BaseParameters, Kinematics, Model, Vector};
 
 fn main() {
     let arm = Arm;
@@ -25,4 +25,10 @@ fn main() {
     ct.reset();
     let x: Vector<{ Arm::P1 }> = Vector::zeros();
     println!("{x} {} {:?}", sim.time(), Arm::JOINT_NAMES);
+    // The kinematics too: the frames' constants, a frame by name as a constant index, and every method.
+    let tool = arm.frame_pose::<{ Arm::frame("fore") }>(&q);
+    let j = arm.frame_jacobian_at(&q, Arm::NF - 1);
+    let com = arm.center_of_mass(&q, &phi1);
+    let v = arm.potential_energy(&q, &phi1);
+    println!("{tool:?} {j:?} {:?} {v} {:?}", com.position, Arm::FRAME_NAMES);
 }
