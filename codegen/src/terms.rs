@@ -293,7 +293,7 @@ pub const TERMS: [Spec; 12] = [
         Term::Coriolis,
         "coriolis",
         "C",
-        "C(q, q̇, φ1) of the Christoffel symbols of the first kind (2.35), so that Ṁ − 2C − F is skew; computed in the form the header names.",
+        "C(q, q̇, φ1) of the Christoffel symbols of the first kind (2.35), so that Ṁ − 2C − F_all is skew, F_all = Σ ∂M/∂φ1ᵢ φ2ᵢ over every time-varying parameter (`mass_rate_term` where all matter joins at rest); computed in the form the header names.",
         STATE,
         &[block("C", "coriolis", NN)],
     ),

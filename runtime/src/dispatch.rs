@@ -5,7 +5,8 @@
 //! a quarter of their instructions on register copies and spills (BENCHMARKS.md §1: 1.09–1.33 × the
 //! instructions of a `-C target-cpu=native` build, by callgrind), and [`crate::Real::sin_cos_all`] packs
 //! two angles to a register where AVX2 packs four. The generated code therefore hands each large body, and
-//! each that takes the sines and cosines of three or more joint angles, to [`run`] as a [`Kernel`]; with the `dispatch` feature (default) and on an x86-64 CPU that
+//! each that takes the sines and cosines of three or more joint angles, and every method a dispatched
+//! bundle (`terms`, `control_step`) computes, to [`run`] as a [`Kernel`]; with the `dispatch` feature (default) and on an x86-64 CPU that
 //! has AVX2 and FMA, [`run`] executes it in a copy compiled with those features (three-operand VEX
 //! instructions), found once by `std::is_x86_feature_detected!` and cached.
 //!
@@ -19,8 +20,9 @@
 //! instructions of the six- and seven-joint arms' C and regressor (BENCHMARKS.md §1). A build for a CPU with
 //! FMA (`-C target-cpu=native`) fuses everywhere ([`CompiledMulAdd`]); within one copy every method rounds
 //! alike (a product in a sum is fused, or not, alike in every method that computes the sum, whatever each
-//! keeps as a temporary: the generator's fusion contract), so `terms()` still equals the separate methods
-//! to the bit where both are dispatched, as every method of a chain of three or more joints is. [`force_portable`] selects the baseline copy at run
+//! keeps as a temporary: the generator's fusion contract), so `terms()` and `control_step()` still equal the
+//! separate methods to the bit: where a bundle is dispatched, every method under the contract is, however
+//! small (`robots/src/bin/dispatch_check.rs` checks it in both copies). [`force_portable`] selects the baseline copy at run
 //! time, to measure the difference or to rule it out. Without the feature, on other architectures, in a
 //! build that already targets AVX2 and FMA, or one that does not optimise for speed (opt-level 0, 1, s or
 //! z, as the runtime crate is built: a debug build would pay three times the compile time of a large model

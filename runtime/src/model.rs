@@ -104,7 +104,9 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
     fn mass_matrix<T: Real>(&self, q: &Vector<N, T>, phi1: &Vector<P1, T>) -> Matrix<N, N, T>;
 
     /// Coriolis matrix C(q, q̇, φ1) from Christoffel symbols of the first kind (2.35), with ∂M/∂q taken at
-    /// fixed mass; Ṁ − 2C − F is skew-symmetric (2.47).
+    /// fixed mass; Ṁ − 2C − F_all is skew-symmetric (2.47), F_all = Σ ∂M/∂φ1ᵢ φ2ᵢ over every time-varying
+    /// parameter: [`Model::mass_rate_term`] where all matter joins at rest (a comoving or jet link's rates
+    /// are in F_all and not in F).
     fn coriolis<T: Real>(
         &self,
         q: &Vector<N, T>,

@@ -195,17 +195,39 @@ struct Emitter<'m> {
     joints: HashSet<Var>,
     /// What the bundles and their members share to the bit, if a bundle is emitted ([`contract`]).
     contract: Option<(HashSet<Expr>, Arc<Contract>)>,
+    /// Whether the methods under the contract run through `tvdyn::dispatch`: where an emitted bundle does
+    /// (each member is a part of it: no smaller bundle's decision can be yes where the larger's is no), so
+    /// that every one of them rounds alike ([`dispatches`]).
+    contract_dispatches: bool,
 }
 
 impl<'m> Emitter<'m> {
     fn new(model: &'m SymbolicModel) -> Self {
-        Emitter {
+        let mut emitter = Emitter {
             model,
             names: Names::new(model),
             sizes: model.sizes(),
             joints: model.q.iter().copied().collect(),
             contract: contract(model),
+            contract_dispatches: false,
+        };
+        emitter.contract_dispatches = BUNDLES
+            .iter()
+            .filter(|b| is_emitted(model, b))
+            .any(|b| emitter.would_dispatch(&b.inputs(), &emitter.bundle_blocks(b)));
+        emitter
+    }
+
+    /// The blocks a bundle returns: its members', in order.
+    fn bundle_blocks(&self, bundle: &Bundle) -> Vec<(Shape, &'m [Expr])> {
+        let mut blocks: Vec<(Shape, &[Expr])> = Vec::new();
+        for term in bundle.members {
+            let spec = term.spec();
+            for (b, es) in spec.blocks.iter().zip(self.model.blocks(*term)) {
+                blocks.push((b.shape, es.as_slice()));
+            }
         }
+        blocks
     }
 
     /// `impl T { … }`: the sizes and names as constants of the type itself, so that a user can write
@@ -297,13 +319,7 @@ impl<'m> Emitter<'m> {
         if !is_emitted(self.model, bundle) {
             return Ok(String::new());
         }
-        let mut blocks: Vec<(Shape, &[Expr])> = Vec::new();
-        for term in bundle.members {
-            let spec = term.spec();
-            for (b, es) in spec.blocks.iter().zip(self.model.blocks(*term)) {
-                blocks.push((b.shape, es.as_slice()));
-            }
-        }
+        let blocks = self.bundle_blocks(bundle);
         let scalar = Scalar::Generic;
         let ret = self.return_type(bundle.returns, blocks[0].0, scalar);
         let Returns::Struct { path, .. } = bundle.returns else {
@@ -492,7 +508,10 @@ impl<'m> Emitter<'m> {
             }
             _ => Fusion::Unbound,
         };
-        Plan::with_fusion(&self.model.graph, &rows, &self.joints, fusion)
+        let under_contract = matches!(fusion, Fusion::Contract(_));
+        let mut plan = Plan::with_fusion(&self.model.graph, &rows, &self.joints, fusion);
+        plan.contract_dispatched = self.contract_dispatches && under_contract;
+        plan
     }
 
     /// The variables of each input, in order.

@@ -79,6 +79,9 @@ pub struct Plan {
     pub blocks: Vec<Vec<Expr>>,
     /// Which products this function's sums fuse ([`Fusion`]).
     pub fusion: Fusion,
+    /// Whether it is under a contract whose bundles run through `tvdyn::dispatch`, so that it does too
+    /// however small (`super::rust::dispatches`); false unless the emitter says so.
+    pub contract_dispatched: bool,
 }
 
 /// Which products of coefficient ±1 after a sum's first term the printer fuses into `mul_add(a, b, acc)`.
@@ -218,6 +221,7 @@ impl Plan {
             storage,
             blocks,
             fusion,
+            contract_dispatched: false,
         }
     }
 }

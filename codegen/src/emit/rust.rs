@@ -1,6 +1,10 @@
 //! The Rust printer of a [`Plan`]: identifiers for the inputs and temporaries, literals that round-trip, and
 //! expressions printed in exactly the order and grouping in which [`crate::sym::Tape`] evaluates them, so
-//! that the compiled code and the library's own evaluation agree to the bit.
+//! that the compiled code and the library's own evaluation agree to rounding, not to the bit: the compiled
+//! sines and cosines of a chain of three or more joints are `tvdyn::trig`'s (within an ulp of libm's, which
+//! the tape calls), a dispatched copy fuses its multiply-adds on a CPU with FMA (`tvdyn::dispatch`), and a
+//! sum whose constant is 0 starts from its first term where the tape adds it to +0, so that an entry may
+//! be −0.0 compiled and +0.0 evaluated. The tests compare the two within 1e-12 of each block's largest.
 
 use std::collections::{HashMap, HashSet};
 use std::fmt::{self, Write as _};
@@ -285,11 +289,16 @@ pub enum Role {
     Body,
 }
 
-/// Whether a method of `plan` runs through `tvdyn::dispatch`: it is not small, and reads an argument.
+/// Whether a method of `plan` runs through `tvdyn::dispatch`: it reads an argument, and it is not small or
+/// its contract is dispatched (`Plan::contract_dispatched`). Under the fusion contract (the bundles and
+/// their members) one method dispatched dispatches them all: the AVX2+FMA copy fuses its multiply-adds and
+/// the baseline one does not, so a small member left out would differ from the bundle that computes it by
+/// rounding on a CPU with FMA (the lift leaker's `mass_matrix` from `terms`' in 955 of 1000 states), where
+/// the contract promises the bit.
 pub fn dispatches(plan: &Plan, args: &[Arg<'_>]) -> bool {
     let vector_trig = plan.trig_together && plan.trig.len() >= MIN_DISPATCHED_ANGLES;
     let small = plan.temporaries.len() < MAX_INLINE_TEMPORARIES && !vector_trig;
-    !small
+    (!small || plan.contract_dispatched)
         && args
             .iter()
             .any(|arg| arg.vars.iter().any(|v| plan.used_vars.contains(v)))

@@ -4,8 +4,10 @@
 //! (`tvdyn::dispatch::Fused`), the baseline copy as a multiplication and an addition, so the two differ by
 //! rounding: every value of every dispatched method, in f64 and f32, at seeded states of the pouring arm and
 //! the lift leaker, must equal the baseline copy's (`force_portable(true)`) to within [`F64_TOLERANCE`] and
-//! [`F32_TOLERANCE`] of the largest magnitude the method returns. Prints the instruction set, how many values
-//! were compared and the largest difference found; exits 1 naming the first method outside the tolerance.
+//! [`F32_TOLERANCE`] of the largest magnitude the method returns; and within each copy, `terms()` and
+//! `control_step()` must equal the separate methods to the bit (the fusion contract). Prints the instruction
+//! set, how many values were compared and the largest difference found; exits 1 naming the first method
+//! outside the tolerance or the first one-pass value that differs.
 
 use tvdyn::dispatch::{self, InstructionSet};
 use tvdyn::{Model, Real, Vector};
@@ -163,6 +165,121 @@ fn compare<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>
     Ok((compared, worst))
 }
 
+/// The fusion contract where it acts: in each copy (the dispatched one and the baseline), `terms()` and
+/// `control_step()` equal the separate methods to the bit at 20 seeded states, in f64 and f32 — every
+/// method under the contract runs in the same copy, so each sum is fused, or not, alike. The number of
+/// values compared, or the first that differs.
+fn one_pass_agrees<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
+    m: &M,
+    seed: u64,
+) -> Result<usize, String> {
+    let mut rng = Rng(seed);
+    let mut compared = 0;
+    for state in 0..20 {
+        let x = [3.0, 2.0, 2.0, 5.0, 10.0].map(|r| rng.vector::<N>(r));
+        let phi1 = m.phi1_nominal() * (1.25 + 0.75 * rng.uniform(1.0));
+        let phi2 = Vector::<P1>::from_fn(|i, _| M::PHI1_NOMINAL[i] * rng.uniform(1.0));
+        let x32 = x.map(|v| v.map(|e| e as f32));
+        let phi32 = [phi1, phi2].map(|v| v.map(|e| e as f32));
+        for portable in [false, true] {
+            dispatch::force_portable(portable);
+            let found = [
+                bundles_and_members(m, &x, &[phi1, phi2]),
+                bundles_and_members(m, &x32, &phi32),
+            ];
+            dispatch::force_portable(false);
+            for (scalar, pairs) in ["f64", "f32"].into_iter().zip(found) {
+                for (name, bundle, member) in pairs {
+                    let same = bundle.len() == member.len()
+                        && bundle
+                            .iter()
+                            .zip(&member)
+                            .all(|(a, b)| a.to_bits() == b.to_bits());
+                    if !same {
+                        return Err(format!(
+                            "{} {name} in {scalar} at state {state} (portable: {portable}): the one pass \
+                             differs from the separate method",
+                            std::any::type_name::<M>()
+                        ));
+                    }
+                    compared += bundle.len();
+                }
+            }
+        }
+    }
+    Ok(compared)
+}
+
+/// Each block of `terms()` and `control_step()` beside the separate method's, as f64 (exactly: f32 widens
+/// without rounding).
+fn bundles_and_members<
+    const N: usize,
+    const P0: usize,
+    const P1: usize,
+    M: Model<N, P0, P1>,
+    T: Real,
+>(
+    m: &M,
+    x: &[Vector<N, T>; 5],
+    phi: &[Vector<P1, T>; 2],
+) -> Vec<(&'static str, Vec<f64>, Vec<f64>)> {
+    let ([q, qd, v, a, tau], [phi1, phi2]) = (x, phi);
+    let b = |s: &[T]| s.iter().map(|&t| t.to_f64()).collect::<Vec<f64>>();
+    let t = m.terms(q, qd, phi1, phi2);
+    let s = m.control_step(q, qd, v, a, tau, phi1, phi2);
+    let (mm, c, g) = (
+        m.mass_matrix(q, phi1),
+        m.coriolis(q, qd, phi1),
+        m.gravity(q, phi1),
+    );
+    let (f, y) = (m.mass_rate_term(q, phi2), m.regressor(q, qd, v, a));
+    let fd = m.forward_dynamics(q, qd, tau, phi1, phi2);
+    let block = |v: Option<Vector<N, T>>| v.map(|v| b(v.as_slice())).unwrap_or_default();
+    vec![
+        (
+            "terms.mass_matrix",
+            b(t.mass_matrix.as_slice()),
+            b(mm.as_slice()),
+        ),
+        ("terms.coriolis", b(t.coriolis.as_slice()), b(c.as_slice())),
+        (
+            "terms.mass_rate_term",
+            b(t.mass_rate_term.as_slice()),
+            b(f.as_slice()),
+        ),
+        ("terms.gravity", b(t.gravity.as_slice()), b(g.as_slice())),
+        (
+            "control_step.mass_matrix",
+            b(s.mass_matrix.as_slice()),
+            b(mm.as_slice()),
+        ),
+        (
+            "control_step.coriolis",
+            b(s.coriolis.as_slice()),
+            b(c.as_slice()),
+        ),
+        (
+            "control_step.mass_rate_term",
+            b(s.mass_rate_term.as_slice()),
+            b(f.as_slice()),
+        ),
+        (
+            "control_step.gravity",
+            b(s.gravity.as_slice()),
+            b(g.as_slice()),
+        ),
+        (
+            "control_step.flux_force",
+            b(s.flux_force.as_slice()),
+            b(m.flux_force(q, phi2).as_slice()),
+        ),
+        ("control_step.y0", b(s.y0.as_slice()), b(y.y0.as_slice())),
+        ("control_step.y1", b(s.y1.as_slice()), b(y.y1.as_slice())),
+        ("control_step.y2", b(s.y2.as_slice()), b(y.y2.as_slice())),
+        ("control_step.qdd", block(s.qdd), block(fd)),
+    ]
+}
+
 fn main() {
     let selected = dispatch::instruction_set();
     dispatch::force_portable(true);
@@ -176,10 +293,13 @@ fn main() {
         let (m, b) = compare(&LiftLeaker, 2)?;
         Ok((n + m, [a[0].max(b[0]), a[1].max(b[1])]))
     });
-    match both {
-        Ok((n, [f64_worst, f32_worst])) => println!(
+    let one_pass =
+        one_pass_agrees(&PouringArm, 3).and_then(|n| Ok(n + one_pass_agrees(&LiftLeaker, 4)?));
+    match both.and_then(|b| Ok((b, one_pass?))) {
+        Ok(((n, [f64_worst, f32_worst]), same)) => println!(
             "instruction set {selected:?}: {n} values compared, the copies within {f64_worst:.1e} (f64) \
-             and {f32_worst:.1e} (f32) of each method's largest value"
+             and {f32_worst:.1e} (f32) of each method's largest value; {same} values of terms() and \
+             control_step() equal to the bit to the separate methods' in both copies"
         ),
         Err(e) => {
             eprintln!("dispatch_check: {e}");
