@@ -618,10 +618,11 @@ mod tests {
                 .trim()
                 .to_string()
         };
-        assert_eq!(body(&code), "None");
+        const NONE: &str = "::core::option::Option::None";
+        assert_eq!(body(&code), NONE);
         assert!(code.contains("FD: none, M being singular, 0 operations ("));
-        assert!(code.contains("qdd: None"), "control_step's q̈");
-        assert_ne!(body(&massive), "None");
+        assert!(code.contains(&format!("qdd: {NONE}")), "control_step's q̈");
+        assert_ne!(body(&massive), NONE);
         // ... as every form it weighed would have found: the pivot of the joint moving no mass is never
         // positive.
         let options = crate::Options::default();

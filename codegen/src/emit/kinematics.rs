@@ -147,10 +147,10 @@ impl Emitter<'_> {
         format!(
             "#[inline]\n\
              fn frame_{name}<const K: usize>(&self{params}) -> {one} {{\n\
-             const {{ assert!(K < {nf}, \"no frame of this index: see FRAME_NAMES\") }};\n\
+             const {{ ::core::assert!(K < {nf}, \"no frame of this index: see FRAME_NAMES\") }};\n\
              {by_const}\n}}\n\
              #[inline]\n\
-             fn frame_{name}_at(&self{params}, frame: usize) -> Option<{one}> {{\n\
+             fn frame_{name}_at(&self{params}, frame: usize) -> ::core::option::Option<{one}> {{\n\
              (frame < {nf}).then(|| <Self as ::tvdyn::Kinematics<{n}, {p1}, {nf}>>::frame_{plural}(self, {args})[frame])\n}}\n\
              {all_attribute}fn frame_{plural}(&self{params}) -> {all} {{\n{every}\n}}\n",
             name = q.name,
@@ -204,6 +204,8 @@ fn direct(q: &Quantity, pick: &str) -> String {
 /// `q`'s body run through `tvdyn::dispatch` as a kernel of the model and the arguments, returning `ret`:
 /// every frame's value, or with `frame` the name of a const parameter (bound to the method's `K`), that
 /// frame's alone — a kernel type for each K, into which the body is inlined and the other frames are dead.
+/// The kernel names the model's type from the module (`self::`) and passes `{ K }` as a value, so that a
+/// type named `Kernel`, `K` or `F` is not the local struct or a generic parameter there (`{ F }` too).
 fn kernel(q: &Quantity, type_name: &str, n: usize, frame: Option<&str>, ret: &str) -> String {
     let names: Vec<&str> = q.inputs.iter().map(|i| i.arg()).collect();
     let fields: String = names
@@ -215,14 +217,14 @@ fn kernel(q: &Quantity, type_name: &str, n: usize, frame: Option<&str>, ret: &st
         Some(f) => (
             format!(", const {f}: usize"),
             format!("<const {f}: usize>"),
-            format!(", {f}"),
+            format!(", {{ {f} }}"),
             format!("[{f}]"),
-            "::<K>",
+            "::<{ K }>",
         ),
         None => Default::default(),
     };
     format!(
-        "struct Kernel<'a{params}> {{ model: &'a {type_name}, {fields}}}\n\
+        "struct Kernel<'a{params}> {{ model: &'a self::{type_name}, {fields}}}\n\
          impl{generics} ::tvdyn::dispatch::Kernel for Kernel<'_{at}> {{\n\
          type Output = {ret};\n\
          #[inline(always)]\n\
@@ -255,5 +257,5 @@ return k;\n\
 }\n\
 k += 1;\n\
 }\n\
-panic!(\"no link of this name in the URDF: see FRAME_NAMES\")\n\
+::core::panic!(\"no link of this name in the URDF: see FRAME_NAMES\")\n\
 }\n";

@@ -464,7 +464,10 @@ impl<'m> Emitter<'m> {
             if !slot.in_place {
                 blocks.push(None);
                 fields.extend(slot.field);
-                values.extend(slot.field.map(|_| "None".to_string()));
+                values.extend(
+                    slot.field
+                        .map(|_| "::core::option::Option::None".to_string()),
+                );
                 continue;
             }
             values.push(match slot.shape {
@@ -593,7 +596,9 @@ impl<'m> Emitter<'m> {
     fn return_type(&self, returns: Returns, first: Shape, scalar: Scalar) -> String {
         match returns {
             Returns::Block => self.shape_type(first, scalar),
-            Returns::IfPositive => format!("Option<{}>", self.shape_type(first, scalar)),
+            Returns::IfPositive => {
+                format!("::core::option::Option<{}>", self.shape_type(first, scalar))
+            }
             Returns::Struct {
                 path,
                 generics: &[],
@@ -687,11 +692,11 @@ impl<'m> Emitter<'m> {
 /// where a pivot is a constant that is not (`never`: a joint moving no mass, `Form::Singular`).
 fn if_positive(value: &str, pivots: &str, scalar: Scalar, never: bool) -> String {
     if never {
-        return "None".into();
+        return "::core::option::Option::None".into();
     }
     let zero = scalar.literal(0.0);
     format!(
-        "{{ let value = {value}; if [{pivots}].iter().all(|d| *d > {zero}) && value.iter().all(|x| ::tvdyn::Real::is_finite(*x)) {{ Some(value) }} else {{ None }} }}"
+        "{{ let value = {value}; if [{pivots}].iter().all(|d| *d > {zero}) && value.iter().all(|x| ::tvdyn::Real::is_finite(*x)) {{ ::core::option::Option::Some(value) }} else {{ ::core::option::Option::None }} }}"
     )
 }
 
