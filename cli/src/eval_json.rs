@@ -4,8 +4,11 @@
 //! semi-definite and obeying the triangle inequality, none on a zero mass (those two waived for a link whose
 //! URDF data `--accept-inertia` took as written), every magnitude within [`MAX_MAGNITUDE`], links that
 //! exist and are annotated; what breaks a rule is refused as `file: states[i].links.<name>.<field>: what is
-//! wrong`, before anything is printed. The output is written as it is computed, one state at a time, so
-//! that memory stays bounded however many states there are; no non-finite number is ever printed.
+//! wrong`, before anything is printed, as is a state with `tau` where M is singular at every state (a joint
+//! that moves no mass). The output is written as it is computed, one state at a time, so that memory stays
+//! bounded however many states there are; no non-finite number is ever printed: a state at which the
+//! model overflows or M is not positive definite (a zero mass given) stops the output there with status 1,
+//! the document unfinished.
 
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -32,8 +35,35 @@ struct InputState {
     a: Option<Vec<f64>>,
     #[serde(default)]
     tau: Option<Vec<f64>>,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "links_once")]
     links: BTreeMap<String, LinkValues>,
+}
+
+/// `links`, each link at most once: a map would keep the last of two entries, and the first, never
+/// checked, could be anything (a mass of −1).
+fn links_once<'de, D: Deserializer<'de>>(d: D) -> Result<BTreeMap<String, LinkValues>, D::Error> {
+    struct Links;
+    impl<'de> Visitor<'de> for Links {
+        type Value = BTreeMap<String, LinkValues>;
+
+        fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            f.write_str("an object of annotated links")
+        }
+
+        fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Self::Value, A::Error> {
+            let mut links = BTreeMap::new();
+            while let Some((link, values)) = map.next_entry::<String, LinkValues>()? {
+                if links.contains_key(&link) {
+                    return Err(de::Error::custom(format!(
+                        "link {link:?} is given twice in `links`; give each link once"
+                    )));
+                }
+                links.insert(link, values);
+            }
+            Ok(links)
+        }
+    }
+    d.deserialize_map(Links)
 }
 
 #[derive(Deserialize)]
@@ -62,6 +92,12 @@ pub fn run(
 ) -> Result<(), CliError> {
     let fail = |message: String| CliError::Input(format!("{states_path}: {message}"));
     let text = decode(input).map_err(fail)?;
+    if text.trim().is_empty() {
+        return Err(fail(
+            "the file is empty; expected an object with `states` (an array of states) and optionally `gravity`"
+                .into(),
+        ));
+    }
     let gravity = walk_states(text, states_path, &mut |_, _| Ok(()))?;
     let mut options = options;
     if let Some(g) = gravity {
@@ -71,8 +107,13 @@ pub fn run(
     }
     let model = tvdyn_codegen::load(urdf_path, urdf, &options)
         .map_err(|e| CliError::Input(e.to_string()))?;
+    let singular = structurally_singular(&model);
     let checked = |k: usize, s: &InputState| {
-        state(&model, urdf_path, s).map_err(|e| fail(format!("states[{k}]{e}")))
+        let checked = state(&model, urdf_path, s).map_err(|e| fail(format!("states[{k}]{e}")))?;
+        match (&singular, &s.tau) {
+            (Some(why), Some(_)) => Err(fail(format!("states[{k}]: {NO_FORWARD_DYNAMICS}{why}"))),
+            _ => Ok(checked),
+        }
     };
     walk_states(text, states_path, &mut |k, s| checked(k, &s).map(drop))?;
     let mut results = Results::start(&model, out, states_path)?;
@@ -175,7 +216,11 @@ impl<'de> Visitor<'de> for StatesSeed<'_, '_> {
 
     fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<(), A::Error> {
         let mut k = 0;
-        while let Some(state) = seq.next_element::<InputState>()? {
+        // The file's own errors inside a state name it, as the rules' do.
+        while let Some(state) = seq
+            .next_element::<InputState>()
+            .map_err(|e| de::Error::custom(format!("states[{k}]: {e}")))?
+        {
             if let Err(e) = (self.each)(k, state) {
                 *self.stopped = Some(e);
                 return Err(de::Error::custom("stopped by the caller"));
@@ -297,6 +342,14 @@ fn link_values(
             );
         }
         w.set_inertia(i, false);
+    } else if let (Some(0.0), Some(nominal)) = (v.mass, element.inertia) {
+        // The same body as one given with its inertia: a zero mass keeps the URDF's time-varying inertia.
+        let accepted = model.chain.accepted_inertia.iter().any(|a| a.link == link);
+        if !accepted && nominal.iter().any(|x| *x != 0.0) {
+            return Err(format!(
+                ": zero mass but the URDF's inertia {nominal:?}, time-varying and not given; a massless body has no inertia: give \"inertia\" too"
+            ));
+        }
     }
     if let Some(r) = v.inertia_rate {
         w.varying(element.inertia.is_some(), "inertia_rate", "inertia")?;
@@ -369,6 +422,29 @@ fn check_inertia(i: &[f64; 6], accepted: bool) -> Result<(), String> {
     }
 }
 
+/// What a state with `tau` is refused with where M is not positive definite.
+const NO_FORWARD_DYNAMICS: &str = "M is not positive definite at this state: no forward dynamics";
+
+/// Why M is singular at every state, where it is (a joint or a motion that moves no mass), so that a
+/// state with `tau` is refused before anything is printed.
+fn structurally_singular(model: &SymbolicModel) -> Option<String> {
+    let chain = &model.chain;
+    match (
+        chain.joints_moving_no_mass().first(),
+        model.massless_motions.first(),
+    ) {
+        (Some(&k), _) => Some(format!(
+            " (joint {:?} moves no mass: M is singular at every state)",
+            chain.joints[k].name
+        )),
+        (None, Some(motion)) => Some(format!(
+            " ({}: M is singular at every configuration drawn)",
+            motion.what()
+        )),
+        (None, None) => None,
+    }
+}
+
 /// Writes `{"dof": …, "joints": …, …, "results": [...]}`, pretty-printed, one result at a time.
 /// The output, written as it is computed: the header's keys, then `results`, one state at a time.
 struct Results<'m, 'o> {
@@ -419,6 +495,11 @@ impl<'m, 'o> Results<'m, 'o> {
         let at =
             |what: String| CliError::Input(format!("{}: states[{k}]: {what}", self.states_path));
         let e = self.evaluator.eval(state).map_err(|e| at(e.to_string()))?;
+        // Before the blocks' finiteness: where M is singular, q̈ is infinite for that reason.
+        if has_tau && !e["pivots"].iter().all(|&d| d > 0.0) {
+            let why = structurally_singular(self.model).unwrap_or_default();
+            return Err(at(format!("{NO_FORWARD_DYNAMICS}{why}")));
+        }
         let mut result = serde_json::Map::new();
         for spec in &TERMS {
             if spec.term == Term::ForwardDynamics && !has_tau {
@@ -434,28 +515,6 @@ impl<'m, 'o> Results<'m, 'o> {
                 let values = finite(&e[block.key], block.key).map_err(at)?;
                 result.insert(block.key.into(), shaped(values, block.shape, &self.sizes));
             }
-        }
-        if has_tau && !e["pivots"].iter().all(|&d| d > 0.0) {
-            let chain = &self.model.chain;
-            let why = match (
-                chain.joints_moving_no_mass().first(),
-                self.model.massless_motions.first(),
-            ) {
-                (Some(&k), _) => format!(
-                    " (joint {:?} moves no mass: M is singular at every state)",
-                    chain.joints[k].name
-                ),
-                (None, Some(motion)) => {
-                    format!(
-                        " ({}: M is singular at every configuration drawn)",
-                        motion.what()
-                    )
-                }
-                (None, None) => String::new(),
-            };
-            return Err(at(format!(
-                "M is not positive definite at this state: no forward dynamics{why}"
-            )));
         }
         result.insert("frames".into(), self.frames(&e).map_err(at)?);
         let phi0: Vec<f64> = self.model.phi0.iter().map(|p| p.value).collect();

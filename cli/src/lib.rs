@@ -39,6 +39,7 @@ pub fn command() -> Command {
                     Arg::new("type")
                         .long("type")
                         .value_name("NAME")
+                        .value_parser(parse_type_name)
                         .help("The type the impls are for (default: the robot's name in CamelCase)"),
                 )
                 .arg(
@@ -81,24 +82,25 @@ fn lock() -> Arg {
         .value_name("JOINT[=Q]")
         .action(clap::ArgAction::Append)
         .value_parser(parse_lock)
-        .help("Hold JOINT still at q = Q (rad or m, default 0), as a fixed joint at its <origin> moved by Q (a gripper's fingers, a branch off the chain, a torso at its height; opt-in, repeatable, listed in the header)")
+        .help("Hold JOINT still at q = Q (rad or m, default 0), as a fixed joint at its <origin> moved by Q (a gripper's fingers, a branch off the chain, a torso at its height; opt-in, repeatable, listed in generate's header)")
 }
 
 /// `JOINT` or `JOINT=Q`: split at the last `=` where what follows is a number, so that a name with an `=`
 /// in it can still be held at 0.
 fn parse_lock(s: &str) -> Result<Lock, String> {
+    // `elbow = 0.3` is `elbow=0.3`: the spaces around the name are the shell's quoting, not the name.
     match s.rsplit_once('=') {
         Some((joint, at)) => match at.trim().parse::<f64>() {
             Ok(at) if at.is_finite() => Ok(Lock {
-                joint: joint.to_string(),
+                joint: joint.trim().to_string(),
                 at,
             }),
             Ok(_) => Err(format!(
                 "expected a finite coordinate after `=`, found {at:?}"
             )),
-            Err(_) => Ok(Lock::at_zero(s)),
+            Err(_) => Ok(Lock::at_zero(s.trim())),
         },
-        None => Ok(Lock::at_zero(s)),
+        None => Ok(Lock::at_zero(s.trim())),
     }
 }
 
@@ -107,7 +109,7 @@ fn tip() -> Arg {
     Arg::new("tip")
         .long("tip")
         .value_name("LINK")
-        .help("End the chain at LINK: every joint off the path from the file's root to it held still at q = 0, as --lock holds one (an arm of a tree: a humanoid's, a mobile manipulator's; opt-in, listed in the header)")
+        .help("End the chain at LINK: every joint off the path from the file's root to it held still at q = 0, as --lock holds one (an arm of a tree: a humanoid's, a mobile manipulator's; opt-in, listed in generate's header)")
 }
 
 /// `--root LINK`, both commands: the derive's `root`.
@@ -115,7 +117,7 @@ fn root() -> Arg {
     Arg::new("root")
         .long("root")
         .value_name("LINK")
-        .help("Start the chain at LINK: every joint on the path from the file's root to it held still at q = 0 or where --lock puts it (and, without --tip, every joint outside its subtree), as --lock holds one (a torso-mounted arm without its waist, MoveIt's chain base_link; gravity and frames stay in the file's root frame; opt-in, listed in the header)")
+        .help("Start the chain at LINK: every joint on the path from the file's root to it held still at q = 0 or where --lock puts it (and, without --tip, every joint outside its subtree), as --lock holds one (a torso-mounted arm without its waist, MoveIt's chain base_link; gravity and frames stay in the file's root frame; opt-in, listed in generate's header)")
 }
 
 /// `--accept-inertia LINK`, repeatable, both commands: the derive's `accept_inertia`.
@@ -124,7 +126,7 @@ fn accept_inertia() -> Arg {
         .long("accept-inertia")
         .value_name("LINK")
         .action(clap::ArgAction::Append)
-        .help("Take LINK's inertial data as written where no body has them though they cannot make M indefinite (a tensor past the triangle inequality, a massless body's inertia; opt-in, repeatable, listed in the header)")
+        .help("Take LINK's inertial data as written where no body has them though they cannot make M indefinite (a tensor past the triangle inequality, a massless body's inertia; opt-in, repeatable, listed in generate's header)")
 }
 
 /// `--snap-angles RAD`, both commands: the derive's `snap_angles`.
@@ -134,7 +136,7 @@ fn snap_angles() -> Arg {
         .value_name("RAD")
         .allow_hyphen_values(true)
         .value_parser(parse_snap_angles)
-        .help("Take <origin rpy> angles within RAD of a multiple of π/2 as that multiple, listed in the header (opt-in; 1e-11 to 0.01)")
+        .help("Take <origin rpy> angles within RAD of a multiple of π/2 as that multiple, listed in generate's header (opt-in; 1e-11 to 0.01)")
 }
 
 fn parse_snap_angles(s: &str) -> Result<f64, String> {
@@ -176,7 +178,7 @@ impl std::fmt::Display for CliError {
         match self {
             CliError::Input(m) => f.write_str(m),
             CliError::Usage(e) => write!(f, "{}", e.render()),
-            CliError::Output(e) => write!(f, "cannot write the output: {e}"),
+            CliError::Output(e) => write!(f, "cannot write to stdout: {}", io_reason(e)),
         }
     }
 }
@@ -187,10 +189,15 @@ impl From<std::io::Error> for CliError {
     }
 }
 
-/// Runs `tvdyn <args>` (without the program name), writing its output to `out`.
-pub fn run(args: &[String], out: &mut dyn Write) -> Result<(), CliError> {
+/// Runs `tvdyn <args>` (without the program name), writing its output to `out`. The arguments are
+/// `OsString`s or anything that becomes one: a path need not be UTF-8 (a name, a number or a type must).
+pub fn run<A: Into<std::ffi::OsString> + Clone>(
+    args: &[A],
+    out: &mut dyn Write,
+) -> Result<(), CliError> {
+    let program = std::ffi::OsString::from("tvdyn");
     let matches = command()
-        .try_get_matches_from(std::iter::once("tvdyn".to_string()).chain(args.iter().cloned()))
+        .try_get_matches_from(std::iter::once(program).chain(args.iter().cloned().map(Into::into)))
         .map_err(CliError::Usage)?;
     match matches.subcommand() {
         Some(("generate", m)) => generate(m, out),
@@ -207,9 +214,6 @@ fn generate(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
             .unwrap_or(Options::default().gravity),
     );
     let type_name = m.get_one::<String>("type");
-    if let Some(name) = type_name {
-        check_type_name(name)?;
-    }
     let (label, text) = read_urdf(path(m, "urdf"))?;
     let model =
         tvdyn_codegen::load(&label, &text, &options).map_err(|e| CliError::Input(e.to_string()))?;
@@ -260,26 +264,23 @@ fn path<'m>(m: &'m ArgMatches, id: &str) -> &'m PathBuf {
     m.get_one::<PathBuf>(id).expect("clap requires it")
 }
 
-/// [`run`] with the output collected: `Ok(stdout)` or `Err(the message for stderr)`.
+/// [`run`] with the output collected: `Ok(stdout)`, or `Err` with the message (for stderr, or for `--help`
+/// and `--version` the text the command prints on stdout).
 pub fn run_to_string(args: &[String]) -> Result<String, String> {
     let mut out = Vec::new();
     run(args, &mut out).map_err(|e| e.to_string())?;
     String::from_utf8(out).map_err(|e| e.to_string())
 }
 
-/// `--type` must name a type: a Rust identifier that is not a keyword.
-fn check_type_name(name: &str) -> Result<(), CliError> {
+/// `--type` must name a type: a Rust identifier that is not a keyword (a bad argument, status 2, as clap's
+/// own are: no file is involved).
+fn parse_type_name(name: &str) -> Result<String, String> {
     if tvdyn_codegen::is_type_name(name) {
-        Ok(())
+        Ok(name.to_string())
+    } else if identifier_shaped(name) {
+        Err("it is a Rust keyword; expected a type name such as Arm".into())
     } else {
-        let why = if identifier_shaped(name) {
-            "it is a Rust keyword"
-        } else {
-            "it is not a Rust identifier"
-        };
-        Err(CliError::Input(format!(
-            "--type {name:?}: {why}; expected a type name such as Arm"
-        )))
+        Err("it is not a Rust identifier; expected a type name such as Arm".into())
     }
 }
 
@@ -309,9 +310,8 @@ fn parse_gravity(s: &str) -> Result<[f64; 3], String> {
 /// being the path as given, for messages.
 fn read_urdf(path: &std::path::Path) -> Result<(String, String), CliError> {
     let label = path.display().to_string();
-    let dir = std::path::Path::new(".");
-    tvdyn_codegen::read_urdf_anywhere(dir, &label)
-        .map(|(_, text)| (label, text))
+    tvdyn_codegen::read_urdf_file(path, &label)
+        .map(|text| (label, text))
         .map_err(|e| CliError::Input(e.to_string()))
 }
 

@@ -1,8 +1,10 @@
 //! `tvdyn`: print the Rust generated from an annotated URDF, or evaluate its model without compiling.
 //!
 //! ```text
-//! tvdyn generate <URDF> [--type <NAME>] [--gravity <GX,GY,GZ>]
-//! tvdyn eval <URDF> <STATES>
+//! tvdyn generate <URDF> [--type <NAME>] [--gravity <GX,GY,GZ>] [--snap-angles <RAD>] [--lock <JOINT[=Q]>]...
+//!                [--tip <LINK>] [--root <LINK>] [--accept-inertia <LINK>]...
+//! tvdyn eval <URDF> <STATES> [--snap-angles <RAD>] [--lock <JOINT[=Q]>]... [--tip <LINK>] [--root <LINK>]
+//!                [--accept-inertia <LINK>]...
 //! tvdyn --help | --version
 //! ```
 //! Input errors go to stderr with exit status 1, usage errors with status 2.
@@ -13,7 +15,8 @@ use std::process::ExitCode;
 use tvdyn_cli::CliError;
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
+    // As the OS gives them: a path that is not UTF-8 is still a path (`std::env::args` would panic).
+    let args: Vec<std::ffi::OsString> = std::env::args_os().skip(1).collect();
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
     let result = tvdyn_cli::run(&args, &mut out).and_then(|()| out.flush().map_err(CliError::from));
@@ -22,9 +25,14 @@ fn main() -> ExitCode {
         // A reader that stopped reading (`tvdyn generate … | head`) is not an error of ours.
         Err(CliError::Output(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
         Err(CliError::Usage(e)) if !e.use_stderr() => {
-            // --help, --version: what was asked for, on stdout.
-            let _ = write!(out, "{}", e.render());
-            ExitCode::SUCCESS
+            // --help, --version: what was asked for, on stdout, which may be full or closed.
+            match write!(out, "{}", e.render()).and_then(|()| out.flush()) {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                    eprintln!("{}", CliError::Output(e));
+                    ExitCode::FAILURE
+                }
+                _ => ExitCode::SUCCESS,
+            }
         }
         Err(e) => {
             let message = e.to_string();

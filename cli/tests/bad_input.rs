@@ -10,7 +10,7 @@ use std::process::Output;
 mod common;
 use common::{corpus_crate, scratch_file, tvdyn_in};
 
-/// A path to `p` relative to the corpus crate (the CLI refuses absolute paths, as the derive does).
+/// A path to `p` relative to the corpus crate, as the derive takes it (the CLI reads absolute paths too).
 fn relative(p: &Path) -> String {
     let ws = corpus_crate().canonicalize().unwrap();
     let up = "../".repeat(ws.components().count() - 1);

@@ -62,7 +62,7 @@ fn generate_reports_errors_with_position_and_status_1() {
         .starts_with("robots/no_such_robot.urdf:1:1: cannot read the URDF: no such file"));
 }
 
-/// A path to `p` relative to the workspace (the CLI refuses absolute paths, as the derive does).
+/// A path to `p` relative to the workspace, as the derive takes it (the CLI reads absolute paths too).
 fn pathdiff(p: &std::path::Path) -> String {
     let ws = workspace().canonicalize().unwrap();
     let depth = ws.components().count() - 1;
@@ -221,10 +221,14 @@ fn type_names_are_validated() {
         ("Arm{}", "it is not a Rust identifier"),
     ] {
         let out = tvdyn(&["generate", "robots/nsk_two_link.urdf", "--type", name]);
-        assert_eq!(out.status.code(), Some(1), "{name}");
-        assert_eq!(
-            String::from_utf8(out.stderr).unwrap().trim_end(),
-            format!("--type {name:?}: {why}; expected a type name such as Arm")
+        // A bad argument, as the README says: status 2, clap's wording around the reason.
+        assert_eq!(out.status.code(), Some(2), "{name}");
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert!(
+            err.starts_with(&format!(
+                "error: invalid value '{name}' for '--type <NAME>': {why}; expected a type name such as Arm"
+            )),
+            "{err}"
         );
     }
     assert_eq!(tvdyn_codegen::type_name("self"), "SelfRobot");
@@ -604,11 +608,57 @@ fn eval_names_a_joint_moving_no_mass() {
         ),
         "{err}"
     );
+    assert!(out.stdout.is_empty(), "known before anything is printed");
     let out = tvdyn(&["eval", urdf, "target/tvdyn-eval-massless/terms.json"]);
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// `tvdyn eval` with τ where a state's zero mass leaves M singular (a cup on one joint, its mass the only
+/// one): the state is named and the reason is M, not the infinite q̈ it makes (it read "the model overflows
+/// at this state" before the pivots were looked at first); the output stops there, status 1, as the
+/// README says, after the state before it.
+#[test]
+fn eval_names_the_state_whose_zero_mass_leaves_m_singular() {
+    let dir = workspace().join("target/tvdyn-eval-empty-cup");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("cup.urdf"),
+        r#"<robot name="cup_arm"><link name="base"/>
+  <link name="cup"><inertial><origin xyz="0.5 0 0"/><mass value="1"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial><time_varying mass="true"/></link>
+  <joint name="j" type="revolute"><parent link="base"/><child link="cup"/><axis xyz="0 0 1"/><limit effort="1" velocity="1" lower="-1" upper="1"/></joint>
+</robot>"#,
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("states.json"),
+        r#"{"states": [{"q": [0.2], "qd": [0.1], "tau": [1], "links": {"cup": {"mass": 0.5}}},
+                       {"q": [0.2], "qd": [0.1], "tau": [1], "links": {"cup": {"mass": 0}}}]}"#,
+    )
+    .unwrap();
+    let out = tvdyn(&[
+        "eval",
+        "target/tvdyn-eval-empty-cup/cup.urdf",
+        "target/tvdyn-eval-empty-cup/states.json",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(
+        err.trim_end(),
+        "target/tvdyn-eval-empty-cup/states.json: states[1]: M is not positive definite at this state: no forward dynamics"
+    );
+    // The first state's q̈ = τ / (m l²) = 1 / (0.5 · 0.25) was printed before the stop.
+    let printed = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        printed.contains("\"qdd\": [\n        8.0\n      ]"),
+        "{printed}"
+    );
+    assert!(
+        serde_json::from_str::<serde_json::Value>(&printed).is_err(),
+        "the document is unfinished"
     );
 }
 
@@ -634,6 +684,7 @@ fn eval_names_joints_that_together_move_no_mass() {
         ),
         "{err}"
     );
+    assert!(out.stdout.is_empty(), "known before anything is printed");
     let out = tvdyn(&["generate", urdf]);
     assert!(out.status.success());
     let code = String::from_utf8(out.stdout).unwrap();
@@ -888,4 +939,102 @@ fn accept_inertia_takes_named_links_as_written_in_both_commands() {
         err.contains(&format!("{urdf}:1:1: accept_inertia: robot \"no_body_inertia\" has no link \"uper\"; did you mean \"upper\"?")),
         "{err}"
     );
+}
+
+/// What the shell hands over is taken as it is: a path that is not UTF-8 is read (`std::env::args` would
+/// have panicked, status 101), a device without end is refused at the size limit instead of read until
+/// memory runs out, `--lock " elbow = 0.3"` is the elbow, a full stdout is an error that says so in
+/// lowercase (also for `--help`), and a tolerance of 1e-12 is shown as written.
+#[cfg(target_os = "linux")]
+#[test]
+fn what_the_shell_passes_is_taken_as_it_is() {
+    use std::os::unix::ffi::OsStrExt;
+    let nsk = std::fs::read_to_string(workspace().join("robots/nsk_two_link.urdf")).unwrap();
+    let dir = std::env::temp_dir().join(format!("tvdyn-shell-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let odd = dir.join(std::ffi::OsStr::from_bytes(b"arm\xff.urdf"));
+    std::fs::write(&odd, &nsk).unwrap();
+    let run = |args: &[&std::ffi::OsStr]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_tvdyn"))
+            .args(args)
+            .current_dir(workspace())
+            .output()
+            .unwrap()
+    };
+    let generate = std::ffi::OsStr::new("generate");
+    let out = run(&[generate, odd.as_os_str()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let plain = tvdyn(&["generate", "robots/nsk_two_link.urdf"]);
+    let body = |o: &std::process::Output| {
+        let text = String::from_utf8(o.stdout.clone()).unwrap();
+        text[text.find("impl NskTwoLink").unwrap()..].to_string()
+    };
+    assert_eq!(
+        body(&out),
+        body(&plain),
+        "the same model as from a UTF-8 path"
+    );
+
+    let out = tvdyn(&["generate", "/dev/zero"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(
+        String::from_utf8(out.stderr).unwrap().trim_end(),
+        "/dev/zero:1:1: the file is more than 16777216 bytes (not a regular file; read no further); the limit is 16 MiB (16777216 bytes)"
+    );
+
+    let spaced = tvdyn(&[
+        "generate",
+        "robots/nsk_two_link.urdf",
+        "--lock",
+        " elbow = 0.3",
+    ]);
+    let tight = tvdyn(&[
+        "generate",
+        "robots/nsk_two_link.urdf",
+        "--lock",
+        "elbow=0.3",
+    ]);
+    assert!(
+        tight.status.success(),
+        "{}",
+        String::from_utf8_lossy(&tight.stderr)
+    );
+    assert_eq!(spaced.stdout, tight.stdout);
+
+    for args in [
+        &["generate", "robots/nsk_two_link.urdf"][..],
+        &["--help"][..],
+    ] {
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_tvdyn"))
+            .args(args)
+            .current_dir(workspace())
+            .stdout(full)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        assert_eq!(
+            String::from_utf8(out.stderr).unwrap().trim_end(),
+            "cannot write to stdout: no space left on device (os error 28)",
+            "{args:?}"
+        );
+    }
+
+    let out = tvdyn(&[
+        "generate",
+        "robots/nsk_two_link.urdf",
+        "--snap-angles",
+        "1e-12",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8(out.stderr)
+        .unwrap()
+        .contains("found 1e-12"));
 }

@@ -58,6 +58,18 @@ fn non_physical_payloads_are_refused_by_field() {
             "states[0].links.vessel: zero mass but a non-zero inertia; a massless body has no inertia",
         ),
         (
+            // The vessel's inertia is time-varying: a zero mass alone would keep the URDF's.
+            "massless_with_nominal_inertia",
+            r#""vessel": {"mass": 0.0}"#,
+            "states[0].links.vessel: zero mass but the URDF's inertia [0.026, 0.0, 0.0, 0.026, 0.0, 0.0023], time-varying and not given; a massless body has no inertia: give \"inertia\" too",
+        ),
+        (
+            // A map would keep the second and never check the first.
+            "link_twice",
+            r#""vessel": {"mass": -1.0}, "vessel": {"mass": 2.0}"#,
+            "states[0]: link \"vessel\" is given twice in `links`; give each link once at line 1 column 108",
+        ),
+        (
             "huge_rate",
             r#""vessel": {"mass_rate": -3e6}"#,
             "states[0].links.vessel.mass_rate: -3e6 is beyond 1e6 in magnitude; expected a value of a robot's size in SI units",
@@ -186,7 +198,17 @@ fn the_file_is_walked_in_any_key_order_and_its_schema_kept() {
     refused(
         "unknown_state_key.json",
         &format!(r#"{{"states": [{{{Q}}}, {{{Q}, "qdd": [0, 0]}}]}}"#),
-        "unknown field `qdd`, expected one of `q`, `qd`, `v`, `a`, `tau`, `links` at line 1 column 90",
+        "states[1]: unknown field `qdd`, expected one of `q`, `qd`, `v`, `a`, `tau`, `links` at line 1 column 90",
+    );
+    refused(
+        "wrong_type.json",
+        r#"{"states": [{"q": "x", "qd": [0, 0]}]}"#,
+        "states[0]: invalid type: string \"x\", expected a sequence at line 1 column 21",
+    );
+    refused(
+        "empty.json",
+        " \n",
+        "the file is empty; expected an object with `states` (an array of states) and optionally `gravity`",
     );
     refused(
         "trailing.json",

@@ -8,8 +8,8 @@
 //! ```
 //!
 //! `snap_angles = 1e-4` (opt-in, rad) takes the `<origin rpy>` angles within it of a quarter turn as that
-//! turn ([`crate::snap`]); `lock = ["finger_joint1", "finger_joint2"]` (opt-in) holds those joints still at
-//! q = 0 ([`crate::lock`]); `tip = "left_gripper"` (opt-in) holds every joint off the path from the root to
+//! turn ([`crate::snap`]); `lock = ["finger_joint1", ("torso_lift", 0.2)]` (opt-in) holds those joints
+//! still, a name alone at q = 0, a pair at its coordinate (rad or m) ([`crate::lock`]); `tip = "left_gripper"` (opt-in) holds every joint off the path from the root to
 //! that link still, the chain ending there (a tree's arm); `root = "torso"` (opt-in) holds every joint
 //! above that link still, the chain starting there; `accept_inertia = ["right_hand"]` (opt-in) takes
 //! those links' inertial data as written where no body has them though they cannot make M indefinite
@@ -343,7 +343,16 @@ fn key(
         .map(|i| i.to_string())
         .unwrap_or_default();
     match name.as_str() {
-        "urdf" => *urdf = Some(meta.value()?.parse()?),
+        "urdf" => {
+            let path: syn::LitStr = meta.value()?.parse()?;
+            if path.value().is_empty() {
+                return Err(syn::Error::new(
+                    path.span(),
+                    "urdf = \"\" names no file; expected the URDF's path relative to the crate directory",
+                ));
+            }
+            *urdf = Some(path);
+        }
         "gravity" => options.gravity = gravity(&meta.value()?.parse()?)?,
         "snap_angles" => {
             let value: syn::Expr = meta.value()?.parse()?;
@@ -448,6 +457,10 @@ mod tests {
                 "unknown key",
             ),
             (quote! { struct Arm; }, "missing #[tvdyn(urdf"),
+            (
+                quote! { #[tvdyn(urdf = "")] struct Arm; },
+                "urdf = \\\"\\\" names no file",
+            ),
             (
                 quote! { #[tvdyn(urdf = "nsk_two_link.urdf", lock = ["a"], lock = ["b"])] struct Arm; },
                 "`lock` is given twice; give it once",

@@ -357,32 +357,62 @@ pub fn read_urdf_anywhere(
         return Err(path_error(path, "the URDF path is empty".into()));
     }
     let full = base.join(path);
-    let meta = std::fs::metadata(&full)
-        .map_err(|e| path_error(path, format!("cannot read the URDF: {}", io_reason(&e))))?;
+    let text = read_urdf_file(&full, path)?;
+    Ok((full, text))
+}
+
+/// Reads the URDF file at `full`, named `label` in messages (a path that is not UTF-8 is read as it is,
+/// shown lossily): a file, not a directory, of at most [`urdf::MAX_BYTES`] — no more is read, so that a
+/// device without end (`/dev/zero`) is refused rather than read until memory runs out — in UTF-8 (a
+/// byte-order mark is accepted); a file that is not says where its first bad byte is.
+pub fn read_urdf_file(full: &std::path::Path, label: &str) -> Result<String, Diagnostics> {
+    use std::io::Read as _;
+    let cannot =
+        |e: std::io::Error| path_error(label, format!("cannot read the URDF: {}", io_reason(&e)));
+    let meta = std::fs::metadata(full).map_err(cannot)?;
     if meta.is_dir() {
         return Err(path_error(
-            path,
+            label,
             "the URDF path is a directory, expected a .urdf file".into(),
         ));
     }
-    let bytes = std::fs::read(&full)
-        .map_err(|e| path_error(path, format!("cannot read the URDF: {}", io_reason(&e))))?;
-    let text = String::from_utf8(bytes).map_err(|e| {
+    let mut bytes = Vec::new();
+    std::fs::File::open(full)
+        .and_then(|f| f.take(urdf::MAX_BYTES as u64 + 1).read_to_end(&mut bytes))
+        .map_err(cannot)?;
+    if bytes.len() > urdf::MAX_BYTES {
+        let size = if meta.is_file() {
+            format!("{} bytes", meta.len())
+        } else {
+            format!(
+                "more than {} bytes (not a regular file; read no further)",
+                urdf::MAX_BYTES
+            )
+        };
+        return Err(path_error(
+            label,
+            format!(
+                "the file is {size}; the limit is {} MiB ({} bytes)",
+                urdf::MAX_BYTES >> 20,
+                urdf::MAX_BYTES
+            ),
+        ));
+    }
+    String::from_utf8(bytes).map_err(|e| {
         // Point at the first bad byte: the text before it is valid.
         let valid = e.utf8_error().valid_up_to();
         let bytes = e.as_bytes();
         let before = std::str::from_utf8(&bytes[..valid]).unwrap_or_default();
         let pos = urdf::pos_of_offset(before, valid);
         Diagnostics(vec![Diagnostic {
-            file: path.to_string(),
+            file: label.to_string(),
             pos,
             message: format!(
                 "the URDF is not valid UTF-8: byte 0x{:02X} at offset {valid}; save the file as UTF-8",
                 bytes[valid]
             ),
         }])
-    })?;
-    Ok((full, text))
+    })
 }
 
 /// An error about a path itself, at 1:1.

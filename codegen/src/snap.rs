@@ -88,9 +88,15 @@ pub fn check_tolerance(tolerance: f64) -> Option<String> {
     if (DEFAULT..=MAX).contains(&tolerance) {
         None
     } else {
+        // 1e-12 as written, not 0.000000000001.
+        let found = if tolerance != 0.0 && tolerance.abs() < 1e-4 {
+            format!("{tolerance:e}")
+        } else {
+            tolerance.to_string()
+        };
         Some(format!(
             "expected a tolerance in radians from {DEFAULT:e} (what is taken without the option) to \
-             {MAX} (0.57°: an angle further off is a design, not a rounding), found {tolerance}"
+             {MAX} (0.57°: an angle further off is a design, not a rounding), found {found}"
         ))
     }
 }

@@ -6,8 +6,8 @@ use proc_macro::TokenStream;
 /// the crate's `CARGO_MANIFEST_DIR`); optional `gravity = [gx, gy, gz]` (default `[0.0, 0.0, -9.81]`) and
 /// `snap_angles = rad` (opt-in, 1e-11 to 0.01: `<origin rpy>` angles within it of a quarter turn are taken as
 /// that turn; `tvdyn generate --snap-angles` lists them in its header; see `tvdyn_codegen::snap`) and
-/// `lock = ["joint", ...]` (opt-in: those joints held still at q = 0, as fixed joints; see
-/// `tvdyn_codegen::lock`) and `tip = "link"` (opt-in: the chain ends at that link, every joint off the path
+/// `lock = ["joint", ("joint", q), ...]` (opt-in: those joints held still, as fixed joints, a name alone
+/// at q = 0, a pair at q, rad or m; see `tvdyn_codegen::lock`) and `tip = "link"` (opt-in: the chain ends at that link, every joint off the path
 /// from the root to it held still, as `lock` holds one) and `root = "link"` (opt-in: the chain starts at that
 /// link, every joint above it held still) and `accept_inertia = ["link", ...]` (opt-in: those
 /// links' inertial data taken as written where no body has them though they cannot make M indefinite: a tensor past
