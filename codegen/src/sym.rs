@@ -6,6 +6,12 @@
 //! `c0 + Σ cᵢ tᵢ` over distinct terms (so `x − x` is 0 and `c + (1 − c)` is 1), and a product's scalar
 //! factors are pulled into the enclosing combination. Differentiation is exact and memoised.
 //!
+//! The simplifications are identities of real numbers, exact for finite values: `0 · x` is 0 and
+//! `sin² q + cos² q` is 1 whatever x and q, so a term does not read an input it does not depend on, and
+//! a NaN or an infinity in such an input does not reach the result (the generated code's inputs are
+//! checked where it matters: the controllers refuse non-finite measurements, `forward_dynamics` its
+//! non-finite results).
+//!
 //! Node ids grow in construction order, and the graph is only ever walked in id order, so every output
 //! derived from it is deterministic: the hash map is used for look-up only, never iterated.
 
