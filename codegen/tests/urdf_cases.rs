@@ -1012,3 +1012,89 @@ fn gravity_that_no_robot_feels_is_refused_by_the_library() {
     let at_the_bound = Options::default().with_gravity([0.0, 0.0, -1e4]);
     assert!(tvdyn_codegen::load("turret.urdf", &text, &at_the_bound).is_ok());
 }
+
+/// A time-varying inertia whose regressor column is below rounding but not structurally zero — the NSK
+/// arm's elbow axis as xacro prints `${cos(pi/2)} 0 1`, or its vessel's inertial frame rolled by 1e-7 rad —
+/// is dropped from φ1 as before, and the terms no longer read its variable, which nothing would bind
+/// (the emitter stopped with "internal error: variable `vessel.ixz` has no binding in the generated
+/// `mass_matrix`"): the code generates, and the model is the exact one's to rounding.
+#[test]
+fn a_time_varying_inertia_below_rounding_is_dropped_from_every_term() {
+    let nsk = std::fs::read_to_string(format!(
+        "{}/../robots/nsk_two_link.urdf",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    let exact = load("nsk.urdf", &nsk);
+    let second_axis = nsk
+        .match_indices(r#"<axis xyz="0 0 1"/>"#)
+        .nth(1)
+        .unwrap()
+        .0;
+    let tilted_axis = format!(
+        "{}<axis xyz=\"6.123233995736766e-17 0 1\"/>{}",
+        &nsk[..second_axis],
+        &nsk[second_axis + r#"<axis xyz="0 0 1"/>"#.len()..]
+    );
+    let vessel = nsk.find(r#"<link name="vessel">"#).unwrap();
+    let at = vessel + nsk[vessel..].find(r#"rpy="0 0 0""#).unwrap();
+    let rolled = format!("{}rpy=\"1e-7 0 0\"{}", &nsk[..at], &nsk[at + 11..]);
+    for (what, text) in [
+        ("the tilted axis", tilted_axis),
+        ("the rolled vessel", rolled),
+    ] {
+        assert_ne!(text, nsk);
+        let code = tvdyn_codegen::generate("nsk.urdf", &text, "Arm", &Options::default());
+        assert!(code.is_ok(), "{what}: {}", code.unwrap_err());
+        let model = load("nsk.urdf", &text);
+        let names = |m: &SymbolicModel| m.phi1.iter().map(|p| p.name.clone()).collect::<Vec<_>>();
+        // The roll keeps `vessel.iyz`, whose column it makes 1e-7 of the others (above rounding), and
+        // drops `vessel.iyy`'s, 1e-14: φ1 holds every one of the exact model's.
+        assert!(
+            names(&exact).iter().all(|n| names(&model).contains(n)),
+            "{what}: {:?}",
+            names(&model)
+        );
+        let same_phi = names(&model) == names(&exact);
+        assert_eq!(same_phi, what == "the tilted axis");
+        // The tilt is real: it moves the horizontal arm's g, exactly 0 as written, by m g l · 6e-17, about
+        // 5e-16 N·m; so the floor of the relative comparison is 1 in SI units, not same_numbers' 1e-9.
+        let (ea, eb) = (Evaluator::new(&model), Evaluator::new(&exact));
+        let mut rng = SplitMix64::new(7);
+        for _ in 0..50 {
+            let mut state = random_state(&mut rng, 2);
+            let scale = rng.uniform(0.5, 2.0);
+            state.phi1 = exact.phi1.iter().map(|p| p.value * scale).collect();
+            state.phi2 = exact.phi1.iter().map(|_| rng.uniform(-1.0, 1.0)).collect();
+            let y = eb.eval(&state).unwrap();
+            // The model's own φ: the exact one's entries, and the kept iyz at its nominal 0, rate 0.
+            let pick = |values: &[f64]| -> Vec<f64> {
+                model
+                    .phi1
+                    .iter()
+                    .map(|p| {
+                        exact
+                            .phi1
+                            .iter()
+                            .position(|e| e.name == p.name)
+                            .map_or(0.0, |k| values[k])
+                    })
+                    .collect()
+            };
+            state.phi1 = pick(&state.phi1);
+            state.phi2 = pick(&state.phi2);
+            let x = ea.eval(&state).unwrap();
+            let blocks: &[&str] = if same_phi {
+                &["M", "C", "F", "g", "tau", "Y1", "Y2"]
+            } else {
+                &["M", "C", "F", "g", "tau"]
+            };
+            for &term in blocks {
+                let scale = y[term].iter().fold(1.0f64, |s, z| s.max(z.abs()));
+                for (u, w) in x[term].iter().zip(&y[term]) {
+                    assert!((u - w).abs() <= 1e-12 * scale, "{what}: {term} {u} vs {w}");
+                }
+            }
+        }
+    }
+}

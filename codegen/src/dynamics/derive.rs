@@ -129,6 +129,21 @@ impl Fold {
         }
     }
 
+    /// With the time-varying parameters that [`kept_columns`] drops (and their rates) taken as zero: a
+    /// column below rounding at every draw but not structurally zero (an axis written `6.1e-17 0 1`, as
+    /// xacro's `${cos(pi/2)}` prints it, tilts a vessel's `ixz` into M by 1e-17) leaves the parameter out
+    /// of φ1 while M, C, F and g still read its variable, which no input would bind. Its effect is below
+    /// rounding, as the test that dropped it found; the evaluator takes an unbound variable as 0 too.
+    fn dropping(mut self, g: &mut Graph, params: &Parameters, keep1: &[bool]) -> Fold {
+        for ((p1, p2), &kept) in params.phi1.iter().zip(&params.phi2).zip(keep1) {
+            if !kept {
+                self.values.insert(p1.var, g.zero());
+                self.values.insert(p2.var, g.zero());
+            }
+        }
+        self
+    }
+
     fn apply(&mut self, g: &mut Graph, es: &[Expr]) -> Vec<Expr> {
         es.iter()
             .map(|&e| g.substitute(e, &self.values, &mut self.memo))
@@ -164,7 +179,7 @@ pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> Sym
     let u = unfolded(&mut b, &s, &mut forms);
     let (derived, jets) = c_and_tau_candidates(&mut b, &s, &u);
     let (keep0, keep1) = kept_columns(&b.g, &derived.columns[0].1, &s.state, &jets, &s.params.phi1);
-    let mut fold = Fold::new(&mut b, &s.params);
+    let mut fold = Fold::new(&mut b, &s.params).dropping(&mut b.g, &s.params, &keep1);
     let dynamics = folded_dynamics(&mut b, &mut fold, &s, &u, &derived.coriolis, &mut forms);
     let (phi, y_blocks) = chosen_regressor(&b.g, &s, &derived, (&keep0, &keep1), &mut forms);
     let kinetic = kinetic_energy(&mut b, &mut fold, &s, &dynamics.mass_matrix, &mut forms);
@@ -426,8 +441,10 @@ fn c_and_tau_candidates(
     (derived, jets)
 }
 
-/// Which parameters of φ0 and of φ1 (and φ2) to keep: those whose column is not identically zero,
-/// structurally or (trigonometric identities the graph does not apply) at every one of many random states.
+/// Which parameters of φ0 and of φ1 (and φ2) to keep: those whose column is not zero, structurally or
+/// (trigonometric identities the graph does not apply) to 1e-13 of the block's largest at every one of
+/// twelve random states (so a column of 1e-17 from an axis written `6.1e-17 0 1` is dropped too: what a
+/// dropped φ1 contributed leaves every term with it, [`Fold::dropping`]).
 /// Any form's columns serve (they are equal as functions). A time-varying mass is kept whatever its column:
 /// the centre of mass reads every mass (and V every mass off a vertical axis), so a mass on the axis of a
 /// joint that turns about gravity's direction (a vessel on a turret), which moves neither M nor g, is
