@@ -1,7 +1,13 @@
 //! The thrust of the jets: matter that leaves (or joins) a link at a port with a velocity u relative to the
 //! link exerts the generalised force Q(q, φ2) = Σ ṁ J_portᵀ R u of the generalised Meshchersky equation,
-//! d/dt ∂T/∂q̇ − ∂T/∂q = τ + Σ ṁ (∂r/∂q)ᵀ w, with w = v_port + R u the matter's absolute velocity: the
-//! comoving part of w cancels the link's F term (see `params::Parameters::at_rest_pairs`), R u remains.
+//! d/dt ∂T/∂q̇ − ∂T/∂q = τ + Σ ṁ (∂r/∂q)ᵀ w, with w the matter's absolute velocity. The model takes the
+//! matter as shed from the link's own distribution with the link's velocity where it was — the comoving
+//! flux, whose momentum cancels the link's F term (see `params::Parameters::at_rest_pairs`) — and then
+//! pushed at the port with R u, which remains. Its transport inside the link to the port is left out:
+//! matter crossing at the port's own velocity, w = v_port + R u, would leave
+//! ṁ (J_portᵀ J_port − J_comᵀ J_com) q̇ and the inertia rate's part of F beside Q where the port is off the
+//! centre of mass (a rocket's jet damping); on the NSK spout arm, at the state a review checked, about 3–5 %
+//! of Q.
 //!
 //! Q is linear in φ2 (in each jet's ṁ), so its regressor columns are the thrust per unit mass rate. Each is
 //! the force u at the port, with its moment p × u about the body origin, carried down the chain frame by

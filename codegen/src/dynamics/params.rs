@@ -229,7 +229,11 @@ impl Parameters {
 
     /// The pairs (φ1ᵢ, φ2ᵢ) of the elements whose matter joins and leaves at rest: F = Σ ∂M/∂φ1ᵢ φ2ᵢ over
     /// them. Matter that moves with its link carries its momentum along, which cancels the link's F term
-    /// (the generalised Meshchersky equation); a jet adds its thrust instead (`flux_force`).
+    /// (the generalised Meshchersky equation, the matter shed from where it is in the link); a jet adds its
+    /// thrust instead (`flux_force`, which says what its model leaves out). An inertia that is comoving at
+    /// a constant mass (`mass="false"`) is matter exchanged in and out at equal rates with the link's
+    /// velocity; one that changes by matter moving within the link is at rest (F = İ: its angular momentum
+    /// kept).
     pub(super) fn at_rest_pairs(&self) -> (Vec<Parameter>, Vec<Parameter>) {
         let kept = |ps: &[Parameter]| -> Vec<Parameter> {
             ps.iter()
