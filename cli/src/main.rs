@@ -28,16 +28,21 @@ fn main() -> ExitCode {
             // --help, --version: what was asked for, on stdout, which may be full or closed.
             match write!(out, "{}", e.render()).and_then(|()| out.flush()) {
                 Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
-                    eprintln!("{}", CliError::Output(e));
+                    report(&CliError::Output(e).to_string());
                     ExitCode::FAILURE
                 }
                 _ => ExitCode::SUCCESS,
             }
         }
         Err(e) => {
-            let message = e.to_string();
-            eprintln!("{}", message.trim_end());
+            report(&e.to_string());
             ExitCode::from(e.status())
         }
     }
+}
+
+/// The message on stderr, if it is still open: `eprintln!` would panic (status 101) where the reader of
+/// `tvdyn … 2>&1 | head -1` has gone, and the status says what happened anyway.
+fn report(message: &str) {
+    let _ = writeln!(std::io::stderr(), "{}", message.trim_end());
 }

@@ -1,6 +1,6 @@
 //! The no_std check of tvdyn (issue 15): this crate is `#![no_std]`, depends on `tvdyn` without its `std`
 //! feature, derives the NSK arm's model from its annotated URDF and steps controllers on it, in f64 and in
-//! f32 (the scalar of a Cortex-M4F's FPU). `.ci/run` builds it for `thumbv7em-none-eabihf`, a target with no
+//! f32 (the scalar of a Cortex-M4F's FPU). The suite (`tests/thumbv7em.rs`) builds it for `thumbv7em-none-eabihf`, a target with no
 //! std at all, so that anything in the runtime or the generated code that needs std fails CI.
 
 #![no_std]

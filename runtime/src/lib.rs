@@ -16,7 +16,7 @@
 //! the controllers and their gains build for a microcontroller (`thumbv7em-none-eabihf`, see README); the
 //! closed-loop simulation needs `std`. With the default `dispatch` feature, the large generated functions
 //! run, on an x86-64 CPU with AVX2 and FMA, in a copy compiled for them and chosen at run time
-//! ([`dispatch`]): a plain `cargo build --release` then times 0.97–1.10 × a `-C target-cpu=native` build
+//! ([`dispatch`]): a plain `cargo build --release` then times 0.89–1.12 × a `-C target-cpu=native` build in the quietest run
 //! (BENCHMARKS.md §1).
 
 #![cfg_attr(not(feature = "std"), no_std)]

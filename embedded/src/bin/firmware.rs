@@ -1,5 +1,5 @@
 //! A bare-metal image for `thumbv7em-none-eabihf` whose sections measure what the NSK model and a control
-//! step cost in flash (README, "Embedded use"): `_start` runs one f32 step of the generated model and of
+//! step cost in flash (README, "Other scalars", **Without std.**): `_start` runs one f32 step of the generated model and of
 //! PD, computed torque and the adaptive robust controller on inputs the optimiser cannot see through, and
 //! spins. Built only with `--features firmware` for the embedded target (it has no `main` and its own panic
 //! handler).
