@@ -41,12 +41,13 @@ pub struct Slid {
 
 impl fmt::Display for Slid {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        // To the nanometre: the slide solves for a component's zero, so its last digits are rounding.
+        // To the nanometre: the slide solves for a component's zero, so its last digits are rounding (and
+        // a slide that rounds to nothing reads 0, not -0).
         write!(
             f,
             "joint \"{}\" by {} m",
             self.joint,
-            (self.by * 1e9).round() / 1e9
+            (self.by * 1e9).round() / 1e9 + 0.0
         )
     }
 }
@@ -183,6 +184,20 @@ fn apply(chain: &mut Chain, k: usize, s: Slide) {
 #[allow(clippy::approx_constant)]
 mod tests {
     use super::*;
+
+    /// The header's slide, to the nanometre: one that rounds to nothing reads 0, not -0.
+    #[test]
+    fn a_slide_is_shown_to_the_nanometre_without_a_negative_zero() {
+        let slid = |by| {
+            Slid {
+                joint: "j".into(),
+                by,
+            }
+            .to_string()
+        };
+        assert_eq!(slid(-1e-12), "joint \"j\" by 0 m");
+        assert_eq!(slid(-0.0333333333333), "joint \"j\" by -0.033333333 m");
+    }
 
     /// The Gen3's second joint: its offset's y component lies along its own axis (−y of the parent, 3.7e-6
     /// rad off) and is slid away; the z component and the next joint's stay.
