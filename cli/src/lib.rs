@@ -10,7 +10,7 @@
 
 pub mod eval_json;
 
-use std::io::Write;
+use std::io::{Read, Write};
 use std::path::PathBuf;
 
 use clap::{value_parser, Arg, ArgMatches, Command};
@@ -24,7 +24,7 @@ pub fn command() -> Command {
             .value_name("URDF")
             .required(true)
             .value_parser(value_parser!(PathBuf))
-            .help("The annotated URDF: relative to the working directory, or absolute")
+            .help("The annotated URDF: relative to the working directory, or absolute; - reads it from standard input")
     };
     Command::new("tvdyn")
         .version(env!("CARGO_PKG_VERSION"))
@@ -65,7 +65,7 @@ pub fn command() -> Command {
                         .value_name("STATES")
                         .required(true)
                         .value_parser(value_parser!(PathBuf))
-                        .help("The states: `{\"gravity\": [..], \"states\": [{\"q\": [..], \"qd\": [..], …}]}` (see the README)"),
+                        .help("The states: `{\"gravity\": [..], \"states\": [{\"q\": [..], \"qd\": [..], …}]}` (see the README); - reads them from standard input"),
                 )
                 .arg(snap_angles())
                 .arg(lock())
@@ -228,11 +228,26 @@ fn generate(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
 
 /// `tvdyn eval`.
 fn eval(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
-    let (label, text) = read_urdf(path(m, "urdf"))?;
     let states = path(m, "states");
-    let states_label = states.display().to_string();
-    let input = std::fs::read(states)
-        .map_err(|e| CliError::Input(format!("{states_label}: cannot read: {}", io_reason(&e))))?;
+    if is_stdin(states) && is_stdin(path(m, "urdf")) {
+        return Err(CliError::Input(
+            "`-` (standard input) is given for both the URDF and the states; it can be one of them: give the other as a file".into(),
+        ));
+    }
+    let (label, text) = read_urdf(path(m, "urdf"))?;
+    let (states_label, input) = if is_stdin(states) {
+        let mut input = Vec::new();
+        std::io::stdin()
+            .lock()
+            .read_to_end(&mut input)
+            .map_err(|e| CliError::Input(format!("{STDIN}: cannot read: {}", io_reason(&e))))?;
+        (STDIN.to_string(), input)
+    } else {
+        let label = states.display().to_string();
+        let input = std::fs::read(states)
+            .map_err(|e| CliError::Input(format!("{label}: cannot read: {}", io_reason(&e))))?;
+        (label, input)
+    };
     eval_json::run(&label, &text, &states_label, &input, shared_options(m), out)
 }
 
@@ -306,9 +321,29 @@ fn parse_gravity(s: &str) -> Result<[f64; 3], String> {
     }
 }
 
-/// Reads a URDF from any path, relative to the working directory or absolute: `(label, text)`, the label
-/// being the path as given, for messages.
+/// How messages name standard input, the file `-` reads.
+const STDIN: &str = "<stdin>";
+
+/// Whether a path argument is `-`, standard input (a file named `-` is `./-`).
+fn is_stdin(path: &std::path::Path) -> bool {
+    path.as_os_str() == "-"
+}
+
+/// Reads a URDF from any path, relative to the working directory or absolute, or from standard input for
+/// `-`: `(label, text)`, the label being the path as given (`<stdin>`), for messages.
 fn read_urdf(path: &std::path::Path) -> Result<(String, String), CliError> {
+    if is_stdin(path) {
+        let limit = tvdyn_codegen::urdf::MAX_BYTES as u64 + 1;
+        let mut bytes = Vec::new();
+        std::io::stdin()
+            .lock()
+            .take(limit)
+            .read_to_end(&mut bytes)
+            .map_err(|e| CliError::Input(format!("{STDIN}: cannot read: {}", io_reason(&e))))?;
+        return tvdyn_codegen::urdf_text(bytes, STDIN, None)
+            .map(|text| (STDIN.to_string(), text))
+            .map_err(|e| CliError::Input(e.to_string()));
+    }
     let label = path.display().to_string();
     tvdyn_codegen::read_urdf_file(path, &label)
         .map(|text| (label, text))

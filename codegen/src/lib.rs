@@ -380,14 +380,21 @@ pub fn read_urdf_file(full: &std::path::Path, label: &str) -> Result<String, Dia
     std::fs::File::open(full)
         .and_then(|f| f.take(urdf::MAX_BYTES as u64 + 1).read_to_end(&mut bytes))
         .map_err(cannot)?;
+    urdf_text(bytes, label, meta.is_file().then(|| meta.len()))
+}
+
+/// The text of a URDF read as `bytes`, at most [`urdf::MAX_BYTES`] + 1 of them (one more than the limit
+/// says there is more: `size` is the whole file's, where it is a regular file), named `label` in messages:
+/// UTF-8, a file that is not saying where its first bad byte is. For a URDF read from a stream (the CLI's
+/// `-`, standard input).
+pub fn urdf_text(bytes: Vec<u8>, label: &str, size: Option<u64>) -> Result<String, Diagnostics> {
     if bytes.len() > urdf::MAX_BYTES {
-        let size = if meta.is_file() {
-            format!("{} bytes", meta.len())
-        } else {
-            format!(
+        let size = match size {
+            Some(len) => format!("{len} bytes"),
+            None => format!(
                 "more than {} bytes (not a regular file; read no further)",
                 urdf::MAX_BYTES
-            )
+            ),
         };
         return Err(path_error(
             label,
