@@ -117,6 +117,17 @@ impl Request {
             message: e.to_string(),
             read: None,
         })?;
+        // `include_bytes!` takes a string: a crate directory whose path is not UTF-8 cannot be named there,
+        // and a lossy copy would name another file.
+        let Some(tracked) = full.to_str().map(str::to_owned) else {
+            return Err(Failure {
+                message: format!(
+                    "{path}:1:1: the URDF's full path {} is not UTF-8, which include_bytes! (the rebuild when the file changes) cannot name; move the crate to a UTF-8 path",
+                    full.display()
+                ),
+                read: None,
+            });
+        };
         let failed = |message: String| Failure {
             message,
             read: Some(full.clone()),
@@ -129,10 +140,9 @@ impl Request {
                 "{path}:1:1: internal error: generated code does not lex ({e})"
             ))
         })?;
-        let full = full.to_string_lossy().into_owned();
         Ok(quote! {
             // Makes rustc rebuild when the URDF changes.
-            const _: &[u8] = include_bytes!(#full);
+            const _: &[u8] = include_bytes!(#tracked);
             #implementation
         })
     }
@@ -142,10 +152,10 @@ impl Request {
     fn stand_in(&self, failure: Failure) -> TokenStream {
         let span = self.urdf.span();
         let message = failure.message;
-        let tracked = failure.read.map(|full| {
-            let full = full.to_string_lossy().into_owned();
-            quote! { const _: &[u8] = include_bytes!(#full); }
-        });
+        let tracked = failure
+            .read
+            .and_then(|full| full.to_str().map(str::to_owned))
+            .map(|full| quote! { const _: &[u8] = include_bytes!(#full); });
         let error = quote::quote_spanned! {span=> ::core::compile_error!(#message) };
         let items = stand_in_items(&self.ident, error);
         quote! { #tracked #items }
@@ -419,6 +429,24 @@ mod tests {
 
     fn robots() -> std::path::PathBuf {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots")
+    }
+
+    /// A crate directory that is not UTF-8 is read, but `include_bytes!` cannot name the file: an error
+    /// that says so, not a lossy path naming another file.
+    #[cfg(unix)]
+    #[test]
+    fn a_crate_directory_that_is_not_utf8_is_an_error_that_says_so() {
+        use std::os::unix::ffi::OsStrExt;
+        let mut name = format!("tvdyn-derive-{}-", std::process::id()).into_bytes();
+        name.push(0xff);
+        let dir = std::env::temp_dir().join(std::ffi::OsStr::from_bytes(&name));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::copy(robots().join("nsk_two_link.urdf"), dir.join("nsk.urdf")).unwrap();
+        let input = quote! { #[tvdyn(urdf = "nsk.urdf")] struct Arm; };
+        let out = expand(input, &dir).to_string();
+        assert!(out.contains("is not UTF-8, which include_bytes!"), "{out}");
+        assert!(!out.contains("include_bytes !"), "{out}");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]
