@@ -380,7 +380,7 @@ pub fn read_urdf_file(full: &std::path::Path, label: &str) -> Result<String, Dia
     std::fs::File::open(full)
         .and_then(|f| f.take(urdf::MAX_BYTES as u64 + 1).read_to_end(&mut bytes))
         .map_err(cannot)?;
-    urdf_text(bytes, label, meta.is_file().then(|| meta.len()))
+    urdf_text(bytes, label, meta.is_file().then_some(meta.len()))
 }
 
 /// The text of a URDF read as `bytes`, at most [`urdf::MAX_BYTES`] + 1 of them (one more than the limit
