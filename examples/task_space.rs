@@ -23,6 +23,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     while let Some(a) = args.next() {
         match a.as_str() {
             "--out" => out = PathBuf::from(args.next().ok_or("--out needs a directory")?),
+            "-h" | "--help" => {
+                println!("usage: task_space [--out <dir>]");
+                return Ok(());
+            }
             other => {
                 return Err(
                     format!("unknown argument `{other}`; usage: task_space [--out <dir>]").into(),
