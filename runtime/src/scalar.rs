@@ -62,7 +62,7 @@ pub trait Real:
     }
     /// `self · a + b` with one rounding, where the generated code runs in a copy compiled for a CPU with
     /// fused multiply-adds ([`crate::dispatch::MulAdd`] calls it only there: elsewhere `f64::mul_add` is a
-    /// library call). By default, and for the dual numbers, `self * a + b`.
+    /// library call). By default `self * a + b`; the dual numbers round their value once, as `f64` does.
     #[inline(always)]
     fn fused_mul_add(self, a: Self, b: Self) -> Self {
         self * a + b
@@ -200,7 +200,9 @@ impl<const K: usize> Dual<K> {
 }
 
 impl<const K: usize> PartialOrd for Dual<K> {
-    /// By value: the generated code compares only pivots with zero.
+    /// By value: the generated code compares only pivots with zero. `==` compares the derivatives too, so
+    /// two dual numbers of one value and other derivatives are `Equal` here and not `==`: generic code that
+    /// needs the two to agree (a sort's dedup) should compare `re`.
     fn partial_cmp(&self, other: &Self) -> Option<core::cmp::Ordering> {
         self.re.partial_cmp(&other.re)
     }
@@ -305,6 +307,15 @@ impl<const K: usize> num_traits::One for Dual<K> {
     }
 }
 
+/// eˣ, for the slope of the dual numbers' tanh.
+#[inline]
+fn exp(x: f64) -> f64 {
+    #[cfg(feature = "std")]
+    return x.exp();
+    #[cfg(not(feature = "std"))]
+    return libm::exp(x);
+}
+
 impl<const K: usize> Real for Dual<K> {
     #[inline]
     fn from_f64(x: f64) -> Self {
@@ -341,23 +352,61 @@ impl<const K: usize> Real for Dual<K> {
         }
         (ds, dc)
     }
+    /// The values by `f64`'s [`Real::sin_cos_all_fused`], as [`Real::sin_cos_all`] takes `f64`'s: in a copy
+    /// that fuses (`tvdyn::dispatch`), the dual numbers' values are still `f64`'s there to the bit.
+    #[inline]
+    fn sin_cos_all_fused<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
+        let (s, c) = <f64 as Real>::sin_cos_all_fused(x.map(|d| d.re));
+        let (mut ds, mut dc) = (x, x);
+        for i in 0..N {
+            ds[i] = x[i].chain(s[i], c[i]);
+            dc[i] = x[i].chain(c[i], -s[i]);
+        }
+        (ds, dc)
+    }
+    /// The value rounded once, as `f64`'s [`Real::fused_mul_add`] rounds it; the derivatives as
+    /// `self * a + b` forms them (d(self · a) + d b).
+    #[inline]
+    fn fused_mul_add(self, a: Self, b: Self) -> Self {
+        let mut du = [0.0; K];
+        for (k, d) in du.iter_mut().enumerate() {
+            *d = self.du[k] * a.re + self.re * a.du[k] + b.du[k];
+        }
+        Dual {
+            re: <f64 as Real>::fused_mul_add(self.re, a.re, b.re),
+            du,
+        }
+    }
+    /// At 0 the slope is infinite: along a direction the argument does not move (its derivative 0, a
+    /// constant's every one) the derivative is 0, not ∞ · 0 = NaN (the norm of a zero error vector).
     #[inline]
     fn sqrt(self) -> Self {
         let r = Real::sqrt(self.re);
-        self.chain(r, 0.5 / r)
+        let slope = 0.5 / r;
+        Dual {
+            re: r,
+            du: self.du.map(|d| if d == 0.0 { 0.0 } else { slope * d }),
+        }
     }
+    /// The derivative +1 at 0 (a choice: |x| has none there); the value `f64`'s, +0 at −0.
     #[inline]
     fn abs(self) -> Self {
         if self.re < 0.0 {
             -self
         } else {
-            self
+            Dual {
+                re: Real::abs(self.re),
+                du: self.du,
+            }
         }
     }
+    /// The slope 1/cosh² x, as 4e/(1 + e)² with e = exp(−2|x|): `1 − tanh²` loses its relative accuracy
+    /// past |x| ≈ 10 (77 % at 19, 0 from 20 on, where the slope is 1.7e-17).
     #[inline]
     fn tanh(self) -> Self {
         let t = Real::tanh(self.re);
-        self.chain(t, 1.0 - t * t)
+        let e = exp(-2.0 * Real::abs(self.re));
+        self.chain(t, 4.0 * e / ((1.0 + e) * (1.0 + e)))
     }
     #[inline]
     fn is_finite(self) -> bool {
@@ -386,6 +435,39 @@ mod tests {
         assert!((d.re - f(x, y)).abs() < 1e-15);
         assert!((d.du[0] - dx).abs() < 1e-8, "{} vs {dx}", d.du[0]);
         assert!((d.du[1] - dy).abs() < 1e-8, "{} vs {dy}", d.du[1]);
+    }
+
+    /// Where f64's rules give no derivative or a poor one: √ at 0 moves only along the directions its
+    /// argument moves (a constant's derivatives stay 0, not NaN); |−0| is +0 as f64's; tanh's slope keeps its
+    /// relative accuracy far out (1/cosh², where 1 − tanh² is 0 from 20 on); a fused multiply-add rounds its
+    /// value once, as f64's.
+    #[test]
+    fn dual_numbers_keep_f64s_contract_at_the_edges() {
+        let zero = Dual::<2>::constant(0.0).sqrt();
+        assert_eq!((zero.re, zero.du), (0.0, [0.0, 0.0]));
+        let moving = Dual::<2>::variable(0.0, 0).sqrt();
+        assert_eq!(moving.du[0], f64::INFINITY);
+        assert_eq!(moving.du[1], 0.0);
+        let x = Dual::<1>::variable(0.0, 0);
+        assert_eq!((x * x).sqrt().du, [0.0]);
+        assert!(Dual::<1>::variable(-0.0, 0).abs().re.is_sign_positive());
+        for x in [0.3, -2.0, 10.0, 19.0, -20.0, 25.0] {
+            let exact = 1.0 / (f64::cosh(x) * f64::cosh(x));
+            let slope = Dual::<1>::variable(x, 0).tanh().du[0];
+            assert!(
+                (slope - exact).abs() <= 1e-14 * exact,
+                "tanh'({x}) {slope} vs {exact}"
+            );
+        }
+        let (a, b, c) = (0.1, 3.0, -0.3);
+        let fused = Dual::<1>::variable(a, 0).fused_mul_add(Dual::constant(b), Dual::constant(c));
+        assert_eq!(fused.re.to_bits(), f64::mul_add(a, b, c).to_bits());
+        assert_ne!(
+            fused.re.to_bits(),
+            (a * b + c).to_bits(),
+            "a case where one rounding differs"
+        );
+        assert_eq!(fused.du, [b]);
     }
 
     /// All angles at once: f64 within 1 ulp of libm (`crate::trig`), the dual numbers its values to the bit

@@ -5,12 +5,13 @@
 //! rounding: every value of every dispatched method, in f64 and f32, at seeded states of the pouring arm and
 //! the lift leaker, must equal the baseline copy's (`force_portable(true)`) to within [`F64_TOLERANCE`] and
 //! [`F32_TOLERANCE`] of the largest magnitude the method returns; and within each copy, `terms()` and
-//! `control_step()` must equal the separate methods to the bit (the fusion contract). Prints the instruction
+//! `control_step()` must equal the separate methods to the bit (the fusion contract), and the values in dual
+//! numbers f64's to the bit. Prints the instruction
 //! set, how many values were compared and the largest difference found; exits 1 naming the first method
 //! outside the tolerance or the first one-pass value that differs.
 
 use tvdyn::dispatch::{self, InstructionSet};
-use tvdyn::{Model, Real, Vector};
+use tvdyn::{Dual, Model, Real, Vector};
 use tvdyn_robots::{LiftLeaker, PouringArm};
 
 /// SplitMix64, for seeded states.
@@ -280,6 +281,44 @@ fn bundles_and_members<
     ]
 }
 
+/// The dual numbers where the copies act: in each copy, every method's values in `Dual<1>` (q₀ the
+/// variable) equal its values in f64 to the bit — the dispatched copy fuses the value's multiply-adds and
+/// sines for the dual numbers as for f64 (`Real::fused_mul_add`, `Real::sin_cos_all_fused`). The number of
+/// values compared, or the first that differs.
+fn dual_agrees<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
+    m: &M,
+    seed: u64,
+) -> Result<usize, String> {
+    let mut rng = Rng(seed);
+    let mut compared = 0;
+    for state in 0..10 {
+        let x = [3.0, 2.0, 2.0, 5.0, 10.0].map(|r| rng.vector::<N>(r));
+        let phi1 = m.phi1_nominal() * (1.25 + 0.75 * rng.uniform(1.0));
+        let phi2 = Vector::<P1>::from_fn(|i, _| M::PHI1_NOMINAL[i] * rng.uniform(1.0));
+        let mut xd = x.map(|v| v.map(Dual::<1>::constant));
+        xd[0][0] = Dual::variable(x[0][0], 0);
+        let phid = [phi1, phi2].map(|v| v.map(Dual::<1>::constant));
+        for portable in [false, true] {
+            dispatch::force_portable(portable);
+            let (plain, dual) = (outputs(m, &x, &[phi1, phi2]), outputs(m, &xd, &phid));
+            dispatch::force_portable(false);
+            for ((name, a), (_, b)) in plain.iter().zip(&dual) {
+                let same =
+                    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+                if !same {
+                    return Err(format!(
+                        "{} {name} in Dual<1> at state {state} (portable: {portable}): its values are not \
+                         f64's to the bit",
+                        std::any::type_name::<M>()
+                    ));
+                }
+                compared += a.len();
+            }
+        }
+    }
+    Ok(compared)
+}
+
 fn main() {
     let selected = dispatch::instruction_set();
     dispatch::force_portable(true);
@@ -295,11 +334,13 @@ fn main() {
     });
     let one_pass =
         one_pass_agrees(&PouringArm, 3).and_then(|n| Ok(n + one_pass_agrees(&LiftLeaker, 4)?));
-    match both.and_then(|b| Ok((b, one_pass?))) {
-        Ok(((n, [f64_worst, f32_worst]), same)) => println!(
+    let dual = dual_agrees(&PouringArm, 5).and_then(|n| Ok(n + dual_agrees(&LiftLeaker, 6)?));
+    match both.and_then(|b| Ok((b, one_pass?, dual?))) {
+        Ok(((n, [f64_worst, f32_worst]), same, dual)) => println!(
             "instruction set {selected:?}: {n} values compared, the copies within {f64_worst:.1e} (f64) \
              and {f32_worst:.1e} (f32) of each method's largest value; {same} values of terms() and \
-             control_step() equal to the bit to the separate methods' in both copies"
+             control_step() equal to the bit to the separate methods' in both copies; {dual} values in \
+             Dual<1> equal to f64's to the bit in both copies"
         ),
         Err(e) => {
             eprintln!("dispatch_check: {e}");
