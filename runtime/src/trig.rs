@@ -10,7 +10,9 @@
 //! multiple k of π/2, x = k·π/2 + r with |r| ≤ π/4, by a three-part Cody–Waite subtraction (each part of π/2
 //! has 33 significant bits, so that k·part is exact for |k| < 2²⁰); sin r and cos r are its `__kernel_sin`
 //! and `__kernel_cos` polynomials, and k mod 4 picks and signs them. Within 1 ulp of libm's result in
-//! `tests::agrees_with_libm`. Angles beyond ±[`REDUCED_MAX`], infinities and NaN take the scalar path
+//! `tests::agrees_with_libm`'s random angles, within 2 at the rare ones where the reduction's second
+//! rounding is lost (29 of 1.2·10⁹ results in a search of |x| ≤ 10⁵, the first at 1,753 rad; `reduced`).
+//! Angles beyond ±[`REDUCED_MAX`], infinities and NaN take the scalar path
 //! instead (libm's, with its full Payne–Hanek reduction), each on its own.
 //!
 //! Only `+`, `−`, `×` and bit operations, and the multiply-adds of the polynomials and of the reduction's
@@ -19,7 +21,8 @@
 //! copies of `tvdyn::dispatch` that fuse the generated sums' multiply-adds: 14 instructions fewer for four
 //! angles, about 28 in each generated function of a six- or seven-joint arm). The reduction's
 //! compensated steps and the choice of the quadrant are never fused, so that both variants reduce every
-//! angle to the same quadrant; each is within 1 ulp of libm (`tests::agrees_with_libm`).
+//! angle to the same quadrant; each is within 1 ulp of libm but at those rare angles, 2
+//! (`tests::agrees_with_libm`).
 
 // The constants below are fdlibm's, digit for digit as it publishes them (each rounds to the double it
 // names), so that they can be checked against the source.
@@ -107,6 +110,12 @@ fn reduced(x: f64, mad: impl Fn(f64, f64, f64) -> f64 + Copy) -> (f64, f64) {
     let k = shifted - SHIFTER;
     // fdlibm's `__ieee754_rem_pio2`, its third iteration always: x − kπ/2 = r + y, y the low part. The
     // product k · PIO2_1 is exact (33 bits times fewer than 17), so the first step rounds alike fused or not.
+    // The rounding error of the subtraction of k · PIO2_2 is not carried into y (fdlibm's branches carry
+    // it): r + y may be up to half an ulp of r off, and the result up to 2 ulp of libm's (x =
+    // 1753.517725869977) and 1.43 ulp of the correctly rounded value. Carrying it (TwoSum on both
+    // subtractions) makes every result within an ulp of libm's, for six more operations an angle: 1.02–1.06
+    // × the time of `sin_cos_f64` on seven angles (native build, three rounds), which the methods of a
+    // seven-joint arm would pay on their trigonometry, a third to half of M and g.
     let t = mad(-k, PIO2_1, x) - k * PIO2_2;
     let w = k * PIO2_3;
     let r0 = t - w;
@@ -182,8 +191,9 @@ mod tests {
             .collect()
     }
 
-    /// The rule: within 1 ulp of libm (glibc's correctly rounded in practice) for joint angles, and for
-    /// angles up to the edge of the fast path, where the reduction's error grows with k.
+    /// The rule: within 1 ulp of libm (glibc's correctly rounded in practice) for random joint angles, and
+    /// for random angles up to the edge of the fast path, where the reduction's error grows with k; within
+    /// 2 at the rare angles where the reduction's lost rounding shows (`reduced`).
     #[test]
     fn agrees_with_libm() {
         for (variant, sin_cos) in VARIANTS {
@@ -199,6 +209,32 @@ mod tests {
                     }
                 }
                 assert!(worst <= 1.0, "{variant}, span {span}: {worst} ulp");
+            }
+            // Angles where the reduction's lost rounding shows (a search of 1.2e9 results found 29 such 2 ulp
+            // off libm; 200,000 random draws meet one with about 1 % chance): within 2 ulp, the bound.
+            let hard = [
+                0x409b_6612_26ba_ff61u64,
+                0x40a4_e019_7691_ae7d,
+                0x40d3_814b_3cfe_8e39,
+            ]
+            .map(f64::from_bits);
+            let x = [
+                hard[0],
+                hard[1],
+                hard[2],
+                -hard[0],
+                -hard[1],
+                -hard[2],
+                1.068_023_259_391_282_8,
+            ];
+            let (s, c) = sin_cos(x, f64::sin_cos);
+            for i in 0..7 {
+                let (ws, wc) = x[i].sin_cos();
+                assert!(
+                    ulps(s[i], ws) <= 2.0 && ulps(c[i], wc) <= 2.0,
+                    "{variant} at {}",
+                    x[i]
+                );
             }
         }
     }
@@ -239,7 +275,7 @@ mod tests {
         assert_eq!(
             (s[0], c[0]),
             far[0].sin_cos(),
-            "all angles of the call take libm's path"
+            "an angle in range keeps the vectorised path beside one that takes libm's"
         );
         let (s, c) = sin_cos_f64([1.0, f64::NAN, f64::INFINITY], f64::sin_cos);
         assert!(s[1].is_nan() && c[1].is_nan() && s[2].is_nan() && c[2].is_nan());
