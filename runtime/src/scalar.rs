@@ -307,6 +307,22 @@ impl<const K: usize> num_traits::One for Dual<K> {
     }
 }
 
+impl<const K: usize> Dual<K> {
+    /// sin xᵢ and cos xᵢ with their derivatives, from the values `(s, c)` computed for `x`'s values.
+    #[inline]
+    fn with_sines<const N: usize>(
+        x: [Self; N],
+        (s, c): ([f64; N], [f64; N]),
+    ) -> ([Self; N], [Self; N]) {
+        let (mut ds, mut dc) = (x, x);
+        for i in 0..N {
+            ds[i] = x[i].chain(s[i], c[i]);
+            dc[i] = x[i].chain(c[i], -s[i]);
+        }
+        (ds, dc)
+    }
+}
+
 /// eˣ, for the slope of the dual numbers' tanh.
 #[inline]
 fn exp(x: f64) -> f64 {
@@ -344,25 +360,13 @@ impl<const K: usize> Real for Dual<K> {
     /// in `f64` to the bit.
     #[inline]
     fn sin_cos_all<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
-        let (s, c) = <f64 as Real>::sin_cos_all(x.map(|d| d.re));
-        let (mut ds, mut dc) = (x, x);
-        for i in 0..N {
-            ds[i] = x[i].chain(s[i], c[i]);
-            dc[i] = x[i].chain(c[i], -s[i]);
-        }
-        (ds, dc)
+        Self::with_sines(x, <f64 as Real>::sin_cos_all(x.map(|d| d.re)))
     }
     /// The values by `f64`'s [`Real::sin_cos_all_fused`], as [`Real::sin_cos_all`] takes `f64`'s: in a copy
     /// that fuses (`tvdyn::dispatch`), the dual numbers' values are still `f64`'s there to the bit.
     #[inline]
     fn sin_cos_all_fused<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
-        let (s, c) = <f64 as Real>::sin_cos_all_fused(x.map(|d| d.re));
-        let (mut ds, mut dc) = (x, x);
-        for i in 0..N {
-            ds[i] = x[i].chain(s[i], c[i]);
-            dc[i] = x[i].chain(c[i], -s[i]);
-        }
-        (ds, dc)
+        Self::with_sines(x, <f64 as Real>::sin_cos_all_fused(x.map(|d| d.re)))
     }
     /// The value rounded once, as `f64`'s [`Real::fused_mul_add`] rounds it; the derivatives as
     /// `self * a + b` forms them (d(self · a) + d b).
