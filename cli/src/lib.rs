@@ -235,19 +235,7 @@ fn eval(m: &ArgMatches, out: &mut dyn Write) -> Result<(), CliError> {
         ));
     }
     let (label, text) = read_urdf(path(m, "urdf"))?;
-    let (states_label, input) = if is_stdin(states) {
-        let mut input = Vec::new();
-        std::io::stdin()
-            .lock()
-            .read_to_end(&mut input)
-            .map_err(|e| CliError::Input(format!("{STDIN}: cannot read: {}", io_reason(&e))))?;
-        (STDIN.to_string(), input)
-    } else {
-        let label = states.display().to_string();
-        let input = std::fs::read(states)
-            .map_err(|e| CliError::Input(format!("{label}: cannot read: {}", io_reason(&e))))?;
-        (label, input)
-    };
+    let (states_label, input) = read_states(states)?;
     eval_json::run(&label, &text, &states_label, &input, shared_options(m), out)
 }
 
@@ -327,6 +315,27 @@ const STDIN: &str = "<stdin>";
 /// Whether a path argument is `-`, standard input (a file named `-` is `./-`).
 fn is_stdin(path: &std::path::Path) -> bool {
     path.as_os_str() == "-"
+}
+
+/// Reads the states file's bytes from its path, or from standard input for `-`: `(label, bytes)`, as
+/// [`read_urdf`] reads a URDF (the states are read whole: `eval_json` walks them three times).
+fn read_states(path: &std::path::Path) -> Result<(String, Vec<u8>), CliError> {
+    let label = if is_stdin(path) {
+        STDIN.to_string()
+    } else {
+        path.display().to_string()
+    };
+    let read = if is_stdin(path) {
+        let mut input = Vec::new();
+        std::io::stdin()
+            .lock()
+            .read_to_end(&mut input)
+            .map(|_| input)
+    } else {
+        std::fs::read(path)
+    };
+    read.map(|input| (label.clone(), input))
+        .map_err(|e| CliError::Input(format!("{label}: cannot read: {}", io_reason(&e))))
 }
 
 /// Reads a URDF from any path, relative to the working directory or absolute, or from standard input for
