@@ -21,6 +21,18 @@ const MAX_LETS: usize = 400;
 /// are printed in segments (`super::segments`), each segment's temporaries declared.
 const DECLARED_FROM: usize = 2000;
 
+/// Where a function of `temporaries` temporaries, `shared` of them nodes read twice or more, keeps them.
+/// `Lets` is decided by the shared nodes (what the code had before the depth-forced bindings were added),
+/// but never past [`DECLARED_FROM`] temporaries: a deep expression read once binds temporaries that no
+/// sharing counts, and a few thousand nested `let` scopes overflow rustc's stack ([`Storage::Array`]).
+fn storage(shared: usize, temporaries: usize) -> Storage {
+    match temporaries {
+        n if n >= DECLARED_FROM => Storage::Declared,
+        _ if shared <= MAX_LETS => Storage::Lets,
+        _ => Storage::Array,
+    }
+}
+
 /// Where a function keeps its temporaries.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Storage {
@@ -203,11 +215,7 @@ impl Plan {
             .iter()
             .map(|&(rows, es)| column_major(rows, es))
             .collect();
-        let storage = match temporaries.len() {
-            _ if shared <= MAX_LETS => Storage::Lets,
-            n if n < DECLARED_FROM => Storage::Array,
-            _ => Storage::Declared,
-        };
+        let storage = storage(shared, temporaries.len());
         if storage == Storage::Declared {
             let ordered = depth_first(g, &blocks, &temporaries, &trig);
             debug_assert_eq!(ordered.len(), temporaries.len(), "each temporary once");
@@ -378,3 +386,35 @@ fn column_major(rows: usize, es: &[Expr]) -> Vec<Expr> {
 
 /// The names of the nodes the printer must not inline: what the plan binds, by the printer's names.
 pub type Bindings = HashMap<Expr, String>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// An expression read once all the way down binds a temporary every [`MAX_DEPTH`] levels and shares
+    /// none: its temporaries, not its shared nodes, must decide that thousands of them are not `let`s.
+    #[test]
+    fn a_deep_expression_read_once_is_declared_past_the_limit() {
+        let mut g = Graph::new();
+        let vars: Vec<Expr> = (0..8).map(|k| g.var(format!("x{k}")).1).collect();
+        let mut e = vars[0];
+        for k in 0..(DECLARED_FROM + 10) * (MAX_DEPTH as usize + 2) {
+            let x = vars[1 + k % 7];
+            e = if k % 2 == 0 { g.mul(e, x) } else { g.add(e, x) };
+        }
+        let plan = Plan::new(&g, &[(1, &[e])], &HashSet::new());
+        assert!(
+            plan.temporaries.len() >= DECLARED_FROM,
+            "{}",
+            plan.temporaries.len()
+        );
+        assert_eq!(plan.storage, Storage::Declared);
+    }
+
+    #[test]
+    fn storage_follows_the_shared_nodes_below_the_declared_limit() {
+        assert_eq!(storage(MAX_LETS, DECLARED_FROM - 1), Storage::Lets);
+        assert_eq!(storage(MAX_LETS + 1, MAX_LETS + 1), Storage::Array);
+        assert_eq!(storage(0, DECLARED_FROM), Storage::Declared);
+    }
+}
