@@ -113,7 +113,8 @@ impl Request {
     /// The implementation generated from the URDF.
     fn expand(&self, manifest_dir: &Path) -> Result<TokenStream, Failure> {
         let path = self.urdf.value();
-        let (full, text) = crate::read_urdf(manifest_dir, &path).map_err(|e| Failure {
+        let base = absolute_base(manifest_dir);
+        let (full, text) = crate::read_urdf(&base, &path).map_err(|e| Failure {
             message: e.to_string(),
             read: None,
         })?;
@@ -160,6 +161,19 @@ impl Request {
         let items = stand_in_items(&self.ident, error);
         quote! { #tracked #items }
     }
+}
+
+/// `manifest_dir` made absolute against the working directory. Cargo sets `CARGO_MANIFEST_DIR` absolute;
+/// rustc run without cargo leaves it unset (empty here), and the URDF is read from the working directory,
+/// where a relative path in `include_bytes!` would be resolved from the source file's directory instead:
+/// the build would track another file, or fail to find one.
+fn absolute_base(manifest_dir: &Path) -> std::path::PathBuf {
+    let absolute = if manifest_dir.as_os_str().is_empty() {
+        std::env::current_dir()
+    } else {
+        std::path::absolute(manifest_dir)
+    };
+    absolute.unwrap_or_else(|_| manifest_dir.to_path_buf())
 }
 
 /// The inherent items and the traits of the generated type, implemented for sizes whose value is `error`
@@ -447,6 +461,26 @@ mod tests {
         assert!(out.contains("is not UTF-8, which include_bytes!"), "{out}");
         assert!(!out.contains("include_bytes !"), "{out}");
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// Without cargo `CARGO_MANIFEST_DIR` is unset: the URDF is read from the working directory (a test's
+    /// is its crate's), and `include_bytes!` names that file by its absolute path, not a path rustc would
+    /// resolve from the source file.
+    #[test]
+    fn without_a_manifest_directory_the_tracked_path_is_the_file_read() {
+        let input = quote! { #[tvdyn(urdf = "../robots/nsk_two_link.urdf")] struct Arm; };
+        let out = expand(input, Path::new("")).to_string();
+        let tracked = out
+            .split("include_bytes ! (\"")
+            .nth(1)
+            .and_then(|rest| rest.split('"').next())
+            .unwrap_or_else(|| panic!("no include_bytes!: {}", &out[..300.min(out.len())]));
+        assert!(Path::new(tracked).is_absolute(), "{tracked}");
+        let read = std::fs::read(tracked).unwrap();
+        assert_eq!(
+            read,
+            std::fs::read(robots().join("nsk_two_link.urdf")).unwrap()
+        );
     }
 
     #[test]

@@ -3,7 +3,7 @@
 use proc_macro::TokenStream;
 
 /// Derives `tvdyn::Model` for a unit struct from the URDF named by `#[tvdyn(urdf = "...")]` (relative to
-/// the crate's `CARGO_MANIFEST_DIR`); optional `gravity = [gx, gy, gz]` (default `[0.0, 0.0, -9.81]`) and
+/// the crate's `CARGO_MANIFEST_DIR`, or the working directory where rustc runs without cargo); optional `gravity = [gx, gy, gz]` (default `[0.0, 0.0, -9.81]`) and
 /// `snap_angles = rad` (opt-in, 1e-11 to 0.01: `<origin rpy>` angles within it of a quarter turn are taken as
 /// that turn; `tvdyn generate --snap-angles` lists them in its header; see `tvdyn_codegen::snap`) and
 /// `lock = ["joint", ("joint", q), ...]` (opt-in: those joints held still, as fixed joints, a name alone
