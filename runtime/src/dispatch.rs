@@ -114,7 +114,9 @@ pub enum InstructionSet {
 pub fn run<K: Kernel>(kernel: K) -> K::Output {
     #[cfg(dispatch_x86)]
     if x86::use_avx2_fma() {
-        return x86::run_avx2_fma(kernel);
+        // SAFETY: `use_avx2_fma` has just said that the CPU has AVX2 and FMA.
+        #[allow(unsafe_code)]
+        return unsafe { x86::run_avx2_fma(kernel) };
     }
     kernel.run::<CompiledMulAdd>()
 }
@@ -127,7 +129,9 @@ pub fn run<K: Kernel>(kernel: K) -> K::Output {
 pub fn run_outlined<K: Kernel>(kernel: K) -> K::Output {
     #[cfg(dispatch_x86)]
     if x86::use_avx2_fma() {
-        return x86::run_avx2_fma(kernel);
+        // SAFETY: `use_avx2_fma` has just said that the CPU has AVX2 and FMA.
+        #[allow(unsafe_code)]
+        return unsafe { x86::run_avx2_fma(kernel) };
     }
     compiled(kernel)
 }
@@ -148,7 +152,9 @@ pub fn instruction_set() -> InstructionSet {
 }
 
 /// With `true`, [`run`] uses the compiled (baseline) copy from now on, in every thread; `false` restores the
-/// run-time choice. A no-op where there is nothing to choose.
+/// run-time choice. A no-op where there is nothing to choose. A call running in another thread meanwhile
+/// may finish in the other copy: a long function printed in segments ([`run_outlined`]) chooses for each
+/// segment, so its values are then within the copies' agreement (rounding), not either copy's bits.
 ///
 /// ```
 /// use tvdyn::dispatch::{self, InstructionSet};
@@ -180,15 +186,16 @@ mod x86 {
             && std::is_x86_feature_detected!("fma")
     }
 
-    /// Only called after [`use_avx2_fma`] said the CPU has both features.
+    /// `kernel` in the copy compiled for AVX2 and FMA.
+    ///
+    /// # Safety
+    ///
+    /// The CPU must have both features ([`use_avx2_fma`] says whether it has).
     #[inline]
-    pub(super) fn run_avx2_fma<K: Kernel>(kernel: K) -> K::Output {
-        // SAFETY: `avx2_fma` may only run on a CPU with AVX2 and FMA; every caller checked
-        // `is_x86_feature_detected!` for both just before.
-        #[allow(unsafe_code)]
-        unsafe {
-            avx2_fma(kernel)
-        }
+    #[allow(unsafe_code)]
+    pub(super) unsafe fn run_avx2_fma<K: Kernel>(kernel: K) -> K::Output {
+        // SAFETY: `avx2_fma` may only run on a CPU with AVX2 and FMA, this function's own precondition.
+        unsafe { avx2_fma(kernel) }
     }
 
     /// The body compiled with AVX2 and FMA: `Kernel::run` is `#[inline(always)]`, and LLVM inlines a callee
