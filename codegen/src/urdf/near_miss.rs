@@ -3,8 +3,9 @@
 //! they hold. The parser refuses the ones that are one slip away from an element it reads.
 
 /// The name among `known` that `name` is a near miss of: the same but for case or `-` for `_`, or within
-/// one edit (two for names of eight or more letters) of a name of at least four letters. An exact match is
-/// not a near miss.
+/// one edit (two for names of eight or more letters) of a name of at least four letters, the fewest edits
+/// away (the first of those in `known`'s order): `joint_6` is not taken for `joint_1` because both are in
+/// reach of `jont_6`. An exact match is not a near miss.
 pub(crate) fn near_miss<'k>(name: &str, known: &[&'k str]) -> Option<&'k str> {
     if known.contains(&name) {
         return None;
@@ -16,11 +17,13 @@ pub(crate) fn near_miss<'k>(name: &str, known: &[&'k str]) -> Option<&'k str> {
     known
         .iter()
         .filter(|k| k.len() >= 4)
-        .find(|k| {
+        .filter_map(|k| {
             let budget = if k.len() >= 8 { 2 } else { 1 };
-            edit_distance(&normal, k, budget) <= budget
+            let distance = edit_distance(&normal, k, budget);
+            (distance <= budget).then_some((distance, *k))
         })
-        .copied()
+        .min_by_key(|&(distance, _)| distance)
+        .map(|(_, k)| k)
 }
 
 fn normalise(name: &str) -> String {
@@ -70,6 +73,16 @@ mod tests {
     use super::*;
 
     const LINK: &[&str] = &["inertial", "visual", "collision", "time_varying"];
+
+    /// Numbered names are each other's near misses: the closest is meant, not the first in reach.
+    #[test]
+    fn the_closest_name_is_the_one_meant() {
+        let joints = ["arm_1_joint", "arm_2_joint", "arm_6_joint", "arm_7_joint"];
+        assert_eq!(near_miss("arm_6_jont", &joints), Some("arm_6_joint"));
+        let fingers = ["bravo_finger1_joint", "bravo_finger2_joint"];
+        assert_eq!(near_miss("bravo_finger_2_joint", &fingers), Some("bravo_finger2_joint"));
+        assert_eq!(near_miss("arm_9_joint", &joints), Some("arm_1_joint"), "ties: the first");
+    }
 
     #[test]
     fn slips_are_near_misses() {
