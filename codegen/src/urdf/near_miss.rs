@@ -80,8 +80,15 @@ mod tests {
         let joints = ["arm_1_joint", "arm_2_joint", "arm_6_joint", "arm_7_joint"];
         assert_eq!(near_miss("arm_6_jont", &joints), Some("arm_6_joint"));
         let fingers = ["bravo_finger1_joint", "bravo_finger2_joint"];
-        assert_eq!(near_miss("bravo_finger_2_joint", &fingers), Some("bravo_finger2_joint"));
-        assert_eq!(near_miss("arm_9_joint", &joints), Some("arm_1_joint"), "ties: the first");
+        assert_eq!(
+            near_miss("bravo_finger_2_joint", &fingers),
+            Some("bravo_finger2_joint")
+        );
+        assert_eq!(
+            near_miss("arm_9_joint", &joints),
+            Some("arm_1_joint"),
+            "ties: the first"
+        );
     }
 
     #[test]
