@@ -42,10 +42,12 @@ struct Pump {
     rate: f64,
 }
 
-/// From the full vessel at 1.5 kg/s for 2 s.
+/// From the full vessel at 1.5 kg/s for 2 s, its 3.289 kg of water held as the pairs hold it, at the
+/// radius R (m_w R²): the thesis' ½ m_w R² of a solid cylinder, drained at the pairs' R² a kilogram, would
+/// reach a negative inertia at 1.69 s, which the simulator refuses.
 const DRAIN: Pump = Pump {
     m0: 5.103,
-    i0: 0.0023 + 0.5 * 3.289 * R * R,
+    i0: 0.0023 + 3.289 * R * R,
     rate: -1.5,
 };
 /// Into the empty vessel at 1.5 kg/s for 2 s.

@@ -562,17 +562,19 @@ fn every_controller_keeps_its_torques_within_the_configured_limits_over_a_demand
 }
 
 #[test]
-fn a_vessel_mass_going_negative_makes_m_indefinite_and_is_reported_when_it_does() {
-    // "pumping out" past empty: m_p = 1.814 + 3.289 − 40 t kg goes negative at t ≈ 0.128 s and keeps
-    // falling; M(q, φ1) stops being positive definite some time after that, and the simulator says so
+fn a_vessel_mass_going_negative_is_reported_when_it_does_though_m_stays_positive_definite() {
+    // "pumping out" past empty: m_p = 1.814 + 3.289 − 40 t kg goes negative at t ≈ 0.128 s; the arm's
+    // own links outweigh a small negative vessel, so M(q, φ1) stays positive definite for a while and
+    // forward dynamics alone would go on simulating it: the schedule is checked at every evaluation
     let rate = 40.0;
     let m_p = move |t: f64| 1.814 + 3.289 - rate * t;
-    let r2 = 0.0508_f64 * 0.0508;
+    // the inertia in proportion, so that both reach zero together and the mass, first in φ1, is named
+    let izz_per_kg = 0.0023 / 1.814;
     let schedule = FnSchedule(move |t: f64| {
         let m = m_p(t);
         (
-            Vector::<2>::new(m, 0.0023 + 0.5 * (m - 1.814) * r2),
-            Vector::<2>::new(-rate, -0.5 * rate * r2),
+            Vector::<2>::new(m, izz_per_kg * m),
+            Vector::<2>::new(-rate, -izz_per_kg * rate),
         )
     });
     let plant = Plant::new(NskTwoLink, schedule);
@@ -582,43 +584,92 @@ fn a_vessel_mass_going_negative_makes_m_indefinite_and_is_reported_when_it_does(
     let err = sim
         .run(&mut pd, reference, 5000, |s, _| last_q = s.q)
         .unwrap_err();
-    let SimError::NotPositiveDefinite { t } = err else {
+    let SimError::UnphysicalSchedule {
+        t,
+        parameter,
+        value,
+    } = err
+    else {
         panic!("{err}");
     };
+    assert_eq!(parameter, "vessel.m");
+    assert_eq!(value, m_p(t));
+    // RK4 on two sub-steps evaluates the schedule every quarter of a sample: the first evaluation past
+    // the crossing is reported
     assert!(
-        m_p(t) < 0.0,
-        "reported while the mass was still positive: {}",
+        m_p(t) < 0.0 && m_p(t - TS / 4.0 - 1e-12) >= 0.0,
+        "reported at t = {t}, m = {}",
         m_p(t)
     );
     let (phi1, _) = plant.schedule.0(t);
     let eig = NskTwoLink
         .mass_matrix(&last_q, &phi1)
         .symmetric_eigenvalues();
-    // at the reported time M (at the last sample's configuration) has a non-positive eigenvalue; a
-    // sample before, it was positive definite
-    let (phi1_before, _) = plant.schedule.0(t - TS);
-    let eig_before = NskTwoLink
-        .mass_matrix(&last_q, &phi1_before)
-        .symmetric_eigenvalues();
-    assert!(
-        eig.min() <= 0.0 && eig_before.min() > 0.0,
-        "eigenvalues at t = {t}: {eig:?}, a sample before: {eig_before:?}"
-    );
+    assert!(eig.min() > 0.0, "M is still positive definite: {eig:?}");
     assert!(err
         .to_string()
-        .starts_with("mass matrix not positive definite"));
+        .starts_with("the schedule gave vessel.m = -"));
 
-    // a constant negative vessel mass: refused at the first step
+    // a constant negative vessel mass: refused at the first step, however large
+    for m in [-1e-9, -50.0] {
+        let mut sim = Simulator::new(
+            Plant::new(NskTwoLink, Constant(Vector::<2>::new(m, 0.0023))),
+            TS,
+            2,
+            reference(0.0).q,
+        );
+        assert_eq!(
+            sim.step(&mut pd, &reference(0.0)).unwrap_err(),
+            SimError::UnphysicalSchedule {
+                t: 0.0,
+                parameter: "vessel.m",
+                value: m
+            }
+        );
+    }
+    // a negative moment of inertia too; an empty vessel (zero mass and inertia) is simulated
     let mut sim = Simulator::new(
-        Plant::new(NskTwoLink, Constant(Vector::<2>::new(-50.0, 0.0023))),
+        Plant::new(NskTwoLink, Constant(Vector::<2>::new(1.0, -1e-6))),
         TS,
         2,
         reference(0.0).q,
     );
-    assert_eq!(
+    assert!(matches!(
         sim.step(&mut pd, &reference(0.0)).unwrap_err(),
-        SimError::NotPositiveDefinite { t: 0.0 }
+        SimError::UnphysicalSchedule {
+            parameter: "vessel.izz",
+            ..
+        }
+    ));
+    let mut sim = Simulator::new(
+        Plant::new(NskTwoLink, Constant(Vector::<2>::zeros())),
+        TS,
+        2,
+        reference(0.0).q,
     );
+    sim.run(&mut pd, reference, 100, |_, _| {}).unwrap();
+}
+
+#[test]
+fn a_nominal_model_with_a_negative_mass_or_moment_is_refused() {
+    let phi0 = NskTwoLink.phi0();
+    for (phi1, named) in [
+        (Vector::<2>::new(-0.5, 0.0023), "vessel.m = -0.5"),
+        (Vector::<2>::new(1.0, -1e-3), "vessel.izz = -0.001"),
+    ] {
+        let nominal = NominalModel::new(NskTwoLink, phi0, phi1, Vector::zeros());
+        let err = InnerLaw::new(nominal, Gains::diagonal([15.0, 8.0], [150.0, 40.0])).unwrap_err();
+        assert!(err.to_string().contains(named), "{err}");
+    }
+    let mut phi0 = NskTwoLink.phi0();
+    let m = NskTwoLink::PHI0_NAMES
+        .iter()
+        .position(|n| n.ends_with(".m"))
+        .unwrap();
+    phi0[m] = -1.0;
+    let nominal = NominalModel::new(NskTwoLink, phi0, NskTwoLink.phi1_nominal(), Vector::zeros());
+    let err = InnerLaw::new(nominal, Gains::diagonal([15.0, 8.0], [150.0, 40.0])).unwrap_err();
+    assert!(err.to_string().contains(NskTwoLink::PHI0_NAMES[m]), "{err}");
 }
 
 /// `τ = K e_v` with K = diag(2000, 500), Λ = diag(150, 40): the sign that makes a loop diverge.

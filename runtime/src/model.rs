@@ -193,9 +193,10 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
     }
 
     /// Forward dynamics (2.44): `q̈ = M⁻¹ (τ + Q − C q̇ − F q̇ − g)`, or `None` where M(q, φ1) is not positive
-    /// definite (an unphysical φ1, such as a negative mass) or the result is not finite. Generated models
-    /// solve it in closed form (an LDLᵀ factorisation of M written out for the arm); this default forms the
-    /// terms and solves by an LDLᵀ factorisation.
+    /// definite (an unphysical φ1: a mass far below zero, where a slightly negative one can leave M positive
+    /// definite, see [`unphysical_parameter`]) or the result is not finite. Generated models solve it in
+    /// closed form (an LDLᵀ factorisation of M written out for the arm); this default forms the terms and
+    /// solves by an LDLᵀ factorisation.
     fn forward_dynamics<T: Real>(
         &self,
         q: &Vector<N, T>,
@@ -254,6 +255,23 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
         t.mass_matrix * a + t.coriolis * v + t.mass_rate_term * v + t.gravity
             - self.flux_force(q, phi2)
     }
+}
+
+/// The first of `values` that no body can have, with its name from `names` (φ0's or φ1's, `link.m`,
+/// `link.ixx`, …): a mass below zero, or a moment of inertia about an axis (`ixx`, `iyy`, `izz`: the
+/// diagonal of a tensor that is positive semi-definite about any point) below zero. A mass schedule that
+/// runs past empty is the mistake this catches; a small negative mass leaves M positive definite (the rest
+/// of the arm outweighs it), so forward dynamics alone would not.
+pub fn unphysical_parameter<T: Real>(
+    names: &[&'static str],
+    values: &[T],
+) -> Option<(&'static str, f64)> {
+    names.iter().zip(values).find_map(|(&name, &value)| {
+        let (_, parameter) = name.rsplit_once('.')?;
+        let x = value.to_f64();
+        let bounded = matches!(parameter, "m" | "ixx" | "iyy" | "izz");
+        (bounded && x < 0.0).then_some((name, x))
+    })
 }
 
 /// Base parameters: the identifiable linear combinations of the constant parameters,

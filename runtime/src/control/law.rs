@@ -4,6 +4,7 @@ use super::{
     all_finite, check_inputs, check_positive_definite, ControlError, GainError, Measurement,
     NominalModel, Reference, SlidingVariables,
 };
+use crate::model::unphysical_parameter;
 use crate::{Matrix, Model, Real, Regressor, Vector};
 
 /// The gains of the inner law (3.10) and of PD (4.15): K_D and the Λ of the error variables (3.9), both
@@ -45,8 +46,9 @@ pub struct InnerLaw<M, const N: usize, const P0: usize, const P1: usize, T = f64
 impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, T: Real>
     InnerLaw<M, N, P0, P1, T>
 {
-    /// The law on `nominal` with `gains`; refused if a gain is not positive definite or a nominal
-    /// parameter is not finite.
+    /// The law on `nominal` with `gains`; refused if a gain is not positive definite, a nominal
+    /// parameter is not finite, or a nominal mass or moment of inertia is negative
+    /// ([`crate::model::unphysical_parameter`]).
     pub fn new(nominal: NominalModel<M, P0, P1, T>, gains: Gains<N, T>) -> Result<Self, GainError> {
         gains.check()?;
         let finite =
@@ -55,6 +57,16 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, T: R
             return Err(GainError::new(
                 "nominal",
                 "expected finite nominal parameters φ̂0, φ̂1, φ̂2",
+            ));
+        }
+        let unphysical = unphysical_parameter(&M::PHI0_NAMES, nominal.phi0.as_slice())
+            .or_else(|| unphysical_parameter(&M::PHI1_NAMES, nominal.phi1.as_slice()));
+        if let Some((parameter, value)) = unphysical {
+            return Err(GainError::new(
+                "nominal",
+                format_args!(
+                    "expected masses and moments of inertia >= 0, got {parameter} = {value}"
+                ),
             ));
         }
         Ok(InnerLaw { nominal, gains })

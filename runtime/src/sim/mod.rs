@@ -9,12 +9,13 @@
 //! Nothing allocates in a step: samples are handed to a callback.
 //!
 //! Faults are reported, never hidden ([`SimError`]): a non-finite state (an initial condition, or one the
-//! integration produced), a non-finite φ1/φ2 from the schedule, an M(q, φ1) that Cholesky finds not positive
-//! definite (e.g. a negative payload mass), a joint speed beyond [`Simulator::max_speed`], a controller error
+//! integration produced), a non-finite φ1/φ2 from the schedule, a φ1 with a negative mass or moment of
+//! inertia (a payload drained past empty), an M(q, φ1) that Cholesky finds not positive definite, a joint speed beyond [`Simulator::max_speed`], a controller error
 //! (including a non-finite torque from a user controller), unusable sensing limits, an unusable sample
 //! period or sub-step count and unusable friction each stop the run with their own variant (and the time).
 
 use crate::control::{ControlError, Controller, Measurement, Reference};
+use crate::model::unphysical_parameter;
 use crate::{Model, Vector};
 use core::fmt;
 use nalgebra::Cholesky;
@@ -55,8 +56,9 @@ pub enum SimError {
         /// The controller's error.
         error: ControlError,
     },
-    /// M(q, φ1) was not positive definite (forward dynamics `None`) at time t: φ1 unphysical, or a joint
-    /// that moves no mass, whose row and column of M are zero.
+    /// M(q, φ1) was not positive definite (forward dynamics `None`) at time t: φ1 unphysical in a way
+    /// [`SimError::UnphysicalSchedule`] does not see (an inertia tensor that is not positive
+    /// semi-definite), or a joint that moves no mass, whose row and column of M are zero.
     NotPositiveDefinite {
         /// Time.
         t: f64,
@@ -75,6 +77,16 @@ pub enum SimError {
     NonFiniteSchedule {
         /// Time.
         t: f64,
+    },
+    /// The schedule gave a φ1 that no body has at time t: a negative mass or moment of inertia
+    /// ([`crate::model::unphysical_parameter`]), as a mass that drains past empty gives.
+    UnphysicalSchedule {
+        /// Time.
+        t: f64,
+        /// The parameter's name (`Model::PHI1_NAMES`).
+        parameter: &'static str,
+        /// Its value.
+        value: f64,
     },
     /// A torque limit or a DAC scale of the [`Sensing`] is NaN, a DAC scale is not positive, or the
     /// resolver's counts are not finite and positive.
@@ -99,8 +111,8 @@ impl fmt::Display for SimError {
             SimError::NotPositiveDefinite { t } => {
                 write!(
                     f,
-                    "mass matrix not positive definite at t = {t} s: an unphysical φ1 (a negative \
-                     mass), or a joint that moves no mass (a last link without <inertial>; the \
+                    "mass matrix not positive definite at t = {t} s: an unphysical φ1 (an inertia \
+                     that is not positive semi-definite), or a joint that moves no mass (a last link without <inertial>; the \
                      generated model's header names it)"
                 )
             }
@@ -111,6 +123,11 @@ impl fmt::Display for SimError {
             SimError::NonFiniteSchedule { t } => {
                 write!(f, "the schedule gave a non-finite φ1 or φ2 at t = {t} s")
             }
+            SimError::UnphysicalSchedule { t, parameter, value } => write!(
+                f,
+                "the schedule gave {parameter} = {value} at t = {t} s: expected a mass or moment of \
+                 inertia >= 0 (does it drain past empty?)"
+            ),
             SimError::InvalidSensing => write!(
                 f,
                 "invalid sensing: a torque limit or dac scale is nan, a dac scale is not positive, or \
@@ -181,6 +198,13 @@ impl<M, S, const N: usize> Plant<M, S, N> {
         let (phi1, phi2) = self.schedule.at(t);
         if !(finite(&phi1) && finite(&phi2)) {
             return Err(SimError::NonFiniteSchedule { t });
+        }
+        if let Some((parameter, value)) = unphysical_parameter(&M::PHI1_NAMES, phi1.as_slice()) {
+            return Err(SimError::UnphysicalSchedule {
+                t,
+                parameter,
+                value,
+            });
         }
         let driving = tau - self.friction(qd);
         if let Some(qdd) = self.model.forward_dynamics(q, qd, &driving, &phi1, &phi2) {
