@@ -115,7 +115,7 @@ impl Request {
         let path = self.urdf.value();
         let base = absolute_base(manifest_dir);
         let (full, text) = crate::read_urdf(&base, &path).map_err(|e| Failure {
-            message: e.to_string(),
+            message: with_where_it_looked(e.to_string(), &base, &path),
             read: None,
         })?;
         // `include_bytes!` takes a string: a crate directory whose path is not UTF-8 cannot be named there,
@@ -161,6 +161,19 @@ impl Request {
         let items = stand_in_items(&self.ident, error);
         quote! { #tracked #items }
     }
+}
+
+/// A URDF not found says, on a line of its own after the message, where it was looked for: the path is the
+/// crate directory's, which the message's `file:1:1` (the path as written) does not show.
+fn with_where_it_looked(message: String, base: &Path, path: &str) -> String {
+    let full = base.join(path);
+    if path.is_empty() || Path::new(path).is_absolute() || full.exists() {
+        return message;
+    }
+    format!(
+        "{message}\nlooked for {} (the path is relative to the crate directory, CARGO_MANIFEST_DIR)",
+        full.display()
+    )
 }
 
 /// `manifest_dir` made absolute against the working directory. Cargo sets `CARGO_MANIFEST_DIR` absolute;
@@ -461,6 +474,23 @@ mod tests {
         assert!(out.contains("is not UTF-8, which include_bytes!"), "{out}");
         assert!(!out.contains("include_bytes !"), "{out}");
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// A missing file's message says where it was looked for, on its second line (the first is the
+    /// library's, which the tests of the corpus pin).
+    #[test]
+    fn a_missing_urdf_says_where_it_was_looked_for() {
+        let input = quote! { #[tvdyn(urdf = "urdf/nsk_two_link.urdf")] struct Arm; };
+        let out = expand(input, &robots()).to_string();
+        let looked = format!(
+            "looked for {}",
+            robots().join("urdf/nsk_two_link.urdf").display()
+        );
+        assert!(
+            out.contains("cannot read the URDF: no such file\\n"),
+            "{out}"
+        );
+        assert!(out.contains(&looked), "{out}");
     }
 
     /// Without cargo `CARGO_MANIFEST_DIR` is unset: the URDF is read from the working directory (a test's
