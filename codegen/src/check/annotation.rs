@@ -52,7 +52,7 @@ pub(super) fn check_annotations(
             ),
             Some(i) if i.mass.is_finite() && i.mass <= 0.0 => errors.error(
                 a.pos,
-                format!("link \"{}\" is annotated <time_varying> but its nominal mass is {}; expected a positive mass", a.link, i.mass),
+                format!("link \"{}\" is annotated <time_varying> but its nominal mass is {}; expected a positive mass (the nominal values are defaults, and tell which joints move mass: a link that starts empty, as water filling a vessel, takes its full mass here and 0 in φ1 at run time)", a.link, i.mass),
             ),
             _ => {}
         }
