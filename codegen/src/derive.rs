@@ -34,7 +34,12 @@ pub fn expand(input: TokenStream, manifest_dir: &Path) -> TokenStream {
         Err(e) => return e.to_compile_error(),
     };
     if let Err(e) = check_item(&item) {
-        return e.to_compile_error();
+        // Without generic parameters the stand-in implements the traits for whatever the item is, so
+        // that the uses of the model add no errors of their own to this one.
+        return match item.generics.params.is_empty() {
+            true => attribute_stand_in(&item.ident, e),
+            false => e.to_compile_error(),
+        };
     }
     let request = match Request::parse(&item) {
         Ok(r) => r,
@@ -476,6 +481,20 @@ mod tests {
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
+    /// An item that is not a unit struct is one error, with the stand-in beside it (the uses of
+    /// `Arm::N` and of the traits then type-check); a generic one cannot have the stand-in.
+    #[test]
+    fn an_item_that_is_not_a_unit_struct_comes_with_the_stand_in() {
+        let input = quote! { #[tvdyn(urdf = "nsk_two_link.urdf")] struct Arm { scale: f64 } };
+        let out = expand(input, &robots()).to_string();
+        assert_eq!(out.matches("compile_error").count(), 1, "{out}");
+        assert!(out.contains("expects a unit struct"), "{out}");
+        assert!(out.contains("pub const N : usize"), "{out}");
+        let input = quote! { #[tvdyn(urdf = "nsk_two_link.urdf")] struct Arm<T>(T); };
+        let out = expand(input, &robots()).to_string();
+        assert!(!out.contains("pub const N"), "{out}");
+    }
+
     /// A missing file's message says where it was looked for, on its second line (the first is the
     /// library's, which the tests of the corpus pin).
     #[test]
@@ -604,19 +623,10 @@ mod tests {
             let out = expand(input, &robots()).to_string();
             assert!(out.contains(":: core :: compile_error !"), "{out}");
             assert!(out.contains(want), "{want:?} not in {out}");
-            // Every error comes with the stand-in impls, so that it is the only one, but one of an item
-            // that cannot be the model's type.
-            let not_the_item = want.contains("expects a unit struct");
-            assert_eq!(
-                out.contains("impl :: tvdyn :: Model"),
-                !not_the_item,
-                "{out}"
-            );
-            assert_eq!(
-                out.contains("impl :: tvdyn :: Kinematics"),
-                !not_the_item,
-                "{out}"
-            );
+            // Every error comes with the stand-in impls, so that it is the only one (a generic item,
+            // which cannot have them, is `an_item_that_is_not_a_unit_struct_comes_with_the_stand_in`'s).
+            assert!(out.contains("impl :: tvdyn :: Model"), "{out}");
+            assert!(out.contains("impl :: tvdyn :: Kinematics"), "{out}");
         }
     }
 
