@@ -377,7 +377,9 @@ pub trait Kinematics<const N: usize, const P1: usize, const NF: usize> {
     /// without `<inertial>`, or its only mass time-varying and zero), which have no centre.
     fn center_of_mass(&self, q: &Vector<N>, phi1: &Vector<P1>) -> CenterOfMass<N>;
 
-    /// The index of the frame of link `name`, if there is one.
+    /// The index of the frame of link `name`, or `None` where the URDF has no such link: the run-time
+    /// lookup, for a name read from a file or the command line (the generated `Arm::frame(name)` resolves
+    /// one at compile time, and panics on a name it does not know when called at run time).
     fn frame_index(name: &str) -> Option<usize> {
         Self::FRAME_NAMES.iter().position(|n| *n == name)
     }
