@@ -462,10 +462,17 @@ impl<'a, 'input> Parser<'a, 'input> {
         let pos = self.attr_pos(node, key);
         let parts: Vec<&str> = text.split_whitespace().collect();
         if parts.len() != K {
+            // `xyz="0,0.1,0"` is the usual slip: URDF separates numbers by spaces.
+            let commas = text.split(',').count() == K && parts.len() < K;
+            let hint = if commas {
+                "; URDF separates numbers by spaces, not commas"
+            } else {
+                ""
+            };
             self.errors.error(
                 pos,
                 format!(
-                    "{what}: {key}=\"{text}\" has {} numbers, expected {K}",
+                    "{what}: {key}=\"{text}\" has {} numbers, expected {K}{hint}",
                     parts.len()
                 ),
             );
@@ -497,11 +504,37 @@ impl<'a, 'input> Parser<'a, 'input> {
         Some(out)
     }
 
-    fn number(&mut self, node: XmlNode<'a, 'input>, key: &str, what: &str) -> Option<f64> {
+    /// The number `key` of `node`, an element whose attributes are `known`.
+    fn number(
+        &mut self,
+        node: XmlNode<'a, 'input>,
+        key: &str,
+        known: &[&str],
+        what: &str,
+    ) -> Option<f64> {
         if node.attribute(key).is_none() {
             let pos = self.pos(node);
+            // The attributes it has that it should not, so that a slip (`iyx` for `iyz`) shows beside the
+            // name it missed.
+            let strays: Vec<String> = node
+                .attributes()
+                .filter(|a| !known.contains(&a.name()))
+                .map(|a| format!("\"{}\"", a.name()))
+                .collect();
+            let instead = match strays.as_slice() {
+                [] => String::new(),
+                [one] => format!(
+                    "; {one} is not one of its attributes ({})",
+                    known.join(", ")
+                ),
+                _ => format!(
+                    "; {} are not among its attributes ({})",
+                    strays.join(", "),
+                    known.join(", ")
+                ),
+            };
             self.errors
-                .error(pos, format!("{what} has no {key} attribute"));
+                .error(pos, format!("{what} has no {key} attribute{instead}"));
             return None;
         }
         self.numbers::<1>(node, key, what).map(|[x]| x)
@@ -558,7 +591,7 @@ impl<'a, 'input> Parser<'a, 'input> {
         }
         let (mass, mass_pos) = match mass_node {
             Some(m) => (
-                self.number(m, "value", &format!("<mass> of {what}"))?,
+                self.number(m, "value", &["value"], &format!("<mass> of {what}"))?,
                 self.attr_pos(m, "value"),
             ),
             None => {
@@ -596,7 +629,7 @@ impl<'a, 'input> Parser<'a, 'input> {
     /// A lower entry written too (`iyx`) must be its twin (`ixy`): the tensor is symmetric, and a file whose
     /// two differ states two tensors (`transposed_twins`).
     fn moments(&mut self, node: XmlNode<'a, 'input>, label: &str) -> Option<[f64; 6]> {
-        let values = MOMENTS.map(|key| self.number(node, key, label));
+        let values = MOMENTS.map(|key| self.number(node, key, &MOMENTS, label));
         let values = values
             .iter()
             .all(Option::is_some)
