@@ -304,11 +304,17 @@ fn link_values(
     phi2: &mut [f64],
 ) -> Result<(), String> {
     let Some(element) = model.varying_links().find(|e| e.link == link) else {
-        return Err(if model.chain.frames.iter().any(|f| f.link == link) {
-            format!(": link \"{link}\" is not annotated <time_varying> in {urdf_path}")
-        } else {
-            format!(": {urdf_path} has no link \"{link}\"")
-        });
+        if model.chain.frames.iter().any(|f| f.link == link) {
+            return Err(format!(
+                ": link \"{link}\" is not annotated <time_varying> in {urdf_path}"
+            ));
+        }
+        let annotated: Vec<&str> = model.varying_links().map(|e| e.link.as_str()).collect();
+        let hint = match tvdyn_codegen::urdf::near_miss::near_miss(link, &annotated) {
+            Some(meant) => format!("; did you mean \"{meant}\"?"),
+            None => String::new(),
+        };
+        return Err(format!(": {urdf_path} has no link \"{link}\"{hint}"));
     };
     let mut w = Writer {
         model,

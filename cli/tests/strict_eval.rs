@@ -80,6 +80,11 @@ fn non_physical_payloads_are_refused_by_field() {
             "states[0].links.tank: robots/nsk_two_link.urdf has no link \"tank\"",
         ),
         (
+            "link_slip",
+            r#""vesel": {"mass": 1.0}"#,
+            "states[0].links.vesel: robots/nsk_two_link.urdf has no link \"vesel\"; did you mean \"vessel\"?",
+        ),
+        (
             "not_annotated",
             r#""link2": {"mass": 1.0}"#,
             "states[0].links.link2: link \"link2\" is not annotated <time_varying> in robots/nsk_two_link.urdf",

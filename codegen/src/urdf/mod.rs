@@ -12,7 +12,7 @@
 //!
 //! Positions cost a binary search (`xml::LineIndex`), so parsing is linear in the size of the file.
 
-pub(crate) mod near_miss;
+pub mod near_miss;
 mod parser;
 mod xml;
 

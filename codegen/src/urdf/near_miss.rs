@@ -6,7 +6,7 @@
 /// one edit (two for names of eight or more letters) of a name of at least four letters, the fewest edits
 /// away (the first of those in `known`'s order): `joint_6` is not taken for `joint_1` because both are in
 /// reach of `jont_6`. An exact match is not a near miss.
-pub(crate) fn near_miss<'k>(name: &str, known: &[&'k str]) -> Option<&'k str> {
+pub fn near_miss<'k>(name: &str, known: &[&'k str]) -> Option<&'k str> {
     if known.contains(&name) {
         return None;
     }
