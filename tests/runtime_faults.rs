@@ -205,9 +205,17 @@ fn every_controller_refuses_a_nan_or_infinity_in_time_measurement_or_reference_a
                 k += 1;
                 let before = estimates(c.as_ref());
                 let (tb, m, r) = poisoned(k as f64 * TS, which, bad);
+                let (input, index) = match which {
+                    0 => ("t", 0),
+                    1 | 2 => ("measurement.q", which - 1),
+                    3 | 4 => ("measurement.qd", which - 3),
+                    5 | 6 => ("reference.q", which - 5),
+                    7 | 8 => ("reference.qd", which - 7),
+                    _ => ("reference.qdd", which - 9),
+                };
                 assert_eq!(
                     c.step(tb, &m, &r),
-                    Err(ControlError::NonFiniteInput),
+                    Err(ControlError::NonFiniteInput { input, index }),
                     "{name}: input {which} = {bad}"
                 );
                 assert_eq!(estimates(c.as_ref()), before, "{name}: state changed");
@@ -359,7 +367,14 @@ fn a_non_finite_reference_mid_run_stops_the_simulation_with_the_controllers_erro
         let SimError::Control { t, error } = err else {
             panic!("{name}: {err}");
         };
-        assert_eq!(error, ControlError::NonFiniteInput, "{name}");
+        assert_eq!(
+            error,
+            ControlError::NonFiniteInput {
+                input: "reference.qdd",
+                index: 1
+            },
+            "{name}"
+        );
         assert!(t > 0.1 && t <= 0.1 + TS + 1e-12, "{name}: {t}");
         assert!(max_tau.is_finite());
     }

@@ -234,7 +234,10 @@ fn a_controller_error_stops_the_run() {
         err,
         SimError::Control {
             t: 0.0,
-            error: ControlError::NonFiniteInput
+            error: ControlError::NonFiniteInput {
+                input: "reference.q",
+                index: 0
+            }
         }
     );
 }

@@ -10,7 +10,7 @@
 //! knows how the payload drains (a flow sensor: the schedule the plant follows) or keeps the URDF's nominal
 //! masses; the difference is what the draining costs a controller that ignores it.
 
-use tvdyn::control::{ControlError, Controller, Measurement, Reference, Torque};
+use tvdyn::control::{check_measurement, ControlError, Controller, Measurement, Reference, Torque};
 use tvdyn::sim::{FnSchedule, Plant, Schedule, SimError, Simulator};
 use tvdyn::{Kinematics, Matrix, Model, Vector};
 use tvdyn_robots::PouringArm;
@@ -115,9 +115,7 @@ impl<S: Schedule<P1>> TaskSpaceComputedTorque<S> {
 
 impl<S: Schedule<P1>> Controller<N> for TaskSpaceComputedTorque<S> {
     fn step(&mut self, t: f64, m: &Measurement<N>, _r: &Reference<N>) -> Torque<N> {
-        if !(t.is_finite() && m.q.iter().chain(&m.qd).all(|x| x.is_finite())) {
-            return Err(ControlError::NonFiniteInput);
-        }
+        check_measurement(t, m)?;
         let arm = PouringArm;
         let (phi1, phi2) = self.belief.at(t);
         let x = arm.frame_pose::<TCP>(&m.q).position;

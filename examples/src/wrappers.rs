@@ -4,16 +4,10 @@
 //! torque [`ControlError::NonFiniteTorque`], and on an error the wrapper's state is left as it was. A step
 //! allocates nothing.
 
-use tvdyn::control::{ControlError, Controller, GainError, Measurement, Reference, Torque};
+use tvdyn::control::{
+    check_inputs, ControlError, Controller, GainError, Measurement, Reference, Torque,
+};
 use tvdyn::{Matrix, Vector};
-
-/// Whether the time, the measurement and the reference are all finite.
-fn finite_inputs<const N: usize>(t: f64, m: &Measurement<N>, r: &Reference<N>) -> bool {
-    t.is_finite()
-        && [m.q, m.qd, r.q, r.qd, r.qdd]
-            .iter()
-            .all(|x| x.iter().all(|v| v.is_finite()))
-}
 
 /// `Ok(tau)` if every entry is finite.
 fn finite_torque<const N: usize>(tau: Vector<N>) -> Torque<N> {
@@ -74,9 +68,7 @@ impl<C, const N: usize> FrictionFeedforward<C, N> {
 
 impl<C: Controller<N>, const N: usize> Controller<N> for FrictionFeedforward<C, N> {
     fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
-        if !finite_inputs(t, m, r) {
-            return Err(ControlError::NonFiniteInput);
-        }
+        check_inputs(t, m, r)?;
         let tau = self.inner.step(t, m, r)?;
         finite_torque(tau + self.feedforward(r))
     }
@@ -121,9 +113,7 @@ impl<C, const N: usize> DifferencedError<C, N> {
 
 impl<C: Controller<N>, const N: usize> Controller<N> for DifferencedError<C, N> {
     fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
-        if !finite_inputs(t, m, r) {
-            return Err(ControlError::NonFiniteInput);
-        }
+        check_inputs(t, m, r)?;
         let e = m.q - r.q;
         let e_dot = self
             .previous
@@ -210,14 +200,15 @@ mod tests {
         for bad in [f64::NAN, f64::INFINITY] {
             let mut m = good;
             m.qd[1] = bad;
-            assert_eq!(ff.step(1.0, &m, &r), Err(ControlError::NonFiniteInput));
+            let non_finite = |input, index| Err(ControlError::NonFiniteInput { input, index });
+            assert_eq!(ff.step(1.0, &m, &r), non_finite("measurement.qd", 1));
             // pau8.c's rate ignores q̇, but a NaN q̇ is still refused, and the stored error is kept
-            assert_eq!(de.step(1.0, &m, &r), Err(ControlError::NonFiniteInput));
+            assert_eq!(de.step(1.0, &m, &r), non_finite("measurement.qd", 1));
             assert_eq!(de, before);
             let mut rr = r;
             rr.qd[0] = bad;
-            assert_eq!(ff.step(1.0, &good, &rr), Err(ControlError::NonFiniteInput));
-            assert_eq!(de.step(bad, &good, &r), Err(ControlError::NonFiniteInput));
+            assert_eq!(ff.step(1.0, &good, &rr), non_finite("reference.qd", 0));
+            assert_eq!(de.step(bad, &good, &r), non_finite("t", 0));
         }
         let e = FrictionFeedforward::new(pd(), Vector::<2>::new(1.0, -1.0), 0.01).unwrap_err();
         assert_eq!(

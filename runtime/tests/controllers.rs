@@ -535,17 +535,15 @@ fn non_finite_inputs_are_errors_not_nan_torques() {
         assert_eq!(twin.step(0.0, &meas(), &refr()).unwrap(), good);
         let mut m = meas();
         m.q[1] = f64::NAN;
-        assert_eq!(c.step(0.0, &m, &refr()), Err(ControlError::NonFiniteInput));
+        let non_finite = |input, index| Err(ControlError::NonFiniteInput { input, index });
+        assert_eq!(c.step(0.0, &m, &refr()), non_finite("measurement.q", 1));
         let mut m = meas();
         m.qd[0] = f64::INFINITY;
-        assert_eq!(c.step(0.0, &m, &refr()), Err(ControlError::NonFiniteInput));
+        assert_eq!(c.step(0.0, &m, &refr()), non_finite("measurement.qd", 0));
         let mut r = refr();
         r.qdd[0] = f64::NEG_INFINITY;
-        assert_eq!(c.step(0.0, &meas(), &r), Err(ControlError::NonFiniteInput));
-        assert_eq!(
-            c.step(f64::NAN, &meas(), &refr()),
-            Err(ControlError::NonFiniteInput)
-        );
+        assert_eq!(c.step(0.0, &meas(), &r), non_finite("reference.qdd", 0));
+        assert_eq!(c.step(f64::NAN, &meas(), &refr()), non_finite("t", 0));
         // the state was not corrupted: the next good input gives the twin's torque, to the bit.
         let again = c.step(0.0, &meas(), &refr()).unwrap();
         assert_eq!(again, twin.step(0.0, &meas(), &refr()).unwrap());

@@ -73,8 +73,15 @@ pub struct Measurement<const N: usize, T = f64> {
 /// Why a controller refused to produce a torque.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ControlError {
-    /// The time, the measurement or the reference holds a NaN or an infinity.
-    NonFiniteInput,
+    /// The time, the measurement or the reference holds a NaN or an infinity: the first such entry,
+    /// `input` of `"t"`, `"measurement.q"`, `"measurement.qd"`, `"reference.q"`, `"reference.qd"` or
+    /// `"reference.qdd"` and `index` its joint (0 for the time); see [`check_inputs`].
+    NonFiniteInput {
+        /// Which input.
+        input: &'static str,
+        /// Which entry of it (the joint, from 0).
+        index: usize,
+    },
     /// The law produced a non-finite torque or a non-finite update of its state.
     NonFiniteTorque,
     /// A torque limit of [`Saturate`] is NaN.
@@ -87,10 +94,12 @@ pub enum ControlError {
 impl fmt::Display for ControlError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ControlError::NonFiniteInput => write!(
-                f,
-                "non-finite controller input (time, measurement or reference)"
-            ),
+            ControlError::NonFiniteInput { input: "t", .. } => {
+                write!(f, "non-finite controller input: the time t")
+            }
+            ControlError::NonFiniteInput { input, index } => {
+                write!(f, "non-finite controller input: {input}[{index}]")
+            }
             ControlError::NonFiniteTorque => {
                 write!(f, "controller law produced a non-finite torque or state")
             }
@@ -371,23 +380,47 @@ impl<const N: usize, T: Real> SlidingVariables<N, T> {
     }
 }
 
-/// Checks the inputs of a step.
-pub(crate) fn check_inputs<const N: usize, T: Real>(
+/// The inputs of a step, checked as every controller of this module checks them before anything else:
+/// `Ok` if the time, the measurement and the reference are finite, else
+/// [`ControlError::NonFiniteInput`] naming the first entry that is not. A controller of one's own can
+/// start with it too.
+pub fn check_inputs<const N: usize, T: Real>(
     t: T,
     m: &Measurement<N, T>,
     r: &Reference<N, T>,
 ) -> Result<(), ControlError> {
-    let finite = t.is_finite()
-        && all_finite(&m.q)
-        && all_finite(&m.qd)
-        && all_finite(&r.q)
-        && all_finite(&r.qd)
-        && all_finite(&r.qdd);
-    if finite {
-        Ok(())
-    } else {
-        Err(ControlError::NonFiniteInput)
+    check_measurement(t, m)?;
+    first_non_finite(&[
+        ("reference.q", &r.q),
+        ("reference.qd", &r.qd),
+        ("reference.qdd", &r.qdd),
+    ])
+}
+
+/// [`check_inputs`] for a controller that does not read the joint-space reference (a task-space one).
+pub fn check_measurement<const N: usize, T: Real>(
+    t: T,
+    m: &Measurement<N, T>,
+) -> Result<(), ControlError> {
+    if !t.is_finite() {
+        return Err(ControlError::NonFiniteInput {
+            input: "t",
+            index: 0,
+        });
     }
+    first_non_finite(&[("measurement.q", &m.q), ("measurement.qd", &m.qd)])
+}
+
+/// The first entry of `inputs` that is not finite, as a [`ControlError::NonFiniteInput`].
+fn first_non_finite<const N: usize, T: Real>(
+    inputs: &[(&'static str, &Vector<N, T>)],
+) -> Result<(), ControlError> {
+    for &(input, x) in inputs {
+        if let Some(index) = x.iter().position(|v| !v.is_finite()) {
+            return Err(ControlError::NonFiniteInput { input, index });
+        }
+    }
+    Ok(())
 }
 
 /// `Ok(tau)` if every entry is finite.
