@@ -1098,3 +1098,49 @@ fn a_time_varying_inertia_below_rounding_is_dropped_from_every_term() {
         }
     }
 }
+
+/// A link may start empty (a vessel before it is filled, a gripper before it picks up a part): an
+/// annotated link's nominal mass and inertia may be 0. They are defaults, nothing else: at the same φ1
+/// and φ2 every term equals the full vessel's model.
+#[test]
+fn an_annotated_link_may_start_empty() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/nsk_two_link.urdf");
+    let full_text = std::fs::read_to_string(path).unwrap();
+    let empty_text = full_text
+        .replace("<mass value=\"1.814\"/>", "<mass value=\"0\"/>")
+        .replace(
+            "<inertia ixx=\"0.026\" ixy=\"0\" ixz=\"0\" iyy=\"0.026\" iyz=\"0\" izz=\"0.0023\"/>",
+            "<inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/>",
+        );
+    assert_ne!(empty_text, full_text);
+    let (full, empty) = (
+        load("full.urdf", &full_text),
+        load("empty.urdf", &empty_text),
+    );
+    let names = |m: &SymbolicModel| m.phi1.iter().map(|p| p.name.clone()).collect::<Vec<_>>();
+    assert_eq!(names(&empty), names(&full));
+    assert!(
+        empty.phi1.iter().all(|p| p.value == 0.0),
+        "{:?}",
+        empty.phi1
+    );
+    assert!(full.phi1.iter().all(|p| p.value > 0.0), "{:?}", full.phi1);
+    let (ef, ee) = (Evaluator::new(&full), Evaluator::new(&empty));
+    let mut rng = SplitMix64::new(7);
+    for _ in 0..50 {
+        let mut state = random_state(&mut rng, full.dof());
+        state.phi1 = full.phi1.iter().map(|_| rng.uniform(0.0, 3.0)).collect();
+        state.phi2 = full.phi1.iter().map(|_| rng.uniform(-1.0, 1.0)).collect();
+        let (x, y) = (ef.eval(&state).unwrap(), ee.eval(&state).unwrap());
+        for term in ["M", "C", "F", "g", "tau", "Y0", "Y1", "Y2", "qdd"] {
+            assert_eq!(x[term], y[term], "{term}");
+        }
+    }
+    // Empty as well at run time: M is that of the arm alone, still positive definite.
+    let mut state = random_state(&mut rng, full.dof());
+    state.phi1 = vec![0.0; full.phi1.len()];
+    state.phi2 = vec![0.0; full.phi1.len()];
+    assert!(ee.eval(&state).unwrap()["qdd"]
+        .iter()
+        .all(|x| x.is_finite()));
+}

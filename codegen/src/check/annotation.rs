@@ -7,8 +7,9 @@ use super::{Tree, MAX_MAGNITUDE};
 use crate::diag::{Errors, Pos};
 use crate::urdf::{Annotation, FluxKind, JointKind, Urdf};
 
-/// Each annotation names an existing link, at most once, marks something as varying, and its link has a
-/// nominal mass and centre of mass (a varying mass needs both; zero mass has neither) and is not the fixed
+/// Each annotation names an existing link, at most once, marks something as varying, and its link has an
+/// `<inertial>`, the nominal mass (zero for a vessel that starts empty, a gripper before it picks up a
+/// part; a negative one is refused as any link's is) and the centre of mass, and is not the fixed
 /// root (`root`, when the tree has exactly one), whose mass never moves. Returns, for each link, the index of
 /// its annotation.
 pub(super) fn check_annotations(
@@ -55,9 +56,10 @@ pub(super) fn check_annotations(
                 a.pos,
                 format!("link \"{}\" is annotated <time_varying> but has no <inertial>: give its nominal mass, centre of mass and inertia", a.link),
             ),
-            Some(i) if i.mass.is_finite() && i.mass <= 0.0 => errors.error(
+            // A varying inertia on a mass that stays zero is a massless body's inertia, which no body has.
+            Some(i) if !a.mass && i.mass == 0.0 => errors.error(
                 a.pos,
-                format!("link \"{}\" is annotated <time_varying> but its nominal mass is {}; expected a positive mass (the nominal values are defaults, and tell which joints move mass: a link that starts empty, as water filling a vessel, takes its full mass here and 0 in φ1 at run time)", a.link, i.mass),
+                format!("link \"{}\" is annotated with a time-varying inertia but its mass is 0 and constant: a massless body has no inertia; annotate the mass too (mass=\"true\") or give the link its mass", a.link),
             ),
             _ => {}
         }

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Link "vessel" has zero mass and zero inertia (which alone would be a legal massless frame) but is annotated time-varying: a varying mass needs a positive nominal mass to vary about. -->
+<!-- Link "vessel" has a time-varying inertia on a mass that is 0 and constant. -->
 <robot name="arm">
   <link name="base"/>
   <joint name="shoulder" type="revolute">
@@ -39,6 +39,6 @@
       <mass value="0"/>
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
-    <time_varying mass="true" inertia="true"/>
+    <time_varying mass="false" inertia="true"/>
   </link>
 </robot>
