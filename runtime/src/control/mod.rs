@@ -247,13 +247,34 @@ pub(crate) fn check_positive_diagonal<const R: usize, T: Real>(
     }
 }
 
+/// A matrix on one line, row by row (`[[1, 0], [0, -2]]`), for a message: nalgebra's `Display` draws a box
+/// over several lines.
+struct Rows<const R: usize, const C: usize>(Matrix<R, C>);
+
+impl<const R: usize, const C: usize> fmt::Display for Rows<R, C> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("[")?;
+        for i in 0..R {
+            f.write_str(if i == 0 { "[" } else { ", [" })?;
+            for j in 0..C {
+                if j > 0 {
+                    f.write_str(", ")?;
+                }
+                write!(f, "{}", self.0[(i, j)])?;
+            }
+            f.write_str("]")?;
+        }
+        f.write_str("]")
+    }
+}
+
 /// `m` finite with a positive definite symmetric part (xᵀ M x > 0 for every x ≠ 0), or an error naming
 /// `gain`.
 pub(crate) fn check_positive_definite<const R: usize, T: Real>(
     gain: &'static str,
     m: &Matrix<R, R, T>,
 ) -> Result<(), GainError> {
-    let shown = m.map(T::to_f64);
+    let shown = Rows(m.map(T::to_f64));
     if !all_finite(m) {
         return Err(GainError::new(
             gain,
@@ -476,6 +497,17 @@ pub(crate) fn max<T: Real>(a: T, b: T) -> T {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A refused matrix gain is shown on the message's one line, row by row.
+    #[test]
+    fn a_refused_matrix_is_shown_on_one_line() {
+        let indefinite = Matrix::<2, 2>::new(1.0, 0.0, 0.0, -2.5);
+        let e = check_positive_definite("kd", &indefinite).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid gain kd: expected a positive definite matrix, got [[1, 0], [0, -2.5]]"
+        );
+    }
 
     #[test]
     fn sliding_variables_match_3_9_by_hand() {
