@@ -266,10 +266,11 @@ pub fn unphysical_parameter<T: Real>(
     names: &[&'static str],
     values: &[T],
 ) -> Option<(&'static str, f64)> {
+    // By suffix: a name's `body.` may hold dots of its own.
+    const BOUNDED: [&str; 4] = [".m", ".ixx", ".iyy", ".izz"];
     names.iter().zip(values).find_map(|(&name, &value)| {
-        let (_, parameter) = name.rsplit_once('.')?;
         let x = value.to_f64();
-        let bounded = matches!(parameter, "m" | "ixx" | "iyy" | "izz");
+        let bounded = BOUNDED.iter().any(|field| name.ends_with(field));
         (bounded && x < 0.0).then_some((name, x))
     })
 }
