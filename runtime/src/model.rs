@@ -270,8 +270,8 @@ pub fn unphysical_parameter<T: Real>(
     const BOUNDED: [&str; 4] = [".m", ".ixx", ".iyy", ".izz"];
     names.iter().zip(values).find_map(|(&name, &value)| {
         let x = value.to_f64();
-        let bounded = BOUNDED.iter().any(|field| name.ends_with(field));
-        (bounded && x < 0.0).then_some((name, x))
+        // The sign first: a physical φ1, the simulator's every evaluation, compares no names.
+        (x < 0.0 && BOUNDED.iter().any(|field| name.ends_with(field))).then_some((name, x))
     })
 }
 
