@@ -66,6 +66,8 @@ struct Request {
     ident: syn::Ident,
     urdf: syn::LitStr,
     options: Options,
+    /// Where each key was written, so that an error of an option (`tip: …`, `lock: …`) points at it.
+    keys: Vec<(String, proc_macro2::Span)>,
 }
 
 /// Why the URDF gave no model: the message, and the file if it could be read (so that rustc rebuilds
@@ -92,15 +94,15 @@ impl Request {
         })?;
         let mut urdf: Option<syn::LitStr> = None;
         let mut options = Options::default();
-        let mut seen: Vec<String> = Vec::new();
+        let mut seen: Vec<(String, proc_macro2::Span)> = Vec::new();
         for attr in &attrs {
             attr.parse_nested_meta(|meta| {
                 // A key given twice, in one attribute or two, would silently replace the first: refused.
                 if let Some(key) = meta.path.get_ident().map(|i| i.to_string()) {
-                    if seen.contains(&key) {
+                    if seen.iter().any(|(k, _)| *k == key) {
                         return Err(meta.error(format!("`{key}` is given twice; give it once")));
                     }
-                    seen.push(key);
+                    seen.push((key, meta.path.span()));
                 }
                 key(&meta, &mut urdf, &mut options)
             })?;
@@ -112,6 +114,7 @@ impl Request {
             ident: item.ident.clone(),
             urdf,
             options,
+            keys: seen,
         })
     }
 
@@ -153,10 +156,21 @@ impl Request {
         })
     }
 
+    /// Where an error points: at the key whose option it is about (`file:1:1: tip: …` at `tip`), else at the
+    /// attribute's `urdf`, the file the error is in.
+    fn span_of(&self, message: &str) -> proc_macro2::Span {
+        let option = message
+            .split_once(":1:1: ")
+            .and_then(|(_, rest)| rest.split_once(": "));
+        option
+            .and_then(|(key, _)| self.keys.iter().find(|(k, _)| k == key))
+            .map_or_else(|| self.urdf.span(), |&(_, span)| span)
+    }
+
     /// The error as a `compile_error!` at the attribute's `urdf`, and the traits implemented for sizes
     /// whose value is that error ([`stand_in_items`]).
     fn stand_in(&self, failure: Failure) -> TokenStream {
-        let span = self.urdf.span();
+        let span = self.span_of(&failure.message);
         let message = failure.message;
         let tracked = failure
             .read
@@ -493,6 +507,34 @@ mod tests {
         let input = quote! { #[tvdyn(urdf = "nsk_two_link.urdf")] struct Arm<T>(T); };
         let out = expand(input, &robots()).to_string();
         assert!(!out.contains("pub const N"), "{out}");
+    }
+
+    /// Where the `compile_error!` of `source`'s expansion points, as (line, column).
+    fn error_position(source: &str) -> (usize, usize) {
+        let input: TokenStream = source.parse().unwrap();
+        let out = expand(input, &robots());
+        let ident = out
+            .into_iter()
+            .flat_map(|t| match t {
+                proc_macro2::TokenTree::Group(g) => g.stream().into_iter().collect::<Vec<_>>(),
+                other => vec![other],
+            })
+            .find(|t| matches!(t, proc_macro2::TokenTree::Ident(i) if i == "compile_error"))
+            .expect("a compile_error!");
+        let at = ident.span().start();
+        (at.line, at.column)
+    }
+
+    /// An error of an option points at its key, one of the URDF at the path: `tip = "vesel"` is the
+    /// key's mistake, not the file's.
+    #[test]
+    fn an_option_s_error_points_at_its_key() {
+        let source = "#[tvdyn(urdf = \"nsk_two_link.urdf\",\n  tip = \"vesel\")] struct Arm;";
+        assert_eq!(error_position(source), (2, 2));
+        let source = "#[tvdyn(urdf = \"nsk_two_link.urdf\",\n  lock = [\"elbw\"])] struct Arm;";
+        assert_eq!(error_position(source), (2, 2));
+        let source = "#[tvdyn(urdf = \"missing.urdf\",\n  tip = \"vessel\")] struct Arm;";
+        assert_eq!(error_position(source), (1, 15));
     }
 
     /// A missing file's message says where it was looked for, on its second line (the first is the
