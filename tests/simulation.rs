@@ -399,3 +399,51 @@ fn theorem_3_4_stays_bounded() {
     let frozen = log.est[per_cycle + 10];
     assert_eq!(log.est.last().unwrap()[..2], frozen[..2]);
 }
+
+/// Case 4's law (Theorem 3.3, K = 2) sampled: its k̂1 regressor Y1 t + Y2 grows with t, so its effective
+/// adaptation gain grows like t², and past a horizon the explicit Euler step of the update at Ts no longer
+/// keeps V from growing. With ideal sensing, no friction and the true payload constant (the theorem's
+/// hypotheses exactly), the thesis' gains diverge at about 27 s at Ts = 2 ms, later at a smaller Ts (about
+/// √2 a halving), while the constant-parameter law (K = 1) and the same law inside a projection box stay
+/// bounded: the thesis' 16 s run is inside the horizon.
+#[test]
+fn case_4_sampled_has_a_horizon_that_the_projection_removes() {
+    use tvdyn_robots::NskTwoLink;
+    let payload = Constant(Vector::<2>::new(1.814, 0.0023));
+    let gamma = [
+        Vector::<2>::new(0.045, 0.0014),
+        Vector::<2>::new(0.045, 0.025),
+    ];
+    let nominal = NominalModel::new(
+        NskTwoLink,
+        NskTwoLink.phi0(),
+        Vector::<2>::zeros(),
+        Vector::<2>::zeros(),
+    );
+    let law = InnerLaw::new(nominal, Gains::diagonal([15.0, 8.0], [50.0, 20.0])).unwrap();
+    // The time the loop diverges at, or None if it runs `horizon` seconds.
+    let diverges = |c: &mut dyn Controller<2>, ts: f64, horizon: f64| {
+        let mut sim = Simulator::new(Plant::new(NskTwoLink, payload), ts, 2, reference(0.0).q);
+        let samples = (horizon / ts).round() as usize;
+        match sim.run(c, reference, samples, |_, _| {}) {
+            Ok(()) => None,
+            Err(SimError::Diverged { t }) => Some(t),
+            Err(e) => panic!("{e}"),
+        }
+    };
+    let case_4 = |ts: f64| PolynomialAdaptive::<_, 2, 5, 2, 2>::new(law, gamma, ts).unwrap();
+    let at_2ms = diverges(&mut case_4(0.002), 0.002, 60.0).expect("diverges within 60 s");
+    let at_1ms = diverges(&mut case_4(0.001), 0.001, 60.0).expect("diverges within 60 s");
+    eprintln!("case 4 diverges at {at_2ms} s at Ts = 2 ms, {at_1ms} s at 1 ms");
+    assert!((20.0..35.0).contains(&at_2ms), "{at_2ms}");
+    assert!(
+        at_1ms > 1.2 * at_2ms && at_1ms < 1.8 * at_2ms,
+        "{at_1ms} vs {at_2ms}"
+    );
+    let constant = PolynomialAdaptive::<_, 2, 5, 2, 1>::new(law, [gamma[0]], 0.002).unwrap();
+    assert_eq!(diverges(&mut { constant }, 0.002, 60.0), None);
+    let lower = [Vector::<2>::new(0.0, 0.0), Vector::<2>::new(-0.5, -0.005)];
+    let upper = [Vector::<2>::new(6.0, 0.02), Vector::<2>::new(0.5, 0.005)];
+    let mut boxed = case_4(0.002).with_projection(lower, upper).unwrap();
+    assert_eq!(diverges(&mut boxed, 0.002, 60.0), None);
+}

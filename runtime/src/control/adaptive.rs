@@ -27,6 +27,13 @@ use crate::{Model, Vector};
 /// V̇ = −e_vᵀ(K_D + ½F)e_v of the proof keeps a term e_vᵀ Y2 φ̂2,nom that no adaptation removes. A nominal
 /// model with rates (section 4.4's ṁ_p = 0.01, İ_p = 0.001) is therefore carried by k̂1(0) instead:
 /// [`PolynomialAdaptive::with_nominal_rates_in_k1`].
+///
+/// **Sampled, the law has a horizon.** The regressor of k̂j grows like tʲ, so the effective adaptation gain
+/// grows like t²ʲ, and past some time the explicit Euler step at Ts no longer keeps V from growing, which
+/// the continuous-time proof forbids: on the NSK arm with the thesis' gains, ideal sensing and the true
+/// payload constant, Case 4 (`K = 2`) diverges at 27 s at Ts = 2 ms and at 39 s at 1 ms
+/// (`tests/simulation.rs`, `case_4_sampled_has_a_horizon_that_the_projection_removes`), where `K = 1` runs
+/// on. A projection box (or a smaller Ts, or restarting the time origin) keeps a long run bounded.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PolynomialAdaptive<M, const N: usize, const P0: usize, const P1: usize, const K: usize> {
     law: InnerLaw<M, N, P0, P1>,
