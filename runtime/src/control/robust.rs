@@ -134,15 +134,30 @@ impl Compensator {
     pub fn torque<const N: usize>(&self, t: f64, e_v: &Vector<N>, rho: f64) -> Vector<N> {
         match *self {
             Compensator::Discontinuous => unit_or_zero(e_v) * (-rho),
-            Compensator::Saturation { eps } => e_v * (-rho / e_v.norm().max(eps)),
+            Compensator::Saturation { eps } => e_v * (-rho / scaled_norm(e_v).max(eps)),
             Compensator::Smooth { a, b } => e_v.map(|x| -rho * crate::Real::tanh((a + b * t) * x)),
         }
     }
 }
 
+/// ‖x‖ without the underflow or overflow of its squares: the plain norm where it is safe (the same bits),
+/// else the norm of x scaled by its largest entry, so that (3.19)'s unit vector has length 1 at
+/// ‖e_v‖ = 1e-170 and 1e160 too (the plain norm gives 0 and ∞ there, and τ1 = 0).
+fn scaled_norm<const N: usize>(x: &Vector<N>) -> f64 {
+    let n = x.norm();
+    if n > 1e-150 && n < 1e150 {
+        return n;
+    }
+    let largest = x.amax();
+    if largest == 0.0 || !largest.is_finite() {
+        return n;
+    }
+    largest * (x / largest).norm()
+}
+
 /// e_v/‖e_v‖, or 0 at e_v = 0.
 fn unit_or_zero<const N: usize>(x: &Vector<N>) -> Vector<N> {
-    let n = x.norm();
+    let n = scaled_norm(x);
     if n > 0.0 {
         x / n
     } else {
@@ -533,5 +548,31 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize> Cont
         let k = N.min(out.len());
         out[..k].copy_from_slice(&rho.as_slice()[..k]);
         k
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// (3.19) and (3.20) give |τ1| = ρ for every e_v outside the boundary layer, however small or large
+    /// its norm: the squares of 1e-170 underflow and those of 1e160 overflow.
+    #[test]
+    fn the_compensators_keep_their_magnitude_at_extreme_errors() {
+        let rho = 3.0;
+        for x in [1e-170, 1e-160, 1e-3, 1.0, 1e160, 1e300] {
+            let e_v = Vector::<2>::new(x, -x);
+            let unit = Vector::<2>::new(-1.0, 1.0) / 2f64.sqrt();
+            let tau = Compensator::Discontinuous.torque(0.0, &e_v, rho);
+            assert!((tau - unit * rho).amax() < 1e-15, "{x}: {tau}");
+            if x > 1e-3 {
+                let tau = Compensator::Saturation { eps: 1e-3 }.torque(0.0, &e_v, rho);
+                assert!((tau - unit * rho).amax() < 1e-15, "{x}: {tau}");
+            }
+        }
+        assert_eq!(
+            Compensator::Discontinuous.torque(0.0, &Vector::<2>::zeros(), rho),
+            Vector::<2>::zeros()
+        );
     }
 }
