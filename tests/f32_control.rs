@@ -144,3 +144,58 @@ fn pd_computed_torque_and_adaptive_robust_control_run_in_f32() {
         }
     }
 }
+
+/// ρ̂1's Euler steps in f32 add increments Ts · Γ‖e_v‖/k_r below an ulp of ρ̂1: summed in f32 each would
+/// round to 0 or to a whole ulp (from ρ̂1 = 20, 1.91 × the growth over 10⁶ steps). Summed in f64 and
+/// rounded, the f32 estimate follows the f64 one to its own rounding, and an f64 controller's bits are
+/// those of the plain sum.
+#[test]
+fn an_f32_bound_estimate_keeps_increments_below_its_ulp() {
+    fn grown<T: Real>(steps: usize) -> f64 {
+        let k = |x: [f64; 2]| Vector::<2, T>::from(x.map(T::from_f64));
+        let nominal = NominalModel::new(
+            NskTwoLink,
+            NskTwoLink.phi0().map(T::from_f64),
+            k(gains::NOMINAL_PHI1),
+            k(gains::NOMINAL_PHI2),
+        );
+        let (kd, lambda) = gains::ADAPTIVE_ROBUST;
+        let law = InnerLaw::new(
+            nominal,
+            Gains::diagonal(kd.map(T::from_f64), lambda.map(T::from_f64)),
+        );
+        let bound = AdaptiveRobustGains {
+            kr: T::from_f64(gains::KR),
+            eps: T::from_f64(1e-6),
+            gamma: k(gains::GAMMA),
+            norm: RegressorNorm::TimeVarying,
+        };
+        let mut c = AdaptiveRobust::new(law.unwrap(), bound, T::from_f64(TS))
+            .unwrap()
+            .with_initial_bound(k([20.0, 20.0]))
+            .unwrap();
+        // A constant small error: e = 1e-4 rad on the first joint, at rest.
+        let m = Measurement {
+            q: k([1e-4, 0.0]),
+            qd: Vector::zeros(),
+        };
+        let r = Reference {
+            q: Vector::zeros(),
+            qd: Vector::zeros(),
+            qdd: Vector::zeros(),
+        };
+        for i in 0..steps {
+            c.step(T::from_f64(i as f64 * TS), &m, &r).unwrap();
+        }
+        c.rho1()[0].to_f64() - 20.0
+    }
+    let steps = 200_000;
+    let (wide, narrow) = (grown::<f64>(steps), grown::<f32>(steps));
+    assert!(wide > 1e-3, "the estimate must grow here: {wide}");
+    // f32's own rounding of ρ̂1 ≈ 20 is 1e-6; each of 2·10⁵ increments rounded alone would be off by
+    // up to half an ulp each.
+    assert!(
+        (narrow - wide).abs() < 4e-6,
+        "f32 grew {narrow}, f64 {wide}"
+    );
+}

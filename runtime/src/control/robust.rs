@@ -265,6 +265,10 @@ pub struct AdaptiveRobust<M, const N: usize, const P0: usize, const P1: usize, T
 struct BoundEstimate<const N: usize, T = f64> {
     rho1: Estimates<N, 1, T>,
     ts: T,
+    /// In a scalar coarser than f64 (f32), the sum of the Euler steps in f64, of which ρ̂1 is the rounding:
+    /// an increment Ts · rate below an ulp of ρ̂1 would round to 0 or to a whole ulp at each step (over 10⁶
+    /// steps from ρ̂1 = 20, 1.91 × the growth). Unused in f64, where the sum is ρ̂1 itself, bit for bit.
+    wide: Vector<N, f64>,
 }
 
 impl<const N: usize, T: Real> BoundEstimate<N, T> {
@@ -274,6 +278,7 @@ impl<const N: usize, T: Real> BoundEstimate<N, T> {
         Ok(BoundEstimate {
             rho1: Estimates::zero(),
             ts,
+            wide: Vector::zeros(),
         })
     }
 
@@ -293,7 +298,20 @@ impl<const N: usize, T: Real> BoundEstimate<N, T> {
 
     /// One Euler step of ρ̂1' = `rate`.
     fn advance(&mut self, rate: Vector<N, T>) -> Result<(), ControlError> {
-        self.rho1.advance([self.value() + rate * self.ts])
+        let coarse = T::from_f64(1.0 + f64::EPSILON) == T::one();
+        if !coarse {
+            return self.rho1.advance([self.value() + rate * self.ts]);
+        }
+        // The wide sum where ρ̂1 is its rounding; after a reset, a new start or a clip, ρ̂1 itself.
+        let value = self.value();
+        let base = match self.wide.map(T::from_f64) == value {
+            true => self.wide,
+            false => value.map(T::to_f64),
+        };
+        let next = base + (rate * self.ts).map(T::to_f64);
+        self.rho1.advance([next.map(T::from_f64)])?;
+        self.wide = next;
+        Ok(())
     }
 }
 
