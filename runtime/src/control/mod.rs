@@ -70,8 +70,10 @@ pub struct Measurement<const N: usize, T = f64> {
     pub qd: Vector<N, T>,
 }
 
-/// Why a controller refused to produce a torque.
+/// Why a controller refused to produce a torque. Non-exhaustive: a check added later is a new variant, not a
+/// broken match.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum ControlError {
     /// The time, the measurement or the reference holds a NaN or an infinity: the first such entry,
     /// `input` of `"t"`, `"measurement.q"`, `"measurement.qd"`, `"reference.q"`, `"reference.qd"` or

@@ -46,8 +46,9 @@ impl<const P1: usize> Schedule<P1> for Constant<P1> {
     }
 }
 
-/// Why a simulation stopped.
+/// Why a simulation stopped. Non-exhaustive: a check added later is a new variant, not a broken match.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum SimError {
     /// The controller returned an error at time t.
     Control {
