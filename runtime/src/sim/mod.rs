@@ -256,6 +256,11 @@ impl<M, S, const N: usize> Plant<M, S, N> {
 
 /// DAC of the torque output: `u = (int)(τ · counts_per_unit)` (truncation toward zero, as C's cast), clamped
 /// to ±`max_counts`; the applied torque is `u / counts_per_unit`.
+///
+/// Truncation keeps the thesis' servo code's rounding, and with it its top count: a command at a limit `l`
+/// reaches `max_counts` only where `l · (max_counts / l)` rounds to `max_counts` itself. With
+/// [`Sensing::rig`]'s scales it does at 245 N·m, and at 39.2 N·m it is 2046.9999999999998, so the elbow's
+/// largest applied torque is 2046 counts, 39.18 N·m (the thesis' `t2c_1 = 8.3551` stops at 2046 too).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Dac<const N: usize> {
     /// Counts per N·m, per joint (NSK: 2047/245 and 2047/39.2).
@@ -460,6 +465,12 @@ impl<M, S, const N: usize> Simulator<M, S, N> {
 
     /// One sample: measure, call the controller, hold its (limited, quantised) torque for Ts while RK4
     /// integrates the plant. Returns the sample (state at the start of the interval).
+    ///
+    /// An error from the plant's integration over the interval ([`SimError::NonFinite`],
+    /// [`SimError::Diverged`], [`SimError::UnphysicalSchedule`], [`SimError::NotPositiveDefinite`]) comes
+    /// after the controller stepped: the simulator's state stays at the start of the interval while the
+    /// controller's estimates and integrals have taken the sample. Such a run is over; another starts from
+    /// a new `Simulator` and a controller that was [`Controller::reset`].
     pub fn step<C, const P0: usize, const P1: usize>(
         &mut self,
         controller: &mut C,
