@@ -10,10 +10,10 @@ use tvdyn::control::{
     IntegralSaturationGains, Measurement, NominalModel, Pd, PolynomialAdaptive, Reference,
     RegressorNorm, Robust, Saturate,
 };
-use tvdyn::sim::{Constant, FnSchedule, Plant, Sensing, SimError, Simulator};
+use tvdyn::sim::{rate_mismatch, Constant, FnSchedule, Plant, Sensing, SimError, Simulator};
 use tvdyn::{Matrix, Model, Vector};
 use tvdyn_examples::experiment::{reference, Payload, Scenario};
-use tvdyn_robots::NskTwoLink;
+use tvdyn_robots::{NskTwoLink, PouringArm};
 
 const TS: f64 = 0.002;
 
@@ -685,6 +685,98 @@ fn a_nominal_model_with_a_negative_mass_or_moment_is_refused() {
     let nominal = NominalModel::new(NskTwoLink, phi0, NskTwoLink.phi1_nominal(), Vector::zeros());
     let err = InnerLaw::new(nominal, Gains::diagonal([15.0, 8.0], [150.0, 40.0])).unwrap_err();
     assert!(err.to_string().contains(NskTwoLink::PHI0_NAMES[m]), "{err}");
+}
+
+#[test]
+fn a_time_varying_inertia_no_body_has_is_reported_though_m_stays_positive_definite() {
+    // the pouring arm's cup (φ1 = tank.m, cup.m, cup.ixx … cup.izz): the tensors of the outside review
+    // of a leaking UR5, which the simulator ran to the end before; `tvdyn eval` refuses each
+    let nominal = Vector::<8>::from(PouringArm::PHI1_NOMINAL);
+    let with_cup = |m: f64, inertia: [f64; 6]| {
+        let mut phi1 = nominal;
+        phi1[1] = m;
+        phi1.as_mut_slice()[2..].copy_from_slice(&inertia);
+        phi1
+    };
+    let q = Vector::<4>::new(0.3, -0.4, 0.5, 0.2);
+    let refused = [
+        // an empty cup keeping its inertia
+        (0.0, [0.0009, 5e-5, 0.0, 0.0009, 0.0, 0.0006]),
+        // izz = 0.0019 > ixx + iyy
+        (0.6, [0.0009, 0.0, 0.0, 0.0009, 0.0, 0.0019]),
+        // every moment positive, the tensor indefinite
+        (0.6, [0.0009, 0.002, 0.0, 0.0009, 0.0, 0.0006]),
+    ];
+    for (m, inertia) in refused {
+        let phi1 = with_cup(m, inertia);
+        // the rest of the arm outweighs the cup: forward dynamics has nothing to refuse
+        let eig = PouringArm.mass_matrix(&q, &phi1).symmetric_eigenvalues();
+        assert!(eig.min() > 0.0, "{eig:?}");
+        let plant = Plant::new(PouringArm, Constant(phi1));
+        let err = plant
+            .acceleration(0.25, &q, &Vector::zeros(), &Vector::zeros())
+            .unwrap_err();
+        assert_eq!(
+            err,
+            SimError::UnphysicalInertia {
+                t: 0.25,
+                link: "cup",
+                mass: Some(m),
+                inertia
+            }
+        );
+        assert!(err.to_string().starts_with(&format!(
+            "the schedule gave cup.inertia = {inertia:?} with mass {m} at t = 0.25 s: expected"
+        )));
+        // nor is it taken as a nominal model
+        let model = NominalModel::new(PouringArm, PouringArm.phi0(), phi1, Vector::zeros());
+        let gains = Gains::diagonal([5.0; 4], [20.0; 4]);
+        let err = InnerLaw::new(model, gains).unwrap_err();
+        let shown = err.to_string();
+        assert!(
+            shown.starts_with("invalid nominal model: expected inertias"),
+            "{shown}"
+        );
+        assert!(shown.contains("got cup.inertia = "), "{shown}");
+    }
+    // the cup emptied, its inertia in proportion to its mass down to zero: every state a body has
+    for m in [0.6, 0.3, 1e-9, 0.0] {
+        let inertia = [0.0009, 5e-5, 0.0, 0.0009, 0.0, 0.0006].map(|x| x * m / 0.6);
+        let plant = Plant::new(PouringArm, Constant(with_cup(m, inertia)));
+        assert!(plant
+            .acceleration(0.0, &q, &Vector::zeros(), &Vector::zeros())
+            .is_ok());
+    }
+}
+
+#[test]
+fn a_schedule_whose_rate_is_not_its_derivative_is_found() {
+    // the review's leak, 2 kg draining at 0.1 kg/s to 0.5 kg, with the inertia in proportion
+    let leak = |sign: f64| {
+        FnSchedule(move |t: f64| {
+            let m = (2.0 - 0.1 * t).max(0.5);
+            let rate = if m > 0.5 { sign * -0.1 } else { 0.0 };
+            let k = 0.0054 / 2.0;
+            (Vector::<2>::new(m, k * m), Vector::<2>::new(rate, k * rate))
+        })
+    };
+    // right: within the central difference's rounding everywhere off the kink at 15 s
+    let right = rate_mismatch(&leak(1.0), 0.0, 10.0, 101).unwrap();
+    assert!((right.rate - right.derivative).abs() < 1e-8, "{right:?}");
+    // a rate of the wrong sign: found at the mass, 0.2 kg/s off
+    let wrong = rate_mismatch(&leak(-1.0), 0.0, 10.0, 101).unwrap();
+    assert_eq!((wrong.index, wrong.rate), (0, 0.1));
+    assert!((wrong.derivative + 0.1).abs() < 1e-8, "{wrong:?}");
+    // the kink where the leak stops shows as half the jump
+    let kink = rate_mismatch(&leak(1.0), 14.0, 16.0, 3).unwrap();
+    assert_eq!((kink.t, kink.index), (15.0, 0));
+    assert!((kink.derivative + 0.05).abs() < 1e-6, "{kink:?}");
+    // a constant schedule has none; nothing to compare without samples or where φ1 is NaN
+    let none = rate_mismatch(&Constant(Vector::<2>::new(1.0, 0.002)), 0.0, 1.0, 11).unwrap();
+    assert_eq!((none.rate, none.derivative), (0.0, 0.0));
+    assert_eq!(rate_mismatch(&leak(1.0), 0.0, 1.0, 0), None);
+    let nan = FnSchedule(|_t: f64| (Vector::<2>::repeat(f64::NAN), Vector::<2>::zeros()));
+    assert_eq!(rate_mismatch(&nan, 0.0, 1.0, 5), None);
 }
 
 /// `τ = K e_v` with K = diag(2000, 500), Λ = diag(150, 40): the sign that makes a loop diverge.

@@ -275,6 +275,86 @@ pub fn unphysical_parameter<T: Real>(
     })
 }
 
+/// A link's time-varying inertia that no body has ([`unphysical_inertia`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UnphysicalInertia {
+    /// The link: its parameters' names without the field (`container` of `container.ixx`).
+    pub link: &'static str,
+    /// Its mass, where φ1 holds it too.
+    pub mass: Option<f64>,
+    /// The tensor about the centre of mass, `[ixx, ixy, ixz, iyy, iyz, izz]`.
+    pub inertia: [f64; 6],
+}
+
+impl core::fmt::Display for UnphysicalInertia {
+    /// `container.inertia = [..] with mass 0`: what was given, for a message that says what was expected.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(f, "{}.inertia = {:?}", self.link, self.inertia)?;
+        match self.mass {
+            Some(m) => write!(f, " with mass {m}"),
+            None => Ok(()),
+        }
+    }
+}
+
+/// The first link of `names` (φ1's, `link.m`, `link.ixx`, …) whose time-varying inertia tensor in `values`
+/// no body has: principal moments past the triangle inequality (one larger than the sum of the other two,
+/// which a tensor with a negative moment is too), or a non-zero tensor on a mass that is zero. The same
+/// rules as the generator's for the URDF and `tvdyn eval`'s for a state, to 1e-9 of the tensor's largest
+/// entry. Such a tensor can leave M positive definite (the rest of the arm outweighs it), so forward
+/// dynamics alone would not see it. Links whose inertia is constant (in φ0) are not read; nor a mass
+/// below zero, which [`unphysical_parameter`] names.
+pub fn unphysical_inertia<T: Real>(
+    names: &[&'static str],
+    values: &[T],
+) -> Option<UnphysicalInertia> {
+    const TENSOR: [&str; 6] = [".ixx", ".ixy", ".ixz", ".iyy", ".iyz", ".izz"];
+    // Where a link has the tensor, its six names follow each other in this order (the generator's).
+    let of = |name: &str, link: &str, field: &str| {
+        name.len() == link.len() + field.len() && name.starts_with(link) && name.ends_with(field)
+    };
+    (0..names.len()).find_map(|i| {
+        let link = names[i].strip_suffix(".ixx")?;
+        let six = names.get(i..i + 6)?;
+        if !six
+            .iter()
+            .zip(TENSOR)
+            .all(|(name, field)| of(name, link, field))
+        {
+            return None;
+        }
+        let inertia: [f64; 6] = core::array::from_fn(|k| values[i + k].to_f64());
+        let mass = i
+            .checked_sub(1)
+            .filter(|&k| of(names[k], link, ".m"))
+            .map(|k| values[k].to_f64());
+        let found = UnphysicalInertia {
+            link,
+            mass,
+            inertia,
+        };
+        (!physical_inertia(mass, &inertia)).then_some(found)
+    })
+}
+
+/// Whether a body of `mass` (where known) can have the tensor `[xx, xy, xz, yy, yz, zz]` about its centre
+/// of mass: none on a zero mass, and Σ = ½ tr(J) I − J (the second moment of the mass distribution)
+/// positive semi-definite to 1e-9 of the largest entry, whose eigenvalues ½ (λj + λk − λi) are the
+/// triangle inequalities of J's principal moments (two of them summed give each λ ≥ 0).
+fn physical_inertia(mass: Option<f64>, j: &[f64; 6]) -> bool {
+    let scale = j.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if scale == 0.0 {
+        return true;
+    }
+    if mass == Some(0.0) {
+        return false;
+    }
+    let [xx, xy, xz, yy, yz, zz] = j.map(|x| x / scale);
+    let h = 0.5 * (xx + yy + zz) + 1e-9;
+    let sigma = Matrix::<3, 3>::new(h - xx, -xy, -xz, -xy, h - yy, -yz, -xz, -yz, h - zz);
+    crate::linalg::solve_positive_definite(&sigma, &Vector::<3>::zeros()).is_some()
+}
+
 /// Base parameters: the identifiable linear combinations of the constant parameters,
 /// `φ0_base = BASE_MAP · φ0`, with `Y0 φ0 = Y0_base φ0_base` for every state. `Y0_base` is the set of
 /// independent columns of Y0 (`BASE_COLUMNS`), so identification can estimate φ0_base without the
@@ -383,5 +463,91 @@ pub trait Kinematics<const N: usize, const P1: usize, const NF: usize> {
     /// one at compile time, and panics on a name it does not know when called at run time).
     fn frame_index(name: &str) -> Option<usize> {
         Self::FRAME_NAMES.iter().position(|n| *n == name)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{unphysical_inertia, UnphysicalInertia};
+
+    const CUP: [&str; 8] = [
+        "tank.m", "cup.m", "cup.ixx", "cup.ixy", "cup.ixz", "cup.iyy", "cup.iyz", "cup.izz",
+    ];
+
+    fn cup(mass: f64, inertia: [f64; 6]) -> Option<UnphysicalInertia> {
+        let mut values = [0.8, mass, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        values[2..].copy_from_slice(&inertia);
+        unphysical_inertia(&CUP, &values)
+    }
+
+    #[test]
+    fn a_tensor_no_body_has_is_named_by_its_link() {
+        // a box, a thin rod (izz = 0, ixx = iyy: the triangle's edge), a point mass, an empty cup
+        assert_eq!(cup(0.6, [0.0009, 5e-5, 0.0, 0.0009, 0.0, 0.0006]), None);
+        assert_eq!(cup(0.6, [0.002, 0.0, 0.0, 0.002, 0.0, 0.0]), None);
+        assert_eq!(cup(0.6, [0.0; 6]), None);
+        assert_eq!(cup(0.0, [0.0; 6]), None);
+        // the edge to rounding: izz past ixx + iyy by 1e-12 of the largest moment
+        assert_eq!(
+            cup(0.6, [0.001, 0.0, 0.0, 0.001, 0.0, 0.002 * (1.0 + 1e-12)]),
+            None
+        );
+        let refused = [
+            // izz > ixx + iyy: every moment positive, no body
+            (0.6, [0.001, 0.0, 0.0, 0.001, 0.0, 0.0021]),
+            // diagonal positive, the tensor indefinite (principal moments −0.0146, …)
+            (0.6, [0.0054, 0.02, 0.0, 0.0054, 0.0, 0.0033]),
+            // an inertia on an empty cup
+            (0.0, [0.0009, 0.0, 0.0, 0.0009, 0.0, 0.0006]),
+            (0.0, [0.0, 1e-30, 0.0, 0.0, 0.0, 0.0]),
+        ];
+        for (mass, inertia) in refused {
+            assert_eq!(
+                cup(mass, inertia),
+                Some(UnphysicalInertia {
+                    link: "cup",
+                    mass: Some(mass),
+                    inertia
+                }),
+                "{mass} {inertia:?}"
+            );
+        }
+        let shown = cup(0.0, [0.0009, 0.0, 0.0, 0.0009, 0.0, 0.0006]).unwrap();
+        assert_eq!(
+            shown.to_string(),
+            "cup.inertia = [0.0009, 0.0, 0.0, 0.0009, 0.0, 0.0006] with mass 0"
+        );
+    }
+
+    #[test]
+    fn only_a_whole_tensor_in_order_is_read() {
+        // a link whose mass alone varies, a link named with dots, a tensor without its mass
+        let names = [
+            "arm.v1.ixx",
+            "arm.v1.ixy",
+            "arm.v1.ixz",
+            "arm.v1.iyy",
+            "arm.v1.iyz",
+            "arm.v1.izz",
+        ];
+        let rod = [0.001, 0.0, 0.0, 0.001, 0.0, 0.0021];
+        assert_eq!(
+            unphysical_inertia(&names, &rod),
+            Some(UnphysicalInertia {
+                link: "arm.v1",
+                mass: None,
+                inertia: rod
+            })
+        );
+        // five of the six, or another link's field among them: not a tensor, not read
+        assert_eq!(unphysical_inertia(&names[..5], &rod[..5]), None);
+        let mixed = ["a.ixx", "a.ixy", "a.ixz", "b.iyy", "a.iyz", "a.izz"];
+        assert_eq!(unphysical_inertia(&mixed, &rod), None);
+        // another link's mass before it is not its mass
+        let names = [
+            "tank.m", "cup.ixx", "cup.ixy", "cup.ixz", "cup.iyy", "cup.iyz", "cup.izz",
+        ];
+        let values = [0.0, 0.0009, 0.0, 0.0, 0.0009, 0.0, 0.0006];
+        assert_eq!(unphysical_inertia(&names, &values), None);
     }
 }

@@ -4,7 +4,7 @@ use super::{
     all_finite, check_inputs, check_positive_definite, ControlError, GainError, Measurement,
     NominalModel, Reference, SlidingVariables,
 };
-use crate::model::unphysical_parameter;
+use crate::model::{unphysical_inertia, unphysical_parameter};
 use crate::{Matrix, Model, Real, Regressor, Vector};
 
 /// The gains of the inner law (3.10) and of PD (4.15): K_D and the Λ of the error variables (3.9), both
@@ -47,8 +47,9 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, T: R
     InnerLaw<M, N, P0, P1, T>
 {
     /// The law on `nominal` with `gains`; refused if a gain is not positive definite, a nominal
-    /// parameter is not finite, or a nominal mass or moment of inertia is negative
-    /// ([`crate::model::unphysical_parameter`]).
+    /// parameter is not finite, a nominal mass or moment of inertia is negative
+    /// ([`crate::model::unphysical_parameter`]) or a nominal time-varying inertia is one no body has
+    /// ([`crate::model::unphysical_inertia`]).
     pub fn new(nominal: NominalModel<M, P0, P1, T>, gains: Gains<N, T>) -> Result<Self, GainError> {
         gains.check()?;
         let finite =
@@ -66,6 +67,15 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, T: R
                 "nominal",
                 format_args!(
                     "expected masses and moments of inertia >= 0, got {parameter} = {value}"
+                ),
+            ));
+        }
+        if let Some(u) = unphysical_inertia(&M::PHI1_NAMES, nominal.phi1.as_slice()) {
+            return Err(GainError::new(
+                "nominal",
+                format_args!(
+                    "expected inertias a body can have (principal moments each at most the sum of the \
+                     other two, none on a zero mass), got {u}"
                 ),
             ));
         }

@@ -1,7 +1,8 @@
 //! Closed-loop simulation of a time-varying plant.
 //!
 //! The plant is a [`Model`] whose true φ1(t), φ2(t) follow a [`Schedule`] (φ0 is the model's own). Its
-//! forward dynamics `q̈ = M⁻¹(τ − C q̇ − F q̇ − g − τ_f)` (2.44) are solved by Cholesky and integrated with
+//! forward dynamics `q̈ = M⁻¹(τ − τ_f + Q − C q̇ − F q̇ − g)` (2.44, with the flux force Q of a jet) are the
+//! model's [`Model::forward_dynamics`] (in closed form for a generated model) and are integrated with
 //! classical RK4 on `substeps` sub-steps of each sample period Ts. The controller runs at Ts with a
 //! zero-order hold. Sensing and actuation like the NSK rig (section 4.1) are optional ([`Sensing`]), and so is
 //! Coulomb bearing friction τ_f (Table 4.1) as an unmodelled disturbance.
@@ -10,19 +11,21 @@
 //!
 //! Faults are reported, never hidden ([`SimError`]): a non-finite state (an initial condition, or one the
 //! integration produced), a non-finite φ1/φ2 from the schedule, a φ1 with a negative mass or moment of
-//! inertia (a payload drained past empty), an M(q, φ1) that Cholesky finds not positive definite, a joint speed beyond [`Simulator::max_speed`], a controller error
-//! (including a non-finite torque from a user controller), unusable sensing limits, an unusable sample
-//! period or sub-step count and unusable friction each stop the run with their own variant (and the time).
+//! inertia (a payload drained past empty) or an inertia tensor no body has, an M(q, φ1) that is not
+//! positive definite, a joint speed beyond [`Simulator::max_speed`] (1000 rad/s unless set), a controller
+//! error (including a non-finite torque from a user controller), unusable sensing limits, an unusable
+//! sample period or sub-step count and unusable friction each stop the run with their own variant (and the
+//! time).
 
 use crate::control::{ControlError, Controller, Measurement, Reference};
-use crate::model::unphysical_parameter;
+use crate::model::{unphysical_inertia, unphysical_parameter};
 use crate::{Model, Vector};
 use core::fmt;
 use nalgebra::Cholesky;
 
 /// The true time-varying parameters of the plant.
 pub trait Schedule<const P1: usize> {
-    /// True φ1(t) and φ2(t) = φ̇1(t).
+    /// True φ1(t) and φ2(t) = φ̇1(t) (not checked by the simulator: [`rate_mismatch`] checks it).
     fn at(&self, t: f64) -> (Vector<P1>, Vector<P1>);
 }
 
@@ -46,6 +49,58 @@ impl<const P1: usize> Schedule<P1> for Constant<P1> {
     }
 }
 
+/// Where a schedule's rate φ2 parts most from the derivative of its φ1 ([`rate_mismatch`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RateMismatch {
+    /// The time.
+    pub t: f64,
+    /// The parameter's index in φ1 (`Model::PHI1_NAMES[index]`).
+    pub index: usize,
+    /// φ2 there, as the schedule gives it.
+    pub rate: f64,
+    /// dφ1/dt there, by a central difference of φ1.
+    pub derivative: f64,
+}
+
+/// The sample of `samples` times spread evenly over [t0, t1] where φ2 differs most from dφ1/dt (by a
+/// central difference over 10⁻⁶ of the interval), or `None` without samples or parameters, or where φ1
+/// or φ2 is not finite. A schedule is trusted to give φ2 = φ̇1 ([`Schedule::at`]), and the simulator
+/// cannot tell a rate of the wrong sign from a right one: this is the check to run on one (a kink, where
+/// a valve closes, shows as half its jump).
+pub fn rate_mismatch<S: Schedule<P1>, const P1: usize>(
+    schedule: &S,
+    t0: f64,
+    t1: f64,
+    samples: usize,
+) -> Option<RateMismatch> {
+    let h = 1e-6 * (t1 - t0).abs().max(1e-3);
+    let mut worst: Option<RateMismatch> = None;
+    for k in 0..samples {
+        let t = t0 + (t1 - t0) * k as f64 / (samples - 1).max(1) as f64;
+        let (_, rate) = schedule.at(t);
+        let derivative = (schedule.at(t + h).0 - schedule.at(t - h).0) / (2.0 * h);
+        for i in 0..P1 {
+            let gap = (rate[i] - derivative[i]).abs();
+            if !gap.is_finite() {
+                return None;
+            }
+            let larger = match worst {
+                Some(w) => gap > (w.rate - w.derivative).abs(),
+                None => true,
+            };
+            if larger {
+                worst = Some(RateMismatch {
+                    t,
+                    index: i,
+                    rate: rate[i],
+                    derivative: derivative[i],
+                });
+            }
+        }
+    }
+    worst
+}
+
 /// Why a simulation stopped. Non-exhaustive: a check added later is a new variant, not a broken match.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
@@ -57,9 +112,10 @@ pub enum SimError {
         /// The controller's error.
         error: ControlError,
     },
-    /// M(q, φ1) was not positive definite (forward dynamics `None`) at time t: φ1 unphysical in a way
-    /// [`SimError::UnphysicalSchedule`] does not see (an inertia tensor that is not positive
-    /// semi-definite), or a joint that moves no mass, whose row and column of M are zero.
+    /// M(q, φ1) was not positive definite (forward dynamics `None`) at time t: a joint that moves no mass,
+    /// whose row and column of M are zero, or a φ1 that no body has in a way neither
+    /// [`SimError::UnphysicalSchedule`] nor [`SimError::UnphysicalInertia`] reads (a link whose inertia is
+    /// constant while its mass varies, drained to zero).
     NotPositiveDefinite {
         /// Time.
         t: f64,
@@ -88,6 +144,19 @@ pub enum SimError {
         parameter: &'static str,
         /// Its value.
         value: f64,
+    },
+    /// The schedule gave a link a time-varying inertia tensor that no body has at time t
+    /// ([`crate::model::unphysical_inertia`]): principal moments past the triangle inequality, or an
+    /// inertia on a zero mass.
+    UnphysicalInertia {
+        /// Time.
+        t: f64,
+        /// The link.
+        link: &'static str,
+        /// Its mass, where the schedule gives it too.
+        mass: Option<f64>,
+        /// Its tensor about the centre of mass, `[ixx, ixy, ixz, iyy, iyz, izz]`.
+        inertia: [f64; 6],
     },
     /// A torque limit or a DAC scale of the [`Sensing`] is NaN, a DAC scale is not positive, or the
     /// resolver's counts are not finite and positive.
@@ -129,6 +198,23 @@ impl fmt::Display for SimError {
                 "the schedule gave {parameter} = {value} at t = {t} s: expected a mass or moment of \
                  inertia >= 0 (does it drain past empty?)"
             ),
+            SimError::UnphysicalInertia {
+                t,
+                link,
+                mass,
+                inertia,
+            } => {
+                let given = crate::model::UnphysicalInertia {
+                    link,
+                    mass: *mass,
+                    inertia: *inertia,
+                };
+                write!(
+                    f,
+                    "the schedule gave {given} at t = {t} s: expected an inertia a body can have \
+                     (principal moments each at most the sum of the other two, none on a zero mass)"
+                )
+            }
             SimError::InvalidSensing => write!(
                 f,
                 "invalid sensing: a torque limit or dac scale is nan, a dac scale is not positive, or \
@@ -205,6 +291,14 @@ impl<M, S, const N: usize> Plant<M, S, N> {
                 t,
                 parameter,
                 value,
+            });
+        }
+        if let Some(u) = unphysical_inertia(&M::PHI1_NAMES, phi1.as_slice()) {
+            return Err(SimError::UnphysicalInertia {
+                t,
+                link: u.link,
+                mass: u.mass,
+                inertia: u.inertia,
             });
         }
         let driving = tau - self.friction(qd);
@@ -413,7 +507,7 @@ pub struct Simulator<M, S, const N: usize> {
     pub substeps: usize,
     /// Sensing and actuation.
     pub sensing: Sensing<N>,
-    /// A joint speed beyond which the run is reported as diverged (rad/s).
+    /// A joint speed beyond which the run is reported as diverged (rad/s; 1000 from [`Simulator::new`]).
     pub max_speed: f64,
     k: usize,
     t0: f64,
@@ -423,9 +517,11 @@ pub struct Simulator<M, S, const N: usize> {
 }
 
 impl<M, S, const N: usize> Simulator<M, S, N> {
-    /// A simulator starting at rest at q0, t = 0, ideal sensing: sample period `ts` > 0 with `substeps` ≥ 1
-    /// RK4 sub-steps, which [`Simulator::step`] and [`Simulator::advance`] check
-    /// ([`SimError::InvalidTiming`]), as the fields are public.
+    /// A simulator starting at rest at q0, t = 0, ideal sensing, [`Simulator::max_speed`] 1000 rad/s: sample
+    /// period `ts` > 0 with `substeps` ≥ 1 RK4 sub-steps, which [`Simulator::step`] and
+    /// [`Simulator::advance`] check ([`SimError::InvalidTiming`]), as the fields are public. An adaptive
+    /// controller integrates its estimates with the period it was built with, which the simulator cannot
+    /// read ([`Controller`] does not expose it): give both the same `ts`.
     pub fn new(plant: Plant<M, S, N>, ts: f64, substeps: usize, q0: Vector<N>) -> Self {
         Self {
             plant,
