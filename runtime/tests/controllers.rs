@@ -578,10 +578,12 @@ fn constructors_refuse_inadmissible_gains_by_name() {
     let refused = |r: Result<(), tvdyn::control::GainError>, gain: &str| {
         let e = r.expect_err(gain);
         assert_eq!(e.gain, gain, "{e}");
-        assert!(
-            e.to_string().starts_with(&format!("invalid gain {gain}: ")),
-            "{e}"
-        );
+        // the nominal parameters are not a gain, and say so
+        let shown = match gain {
+            "nominal" => "invalid nominal model: ".to_string(),
+            gain => format!("invalid gain {gain}: "),
+        };
+        assert!(e.to_string().starts_with(&shown), "{e}");
     };
     let indefinite = Gains::diagonal([10.0, -5.0], [2.0, 4.0]);
     refused(Pd::new(indefinite).map(drop), "kd");
@@ -710,9 +712,10 @@ fn constructors_refuse_the_remaining_preconditions_by_name() {
         let e = r.expect_err(gain);
         assert_eq!(e.gain, gain, "{e}");
         assert!(
-            e.to_string()
-                .starts_with(&format!("invalid gain {gain}: expected "))
-                && e.reason.contains(says),
+            e.to_string().starts_with(&match gain {
+                "nominal" => "invalid nominal model: expected ".to_string(),
+                gain => format!("invalid gain {gain}: expected "),
+            }) && e.reason.contains(says),
             "{e}"
         );
     };

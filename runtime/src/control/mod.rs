@@ -119,7 +119,8 @@ impl core::error::Error for ControlError {}
 /// A gain that breaks a precondition of its law, refused when the controller is built.
 #[derive(Clone, Debug, PartialEq)]
 pub struct GainError {
-    /// The gain, as the gain structs name it (`kd`, `eps`, `gamma[1]`, …).
+    /// The gain, as the gain structs name it (`kd`, `eps`, `gamma[1]`, …), or `nominal` for the nominal
+    /// model's parameters φ̂0, φ̂1, φ̂2 (shown as "invalid nominal model").
     pub gain: &'static str,
     /// What is required and what was given.
     pub reason: Reason,
@@ -214,7 +215,11 @@ impl fmt::Display for Reason {
 
 impl fmt::Display for GainError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "invalid gain {}: {}", self.gain, self.reason)
+        // The nominal parameters φ̂ are refused through the same error, but they are not a gain.
+        match self.gain {
+            "nominal" => write!(f, "invalid nominal model: {}", self.reason),
+            gain => write!(f, "invalid gain {gain}: {}", self.reason),
+        }
     }
 }
 
@@ -401,6 +406,38 @@ impl<const N: usize, T: Real> SlidingVariables<N, T> {
             e_v,
         }
     }
+}
+
+/// How far one sample of damping goes: λ_max(Ts M⁻¹ K), the largest eigenvalue of Ts M⁻¹ times the
+/// symmetric part of `damping` (K_D, plus for the robust laws inside their boundary layer the scalar gain
+/// their compensator adds on every joint: ρ/ε (3.16), (ρ̂1/k_r + ρ2)/ε (3.30)), at `mass_matrix` M(q, φ1).
+///
+/// Why: with the model known, (3.10) leaves `M ė_v = −(C + F + K_D) e_v`, and a torque held over a sample
+/// integrates it by explicit Euler, `e_v ← (I − Ts M⁻¹ K_D) e_v`, which grows once an eigenvalue of
+/// Ts M⁻¹ K_D passes 2. On an arm whose joints are coupled that eigenvalue is not any K_D,jj Ts / M_jj: a
+/// UR5 with a payload is at 2 with K_D,jj Ts / M_jj = 0.45 on every joint (`tests/gain_rules.rs`; 1.9 at
+/// 0.18 in another pose). Keep it below 2 at every pose the task reaches, with margin: M changes along a
+/// motion (on that UR5, moving 0.3 rad per joint, 1.5 at the start pose no longer tracks), and a
+/// backward-difference velocity ([`crate::sim::Sensing::rig`]) keeps the limit at 2. A damping
+/// `K_D = r M(q0) / Ts` puts every eigenvalue at `r` at q0. Past the limit, a saturation compensator
+/// chatters at its layer's edge rather than diverging (its gain ρ/‖e_v‖ falls back as e_v grows).
+///
+/// `None` where M is not positive definite or an input is not finite. Allocates nothing.
+pub fn sampled_damping<const N: usize>(
+    mass_matrix: &Matrix<N, N>,
+    damping: &Matrix<N, N>,
+    ts: f64,
+) -> Option<f64> {
+    if !(ts.is_finite() && all_finite(mass_matrix) && all_finite(damping)) {
+        return None;
+    }
+    // M⁻¹ K is similar to L⁻¹ K L⁻ᵀ (M = L Lᵀ), which is symmetric: its eigenvalues are real
+    let l = nalgebra::Cholesky::new(*mass_matrix)?.unpack();
+    let k = (damping + damping.transpose()) * 0.5;
+    let x = l.solve_lower_triangular(&k)?;
+    let a = l.solve_lower_triangular(&x.transpose())?;
+    let a = (a + a.transpose()) * 0.5;
+    Some(ts * crate::linalg::symmetric_eigenvalues(&a).max())
 }
 
 /// The inputs of a step, checked as every controller of this module checks them before anything else:
