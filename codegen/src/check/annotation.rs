@@ -21,11 +21,7 @@ pub(super) fn check_annotations(
     let mut annotation: Vec<Option<usize>> = vec![None; urdf.links.len()];
     for (k, a) in urdf.annotations.iter().enumerate() {
         let Some(&l) = link_index.get(a.link.as_str()) else {
-            let names: Vec<&str> = urdf.links.iter().map(|l| l.name.as_str()).collect();
-            let hint = match crate::urdf::near_miss::near_miss(&a.link, &names) {
-                Some(meant) => format!("; did you mean \"{meant}\"?"),
-                None => String::new(),
-            };
+            let hint = super::tree::link_hint(urdf, &a.link);
             errors.error(
                 a.pos,
                 format!("<time_varying> names an unknown link \"{}\"{hint}", a.link),

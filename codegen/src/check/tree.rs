@@ -57,6 +57,15 @@ pub(super) fn check_has_links(urdf: &Urdf, errors: &mut Errors) -> bool {
     true
 }
 
+/// `; did you mean "tool0"?` for a link name that is not one, where a link's name is close to it.
+pub(super) fn link_hint(urdf: &Urdf, name: &str) -> String {
+    let names: Vec<&str> = urdf.links.iter().map(|l| l.name.as_str()).collect();
+    match crate::urdf::near_miss::near_miss(name, &names) {
+        Some(meant) => format!("; did you mean \"{meant}\"?"),
+        None => String::new(),
+    }
+}
+
 /// Every joint connects two existing, distinct links, and a link has at most one parent joint: URDF
 /// describes a tree, and a second parent would close a kinematic loop, which a serial-chain model cannot
 /// represent. Returns the tree of the joints that do.
@@ -77,8 +86,10 @@ pub(super) fn check_joints_connect_links(
             errors.error(
                 joint.parent.1,
                 format!(
-                    "joint \"{}\" names an unknown parent link \"{}\"",
-                    joint.name, joint.parent.0
+                    "joint \"{}\" names an unknown parent link \"{}\"{}",
+                    joint.name,
+                    joint.parent.0,
+                    link_hint(urdf, &joint.parent.0)
                 ),
             );
         }
@@ -86,8 +97,10 @@ pub(super) fn check_joints_connect_links(
             errors.error(
                 joint.child.1,
                 format!(
-                    "joint \"{}\" names an unknown child link \"{}\"",
-                    joint.name, joint.child.0
+                    "joint \"{}\" names an unknown child link \"{}\"{}",
+                    joint.name,
+                    joint.child.0,
+                    link_hint(urdf, &joint.child.0)
                 ),
             );
         }
