@@ -725,8 +725,10 @@ fn a_time_varying_inertia_no_body_has_is_reported_though_m_stays_positive_defini
                 inertia
             }
         );
+        let [xx, xy, xz, yy, yz, zz] = inertia;
+        let shown = format!("cup.inertia = [{xx}, {xy}, {xz}, {yy}, {yz}, {zz}] with mass {m}");
         assert!(err.to_string().starts_with(&format!(
-            "the schedule gave cup.inertia = {inertia:?} with mass {m} at t = 0.25 s: expected"
+            "the schedule gave {shown} at t = 0.25 s: expected"
         )));
         // nor is it taken as a nominal model
         let model = NominalModel::new(PouringArm, PouringArm.phi0(), phi1, Vector::zeros());

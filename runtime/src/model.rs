@@ -289,7 +289,14 @@ pub struct UnphysicalInertia {
 impl core::fmt::Display for UnphysicalInertia {
     /// `container.inertia = [..] with mass 0`: what was given, for a message that says what was expected.
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        write!(f, "{}.inertia = {:?}", self.link, self.inertia)?;
+        // Each entry by Display, as the other refusals write numbers: Debug's float formatting would be
+        // code of its own on a microcontroller.
+        write!(f, "{}.inertia = [", self.link)?;
+        for (k, x) in self.inertia.iter().enumerate() {
+            let sep = if k == 0 { "" } else { ", " };
+            write!(f, "{sep}{x}")?;
+        }
+        f.write_str("]")?;
         match self.mass {
             Some(m) => write!(f, " with mass {m}"),
             None => Ok(()),
@@ -308,33 +315,110 @@ pub fn unphysical_inertia<T: Real>(
     names: &[&'static str],
     values: &[T],
 ) -> Option<UnphysicalInertia> {
+    (0..names.len()).find_map(|i| check_tensor(tensor_at(names, i)?, names, values))
+}
+
+/// Whether `names` hold a link's whole tensor, so that [`unphysical_inertia`] has one to read: a `const
+/// fn`, which the simulator and the inner law evaluate in a `const` block on the model's names, so that a
+/// model without a time-varying tensor checks nothing and compares no names (on a microcontroller, no
+/// f64 arithmetic is linked for it).
+pub(crate) const fn has_tensor(names: &[&'static str]) -> bool {
+    let mut i = 0;
+    while i < names.len() {
+        if tensor_at(names, i).is_some() {
+            return true;
+        }
+        i += 1;
+    }
+    false
+}
+
+/// Where a link's six inertia entries are in φ1, and its mass where φ1 holds it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct TensorAt {
+    ixx: usize,
+    mass: Option<usize>,
+}
+
+/// The tensor whose `link.ixx` is `names[i]`, where the five names after it are the same link's `ixy`,
+/// `ixz`, `iyy`, `iyz`, `izz` (the generator's order), with the mass where the name before it is
+/// `link.m`. By suffix: a link's name may hold dots of its own.
+const fn tensor_at(names: &[&'static str], i: usize) -> Option<TensorAt> {
     const TENSOR: [&str; 6] = [".ixx", ".ixy", ".ixz", ".iyy", ".iyz", ".izz"];
-    // Where a link has the tensor, its six names follow each other in this order (the generator's).
-    let of = |name: &str, link: &str, field: &str| {
-        name.len() == link.len() + field.len() && name.starts_with(link) && name.ends_with(field)
+    if i + 6 > names.len() {
+        return None;
+    }
+    let Some(link) = without_suffix(names[i], TENSOR[0]) else {
+        return None;
     };
-    (0..names.len()).find_map(|i| {
-        let link = names[i].strip_suffix(".ixx")?;
-        let six = names.get(i..i + 6)?;
-        if !six
-            .iter()
-            .zip(TENSOR)
-            .all(|(name, field)| of(name, link, field))
-        {
+    let mut k = 1;
+    while k < 6 {
+        if !is_field(names[i + k], link, TENSOR[k]) {
             return None;
         }
-        let inertia: [f64; 6] = core::array::from_fn(|k| values[i + k].to_f64());
-        let mass = i
-            .checked_sub(1)
-            .filter(|&k| of(names[k], link, ".m"))
-            .map(|k| values[k].to_f64());
-        let found = UnphysicalInertia {
-            link,
-            mass,
-            inertia,
+        k += 1;
+    }
+    let mass = if i > 0 && is_field(names[i - 1], link, ".m") {
+        Some(i - 1)
+    } else {
+        None
+    };
+    Some(TensorAt { ixx: i, mass })
+}
+
+/// `name`'s bytes before `suffix`, where it ends with it.
+const fn without_suffix<'a>(name: &'a str, suffix: &str) -> Option<&'a [u8]> {
+    let (n, f) = (name.as_bytes(), suffix.as_bytes());
+    if n.len() < f.len() {
+        return None;
+    }
+    let start = n.len() - f.len();
+    let mut k = 0;
+    while k < f.len() {
+        if n[start + k] != f[k] {
+            return None;
+        }
+        k += 1;
+    }
+    Some(n.split_at(start).0)
+}
+
+/// Whether `name` is `link` followed by `field`.
+const fn is_field(name: &str, link: &[u8], field: &str) -> bool {
+    let (n, f) = (name.as_bytes(), field.as_bytes());
+    if n.len() != link.len() + f.len() {
+        return false;
+    }
+    let mut k = 0;
+    while k < n.len() {
+        let expected = if k < link.len() {
+            link[k]
+        } else {
+            f[k - link.len()]
         };
-        (!physical_inertia(mass, &inertia)).then_some(found)
-    })
+        if n[k] != expected {
+            return false;
+        }
+        k += 1;
+    }
+    true
+}
+
+/// The tensor at `at` in `values`, if no body has it.
+fn check_tensor<T: Real>(
+    at: TensorAt,
+    names: &[&'static str],
+    values: &[T],
+) -> Option<UnphysicalInertia> {
+    let inertia: [f64; 6] = core::array::from_fn(|k| values[at.ixx + k].to_f64());
+    let mass = at.mass.map(|k| values[k].to_f64());
+    let name = names[at.ixx];
+    let found = UnphysicalInertia {
+        link: name.strip_suffix(".ixx").unwrap_or(name),
+        mass,
+        inertia,
+    };
+    (!physical_inertia(mass, &inertia)).then_some(found)
 }
 
 /// Whether a body of `mass` (where known) can have the tensor `[xx, xy, xz, yy, yz, zz]` about its centre
@@ -468,7 +552,7 @@ pub trait Kinematics<const N: usize, const P1: usize, const NF: usize> {
 
 #[cfg(test)]
 mod tests {
-    use super::{unphysical_inertia, UnphysicalInertia};
+    use super::{has_tensor, unphysical_inertia, UnphysicalInertia};
 
     const CUP: [&str; 8] = [
         "tank.m", "cup.m", "cup.ixx", "cup.ixy", "cup.ixz", "cup.iyy", "cup.iyz", "cup.izz",
@@ -515,7 +599,7 @@ mod tests {
         let shown = cup(0.0, [0.0009, 0.0, 0.0, 0.0009, 0.0, 0.0006]).unwrap();
         assert_eq!(
             shown.to_string(),
-            "cup.inertia = [0.0009, 0.0, 0.0, 0.0009, 0.0, 0.0006] with mass 0"
+            "cup.inertia = [0.0009, 0, 0, 0.0009, 0, 0.0006] with mass 0"
         );
     }
 
@@ -543,6 +627,10 @@ mod tests {
         assert_eq!(unphysical_inertia(&names[..5], &rod[..5]), None);
         let mixed = ["a.ixx", "a.ixy", "a.ixz", "b.iyy", "a.iyz", "a.izz"];
         assert_eq!(unphysical_inertia(&mixed, &rod), None);
+        // what the simulator and the inner law decide at compile time
+        const NSK: [&str; 2] = ["vessel.m", "vessel.izz"];
+        const { assert!(has_tensor(&CUP) && !has_tensor(&NSK)) };
+        assert!(has_tensor(&names) && !has_tensor(&names[..5]) && !has_tensor(&mixed));
         // another link's mass before it is not its mass
         let names = [
             "tank.m", "cup.ixx", "cup.ixy", "cup.ixz", "cup.iyy", "cup.iyz", "cup.izz",

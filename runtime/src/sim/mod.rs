@@ -18,7 +18,7 @@
 //! time).
 
 use crate::control::{ControlError, Controller, Measurement, Reference};
-use crate::model::{unphysical_inertia, unphysical_parameter};
+use crate::model::{has_tensor, unphysical_inertia, unphysical_parameter};
 use crate::{Model, Vector};
 use core::fmt;
 use nalgebra::Cholesky;
@@ -293,7 +293,13 @@ impl<M, S, const N: usize> Plant<M, S, N> {
                 value,
             });
         }
-        if let Some(u) = unphysical_inertia(&M::PHI1_NAMES, phi1.as_slice()) {
+        // a model without a time-varying tensor compares no names for it
+        let unphysical = if const { has_tensor(&M::PHI1_NAMES) } {
+            unphysical_inertia(&M::PHI1_NAMES, phi1.as_slice())
+        } else {
+            None
+        };
+        if let Some(u) = unphysical {
             return Err(SimError::UnphysicalInertia {
                 t,
                 link: u.link,
