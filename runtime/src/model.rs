@@ -333,9 +333,35 @@ pub(crate) const fn has_tensor(names: &[&'static str]) -> bool {
     false
 }
 
+/// [`unphysical_inertia`] with the places of the tensors in `names` known (`tensors(&M::PHI1_NAMES)` in a
+/// `const` block): what the simulator checks at every evaluation compares no names.
+pub(crate) fn unphysical_inertia_at<const P: usize, T: Real>(
+    names: &[&'static str; P],
+    at: &[Option<TensorAt>; P],
+    values: &[T],
+) -> Option<UnphysicalInertia> {
+    for &t in at.iter().flatten() {
+        if let Some(found) = check_tensor(t, names, values) {
+            return Some(found);
+        }
+    }
+    None
+}
+
+/// For each name, the tensor whose `ixx` it is ([`tensor_at`]): a `const fn`, for a model's names.
+pub(crate) const fn tensors<const P: usize>(names: &[&'static str; P]) -> [Option<TensorAt>; P] {
+    let mut out = [None; P];
+    let mut i = 0;
+    while i < P {
+        out[i] = tensor_at(names, i);
+        i += 1;
+    }
+    out
+}
+
 /// Where a link's six inertia entries are in φ1, and its mass where φ1 holds it.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct TensorAt {
+pub(crate) struct TensorAt {
     ixx: usize,
     mass: Option<usize>,
 }
@@ -552,7 +578,9 @@ pub trait Kinematics<const N: usize, const P1: usize, const NF: usize> {
 
 #[cfg(test)]
 mod tests {
-    use super::{has_tensor, unphysical_inertia, UnphysicalInertia};
+    use super::{
+        has_tensor, tensors, unphysical_inertia, unphysical_inertia_at, UnphysicalInertia,
+    };
 
     const CUP: [&str; 8] = [
         "tank.m", "cup.m", "cup.ixx", "cup.ixy", "cup.ixz", "cup.iyy", "cup.iyz", "cup.izz",
@@ -631,6 +659,19 @@ mod tests {
         const NSK: [&str; 2] = ["vessel.m", "vessel.izz"];
         const { assert!(has_tensor(&CUP) && !has_tensor(&NSK)) };
         assert!(has_tensor(&names) && !has_tensor(&names[..5]) && !has_tensor(&mixed));
+        // and where: the cup's tensor at 2, its mass at 1, found as the names find it
+        let at = const { tensors(&CUP) };
+        let found: Vec<_> = at.iter().flatten().collect();
+        assert_eq!(format!("{found:?}"), "[TensorAt { ixx: 2, mass: Some(1) }]");
+        for (mass, inertia) in [(0.0, [0.0009, 0.0, 0.0, 0.0009, 0.0, 0.0006]), (0.6, rod)] {
+            let mut values = [0.8, mass, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+            values[2..].copy_from_slice(&inertia);
+            assert_eq!(
+                unphysical_inertia_at(&CUP, &at, &values),
+                unphysical_inertia(&CUP, &values)
+            );
+            assert!(unphysical_inertia(&CUP, &values).is_some());
+        }
         // another link's mass before it is not its mass
         let names = [
             "tank.m", "cup.ixx", "cup.ixy", "cup.ixz", "cup.iyy", "cup.iyz", "cup.izz",

@@ -4,7 +4,7 @@ use super::{
     all_finite, check_inputs, check_positive_definite, ControlError, GainError, Measurement,
     NominalModel, Reference, SlidingVariables,
 };
-use crate::model::{has_tensor, unphysical_inertia, unphysical_parameter};
+use crate::model::{has_tensor, tensors, unphysical_inertia_at, unphysical_parameter};
 use crate::{Matrix, Model, Real, Regressor, Vector};
 
 /// The gains of the inner law (3.10) and of PD (4.15): K_D and the Λ of the error variables (3.9), both
@@ -72,7 +72,8 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, T: R
         }
         // a model without a time-varying tensor compares no names for it
         let unphysical = if const { has_tensor(&M::PHI1_NAMES) } {
-            unphysical_inertia(&M::PHI1_NAMES, nominal.phi1.as_slice())
+            let at = const { tensors(&M::PHI1_NAMES) };
+            unphysical_inertia_at(&M::PHI1_NAMES, &at, nominal.phi1.as_slice())
         } else {
             None
         };

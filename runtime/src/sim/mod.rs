@@ -18,7 +18,7 @@
 //! time).
 
 use crate::control::{ControlError, Controller, Measurement, Reference};
-use crate::model::{has_tensor, unphysical_inertia, unphysical_parameter};
+use crate::model::{has_tensor, tensors, unphysical_inertia_at, unphysical_parameter};
 use crate::{Model, Vector};
 use core::fmt;
 use nalgebra::Cholesky;
@@ -295,7 +295,8 @@ impl<M, S, const N: usize> Plant<M, S, N> {
         }
         // a model without a time-varying tensor compares no names for it
         let unphysical = if const { has_tensor(&M::PHI1_NAMES) } {
-            unphysical_inertia(&M::PHI1_NAMES, phi1.as_slice())
+            let at = const { tensors(&M::PHI1_NAMES) };
+            unphysical_inertia_at(&M::PHI1_NAMES, &at, phi1.as_slice())
         } else {
             None
         };
