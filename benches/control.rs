@@ -6,7 +6,8 @@
 //! reference plus a random error (256 precomputed errors cycled through, `black_box`ed). The adaptive
 //! controllers integrate their update laws as they would in a loop; every 4096 steps (8.2 s of simulated time,
 //! before the integral-saturation controller's t_ε = 10 s) t wraps to 0 and the controller is reset, so the
-//! measured step stays the same law throughout. The reset is amortised over 4096 steps.
+//! measured step stays the same law throughout. The reset is amortised over 4096 steps. `plant/…`: what the
+//! simulator's checks of the schedule add to an evaluation of the plant.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
@@ -121,5 +122,44 @@ fn control(c: &mut Criterion) {
     step(c, "control/integral_saturation", is, &inp);
 }
 
-criterion_group!(benches, control);
+/// The simulator's checks of the schedule at each evaluation of the plant (`Plant::acceleration`: finite
+/// φ1 and φ2, no negative mass or moment, no inertia tensor a body cannot have, then the model's forward
+/// dynamics) against the forward dynamics alone, on the pouring arm, whose cup has a time-varying tensor.
+fn plant_checks(c: &mut Criterion) {
+    use tvdyn::sim::{Constant, Plant};
+    use tvdyn_robots::PouringArm;
+    let phi1 = Vector::<8>::from(PouringArm::PHI1_NOMINAL);
+    let plant = Plant::new(PouringArm, Constant(phi1));
+    let mut rng = Rng::new(11);
+    let states: Vec<(Vector<4>, Vector<4>, Vector<4>)> = (0..256)
+        .map(|_| {
+            let mut v = || Vector::<4>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+            (v(), v(), v() * 5.0)
+        })
+        .collect();
+    let mut k = 0usize;
+    c.bench_function("plant/pouring_arm_forward_dynamics", |b| {
+        b.iter(|| {
+            let (q, qd, tau) = &states[k % 256];
+            k += 1;
+            let zero = Vector::<8>::zeros();
+            PouringArm.forward_dynamics(
+                black_box(q),
+                black_box(qd),
+                black_box(tau),
+                black_box(&phi1),
+                &zero,
+            )
+        })
+    });
+    c.bench_function("plant/pouring_arm_acceleration_checked", |b| {
+        b.iter(|| {
+            let (q, qd, tau) = &states[k % 256];
+            k += 1;
+            black_box(&plant).acceleration(0.0, black_box(q), black_box(qd), black_box(tau))
+        })
+    });
+}
+
+criterion_group!(benches, control, plant_checks);
 criterion_main!(benches);

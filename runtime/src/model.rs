@@ -335,6 +335,8 @@ pub(crate) const fn has_tensor(names: &[&'static str]) -> bool {
 
 /// [`unphysical_inertia`] with the places of the tensors in `names` known (`tensors(&M::PHI1_NAMES)` in a
 /// `const` block): what the simulator checks at every evaluation compares no names.
+// Inlined, so that the constant places fold: the loop becomes the few tensors' checks.
+#[inline(always)]
 pub(crate) fn unphysical_inertia_at<const P: usize, T: Real>(
     names: &[&'static str; P],
     at: &[Option<TensorAt>; P],
@@ -431,6 +433,7 @@ const fn is_field(name: &str, link: &[u8], field: &str) -> bool {
 }
 
 /// The tensor at `at` in `values`, if no body has it.
+#[inline(always)]
 fn check_tensor<T: Real>(
     at: TensorAt,
     names: &[&'static str],
@@ -438,19 +441,23 @@ fn check_tensor<T: Real>(
 ) -> Option<UnphysicalInertia> {
     let inertia: [f64; 6] = core::array::from_fn(|k| values[at.ixx + k].to_f64());
     let mass = at.mass.map(|k| values[k].to_f64());
+    if physical_inertia(mass, &inertia) {
+        return None;
+    }
     let name = names[at.ixx];
-    let found = UnphysicalInertia {
+    Some(UnphysicalInertia {
         link: name.strip_suffix(".ixx").unwrap_or(name),
         mass,
         inertia,
-    };
-    (!physical_inertia(mass, &inertia)).then_some(found)
+    })
 }
 
 /// Whether a body of `mass` (where known) can have the tensor `[xx, xy, xz, yy, yz, zz]` about its centre
 /// of mass: none on a zero mass, and Σ = ½ tr(J) I − J (the second moment of the mass distribution)
 /// positive semi-definite to 1e-9 of the largest entry, whose eigenvalues ½ (λj + λk − λi) are the
-/// triangle inequalities of J's principal moments (two of them summed give each λ ≥ 0).
+/// triangle inequalities of J's principal moments (two of them summed give each λ ≥ 0). Σ + 1e-9 I is
+/// tested positive definite by its leading principal minors (Sylvester), in a few dozen operations: the
+/// simulator asks at every evaluation of the plant.
 fn physical_inertia(mass: Option<f64>, j: &[f64; 6]) -> bool {
     let scale = j.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if scale == 0.0 {
@@ -459,10 +466,14 @@ fn physical_inertia(mass: Option<f64>, j: &[f64; 6]) -> bool {
     if mass == Some(0.0) {
         return false;
     }
-    let [xx, xy, xz, yy, yz, zz] = j.map(|x| x / scale);
+    let unit = 1.0 / scale;
+    let [xx, xy, xz, yy, yz, zz] = j.map(|x| x * unit);
     let h = 0.5 * (xx + yy + zz) + 1e-9;
-    let sigma = Matrix::<3, 3>::new(h - xx, -xy, -xz, -xy, h - yy, -yz, -xz, -yz, h - zz);
-    crate::linalg::solve_positive_definite(&sigma, &Vector::<3>::zeros()).is_some()
+    let (a, b, c) = (h - xx, -xy, -xz);
+    let (d, e, f) = (h - yy, -yz, h - zz);
+    let minor2 = a * d - b * b;
+    let minor3 = a * (d * f - e * e) - b * (b * f - e * c) + c * (b * e - d * c);
+    a > 0.0 && minor2 > 0.0 && minor3 > 0.0
 }
 
 /// Base parameters: the identifiable linear combinations of the constant parameters,
