@@ -64,6 +64,18 @@ fn flux_variants() -> String {
     out
 }
 
+/// The KUKA iiwa 14 as `tvdyn generate` prints it, for `include!`: code a user's crate compiles with its
+/// own lints, where a derive's macro spans would hide them (its bundles return their result in place).
+fn included_code() -> String {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/reference/iiwa14.urdf");
+    println!("cargo:rerun-if-changed={}", path.display());
+    let text = std::fs::read_to_string(&path).expect("the fixtures are readable");
+    let code = tvdyn_codegen::generate("iiwa14.urdf", &text, "Iiwa14", &Default::default())
+        .unwrap_or_else(|e| panic!("{e}"));
+    format!("#[derive(Clone, Copy, Debug, Default)]\npub struct Iiwa14;\n{code}")
+}
+
 /// `text` with a `flux` on every `<time_varying …/>`.
 fn with_flux(text: &str, jet: bool) -> String {
     let mut out = String::with_capacity(text.len() + 200);
@@ -122,6 +134,11 @@ fn main() {
     std::fs::write(
         std::path::Path::new(&dir).join("flux_variants.rs"),
         flux_variants(),
+    )
+    .expect("OUT_DIR is writable");
+    std::fs::write(
+        std::path::Path::new(&dir).join("included_code.rs"),
+        included_code(),
     )
     .expect("OUT_DIR is writable");
     let mut rng = tvdyn_codegen::SplitMix64::new(0x6e61_6d65);

@@ -10,7 +10,7 @@
 //! O(n²) operations to print where the shared body has O(n) for poses (a third of chain24's 184k lines).
 
 use super::rust::{Role, Scalar};
-use super::{strs, struct_value, EmitError, Emitter, LINT_ALLOWS, LINT_ALLOW_CLIPPY};
+use super::{strs, struct_value, EmitError, Emitter, INHERENT_LINT_ALLOWS, LINT_ALLOWS};
 use crate::dynamics::frames::FrameExprs;
 use crate::sym::Expr;
 use crate::terms::{Dim, Input, Owner, Shape, Sizes};
@@ -81,7 +81,7 @@ impl Emitter<'_> {
         let nf = m.frames.len();
         let names = strs(m.chain.frames.iter().map(|f| f.link.as_str()));
         let mut helpers = format!(
-            "{LINT_ALLOW_CLIPPY}impl {type_name} {{\n\
+            "{INHERENT_LINT_ALLOWS}impl {type_name} {{\n\
              /// Frames: one for every link of the URDF.\n\
              pub const NF: usize = {nf};\n\
              /// The links, in the URDF's order: frame k is link `FRAME_NAMES[k]`.\n\

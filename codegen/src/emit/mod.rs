@@ -71,8 +71,11 @@ fn bundle_slots(bundle: &Bundle) -> Vec<Slot<'static>> {
 /// user's crate on code they did not write.
 const LINT_ALLOWS: &str =
     "#[automatically_derived]\n#[allow(clippy::all, clippy::pedantic, clippy::nursery)]\n";
-/// The same for an inherent impl, which `automatically_derived` does not apply to.
-const LINT_ALLOW_CLIPPY: &str = "#[allow(clippy::all, clippy::pedantic, clippy::nursery)]\n";
+/// The same for an inherent impl, which `automatically_derived` does not apply to; its constants and
+/// helpers are the model's API whether or not a crate reads them, so `dead_code` has nothing to say either
+/// where the code is `include!`d (a derive's macro spans hide it).
+const INHERENT_LINT_ALLOWS: &str =
+    "#[allow(dead_code, clippy::all, clippy::pedantic, clippy::nursery)]\n";
 
 /// The outputs of the emitted bundles' members and their [`Contract`], if a bundle is emitted: a method
 /// whose outputs are all among them (a member or a bundle) fuses its sums' products as the contract says,
@@ -237,7 +240,7 @@ impl<'m> Emitter<'m> {
         let Sizes { n, p0, p1 } = self.sizes;
         let pb = m.base.columns.len();
         format!(
-            "{snapped}impl {type_name} {{\n\
+            "{snapped}{INHERENT_LINT_ALLOWS}impl {type_name} {{\n\
              /// Joints: the length of q.\n\
              pub const N: usize = {n};\n\
              /// Constant parameters φ0.\n\
@@ -359,7 +362,11 @@ impl<'m> Emitter<'m> {
                     }
                     k += spec.blocks.len();
                 }
-                if in_place {
+                if in_place && last.is_empty() {
+                    // a block of the result alone would be rustc's `unused_braces` where the code is
+                    // `include!`d (a derive's spans hide it)
+                    OUT.to_string()
+                } else if in_place {
                     format!("{{ {} {OUT} }}", last.join(" "))
                 } else {
                     format!("{path} {{ {} }}", fields.join(", "))
