@@ -47,6 +47,59 @@ fn panda_base_parameters() {
     check_base(&Panda, "panda");
 }
 
+/// Identified base parameters to a controller (an outside review's workflow): the Panda's last link 1.5
+/// times as dense, its base parameters found exactly from torques; the fit's values on `BASE_COLUMNS` with
+/// zeros elsewhere give the torques but are refused as a nominal model (a negative moment), and
+/// `phi0_nearest` from the URDF's φ0 is taken, with the torques of the true φ0.
+#[test]
+fn identified_base_parameters_make_a_nominal_model() {
+    use tvdyn::control::{ComputedTorque, Controller, Gains, InnerLaw, Measurement, NominalModel};
+    use tvdyn::BaseParameters;
+    let urdf = Vector::<59>::from(Panda::PHI0);
+    let mut phi_true = urdf;
+    for (k, name) in Panda::PHI0_NAMES.iter().enumerate() {
+        if name.starts_with("panda_link7.") {
+            phi_true[k] *= 1.5;
+        }
+    }
+    let map = Panda.base_map();
+    let base = map * phi_true;
+    let mut on_columns = Vector::<59>::zeros();
+    for (i, &c) in Panda::BASE_COLUMNS.iter().enumerate() {
+        on_columns[c] = base[i];
+    }
+    let nearest = Panda.phi0_nearest(&urdf, &base).unwrap();
+    let gains = Gains::diagonal([20.0; 7], [10.0; 7]);
+    let law = |phi0: Vector<59>| {
+        InnerLaw::new(
+            NominalModel::new(Panda, phi0, Vector::zeros(), Vector::zeros()),
+            gains,
+        )
+    };
+    assert!(law(on_columns).is_err());
+    let m = Measurement {
+        q: Vector::<7>::from([0.1, -0.4, 0.3, -1.9, 0.2, 1.6, 0.5]),
+        qd: Vector::<7>::from([0.3, -0.2, 0.4, 0.1, -0.5, 0.2, 0.6]),
+    };
+    let r = tvdyn::control::Reference {
+        q: m.q * 0.9,
+        qd: m.qd * 1.1,
+        qdd: Vector::<7>::repeat(0.7),
+    };
+    let torque = |phi0: Vector<59>| {
+        ComputedTorque::new(law(phi0).unwrap())
+            .step(0.0, &m, &r)
+            .unwrap()
+    };
+    let (got, want) = (torque(nearest), torque(phi_true));
+    assert!(
+        (got - want).amax() <= 1e-12 * want.amax(),
+        "{got} vs {want}"
+    );
+    // and the URDF's own φ0 is off by the heavier link
+    assert!((torque(urdf) - want).amax() > 1e-3 * want.amax());
+}
+
 /// `tvdyn eval` agrees with the compiled code (issue 4, must-show 5): the CLI's own entry point, on the
 /// reference states.
 fn check_eval<const N: usize, const P0: usize, M: Model<N, P0, 0>>(

@@ -490,7 +490,10 @@ pub trait BaseParameters<const N: usize, const P0: usize, const PB: usize> {
     /// φ0_base of the URDF's values.
     const PHI0_BASE: [f64; PB];
 
-    /// Y0_base(q, q̇, v, a).
+    /// Y0_base(q, q̇, v, a): the `BASE_COLUMNS` of [`Model::regressor`]'s y0 at the same arguments, in the
+    /// same order. For identification from measured torques pass q̇ as v too (the regressor of
+    /// M q̈ + C q̇ + g): another v is a Slotine–Li reference velocity, and the product is not the motion's
+    /// torque.
     fn base_regressor(
         &self,
         q: &Vector<N>,
@@ -502,6 +505,24 @@ pub trait BaseParameters<const N: usize, const P0: usize, const PB: usize> {
     /// BASE_MAP as a matrix.
     fn base_map(&self) -> Matrix<PB, P0> {
         Matrix::<PB, P0>::from_fn(|r, c| Self::BASE_MAP[r][c])
+    }
+
+    /// The standard parameters nearest `reference` (the least change in the Euclidean norm) whose base
+    /// combinations are `base`: `BASE_MAP φ0 = base`, so `Y0 φ0 = Y0_base base` at every state. What an
+    /// identification hands a controller: a least-squares fit estimates φ0_base, while a
+    /// [`crate::control::NominalModel`] takes a φ0, and the controllers refuse a negative mass or moment,
+    /// which the fit's values placed on `BASE_COLUMNS` with zeros elsewhere can be though their Y0 φ0 is
+    /// the same. From the URDF's φ0 (`Model::PHI0`) the change is spread over the parameters each
+    /// combination holds, in proportion to its coefficients; a fit far from the URDF can still give a φ0
+    /// no body has, which the controllers then refuse. `None` if an input is not finite.
+    fn phi0_nearest(&self, reference: &Vector<P0>, base: &Vector<PB>) -> Option<Vector<P0>> {
+        // φ0 = reference + MAPᵀ x with (MAP MAPᵀ) x = base − MAP reference: MAP has full row rank (the
+        // identity on BASE_COLUMNS), so MAP MAPᵀ is positive definite
+        let map = self.base_map();
+        let residual = base - map * reference;
+        let x = crate::linalg::solve_positive_definite(&(map * map.transpose()), &residual)?;
+        let phi0 = reference + map.transpose() * x;
+        phi0.iter().all(|v| v.is_finite()).then_some(phi0)
     }
 }
 

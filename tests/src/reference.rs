@@ -212,6 +212,29 @@ pub fn check_base_within<
         );
         stacked.view_mut((s * N, 0), (N, PB)).copy_from(&yb);
     }
+    // back from base parameters: every standard parameter 1.2 times the URDF's (a body 1.2 times as dense)
+    // has the base parameters BASE_MAP φ_true; the φ0 nearest the URDF's with them holds them, moves less
+    // than φ_true did, and gives the same Y0 φ0
+    let urdf = Vector::<P0>::from(M::PHI0);
+    let phi_true = urdf * 1.2;
+    let base = map * phi_true;
+    let phi = model.phi0_nearest(&urdf, &base).expect("finite");
+    assert!(
+        (map * phi - base).amax() <= 1e-12 * base.amax(),
+        "{what}: BASE_MAP φ0"
+    );
+    assert!(
+        (phi - urdf).norm() <= (phi_true - urdf).norm() * (1.0 + 1e-12),
+        "{what}: nearest"
+    );
+    let (q, qd, a): (Vector<N>, Vector<N>, Vector<N>) =
+        (rng.vector(3.0), rng.vector(2.0), rng.vector(5.0));
+    let y0 = model.regressor(&q, &qd, &qd, &a).y0;
+    let (lhs, rhs) = (y0 * phi, y0 * phi_true);
+    assert!(
+        (lhs - rhs).amax() <= tolerance * rhs.amax().max(1.0),
+        "{what}: Y0 φ0 {lhs} vs {rhs}"
+    );
     let sv = stacked.singular_values();
     let (max, min) = (sv.max(), sv.min());
     assert!(
