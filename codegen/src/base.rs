@@ -175,13 +175,15 @@ fn combination(row: &[f64], phi0: &[Parameter]) -> String {
             continue;
         }
         let name = &phi0[c].name;
+        // A coefficient of 1 to rounding (the QR's 1.000000000000001) is written as the exact 1 is.
+        let unit = short(x) == "1";
         if s.is_empty() {
-            s = if x == 1.0 {
+            s = if unit {
                 name.clone()
             } else {
                 format!("{} {name}", short(x))
             };
-        } else if x == 1.0 {
+        } else if unit {
             s += &format!(" + {name}");
         } else if x < 0.0 {
             s += &format!(" - {} {name}", short(-x));
