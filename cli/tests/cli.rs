@@ -528,7 +528,7 @@ fn snap_angles_is_opt_in_and_listed() {
         "/// - joint \"Actuator1\" (line 41) rpy roll 3.1416 as π, moved 7.3e-6 rad"
     );
     assert!(snapped_code.contains(
-        "/// - joint \"Actuator7\" (line 125) rpy roll -1.5708 as -π/2, moved 3.7e-6 rad\nimpl GEN3URDFV12 {"
+        "/// - joint \"Actuator7\" (line 125) rpy roll -1.5708 as -π/2, moved 3.7e-6 rad\n#[allow(dead_code, clippy::all, clippy::pedantic, clippy::nursery)]\nimpl GEN3URDFV12 {"
     ));
     let plain = generate(&["generate", gen3]);
     assert!(!header(&plain).contains("snap_angles"));
