@@ -688,7 +688,8 @@ mod tests {
         std::fs::write(dir.join("arm.urdf"), urdf).unwrap();
         let snapped = quote! { #[tvdyn(urdf = "arm.urdf", snap_angles = 1e-4)] struct Arm; };
         let out = expand(snapped, &dir).to_string();
-        let doc = "# [doc = \" - joint \\\"j\\\" (line 6) rpy roll 1.5708 as π/2, moved 3.7e-6 rad\"] impl Arm";
+        let doc = "# [doc = \" - joint \\\"j\\\" (line 6) rpy roll 1.5708 as π/2, moved 3.7e-6 rad\"] \
+                   # [allow (dead_code , clippy :: all , clippy :: pedantic , clippy :: nursery)] impl Arm";
         assert!(out.contains(doc), "{doc} not in {out}");
         assert!(
             out.contains("within 0.0001 rad of (`snap_angles`)"),
