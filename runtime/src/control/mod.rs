@@ -410,7 +410,7 @@ impl<const N: usize, T: Real> SlidingVariables<N, T> {
 
 /// How far one sample of damping goes: λ_max(Ts M⁻¹ K), the largest eigenvalue of Ts M⁻¹ times the
 /// symmetric part of `damping` (K_D, plus for the robust laws inside their boundary layer the scalar gain
-/// their compensator adds on every joint: ρ/ε (3.16), (ρ̂1/k_r + ρ2)/ε (3.30)), at `mass_matrix` M(q, φ1).
+/// their compensator adds on every joint: ρ/ε (3.20), (ρ̂1/k_r + ρ2)/ε (3.23)), at `mass_matrix` M(q, φ1).
 ///
 /// Why: with the model known, (3.10) leaves `M ė_v = −(C + F + K_D) e_v`, and a torque held over a sample
 /// integrates it by explicit Euler, `e_v ← (I − Ts M⁻¹ K_D) e_v`, which grows once an eigenvalue of
