@@ -319,10 +319,9 @@ pub fn unphysical_inertia<T: Real>(
 }
 
 /// Whether `names` hold a link's whole tensor, so that [`unphysical_inertia`] has one to read: a `const
-/// fn`, which the simulator and the inner law evaluate in a `const` block on the model's names, so that a
-/// model without a time-varying tensor checks nothing and compares no names (on a microcontroller, no
+/// fn`, so that [`phi1_unphysical_inertia`] of a model without one is nothing (on a microcontroller, no
 /// f64 arithmetic is linked for it).
-pub(crate) const fn has_tensor(names: &[&'static str]) -> bool {
+const fn has_tensor(names: &[&'static str]) -> bool {
     let mut i = 0;
     while i < names.len() {
         if tensor_at(names, i).is_some() {
@@ -333,17 +332,29 @@ pub(crate) const fn has_tensor(names: &[&'static str]) -> bool {
     false
 }
 
-/// [`unphysical_inertia`] with the places of the tensors in `names` known (`tensors(&M::PHI1_NAMES)` in a
-/// `const` block): what the simulator checks at every evaluation compares no names.
+/// [`unphysical_inertia`] of a model's φ1, with the places of its tensors found at compile time (`const`
+/// blocks on `M::PHI1_NAMES`): what the simulator checks at every evaluation and the inner law at its
+/// construction compares no names, and for a model without a time-varying tensor is nothing at all.
 // Inlined, so that the constant places fold: the loop becomes the few tensors' checks.
 #[inline(always)]
-pub(crate) fn unphysical_inertia_at<const P: usize, T: Real>(
-    names: &[&'static str; P],
-    at: &[Option<TensorAt>; P],
-    values: &[T],
-) -> Option<UnphysicalInertia> {
+pub(crate) fn phi1_unphysical_inertia<
+    M,
+    const N: usize,
+    const P0: usize,
+    const P1: usize,
+    T: Real,
+>(
+    phi1: &Vector<P1, T>,
+) -> Option<UnphysicalInertia>
+where
+    M: Model<N, P0, P1>,
+{
+    if !const { has_tensor(&M::PHI1_NAMES) } {
+        return None;
+    }
+    let at = const { tensors(&M::PHI1_NAMES) };
     for &t in at.iter().flatten() {
-        if let Some(found) = check_tensor(t, names, values) {
+        if let Some(found) = check_tensor(t, &M::PHI1_NAMES, phi1.as_slice()) {
             return Some(found);
         }
     }
@@ -351,7 +362,7 @@ pub(crate) fn unphysical_inertia_at<const P: usize, T: Real>(
 }
 
 /// For each name, the tensor whose `ixx` it is ([`tensor_at`]): a `const fn`, for a model's names.
-pub(crate) const fn tensors<const P: usize>(names: &[&'static str; P]) -> [Option<TensorAt>; P] {
+const fn tensors<const P: usize>(names: &[&'static str; P]) -> [Option<TensorAt>; P] {
     let mut out = [None; P];
     let mut i = 0;
     while i < P {
@@ -363,7 +374,7 @@ pub(crate) const fn tensors<const P: usize>(names: &[&'static str; P]) -> [Optio
 
 /// Where a link's six inertia entries are in φ1, and its mass where φ1 holds it.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct TensorAt {
+struct TensorAt {
     ixx: usize,
     mass: Option<usize>,
 }
@@ -610,9 +621,7 @@ pub trait Kinematics<const N: usize, const P1: usize, const NF: usize> {
 
 #[cfg(test)]
 mod tests {
-    use super::{
-        has_tensor, tensors, unphysical_inertia, unphysical_inertia_at, UnphysicalInertia,
-    };
+    use super::{check_tensor, has_tensor, tensors, unphysical_inertia, UnphysicalInertia};
 
     const CUP: [&str; 8] = [
         "tank.m", "cup.m", "cup.ixx", "cup.ixy", "cup.ixz", "cup.iyy", "cup.iyz", "cup.izz",
@@ -698,10 +707,11 @@ mod tests {
         for (mass, inertia) in [(0.0, [0.0009, 0.0, 0.0, 0.0009, 0.0, 0.0006]), (0.6, rod)] {
             let mut values = [0.8, mass, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
             values[2..].copy_from_slice(&inertia);
-            assert_eq!(
-                unphysical_inertia_at(&CUP, &at, &values),
-                unphysical_inertia(&CUP, &values)
-            );
+            let by_places = at
+                .iter()
+                .flatten()
+                .find_map(|&t| check_tensor(t, &CUP, &values));
+            assert_eq!(by_places, unphysical_inertia(&CUP, &values));
             assert!(unphysical_inertia(&CUP, &values).is_some());
         }
         // another link's mass before it is not its mass

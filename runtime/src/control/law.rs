@@ -4,7 +4,7 @@ use super::{
     all_finite, check_inputs, check_positive_definite, ControlError, GainError, Measurement,
     NominalModel, Reference, SlidingVariables,
 };
-use crate::model::{has_tensor, tensors, unphysical_inertia_at, unphysical_parameter};
+use crate::model::{phi1_unphysical_inertia, unphysical_parameter};
 use crate::{Matrix, Model, Real, Regressor, Vector};
 
 /// The gains of the inner law (3.10) and of PD (4.15): K_D and the Λ of the error variables (3.9), both
@@ -70,14 +70,7 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, T: R
                 ),
             ));
         }
-        // a model without a time-varying tensor compares no names for it
-        let unphysical = if const { has_tensor(&M::PHI1_NAMES) } {
-            let at = const { tensors(&M::PHI1_NAMES) };
-            unphysical_inertia_at(&M::PHI1_NAMES, &at, nominal.phi1.as_slice())
-        } else {
-            None
-        };
-        if let Some(u) = unphysical {
+        if let Some(u) = phi1_unphysical_inertia::<M, N, P0, P1, _>(&nominal.phi1) {
             return Err(GainError::new(
                 "nominal",
                 format_args!(

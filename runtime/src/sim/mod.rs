@@ -18,7 +18,7 @@
 //! time).
 
 use crate::control::{ControlError, Controller, Measurement, Reference};
-use crate::model::{has_tensor, tensors, unphysical_inertia_at, unphysical_parameter};
+use crate::model::{phi1_unphysical_inertia, unphysical_parameter};
 use crate::{Model, Vector};
 use core::fmt;
 use nalgebra::Cholesky;
@@ -293,14 +293,7 @@ impl<M, S, const N: usize> Plant<M, S, N> {
                 value,
             });
         }
-        // a model without a time-varying tensor compares no names for it
-        let unphysical = if const { has_tensor(&M::PHI1_NAMES) } {
-            let at = const { tensors(&M::PHI1_NAMES) };
-            unphysical_inertia_at(&M::PHI1_NAMES, &at, phi1.as_slice())
-        } else {
-            None
-        };
-        if let Some(u) = unphysical {
+        if let Some(u) = phi1_unphysical_inertia::<M, N, P0, P1, _>(&phi1) {
             return Err(SimError::UnphysicalInertia {
                 t,
                 link: u.link,
