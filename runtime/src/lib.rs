@@ -1,16 +1,34 @@
 //! tvdyn runtime: models of serial manipulators whose mass and inertia change in time, controllers that
 //! consume them, and the closed-loop simulation that tests them.
 //!
-//! A model is generated at build time from an annotated URDF:
+//! A model is generated at build time from an annotated URDF and implements [`Model`], the dynamics of the
+//! thesis' (2.44): `M(q, φ1) q̈ + C(q, q̇, φ1) q̇ + F(q, φ2) q̇ + g(q, φ1) = τ`, and its split regressor
+//! `Y0 φ0 + Y1 φ1 + Y2 φ2` (3.7):
 //!
-//! ```ignore
-//! #[derive(tvdyn::Model)]
-//! #[tvdyn(urdf = "robots/nsk_two_link.urdf")]
+//! ```
+//! use tvdyn::{Model, Vector};
+//!
+//! #[derive(Clone, Copy, Debug, Default, tvdyn::Model)]
+//! #[tvdyn(urdf = "../robots/nsk_two_link.urdf")] // relative to the crate's Cargo.toml
 //! pub struct NskTwoLink;
+//!
+//! let arm = NskTwoLink;
+//! // φ1 = [vessel.m, vessel.izz] (NskTwoLink::PHI1_NAMES), φ2 their rates: a vessel draining
+//! let (phi1, phi2) = (Vector::<2>::new(3.0, 0.004), Vector::<2>::new(-0.2, -2.7e-4));
+//! let (q, qd, qdd) = (Vector::<2>::new(0.3, 1.1), Vector::<2>::new(0.5, -0.7), Vector::<2>::new(1.5, -2.0));
+//! let t = arm.terms(&q, &qd, &phi1, &phi2); // M, C, F, g sharing one pass over the chain
+//! let tau = t.mass_matrix * qdd + (t.coriolis + t.mass_rate_term) * qd + t.gravity;
+//! // the regressor at v = q̇, a = q̈ gives the same torque from the parameters
+//! let y = arm.regressor(&q, &qd, &qd, &qdd);
+//! assert!((y.torque(&arm.phi0(), &phi1, &phi2) - tau).norm() < 1e-9 * tau.norm());
+//! // and the forward dynamics invert it
+//! let back = arm.forward_dynamics(&q, &qd, &tau, &phi1, &phi2).unwrap();
+//! assert!((back - qdd).norm() < 1e-9);
 //! ```
 //!
-//! and implements [`Model`], the dynamics of the thesis' (2.44):
-//! `M(q, φ1) q̈ + C(q, q̇, φ1) q̇ + F(q, φ2) q̇ + g(q, φ1) = τ`.
+//! [`control`] holds the controllers of chapter 3 that consume a model, [`sim`] the closed-loop simulation
+//! that tests them, [`Kinematics`] the frames' poses, Jacobians and biases, [`derivatives`] exact partials.
+//! The repository's README walks through all of it.
 
 //! Without the default `std` feature the crate is `#![no_std]` (the trigonometry from `libm`): the models,
 //! the controllers and their gains build for a microcontroller (`thumbv7em-none-eabihf`, see README); the

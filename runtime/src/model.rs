@@ -491,6 +491,42 @@ fn physical_inertia(mass: Option<f64>, j: &[f64; 6]) -> bool {
 /// `φ0_base = BASE_MAP · φ0`, with `Y0 φ0 = Y0_base φ0_base` for every state. `Y0_base` is the set of
 /// independent columns of Y0 (`BASE_COLUMNS`), so identification can estimate φ0_base without the
 /// rank-deficiency of the standard parameters. Implemented by `#[derive(tvdyn::Model)]`.
+///
+/// Identifying a heavier arm from its torques, then handing the result to a controller:
+///
+/// ```
+/// # #[derive(Clone, Copy, Debug, Default, tvdyn::Model)]
+/// # #[tvdyn(urdf = "../robots/nsk_two_link.urdf")]
+/// # struct Arm;
+/// use tvdyn::nalgebra::{DMatrix, DVector};
+/// use tvdyn::{BaseParameters, Model, Vector};
+/// let truth = Vector::from(Arm::PHI0) * 1.3; // the arm as built: 30 % heavier than its URDF
+/// let states = 12;
+/// let (mut y, mut tau) = (DMatrix::zeros(2 * states, Arm::PB), DVector::zeros(2 * states));
+/// for k in 0..states {
+///     let s = k as f64;
+///     let (q, qd, qdd) = (
+///         Vector::<2>::new(s.sin(), (1.7 * s).cos()),
+///         Vector::<2>::new((0.3 * s).cos(), s.sin()),
+///         Vector::<2>::new(1.0 - 0.2 * s, (2.3 * s).sin()),
+///     );
+///     // measured torques, less the vessel's known part Y1 φ1 + Y2 φ2 (here φ1 nominal, φ2 = 0)
+///     let measured = Arm.regressor(&q, &qd, &qd, &qdd).y0 * truth;
+///     y.view_mut((2 * k, 0), (2, Arm::PB)).copy_from(&Arm.base_regressor(&q, &qd, &qd, &qdd));
+///     tau.rows_mut(2 * k, 2).copy_from(&measured);
+/// }
+/// let fit = y.svd(true, true).solve(&tau, 1e-12).unwrap();
+/// let base = Vector::<{ Arm::PB }>::from_iterator(fit.iter().copied());
+/// assert!((base - Arm.base_map() * truth).norm() < 1e-9 * base.norm());
+/// // a φ0 with those base combinations, nearest the URDF's, is one a controller takes
+/// let phi0 = Arm.phi0_nearest(&Vector::from(Arm::PHI0), &base).unwrap();
+/// let (q, qd, qdd) = (Vector::<2>::new(0.4, -1.0), Vector::<2>::new(0.2, 0.9), Vector::<2>::new(-1.0, 0.5));
+/// let y0 = Arm.regressor(&q, &qd, &qd, &qdd).y0;
+/// assert!((y0 * phi0 - y0 * truth).norm() < 1e-9 * (y0 * truth).norm());
+/// let nominal = tvdyn::control::NominalModel::new(Arm, phi0, Arm.phi1_nominal(), Vector::zeros());
+/// let gains = tvdyn::control::Gains::diagonal([22.0, 14.0], [150.0, 40.0]);
+/// assert!(tvdyn::control::InnerLaw::new(nominal, gains).is_ok());
+/// ```
 pub trait BaseParameters<const N: usize, const P0: usize, const PB: usize> {
     /// The combination of standard parameters each base parameter stands for.
     const BASE_NAMES: [&'static str; PB];
@@ -565,9 +601,26 @@ pub struct CenterOfMass<const N: usize> {
 /// generated type names its frames: `Arm::frame("tool0")` is the index of the frame of link `tool0`, usable
 /// as `K`.
 ///
-/// ```ignore
-/// let tool = arm.frame_pose::<{ Arm::frame("tool0") }>(&q);
-/// let j = arm.frame_jacobian::<{ Arm::frame("tool0") }>(&q); // ẋ = J q̇, rows vx vy vz ωx ωy ωz
+/// ```
+/// # #[derive(Clone, Copy, Debug, Default, tvdyn::Model)]
+/// # #[tvdyn(urdf = "../robots/nsk_two_link.urdf")]
+/// # struct Arm;
+/// use tvdyn::{Kinematics, Vector};
+/// const TIP: usize = Arm::frame("vessel"); // a link on a fixed joint is a frame too
+/// let (q, qd, qdd) = (Vector::<2>::new(0.3, 1.1), Vector::<2>::new(0.5, -0.7), Vector::<2>::new(1.0, 2.0));
+/// let tip = Arm.frame_pose::<TIP>(&q);
+/// let j = Arm.frame_jacobian::<TIP>(&q); // [v; ω] = J q̇, rows vx vy vz ωx ωy ωz
+/// let bias = Arm.frame_bias::<TIP>(&q, &qd); // [a; α] = J q̈ + J̇ q̇
+/// // one step of 1 µs along q̇ moves the frame by J q̇ dt, to first order
+/// let dt = 1e-6;
+/// let moved = Arm.frame_pose::<TIP>(&(q + qd * dt));
+/// let v = (j * qd).fixed_rows::<3>(0).into_owned();
+/// assert!(((moved.position - tip.position) / dt - v).norm() < 1e-5);
+/// // and the velocity's change over that step is J q̈ dt + J̇ q̇ dt
+/// let later = Arm.frame_jacobian::<TIP>(&(q + qd * dt)) * (qd + qdd * dt);
+/// assert!(((later - j * qd) / dt - (j * qdd + bias)).norm() < 1e-4);
+/// // the same frame, chosen at run time
+/// assert_eq!(Arm.frame_pose_at(&q, TIP), Some(tip));
 /// ```
 pub trait Kinematics<const N: usize, const P1: usize, const NF: usize> {
     /// The links, in the URDF's order: frame k is link `FRAME_NAMES[k]`.

@@ -32,6 +32,35 @@
 //! wherever the law is the theorem's (the bound estimates with unequal γ_i per joint are a variant the
 //! proof of Theorem 3.2 does not cover: [`AdaptiveRobust`]), while noise and unmodelled effects can no
 //! longer make the estimates drift without bound.
+//!
+//! ```
+//! # #[derive(Clone, Copy, Debug, Default, tvdyn::Model)]
+//! # #[tvdyn(urdf = "../robots/nsk_two_link.urdf")]
+//! # struct Arm;
+//! use tvdyn::control::{
+//!     sampled_damping, ComputedTorque, ControlError, Controller, Gains, InnerLaw, Measurement,
+//!     NominalModel, Reference,
+//! };
+//! use tvdyn::{Model, Vector};
+//! let gains = Gains::diagonal([22.0, 14.0], [150.0, 40.0]); // K_D, Λ
+//! // a loop sampled every 2 ms holds while Ts M⁻¹ K_D keeps its eigenvalues below 2
+//! let m0 = Arm.mass_matrix(&Vector::zeros(), &Arm.phi1_nominal());
+//! assert!(sampled_damping(&m0, &gains.kd, 0.002).unwrap() < 2.0);
+//! let mut controller = ComputedTorque::new(InnerLaw::new(NominalModel::from_model(Arm), gains)?);
+//! let reference = Reference { q: Vector::<2>::new(0.5, -0.3), qd: Vector::zeros(), qdd: Vector::zeros() };
+//! let at_rest = Measurement { q: Vector::<2>::zeros(), qd: Vector::zeros() };
+//! let tau = controller.step(0.0, &at_rest, &reference)?;
+//! assert!(tau.iter().all(|x| x.is_finite()));
+//! // a sensor's NaN is named, never turned into torque
+//! let glitch = Measurement { q: Vector::<2>::new(0.0, f64::NAN), qd: Vector::zeros() };
+//! let refused = controller.step(0.002, &glitch, &reference).unwrap_err();
+//! assert_eq!(refused, ControlError::NonFiniteInput { input: "measurement.q", index: 1 });
+//! assert_eq!(refused.to_string(), "non-finite controller input: measurement.q[1]");
+//! // and a gain that breaks its theorem's precondition is refused when the controller is built
+//! let bad = InnerLaw::new(NominalModel::from_model(Arm), Gains::diagonal([22.0, -1.0], [150.0, 40.0]));
+//! assert_eq!(bad.unwrap_err().gain, "kd");
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 mod adaptive;
 mod basic;

@@ -16,6 +16,39 @@
 //! error (including a non-finite torque from a user controller), unusable sensing limits, an unusable
 //! sample period or sub-step count and unusable friction each stop the run with their own variant (and the
 //! time).
+//!
+//! ```
+//! # #[derive(Clone, Copy, Debug, Default, tvdyn::Model)]
+//! # #[tvdyn(urdf = "../robots/nsk_two_link.urdf")]
+//! # struct Arm;
+//! use tvdyn::control::{ComputedTorque, Gains, InnerLaw, NominalModel, Reference};
+//! use tvdyn::sim::{rate_mismatch, FnSchedule, Plant, SimError, Simulator};
+//! use tvdyn::Vector;
+//! // the vessel drains at 0.2 kg/s from 3 kg (its izz with it): φ1(t) and its rate φ2(t) = φ̇1(t)
+//! let leak = FnSchedule(|t: f64| {
+//!     let m = 3.0 - 0.2 * t;
+//!     (Vector::<2>::new(m, 0.004 * m / 3.0), Vector::<2>::new(-0.2, -0.2 * 0.004 / 3.0))
+//! });
+//! // the simulator trusts φ2 = φ̇1; this checks it (here exact, to the central difference's rounding)
+//! let worst = rate_mismatch(&leak, 0.0, 10.0, 101).unwrap();
+//! assert!((worst.rate - worst.derivative).abs() < 1e-6);
+//! let law = InnerLaw::new(NominalModel::from_model(Arm), Gains::diagonal([22.0, 14.0], [150.0, 40.0]))?;
+//! let mut controller = ComputedTorque::new(law);
+//! // sampled every 2 ms, RK4 on 2 sub-steps, from rest at q = 0
+//! let mut sim = Simulator::new(Plant::new(Arm, leak), 0.002, 2, Vector::zeros());
+//! let goal = Vector::<2>::new(0.5, -0.3);
+//! let hold = |_t: f64| Reference { q: goal, qd: Vector::zeros(), qdd: Vector::zeros() };
+//! sim.run(&mut controller, hold, 5000, |_, _| {})?; // 10 s: the vessel holds 1 kg
+//! assert!((sim.state().0 - goal).norm() < 0.01);
+//! // 6 s more would drain it past empty at 15 s: the simulator stops and says when
+//! match sim.run(&mut controller, hold, 3000, |_, _| {}) {
+//!     Err(SimError::UnphysicalSchedule { t, parameter: "vessel.m", .. }) => {
+//!         assert!((t - 15.0).abs() < 0.003, "stopped at {t} s")
+//!     }
+//!     other => panic!("expected the drained vessel to stop the run, got {other:?}"),
+//! }
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 use crate::control::{ControlError, Controller, Measurement, Reference};
 use crate::model::{phi1_unphysical_inertia, unphysical_parameter};
