@@ -2,7 +2,8 @@
 //! consume them, and the closed-loop simulation that tests them.
 //!
 //! A model is generated at build time from an annotated URDF and implements [`Model`], the dynamics of the
-//! thesis' (2.44): `M(q, φ1) q̈ + C(q, q̇, φ1) q̇ + F(q, φ2) q̇ + g(q, φ1) = τ`, and its split regressor
+//! thesis' (2.44): `M(q, φ1) q̈ + C(q, q̇, φ1) q̇ + F(q, φ2) q̇ + g(q, φ1) = τ (+ Q)`, Q the thrust of a link
+//! that sheds matter through a port ([`Model::flux_force`]), and its split regressor
 //! `Y0 φ0 + Y1 φ1 + Y2 φ2` (3.7):
 //!
 //! ```
@@ -17,7 +18,8 @@
 //! let (phi1, phi2) = (Vector::<2>::new(3.0, 0.004), Vector::<2>::new(-0.2, -2.7e-4));
 //! let (q, qd, qdd) = (Vector::<2>::new(0.3, 1.1), Vector::<2>::new(0.5, -0.7), Vector::<2>::new(1.5, -2.0));
 //! let t = arm.terms(&q, &qd, &phi1, &phi2); // M, C, F, g sharing one pass over the chain
-//! let tau = t.mass_matrix * qdd + (t.coriolis + t.mass_rate_term) * qd + t.gravity;
+//! let q_flux = arm.flux_force(&q, &phi2); // zero here: the vessel's matter leaves at rest (no jet)
+//! let tau = t.mass_matrix * qdd + (t.coriolis + t.mass_rate_term) * qd + t.gravity - q_flux;
 //! // the regressor at v = q̇, a = q̈ gives the same torque from the parameters
 //! let y = arm.regressor(&q, &qd, &qd, &qdd);
 //! assert!((y.torque(&arm.phi0(), &phi1, &phi2) - tau).norm() < 1e-9 * tau.norm());

@@ -39,9 +39,10 @@ impl<const N: usize, T: Real> Controller<N, T> for Pd<N, T> {
 /// Case 2, the "computed torque" law as the thesis uses it (4.16), i.e. the Slotine–Li passivity law without
 /// the mass-rate term (E27): `τ = M̂ζ̈ + Ĉζ̇ + ĝ − K_D e_v`, on the nominal model.
 ///
-/// M̂ζ̈ + Ĉζ̇ + ĝ is computed as `Y0φ̂0 + Y1φ̂1` with `Y = regressor(q, q̇, ζ̇, ζ̈)`: the Y2 columns are
-/// exactly F̂ζ̇, which (4.16) leaves out. With [`ComputedTorque::with_mass_rate`] it becomes the full inner law
-/// (3.10) (with τ1 = 0).
+/// M̂ζ̈ + Ĉζ̇ + ĝ is computed as `Y0φ̂0 + Y1φ̂1` with `Y = regressor(q, q̇, ζ̇, ζ̈)`: the Y2 columns give
+/// F̂ζ̇ − Q̂, the mass-rate term and a jet's thrust ([`Model::flux_force`]), which (4.16) leaves out — so on
+/// an arm with a jet the default does not compensate its thrust either. With
+/// [`ComputedTorque::with_mass_rate`] it becomes the full inner law (3.10) (with τ1 = 0).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ComputedTorque<M, const N: usize, const P0: usize, const P1: usize, T = f64> {
     law: InnerLaw<M, N, P0, P1, T>,
@@ -51,7 +52,7 @@ pub struct ComputedTorque<M, const N: usize, const P0: usize, const P1: usize, T
 impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, T: Real>
     ComputedTorque<M, N, P0, P1, T>
 {
-    /// (4.16) with `law`'s nominal model and gains, without F̂.
+    /// (4.16) with `law`'s nominal model and gains, without F̂ and Q̂.
     pub fn new(law: InnerLaw<M, N, P0, P1, T>) -> Self {
         Self {
             law,
@@ -59,7 +60,8 @@ impl<M: Model<N, P0, P1>, const N: usize, const P0: usize, const P1: usize, T: R
         }
     }
 
-    /// Includes F̂ζ̇ (the inner law (3.10) with τ1 = 0).
+    /// Includes Y2 φ̂2 = F̂ζ̇ − Q̂ (the inner law (3.10) with τ1 = 0): the mass-rate term, and the thrust of a
+    /// jet at the nominal rates φ̂2.
     pub fn with_mass_rate(mut self, on: bool) -> Self {
         self.mass_rate = on;
         self

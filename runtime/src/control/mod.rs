@@ -9,8 +9,8 @@
 //! Common definitions (3.9): `e = q − q_d`, `ζ̇ = q̇_d − Λe`, `ζ̈ = q̈_d − Λė`, `e_v = q̇ − ζ̇ = ė + Λe`, with
 //! ė = q̇ − q̇_d from the measured velocity. Every model-based controller is built on one [`InnerLaw`]: the
 //! nominal model and the [`Gains`] K_D and Λ of
-//! `τ0 = M̂ζ̈ + Ĉζ̇ + F̂ζ̇ + ĝ − K_D e_v = Y0φ̂0 + Y1φ̂1 + Y2φ̂2 − K_D e_v` (3.10), computed with the model's
-//! regressor `Y = regressor(q, q̇, ζ̇, ζ̈)`.
+//! `τ0 = M̂ζ̈ + Ĉζ̇ + F̂ζ̇ + ĝ − Q̂ − K_D e_v = Y0φ̂0 + Y1φ̂1 + Y2φ̂2 − K_D e_v` (3.10), computed with the
+//! model's regressor `Y = regressor(q, q̇, ζ̇, ζ̈)` (Q̂ a jet's thrust at the nominal rates, zero without one).
 //!
 //! Gains are named, not positional, and checked when a controller is built: a gain that breaks a
 //! precondition of its theorem (K_D or Λ not positive definite, ε ≤ 0, a non-positive adaptation gain, a

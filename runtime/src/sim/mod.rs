@@ -147,8 +147,10 @@ pub enum SimError {
     },
     /// M(q, φ1) was not positive definite (forward dynamics `None`) at time t: a joint that moves no mass,
     /// whose row and column of M are zero, or a φ1 that no body has in a way neither
-    /// [`SimError::UnphysicalSchedule`] nor [`SimError::UnphysicalInertia`] reads (a link whose inertia is
-    /// constant while its mass varies, drained to zero).
+    /// [`SimError::UnphysicalSchedule`] nor [`SimError::UnphysicalInertia`] reads (a point mass whose mass
+    /// varies, the last body of the chain, drained to zero). A link whose mass varies and whose inertia is
+    /// constant keeps that inertia at a mass of zero, where M stays positive definite and the run goes on:
+    /// annotate its inertia too for a body that empties (README, "Annotating a URDF").
     NotPositiveDefinite {
         /// Time.
         t: f64,
