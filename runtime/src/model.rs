@@ -1,13 +1,15 @@
 //! The trait that generated models implement.
 //!
 //! The model is the thesis' (2.44): `M(q, m, I) q̈ + C(q, q̇, m, I) q̇ + F(q, ṁ, İ) q̇ + g(q, m) = τ`,
-//! with its parameters split as in (3.7): φ0 the constant inertial parameters (folded into the generated
+//! plus a jet's thrust Q(q, ṁ) on its right-hand side where a link sheds matter through a port
+//! ([`Model::flux_force`]), with its parameters split as in (3.7): φ0 the constant inertial parameters (folded into the generated
 //! code from the URDF), φ1 the time-varying masses and inertias of the annotated links, and φ2 = φ̇1.
 
 use crate::{Matrix, Real, Vector};
 
 /// The split Slotine–Li regressor (3.7), (4.14):
-/// `M a + C(q, q̇) v + F v + g = y0 φ0 + y1 φ1 + y2 φ2`.
+/// `M a + C(q, q̇) v + F v + g − Q = y0 φ0 + y1 φ1 + y2 φ2`, Q the jets' thrust ([`Model::flux_force`],
+/// linear in the rates: its columns are in y2; zero without a jet).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Regressor<const N: usize, const P0: usize, const P1: usize, T = f64> {
     /// Columns of the constant parameters φ0.
@@ -30,14 +32,15 @@ impl<const N: usize, const P0: usize, const P1: usize, T: Real> Regressor<N, P0,
     }
 }
 
-/// All terms of (2.44) at one state.
+/// All terms of (2.44) at one state (a jet's thrust Q is [`Model::flux_force`], not among them).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Terms<const N: usize, T = f64> {
     /// Inertia matrix M(q, φ1) (2.22).
     pub mass_matrix: Matrix<N, N, T>,
     /// Christoffel-symbol Coriolis matrix C(q, q̇, φ1) (2.35).
     pub coriolis: Matrix<N, N, T>,
-    /// Mass-rate term F(q, φ2) = Σ ∂M/∂φ1ᵢ φ2ᵢ (2.43).
+    /// Mass-rate term F(q, φ2) (2.43): Σ ∂M/∂φ1ᵢ φ2ᵢ over the parameters of the links whose matter joins
+    /// at rest ([`Model::mass_rate_term`]; a comoving or jet link's rates are not in it).
     pub mass_rate_term: Matrix<N, N, T>,
     /// Gravity g(q, φ1) = ∂V/∂q.
     pub gravity: Vector<N, T>,
@@ -582,6 +585,38 @@ pub struct Pose {
     pub rotation: Matrix<3, 3>,
 }
 
+impl Pose {
+    /// The rotation as a unit quaternion (nalgebra's, from the matrix in closed form).
+    pub fn quaternion(&self) -> nalgebra::UnitQuaternion<f64> {
+        let rotation = nalgebra::Rotation3::from_matrix_unchecked(self.rotation);
+        nalgebra::UnitQuaternion::from_rotation_matrix(&rotation)
+    }
+
+    /// The rotation that takes this frame's axes to `desired`'s, as a rotation vector in world axes
+    /// (axis × angle, the angle in [0, π]): `log(R_d Rᵀ)`, the orientation error a task-space law drives to
+    /// zero with the angular rows of [`Kinematics::frame_jacobian`] (`ω = e / dt` turns the frame onto
+    /// `desired` in `dt`). Through the quaternion, so that it is exact and finite near zero, where the
+    /// matrix's `acos((tr − 1) / 2)` (`nalgebra::Rotation3::scaled_axis`) can leave [−1, 1] by rounding.
+    pub fn orientation_error(&self, desired: &Pose) -> Vector<3> {
+        let error = Pose {
+            position: Vector::zeros(),
+            rotation: desired.rotation * self.rotation.transpose(),
+        };
+        let e = error.quaternion();
+        // q and −q are the same rotation: take the one whose angle is at most π
+        let e = if e.w < 0.0 {
+            nalgebra::UnitQuaternion::new_unchecked(-e.into_inner())
+        } else {
+            e
+        };
+        let (sin_half, cos_half) = (e.imag().norm(), e.w);
+        if sin_half == 0.0 {
+            return Vector::zeros();
+        }
+        e.imag() * (2.0 * sin_half.atan2(cos_half) / sin_half)
+    }
+}
+
 /// The centre of mass of the moving links, and how it moves with the joints.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CenterOfMass<const N: usize> {
@@ -596,10 +631,11 @@ pub struct CenterOfMass<const N: usize> {
 /// dynamics lump into the body they hang from but the kinematics never do.
 ///
 /// Implemented by `#[derive(tvdyn::Model)]`. A frame is chosen by a constant index — `frame_pose::<K>` pays
-/// for frame K alone, at run time and in compile time, and a K past the frames does not compile — or at run
+/// for frame K alone, at run time and in compile time, and a K past the frames does not build (an error of
+/// a `const` block, which `cargo build` evaluates and `cargo check` does not) — or at run
 /// time (`frame_pose_at`, which computes every frame, as `frame_poses`, and returns one). The
 /// generated type names its frames: `Arm::frame("tool0")` is the index of the frame of link `tool0`, usable
-/// as `K`.
+/// as `K` (a name not in the URDF is an error of `cargo check` already, naming the closest link).
 ///
 /// ```
 /// # #[derive(Clone, Copy, Debug, Default, tvdyn::Model)]
@@ -672,13 +708,253 @@ pub trait Kinematics<const N: usize, const P1: usize, const NF: usize> {
     }
 }
 
+/// The index of link `name` in `frames`, in const context: what a generated model's `Arm::frame(name)`
+/// calls, so that `frame_pose::<{ Arm::frame("tool0") }>` resolves the name at compile time. A name that
+/// is not there stops the compilation (or panics, at run time) with a message that names it and the
+/// closest link ([`Kinematics::frame_index`] is the lookup that returns `None` instead).
+#[doc(hidden)]
+pub const fn frame_of(frames: &[&str], name: &str) -> usize {
+    let mut k = 0;
+    while k < frames.len() {
+        if same_bytes(frames[k].as_bytes(), name.as_bytes()) {
+            return k;
+        }
+        k += 1;
+    }
+    let mut message = Message::new();
+    message.push("no link named `");
+    message.push(name);
+    message.push("` in the URDF");
+    if let Some(closest) = closest_name(frames, name) {
+        message.push(": did you mean `");
+        message.push(frames[closest]);
+        message.push("`?");
+    }
+    message.push(" (see FRAME_NAMES)");
+    match message.text() {
+        Some(text) => panic!("{}", text),
+        None => panic!("no link of this name in the URDF: see FRAME_NAMES"),
+    }
+}
+
+const fn same_bytes(a: &[u8], b: &[u8]) -> bool {
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+/// The longest name [`closest_name`] compares: past it no link is suggested.
+const NAME_CAPACITY: usize = 64;
+
+/// The frame nearest `name`, read as the generator's "did you mean" reads a name
+/// (`tvdyn_codegen::urdf::near_miss`): `name` lower-cased with `-` as `_`, then a link of at least 4 bytes
+/// within 1 edit of it (2 from 8 bytes), the nearest first.
+const fn closest_name(frames: &[&str], name: &str) -> Option<usize> {
+    let (mut best, mut best_distance) = (None, usize::MAX);
+    let mut k = 0;
+    while k < frames.len() {
+        let link = frames[k].as_bytes();
+        let budget = if link.len() >= 8 { 2 } else { 1 };
+        let d = edit_distance(name.as_bytes(), link);
+        if link.len() >= 4 && d <= budget && d < best_distance {
+            best = Some(k);
+            best_distance = d;
+        }
+        k += 1;
+    }
+    best
+}
+
+/// A byte of a name as [`closest_name`] compares it.
+const fn normalised(byte: u8) -> u8 {
+    match byte {
+        b'-' => b'_',
+        _ => byte.to_ascii_lowercase(),
+    }
+}
+
+/// Levenshtein distance of `query`, normalised, to `known`, `usize::MAX` past [`NAME_CAPACITY`] bytes.
+const fn edit_distance(query: &[u8], known: &[u8]) -> usize {
+    if query.len() > NAME_CAPACITY || known.len() > NAME_CAPACITY {
+        return usize::MAX;
+    }
+    // row[j]: the distance of the query's first i bytes to the known name's first j
+    let mut row = [0usize; NAME_CAPACITY + 1];
+    let mut j = 0;
+    while j <= known.len() {
+        row[j] = j;
+        j += 1;
+    }
+    let mut i = 0;
+    while i < query.len() {
+        let mut diagonal = row[0];
+        row[0] = i + 1;
+        let mut j = 0;
+        while j < known.len() {
+            let substitute = diagonal + (normalised(query[i]) != known[j]) as usize;
+            let (delete, insert) = (row[j + 1] + 1, row[j] + 1);
+            diagonal = row[j + 1];
+            let fewer = if delete < insert { delete } else { insert };
+            row[j + 1] = if substitute < fewer {
+                substitute
+            } else {
+                fewer
+            };
+            j += 1;
+        }
+        i += 1;
+    }
+    row[known.len()]
+}
+
+/// A message built in const context, cut where it is full.
+struct Message {
+    bytes: [u8; 256],
+    len: usize,
+}
+
+impl Message {
+    const fn new() -> Self {
+        Message {
+            bytes: [0; 256],
+            len: 0,
+        }
+    }
+
+    const fn push(&mut self, text: &str) {
+        let text = text.as_bytes();
+        let mut i = 0;
+        while i < text.len() && self.len < self.bytes.len() {
+            self.bytes[self.len] = text[i];
+            self.len += 1;
+            i += 1;
+        }
+    }
+
+    /// The text, or `None` where the cut split a character.
+    const fn text(&self) -> Option<&str> {
+        match core::str::from_utf8(self.bytes.split_at(self.len).0) {
+            Ok(text) => Some(text),
+            Err(_) => None,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::{check_tensor, has_tensor, tensors, unphysical_inertia, UnphysicalInertia};
+    use super::{
+        check_tensor, closest_name, edit_distance, frame_of, has_tensor, tensors,
+        unphysical_inertia, Pose, UnphysicalInertia,
+    };
+    use crate::{Matrix, Vector};
 
     const CUP: [&str; 8] = [
         "tank.m", "cup.m", "cup.ixx", "cup.ixy", "cup.ixz", "cup.iyy", "cup.iyz", "cup.izz",
     ];
+
+    /// exp([w]×) by Rodrigues' formula.
+    fn rotation_of(w: Vector<3>) -> Matrix<3, 3> {
+        let angle = w.norm();
+        if angle == 0.0 {
+            return Matrix::identity();
+        }
+        let k = w.cross_matrix() / angle;
+        Matrix::identity() + k * angle.sin() + k * k * (1.0 - angle.cos())
+    }
+
+    #[test]
+    fn an_orientation_error_is_the_rotation_vector_between_the_frames() {
+        let base = Pose {
+            position: Vector::zeros(),
+            rotation: rotation_of(Vector::<3>::new(0.3, -1.2, 0.7)),
+        };
+        let mut worst = 0.0f64;
+        let mut s = 0.1f64;
+        for k in 0..2000 {
+            // angles from 1e-17 to 3 rad, in every direction
+            s = (s * 7.31 + 0.17).fract();
+            let axis = Vector::<3>::new((3.0 * s).sin(), (5.0 * s).cos(), s - 0.5).normalize();
+            let angle = [1e-17, 1e-12, 1e-8, 1e-4, 0.5, 3.0][k % 6] * (0.5 + s);
+            let w = axis * angle.min(3.1);
+            let desired = Pose {
+                position: Vector::zeros(),
+                rotation: rotation_of(w) * base.rotation,
+            };
+            let e = base.orientation_error(&desired);
+            assert!(e.iter().all(|x| x.is_finite()), "{w}");
+            // to rounding: the frames' own rotations are orthonormal to about 1e-16
+            let allowed = 1e-9 * w.norm() + 1e-15;
+            worst = worst.max((e - w).norm() / allowed);
+        }
+        assert!(worst < 1.0, "{worst} × (1e-9 of the angle + 1e-15)");
+        assert_eq!(base.orientation_error(&base), Vector::<3>::zeros());
+        // a half turn less a little is reached the short way, not by the angle 2π − θ
+        let w = Vector::<3>::new(0.0, 0.0, 3.14);
+        let turned = Pose {
+            position: Vector::zeros(),
+            rotation: rotation_of(w) * base.rotation,
+        };
+        assert!((base.orientation_error(&turned) - w).norm() < 1e-12);
+        assert!((turned.orientation_error(&base) + w).norm() < 1e-12);
+    }
+
+    const FRAMES: [&str; 4] = ["base", "link1", "vessel", "iiwa_link_ee"];
+
+    #[test]
+    fn a_frame_is_found_by_its_name_in_const_context() {
+        const VESSEL: usize = frame_of(&FRAMES, "vessel");
+        assert_eq!(VESSEL, 2);
+        assert_eq!(frame_of(&FRAMES, "iiwa_link_ee"), 3);
+    }
+
+    #[test]
+    fn an_unknown_frame_names_itself_and_the_closest_link() {
+        let message = |name: &'static str| {
+            let panic = std::panic::catch_unwind(|| frame_of(&FRAMES, name)).unwrap_err();
+            match panic.downcast_ref::<&str>() {
+                Some(text) => text.to_string(),
+                None => panic.downcast_ref::<String>().cloned().unwrap_or_default(),
+            }
+        };
+        assert_eq!(
+            message("vesel"),
+            "no link named `vesel` in the URDF: did you mean `vessel`? (see FRAME_NAMES)"
+        );
+        assert_eq!(
+            message("IIWA-link-EE"),
+            "no link named `IIWA-link-EE` in the URDF: did you mean `iiwa_link_ee`? (see FRAME_NAMES)"
+        );
+        assert_eq!(
+            message("tool0"),
+            "no link named `tool0` in the URDF (see FRAME_NAMES)"
+        );
+        // a name too long for the message is cut, never split inside a character
+        let long: &'static str = "é".repeat(200).leak();
+        assert_eq!(
+            message(long),
+            "no link of this name in the URDF: see FRAME_NAMES"
+        );
+    }
+
+    #[test]
+    fn edit_distances_follow_the_generators_rule() {
+        assert_eq!(edit_distance(b"vesel", b"vessel"), 1);
+        assert_eq!(edit_distance(b"Link-1", b"link_1"), 0);
+        assert_eq!(edit_distance(b"", b"abc"), 3);
+        assert_eq!(edit_distance(&[b'a'; 65], b"a"), usize::MAX);
+        // a short link needs the name within one edit, and none under 4 bytes is offered
+        assert_eq!(closest_name(&FRAMES, "bsae"), None);
+        assert_eq!(closest_name(&FRAMES, "bas"), Some(0));
+        assert_eq!(closest_name(&["ab"], "a"), None);
+    }
 
     fn cup(mass: f64, inertia: [f64; 6]) -> Option<UnphysicalInertia> {
         let mut values = [0.8, mass, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];

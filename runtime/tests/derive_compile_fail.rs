@@ -52,16 +52,19 @@ fn target_dir() -> PathBuf {
     PathBuf::from(json["target_directory"].as_str().unwrap())
 }
 
-/// Makes `tests/bad_urdf` of trybuild's generated crate the corpus.
+/// Makes `tests/bad_urdf` of trybuild's generated crate the corpus, and `tests/robots` the robots of
+/// `robots/` (for the cases whose URDF is good and whose use of the model is not).
 fn link_corpus() {
+    link_dir(&corpus_crate().join("tests/bad_urdf"), "bad_urdf");
+    link_dir(&workspace().join("robots"), "robots");
+}
+
+fn link_dir(to: &Path, name: &str) {
     let project = target_dir().join("tests/trybuild/tvdyn");
     let tests = project.join("tests");
     std::fs::create_dir_all(&tests).unwrap();
-    let link = tests.join("bad_urdf");
-    let corpus = corpus_crate()
-        .join("tests/bad_urdf")
-        .canonicalize()
-        .unwrap();
+    let link = tests.join(name);
+    let corpus = to.canonicalize().unwrap();
     if std::fs::read_link(&link).is_ok_and(|t| t == corpus) {
         return;
     }
@@ -114,6 +117,9 @@ fn derive_messages_are_the_library_messages() {
             .nth(1)
             .and_then(|s| s.split('"').next())
             .unwrap_or_else(|| panic!("{}: no urdf = \"...\"", rs.display()));
+        if urdf.starts_with("tests/robots/") {
+            continue; // a good URDF: the case's error is in its use of the model
+        }
         let expected =
             match std::fs::read_to_string(corpus_crate().join(urdf).with_extension("expected")) {
                 Ok(e) if urdf.ends_with(".urdf") && !urdf.starts_with('/') => {

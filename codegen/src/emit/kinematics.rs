@@ -237,25 +237,11 @@ fn kernel(q: &Quantity, type_name: &str, n: usize, frame: Option<&str>, ret: &st
     )
 }
 
-/// `T::frame("name")`: a frame's index in const context, for `frame_pose::<{ T::frame("tool0") }>`.
+/// `T::frame("name")`: a frame's index in const context, for `frame_pose::<{ T::frame("tool0") }>`; the
+/// lookup and its message (the name and the closest link) are the runtime's `tvdyn::model::frame_of`.
 const FRAME_INDEX: &str =
     "/// The index of the frame of link `name`, for `frame_pose::<{ Self::frame(\"tool0\") }>`: \
-a name that is not a link of the URDF does not compile there.\n\
+a name that is not a link of the URDF does not compile there (the error names it and the closest link).\n\
 pub const fn frame(name: &str) -> usize {\n\
-let name = name.as_bytes();\n\
-let mut k = 0;\n\
-while k < Self::NF {\n\
-let link = Self::FRAME_NAMES[k].as_bytes();\n\
-if link.len() == name.len() {\n\
-let mut i = 0;\n\
-while i < name.len() && link[i] == name[i] {\n\
-i += 1;\n\
-}\n\
-if i == name.len() {\n\
-return k;\n\
-}\n\
-}\n\
-k += 1;\n\
-}\n\
-::core::panic!(\"no link of this name in the URDF: see FRAME_NAMES\")\n\
+::tvdyn::model::frame_of(&Self::FRAME_NAMES, name)\n\
 }\n";
