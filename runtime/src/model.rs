@@ -613,7 +613,7 @@ impl Pose {
         if sin_half == 0.0 {
             return Vector::zeros();
         }
-        e.imag() * (2.0 * sin_half.atan2(cos_half) / sin_half)
+        e.imag() * (2.0 * libm::atan2(sin_half, cos_half) / sin_half)
     }
 }
 
