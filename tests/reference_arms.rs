@@ -190,3 +190,37 @@ fn frames_by_constant_index_are_those_of_every_frame() {
     tvdyn_tests::check_frame_by_constant!(Ur5, 41; 0 1 2 3 4 5 6 7 8 9 10);
     tvdyn_tests::check_frame_by_constant!(Panda, 42; 0 1 2 3 4 5 6 7 8 9 10 11 12);
 }
+
+/// Each compiled model carries its joints' `<limit>`s as urdf-rs reads them from the file: the limits a
+/// controller's torque clip (`Saturate`) and a planner take (the trait's constant, in the order of q).
+fn check_joint_limits<const N: usize, const P0: usize, M: Model<N, P0, 0>>(file: &str) {
+    let path = format!("{}/fixtures/reference/{file}", env!("CARGO_MANIFEST_DIR"));
+    let robot = urdf_rs::read_file(&path).unwrap();
+    for (k, name) in M::JOINT_NAMES.iter().enumerate() {
+        let joint = robot.joints.iter().find(|j| j.name == *name).unwrap();
+        let (l, written) = (M::JOINT_LIMITS[k], &joint.limit);
+        assert_eq!(
+            [l.lower, l.upper, l.velocity, l.effort],
+            [
+                written.lower,
+                written.upper,
+                written.velocity,
+                written.effort
+            ],
+            "{file}: {name}"
+        );
+        assert!(
+            written.effort > 0.0 && written.upper > written.lower,
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn joint_limits_are_the_urdfs() {
+    check_joint_limits::<6, _, Ur5>("ur5.urdf");
+    check_joint_limits::<7, _, Panda>("panda_arm.urdf");
+    // a torque clip from them
+    let limit = Vector::<7>::from_fn(|k, _| Panda::JOINT_LIMITS[k].effort);
+    assert_eq!((limit[0], limit[6]), (87.0, 12.0));
+}

@@ -135,6 +135,48 @@ pub struct ChainJoint {
     pub origin: Pose,
     /// Unit axis in the joint frame.
     pub axis: [f64; 3],
+    /// Its travel, speed and effort limits.
+    pub limit: JointLimit,
+}
+
+/// A moving joint's limits as a generated model carries them (`tvdyn::model::JointLimit`, no term reads
+/// them): the URDF's `<limit>` as written, its travel 0 to 0 where `lower` or `upper` is left out (the
+/// URDF's defaults, as urdfdom reads them); the travel of a continuous joint or of one without `<limit>`
+/// −∞ to ∞, and a speed or effort left out ∞.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointLimit {
+    /// Lower end of the travel, rad or m.
+    pub lower: f64,
+    /// Upper end.
+    pub upper: f64,
+    /// Largest speed, rad/s or m/s.
+    pub velocity: f64,
+    /// Largest torque or force, N·m or N.
+    pub effort: f64,
+}
+
+impl JointLimit {
+    fn of(joint: &crate::urdf::Joint) -> Self {
+        let unlimited = JointLimit {
+            lower: f64::NEG_INFINITY,
+            upper: f64::INFINITY,
+            velocity: f64::INFINITY,
+            effort: f64::INFINITY,
+        };
+        let Some(limit) = joint.limit else {
+            return unlimited;
+        };
+        let (lower, upper) = match joint.kind {
+            JointKind::Continuous => (unlimited.lower, unlimited.upper),
+            _ => (limit.lower.unwrap_or(0.0), limit.upper.unwrap_or(0.0)),
+        };
+        JointLimit {
+            lower,
+            upper,
+            velocity: limit.velocity.unwrap_or(f64::INFINITY),
+            effort: limit.effort.unwrap_or(f64::INFINITY),
+        }
+    }
 }
 
 /// Standard inertial parameters about a body frame's origin, in that frame: linear in the mass
@@ -436,6 +478,7 @@ fn moving_joint(joint: &crate::urdf::Joint, origin: Pose) -> ChainJoint {
         },
         origin,
         axis: axis.map(|x| x / norm),
+        limit: JointLimit::of(joint),
     }
 }
 

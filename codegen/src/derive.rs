@@ -226,6 +226,7 @@ fn stand_in_items(ty: &syn::Ident, error: TokenStream) -> TokenStream {
             pub const PB: usize = #e;
             pub const ROBOT: &'static str = "";
             pub const JOINT_NAMES: [&'static str; #e] = [""; #e];
+            pub const JOINT_LIMITS: [::tvdyn::JointLimit; #e] = [::tvdyn::JointLimit::NONE; #e];
             pub const PHI0_NAMES: [&'static str; #e] = [""; #e];
             pub const PHI1_NAMES: [&'static str; #e] = [""; #e];
             pub const PHI2_NAMES: [&'static str; #e] = [""; #e];

@@ -365,7 +365,11 @@ fn check_hold(urdf: &Urdf, locks: &[Lock], lock: &Lock) -> Option<String> {
         ));
     }
     let limited = matches!(joint.kind, JointKind::Revolute | JointKind::Prismatic);
-    if let (true, Some((lower, upper, at))) = (limited, joint.limit) {
+    let travel = joint
+        .limit
+        .and_then(|l| Some((l.lower?, l.upper?, l.pos)))
+        .filter(|_| limited);
+    if let Some((lower, upper, at)) = travel {
         if lock.at != 0.0 && lower <= upper && !(lower..=upper).contains(&lock.at) {
             return Some(format!(
                 "lock: joint {name:?} held at {} is outside its <limit> (line {}), from {} to {}",

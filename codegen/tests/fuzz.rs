@@ -425,6 +425,29 @@ fn center_of_mass_apart(
     (kept.into_iter().collect(), body)
 }
 
+/// The tokens without the constants `JOINT_LIMITS` (`... JOINT_LIMITS: ... = [...];`), and those
+/// constants' values: a joint without a limit has an infinite one there, and nowhere else in the code.
+fn joint_limits_apart(
+    tokens: proc_macro2::TokenStream,
+) -> (proc_macro2::TokenStream, Vec<proc_macro2::TokenTree>) {
+    use proc_macro2::{Group, TokenTree};
+    let (mut kept, mut limits, mut inside) = (Vec::new(), Vec::new(), false);
+    for t in tokens {
+        match t {
+            TokenTree::Ident(ref i) if i == "JOINT_LIMITS" && !inside => inside = true,
+            TokenTree::Punct(ref p) if inside && p.as_char() == ';' => inside = false,
+            _ if inside => limits.push(t),
+            TokenTree::Group(g) => {
+                let (inner, found) = joint_limits_apart(g.stream());
+                limits.extend(found);
+                kept.push(TokenTree::Group(Group::new(g.delimiter(), inner)));
+            }
+            _ => kept.push(t),
+        }
+    }
+    (kept.into_iter().collect(), limits)
+}
+
 /// Whether the robot's moving links have no mass at its nominal values.
 fn has_no_mass(text: &str) -> bool {
     tvdyn_codegen::load(FILE, text, &Options::default()).is_ok_and(|m| {
@@ -478,6 +501,10 @@ fn property(text: &str) -> Result<(), String> {
             let tokens: proc_macro2::TokenStream = code
                 .parse()
                 .map_err(|e| format!("generated code does not lex: {e}"))?;
+            let (tokens, limits) = joint_limits_apart(tokens);
+            if has_ident(limits.into_iter().collect(), &["NAN", "NaN"]) {
+                return Err("a joint's limit is NaN".into());
+            }
             let (outside, center) = center_of_mass_apart(tokens);
             if has_non_finite_literal(outside) {
                 return Err("generated code has a NaN or infinite constant".into());
@@ -777,7 +804,11 @@ fn the_non_finite_check_sees_what_the_emitter_prints() {
         center_of_mass_apart(code.parse().unwrap())
     };
     let (outside, center) = apart(massless);
+    // its continuous joint has no limit: ∞ in JOINT_LIMITS, which the property sets apart
+    assert!(has_non_finite_literal(outside.clone()));
+    let (outside, limits) = joint_limits_apart(outside);
     assert!(has_no_mass(massless) && !has_non_finite_literal(outside));
+    assert!(has_ident(limits.into_iter().collect(), &["INFINITY"]));
     assert!(center.is_some_and(has_non_finite_literal));
     assert_eq!(property(massless), Ok(()));
     let (_, center) = apart(ROBOTS[0]);

@@ -22,6 +22,19 @@ fn code(label: &str, text: &str) -> String {
     tvdyn_codegen::emit_code(label, &load(label, text), "Case").unwrap()
 }
 
+/// The generated code without its `JOINT_LIMITS` constants: the one place a joint's `<limit>` (and whether
+/// it is continuous) shows.
+fn without_limits(code: &str) -> String {
+    let mut out = String::new();
+    let mut rest = code;
+    while let Some(at) = rest.find("const JOINT_LIMITS") {
+        let end = at + rest[at..].find(";\n").unwrap() + 2;
+        out.push_str(&rest[..at]);
+        rest = &rest[end..];
+    }
+    out + rest
+}
+
 /// `text` with each of `joints` written `type="fixed"`.
 fn written_fixed(text: &str, joints: &[&str]) -> String {
     joints.iter().fold(text.to_string(), |t, j| {
@@ -71,16 +84,59 @@ fn same_numbers(a: &SymbolicModel, b: &SymbolicModel, what: &str) {
 fn continuous_joint_is_one_angle_like_revolute() {
     // Pinocchio stores a continuous joint as (cos, sin); the dynamics in one angle is that of a revolute.
     assert_eq!(
-        code("a", &fixture("continuous.urdf")),
-        code("a", &fixture("revolute.urdf"))
+        without_limits(&code("a", &fixture("continuous.urdf"))),
+        without_limits(&code("a", &fixture("revolute.urdf")))
     );
 }
 
 #[test]
 fn joint_limits_and_dynamics_tags_do_not_enter_the_model() {
     assert_eq!(
-        code("a", &fixture("other_limits.urdf")),
-        code("a", &fixture("revolute.urdf"))
+        without_limits(&code("a", &fixture("other_limits.urdf"))),
+        without_limits(&code("a", &fixture("revolute.urdf")))
+    );
+}
+
+/// What the generated model carries as each moving joint's limits (`JOINT_LIMITS`): the `<limit>` as
+/// written, the URDF's defaults where it leaves a value out (a travel of 0 to 0, as urdfdom reads it), no
+/// travel limit on a continuous joint, none at all without `<limit>`; a held or fixed joint has none.
+#[test]
+fn joint_limits_are_carried_as_the_urdf_writes_them() {
+    let text = r#"<robot name="limits">
+  <link name="base"/>
+  <joint name="full" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/><limit lower="-2.5" upper="1.5" effort="80" velocity="2"/></joint>
+  <link name="a"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="no_travel" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/><limit effort="30" velocity="1"/></joint>
+  <link name="b"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="held" type="revolute"><parent link="b"/><child link="c"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="5" velocity="1"/></joint>
+  <link name="c"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="spin" type="continuous"><parent link="c"/><child link="d"/><axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="12" velocity="inf"/></joint>
+  <link name="d"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="lift" type="prismatic"><parent link="d"/><child link="e"/><axis xyz="0 0 1"/><limit lower="0" upper="0.4" velocity="0.5"/></joint>
+  <link name="e"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="free" type="revolute"><parent link="e"/><child link="f"/><axis xyz="0 0 1"/></joint>
+  <link name="f"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="flange" type="fixed"><parent link="f"/><child link="g"/><limit lower="-9" upper="9" effort="9" velocity="9"/></joint>
+  <link name="g"/>
+</robot>"#;
+    let options = Options::default().with_lock(vec!["held".to_string()]);
+    let m = tvdyn_codegen::load("limits.urdf", text, &options).unwrap_or_else(|e| panic!("{e}"));
+    let inf = f64::INFINITY;
+    let limits: Vec<[f64; 4]> = m
+        .joint_limits
+        .iter()
+        .map(|l| [l.lower, l.upper, l.velocity, l.effort])
+        .collect();
+    assert_eq!(m.joints, ["full", "no_travel", "spin", "lift", "free"]);
+    assert_eq!(
+        limits,
+        [
+            [-2.5, 1.5, 2.0, 80.0],
+            [0.0, 0.0, 1.0, 30.0],
+            [-inf, inf, inf, 12.0],
+            [0.0, 0.4, 0.5, inf],
+            [-inf, inf, inf, inf],
+        ]
     );
 }
 

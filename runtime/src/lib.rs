@@ -56,7 +56,8 @@ pub mod sim;
 pub mod trig;
 
 pub use model::{
-    BaseParameters, CenterOfMass, ControlStep, Kinematics, Model, Pose, Regressor, Terms,
+    BaseParameters, CenterOfMass, ControlStep, JointLimit, Kinematics, Model, Pose, Regressor,
+    Terms,
 };
 pub use nalgebra;
 pub use scalar::{Dual, Real};

@@ -102,6 +102,9 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
     const PHI1_NOMINAL: [f64; P1];
     /// Gravity in the root frame, m/s².
     const GRAVITY: [f64; 3];
+    /// The joints' `<limit>`s from the URDF, in the order of q: no term reads them; for a controller's
+    /// torque limits ([`crate::control::Saturate`]), a planner's travel and speed. Unlimited unless given.
+    const JOINT_LIMITS: [JointLimit; N] = [JointLimit::NONE; N];
 
     /// Inertia matrix M(q, φ1) (2.22): symmetric positive definite.
     fn mass_matrix<T: Real>(&self, q: &Vector<N, T>, phi1: &Vector<P1, T>) -> Matrix<N, N, T>;
@@ -573,6 +576,39 @@ pub trait BaseParameters<const N: usize, const P0: usize, const PB: usize> {
         let x = crate::linalg::solve_positive_definite(&(map * map.transpose()), &residual)?;
         let phi0 = reference + map.transpose() * x;
         phi0.iter().all(|v| v.is_finite()).then_some(phi0)
+    }
+}
+
+/// A joint's `<limit>` as the URDF writes it: travel, speed and effort. Where the URDF leaves a value out
+/// it reads as the URDF's default, as urdfdom (and so Pinocchio) reads it: a travel of 0 to 0 for a
+/// `lower` or `upper` left out of a revolute or prismatic joint's `<limit>`; a continuous joint's travel, or
+/// that of a joint without `<limit>`, −∞ to ∞; a speed or an effort left out ∞. Published files often write
+/// an effort or a speed of 0 for "not given" (561 revolute joints in the 417 URDFs of three public
+/// collections write an effort of 0): read them before handing them to a controller.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointLimit {
+    /// Lower end of the travel, rad or m.
+    pub lower: f64,
+    /// Upper end of the travel, rad or m.
+    pub upper: f64,
+    /// Largest speed, rad/s or m/s.
+    pub velocity: f64,
+    /// Largest torque or force, N·m or N.
+    pub effort: f64,
+}
+
+impl JointLimit {
+    /// No limit at all.
+    pub const NONE: JointLimit = JointLimit {
+        lower: f64::NEG_INFINITY,
+        upper: f64::INFINITY,
+        velocity: f64::INFINITY,
+        effort: f64::INFINITY,
+    };
+
+    /// Whether `q` is within the travel (the ends included).
+    pub fn contains(&self, q: f64) -> bool {
+        self.lower <= q && q <= self.upper
     }
 }
 

@@ -149,6 +149,7 @@ fn check_each_joint(urdf: &Urdf, errors: &mut Errors) {
     for joint in &urdf.joints {
         tree::check_joint_kind(joint, errors);
         tree::check_axis(joint, errors);
+        tree::check_limit(joint, errors);
         inertial::check_origin(errors, &joint.origin, &format!("joint \"{}\"", joint.name));
     }
 }

@@ -196,6 +196,32 @@ pub(super) fn check_axis(joint: &Joint, errors: &mut Errors) {
     }
 }
 
+/// A `<limit>`'s numbers are what the generated model carries as the joint's limits (`JOINT_LIMITS`), where
+/// a controller or a planner compares against them: a NaN compares false with everything, so it would
+/// hold no limit while reading as one. (±∞ is a limit: none.)
+pub(super) fn check_limit(joint: &Joint, errors: &mut Errors) {
+    let Some(limit) = joint.limit else {
+        return;
+    };
+    let values = [
+        ("lower", limit.lower),
+        ("upper", limit.upper),
+        ("effort", limit.effort),
+        ("velocity", limit.velocity),
+    ];
+    for (key, value) in values {
+        if value.is_some_and(f64::is_nan) {
+            errors.error(
+                limit.pos,
+                format!(
+                    "<limit> of joint \"{}\": {key} is NaN: expected a number (inf for no limit)",
+                    joint.name
+                ),
+            );
+        }
+    }
+}
+
 /// Exactly one root: the fixed base. Several roots are several robots (or a missing joint); none means every
 /// link has a parent, so the joints form a cycle. Returns the roots found.
 pub(super) fn check_one_root(

@@ -245,6 +245,7 @@ pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> Sym
     SymbolicModel {
         robot: chain.robot.clone(),
         joints: chain.joints.iter().map(|j| j.name.clone()).collect(),
+        joint_limits: chain.joints.iter().map(|j| j.limit).collect(),
         q: s.state.q,
         qd: s.state.qd,
         v: s.state.v,

@@ -207,6 +207,8 @@ pub struct SymbolicModel {
     pub robot: String,
     /// Joint names in chain order.
     pub joints: Vec<String>,
+    /// Their limits, in the same order.
+    pub joint_limits: Vec<crate::chain::JointLimit>,
     /// Joint coordinates q.
     pub q: Vec<Var>,
     /// Joint velocities q̇.

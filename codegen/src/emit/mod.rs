@@ -253,6 +253,8 @@ impl<'m> Emitter<'m> {
              pub const ROBOT: &'static str = {robot:?};\n\
              /// The joints, in chain order from the root (the order of q).\n\
              pub const JOINT_NAMES: [&'static str; {n}] = [{joints}];\n\
+             /// Their `<limit>`s: travel, speed, effort (±∞ where the URDF gives none).\n\
+             pub const JOINT_LIMITS: [::tvdyn::JointLimit; {n}] = [{limits}];\n\
              /// φ0, `body.field`.\n\
              pub const PHI0_NAMES: [&'static str; {p0}] = [{phi0_names}];\n\
              /// φ1, `link.field`.\n\
@@ -263,6 +265,7 @@ impl<'m> Emitter<'m> {
             robot = m.robot,
             snapped = snapped_doc(m),
             joints = strs(m.joints.iter().map(String::as_str)),
+            limits = joint_limits(&m.joint_limits),
             phi0_names = strs(m.phi0.iter().map(|p| p.name.as_str())),
             phi1_names = strs(m.phi1.iter().map(|p| p.name.as_str())),
             phi2_names = strs(m.phi2.iter().map(|p| p.name.as_str())),
@@ -277,6 +280,7 @@ impl<'m> Emitter<'m> {
             "{LINT_ALLOWS}impl ::tvdyn::Model<{n}, {p0}, {p1}> for {type_name} {{\n\
              const ROBOT: &'static str = Self::ROBOT;\n\
              const JOINT_NAMES: [&'static str; {n}] = Self::JOINT_NAMES;\n\
+             const JOINT_LIMITS: [::tvdyn::JointLimit; {n}] = Self::JOINT_LIMITS;\n\
              const PHI0_NAMES: [&'static str; {p0}] = Self::PHI0_NAMES;\n\
              const PHI1_NAMES: [&'static str; {p1}] = Self::PHI1_NAMES;\n\
              const PHI2_NAMES: [&'static str; {p1}] = Self::PHI2_NAMES;\n\
@@ -726,6 +730,20 @@ fn strs<'s>(xs: impl IntoIterator<Item = &'s str>) -> String {
 }
 
 /// Round-tripping literals, comma-separated.
+/// `::tvdyn::JointLimit { .. }, ..` of each joint.
+fn joint_limits(limits: &[crate::chain::JointLimit]) -> String {
+    let one = |l: &crate::chain::JointLimit| {
+        format!(
+            "::tvdyn::JointLimit {{ lower: {}, upper: {}, velocity: {}, effort: {} }}",
+            literal(l.lower),
+            literal(l.upper),
+            literal(l.velocity),
+            literal(l.effort)
+        )
+    };
+    limits.iter().map(one).collect::<Vec<_>>().join(", ")
+}
+
 fn literals(xs: impl IntoIterator<Item = f64>) -> String {
     xs.into_iter().map(literal).collect::<Vec<_>>().join(", ")
 }

@@ -109,6 +109,21 @@ impl JointKind {
     }
 }
 
+/// `<limit lower upper effort velocity>` of a joint, each attribute as written (`None` where left out).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limit {
+    /// `lower`: the travel's lower end, rad or m.
+    pub lower: Option<f64>,
+    /// `upper`: the travel's upper end.
+    pub upper: Option<f64>,
+    /// `effort`: the largest torque or force, N·m or N.
+    pub effort: Option<f64>,
+    /// `velocity`: the largest speed, rad/s or m/s.
+    pub velocity: Option<f64>,
+    /// Where `<limit>` is.
+    pub pos: Pos,
+}
+
 /// `<joint>`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Joint {
@@ -128,10 +143,9 @@ pub struct Joint {
     pub axis: ([f64; 3], Pos),
     /// `<mimic>`, if present.
     pub mimic: Option<Mimic>,
-    /// `<limit lower upper>` where both are numbers (the URDF's travel of a revolute or prismatic joint),
-    /// and where `<limit>` is. Read for `lock`'s check of a coordinate only: no term depends on it, so a
-    /// limit that is not numbers is left as before, unread.
-    pub limit: Option<(f64, f64, Pos)>,
+    /// `<limit>`, if present: no term depends on it; `lock` checks a coordinate against its travel, and the
+    /// generated model carries it (`JOINT_LIMITS`).
+    pub limit: Option<Limit>,
     /// Where `lock` made the joint fixed ([`crate::lock`]): its type before and the coordinate it is held
     /// at, rad or m, so that its fixed transform is the `<origin>` followed by that motion. `None` as
     /// parsed.

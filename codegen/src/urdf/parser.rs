@@ -2,7 +2,7 @@
 
 use super::near_miss::near_miss;
 use super::xml::{is_non_finite_word, LineIndex};
-use super::{Annotation, FluxKind, Inertial, Joint, JointKind, Link, Mimic, Origin, Urdf};
+use super::{Annotation, FluxKind, Inertial, Joint, JointKind, Limit, Link, Mimic, Origin, Urdf};
 use crate::diag::{Errors, Pos};
 
 /// Where `node` is, for a message: `joint "j"`, `the <inertial> of link "a"`, `<visual>`.
@@ -709,10 +709,10 @@ impl<'a, 'input> Parser<'a, 'input> {
             _ => self.joint_axis(node, &what, pos)?,
         };
         let mimic = self.named(node, "mimic").next().map(|m| self.mimic(m));
-        let limit = self.named(node, "limit").next().and_then(|l| {
-            let number = |key| l.attribute(key).and_then(|v| v.trim().parse::<f64>().ok());
-            Some((number("lower")?, number("upper")?, self.pos(l)))
-        });
+        let limit = self
+            .named(node, "limit")
+            .next()
+            .map(|l| self.limit(l, &what));
         Some(Joint {
             name,
             pos,
@@ -725,6 +725,19 @@ impl<'a, 'input> Parser<'a, 'input> {
             mimic,
             held: None,
         })
+    }
+
+    /// `<limit>`: each of its numbers as written, an attribute that is not a number refused (a NaN by the
+    /// checks).
+    fn limit(&mut self, node: XmlNode<'a, 'input>, what: &str) -> Limit {
+        let label = format!("<limit> of {what}");
+        Limit {
+            lower: self.numbers::<1>(node, "lower", &label).map(|[x]| x),
+            upper: self.numbers::<1>(node, "upper", &label).map(|[x]| x),
+            effort: self.numbers::<1>(node, "effort", &label).map(|[x]| x),
+            velocity: self.numbers::<1>(node, "velocity", &label).map(|[x]| x),
+            pos: self.pos(node),
+        }
     }
 
     /// The joint's `type`, one of URDF's six.
