@@ -314,7 +314,7 @@ impl core::fmt::Display for UnphysicalInertia {
 /// no body has: principal moments past the triangle inequality (one larger than the sum of the other two,
 /// which a tensor with a negative moment is too), or a non-zero tensor on a mass that is zero. The same
 /// rules as the generator's for the URDF and `tvdyn eval`'s for a state, to 1e-9 of the tensor's largest
-/// entry. Such a tensor can leave M positive definite (the rest of the arm outweighs it), so forward
+/// entry (16 of T's epsilons where that is more: an f32's rounding of a thin plate's moments). Such a tensor can leave M positive definite (the rest of the arm outweighs it), so forward
 /// dynamics alone would not see it. Links whose inertia is constant (in φ0) are not read; nor a mass
 /// below zero, which [`unphysical_parameter`] names.
 pub fn unphysical_inertia<T: Real>(
@@ -458,7 +458,10 @@ fn check_tensor<T: Real>(
 ) -> Option<UnphysicalInertia> {
     let inertia: [f64; 6] = core::array::from_fn(|k| values[at.ixx + k].to_f64());
     let mass = at.mass.map(|k| values[k].to_f64());
-    if physical_inertia(mass, &inertia) {
+    // A tensor on the triangle's edge (a thin plate, izz = ixx + iyy) rounded to T can pass it by a few
+    // of T's ulps (f32: 8e-8 of izz): allow for that, and 1e-9 in f64.
+    let tolerance = (16.0 * T::EPSILON).max(1e-9);
+    if physical_inertia(mass, &inertia, tolerance) {
         return None;
     }
     let name = names[at.ixx];
@@ -471,11 +474,11 @@ fn check_tensor<T: Real>(
 
 /// Whether a body of `mass` (where known) can have the tensor `[xx, xy, xz, yy, yz, zz]` about its centre
 /// of mass: none on a zero mass, and Σ = ½ tr(J) I − J (the second moment of the mass distribution)
-/// positive semi-definite to 1e-9 of the largest entry, whose eigenvalues ½ (λj + λk − λi) are the
-/// triangle inequalities of J's principal moments (two of them summed give each λ ≥ 0). Σ + 1e-9 I is
-/// tested positive definite by its leading principal minors (Sylvester), in a few dozen operations: the
-/// simulator asks at every evaluation of the plant.
-fn physical_inertia(mass: Option<f64>, j: &[f64; 6]) -> bool {
+/// positive semi-definite to `tolerance` of the largest entry, whose eigenvalues ½ (λj + λk − λi) are the
+/// triangle inequalities of J's principal moments (two of them summed give each λ ≥ 0). Σ + tolerance I
+/// is tested positive definite by its leading principal minors (Sylvester), in a few dozen operations:
+/// the simulator asks at every evaluation of the plant.
+fn physical_inertia(mass: Option<f64>, j: &[f64; 6], tolerance: f64) -> bool {
     let scale = j.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if scale == 0.0 {
         return true;
@@ -485,7 +488,7 @@ fn physical_inertia(mass: Option<f64>, j: &[f64; 6]) -> bool {
     }
     let unit = 1.0 / scale;
     let [xx, xy, xz, yy, yz, zz] = j.map(|x| x * unit);
-    let h = 0.5 * (xx + yy + zz) + 1e-9;
+    let h = 0.5 * (xx + yy + zz) + tolerance;
     let (a, b, c) = (h - xx, -xy, -xz);
     let (d, e, f) = (h - yy, -yz, h - zz);
     let minor2 = a * d - b * b;
@@ -933,7 +936,7 @@ mod tests {
         assert!(worst < 1.0, "{worst} × (1e-9 of the angle + 1e-15)");
         assert_eq!(base.orientation_error(&base), Vector::<3>::zeros());
         // a half turn less a little is reached the short way, not by the angle 2π − θ
-        let w = Vector::<3>::new(0.0, 0.0, 3.14);
+        let w = Vector::<3>::new(0.0, 0.0, core::f64::consts::PI - 0.002);
         let turned = Pose {
             position: Vector::zeros(),
             rotation: rotation_of(w) * base.rotation,
@@ -996,6 +999,36 @@ mod tests {
         let mut values = [0.8, mass, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
         values[2..].copy_from_slice(&inertia);
         unphysical_inertia(&CUP, &values)
+    }
+
+    /// A thin plate is on the triangle's edge (izz = ixx + iyy): in f32 its rounded moments can pass it by
+    /// 8e-8 of izz, which the f64 check's 1e-9 would refuse (the outside review's f32 computed torque refused
+    /// the URDF's own nominal plate, 332 of 1000 scaled plates); a tensor past it by more is still refused.
+    #[test]
+    fn an_f32_plate_on_the_triangles_edge_is_a_body() {
+        let names = [
+            "plate.m",
+            "plate.ixx",
+            "plate.ixy",
+            "plate.ixz",
+            "plate.iyy",
+            "plate.iyz",
+            "plate.izz",
+        ];
+        let (mut refused_f64, mut refused_f32) = (0, 0);
+        for k in 0..1000 {
+            let scale = 0.5 + k as f64 / 700.0;
+            let (xx, yy) = (0.0032 * scale, 0.0053 * scale * (1.0 + k as f64 / 3000.0));
+            let plate = [1.2, xx, 0.0, 0.0, yy, 0.0, xx + yy];
+            refused_f64 += usize::from(unphysical_inertia(&names, &plate).is_some());
+            let rounded = plate.map(|x| x as f32);
+            refused_f32 += usize::from(unphysical_inertia(&names, &rounded).is_some());
+        }
+        assert_eq!((refused_f64, refused_f32), (0, 0));
+        let past = [1.2f32, 0.0032, 0.0, 0.0, 0.0053, 0.0, 0.0085 * (1.0 + 1e-5)];
+        assert!(unphysical_inertia(&names, &past).is_some());
+        let past = [1.2f64, 0.0032, 0.0, 0.0, 0.0053, 0.0, 0.0085 * (1.0 + 1e-8)];
+        assert!(unphysical_inertia(&names, &past).is_some());
     }
 
     #[test]

@@ -75,11 +75,15 @@ pub trait Real:
     fn tanh(self) -> Self;
     /// Neither infinite nor NaN (for a dual number: nor any derivative).
     fn is_finite(self) -> bool;
+    /// The gap between 1 and the next value of the type, as an `f64` (f64's by default, f32's for f32):
+    /// how far a check of values in this type must allow for their rounding.
+    const EPSILON: f64 = f64::EPSILON;
 }
 
 macro_rules! float {
     ($t:ty, $libm_sin:ident, $libm_cos:ident, $libm_sincos:ident, $libm_sqrt:ident, $libm_tanh:ident $(, $all:item)*) => {
         impl Real for $t {
+            const EPSILON: f64 = <$t>::EPSILON as f64;
             #[inline(always)]
             fn from_f64(x: f64) -> Self {
                 x as $t
