@@ -177,6 +177,62 @@ fn dual_against_differences<
     worst
 }
 
+/// The partials `tvdyn::derivatives` takes in closed form (∂τ/∂q̇ = 2C + F, the forward dynamics'
+/// through M⁻¹ and the inverse dynamics' ∂τ/∂q) against dual numbers seeded on every input of the
+/// generated code, one pass each (q̇ of the inverse dynamics; q, q̇ and τ of the forward dynamics'
+/// closed form), the way they were computed before: the same to 1e-12 of each matrix's largest entry.
+fn closed_forms_against_seeded_passes<
+    const N: usize,
+    const P0: usize,
+    const P1: usize,
+    M: Model<N, P0, P1>,
+>(
+    model: &M,
+    seed: u64,
+) -> f64 {
+    let seeded = |x: &Vector<N>| Vector::<N, Dual<N>>::from_fn(|i, _| Dual::variable(x[i], i));
+    let jacobian = |y: Vector<N, Dual<N>>| Matrix::<N, N>::from_fn(|i, k| y[i].du[k]);
+    let c = |x: &Vector<N>| x.map(Dual::<N>::constant);
+    let mut rng = Rng::new(seed);
+    let phi1 = model.phi1_nominal() * 1.3;
+    let phi2 = Vector::<P1>::from_fn(|i, _| if i == 0 { -0.4 } else { -1e-3 });
+    let (p1, p2) = (phi1.map(Dual::<N>::constant), phi2.map(Dual::<N>::constant));
+    let mut worst = 0.0f64;
+    for [q, qd, qdd] in states::<N>(&mut rng) {
+        let d = derivatives::inverse_dynamics(model, &q, &qd, &qdd, &phi1, &phi2);
+        let qd_s = seeded(&qd);
+        let by_qd = jacobian(model.inverse_dynamics(&c(&q), &qd_s, &qd_s, &c(&qdd), &p1, &p2));
+        let f = derivatives::forward_dynamics(model, &q, &qd, &d.tau, &phi1, &phi2).unwrap();
+        let fd = |q, qd, tau| jacobian(model.forward_dynamics(&q, &qd, &tau, &p1, &p2).unwrap());
+        let by = [
+            fd(seeded(&q), c(&qd), c(&d.tau)),
+            fd(c(&q), seeded(&qd), c(&d.tau)),
+            fd(c(&q), c(&qd), seeded(&d.tau)),
+        ];
+        for (name, closed, dual) in [
+            ("∂τ/∂q̇", d.dtau_dqd, by_qd),
+            ("∂q̈/∂q", f.dqdd_dq, by[0]),
+            ("∂q̈/∂q̇", f.dqdd_dqd, by[1]),
+            ("∂q̈/∂τ", f.dqdd_dtau, by[2]),
+        ] {
+            let e = rel(&closed, &dual);
+            assert!(e <= 1e-12, "{}: {name} {e:e} off the seeded pass", M::ROBOT);
+            worst = worst.max(e);
+        }
+    }
+    worst
+}
+
+#[test]
+fn the_closed_form_partials_are_those_of_seeded_dual_numbers() {
+    let worst = [
+        closed_forms_against_seeded_passes(&tvdyn_robots::NskTwoLink, 4),
+        closed_forms_against_seeded_passes(&Ur5Payload, 5),
+        closed_forms_against_seeded_passes(&PandaPayload, 6),
+    ];
+    eprintln!("closed forms against seeded dual numbers, worst relative differences {worst:?}");
+}
+
 #[test]
 fn dual_numbers_give_the_exact_partials_of_the_time_varying_dynamics() {
     let worst = [

@@ -1,7 +1,10 @@
 //! Exact first derivatives of the time-varying dynamics, for linearisation (model-predictive control, an
-//! extended Kalman filter, identification): the generated code evaluated once per seeded input on
-//! [`Dual`] numbers (forward-mode automatic differentiation), so the partials are exact to rounding, not
-//! finite differences, and cost a few evaluations of the model. Allocation-free.
+//! extended Kalman filter, identification): ∂τ/∂q by the generated code evaluated on [`Dual`] numbers
+//! seeded on q (forward-mode automatic differentiation), the rest in closed form from the f64 terms, so the
+//! partials are exact to rounding, not finite differences. Allocation-free. Exact, not cheap: one pass
+//! on `Dual<N>` costs about as much as 2N evaluations in f64 (`cargo bench --bench derivatives`: the
+//! UR5's inverse-dynamics partials 2.5 µs, 16 × its f64 inverse dynamics, the forward dynamics' 3.5 µs,
+//! 21 ×; the Panda's 22 × and 33 ×), and the dual-number code takes minutes to compile in release.
 //!
 //! ```
 //! # #[derive(tvdyn::Model)]
@@ -68,8 +71,10 @@ fn split<const N: usize>(y: &Vector<N, Dual<N>>) -> (Vector<N>, Matrix<N, N>) {
     (y.map(|d| d.re), Matrix::<N, N>::from_fn(|i, k| y[i].du[k]))
 }
 
-/// τ and ∂τ/∂q, ∂τ/∂q̇, ∂τ/∂q̈ of the inverse dynamics at (q, q̇, q̈, φ1, φ2), by two passes of the generated
-/// terms on dual numbers (q seeded, then q̇) and M.
+/// τ and ∂τ/∂q, ∂τ/∂q̇, ∂τ/∂q̈ of the inverse dynamics at (q, q̇, q̈, φ1, φ2): ∂τ/∂q by one pass of the
+/// generated terms on dual numbers (q seeded); the rest in closed form from the f64 terms, ∂τ/∂q̈ = M and
+/// ∂τ/∂q̇ = 2C + F, since C q̇ = Σ Γ_ijk q̇_j q̇_k with Christoffel symbols symmetric in j, k (2.35), whose
+/// derivative in q̇_j is 2 Σ_k Γ_ijk q̇_k = 2 C_ij (F and the jets' Q do not depend on q̇).
 pub fn inverse_dynamics<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
     model: &M,
     q: &Vector<N>,
@@ -82,19 +87,19 @@ pub fn inverse_dynamics<const N: usize, const P0: usize, const P1: usize, M: Mod
     let (qd_c, qdd_c) = (constant::<N, N>(qd), constant::<N, N>(qdd));
     let by_q = model.inverse_dynamics(&seeded(q), &qd_c, &qd_c, &qdd_c, &p1, &p2);
     let (tau, dtau_dq) = split(&by_q);
-    let qd_s = seeded(qd);
-    let by_qd = model.inverse_dynamics(&constant::<N, N>(q), &qd_s, &qd_s, &qdd_c, &p1, &p2);
-    let (_, dtau_dqd) = split(&by_qd);
+    let terms = model.terms(q, qd, phi1, phi2);
     InverseDynamicsPartials {
         tau,
         dtau_dq,
-        dtau_dqd,
-        dtau_dqdd: model.mass_matrix(q, phi1),
+        dtau_dqd: terms.coriolis * 2.0 + terms.mass_rate_term,
+        dtau_dqdd: terms.mass_matrix,
     }
 }
 
-/// q̈ and ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ of the forward dynamics at (q, q̇, τ, φ1, φ2), by three passes of the
-/// generated forward dynamics on dual numbers; `None` where M is not positive definite.
+/// q̈ and ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ of the forward dynamics at (q, q̇, τ, φ1, φ2); `None` where M is not
+/// positive definite. q̈ is the generated forward dynamics'; its partials are the inverse dynamics'
+/// at that q̈ through M⁻¹ (τ = ID(q, q̇, q̈) held fixed: ∂q̈/∂q = −M⁻¹ ∂τ/∂q, ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇,
+/// ∂q̈/∂τ = M⁻¹), so one pass on dual numbers, not one per input.
 pub fn forward_dynamics<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
     model: &M,
     q: &Vector<N>,
@@ -103,20 +108,19 @@ pub fn forward_dynamics<const N: usize, const P0: usize, const P1: usize, M: Mod
     phi1: &Vector<P1>,
     phi2: &Vector<P1>,
 ) -> Option<ForwardDynamicsPartials<N>> {
-    let (p1, p2) = (constant::<P1, N>(phi1), constant::<P1, N>(phi2));
-    let (q_c, qd_c, tau_c) = (
-        constant::<N, N>(q),
-        constant::<N, N>(qd),
-        constant::<N, N>(tau),
-    );
-    let by_q = model.forward_dynamics(&seeded(q), &qd_c, &tau_c, &p1, &p2)?;
-    let by_qd = model.forward_dynamics(&q_c, &seeded(qd), &tau_c, &p1, &p2)?;
-    let by_tau = model.forward_dynamics(&q_c, &qd_c, &seeded(tau), &p1, &p2)?;
-    let (qdd, dqdd_dq) = split(&by_q);
-    Some(ForwardDynamicsPartials {
+    let qdd = model.forward_dynamics(q, qd, tau, phi1, phi2)?;
+    let id = inverse_dynamics(model, q, qd, &qdd, phi1, phi2);
+    let m_inverse = nalgebra::Cholesky::new(id.dtau_dqdd)?.inverse();
+    let partials = ForwardDynamicsPartials {
         qdd,
-        dqdd_dq,
-        dqdd_dqd: split(&by_qd).1,
-        dqdd_dtau: split(&by_tau).1,
-    })
+        dqdd_dq: -(m_inverse * id.dtau_dq),
+        dqdd_dqd: -(m_inverse * id.dtau_dqd),
+        dqdd_dtau: m_inverse,
+    };
+    let finite = partials
+        .dqdd_dq
+        .iter()
+        .chain(partials.dqdd_dqd.iter())
+        .all(|x| x.is_finite());
+    finite.then_some(partials)
 }
