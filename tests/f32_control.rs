@@ -4,8 +4,8 @@
 //! in f64: the f32 loop tracks as the f64 one does, and its torques stay within rounding of the f64 ones.
 
 use tvdyn::control::{
-    AdaptiveRobust, AdaptiveRobustGains, ComputedTorque, Controller, Gains, InnerLaw, Measurement,
-    NominalModel, Pd, Reference, RegressorNorm, Torque,
+    AdaptiveRobust, AdaptiveRobustGains, ComputedTorque, Controller, Gains, InScalar, InnerLaw,
+    Measurement, NominalModel, Pd, Reference, RegressorNorm,
 };
 use tvdyn::sim::{FnSchedule, Plant, Sensing, Simulator};
 use tvdyn::{Model, Real, Vector};
@@ -13,30 +13,6 @@ use tvdyn_examples::experiment::{
     self, gains, FLOW_RATE, TORQUE_LIMIT, TS, VESSEL_INERTIA, VESSEL_MASS,
 };
 use tvdyn_robots::NskTwoLink;
-
-/// An f32 controller in an f64 loop: the measurement and the reference rounded to f32 (what an MCU's
-/// sensors and trajectory generator hand it), the torque widened back.
-struct InF32<C>(C);
-
-impl<C: Controller<2, f32>> Controller<2> for InF32<C> {
-    fn step(&mut self, t: f64, m: &Measurement<2>, r: &Reference<2>) -> Torque<2> {
-        let f = |x: &Vector<2>| x.map(|v| v as f32);
-        let m = Measurement {
-            q: f(&m.q),
-            qd: f(&m.qd),
-        };
-        let r = Reference {
-            q: f(&r.q),
-            qd: f(&r.qd),
-            qdd: f(&r.qdd),
-        };
-        self.0.step(t as f32, &m, &r).map(|tau| tau.map(f64::from))
-    }
-
-    fn reset(&mut self) {
-        self.0.reset();
-    }
-}
 
 /// The three controllers in the scalar `T`, with the experiment's gains.
 fn controllers<T: Real>() -> [Box<dyn Controller<2, T>>; 3] {
@@ -114,13 +90,13 @@ fn pd_computed_torque_and_adaptive_robust_control_run_in_f32() {
     {
         let (rms64, log64) = run(&mut *c64);
         // The f32 controller on the f64 loop's own samples: every step's torque within rounding.
-        let mut replay = InF32(c32_replay);
+        let mut replay = InScalar::<_, f32>::new(c32_replay);
         let tau32 = log64
             .iter()
             .map(|(t, m, r, _)| replay.step(*t, m, r).unwrap());
         let stepwise = torque_difference(log64.iter().map(|s| s.3), tau32);
         // The f32 controller closing the loop itself.
-        let (rms32, log32) = run(&mut InF32(c32));
+        let (rms32, log32) = run(&mut InScalar::<_, f32>::new(c32));
         let closed = torque_difference(log64.iter().map(|s| s.3), log32.iter().map(|s| s.3));
         eprintln!(
             "{name}: f32 torques within {stepwise:.1e} of the f64 ones on the same samples; in closed loop RMS error f64 {rms64:.4e}, f32 {rms32:.4e} rad, torques within {closed:.1e} of the peak"

@@ -13,7 +13,7 @@
 
 use tvdyn::control::{
     AdaptiveRobust, AdaptiveRobustForm, AdaptiveRobustGains, BoundingFunction, Compensator,
-    ComputedTorque, ControlError, Controller, Gains, InnerLaw, IntegralSaturation,
+    ComputedTorque, ControlError, Controller, Gains, InScalar, InnerLaw, IntegralSaturation,
     IntegralSaturationGains, Measurement, NominalModel, Pd, PolynomialAdaptive, Reference,
     RegressorNorm, Robust, Saturate,
 };
@@ -780,5 +780,57 @@ fn constructors_refuse_the_remaining_preconditions_by_name() {
         order_0.with_nominal_rates_in_k1().map(drop),
         "nominal",
         "got K = 1",
+    );
+}
+
+/// An f32 controller in an f64 loop: the sample rounded to f32, the torque and the estimates widened, an
+/// error passed on; the same law as in f64 to f32's rounding.
+#[test]
+fn in_scalar_runs_an_f32_controller_on_f64_samples() {
+    let f = |x: f64| x as f32;
+    let n = nominal();
+    let nominal32 = NominalModel::new(Toy, n.phi0.map(f), n.phi1.map(f), n.phi2.map(f));
+    let g = gains();
+    let gains32 = Gains {
+        kd: g.kd.map(f),
+        lambda: g.lambda.map(f),
+    };
+    let b = bound(2.0, 0.5, [2.0, 1.0]);
+    let bound32 = AdaptiveRobustGains {
+        kr: f(b.kr),
+        eps: f(b.eps),
+        gamma: b.gamma.map(f),
+        norm: b.norm,
+    };
+    let law32 = InnerLaw::new(nominal32, gains32).unwrap();
+    let mut c32 = InScalar::<_, f32>::new(AdaptiveRobust::new(law32, bound32, 0.01).unwrap());
+    let mut c64 = AdaptiveRobust::new(law(), b, 0.01).unwrap();
+    for k in 0..3 {
+        let t = 0.01 * k as f64;
+        let (tau32, tau64) = (
+            c32.step(t, &meas(), &refr()).unwrap(),
+            c64.step(t, &meas(), &refr()).unwrap(),
+        );
+        assert!(
+            (tau32 - tau64).norm() <= 1e-6 * tau64.norm(),
+            "{tau32} {tau64}"
+        );
+    }
+    let (mut e32, mut e64) = ([0.0; 4], [0.0; 4]);
+    assert_eq!((c32.estimates(&mut e32), c64.estimates(&mut e64)), (2, 2));
+    assert!(e32
+        .iter()
+        .zip(&e64)
+        .all(|(a, b)| (a - b).abs() <= 1e-6 * b.abs()));
+    let glitch = Measurement {
+        q: Vector::<2>::new(f64::NAN, 0.0),
+        qd: Vector::zeros(),
+    };
+    assert_eq!(
+        c32.step(0.03, &glitch, &refr()),
+        Err(ControlError::NonFiniteInput {
+            input: "measurement.q",
+            index: 0
+        })
     );
 }

@@ -1,4 +1,4 @@
-//! Cases 1 and 2 of section 4.4, and a torque-limit wrapper.
+//! Cases 1 and 2 of section 4.4, a torque-limit wrapper, and a controller in another scalar in an f64 loop.
 
 use super::{
     check_inputs, check_torque, clamp_symmetric, ControlError, Controller, GainError, Gains,
@@ -131,3 +131,59 @@ impl<C: Controller<N, T>, const N: usize, T: Real> Controller<N, T> for Saturate
         self.inner.estimates(out)
     }
 }
+
+/// A controller computing in the scalar `T` (an MCU's `f32`) run by an `f64` loop, as the
+/// [`crate::sim::Simulator`]'s: each sample's time, measurement and reference rounded to `T` (what the
+/// MCU's sensors and trajectory generator hand it), its torque widened back to `f64`. So a simulation
+/// closes the loop through the rounding the controller will see on the target.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InScalar<C, T> {
+    /// The controller in `T`.
+    pub inner: C,
+    scalar: core::marker::PhantomData<T>,
+}
+
+impl<C, T> InScalar<C, T> {
+    /// Wraps `inner`, a controller in `T`.
+    pub fn new(inner: C) -> Self {
+        Self {
+            inner,
+            scalar: core::marker::PhantomData,
+        }
+    }
+}
+
+impl<C: Controller<N, T>, const N: usize, T: Real> Controller<N> for InScalar<C, T> {
+    fn step(&mut self, t: f64, m: &Measurement<N>, r: &Reference<N>) -> Torque<N> {
+        let round = |x: &Vector<N>| x.map(T::from_f64);
+        let m = Measurement {
+            q: round(&m.q),
+            qd: round(&m.qd),
+        };
+        let r = Reference {
+            q: round(&r.q),
+            qd: round(&r.qd),
+            qdd: round(&r.qdd),
+        };
+        let tau = self.inner.step(T::from_f64(t), &m, &r)?;
+        Ok(tau.map(T::to_f64))
+    }
+
+    fn reset(&mut self) {
+        self.inner.reset();
+    }
+
+    /// The first [`IN_SCALAR_ESTIMATES`] estimates, widened to `f64` (through a buffer on the stack:
+    /// nothing allocates).
+    fn estimates(&self, out: &mut [f64]) -> usize {
+        let mut buffer = [T::zero(); IN_SCALAR_ESTIMATES];
+        let n = self.inner.estimates(&mut buffer).min(out.len());
+        for (o, b) in out.iter_mut().zip(&buffer[..n]) {
+            *o = b.to_f64();
+        }
+        n
+    }
+}
+
+/// The most estimates [`InScalar`]'s [`Controller::estimates`] passes on.
+pub const IN_SCALAR_ESTIMATES: usize = 256;

@@ -69,7 +69,7 @@ mod law;
 mod robust;
 
 pub use adaptive::PolynomialAdaptive;
-pub use basic::{ComputedTorque, Pd, Saturate};
+pub use basic::{ComputedTorque, InScalar, Pd, Saturate, IN_SCALAR_ESTIMATES};
 pub use law::{Gains, InnerLaw};
 pub use robust::{
     AdaptiveRobust, AdaptiveRobustForm, AdaptiveRobustGains, BoundingFunction, Compensator,
