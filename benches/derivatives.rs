@@ -8,7 +8,7 @@ use criterion::{
 };
 use std::hint::black_box;
 use tvdyn::{derivatives, Dual, Matrix, Model, Vector};
-use tvdyn_benches::{states, Panda, Ur5, K};
+use tvdyn_benches::{cycle, states, Panda, Ur5};
 use tvdyn_tests::properties::Rng;
 
 fn seeded<const N: usize>(x: &Vector<N>) -> Vector<N, Dual<N>> {
@@ -29,11 +29,7 @@ fn group<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
 ) {
     let st = states::<N, P0, P1, M>(&mut Rng::new(12345));
     let m = black_box(model);
-    let mut i = 0usize;
-    let mut next = move || {
-        i = (i + 1) % K;
-        i
-    };
+    let mut next = cycle();
     g.bench_function("inverse_dynamics_f64", |b| {
         b.iter(|| {
             let s = black_box(&st[next()]);

@@ -4,7 +4,7 @@
 use criterion::{measurement::WallTime, BenchmarkGroup};
 use std::hint::black_box;
 use tvdyn::Model;
-use tvdyn_benches::{states, K};
+use tvdyn_benches::{cycle, states};
 use tvdyn_tests::properties::Rng;
 
 /// One benchmark per term, the regressor, and all of them for one state (`terms()` + `regressor()`).
@@ -14,11 +14,7 @@ pub fn terms<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P
 ) {
     let st = states::<N, P0, P1, M>(&mut Rng::new(12345));
     let m = black_box(model);
-    let mut i = 0usize;
-    let mut next = move || {
-        i = (i + 1) % K;
-        i
-    };
+    let mut next = cycle();
     g.bench_function("M", |b| {
         b.iter(|| {
             let s = black_box(&st[next()]);

@@ -62,6 +62,15 @@ pub struct Gen3Lite;
 /// States cycled through.
 pub const K: usize = 256;
 
+/// The index of the next of the [`K`] states, round and round: a benchmark's `st[next()]`.
+pub fn cycle() -> impl FnMut() -> usize {
+    let mut i = 0usize;
+    move || {
+        i = (i + 1) % K;
+        i
+    }
+}
+
 #[derive(Clone, Copy, Debug)]
 pub struct State<const N: usize, const P1: usize> {
     pub q: Vector<N>,
