@@ -32,7 +32,7 @@
 //! that tests them, [`Kinematics`] the frames' poses, Jacobians and biases, [`derivatives`] exact partials.
 //! The repository's README walks through all of it.
 
-//! Without the default `std` feature the crate is `#![no_std]` (the trigonometry from `libm`): the models,
+//! Without the default `std` feature the crate is `#![no_std]` (f64's trigonometry from `libm`, f32's its own): the models,
 //! the controllers and their gains build for a microcontroller (`thumbv7em-none-eabihf`, see README); the
 //! closed-loop simulation needs `std`. With the default `dispatch` feature, the large generated functions
 //! run, on an x86-64 CPU with AVX2 and FMA, in a copy compiled for them and chosen at run time

@@ -81,7 +81,7 @@ pub trait Real:
 }
 
 macro_rules! float {
-    ($t:ty, $libm_sin:ident, $libm_cos:ident, $libm_sincos:ident, $libm_sqrt:ident, $libm_tanh:ident $(, $all:item)*) => {
+    ($t:ty, $libm_sqrt:ident, $libm_tanh:ident $(, $all:item)*) => {
         impl Real for $t {
             const EPSILON: f64 = <$t>::EPSILON as f64;
             #[inline(always)]
@@ -91,27 +91,6 @@ macro_rules! float {
             #[inline(always)]
             fn to_f64(self) -> f64 {
                 self as f64
-            }
-            #[inline(always)]
-            fn sin(self) -> Self {
-                #[cfg(feature = "std")]
-                return <$t>::sin(self);
-                #[cfg(not(feature = "std"))]
-                return libm::$libm_sin(self);
-            }
-            #[inline(always)]
-            fn cos(self) -> Self {
-                #[cfg(feature = "std")]
-                return <$t>::cos(self);
-                #[cfg(not(feature = "std"))]
-                return libm::$libm_cos(self);
-            }
-            #[inline(always)]
-            fn sin_cos(self) -> (Self, Self) {
-                #[cfg(feature = "std")]
-                return <$t>::sin_cos(self);
-                #[cfg(not(feature = "std"))]
-                return libm::$libm_sincos(self);
             }
             $($all)*
             #[inline(always)]
@@ -147,11 +126,29 @@ macro_rules! float {
 
 float!(
     f64,
-    sin,
-    cos,
-    sincos,
     sqrt,
     tanh,
+    #[inline(always)]
+    fn sin(self) -> Self {
+        #[cfg(feature = "std")]
+        return f64::sin(self);
+        #[cfg(not(feature = "std"))]
+        return libm::sin(self);
+    },
+    #[inline(always)]
+    fn cos(self) -> Self {
+        #[cfg(feature = "std")]
+        return f64::cos(self);
+        #[cfg(not(feature = "std"))]
+        return libm::cos(self);
+    },
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        #[cfg(feature = "std")]
+        return f64::sin_cos(self);
+        #[cfg(not(feature = "std"))]
+        return libm::sincos(self);
+    },
     #[inline(always)]
     fn sin_cos_all<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         crate::trig::sin_cos_f64(x, <f64 as Real>::sin_cos)
@@ -161,7 +158,25 @@ float!(
         crate::trig::sin_cos_f64_fused(x, <f64 as Real>::sin_cos)
     }
 );
-float!(f32, sinf, cosf, sincosf, sqrtf, tanhf);
+// f32's trigonometry in f32 arithmetic alone, with and without std, so that a host runs the bits a
+// single-precision FPU does (libm's `sincosf` computes in f64: software on a Cortex-M4F).
+float!(
+    f32,
+    sqrtf,
+    tanhf,
+    #[inline(always)]
+    fn sin(self) -> Self {
+        crate::trig::sin_cos_f32(self).0
+    },
+    #[inline(always)]
+    fn cos(self) -> Self {
+        crate::trig::sin_cos_f32(self).1
+    },
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        crate::trig::sin_cos_f32(self)
+    }
+);
 
 /// A dual number with `K` infinitesimal parts: `re + Σ du[k] εₖ` with `εₖ εₗ = 0`. Every operation carries
 /// the exact first derivatives along, so that a model evaluated at `q + Σ eₖ εₖ` returns its value and its

@@ -1,4 +1,5 @@
-//! The sines and cosines of all joint angles of a generated function at once, for `f64`.
+//! The sines and cosines of all joint angles of a generated function at once, for `f64`; and an `f32`
+//! routine in f32 arithmetic alone ([`sin_cos_f32`]), for a single-precision FPU.
 //!
 //! Every generated function starts from sin qᵢ and cos qᵢ of its joints. One libm `sincos` call per joint
 //! costs about 120 instructions with a rounding-mode save and restore (callgrind, glibc 2.36): on a 7-joint
@@ -157,9 +158,90 @@ fn kernel_cos(x: f64, y: f64, mad: impl Fn(f64, f64, f64) -> f64) -> f64 {
     w + (((1.0 - w) - hz) + mad(z, r, -(x * y)))
 }
 
+/// Largest |x| [`sin_cos_f32`] reduces itself: k < 2¹³, where k times each part of π/2 but the last is exact.
+pub const REDUCED_MAX_F32: f32 = 8192.0;
+
+/// π/2 in three parts for f32 (Cephes' π/4 parts doubled): the first two with 9 and 11 significant bits,
+/// so that k·part is exact for |k| < 2¹³.
+const PIO2_1F: f32 = 1.570_312_5;
+const PIO2_2F: f32 = 4.837_512_969_970_703_125e-4;
+const PIO2_3F: f32 = 7.549_789_954_891_882e-8;
+
+/// sin x and cos x of an `f32` in `f32` arithmetic alone: the reduction above with three f32 parts of π/2
+/// and Cephes' single-precision polynomials on |r| ≤ π/4 (`sinf`, `cosf` of S. L. Moshier's Cephes
+/// library). musl's and Rust's `libm::sincosf` compute in f64, which a single-precision FPU (a
+/// Cortex-M4F's) does in software; this is a few dozen f32 operations. Within 2 f32 ulps of 1 of the
+/// exact values for |x| ≤ [`REDUCED_MAX_F32`] (`tests::the_f32_routine_agrees_with_f64`); beyond it, and
+/// for infinities and NaN, `libm::sincosf`.
+#[inline]
+pub fn sin_cos_f32(x: f32) -> (f32, f32) {
+    // A NaN takes libm's path too.
+    if x.abs() > REDUCED_MAX_F32 || x.is_nan() {
+        return libm::sincosf(x);
+    }
+    // k = x · 2/π rounded to the nearest integer by the shifter 1.5 · 2²³ (no `round` without std).
+    const SHIFTER_F: f32 = 12_582_912.0;
+    let k = (x * core::f32::consts::FRAC_2_PI + SHIFTER_F) - SHIFTER_F;
+    let r = ((x - k * PIO2_1F) - k * PIO2_2F) - k * PIO2_3F;
+    let z = r * r;
+    let sin = ((-1.951_529_589_1e-4 * z + 8.332_160_873_6e-3) * z - 1.666_665_461_1e-1) * z * r + r;
+    let cos = ((2.443_315_711_809_948e-5 * z - 1.388_731_625_493_765e-3) * z
+        + 4.166_664_568_298_827e-2)
+        * z
+        * z
+        - 0.5 * z
+        + 1.0;
+    match (k as i32) & 3 {
+        0 => (sin, cos),
+        1 => (cos, -sin),
+        2 => (-sin, -cos),
+        _ => (-cos, sin),
+    }
+}
+
 #[cfg(all(test, feature = "std"))]
 mod tests {
-    use super::{sin_cos_f64, sin_cos_f64_fused, REDUCED_MAX};
+    use super::{sin_cos_f32, sin_cos_f64, sin_cos_f64_fused, REDUCED_MAX, REDUCED_MAX_F32};
+
+    /// Against f64's sine and cosine of the same f32 angle, in f32 ulps of 1 (2⁻²³): a sample of every
+    /// binade of [−8192, 8192] by the angles' bits, and the f32 angles nearest the multiples of π/4, where
+    /// r is smallest: at most 2. Beyond, and for infinities and NaN, libm's result itself.
+    #[test]
+    fn the_f32_routine_agrees_with_f64() {
+        let ulp = f64::from(f32::EPSILON);
+        let mut worst = 0.0f64;
+        let mut check = |x: f32| {
+            let (s, c) = sin_cos_f32(x);
+            let (es, ec) = (f64::from(x)).sin_cos();
+            let e = ((f64::from(s) - es).abs()).max((f64::from(c) - ec).abs()) / ulp;
+            assert!(
+                e <= 2.0,
+                "x = {x:e}: sin {s:e} against {es:e}, cos {c:e} against {ec:e}: {e} ulps"
+            );
+            worst = worst.max(e);
+        };
+        let top = REDUCED_MAX_F32.to_bits();
+        for bits in (0..=top).step_by(97) {
+            let x = f32::from_bits(bits);
+            check(x);
+            check(-x);
+        }
+        for k in 0..(4.0 * f64::from(REDUCED_MAX_F32) / core::f64::consts::PI) as i64 {
+            let x = (k as f64 * core::f64::consts::FRAC_PI_4) as f32;
+            check(x);
+            check(f32::from_bits(x.to_bits() + 1));
+        }
+        eprintln!("f32 sine and cosine within {worst} f32 ulps of 1");
+        assert!(worst > 0.1, "{worst}: the check compares something");
+        for x in [8192.5f32, -1e6, 3.0e38, f32::INFINITY, f32::NAN] {
+            let (s, c) = sin_cos_f32(x);
+            let (ls, lc) = libm::sincosf(x);
+            assert!(
+                s.to_bits() == ls.to_bits() && c.to_bits() == lc.to_bits(),
+                "{x}"
+            );
+        }
+    }
 
     type SinCos = fn([f64; 7], fn(f64) -> (f64, f64)) -> ([f64; 7], [f64; 7]);
 
