@@ -158,23 +158,33 @@ float!(
         crate::trig::sin_cos_f64_fused(x, <f64 as Real>::sin_cos)
     }
 );
-// f32's trigonometry in f32 arithmetic alone, with and without std, so that a host runs the bits a
-// single-precision FPU does (libm's `sincosf` computes in f64: software on a Cortex-M4F).
+// f32's trigonometry without std in f32 arithmetic alone (libm's `sincosf` computes in f64: software on a
+// single-precision FPU, a Cortex-M4F's); with std the platform's, which on a host with an f64 FPU
+// executes fewer instructions (callgrind: the Panda's f32 terms 3.8 % more with this routine).
 float!(
     f32,
     sqrtf,
     tanhf,
     #[inline(always)]
     fn sin(self) -> Self {
-        crate::trig::sin_cos_f32(self).0
+        #[cfg(feature = "std")]
+        return f32::sin(self);
+        #[cfg(not(feature = "std"))]
+        return crate::trig::sin_cos_f32(self).0;
     },
     #[inline(always)]
     fn cos(self) -> Self {
-        crate::trig::sin_cos_f32(self).1
+        #[cfg(feature = "std")]
+        return f32::cos(self);
+        #[cfg(not(feature = "std"))]
+        return crate::trig::sin_cos_f32(self).1;
     },
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
-        crate::trig::sin_cos_f32(self)
+        #[cfg(feature = "std")]
+        return f32::sin_cos(self);
+        #[cfg(not(feature = "std"))]
+        return crate::trig::sin_cos_f32(self);
     }
 );
 
