@@ -223,4 +223,6 @@ fn joint_limits_are_the_urdfs() {
     // a torque clip from them
     let limit = Vector::<7>::from_fn(|k, _| Panda::JOINT_LIMITS[k].effort);
     assert_eq!((limit[0], limit[6]), (87.0, 12.0));
+    let travel = Panda::JOINT_LIMITS[3]; // -3.0718 to -0.0698 rad: the elbow never straightens
+    assert!(travel.contains(-1.5) && travel.contains(travel.upper) && !travel.contains(0.0));
 }

@@ -2,8 +2,9 @@
 //!
 //! The model is the thesis' (2.44): `M(q, m, I) q̈ + C(q, q̇, m, I) q̇ + F(q, ṁ, İ) q̇ + g(q, m) = τ`,
 //! plus a jet's thrust Q(q, ṁ) on its right-hand side where a link sheds matter through a port
-//! ([`Model::flux_force`]), with its parameters split as in (3.7): φ0 the constant inertial parameters (folded into the generated
-//! code from the URDF), φ1 the time-varying masses and inertias of the annotated links, and φ2 = φ̇1.
+//! ([`Model::flux_force`]), with its parameters split as in (3.7): φ0 the constant inertial parameters
+//! (folded into the generated code from the URDF), φ1 the time-varying masses and inertias of the
+//! annotated links, and φ2 = φ̇1.
 
 use crate::{Matrix, Real, Vector};
 
@@ -314,7 +315,8 @@ impl core::fmt::Display for UnphysicalInertia {
 /// no body has: principal moments past the triangle inequality (one larger than the sum of the other two,
 /// which a tensor with a negative moment is too), or a non-zero tensor on a mass that is zero. The same
 /// rules as the generator's for the URDF and `tvdyn eval`'s for a state, to 1e-9 of the tensor's largest
-/// entry (16 of T's epsilons where that is more: an f32's rounding of a thin plate's moments). Such a tensor can leave M positive definite (the rest of the arm outweighs it), so forward
+/// entry (16 of T's epsilons where that is more: an f32's rounding of a thin plate's moments). Such a
+/// tensor can leave M positive definite (the rest of the arm outweighs it), so forward
 /// dynamics alone would not see it. Links whose inertia is constant (in φ0) are not read; nor a mass
 /// below zero, which [`unphysical_parameter`] names.
 pub fn unphysical_inertia<T: Real>(
