@@ -1,5 +1,6 @@
-//! One criterion benchmark per term, the regressor, and all of them for one state (`terms()` +
-//! `regressor()`), shared by `dynamics.rs` and `chain12.rs`.
+//! One criterion benchmark per term, the regressor, all of them for one state (`terms()` +
+//! `regressor()`), and the generated inverse dynamics beside the trait's default formula (M, C, F, g and Q
+//! formed and multiplied), shared by `dynamics.rs` and `chain12.rs`.
 
 use criterion::{measurement::WallTime, BenchmarkGroup};
 use std::hint::black_box;
@@ -43,6 +44,21 @@ pub fn terms<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P
         b.iter(|| {
             let s = black_box(&st[next()]);
             m.regressor(&s.q, &s.qd, &s.qd, &s.qdd)
+        })
+    });
+    g.bench_function("inverse_dynamics", |b| {
+        b.iter(|| {
+            let s = black_box(&st[next()]);
+            m.inverse_dynamics(&s.q, &s.qd, &s.qd, &s.qdd, &s.phi1, &s.phi2)
+        })
+    });
+    // What `Model::inverse_dynamics`' default computes, which the generated method replaces.
+    g.bench_function("inverse_dynamics_from_terms", |b| {
+        b.iter(|| {
+            let s = black_box(&st[next()]);
+            let t = m.terms(&s.q, &s.qd, &s.phi1, &s.phi2);
+            t.mass_matrix * s.qdd + t.coriolis * s.qd + t.mass_rate_term * s.qd + t.gravity
+                - m.flux_force(&s.q, &s.phi2)
         })
     });
     g.bench_function("all", |b| {

@@ -37,6 +37,7 @@ PAIRS = [  # (row, ours, Pinocchio's, target ratio): issue 14's targets
     ("Yτ (torque_regressor: Y at v = q̇, as Pinocchio's)", "Y_torque", "Y_regressor", 0.35),
     ("M+C+g+Y (separate calls)", "M+C+g+Y", "M+C+g+Y", None),
     ("**M+C+F+g+Y** (terms()+regressor())", "M+C+F+g+Y", "M+C+g+Y", 0.3),
+    ("τ (inverse_dynamics at v = q̇, as rnea)", "tau_rnea", "tau_rnea", None),
 ]
 
 
@@ -105,7 +106,7 @@ def anchor(path, pairs=None):
                 out.append(f"| {fn} (tvdyn only) | {a[0]:.1f} ({a[1]:.1f} / {a[2]:.1f}) | – | – | – | |")
         t = stat("tvdyn", label, "tau_rnea")
         b = stat("pinocchio", label, "tau_rnea")
-        if b:
+        if b and not t:
             out.append(f"| (Pinocchio rnea, for scale) | – | {b[0]:.1f} ({b[1]:.1f} / {b[2]:.1f}) | – | – | |")
     return "\n".join(out) + "\n"
 

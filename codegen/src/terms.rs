@@ -370,12 +370,11 @@ pub const TERMS: [Spec; 12] = [
         &[block("kinetic_energy", "kinetic_energy", Shape::Scalar)],
     ),
     Spec {
-        emit: Emit::TraitDefault,
         ..method(
             Term::InverseDynamics,
             "inverse_dynamics",
             "τ",
-            "τ = M a + C v + F v + g − Q (2.44), generalised as in the regressor.",
+            "τ = M a + C v + F v + g − Q (2.44), generalised as in the regressor: by the recursive Newton–Euler algorithm or from the terms, whichever the header names.",
             &[
                 Input::Q,
                 Input::Qd,

@@ -72,7 +72,7 @@ fn split<const N: usize>(y: &Vector<N, Dual<N>>) -> (Vector<N>, Matrix<N, N>) {
 }
 
 /// τ and ∂τ/∂q, ∂τ/∂q̇, ∂τ/∂q̈ of the inverse dynamics at (q, q̇, q̈, φ1, φ2): ∂τ/∂q by one pass of the
-/// generated terms on dual numbers (q seeded); the rest in closed form from the f64 terms, ∂τ/∂q̈ = M and
+/// generated inverse dynamics on dual numbers (q seeded); the rest in closed form from the f64 terms, ∂τ/∂q̈ = M and
 /// ∂τ/∂q̇ = 2C + F, since C q̇ = Σ Γ_ijk q̇_j q̇_k with Christoffel symbols symmetric in j, k (2.35), whose
 /// derivative in q̇_j is 2 Σ_k Γ_ijk q̇_k = 2 C_ij (F and the jets' Q do not depend on q̇).
 pub fn inverse_dynamics<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(

@@ -61,6 +61,8 @@ pub struct Agreement {
     pub regressor: f64,
     /// The same of `torque_regressor(q, q̇, q̈)`, which is what Pinocchio's regressor computes.
     pub torque_regressor: f64,
+    /// The generated `inverse_dynamics(q, q̇, q̇, q̈)` against Pinocchio's rnea, relative as M's.
+    pub inverse_dynamics: f64,
     /// φ0 against Pinocchio's π, relative to max(1, |π_k|).
     pub phi0: f64,
 }
@@ -99,7 +101,7 @@ pub fn compare_with_pinocchio<const N: usize, const P0: usize, M: Model<N, P0, 0
     }
     let kept: Vec<usize> = M::PHI0_NAMES.iter().map(|n| column_of(n)).collect();
     let none = Vector::<0>::zeros();
-    let mut worst = [0.0f64; 6];
+    let mut worst = [0.0f64; 7];
     for s in r["states"].as_array().unwrap() {
         let (q, qd, qdd) = (
             vector::<N>(&s["q"]),
@@ -117,12 +119,24 @@ pub fn compare_with_pinocchio<const N: usize, const P0: usize, M: Model<N, P0, 0
             ),
             regressor_err(&model.regressor(&q, &qd, &qd, &qdd).y0, &s["Y"], &kept),
             regressor_err(&model.torque_regressor(&q, &qd, &qdd).y0, &s["Y"], &kept),
+            rel_err(
+                &model.inverse_dynamics(&q, &qd, &qd, &qdd, &none, &none),
+                &vector::<N>(&s["tau"]),
+            ),
         ];
         for (w, e) in worst.iter_mut().zip(errs) {
             *w = w.max(e);
         }
     }
-    let what = ["M", "C", "g", "M q̈ + C q̇ + g", "Y", "torque_regressor's Y"];
+    let what = [
+        "M",
+        "C",
+        "g",
+        "M q̈ + C q̇ + g",
+        "Y",
+        "torque_regressor's Y",
+        "inverse_dynamics",
+    ];
     for (what, e) in what.iter().zip(worst) {
         assert!(
             e <= 1e-9,
@@ -136,6 +150,7 @@ pub fn compare_with_pinocchio<const N: usize, const P0: usize, M: Model<N, P0, 0
         torque: worst[3],
         regressor: worst[4],
         torque_regressor: worst[5],
+        inverse_dynamics: worst[6],
         phi0,
     }
 }

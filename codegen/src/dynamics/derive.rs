@@ -212,8 +212,8 @@ pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> Sym
         (Term::Gravity, vec![dynamics.gravity_term]),
         (Term::Regressor, y_blocks),
         (Term::KineticEnergy, vec![kinetic]),
-        (Term::FluxForce, vec![flux_force]),
-        (Term::InverseDynamics, vec![tau]),
+        (Term::FluxForce, vec![flux_force.clone()]),
+        (Term::InverseDynamics, vec![tau.clone()]),
         (Term::PotentialEnergy, vec![vec![kinematic.potential]]),
         (Term::CenterOfMass, kinematic.com),
         (Term::ForwardDynamics, kinematic.forward),
@@ -241,6 +241,13 @@ pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> Sym
     outputs.insert(Term::TorqueRegressor, regressor_blocks(&torque_y, sizes));
     debug_assert!(TERMS.iter().all(|s| outputs.contains_key(&s.term)));
     let (frames, frames_slid) = frames_either_way(&mut b, &s, &mut factor, frames);
+    let (tau, inverse_dynamics_forms, choice) =
+        inverse_dynamics_kept(&mut b, &mut fold, &s, &flux_force, tau);
+    if choice.form == Form::RecursiveNewtonEuler {
+        let gathered = factor.apply(&mut b.g, &tau);
+        outputs.insert(Term::InverseDynamics, vec![gathered]);
+    }
+    forms.push(choice);
     let dynamics_chain = dchain.clone();
     SymbolicModel {
         robot: chain.robot.clone(),
@@ -264,6 +271,7 @@ pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> Sym
         mass_matrix_forms: u.m_forms,
         forward_dynamics_forms: kinematic.forward_forms,
         coriolis_forms: dynamics.coriolis_forms,
+        inverse_dynamics_forms,
         mass_rate_forms: u.mass_rate_forms,
         base,
         chain: dynamics_chain,
@@ -607,6 +615,42 @@ fn inverse_dynamics(b: &mut Builder, state: &State, d: &Folded, flux_force: &[Ex
         .zip(flux_force)
         .map(|(t, &q)| b.g.sub(t, q))
         .collect()
+}
+
+/// τ = M a + C v + F v + g − Q from the folded terms (`by_terms`) or by the recursive Newton–Euler
+/// algorithm in the polar form with φ0 folded in (O(n)), whichever has fewer
+/// operations, both forms, and the choice. Derived after every other term, so that their code does not
+/// change.
+#[allow(clippy::type_complexity)]
+fn inverse_dynamics_kept(
+    b: &mut Builder,
+    fold: &mut Fold,
+    s: &Setting<'_>,
+    flux_force: &[Expr],
+    by_terms: Vec<Expr>,
+) -> (Vec<Expr>, Vec<(Form, Vec<Expr>)>, Choice) {
+    let (dchain, dparams, _) = s.dynamics();
+    let links = recursive::links(b, dchain, &s.state.q_e);
+    let rates = dparams.rates(b);
+    let (qd, v, a) = (&s.state.qd_e, &s.state.v_e, &s.state.a_e);
+    let gravity = s.options.gravity;
+    let rec = recursive::inverse_dynamics(b, &links, &dparams.bodies, &rates, qd, v, a, gravity);
+    let rec: Vec<Expr> = fold
+        .apply(&mut b.g, &rec)
+        .into_iter()
+        .zip(flux_force)
+        .map(|(t, &q)| b.g.sub(t, q))
+        .collect();
+    let candidates = vec![
+        Candidate::new(Form::Combination, by_terms),
+        Candidate::new(Form::RecursiveNewtonEuler, rec),
+    ];
+    let weighed = candidates
+        .iter()
+        .map(|c| (c.form, c.exprs.clone()))
+        .collect();
+    let (kept, choice) = cheapest(&b.g, Term::InverseDynamics, candidates);
+    (kept.exprs, weighed, choice)
 }
 
 /// Sums gathered for evaluation, once nothing more is derived from them (each candidate near the cheapest

@@ -246,6 +246,9 @@ pub struct SymbolicModel {
     pub forward_dynamics_forms: Vec<(Form, Vec<Expr>)>,
     /// Every form of C that was weighed, φ0 folded: kept so that the tests can check that they agree.
     pub coriolis_forms: Vec<(Form, Vec<Expr>)>,
+    /// Both forms of the inverse dynamics, from the terms and by the recursive Newton–Euler algorithm, φ0
+    /// folded: kept so that the tests can check that they agree.
+    pub inverse_dynamics_forms: Vec<(Form, Vec<Expr>)>,
     /// Every form of F that was weighed (F holds no φ0), for the same reason.
     pub mass_rate_forms: Vec<(Form, Vec<Expr>)>,
     /// The identifiable combinations of φ0.
@@ -574,6 +577,59 @@ mod tests {
                 largest > 1e-6,
                 "{urdf}: F vanished, the comparison is empty"
             );
+        }
+    }
+
+    /// The inverse dynamics from M, C, F, g and Q and by the recursive Newton–Euler algorithm are the same
+    /// function of q, q̇, v, a, φ1 and φ2 on every robot in robots/ (a leaking vessel and jets among them),
+    /// the chains up to 8 joints and the Kinova Gen3 (twist angles off the axes); the recursion, O(n), is
+    /// kept from six joints on (the Gen3's: 2106 operations against 5083).
+    #[test]
+    fn inverse_dynamics_forms_agree() {
+        let gen3 = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../tests/fixtures/reference/gen3.urdf");
+        let gen3 = ("gen3".to_string(), std::fs::read_to_string(gen3).unwrap());
+        for (urdf, text) in robots().into_iter().chain(chains(3..=8)).chain([gen3]) {
+            let model = crate::load(&urdf, &text, &Options::default()).unwrap();
+            let forms = &model.inverse_dynamics_forms;
+            assert_eq!(forms.len(), 2, "{urdf}");
+            let choice = model.forms.iter().find(|c| c.term == Term::InverseDynamics);
+            if model.dof() >= 6 {
+                assert_eq!(choice.unwrap().form, Form::RecursiveNewtonEuler, "{urdf}");
+            }
+            let tapes: Vec<_> = forms.iter().map(|(_, e)| model.graph.tape(e)).collect();
+            let kept = model.graph.tape(&model.exprs(Term::InverseDynamics));
+            let mut rng = crate::SplitMix64::new(0x1d);
+            for _ in 0..30 {
+                let mut vars = vec![0.0; model.graph.var_count()];
+                for v in model
+                    .q
+                    .iter()
+                    .chain(&model.qd)
+                    .chain(&model.v)
+                    .chain(&model.a)
+                {
+                    vars[v.0 as usize] = rng.uniform(-2.0, 2.0);
+                }
+                for p in model.phi1.iter() {
+                    vars[p.var.0 as usize] = p.value * rng.uniform(0.5, 2.0);
+                }
+                for p in model.phi2.iter() {
+                    vars[p.var.0 as usize] = rng.uniform(-1.0, 1.0);
+                }
+                let (x, y, z) = (tapes[0].eval(&vars), tapes[1].eval(&vars), kept.eval(&vars));
+                let scale = x.iter().fold(1.0f64, |s, v| s.max(v.abs()));
+                for k in 0..model.dof() {
+                    let worst = (x[k] - y[k]).abs().max((x[k] - z[k]).abs());
+                    assert!(
+                        worst < 1e-10 * scale,
+                        "{urdf} τ[{k}]: {} vs {} vs {}",
+                        x[k],
+                        y[k],
+                        z[k]
+                    );
+                }
+            }
         }
     }
 

@@ -74,6 +74,25 @@ impl Link {
         (self.rotation, self.origin, self.offset)
     }
 
+    /// X_kᵀ f: a force of frame k in frame k−1, n' = R n + offset × R f, f' = R f (the joint's rotation
+    /// first, then the constant one, each step sealed).
+    pub(super) fn force_to_parent(&self, b: &mut Builder, f: &Twist) -> Twist {
+        let mut f = *f;
+        if let Some(r) = &self.rotation {
+            let n = b.mat_vec(r, &f.w);
+            let v = b.mat_vec(r, &f.v);
+            f = Twist { w: n, v }.sealed(b);
+        }
+        let n = b.mat_vec(&self.origin, &f.w);
+        let v = b.mat_vec(&self.origin, &f.v);
+        let f = Twist { w: n, v }.sealed(b);
+        let moment = b.cross(&self.offset, &f.v);
+        Twist {
+            w: b.add3(&f.w, &moment),
+            v: f.v,
+        }
+    }
+
     /// X_k x: a motion vector of frame k−1 in frame k, ω' = Rᵀ ω, v' = Rᵀ (v + ω × p), R = R_origin R_joint.
     pub(super) fn to_child(&self, b: &mut Builder, x: &Twist) -> Twist {
         let wp = b.cross(&x.w, &self.offset);
@@ -108,13 +127,7 @@ pub(super) fn regressor_torque(
 ) -> Vec<Expr> {
     let n = links.len();
     let mut tau = vec![b.g.zero(); n];
-    let zero = Twist::zero(b);
-    let g = b.cvec(gravity);
-    let (mut vq, mut vv) = (zero, zero);
-    let mut alpha = Twist {
-        w: zero.w,
-        v: g.map(|e| b.g.neg(e)),
-    };
+    let mut carried = Carried::root(b, gravity);
     // jac[i] = J_{k,i} for the current body k.
     let mut jac: Vec<Twist> = Vec::with_capacity(n);
     for (k, link) in links.iter().enumerate() {
@@ -122,35 +135,108 @@ pub(super) fn regressor_torque(
             *col = link.to_child(b, col);
         }
         jac.push(link.axis);
-        let s = link.axis;
-        let sq = s.scale(b, qd[k]);
-        let sv = s.scale(b, v[k]);
-        let sa = s.scale(b, a[k]);
-        let moved = link.to_child(b, &vq);
-        vq = moved.add(b, &sq).sealed(b);
-        let moved = link.to_child(b, &vv);
-        vv = moved.add(b, &sv).sealed(b);
-        let moved = link.to_child(b, &alpha);
-        let c1 = vq.cross(b, &sv);
-        let c2 = vv.cross(b, &sq);
-        let polar = c1.add(b, &c2).scale_const(b, 0.5);
-        alpha = moved.add(b, &sa).add(b, &polar).sealed(b);
-
-        let p = &params[k];
-        let ivq = p.apply(b, &vq);
-        let ivv = p.apply(b, &vv);
-        let inertial = p.apply(b, &alpha);
-        let c1 = vq.cross_force(b, &ivv);
-        let c2 = vv.cross_force(b, &ivq);
-        let cc = c1.add(b, &c2).scale_const(b, 0.5);
-        let rate = rates[k].apply(b, &vv);
-        let force = inertial.add(b, &cc).add(b, &rate);
+        let force = carried.step(b, link, (&params[k], &rates[k]), (qd[k], v[k], a[k]));
         for (i, col) in jac.iter().enumerate() {
             let proj = col.dot(b, &force);
             tau[i] = b.g.add(tau[i], proj);
         }
     }
     tau
+}
+
+/// τ = M a + C(q, q̇) v + F v + g by the recursive Newton–Euler algorithm in the polar form, O(n): the
+/// forward pass of [`regressor_torque`], then each body's force with its children's carried back to it,
+/// F_k = f_k + X_{k+1}ᵀ F_{k+1} and τ_k = S_k · F_k, where the regressor projects every body's force on
+/// every joint's column (O(n²), but linear in the parameters column by column). With the parameters'
+/// values folded in, the inverse dynamics.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn inverse_dynamics(
+    b: &mut Builder,
+    links: &[Link],
+    params: &[BodyParams],
+    rates: &[BodyParams],
+    qd: &[Expr],
+    v: &[Expr],
+    a: &[Expr],
+    gravity: [f64; 3],
+) -> Vec<Expr> {
+    let mut carried = Carried::root(b, gravity);
+    let forces: Vec<Twist> = links
+        .iter()
+        .enumerate()
+        .map(|(k, link)| carried.step(b, link, (&params[k], &rates[k]), (qd[k], v[k], a[k])))
+        .collect();
+    let mut tau = vec![b.g.zero(); links.len()];
+    let mut from_children: Option<Twist> = None;
+    for k in (0..links.len()).rev() {
+        let total = match from_children {
+            None => forces[k],
+            Some(child) => {
+                let carried_back = links[k + 1].force_to_parent(b, &child);
+                forces[k].add(b, &carried_back).sealed(b)
+            }
+        };
+        tau[k] = links[k].axis.dot(b, &total);
+        from_children = Some(total);
+    }
+    tau
+}
+
+/// What the forward pass carries from body to body: the body twists V(q̇) and V(v) and the polar
+/// acceleration α, starting from the root's (0, −g).
+struct Carried {
+    vq: Twist,
+    vv: Twist,
+    alpha: Twist,
+}
+
+impl Carried {
+    fn root(b: &mut Builder, gravity: [f64; 3]) -> Carried {
+        let zero = Twist::zero(b);
+        let g = b.cvec(gravity);
+        let alpha = Twist {
+            w: zero.w,
+            v: g.map(|e| b.g.neg(e)),
+        };
+        Carried {
+            vq: zero,
+            vv: zero,
+            alpha,
+        }
+    }
+
+    /// Carries the twists and α to body k across `link` and returns the body's force
+    /// f_k = I α + ½ (V(q̇) ×* I V(v) + V(v) ×* I V(q̇)) + İ V(v), for its parameters and their rates.
+    fn step(
+        &mut self,
+        b: &mut Builder,
+        link: &Link,
+        (p, rate): (&BodyParams, &BodyParams),
+        (qd, v, a): (Expr, Expr, Expr),
+    ) -> Twist {
+        let s = link.axis;
+        let sq = s.scale(b, qd);
+        let sv = s.scale(b, v);
+        let sa = s.scale(b, a);
+        let moved = link.to_child(b, &self.vq);
+        self.vq = moved.add(b, &sq).sealed(b);
+        let moved = link.to_child(b, &self.vv);
+        self.vv = moved.add(b, &sv).sealed(b);
+        let moved = link.to_child(b, &self.alpha);
+        let c1 = self.vq.cross(b, &sv);
+        let c2 = self.vv.cross(b, &sq);
+        let polar = c1.add(b, &c2).scale_const(b, 0.5);
+        self.alpha = moved.add(b, &sa).add(b, &polar).sealed(b);
+
+        let ivq = p.apply(b, &self.vq);
+        let ivv = p.apply(b, &self.vv);
+        let inertial = p.apply(b, &self.alpha);
+        let c1 = self.vq.cross_force(b, &ivv);
+        let c2 = self.vv.cross_force(b, &ivq);
+        let cc = c1.add(b, &c2).scale_const(b, 0.5);
+        let rate = rate.apply(b, &self.vv);
+        inertial.add(b, &cc).add(b, &rate)
+    }
 }
 
 /// g(q) by the static recursion, O(n): the recursion's base acceleration (0, −g) carried to each body

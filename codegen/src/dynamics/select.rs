@@ -62,7 +62,9 @@ pub enum Form {
     QuadraticForm,
     /// T = ½ Σ V_bᵀ I_b V_b with the body twists of the recursion.
     BodyTwists,
-    /// A combination of other terms.
+    /// τ by the recursive Newton–Euler algorithm: body forces carried back to the root, O(n).
+    RecursiveNewtonEuler,
+    /// τ = M a + C v + F v + g − Q from those terms.
     Combination,
     /// The centre of mass's Jacobian by differentiating it.
     Differentiated,
@@ -91,7 +93,8 @@ impl fmt::Display for Form {
             Form::Christoffel(m) => write!(f, "Christoffel symbols of {}", m.name()),
             Form::QuadraticForm => write!(f, "½ q̇ᵀ M q̇"),
             Form::BodyTwists => write!(f, "body twists"),
-            Form::Combination => write!(f, "combination"),
+            Form::RecursiveNewtonEuler => write!(f, "recursive Newton–Euler"),
+            Form::Combination => write!(f, "M a + C v + F v + g − Q"),
             Form::Differentiated => write!(f, "∂c/∂q"),
             Form::SubtreeSums => write!(f, "subtree sums"),
             Form::Ldlt => write!(f, "LDLᵀ of M"),
