@@ -18,7 +18,7 @@ use std::collections::{HashMap, HashSet};
 use std::fmt;
 
 use crate::diag::{number, Diagnostic, Diagnostics, Pos};
-use crate::urdf::near_miss::near_miss;
+use crate::urdf::near_miss::near_misses;
 use crate::urdf::{JointKind, Mimic, Urdf};
 
 /// A joint to hold still, as the user names it: `lock`'s entry.
@@ -446,7 +446,11 @@ fn check_end_links(
     root: Option<&str>,
 ) -> Vec<Diagnostic> {
     let unknown = |what: &str, link: &str| {
-        let hint = did_you_mean(link, urdf.links.iter().map(|l| l.name.as_str()));
+        // A joint's name where its child link's was meant says so: the two are often numbered alike.
+        let hint = match urdf.joints.iter().find(|j| j.name == link) {
+            Some(j) => format!("; {link:?} is a joint, whose child link is {:?}", j.child.0),
+            None => did_you_mean(link, urdf.links.iter().map(|l| l.name.as_str())),
+        };
         let message = format!("{what}: robot {:?} has no link {link:?}{hint}", urdf.robot);
         (!urdf.links.iter().any(|l| l.name == link)).then(|| at_start(file, message))
     };
@@ -507,11 +511,23 @@ fn subtree(urdf: &Urdf, link: &str) -> HashSet<usize> {
     joints
 }
 
-/// `; did you mean "…"?` where one of `names` is close to `name`, else nothing.
+/// `; did you mean "…"?` where one of `names` is close to `name` (`"a" or "b"`, `"a", "b" or "c"` where
+/// several are as close; past four, the first four and how many more), else nothing.
 pub(crate) fn did_you_mean<'n>(name: &str, names: impl Iterator<Item = &'n str>) -> String {
-    match near_miss(name, &names.collect::<Vec<_>>()) {
-        Some(meant) => format!("; did you mean {meant:?}?"),
-        None => String::new(),
+    const SHOWN: usize = 4;
+    let close = near_misses(name, &names.collect::<Vec<_>>());
+    let quoted: Vec<String> = close.iter().take(SHOWN).map(|n| format!("{n:?}")).collect();
+    match quoted.as_slice() {
+        [] => String::new(),
+        [one] => format!("; did you mean {one}?"),
+        [init @ .., last] if close.len() <= SHOWN => {
+            format!("; did you mean {} or {last}?", init.join(", "))
+        }
+        shown => format!(
+            "; did you mean {}, … ({} names as close)?",
+            shown.join(", "),
+            close.len()
+        ),
     }
 }
 
@@ -674,6 +690,30 @@ mod tests {
         let e = ends(Some("ee"), Some("dd")).unwrap_err().to_string();
         assert!(e.contains("tip: robot \"r\" has no link \"ee\""), "{e}");
         assert!(e.contains("root: robot \"r\" has no link \"dd\""), "{e}");
+        let e = ends(Some("elbow_x"), None).unwrap_err().to_string();
+        assert!(
+            e.contains("tip: robot \"r\" has no link \"elbow_x\"; \"elbow_x\" is a joint, whose child link is \"e\""),
+            "{e}"
+        );
+    }
+
+    /// Every name as close is offered, the first four past four.
+    #[test]
+    fn did_you_mean_names_every_name_as_close() {
+        let joints = ["joint1", "joint2", "joint7", "joint8", "joint9", "gripper"];
+        assert_eq!(did_you_mean("joint8", joints.into_iter()), "");
+        assert_eq!(
+            did_you_mean("griper", joints.into_iter()),
+            "; did you mean \"gripper\"?"
+        );
+        assert_eq!(
+            did_you_mean("joint0", joints[..3].iter().copied()),
+            "; did you mean \"joint1\", \"joint2\" or \"joint7\"?"
+        );
+        assert_eq!(
+            did_you_mean("joint0", joints.into_iter()),
+            "; did you mean \"joint1\", \"joint2\", \"joint7\", \"joint8\", … (5 names as close)?"
+        );
     }
 
     /// A gripper: `drive` on the chain's side branch, `follow` `<mimic>`king it with `follower` (its

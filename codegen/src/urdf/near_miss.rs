@@ -7,14 +7,21 @@
 /// away (the first of those in `known`'s order): `joint_6` is not taken for `joint_1` because both are in
 /// reach of `jont_6`. An exact match is not a near miss.
 pub fn near_miss<'k>(name: &str, known: &[&'k str]) -> Option<&'k str> {
+    near_misses(name, known).first().copied()
+}
+
+/// Every name among `known` that `name` is a near miss of at the fewest edits, in `known`'s order: the
+/// one of [`near_miss`] and those as close as it (`joint9` is one edit from each of `joint1` … `joint8`,
+/// and which was meant is the user's to say).
+pub fn near_misses<'k>(name: &str, known: &[&'k str]) -> Vec<&'k str> {
     if known.contains(&name) {
-        return None;
+        return Vec::new();
     }
     let normal = normalise(name);
     if let Some(k) = known.iter().find(|k| normalise(k) == normal) {
-        return Some(k);
+        return vec![*k];
     }
-    known
+    let within: Vec<(usize, &'k str)> = known
         .iter()
         .filter(|k| k.len() >= 4)
         .filter_map(|k| {
@@ -22,8 +29,13 @@ pub fn near_miss<'k>(name: &str, known: &[&'k str]) -> Option<&'k str> {
             let distance = edit_distance(&normal, k, budget);
             (distance <= budget).then_some((distance, *k))
         })
-        .min_by_key(|&(distance, _)| distance)
+        .collect();
+    let fewest = within.iter().map(|&(d, _)| d).min();
+    within
+        .into_iter()
+        .filter(|&(d, _)| Some(d) == fewest)
         .map(|(_, k)| k)
+        .collect()
 }
 
 fn normalise(name: &str) -> String {
@@ -73,6 +85,21 @@ mod tests {
     use super::*;
 
     const LINK: &[&str] = &["inertial", "visual", "collision", "time_varying"];
+
+    /// Names as close as the first are all offered: which of the numbered joints was meant is not for the
+    /// reader to guess.
+    #[test]
+    fn every_name_as_close_is_a_near_miss() {
+        let joints = ["joint1", "joint2", "joint8", "gripper"];
+        assert_eq!(
+            near_misses("joint9", &joints),
+            ["joint1", "joint2", "joint8"]
+        );
+        assert_eq!(near_miss("joint9", &joints), Some("joint1"));
+        assert_eq!(near_misses("Joint8", &joints), ["joint8"], "case alone");
+        assert!(near_misses("joint8", &joints).is_empty(), "an exact match");
+        assert!(near_misses("elbow", &joints).is_empty());
+    }
 
     /// Numbered names are each other's near misses: the closest is meant, not the first in reach.
     #[test]
