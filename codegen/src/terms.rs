@@ -293,7 +293,7 @@ pub const TERMS: [Spec; 12] = [
         Term::Coriolis,
         "coriolis",
         "C",
-        "C(q, q̇, φ1) of the Christoffel symbols of the first kind (2.35), so that Ṁ − 2C − F_all is skew, F_all = Σ ∂M/∂φ1ᵢ φ2ᵢ over every time-varying parameter (`mass_rate_term` where all matter joins at rest); computed in the form the header names.",
+        "C(q, q̇, φ1) of the Christoffel symbols of the first kind (2.35), so that Ṁ − 2C − F_all is skew, F_all = Σ ∂M/∂φ1ᵢ φ2ᵢ over every time-varying parameter (`mass_rate_term` where all matter joins at rest); computed in the form with the fewest operations (named below).",
         STATE,
         &[block("C", "coriolis", NN)],
     ),
@@ -374,7 +374,7 @@ pub const TERMS: [Spec; 12] = [
             Term::InverseDynamics,
             "inverse_dynamics",
             "τ",
-            "τ = M a + C v + F v + g − Q (2.44), generalised as in the regressor: by the recursive Newton–Euler algorithm or from the terms, whichever the header names.",
+            "τ = M a + C v + F v + g − Q (2.44), generalised as in the regressor: by the recursive Newton–Euler algorithm or from the terms, whichever has fewer operations (named below).",
             &[
                 Input::Q,
                 Input::Qd,
@@ -392,7 +392,7 @@ pub const TERMS: [Spec; 12] = [
             Term::ForwardDynamics,
             "forward_dynamics",
             "FD",
-            "q̈ = M⁻¹ (τ + Q − C q̇ − F q̇ − g) (2.44), by articulated bodies or an LDLᵀ factorisation of M, whichever the header names; `None` where M is not positive definite (an unphysical φ1).",
+            "q̈ = M⁻¹ (τ + Q − C q̇ − F q̇ − g) (2.44), by articulated bodies or an LDLᵀ factorisation of M, whichever has fewer operations (named below); `None` where M is not positive definite (an unphysical φ1).",
             &[Input::Q, Input::Qd, Input::Tau, Input::Phi1, Input::Phi2],
             &[
                 block("qdd", "qdd", Shape::Vector(Dim::N)),

@@ -94,6 +94,9 @@ impl Emitter<'_> {
         );
         for q in &QUANTITIES {
             let (code, dispatch) = self.every_frame(q)?;
+            // The selectors' shared body, not an API: hidden from a binary crate's docs, which list
+            // private items.
+            helpers += "#[doc(hidden)]\n";
             helpers += &code;
             body += &self.selectors(q, type_name, dispatch);
         }

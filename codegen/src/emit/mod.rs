@@ -318,7 +318,12 @@ impl<'m> Emitter<'m> {
             spec.returns,
             &fields,
         )?;
-        Ok(format!("/// {}\n{code}", spec.doc))
+        // The form kept, which a derive's user sees here and not in the header.
+        let form = match self.model.forms.iter().find(|c| c.term == spec.term) {
+            Some(choice) => format!("///\n/// The form kept for this robot — {choice}.\n"),
+            None => String::new(),
+        };
+        Ok(format!("/// {}\n{form}{code}", spec.doc))
     }
 
     /// The method of a bundle, if its members are small enough to share one function.
