@@ -2,9 +2,10 @@
 //! extended Kalman filter, identification): ∂τ/∂q by the generated code evaluated on [`Dual`] numbers
 //! seeded on q (forward-mode automatic differentiation), the rest in closed form from the f64 terms, so the
 //! partials are exact to rounding, not finite differences. Allocation-free. Exact, not cheap: one pass
-//! on `Dual<N>` costs about as much as 2N evaluations in f64 (`cargo bench --bench derivatives`: the
-//! UR5's inverse-dynamics partials 2.5 µs, 16 × its f64 inverse dynamics, the forward dynamics' 3.5 µs,
-//! 21 ×; the Panda's 22 × and 33 ×), and the dual-number code takes minutes to compile in release.
+//! on `Dual<N>` of the generated inverse dynamics costs about as much as 2N evaluations in f64 (`cargo
+//! bench --bench derivatives`: the UR5's inverse-dynamics partials 2.7 µs, 21 × its f64 inverse dynamics,
+//! the forward dynamics' 4.0 µs, 18 ×; the Panda's 4.8 µs, 22 ×, and 7.1 µs, 23 ×), and the dual-number
+//! code takes minutes to compile in release.
 //!
 //! ```
 //! # #[derive(tvdyn::Model)]

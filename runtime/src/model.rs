@@ -251,7 +251,7 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
     /// Inverse dynamics (2.44) generalised as in the regressor: `M a + C(q, q̇) v + F v + g − Q`. The
     /// generated code implements it in one pass, by the recursive Newton–Euler algorithm or from the terms,
     /// whichever has fewer operations (its header names the form); this default forms M, C, F, g and Q
-    /// and multiplies them (BENCHMARKS.md §2: the Panda's generated method takes 0.6 × of it).
+    /// and multiplies them (BENCHMARKS.md §2: the Panda's generated method takes 0.6–0.7 × its time).
     fn inverse_dynamics<T: Real>(
         &self,
         q: &Vector<N, T>,
