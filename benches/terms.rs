@@ -52,6 +52,12 @@ pub fn terms<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P
             m.inverse_dynamics(&s.q, &s.qd, &s.qd, &s.qdd, &s.phi1, &s.phi2)
         })
     });
+    g.bench_function("joint_torques", |b| {
+        b.iter(|| {
+            let s = black_box(&st[next()]);
+            m.joint_torques(&s.q, &s.qd, &s.qdd, &s.phi1, &s.phi2)
+        })
+    });
     // What `Model::inverse_dynamics`' default computes, which the generated method replaces.
     g.bench_function("inverse_dynamics_from_terms", |b| {
         b.iter(|| {

@@ -139,15 +139,13 @@ fn dual_against_differences<
         let dual_q = q.map(Dual::<N>::constant);
         let m = model.mass_matrix(&dual_q, &phi1.map(Dual::<N>::constant));
         assert_eq!(m.map(|d| d.re), model.mass_matrix(&q, &phi1));
-        let tau_of =
-            |q: &Vector<N>, qd: &Vector<N>| model.inverse_dynamics(q, qd, qd, &qdd, &phi1, &phi2);
+        // `derivatives` differentiates the joint torques (the inverse dynamics at v = q̇): its τ is theirs.
+        let tau_of = |q: &Vector<N>, qd: &Vector<N>| model.joint_torques(q, qd, &qdd, &phi1, &phi2);
         let d = derivatives::inverse_dynamics(model, &q, &qd, &qdd, &phi1, &phi2);
         assert_eq!(d.tau, tau_of(&q, &qd));
         let by_q = central(&q, |q| tau_of(q, &qd));
         let by_qd = central(&qd, |qd| tau_of(&q, qd));
-        let by_qdd = central(&qdd, |a| {
-            model.inverse_dynamics(&q, &qd, &qd, a, &phi1, &phi2)
-        });
+        let by_qdd = central(&qdd, |a| model.joint_torques(&q, &qd, a, &phi1, &phi2));
         // q̈ of the forward dynamics, and its partials.
         let f = derivatives::forward_dynamics(model, &q, &qd, &d.tau, &phi1, &phi2).unwrap();
         let fd_of = |q: &Vector<N>, qd: &Vector<N>, tau: &Vector<N>| {

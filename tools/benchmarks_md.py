@@ -37,7 +37,7 @@ PAIRS = [  # (row, ours, Pinocchio's, target ratio): issue 14's targets
     ("Yτ (torque_regressor: Y at v = q̇, as Pinocchio's)", "Y_torque", "Y_regressor", 0.35),
     ("M+C+g+Y (separate calls)", "M+C+g+Y", "M+C+g+Y", None),
     ("**M+C+F+g+Y** (terms()+regressor())", "M+C+F+g+Y", "M+C+g+Y", 0.3),
-    ("τ (inverse_dynamics at v = q̇, as rnea)", "tau_rnea", "tau_rnea", None),
+    ("τ (joint_torques, the inverse dynamics at v = q̇, as rnea)", "tau_rnea", "tau_rnea", None),
 ]
 
 
@@ -100,7 +100,7 @@ def anchor(path, pairs=None):
                 f"| {row} ({ours} vs {theirs}) | {a[0]:.1f} ({a[1]:.1f} / {a[2]:.1f}) | {b[0]:.1f} ({b[1]:.1f} / {b[2]:.1f}) "
                 f"| {ratio:.3f} | {spread} | {verdict} |"
             )
-        for fn in ("F", "step_separate", "step_one_pass", "sin_cos"):
+        for fn in ("F", "tau_polar", "step_separate", "step_one_pass", "sin_cos"):
             a = stat("tvdyn", label, fn)
             if a:
                 out.append(f"| {fn} (tvdyn only) | {a[0]:.1f} ({a[1]:.1f} / {a[2]:.1f}) | – | – | – | |")

@@ -194,6 +194,8 @@ pub enum Term {
     KineticEnergy,
     /// τ = M a + C v + F v + g − Q.
     InverseDynamics,
+    /// τ = M q̈ + C q̇ + F q̇ + g − Q: the inverse dynamics at v = q̇.
+    JointTorques,
     /// Q(q, φ2) = Σ ṁ J_portᵀ R u, the jets' thrust.
     FluxForce,
     /// V(q, φ1) = −Σ m gᵀ c (2.24).
@@ -279,8 +281,13 @@ const fn method(
 const NN: Shape = Shape::Matrix(Dim::N, Dim::N);
 const STATE: &[Input] = &[Input::Q, Input::Qd, Input::Phi1];
 
+/// Most operations of the joint torques at v = q̇ for which they are derived and emitted on their own
+/// (`Emit::UpTo`): every arm of six or seven joints (the Panda's 940, the Gen3's 1221) and chains up to 12 joints (2636); past it
+/// the trait's default, the inverse dynamics at v = q̇, serves, and the long chains' build pays nothing more.
+pub const JOINT_TORQUES_MAX_OPS: usize = 3_000;
+
 /// The table, in the order the generated impl writes the methods.
-pub const TERMS: [Spec; 12] = [
+pub const TERMS: [Spec; 13] = [
     method(
         Term::MassMatrix,
         "mass_matrix",
@@ -384,6 +391,17 @@ pub const TERMS: [Spec; 12] = [
                 Input::Phi2,
             ],
             &[block("tau", "tau", Shape::Vector(Dim::N))],
+        )
+    },
+    Spec {
+        emit: Emit::UpTo(JOINT_TORQUES_MAX_OPS),
+        ..method(
+            Term::JointTorques,
+            "joint_torques",
+            "τq̇",
+            "τ = M q̈ + C q̇ + F q̇ + g − Q: the joint torques of a motion (q, q̇, q̈), the inverse dynamics at v = q̇ (Pinocchio's rnea), derived on its own: one velocity recursion where v ≠ q̇ takes two.",
+            &[Input::Q, Input::Qd, Input::A, Input::Phi1, Input::Phi2],
+            &[hidden("tau_motion", "tau", Shape::Vector(Dim::N))],
         )
     },
     Spec {

@@ -3,7 +3,7 @@
 //! generated kinematics and dynamics:
 //!
 //! a_x = ẍ_d + K_d (ẋ_d − J q̇) + K_p (x_d − x),   q̈* = J⁺ (a_x − J̇ q̇) − (1 − J⁺ J) k_n q̇,
-//! τ = M q̈* + C q̇ + F q̇ + g − Q  (the model's `inverse_dynamics` at v = q̇, a = q̈*),
+//! τ = M q̈* + C q̇ + F q̇ + g − Q  (the model's `joint_torques` at q̈*: the inverse dynamics at v = q̇),
 //!
 //! with J the position rows of the tool tip's Jacobian and J⁺ = Jᵀ (J Jᵀ)⁻¹: the arm has four joints for a
 //! three-dimensional task, and the fourth direction (the null space of J) is damped. The controller either
@@ -136,7 +136,7 @@ impl<S: Schedule<P1>> Controller<N> for TaskSpaceComputedTorque<S> {
         let pinv = j.transpose() * inverse;
         let null = Matrix::<N, N>::identity() - pinv * j;
         let qdd = pinv * (a - jdqd) - null * m.qd * self.null_damping;
-        let tau = arm.inverse_dynamics(&m.q, &m.qd, &m.qd, &qdd, &phi1, &phi2);
+        let tau = arm.joint_torques(&m.q, &m.qd, &qdd, &phi1, &phi2);
         if tau.iter().all(|x| x.is_finite()) {
             Ok(tau)
         } else {

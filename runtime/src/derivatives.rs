@@ -2,10 +2,10 @@
 //! extended Kalman filter, identification): ∂τ/∂q by the generated code evaluated on [`Dual`] numbers
 //! seeded on q (forward-mode automatic differentiation), the rest in closed form from the f64 terms, so the
 //! partials are exact to rounding, not finite differences. Allocation-free. Exact, not cheap: one pass
-//! on `Dual<N>` of the generated inverse dynamics costs about as much as 2N evaluations in f64 (`cargo
-//! bench --bench derivatives`: the UR5's inverse-dynamics partials 2.7 µs, 21 × its f64 inverse dynamics,
-//! the forward dynamics' 4.0 µs, 18 ×; the Panda's 4.8 µs, 22 ×, and 7.1 µs, 23 ×), and the dual-number
-//! code takes minutes to compile in release.
+//! on `Dual<N>` of the generated joint torques costs about as much as 2N evaluations in f64 (`cargo
+//! bench --bench derivatives`: the UR5's inverse-dynamics partials 1.3 µs, 12 × its f64 inverse
+//! dynamics, the forward dynamics' 2.4 µs, 14 × its f64 forward dynamics; the Panda's 2.7 µs, 14 ×, and
+//! 3.7 µs, 13 ×), and the dual-number code takes minutes to compile in release.
 //!
 //! ```
 //! # #[derive(tvdyn::Model)]
@@ -73,7 +73,7 @@ fn split<const N: usize>(y: &Vector<N, Dual<N>>) -> (Vector<N>, Matrix<N, N>) {
 }
 
 /// τ and ∂τ/∂q, ∂τ/∂q̇, ∂τ/∂q̈ of the inverse dynamics at (q, q̇, q̈, φ1, φ2): ∂τ/∂q by one pass of the
-/// generated inverse dynamics on dual numbers (q seeded); the rest in closed form from the f64 terms, ∂τ/∂q̈ = M and
+/// generated joint torques (the inverse dynamics at v = q̇) on dual numbers (q seeded); the rest in closed form from the f64 terms, ∂τ/∂q̈ = M and
 /// ∂τ/∂q̇ = 2C + F, since C q̇ = Σ Γ_ijk q̇_j q̇_k with Christoffel symbols symmetric in j, k (2.35), whose
 /// derivative in q̇_j is 2 Σ_k Γ_ijk q̇_k = 2 C_ij (F and the jets' Q do not depend on q̇).
 pub fn inverse_dynamics<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
@@ -86,7 +86,7 @@ pub fn inverse_dynamics<const N: usize, const P0: usize, const P1: usize, M: Mod
 ) -> InverseDynamicsPartials<N> {
     let (p1, p2) = (constant::<P1, N>(phi1), constant::<P1, N>(phi2));
     let (qd_c, qdd_c) = (constant::<N, N>(qd), constant::<N, N>(qdd));
-    let by_q = model.inverse_dynamics(&seeded(q), &qd_c, &qd_c, &qdd_c, &p1, &p2);
+    let by_q = model.joint_torques(&seeded(q), &qd_c, &qdd_c, &p1, &p2);
     let (tau, dtau_dq) = split(&by_q);
     let terms = model.terms(q, qd, phi1, phi2);
     InverseDynamicsPartials {

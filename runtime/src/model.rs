@@ -162,6 +162,21 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
         self.regressor(q, qd, qd, a)
     }
 
+    /// The joint torques of a motion (q, q̇, q̈): `M q̈ + C q̇ + F q̇ + g − Q`, the inverse dynamics at v = q̇
+    /// (what Pinocchio's `rnea` computes). Generated models derive it on their own, one velocity recursion
+    /// where [`Model::inverse_dynamics`]' v ≠ q̇ takes two (the Panda's 940 operations against 1499); this
+    /// default, what chains past 12 joints use, is the inverse dynamics at v = q̇.
+    fn joint_torques<T: Real>(
+        &self,
+        q: &Vector<N, T>,
+        qd: &Vector<N, T>,
+        qdd: &Vector<N, T>,
+        phi1: &Vector<P1, T>,
+        phi2: &Vector<P1, T>,
+    ) -> Vector<N, T> {
+        self.inverse_dynamics(q, qd, qd, qdd, phi1, phi2)
+    }
+
     /// Kinetic energy T(q, q̇, φ1) = ½ q̇ᵀ M(q, φ1) q̇ (2.23). Generated models compute it in whichever exact
     /// form is cheapest (often from the body twists, without forming M); this default forms M.
     fn kinetic_energy<T: Real>(

@@ -168,6 +168,8 @@ fn compare_dynamics<const N: usize, const P0: usize, const P1: usize, M: Model<N
     same.check(&model.gravity(q, phi1), &e["g"], "g");
     let tau = model.inverse_dynamics(q, qd, &s.v, &s.a, phi1, phi2);
     same.check(&tau, &e["tau"], "tau");
+    let torques = model.joint_torques(q, qd, &s.a, phi1, phi2);
+    same.check(&torques, &e["tau_motion"], "tau_motion");
     same.scalar(model.kinetic_energy(q, qd, phi1), &e["kinetic_energy"], "T");
     same.check(&model.flux_force(q, phi2), &e["Q"], "Q");
     let qdd = model

@@ -378,6 +378,15 @@ fn check_regressor<const N: usize, const P0: usize, const P1: usize, M: Model<N,
     let tau = model.inverse_dynamics(q, qd, v, a, phi1_any, phi2);
     let what = "inverse_dynamics vs M a + C v + F v + g − Q";
     assert_close(&tau, &rhs, 1e-12, scale, what);
+    let torques = model.joint_torques(q, qd, a, phi1_any, phi2);
+    let what = "joint_torques vs M a + C q̇ + F q̇ + g − Q";
+    assert_close(
+        &torques,
+        &rhs_qd,
+        1e-12,
+        torque_scale(&t, a, qd, &flux),
+        what,
+    );
     (y, t)
 }
 

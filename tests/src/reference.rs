@@ -63,6 +63,8 @@ pub struct Agreement {
     pub torque_regressor: f64,
     /// The generated `inverse_dynamics(q, q̇, q̇, q̈)` against Pinocchio's rnea, relative as M's.
     pub inverse_dynamics: f64,
+    /// The generated `joint_torques(q, q̇, q̈)` against the same.
+    pub joint_torques: f64,
     /// φ0 against Pinocchio's π, relative to max(1, |π_k|).
     pub phi0: f64,
 }
@@ -101,7 +103,7 @@ pub fn compare_with_pinocchio<const N: usize, const P0: usize, M: Model<N, P0, 0
     }
     let kept: Vec<usize> = M::PHI0_NAMES.iter().map(|n| column_of(n)).collect();
     let none = Vector::<0>::zeros();
-    let mut worst = [0.0f64; 7];
+    let mut worst = [0.0f64; 8];
     for s in r["states"].as_array().unwrap() {
         let (q, qd, qdd) = (
             vector::<N>(&s["q"]),
@@ -123,6 +125,10 @@ pub fn compare_with_pinocchio<const N: usize, const P0: usize, M: Model<N, P0, 0
                 &model.inverse_dynamics(&q, &qd, &qd, &qdd, &none, &none),
                 &vector::<N>(&s["tau"]),
             ),
+            rel_err(
+                &model.joint_torques(&q, &qd, &qdd, &none, &none),
+                &vector::<N>(&s["tau"]),
+            ),
         ];
         for (w, e) in worst.iter_mut().zip(errs) {
             *w = w.max(e);
@@ -136,6 +142,7 @@ pub fn compare_with_pinocchio<const N: usize, const P0: usize, M: Model<N, P0, 0
         "Y",
         "torque_regressor's Y",
         "inverse_dynamics",
+        "joint_torques",
     ];
     for (what, e) in what.iter().zip(worst) {
         assert!(
@@ -151,6 +158,7 @@ pub fn compare_with_pinocchio<const N: usize, const P0: usize, M: Model<N, P0, 0
         regressor: worst[4],
         torque_regressor: worst[5],
         inverse_dynamics: worst[6],
+        joint_torques: worst[7],
         phi0,
     }
 }

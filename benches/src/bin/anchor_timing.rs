@@ -15,9 +15,9 @@
 //! batches. Functions: `M` (full symmetric matrix; Pinocchio's crba fills only the upper triangle), `C`, `F`,
 //! `g`, `Y` (the split regressor Y0, Y1, Y2 with q̇ = v), `Y_torque` (`torque_regressor`, the regressor at
 //! v = q̇ derived on its own: what Pinocchio's regressor computes), `M+C+g+Y` (four separate calls, as the harness
-//! does; `M+C+g+Y_torque` the same with `torque_regressor`), `tau_rnea` (`inverse_dynamics` at v = q̇, what
-//! Pinocchio's rnea computes; `tau_terms` the trait's default formula, M, C, F, g and Q formed and
-//! multiplied), `M+C+F+g+Y` (`terms()` + `regressor()`, what a controller step evaluates), `step_separate` and
+//! does; `M+C+g+Y_torque` the same with `torque_regressor`), `tau_rnea` (`joint_torques`, the inverse dynamics at
+//! v = q̇: what Pinocchio's rnea computes; `tau_polar` `inverse_dynamics` with v passed apart, `tau_terms`
+//! the trait's default formula, M, C, F, g and Q formed and multiplied), `M+C+F+g+Y` (`terms()` + `regressor()`, what a controller step evaluates), `step_separate` and
 //! `step_one_pass` (M, C, F, g, Q, Y and q̈ by the separate calls, and by `control_step`) and, as a yardstick for
 //! the NSK arm, `sin_cos` (one `f64::sin_cos` on the same cycling inputs). With `--set kinematics` (the UR5, the Panda, the Kinova, the iiwa 14), the
 //! functions of `tools/pin_kinematics_bench.cpp` under its names: `fk_frames` (every frame's pose),
@@ -111,8 +111,12 @@ fn run<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
     bench(label, "Y_torque", N, o, &st, |s| {
         black_box(&m.torque_regressor(&s.q, &s.qd, &s.qdd));
     });
-    // Pinocchio's rnea(q, v, a): the generated inverse dynamics at v = q̇.
+    // Pinocchio's rnea(q, v, a): the generated joint torques, the inverse dynamics at v = q̇.
     bench(label, "tau_rnea", N, o, &st, |s| {
+        black_box(&m.joint_torques(&s.q, &s.qd, &s.qdd, &s.phi1, &s.phi2));
+    });
+    // The inverse dynamics with v apart from q̇ (here equal to it): two velocity recursions.
+    bench(label, "tau_polar", N, o, &st, |s| {
         black_box(&m.inverse_dynamics(&s.q, &s.qd, &s.qd, &s.qdd, &s.phi1, &s.phi2));
     });
     // The trait's default formula, which the generated method replaces.

@@ -206,10 +206,10 @@ pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> Sym
         &phi.0,
     );
     let outputs = [
-        (Term::MassMatrix, vec![dynamics.mass_matrix]),
-        (Term::Coriolis, vec![dynamics.coriolis]),
-        (Term::MassRateTerm, vec![dynamics.mass_rate_term]),
-        (Term::Gravity, vec![dynamics.gravity_term]),
+        (Term::MassMatrix, vec![dynamics.mass_matrix.clone()]),
+        (Term::Coriolis, vec![dynamics.coriolis.clone()]),
+        (Term::MassRateTerm, vec![dynamics.mass_rate_term.clone()]),
+        (Term::Gravity, vec![dynamics.gravity_term.clone()]),
         (Term::Regressor, y_blocks),
         (Term::KineticEnergy, vec![kinetic]),
         (Term::FluxForce, vec![flux_force.clone()]),
@@ -239,7 +239,6 @@ pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> Sym
     forms.extend(choice);
     let sizes = (n, phi.0.len(), phi.1.len());
     outputs.insert(Term::TorqueRegressor, regressor_blocks(&torque_y, sizes));
-    debug_assert!(TERMS.iter().all(|s| outputs.contains_key(&s.term)));
     let (frames, frames_slid) = frames_either_way(&mut b, &s, &mut factor, frames);
     let (tau, inverse_dynamics_forms, choice) =
         inverse_dynamics_kept(&mut b, &mut fold, &s, &flux_force, tau);
@@ -248,6 +247,11 @@ pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> Sym
         outputs.insert(Term::InverseDynamics, vec![gathered]);
     }
     forms.push(choice);
+    let (torques, choice) = joint_torques(&mut b, &mut fold, &s, &flux_force, &dynamics);
+    let gathered = factor.apply(&mut b.g, &torques);
+    outputs.insert(Term::JointTorques, vec![gathered]);
+    forms.push(choice);
+    debug_assert!(TERMS.iter().all(|s| outputs.contains_key(&s.term)));
     let dynamics_chain = dchain.clone();
     SymbolicModel {
         robot: chain.robot.clone(),
@@ -651,6 +655,46 @@ fn inverse_dynamics_kept(
         .collect();
     let (kept, choice) = cheapest(&b.g, Term::InverseDynamics, candidates);
     (kept.exprs, weighed, choice)
+}
+
+/// τ = M q̈ + C q̇ + F q̇ + g − Q, the inverse dynamics at v = q̇: from the folded terms or by the recursive
+/// Newton–Euler algorithm with v = q̇, whose two velocity recursions the graph then holds as one (rnea's),
+/// whichever has fewer operations; derived last.
+fn joint_torques(
+    b: &mut Builder,
+    fold: &mut Fold,
+    s: &Setting<'_>,
+    flux_force: &[Expr],
+    d: &Folded,
+) -> (Vec<Expr>, Choice) {
+    let (dchain, dparams, _) = s.dynamics();
+    let links = recursive::links(b, dchain, &s.state.q_e);
+    let rates = dparams.rates(b);
+    let (qd, a) = (&s.state.qd_e, &s.state.a_e);
+    let gravity = s.options.gravity;
+    let rec = recursive::inverse_dynamics(b, &links, &dparams.bodies, &rates, qd, qd, a, gravity);
+    let (m, c, f, g) = (
+        &d.mass_matrix,
+        &d.coriolis,
+        &d.mass_rate_term,
+        &d.gravity_term,
+    );
+    let by_terms = christoffel::torque(&mut b.g, m, c, f, g, a, qd);
+    let less_thrust = |g: &mut Graph, es: Vec<Expr>| -> Vec<Expr> {
+        es.into_iter()
+            .zip(flux_force)
+            .map(|(t, &q)| g.sub(t, q))
+            .collect()
+    };
+    let by_terms = less_thrust(&mut b.g, by_terms);
+    let rec = fold.apply(&mut b.g, &rec);
+    let rec = less_thrust(&mut b.g, rec);
+    let candidates = vec![
+        Candidate::new(Form::Combination, by_terms),
+        Candidate::new(Form::RecursiveNewtonEuler, rec),
+    ];
+    let (kept, choice) = cheapest(&b.g, Term::JointTorques, candidates);
+    (kept.exprs, choice)
 }
 
 /// Sums gathered for evaluation, once nothing more is derived from them (each candidate near the cheapest

@@ -94,7 +94,7 @@ impl fmt::Display for Form {
             Form::QuadraticForm => write!(f, "½ q̇ᵀ M q̇"),
             Form::BodyTwists => write!(f, "body twists"),
             Form::RecursiveNewtonEuler => write!(f, "recursive Newton–Euler"),
-            Form::Combination => write!(f, "M a + C v + F v + g − Q"),
+            Form::Combination => write!(f, "from M, C, F, g and Q"),
             Form::Differentiated => write!(f, "∂c/∂q"),
             Form::SubtreeSums => write!(f, "subtree sums"),
             Form::Ldlt => write!(f, "LDLᵀ of M"),
