@@ -184,7 +184,7 @@ pub fn derive_in(chain: &Chain, moved: Option<&Chain>, options: &Options) -> Sym
     let (phi, y_blocks) = chosen_regressor(&b.g, &s, &derived, (&keep0, &keep1), &mut forms);
     let kinetic = kinetic_energy(&mut b, &mut fold, &s, &dynamics.mass_matrix, &mut forms);
     let flux_force = flux::flux_force(&mut b, &jets, n);
-    let tau = inverse_dynamics(&mut b, &s.state, &dynamics, &flux_force);
+    let tau = inverse_dynamics(&mut b, &s.state, &s.state.v_e, &dynamics, &flux_force);
     let (dchain, dparams, dkin) = s.dynamics();
     let later = Later {
         chain: dchain,
@@ -606,18 +606,49 @@ fn kinetic_energy(
     kept.exprs
 }
 
-/// M a + C v + F v + g − Q (2.44), from the folded terms.
-fn inverse_dynamics(b: &mut Builder, state: &State, d: &Folded, flux_force: &[Expr]) -> Vec<Expr> {
+/// M a + C v + F v + g − Q (2.44), from the folded terms, at the reference velocity `v` (the state's v, or
+/// q̇ for the joint torques).
+fn inverse_dynamics(
+    b: &mut Builder,
+    state: &State,
+    v: &[Expr],
+    d: &Folded,
+    flux_force: &[Expr],
+) -> Vec<Expr> {
     let (m, c, f, g) = (
         &d.mass_matrix,
         &d.coriolis,
         &d.mass_rate_term,
         &d.gravity_term,
     );
-    christoffel::torque(&mut b.g, m, c, f, g, &state.a_e, &state.v_e)
-        .into_iter()
+    let tau = christoffel::torque(&mut b.g, m, c, f, g, &state.a_e, v);
+    less_thrust(&mut b.g, tau, flux_force)
+}
+
+/// The same by the recursive Newton–Euler algorithm in the polar form at the reference velocity `v`, φ0
+/// folded in (with v = q̇ the graph holds its two velocity recursions as one, rnea's).
+fn inverse_dynamics_by_recursion(
+    b: &mut Builder,
+    fold: &mut Fold,
+    s: &Setting<'_>,
+    v: &[Expr],
+    flux_force: &[Expr],
+) -> Vec<Expr> {
+    let (dchain, dparams, _) = s.dynamics();
+    let links = recursive::links(b, dchain, &s.state.q_e);
+    let rates = dparams.rates(b);
+    let (qd, a) = (&s.state.qd_e, &s.state.a_e);
+    let gravity = s.options.gravity;
+    let rec = recursive::inverse_dynamics(b, &links, &dparams.bodies, &rates, qd, v, a, gravity);
+    let rec = fold.apply(&mut b.g, &rec);
+    less_thrust(&mut b.g, rec, flux_force)
+}
+
+/// τ − Q, entry by entry: M a + C v + F v + g = τ + Q with the jets' thrust Q.
+fn less_thrust(g: &mut Graph, tau: Vec<Expr>, flux_force: &[Expr]) -> Vec<Expr> {
+    tau.into_iter()
         .zip(flux_force)
-        .map(|(t, &q)| b.g.sub(t, q))
+        .map(|(t, &q)| g.sub(t, q))
         .collect()
 }
 
@@ -633,18 +664,7 @@ fn inverse_dynamics_kept(
     flux_force: &[Expr],
     by_terms: Vec<Expr>,
 ) -> (Vec<Expr>, Vec<(Form, Vec<Expr>)>, Choice) {
-    let (dchain, dparams, _) = s.dynamics();
-    let links = recursive::links(b, dchain, &s.state.q_e);
-    let rates = dparams.rates(b);
-    let (qd, v, a) = (&s.state.qd_e, &s.state.v_e, &s.state.a_e);
-    let gravity = s.options.gravity;
-    let rec = recursive::inverse_dynamics(b, &links, &dparams.bodies, &rates, qd, v, a, gravity);
-    let rec: Vec<Expr> = fold
-        .apply(&mut b.g, &rec)
-        .into_iter()
-        .zip(flux_force)
-        .map(|(t, &q)| b.g.sub(t, q))
-        .collect();
+    let rec = inverse_dynamics_by_recursion(b, fold, s, &s.state.v_e, flux_force);
     let candidates = vec![
         Candidate::new(Form::Combination, by_terms),
         Candidate::new(Form::RecursiveNewtonEuler, rec),
@@ -667,28 +687,9 @@ fn joint_torques(
     flux_force: &[Expr],
     d: &Folded,
 ) -> (Vec<Expr>, Choice) {
-    let (dchain, dparams, _) = s.dynamics();
-    let links = recursive::links(b, dchain, &s.state.q_e);
-    let rates = dparams.rates(b);
-    let (qd, a) = (&s.state.qd_e, &s.state.a_e);
-    let gravity = s.options.gravity;
-    let rec = recursive::inverse_dynamics(b, &links, &dparams.bodies, &rates, qd, qd, a, gravity);
-    let (m, c, f, g) = (
-        &d.mass_matrix,
-        &d.coriolis,
-        &d.mass_rate_term,
-        &d.gravity_term,
-    );
-    let by_terms = christoffel::torque(&mut b.g, m, c, f, g, a, qd);
-    let less_thrust = |g: &mut Graph, es: Vec<Expr>| -> Vec<Expr> {
-        es.into_iter()
-            .zip(flux_force)
-            .map(|(t, &q)| g.sub(t, q))
-            .collect()
-    };
-    let by_terms = less_thrust(&mut b.g, by_terms);
-    let rec = fold.apply(&mut b.g, &rec);
-    let rec = less_thrust(&mut b.g, rec);
+    let qd = &s.state.qd_e;
+    let rec = inverse_dynamics_by_recursion(b, fold, s, qd, flux_force);
+    let by_terms = inverse_dynamics(b, &s.state, qd, d, flux_force);
     let candidates = vec![
         Candidate::new(Form::Combination, by_terms),
         Candidate::new(Form::RecursiveNewtonEuler, rec),
