@@ -10,7 +10,16 @@
 //! has AVX2 and FMA, [`run`] executes it in a copy compiled with those features (three-operand VEX
 //! instructions), found once by `std::is_x86_feature_detected!` and cached.
 //!
-//! The two copies compute the same operations in the same order but one: each `acc + a · b` of the generated
+//! On a CPU with AVX-512, a third copy compiled for it ([`InstructionSet::Avx512`]): its 32 vector
+//! registers hold what AVX2's 16 spill in the longest bodies, where a `-C target-cpu=native` build on such
+//! a CPU ran the iiwa 14's `terms()` + `regressor()` and the Gen3's 1.7 × as fast as the AVX2 copy
+//! (BENCHMARKS.md §1). It needs Rust 1.89 (the runtime's build script asks the compiler; with an older one
+//! there is no third copy), and it costs a third compile of each dispatched body, which the generator
+//! leaves out of the models whose methods together take more than 50,000 operations, a chain of nine joints
+//! or more ([`Kernel::AVX512`]). It evaluates the operations of the AVX2 copy, fused alike, and gives its
+//! values to the bit.
+//!
+//! The baseline copy and the fusing ones compute the same operations in the same order but one: each `acc + a · b` of the generated
 //! sums is a [`MulAdd`], which the AVX2+FMA copy evaluates fused, rounded once ([`Fused`]), and the baseline
 //! copy as a multiplication and an addition ([`Separate`]; Rust never contracts `a * b + c` itself); the
 //! sines and cosines go through the same [`MulAdd`] ([`MulAdd::sin_cos_all`]), their polynomials fused
@@ -22,17 +31,23 @@
 //! alike (a product in a sum is fused, or not, alike in every method that computes the sum, whatever each
 //! keeps as a temporary: the generator's fusion contract), so `terms()` and `control_step()` still equal the
 //! separate methods to the bit: where a bundle is dispatched, every method under the contract is, however
-//! small (`robots/src/bin/dispatch_check.rs` checks it in both copies). [`force_portable`] selects the baseline copy at run
-//! time, to measure the difference or to rule it out. Without the feature, on other architectures, in a
-//! build that already targets AVX2 and FMA, or one that does not optimise for speed (opt-level 0, 1, s or
-//! z, as the runtime crate is built: a debug build would pay three times the compile time of a large model
-//! for it), [`run`] is a plain call and nothing is compiled twice.
+//! small (`robots/src/bin/dispatch_check.rs` checks it in every copy). [`force_portable`] selects the
+//! baseline copy at run time, to measure the difference or to rule it out, and [`limit`] any narrower copy.
+//! Without the feature, on other architectures, in a build that already targets AVX2 and FMA (a
+//! `-C target-cpu=x86-64-v3` build has no AVX-512 copy either), or one that does not optimise for speed
+//! (opt-level 0, 1, s or z, as the runtime crate is built: a debug build would pay three times the compile
+//! time of a large model for it), [`run`] is a plain call and nothing is compiled twice.
 
 /// A generated function's body with its arguments, so that [`run`] can compile it for the instruction set
 /// it selects: the body is `#[inline(always)]`, and is inlined into each variant.
 pub trait Kernel {
     /// What the body returns.
     type Output;
+    /// Whether [`run`] compiles a third copy of the body, for AVX-512 ([`InstructionSet::Avx512`]), where the
+    /// runtime has one. The generator writes `false` for the kernels of a large model (more than
+    /// `tvdyn_codegen`'s `AVX512_MAX_OPERATIONS` in its methods together: a chain of nine joints or more),
+    /// whose build would pay a half more for it; their CPUs with AVX-512 run the AVX2+FMA copy.
+    const AVX512: bool = true;
     /// Runs the body, its sums of products evaluated by `A`.
     fn run<A: MulAdd>(self) -> Self::Output;
 }
@@ -99,39 +114,64 @@ pub fn sin_cos_all<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]
     <CompiledMulAdd as MulAdd>::sin_cos_all(x)
 }
 
-/// The instruction set [`run`] uses on this CPU.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// A copy of the generated functions: the instruction set [`run`] uses on this CPU, ordered from the
+/// narrowest.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum InstructionSet {
     /// What the crate was compiled for (the baseline of its target unless `-C target-cpu` or
     /// `-C target-feature` said more).
     Compiled,
     /// x86-64 with AVX2 and FMA, selected at run time.
     Avx2Fma,
+    /// x86-64 with AVX-512 (F, VL, DQ, BW and CD) besides, selected at run time: its 32 vector registers
+    /// spill less of a long body than AVX2's 16, and `sin_cos_all` packs eight angles to a register. Built
+    /// with Rust 1.89 or later only, and only for the kernels of models that keep it ([`Kernel::AVX512`]).
+    /// It evaluates the same operations as [`InstructionSet::Avx2Fma`], fused alike: the two agree to the
+    /// bit.
+    Avx512,
 }
 
 /// Runs `kernel` in the widest instruction set available: see the module's documentation.
 #[inline(always)]
 pub fn run<K: Kernel>(kernel: K) -> K::Output {
     #[cfg(dispatch_x86)]
-    if x86::use_avx2_fma() {
-        // SAFETY: `use_avx2_fma` has just said that the CPU has AVX2 and FMA.
-        #[allow(unsafe_code)]
-        return unsafe { x86::run_avx2_fma(kernel) };
+    {
+        let widest = x86::widest();
+        #[cfg(dispatch_avx512)]
+        if K::AVX512 && widest == InstructionSet::Avx512 {
+            // SAFETY: `widest` has said that the CPU has AVX-512, AVX2 and FMA.
+            #[allow(unsafe_code)]
+            return unsafe { x86::run_avx512(kernel) };
+        }
+        if widest >= InstructionSet::Avx2Fma {
+            // SAFETY: `widest` has said that the CPU has AVX2 and FMA.
+            #[allow(unsafe_code)]
+            return unsafe { x86::run_avx2_fma(kernel) };
+        }
     }
     kernel.run::<CompiledMulAdd>()
 }
 
 /// [`run`] for one segment of a long generated function (a 24-joint chain's Coriolis matrix is seven): the
 /// copy for the compiled instruction set is not inlined into its caller either, so that each segment is a
-/// function of its own in both copies, which LLVM optimises in time proportional to its length, and on every
+/// function of its own in every copy, which LLVM optimises in time proportional to its length, and on every
 /// core, where the function whole took it more than linear time on one.
 #[inline(always)]
 pub fn run_outlined<K: Kernel>(kernel: K) -> K::Output {
     #[cfg(dispatch_x86)]
-    if x86::use_avx2_fma() {
-        // SAFETY: `use_avx2_fma` has just said that the CPU has AVX2 and FMA.
-        #[allow(unsafe_code)]
-        return unsafe { x86::run_avx2_fma(kernel) };
+    {
+        let widest = x86::widest();
+        #[cfg(dispatch_avx512)]
+        if K::AVX512 && widest == InstructionSet::Avx512 {
+            // SAFETY: `widest` has said that the CPU has AVX-512, AVX2 and FMA.
+            #[allow(unsafe_code)]
+            return unsafe { x86::run_avx512(kernel) };
+        }
+        if widest >= InstructionSet::Avx2Fma {
+            // SAFETY: `widest` has said that the CPU has AVX2 and FMA.
+            #[allow(unsafe_code)]
+            return unsafe { x86::run_avx2_fma(kernel) };
+        }
     }
     compiled(kernel)
 }
@@ -142,55 +182,134 @@ fn compiled<K: Kernel>(kernel: K) -> K::Output {
     kernel.run::<CompiledMulAdd>()
 }
 
-/// The instruction set [`run`] currently selects.
+/// The widest instruction set [`run`] currently selects: for a kernel whose model keeps the AVX-512 copy
+/// ([`Kernel::AVX512`]); the others run [`InstructionSet::Avx2Fma`] where this says
+/// [`InstructionSet::Avx512`].
 pub fn instruction_set() -> InstructionSet {
     #[cfg(dispatch_x86)]
-    if x86::use_avx2_fma() {
-        return InstructionSet::Avx2Fma;
-    }
+    return x86::widest();
+    #[cfg(not(dispatch_x86))]
     InstructionSet::Compiled
 }
 
-/// With `true`, [`run`] uses the compiled (baseline) copy from now on, in every thread; `false` restores the
-/// run-time choice. A no-op where there is nothing to choose. A call running in another thread meanwhile
-/// may finish in the other copy: a long function printed in segments ([`run_outlined`]) chooses for each
-/// segment, so its values are then within the copies' agreement (rounding), not either copy's bits.
+/// The copies this build of the crate has, from the narrowest: `[Compiled]` without the `dispatch` feature,
+/// on other architectures and in builds not optimised for speed; `[Compiled, Avx2Fma]`, and `Avx512`
+/// besides when built with Rust 1.89 or later, in an optimised x86-64 build for the baseline CPU.
+pub fn compiled_copies() -> &'static [InstructionSet] {
+    #[cfg(dispatch_avx512)]
+    return &[
+        InstructionSet::Compiled,
+        InstructionSet::Avx2Fma,
+        InstructionSet::Avx512,
+    ];
+    #[cfg(all(dispatch_x86, not(dispatch_avx512)))]
+    return &[InstructionSet::Compiled, InstructionSet::Avx2Fma];
+    #[cfg(not(dispatch_x86))]
+    &[InstructionSet::Compiled]
+}
+
+/// From now on, in every thread, [`run`] uses no copy wider than `widest`: [`InstructionSet::Compiled`]
+/// the baseline copy, [`InstructionSet::Avx2Fma`] at most that one (to compare it with the AVX-512 copy),
+/// [`InstructionSet::Avx512`] the run-time choice again. A no-op where there is nothing to choose. A call
+/// running in another thread meanwhile may finish in another copy: a long function printed in segments
+/// ([`run_outlined`]) chooses for each segment, so its values are then within the copies' agreement
+/// (rounding), not either copy's bits.
 ///
 /// ```
 /// use tvdyn::dispatch::{self, InstructionSet};
-/// let chosen = dispatch::instruction_set(); // Avx2Fma in a release build on a CPU with AVX2 and FMA
+/// let chosen = dispatch::instruction_set(); // Avx512 or Avx2Fma in a release build on a CPU with them
+/// dispatch::limit(InstructionSet::Avx2Fma);
+/// assert!(dispatch::instruction_set() <= InstructionSet::Avx2Fma);
+/// dispatch::limit(InstructionSet::Compiled);
+/// assert_eq!(dispatch::instruction_set(), InstructionSet::Compiled);
+/// dispatch::limit(InstructionSet::Avx512);
+/// assert_eq!(dispatch::instruction_set(), chosen);
+/// ```
+pub fn limit(widest: InstructionSet) {
+    #[cfg(dispatch_x86)]
+    x86::LIMIT.store(widest as u8, core::sync::atomic::Ordering::Relaxed);
+    #[cfg(not(dispatch_x86))]
+    let _ = widest;
+}
+
+/// With `true`, [`run`] uses the compiled (baseline) copy from now on, in every thread; `false` restores the
+/// run-time choice: [`limit`] to [`InstructionSet::Compiled`] or to none.
+///
+/// ```
+/// use tvdyn::dispatch::{self, InstructionSet};
+/// let chosen = dispatch::instruction_set();
 /// dispatch::force_portable(true);
 /// assert_eq!(dispatch::instruction_set(), InstructionSet::Compiled);
 /// dispatch::force_portable(false);
 /// assert_eq!(dispatch::instruction_set(), chosen);
 /// ```
 pub fn force_portable(portable: bool) {
-    #[cfg(dispatch_x86)]
-    x86::PORTABLE.store(portable, core::sync::atomic::Ordering::Relaxed);
-    #[cfg(not(dispatch_x86))]
-    let _ = portable;
+    limit(if portable {
+        InstructionSet::Compiled
+    } else {
+        InstructionSet::Avx512
+    });
 }
 
 #[cfg(dispatch_x86)]
 mod x86 {
-    use super::Kernel;
-    use core::sync::atomic::{AtomicBool, Ordering};
+    use super::{InstructionSet, Kernel};
+    use core::sync::atomic::{AtomicU8, Ordering};
 
-    pub(super) static PORTABLE: AtomicBool = AtomicBool::new(false);
+    /// [`super::limit`]'s bound, as `InstructionSet as u8`.
+    pub(super) static LIMIT: AtomicU8 = AtomicU8::new(InstructionSet::Avx512 as u8);
 
-    /// std caches the CPUID answer; this costs two relaxed loads a call.
+    /// What the CPU has, as `InstructionSet as u8`, plus one; 0 until first asked.
+    static DETECTED: AtomicU8 = AtomicU8::new(0);
+
+    /// The widest copy this CPU runs within [`LIMIT`]: two relaxed loads a call once the CPU was asked.
     #[inline(always)]
-    pub(super) fn use_avx2_fma() -> bool {
-        !PORTABLE.load(Ordering::Relaxed)
-            && std::is_x86_feature_detected!("avx2")
-            && std::is_x86_feature_detected!("fma")
+    pub(super) fn widest() -> InstructionSet {
+        let detected = match DETECTED.load(Ordering::Relaxed) {
+            0 => detect(),
+            known => known - 1,
+        };
+        from_u8(detected.min(LIMIT.load(Ordering::Relaxed)))
+    }
+
+    /// Asks the CPU (std caches its answer too) and remembers it.
+    #[cold]
+    #[inline(never)]
+    fn detect() -> u8 {
+        let avx2_fma =
+            std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma");
+        let avx512 = avx2_fma
+            && cfg!(dispatch_avx512)
+            && std::is_x86_feature_detected!("avx512f")
+            && std::is_x86_feature_detected!("avx512vl")
+            && std::is_x86_feature_detected!("avx512dq")
+            && std::is_x86_feature_detected!("avx512bw")
+            && std::is_x86_feature_detected!("avx512cd");
+        let set = if avx512 {
+            InstructionSet::Avx512
+        } else if avx2_fma {
+            InstructionSet::Avx2Fma
+        } else {
+            InstructionSet::Compiled
+        };
+        DETECTED.store(set as u8 + 1, Ordering::Relaxed);
+        set as u8
+    }
+
+    #[inline(always)]
+    fn from_u8(set: u8) -> InstructionSet {
+        match set {
+            0 => InstructionSet::Compiled,
+            1 => InstructionSet::Avx2Fma,
+            _ => InstructionSet::Avx512,
+        }
     }
 
     /// `kernel` in the copy compiled for AVX2 and FMA.
     ///
     /// # Safety
     ///
-    /// The CPU must have both features ([`use_avx2_fma`] says whether it has).
+    /// The CPU must have both features ([`widest`] says whether it has).
     #[inline]
     #[allow(unsafe_code)]
     pub(super) unsafe fn run_avx2_fma<K: Kernel>(kernel: K) -> K::Output {
@@ -203,6 +322,27 @@ mod x86 {
     #[allow(unsafe_code)]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn avx2_fma<K: Kernel>(kernel: K) -> K::Output {
+        kernel.run::<super::Fused>()
+    }
+
+    /// `kernel` in the copy compiled for AVX-512.
+    ///
+    /// # Safety
+    ///
+    /// The CPU must have AVX-512 F, VL, DQ, BW and CD, AVX2 and FMA ([`widest`] says whether it has).
+    #[cfg(dispatch_avx512)]
+    #[inline]
+    #[allow(unsafe_code)]
+    pub(super) unsafe fn run_avx512<K: Kernel>(kernel: K) -> K::Output {
+        // SAFETY: `avx512` may only run on a CPU with these features, this function's own precondition.
+        unsafe { avx512(kernel) }
+    }
+
+    /// The body compiled with AVX-512 (the subset every AVX-512 CPU since Skylake-SP has), AVX2 and FMA.
+    #[cfg(dispatch_avx512)]
+    #[allow(unsafe_code)]
+    #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx512cd,avx2,fma")]
+    unsafe fn avx512<K: Kernel>(kernel: K) -> K::Output {
         kernel.run::<super::Fused>()
     }
 }

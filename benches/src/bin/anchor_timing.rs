@@ -323,12 +323,18 @@ fn run_kinematics<
 }
 
 /// Reads the command line into `robot`, `set` and `o`; `--portable` makes `tvdyn::dispatch` run the compiled
-/// (baseline) copy of the large functions, to measure what the run-time choice of AVX2 gives.
+/// (baseline) copy of the large functions, to measure what the run-time choice of AVX2 gives, and `--avx2`
+/// no copy wider than AVX2's, to measure what AVX-512 gives in the same binary.
 fn parse_args(robot: &mut String, set: &mut String, o: &mut Opts) -> Result<(), String> {
+    use tvdyn::dispatch::{limit, InstructionSet};
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
-        if a == "--portable" {
-            tvdyn::dispatch::force_portable(true);
+        match a.as_str() {
+            "--portable" => limit(InstructionSet::Compiled),
+            "--avx2" => limit(InstructionSet::Avx2Fma),
+            _ => {}
+        }
+        if a == "--portable" || a == "--avx2" {
             continue;
         }
         let value = args.next().ok_or(format!("{a}: missing value"))?;
@@ -359,7 +365,7 @@ fn main() {
         only: None,
     };
     if let Err(e) = parse_args(&mut robot, &mut set, &mut o) {
-        eprintln!("anchor_timing: {e}\nusage: anchor_timing [--robot NAME|all] [--set dynamics|kinematics|f32|pairs] [--calls N] [--batch B] [--warmup W] [--only FN] [--portable]");
+        eprintln!("anchor_timing: {e}\nusage: anchor_timing [--robot NAME|all] [--set dynamics|kinematics|f32|pairs] [--calls N] [--batch B] [--warmup W] [--only FN] [--portable] [--avx2]");
         std::process::exit(2);
     }
     eprintln!(

@@ -1,14 +1,15 @@
 //! `tvdyn::dispatch` checked where it acts (issue 14, point 3): built in release (`robots/tests/dispatch.rs`
-//! builds and runs it), where the large generated functions run in a copy compiled for AVX2 and FMA when the
-//! CPU has them. That copy evaluates each `acc + a · b` of the generated sums as one fused multiply-add
-//! (`tvdyn::dispatch::Fused`), the baseline copy as a multiplication and an addition, so the two differ by
-//! rounding: every value of every dispatched method, in f64 and f32, at seeded states of the pouring arm and
-//! the lift leaker, must equal the baseline copy's (`force_portable(true)`) to within [`F64_TOLERANCE`] and
-//! [`F32_TOLERANCE`] of the largest magnitude the method returns; and within each copy, `terms()` and
+//! builds and runs it), where the large generated functions run in a copy compiled for AVX2 and FMA, or for
+//! AVX-512, when the CPU has them. Those copies evaluate each `acc + a · b` of the generated sums as one fused
+//! multiply-add (`tvdyn::dispatch::Fused`), the baseline copy as a multiplication and an addition, so they
+//! differ from it by rounding: every value of every dispatched method, in f64 and f32, at seeded states of
+//! the pouring arm and the lift leaker, must equal the baseline copy's (`limit(Compiled)`) to within
+//! [`F64_TOLERANCE`] and [`F32_TOLERANCE`] of the largest magnitude the method returns, and the AVX-512
+//! copy's the AVX2 copy's to the bit (the same operations, fused alike); within each copy, `terms()` and
 //! `control_step()` must equal the separate methods to the bit (the fusion contract), and the values in dual
-//! numbers f64's to the bit. Prints the instruction
-//! set, how many values were compared and the largest difference found; exits 1 naming the first method
-//! outside the tolerance or the first one-pass value that differs.
+//! numbers f64's to the bit. Prints the instruction set, the copies it ran, how many values were compared and
+//! the largest difference found; exits 1 naming the first method outside the tolerance or the first value
+//! that differs where it must not.
 
 use tvdyn::dispatch::{self, InstructionSet};
 use tvdyn::{Dual, Model, Real, Vector};
@@ -116,8 +117,41 @@ fn relative_difference(a: &[f64], b: &[f64]) -> Option<f64> {
     Some(if diff == 0.0 { 0.0 } else { diff / scale })
 }
 
-/// The two copies of `m` at 20 seeded states in f64 and f32: the number of values compared and the largest
-/// relative difference in each, or the first method outside the tolerance.
+/// The copies this build has that this CPU runs, from the baseline.
+fn copies() -> Vec<InstructionSet> {
+    let selected = dispatch::instruction_set();
+    let copies = dispatch::compiled_copies().iter().copied();
+    copies.filter(|&c| c <= selected).collect()
+}
+
+/// `f`'s value in the copy `set` (and no wider one), the run-time choice restored after.
+fn in_copy<R>(set: InstructionSet, f: impl FnOnce() -> R) -> R {
+    dispatch::limit(set);
+    let out = f();
+    dispatch::limit(InstructionSet::Avx512);
+    out
+}
+
+/// The first value of two copies' `outputs` that is not the same to the bit, as an error.
+fn same_bits(
+    found: &[(&'static str, Vec<f64>)],
+    expected: &[(&'static str, Vec<f64>)],
+    what: impl Fn(&str) -> String,
+) -> Result<usize, String> {
+    let mut compared = 0;
+    for ((name, a), (_, b)) in found.iter().zip(expected) {
+        let same = a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+        if !same {
+            return Err(what(name));
+        }
+        compared += a.len();
+    }
+    Ok(compared)
+}
+
+/// The copies of `m` at 20 seeded states in f64 and f32, each fusing copy against the baseline: the number
+/// of values compared and the largest relative difference in each, or the first method outside the
+/// tolerance; and the AVX-512 copy against the AVX2 one, to the bit.
 fn compare<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>>(
     m: &M,
     seed: u64,
@@ -134,13 +168,28 @@ fn compare<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0, P1>
             x.map(|v| v.map(|e| e as f32)),
             [phi1, phi2].map(|v| v.map(|e| e as f32)),
         );
-        let run = |portable| {
-            dispatch::force_portable(portable);
-            let out = (outputs(m, &x, &[phi1, phi2]), outputs(m, &x32, &phi32));
-            dispatch::force_portable(false);
-            out
+        let run = |set| {
+            in_copy(set, || {
+                (outputs(m, &x, &[phi1, phi2]), outputs(m, &x32, &phi32))
+            })
         };
-        let (dispatched, portable) = (run(false), run(true));
+        let portable = run(InstructionSet::Compiled);
+        let mut fused = Vec::new();
+        for set in copies().into_iter().skip(1) {
+            fused.push(run(set));
+        }
+        if let [avx2, avx512] = &fused[..] {
+            for (scalar, a, b) in [("f64", &avx512.0, &avx2.0), ("f32", &avx512.1, &avx2.1)] {
+                compared += same_bits(a, b, |name| {
+                    format!(
+                        "{} {name} in {scalar} at state {state}: the AVX-512 copy differs from the \
+                         AVX2 copy",
+                        std::any::type_name::<M>()
+                    )
+                })?;
+            }
+        }
+        let dispatched = fused.last().unwrap_or(&portable);
         for (k, (scalar, d, p, tolerance)) in [
             ("f64", &dispatched.0, &portable.0, F64_TOLERANCE),
             ("f32", &dispatched.1, &portable.1, F32_TOLERANCE),
@@ -182,13 +231,13 @@ fn one_pass_agrees<const N: usize, const P0: usize, const P1: usize, M: Model<N,
         let phi2 = Vector::<P1>::from_fn(|i, _| M::PHI1_NOMINAL[i] * rng.uniform(1.0));
         let x32 = x.map(|v| v.map(|e| e as f32));
         let phi32 = [phi1, phi2].map(|v| v.map(|e| e as f32));
-        for portable in [false, true] {
-            dispatch::force_portable(portable);
-            let found = [
-                bundles_and_members(m, &x, &[phi1, phi2]),
-                bundles_and_members(m, &x32, &phi32),
-            ];
-            dispatch::force_portable(false);
+        for copy in copies() {
+            let found = in_copy(copy, || {
+                [
+                    bundles_and_members(m, &x, &[phi1, phi2]),
+                    bundles_and_members(m, &x32, &phi32),
+                ]
+            });
             for (scalar, pairs) in ["f64", "f32"].into_iter().zip(found) {
                 for (name, bundle, member) in pairs {
                     let same = bundle.len() == member.len()
@@ -198,7 +247,7 @@ fn one_pass_agrees<const N: usize, const P0: usize, const P1: usize, M: Model<N,
                             .all(|(a, b)| a.to_bits() == b.to_bits());
                     if !same {
                         return Err(format!(
-                            "{} {name} in {scalar} at state {state} (portable: {portable}): the one pass \
+                            "{} {name} in {scalar} at state {state} (copy {copy:?}): the one pass \
                              differs from the separate method",
                             std::any::type_name::<M>()
                         ));
@@ -298,22 +347,17 @@ fn dual_agrees<const N: usize, const P0: usize, const P1: usize, M: Model<N, P0,
         let mut xd = x.map(|v| v.map(Dual::<1>::constant));
         xd[0][0] = Dual::variable(x[0][0], 0);
         let phid = [phi1, phi2].map(|v| v.map(Dual::<1>::constant));
-        for portable in [false, true] {
-            dispatch::force_portable(portable);
-            let (plain, dual) = (outputs(m, &x, &[phi1, phi2]), outputs(m, &xd, &phid));
-            dispatch::force_portable(false);
-            for ((name, a), (_, b)) in plain.iter().zip(&dual) {
-                let same =
-                    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
-                if !same {
-                    return Err(format!(
-                        "{} {name} in Dual<1> at state {state} (portable: {portable}): its values are not \
-                         f64's to the bit",
-                        std::any::type_name::<M>()
-                    ));
-                }
-                compared += a.len();
-            }
+        for copy in copies() {
+            let (plain, dual) = in_copy(copy, || {
+                (outputs(m, &x, &[phi1, phi2]), outputs(m, &xd, &phid))
+            });
+            compared += same_bits(&dual, &plain, |name| {
+                format!(
+                    "{} {name} in Dual<1> at state {state} (copy {copy:?}): its values are not f64's \
+                     to the bit",
+                    std::any::type_name::<M>()
+                )
+            })?;
         }
     }
     Ok(compared)
@@ -328,6 +372,12 @@ fn main() {
         eprintln!("dispatch_check: force_portable does not select the compiled copy");
         std::process::exit(1);
     }
+    let avx2 = in_copy(InstructionSet::Avx2Fma, dispatch::instruction_set);
+    if avx2 != selected.min(InstructionSet::Avx2Fma) || dispatch::instruction_set() != selected {
+        eprintln!("dispatch_check: limit(Avx2Fma) selects {avx2:?}, with {selected:?} the choice");
+        std::process::exit(1);
+    }
+    let copies = copies();
     let both = compare(&PouringArm, 1).and_then(|(n, a)| {
         let (m, b) = compare(&LiftLeaker, 2)?;
         Ok((n + m, [a[0].max(b[0]), a[1].max(b[1])]))
@@ -337,10 +387,11 @@ fn main() {
     let dual = dual_agrees(&PouringArm, 5).and_then(|n| Ok(n + dual_agrees(&LiftLeaker, 6)?));
     match both.and_then(|b| Ok((b, one_pass?, dual?))) {
         Ok(((n, [f64_worst, f32_worst]), same, dual)) => println!(
-            "instruction set {selected:?}: {n} values compared, the copies within {f64_worst:.1e} (f64) \
-             and {f32_worst:.1e} (f32) of each method's largest value; {same} values of terms() and \
-             control_step() equal to the bit to the separate methods' in both copies; {dual} values in \
-             Dual<1> equal to f64's to the bit in both copies"
+            "instruction set {selected:?}: {n} values compared, the copies {copies:?} within \
+             {f64_worst:.1e} (f64) and {f32_worst:.1e} (f32) of each method's largest value (AVX-512's \
+             AVX2's to the bit); {same} values of terms() and control_step() equal to the bit to the \
+             separate methods' in every copy; {dual} values in Dual<1> equal to f64's to the bit in every \
+             copy"
         ),
         Err(e) => {
             eprintln!("dispatch_check: {e}");
