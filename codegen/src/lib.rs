@@ -167,7 +167,7 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
          // Robot \"{}\": {} joints, φ0 {} constant parameters, φ1 {} time-varying; the type is `{type_name}`.\n\
          // Operations: {}.\n\
          // Frames ({} links), each set together: {}.{}\n\
-         {locked}{}{}{}{no_mass}\
+         {locked}{}{}{}{no_mass}{}\
          // Each term in the exact form with the fewest operations (the other forms' counts in parentheses):\n\
          {forms}\n",
         env!("CARGO_PKG_VERSION"),
@@ -183,6 +183,20 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
         snapped_lines(model),
         accepted_lines(model),
         slid_line(model),
+        no_avx512_line(model),
+    )
+}
+
+/// The header's line saying that the dispatched functions have no AVX-512 copy, for a model past
+/// [`emit::plan::AVX512_MAX_OPERATIONS`]; nothing for the others, which have it.
+fn no_avx512_line(model: &SymbolicModel) -> String {
+    let ops = model.code_ops();
+    if ops <= emit::plan::AVX512_MAX_OPERATIONS {
+        return String::new();
+    }
+    format!(
+        "// Its dispatched functions have no AVX-512 copy (`tvdyn::dispatch`): {ops} operations in all, past {}.\n",
+        emit::plan::AVX512_MAX_OPERATIONS
     )
 }
 

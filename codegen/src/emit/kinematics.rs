@@ -143,7 +143,7 @@ impl Emitter<'_> {
             .map(|i| format!(", {}: &::tvdyn::Vector<{n}>", i.arg()))
             .collect();
         let every = if dispatch {
-            kernel(q, type_name, n, None, &all)
+            kernel(q, type_name, n, None, &all, self.avx512)
         } else {
             direct(q, "")
         };
@@ -176,7 +176,7 @@ impl Emitter<'_> {
             .iter()
             .map(|f| dispatch && self.would_dispatch(q.inputs, &(q.blocks)(f)))
             .collect();
-        let through_kernel = || kernel(q, type_name, n, Some("F"), &(q.ret)(n));
+        let through_kernel = || kernel(q, type_name, n, Some("F"), &(q.ret)(n), self.avx512);
         if !each.iter().any(|&d| d) {
             direct(q, "[K]")
         } else if each.iter().all(|&d| d) {
@@ -209,7 +209,14 @@ fn direct(q: &Quantity, pick: &str) -> String {
 /// frame's alone — a kernel type for each K, into which the body is inlined and the other frames are dead.
 /// The kernel names the model's type from the module (`self::`) and passes `{ K }` as a value, so that a
 /// type named `Kernel`, `K` or `F` is not the local struct or a generic parameter there (`{ F }` too).
-fn kernel(q: &Quantity, type_name: &str, n: usize, frame: Option<&str>, ret: &str) -> String {
+fn kernel(
+    q: &Quantity,
+    type_name: &str,
+    n: usize,
+    frame: Option<&str>,
+    ret: &str,
+    avx512: bool,
+) -> String {
     let names: Vec<&str> = q.inputs.iter().map(|i| i.arg()).collect();
     let fields: String = names
         .iter()
@@ -229,7 +236,7 @@ fn kernel(q: &Quantity, type_name: &str, n: usize, frame: Option<&str>, ret: &st
     format!(
         "struct Kernel<'a{params}> {{ model: &'a self::{type_name}, {fields}}}\n\
          impl{generics} ::tvdyn::dispatch::Kernel for Kernel<'_{at}> {{\n\
-         type Output = {ret};\n\
+         type Output = {ret};\n{without}\
          #[inline(always)]\n\
          fn run<A: ::tvdyn::dispatch::MulAdd>(self) -> {ret} {{ self.model.__tvdyn_frame_{plural}({reads}){pick} }}\n\
          }}\n\
@@ -237,6 +244,7 @@ fn kernel(q: &Quantity, type_name: &str, n: usize, frame: Option<&str>, ret: &st
         plural = q.plural,
         reads = reads.join(", "),
         args = names.join(", "),
+        without = super::rust::without_avx512(avx512),
     )
 }
 

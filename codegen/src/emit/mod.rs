@@ -202,6 +202,8 @@ struct Emitter<'m> {
     /// (each member is a part of it: no smaller bundle's decision can be yes where the larger's is no), so
     /// that every one of them rounds alike ([`dispatches`]).
     contract_dispatches: bool,
+    /// Whether the dispatched functions keep the AVX-512 copy ([`plan::AVX512_MAX_OPERATIONS`]).
+    avx512: bool,
 }
 
 impl<'m> Emitter<'m> {
@@ -213,6 +215,7 @@ impl<'m> Emitter<'m> {
             joints: model.q.iter().copied().collect(),
             contract: contract(model),
             contract_dispatches: false,
+            avx512: model.code_ops() <= plan::AVX512_MAX_OPERATIONS,
         };
         emitter.contract_dispatches = BUNDLES
             .iter()
@@ -530,6 +533,7 @@ impl<'m> Emitter<'m> {
         let under_contract = matches!(fusion, Fusion::Contract(_));
         let mut plan = Plan::with_fusion(&self.model.graph, &rows, &self.joints, fusion);
         plan.contract_dispatched = self.contract_dispatches && under_contract;
+        plan.avx512 = self.avx512;
         plan
     }
 

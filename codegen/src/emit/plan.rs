@@ -94,7 +94,19 @@ pub struct Plan {
     /// Whether it is under a contract whose bundles run through `tvdyn::dispatch`, so that it does too
     /// however small (`super::rust::dispatches`); false unless the emitter says so.
     pub contract_dispatched: bool,
+    /// Whether, dispatched, it keeps `tvdyn::dispatch`'s AVX-512 copy (`Kernel::AVX512`): true unless the
+    /// emitter says the model is too large for a third copy ([`AVX512_MAX_OPERATIONS`]).
+    pub avx512: bool,
 }
+
+/// The arithmetic of a model's methods together (`SymbolicModel::code_ops`) up to which its dispatched
+/// functions are compiled a third time, for AVX-512: every six- and seven-joint arm of the repository
+/// (9,683–33,871; the Panda with a payload 24,282) and the synthetic chains up to eight joints (48,477),
+/// not chain9 (60,767) nor chain24 (291,843), whose release build is at 52–55 s of issue 14's 60 s. The
+/// copy costs up to a half more release build time (BENCHMARKS.md §3: chain8 17.7–23.5 s against
+/// 14.9–15.7, the Panda with a payload 13.4–13.5 against 10.3–13.0, the Gen3 no more), for up to 1.7 × the
+/// speed of the longest bodies on a CPU with AVX-512 (§1).
+pub const AVX512_MAX_OPERATIONS: usize = 50_000;
 
 /// Which products of coefficient ±1 after a sum's first term the printer fuses into `mul_add(a, b, acc)`.
 #[derive(Clone, Debug)]
@@ -230,6 +242,7 @@ impl Plan {
             blocks,
             fusion,
             contract_dispatched: false,
+            avx512: true,
         }
     }
 }
@@ -416,5 +429,43 @@ mod tests {
         assert_eq!(storage(MAX_LETS, DECLARED_FROM - 1), Storage::Lets);
         assert_eq!(storage(MAX_LETS + 1, MAX_LETS + 1), Storage::Array);
         assert_eq!(storage(0, DECLARED_FROM), Storage::Declared);
+    }
+
+    /// The AVX-512 copy is left out past [`AVX512_MAX_OPERATIONS`], and only there: every kernel of the
+    /// nine-joint chain (above it) says so, including its segments' and its frames', and none of the
+    /// eight-joint chain's (below it) does.
+    #[test]
+    fn a_large_model_leaves_out_the_avx512_copy() {
+        let chains = [
+            (
+                "chain8.urdf",
+                include_str!("../../../tests/fixtures/chains/chain8.urdf"),
+                true,
+            ),
+            (
+                "chain9.urdf",
+                include_str!("../../../tests/fixtures/chains/chain9.urdf"),
+                false,
+            ),
+        ];
+        for (file, urdf, keeps) in chains {
+            let ops = crate::load(file, urdf, &Default::default())
+                .unwrap()
+                .code_ops();
+            assert_eq!(
+                ops <= AVX512_MAX_OPERATIONS,
+                keeps,
+                "{file}: {ops} operations"
+            );
+            let code = crate::generate(file, urdf, "Chain", &Default::default()).unwrap();
+            let kernels = code.matches("::tvdyn::dispatch::Kernel for").count();
+            let without = code.matches("const AVX512: bool = false;").count();
+            assert!(kernels > 10, "{file}: {kernels} kernels");
+            assert_eq!(
+                without,
+                if keeps { 0 } else { kernels },
+                "{file}: {kernels} kernels"
+            );
+        }
     }
 }

@@ -349,7 +349,7 @@ pub fn function(
         .filter(|arg| arg.vars.iter().any(|v| plan.used_vars.contains(v)))
         .collect();
     let body = if dispatch && role == Role::Method && !segmented {
-        dispatched(&body, &used, ret, scalar)
+        dispatched(&body, &used, ret, scalar, plan.avx512)
     } else {
         body
     };
@@ -518,7 +518,7 @@ impl Written {
 /// A large function's body as a `tvdyn::dispatch::Kernel` of its used arguments, handed to
 /// `tvdyn::dispatch::run`, which runs it compiled for the widest instruction set the CPU has (issue 14,
 /// point 3): the body is `#[inline(always)]` so that each of `run`'s variants compiles its own copy.
-fn dispatched(body: &str, used: &[&Arg<'_>], ret: &str, scalar: Scalar) -> String {
+fn dispatched(body: &str, used: &[&Arg<'_>], ret: &str, scalar: Scalar, avx512: bool) -> String {
     let (generics, params) = match scalar {
         Scalar::Generic => ("<T: ::tvdyn::Real>", ", T: ::tvdyn::Real"),
         Scalar::F64 => ("", ""),
@@ -536,7 +536,7 @@ fn dispatched(body: &str, used: &[&Arg<'_>], ret: &str, scalar: Scalar) -> Strin
     format!(
         "struct Kernel<'a{params}> {{\n{}\n}}\n\
          impl{generics} ::tvdyn::dispatch::Kernel for Kernel<'_{}> {{\n\
-         type Output = {ret};\n\
+         type Output = {ret};\n{}\
          #[inline(always)]\n\
          fn run<A: ::tvdyn::dispatch::MulAdd>(self) -> {ret} {{\n\
          let Kernel {{ {names} }} = self;\n{body}}}\n\
@@ -544,7 +544,18 @@ fn dispatched(body: &str, used: &[&Arg<'_>], ret: &str, scalar: Scalar) -> Strin
          ::tvdyn::dispatch::run(Kernel {{ {names} }})\n",
         fields.join("\n"),
         scalar.arg(),
+        without_avx512(avx512),
     )
+}
+
+/// The line of a kernel's impl that leaves out `tvdyn::dispatch`'s AVX-512 copy, where the model is too
+/// large for it (`Plan::avx512`); nothing otherwise, the trait's default keeping it.
+pub(super) fn without_avx512(avx512: bool) -> &'static str {
+    if avx512 {
+        ""
+    } else {
+        "const AVX512: bool = false;\n"
+    }
 }
 
 /// The factors of a product printed for `mul_add`, the first with how tightly it binds.

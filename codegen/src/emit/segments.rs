@@ -261,7 +261,15 @@ pub(super) fn body(
             format!("[{}; {}]", scalar.ty(), segment.outputs.len())
         };
         let kernel = format!("Segment{s}");
-        glue += &kernel_item(&kernel, &fields, &segments, &output, &text, scalar);
+        glue += &kernel_item(
+            &kernel,
+            &fields,
+            &segments,
+            &output,
+            &text,
+            scalar,
+            plan.avx512,
+        );
         let call = format!(
             "::tvdyn::dispatch::run_outlined({})",
             construct(&kernel, &fields, scalar)
@@ -330,7 +338,9 @@ fn kernel_item(
     output: &str,
     text: &str,
     scalar: Scalar,
+    avx512: bool,
 ) -> String {
+    let without = super::rust::without_avx512(avx512);
     let t = scalar.ty();
     let generic = scalar == Scalar::Generic;
     let names = fields.names();
@@ -348,7 +358,7 @@ fn kernel_item(
         };
         return format!(
             "{decl}impl{imp} ::tvdyn::dispatch::Kernel for {kernel}{used} {{\n\
-             type Output = {output};\n\
+             type Output = {output};\n{without}\
              #[inline(always)]\n\
              fn run<A: ::tvdyn::dispatch::MulAdd>(self) -> {output} {{\n{text}}}\n\
              }}\n"
@@ -372,7 +382,7 @@ fn kernel_item(
     format!(
         "struct {kernel}{generics} {{\n{decls}}}\n\
          impl{impl_generics} ::tvdyn::dispatch::Kernel for {kernel}{use_generics} {{\n\
-         type Output = {output};\n\
+         type Output = {output};\n{without}\
          #[inline(always)]\n\
          fn run<A: ::tvdyn::dispatch::MulAdd>(self) -> {output} {{\n\
          let {kernel} {{ {} }} = self;\n{text}}}\n\
