@@ -169,7 +169,7 @@ def default_vs_native(robots, stat):
     `--portable` (the baseline copy, what the default build ran before `tvdyn::dispatch`)."""
     fns = ["M", "C", "g", "Y", "M+C+F+g+Y", "step_one_pass"]
     out = []
-    for side, what in (("default", "the default build as it runs (`tvdyn::dispatch` selects the AVX2+FMA copy of the large functions on this CPU)"),
+    for side, what in (("default", "the default build as it runs (`tvdyn::dispatch` selects the widest copy of the large functions this CPU runs: AVX-512, or AVX2+FMA)"),
                        ("portable", "the same binary with `--portable` (the baseline x86-64 copy: what the default build ran before `tvdyn::dispatch`)")):
         rows = []
         for label in robots:
