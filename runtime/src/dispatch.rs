@@ -131,24 +131,33 @@ pub enum InstructionSet {
     Avx512,
 }
 
+/// Returns `$kernel`'s value from the widest fusing copy the CPU runs ([`Kernel::AVX512`] permitting), if
+/// any; falls through to the caller's baseline copy otherwise. A macro, so that [`run`] and [`run_outlined`]
+/// return from the copy directly, as before there were two of them.
+macro_rules! return_from_a_fused_copy {
+    ($k:ty, $kernel:ident) => {
+        #[cfg(dispatch_x86)]
+        {
+            let widest = x86::widest();
+            #[cfg(dispatch_avx512)]
+            if <$k>::AVX512 && widest == InstructionSet::Avx512 {
+                // SAFETY: `widest` has said that the CPU has AVX-512, AVX2 and FMA.
+                #[allow(unsafe_code)]
+                return unsafe { x86::run_avx512($kernel) };
+            }
+            if widest >= InstructionSet::Avx2Fma {
+                // SAFETY: `widest` has said that the CPU has AVX2 and FMA.
+                #[allow(unsafe_code)]
+                return unsafe { x86::run_avx2_fma($kernel) };
+            }
+        }
+    };
+}
+
 /// Runs `kernel` in the widest instruction set available: see the module's documentation.
 #[inline(always)]
 pub fn run<K: Kernel>(kernel: K) -> K::Output {
-    #[cfg(dispatch_x86)]
-    {
-        let widest = x86::widest();
-        #[cfg(dispatch_avx512)]
-        if K::AVX512 && widest == InstructionSet::Avx512 {
-            // SAFETY: `widest` has said that the CPU has AVX-512, AVX2 and FMA.
-            #[allow(unsafe_code)]
-            return unsafe { x86::run_avx512(kernel) };
-        }
-        if widest >= InstructionSet::Avx2Fma {
-            // SAFETY: `widest` has said that the CPU has AVX2 and FMA.
-            #[allow(unsafe_code)]
-            return unsafe { x86::run_avx2_fma(kernel) };
-        }
-    }
+    return_from_a_fused_copy!(K, kernel);
     kernel.run::<CompiledMulAdd>()
 }
 
@@ -158,21 +167,7 @@ pub fn run<K: Kernel>(kernel: K) -> K::Output {
 /// core, where the function whole took it more than linear time on one.
 #[inline(always)]
 pub fn run_outlined<K: Kernel>(kernel: K) -> K::Output {
-    #[cfg(dispatch_x86)]
-    {
-        let widest = x86::widest();
-        #[cfg(dispatch_avx512)]
-        if K::AVX512 && widest == InstructionSet::Avx512 {
-            // SAFETY: `widest` has said that the CPU has AVX-512, AVX2 and FMA.
-            #[allow(unsafe_code)]
-            return unsafe { x86::run_avx512(kernel) };
-        }
-        if widest >= InstructionSet::Avx2Fma {
-            // SAFETY: `widest` has said that the CPU has AVX2 and FMA.
-            #[allow(unsafe_code)]
-            return unsafe { x86::run_avx2_fma(kernel) };
-        }
-    }
+    return_from_a_fused_copy!(K, kernel);
     compiled(kernel)
 }
 
