@@ -3,16 +3,17 @@
 //! optimises for speed (opt-level 2 or 3). A debug build (opt-level 0 or 1) compiles each large function
 //! once: there the second copy would triple the compile time of a large model (BENCHMARKS.md §3: the
 //! 12-joint chain's dev build 91 s against 25 s) for speed nobody asked of it; a size-optimised build (s, z)
-//! would double the code.
+//! would double the code. It is this crate's opt-level that counts: a profile that optimises the
+//! dependencies of a debug build (`[profile.dev.package."*"] opt-level = 3`) has the copies too.
 //!
-//! Sets `cfg(dispatch_avx512)` besides where the compiler can compile a function for AVX-512 (Rust 1.89,
-//! which stabilised those target features; the crate itself builds with 1.81): then `tvdyn::dispatch` has
-//! a third copy for the CPUs that have it.
+//! Sets `cfg(dispatch_avx512)` besides, with the `dispatch-avx512` feature, where the compiler takes
+//! `#[target_feature(enable = "avx512f")]` (stable since Rust 1.89; the crate itself builds with 1.81):
+//! asked by compiling a one-line probe, so that a nightly from before the stabilisation, or a compiler whose
+//! version reads oddly, is answered by what it does. Then `tvdyn::dispatch` has a third copy for the CPUs
+//! that have AVX-512.
 
+use std::path::PathBuf;
 use std::process::Command;
-
-/// The first Rust whose `#[target_feature]` takes `avx512f` on stable.
-const AVX512_SINCE_MINOR: u32 = 89;
 
 fn main() {
     println!("cargo::rerun-if-changed=build.rs");
@@ -21,28 +22,51 @@ fn main() {
     let var = |name: &str| std::env::var(name).unwrap_or_default();
     let features = var("CARGO_CFG_TARGET_FEATURE");
     let has = |f: &str| features.split(',').any(|x| x == f);
-    let dispatch = std::env::var_os("CARGO_FEATURE_DISPATCH").is_some();
+    let feature = |name: &str| std::env::var_os(format!("CARGO_FEATURE_{name}")).is_some();
     let for_speed = matches!(var("OPT_LEVEL").as_str(), "2" | "3");
-    if dispatch
+    if feature("DISPATCH")
         && for_speed
         && var("CARGO_CFG_TARGET_ARCH") == "x86_64"
         && !(has("avx2") && has("fma"))
     {
         println!("cargo::rustc-cfg=dispatch_x86");
-        if rustc_minor().is_some_and(|minor| minor >= AVX512_SINCE_MINOR) {
+        if feature("DISPATCH_AVX512") && compiles_avx512() {
             println!("cargo::rustc-cfg=dispatch_avx512");
         }
     }
 }
 
-/// The minor version of the compiler cargo builds with (`rustc 1.95.0 (…)` → 95); `None` if it cannot be
-/// asked, and then no AVX-512 copy is compiled.
-fn rustc_minor() -> Option<u32> {
-    let rustc = std::env::var_os("RUSTC")?;
-    let out = Command::new(rustc).arg("--version").output().ok()?;
-    let text = String::from_utf8(out.stdout).ok()?;
-    let version = text.split_whitespace().nth(1)?;
-    let mut parts = version.split('.');
-    (parts.next()? == "1").then_some(())?;
-    parts.next()?.parse().ok()
+/// Whether the compiler cargo builds with takes an AVX-512 target feature: it compiles a probe to metadata
+/// for the target (a few tens of milliseconds). `false` if it cannot be run, and then no AVX-512 copy is
+/// compiled.
+fn compiles_avx512() -> bool {
+    let (Some(rustc), Some(out_dir)) = (std::env::var_os("RUSTC"), std::env::var_os("OUT_DIR"))
+    else {
+        return false;
+    };
+    let dir = PathBuf::from(out_dir);
+    let probe = dir.join("avx512_probe.rs");
+    let source =
+        "#[target_feature(enable = \"avx512f,avx512vl,avx512dq,avx512bw,avx512cd,avx2,fma\")]\n\
+                  pub unsafe fn probe() {}\n";
+    if std::fs::write(&probe, source).is_err() {
+        return false;
+    }
+    let mut command = Command::new(rustc);
+    command
+        .args([
+            "--edition",
+            "2021",
+            "--crate-type",
+            "lib",
+            "--crate-name",
+            "avx512_probe",
+        ])
+        .args(["--emit", "metadata", "--out-dir"])
+        .arg(&dir)
+        .arg(&probe);
+    if let Some(target) = std::env::var_os("TARGET") {
+        command.arg("--target").arg(target);
+    }
+    command.output().is_ok_and(|out| out.status.success())
 }

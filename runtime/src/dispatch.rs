@@ -10,11 +10,12 @@
 //! has AVX2 and FMA, [`run`] executes it in a copy compiled with those features (three-operand VEX
 //! instructions), found once by `std::is_x86_feature_detected!` and cached.
 //!
-//! On a CPU with AVX-512, a third copy compiled for it ([`InstructionSet::Avx512`]): its 32 vector
-//! registers hold what AVX2's 16 spill in the longest bodies, where a `-C target-cpu=native` build on such
-//! a CPU ran the iiwa 14's `terms()` + `regressor()` and the Gen3's 1.7 × as fast as the AVX2 copy
-//! (BENCHMARKS.md §1). It needs Rust 1.89 (the runtime's build script asks the compiler; with an older one
-//! there is no third copy), and it costs a third compile of each dispatched body, which the generator
+//! On a CPU with AVX-512, a third copy compiled for it ([`InstructionSet::Avx512`], the `dispatch-avx512`
+//! feature, default): its 32 vector registers hold what AVX2's 16 spill in the longest bodies, where a
+//! `-C target-cpu=native` build on such a CPU ran the iiwa 14's `terms()` + `regressor()` and the Gen3's
+//! 1.7 × as fast as the AVX2 copy (BENCHMARKS.md §1). It needs Rust 1.89 (the runtime's build script
+//! compiles a probe; with an older compiler there is no third copy), and it costs a third compile of each
+//! dispatched body, which the generator
 //! leaves out of the models whose methods together take more than 50,000 operations, a chain of nine joints
 //! or more ([`Kernel::AVX512`]). It evaluates the operations of the AVX2 copy, fused alike, and gives its
 //! values to the bit.
@@ -39,7 +40,10 @@
 //! time of a large model for it), [`run`] is a plain call and nothing is compiled twice.
 
 /// A generated function's body with its arguments, so that [`run`] can compile it for the instruction set
-/// it selects: the body is `#[inline(always)]`, and is inlined into each variant.
+/// it selects: the body is `#[inline(always)]`, and is inlined into each variant. A kernel written by hand
+/// must mark its `run` `#[inline(always)]` too, and everything `run` calls: a body left out of line is
+/// compiled once, for the baseline CPU, and every copy calls that (a fused multiply-add there is a call of
+/// libm's `fma`).
 pub trait Kernel {
     /// What the body returns.
     type Output;
@@ -115,20 +119,25 @@ pub fn sin_cos_all<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]
 }
 
 /// A copy of the generated functions: the instruction set [`run`] uses on this CPU, ordered from the
-/// narrowest.
+/// narrowest of the copies. More may come (other architectures' copies), hence `non_exhaustive`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[non_exhaustive]
 pub enum InstructionSet {
-    /// What the crate was compiled for (the baseline of its target unless `-C target-cpu` or
-    /// `-C target-feature` said more).
-    Compiled,
+    /// What the crate was compiled for: the baseline of its target unless `-C target-cpu` or
+    /// `-C target-feature` said more. In a build that already targets AVX2 and FMA (`-C target-cpu=native`
+    /// on such a CPU) it is the only copy, and compiled for that CPU: there is no baseline copy to select.
+    Compiled = 0,
     /// x86-64 with AVX2 and FMA, selected at run time.
-    Avx2Fma,
+    Avx2Fma = 1,
     /// x86-64 with AVX-512 (F, VL, DQ, BW and CD) besides, selected at run time: its 32 vector registers
     /// spill less of a long body than AVX2's 16, and `sin_cos_all` packs eight angles to a register. Built
     /// with Rust 1.89 or later only, and only for the kernels of models that keep it ([`Kernel::AVX512`]).
     /// It evaluates the same operations as [`InstructionSet::Avx2Fma`], fused alike: the two agree to the
-    /// bit.
-    Avx512,
+    /// bit. LLVM's generic tuning gives it 512-bit instructions where they pay (`sin_cos_all` of eight
+    /// angles), as a build for AMD's Zen 4 does; a build for Intel's Skylake-SP prefers 256-bit ones, since
+    /// that CPU lowers its clock for a while after heavy 512-bit work. On such a CPU, [`limit`] it to
+    /// [`InstructionSet::Avx2Fma`], or build without the `dispatch-avx512` feature.
+    Avx512 = 2,
 }
 
 /// Returns `$kernel`'s value from the widest fusing copy the CPU runs ([`Kernel::AVX512`] permitting), if
@@ -188,8 +197,9 @@ pub fn instruction_set() -> InstructionSet {
 }
 
 /// The copies this build of the crate has, from the narrowest: `[Compiled]` without the `dispatch` feature,
-/// on other architectures and in builds not optimised for speed; `[Compiled, Avx2Fma]`, and `Avx512`
-/// besides when built with Rust 1.89 or later, in an optimised x86-64 build for the baseline CPU.
+/// on other architectures and in builds of this crate not optimised for speed; `[Compiled, Avx2Fma]`, and
+/// `Avx512` besides with the `dispatch-avx512` feature and Rust 1.89 or later, in an optimised x86-64 build
+/// for the baseline CPU.
 pub fn compiled_copies() -> &'static [InstructionSet] {
     #[cfg(dispatch_avx512)]
     return &[
@@ -204,31 +214,37 @@ pub fn compiled_copies() -> &'static [InstructionSet] {
 }
 
 /// From now on, in every thread, [`run`] uses no copy wider than `widest`: [`InstructionSet::Compiled`]
-/// the baseline copy, [`InstructionSet::Avx2Fma`] at most that one (to compare it with the AVX-512 copy),
-/// [`InstructionSet::Avx512`] the run-time choice again. A no-op where there is nothing to choose. A call
-/// running in another thread meanwhile may finish in another copy: a long function printed in segments
-/// ([`run_outlined`]) chooses for each segment, so its values are then within the copies' agreement
-/// (rounding), not either copy's bits.
+/// the baseline copy, [`InstructionSet::Avx2Fma`] at most that one (to compare it with the AVX-512 copy,
+/// or on a CPU that slows down for 512-bit instructions), [`InstructionSet::Avx512`] the run-time choice
+/// again. Returns the limit it replaces, to restore. A no-op returning [`InstructionSet::Avx512`] where
+/// there is nothing to choose. A call running in another thread meanwhile may finish in another copy: a
+/// long function printed in segments ([`run_outlined`]) chooses for each segment, so its values are then
+/// within the copies' agreement (rounding), not either copy's bits.
 ///
 /// ```
 /// use tvdyn::dispatch::{self, InstructionSet};
 /// let chosen = dispatch::instruction_set(); // Avx512 or Avx2Fma in a release build on a CPU with them
-/// dispatch::limit(InstructionSet::Avx2Fma);
+/// let before = dispatch::limit(InstructionSet::Avx2Fma);
 /// assert!(dispatch::instruction_set() <= InstructionSet::Avx2Fma);
 /// dispatch::limit(InstructionSet::Compiled);
 /// assert_eq!(dispatch::instruction_set(), InstructionSet::Compiled);
-/// dispatch::limit(InstructionSet::Avx512);
+/// dispatch::limit(before);
 /// assert_eq!(dispatch::instruction_set(), chosen);
 /// ```
-pub fn limit(widest: InstructionSet) {
+pub fn limit(widest: InstructionSet) -> InstructionSet {
     #[cfg(dispatch_x86)]
-    x86::LIMIT.store(widest as u8, core::sync::atomic::Ordering::Relaxed);
+    return x86::from_u8(x86::LIMIT.swap(widest as u8, core::sync::atomic::Ordering::Relaxed));
     #[cfg(not(dispatch_x86))]
-    let _ = widest;
+    {
+        let _ = widest;
+        InstructionSet::Avx512
+    }
 }
 
-/// With `true`, [`run`] uses the compiled (baseline) copy from now on, in every thread; `false` restores the
-/// run-time choice: [`limit`] to [`InstructionSet::Compiled`] or to none.
+/// With `true`, [`run`] uses the compiled (baseline) copy from now on, in every thread; `false` lifts every
+/// limit, [`limit`]'s included, back to the run-time choice: [`limit`] to [`InstructionSet::Compiled`] or
+/// to [`InstructionSet::Avx512`]. In a build that already targets AVX2 and FMA there is one copy, compiled
+/// for that CPU, and nothing to select ([`InstructionSet::Compiled`]).
 ///
 /// ```
 /// use tvdyn::dispatch::{self, InstructionSet};
@@ -239,7 +255,7 @@ pub fn limit(widest: InstructionSet) {
 /// assert_eq!(dispatch::instruction_set(), chosen);
 /// ```
 pub fn force_portable(portable: bool) {
-    limit(if portable {
+    let _ = limit(if portable {
         InstructionSet::Compiled
     } else {
         InstructionSet::Avx512
@@ -292,7 +308,7 @@ mod x86 {
     }
 
     #[inline(always)]
-    fn from_u8(set: u8) -> InstructionSet {
+    pub(super) fn from_u8(set: u8) -> InstructionSet {
         match set {
             0 => InstructionSet::Compiled,
             1 => InstructionSet::Avx2Fma,

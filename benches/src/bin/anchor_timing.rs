@@ -329,12 +329,13 @@ fn parse_args(robot: &mut String, set: &mut String, o: &mut Opts) -> Result<(), 
     use tvdyn::dispatch::{limit, InstructionSet};
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
-        match a.as_str() {
-            "--portable" => limit(InstructionSet::Compiled),
-            "--avx2" => limit(InstructionSet::Avx2Fma),
-            _ => {}
-        }
-        if a == "--portable" || a == "--avx2" {
+        let widest = match a.as_str() {
+            "--portable" => Some(InstructionSet::Compiled),
+            "--avx2" => Some(InstructionSet::Avx2Fma),
+            _ => None,
+        };
+        if let Some(widest) = widest {
+            let _ = limit(widest);
             continue;
         }
         let value = args.next().ok_or(format!("{a}: missing value"))?;

@@ -124,11 +124,11 @@ fn copies() -> Vec<InstructionSet> {
     copies.filter(|&c| c <= selected).collect()
 }
 
-/// `f`'s value in the copy `set` (and no wider one), the run-time choice restored after.
+/// `f`'s value in the copy `set` (and no wider one), the limit before restored after.
 fn in_copy<R>(set: InstructionSet, f: impl FnOnce() -> R) -> R {
-    dispatch::limit(set);
+    let before = dispatch::limit(set);
     let out = f();
-    dispatch::limit(InstructionSet::Avx512);
+    dispatch::limit(before);
     out
 }
 
