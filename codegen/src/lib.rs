@@ -188,12 +188,11 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
 }
 
 /// The header's line saying that the dispatched functions have no AVX-512 copy, for a model past
-/// [`emit::plan::AVX512_MAX_OPERATIONS`]; nothing for the others, which have it.
+/// [`emit::plan::AVX512_MAX_OPERATIONS`] ([`emit::plan::leaves_out_avx512`]); nothing for the others, which have it.
 fn no_avx512_line(model: &SymbolicModel) -> String {
-    let ops = model.code_ops();
-    if ops <= emit::plan::AVX512_MAX_OPERATIONS {
+    let Some(ops) = emit::plan::leaves_out_avx512(model) else {
         return String::new();
-    }
+    };
     format!(
         "// Its dispatched functions have no AVX-512 copy (`tvdyn::dispatch`): {ops} operations in all, past {}.\n",
         emit::plan::AVX512_MAX_OPERATIONS

@@ -202,7 +202,7 @@ struct Emitter<'m> {
     /// (each member is a part of it: no smaller bundle's decision can be yes where the larger's is no), so
     /// that every one of them rounds alike ([`dispatches`]).
     contract_dispatches: bool,
-    /// Whether the dispatched functions keep the AVX-512 copy ([`plan::AVX512_MAX_OPERATIONS`]).
+    /// Whether the dispatched functions keep the AVX-512 copy ([`plan::leaves_out_avx512`]).
     avx512: bool,
 }
 
@@ -215,7 +215,7 @@ impl<'m> Emitter<'m> {
             joints: model.q.iter().copied().collect(),
             contract: contract(model),
             contract_dispatches: false,
-            avx512: model.code_ops() <= plan::AVX512_MAX_OPERATIONS,
+            avx512: plan::leaves_out_avx512(model).is_none(),
         };
         emitter.contract_dispatches = BUNDLES
             .iter()

@@ -108,6 +108,13 @@ pub struct Plan {
 /// speed of the longest bodies on a CPU with AVX-512 (§1).
 pub const AVX512_MAX_OPERATIONS: usize = 50_000;
 
+/// The rule of [`AVX512_MAX_OPERATIONS`], in one place for the emitter and the header: the model's
+/// operations in all if its dispatched functions leave out the AVX-512 copy, `None` if they keep it.
+pub fn leaves_out_avx512(model: &crate::SymbolicModel) -> Option<usize> {
+    let ops = model.code_ops();
+    (ops > AVX512_MAX_OPERATIONS).then_some(ops)
+}
+
 /// Which products of coefficient ±1 after a sum's first term the printer fuses into `mul_add(a, b, acc)`.
 #[derive(Clone, Debug)]
 pub enum Fusion {
