@@ -481,7 +481,8 @@ fn eval_reports_kinematics_and_forward_dynamics_as_pinocchio_does() {
 
 /// `--snap-angles` (opt-in): the Gen3's seven rpy roll angles, written to four decimals, are taken as the
 /// quarter turns they round and listed in the header and in the doc of the type's inherent impl; `eval` derives the same snapped model; without the
-/// option nothing is snapped or listed; a tolerance out of range is a usage error naming the option.
+/// option nothing is snapped or listed, and both name the angles kept and the tolerance that takes them; a tolerance out of range is a usage
+/// error naming the option.
 #[test]
 fn snap_angles_is_opt_in_and_listed() {
     let gen3 = "tests/fixtures/reference/gen3.urdf";
@@ -530,9 +531,29 @@ fn snap_angles_is_opt_in_and_listed() {
     assert!(snapped_code.contains(
         "/// - joint \"Actuator7\" (line 125) rpy roll -1.5708 as -π/2, moved 3.7e-6 rad\n#[allow(dead_code, clippy::all, clippy::pedantic, clippy::nursery)]\nimpl GEN3URDFV12 {"
     ));
+    assert!(!snapped_code.contains("kept as written"));
+    // Without the option nothing is taken or listed, and the header and the doc name what the option
+    // would take: the seven angles, by the tolerance that takes them all.
     let plain = generate(&["generate", gen3]);
-    assert!(!header(&plain).contains("snap_angles"));
-    assert!(!plain.contains("snap_angles"));
+    assert!(!plain.contains("Angles taken as the quarter turns"));
+    assert!(!plain.contains("/// - joint"));
+    let hint = "7 angles near quarter turns are kept as written (as Pinocchio reads them), the furthest \
+                joint \"Actuator1\" (line 41) rpy roll 3.1416, 7.3e-6 rad from π: if they mean quarter turns, \
+                `snap_angles = 1e-5` (`--snap-angles 1e-5`) takes them so";
+    assert!(
+        header(&plain).contains(&format!("// {hint}")),
+        "{}",
+        header(&plain)
+    );
+    assert!(plain.contains(&format!("/// {hint}")));
+    let hinted = generate(&["generate", gen3, "--snap-angles", "1e-5"]);
+    let taken = header(&hinted);
+    assert_eq!(
+        taken.lines().filter(|l| l.contains(" rpy roll ")).count(),
+        7,
+        "{taken}"
+    );
+    assert!(!hinted.contains("kept as written"), "{taken}");
 
     let states = scratch_file(
         "snap",

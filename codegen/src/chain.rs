@@ -342,6 +342,8 @@ pub struct Chain {
     pub locked: Vec<crate::lock::Locked>,
     /// The angles taken as quarter turns by the opt-in `snap_angles` ([`crate::snap`]), for the header.
     pub snapped: Vec<crate::snap::Snapped>,
+    /// The angles kept as written near quarter turns ([`crate::snap::NearTurns`]), for the header's hint.
+    pub near_turns: Option<crate::snap::NearTurns>,
     /// The inertial data `accept_inertia` took as written.
     pub accepted_inertia: Vec<crate::check::AcceptedInertia>,
     /// The tolerance they were taken within, rad.
@@ -408,6 +410,7 @@ pub fn build(checked: &Checked<'_>) -> Chain {
         frames: Vec::with_capacity(urdf.links.len()),
         locked: Vec::new(),
         snapped: Vec::new(),
+        near_turns: None,
         accepted_inertia: checked.accepted_inertia.clone(),
         snap_tolerance: crate::snap::DEFAULT,
         slid: Vec::new(),

@@ -674,7 +674,8 @@ mod tests {
     }
 
     /// The angles `snap_angles` took are the doc of the type's inherent impl, where rustdoc shows them to the
-    /// derive's user (its expansion keeps no comments); without the option there is no such doc.
+    /// derive's user (its expansion keeps no comments); without the option the doc says which angles are
+    /// kept near quarter turns and the tolerance that would take them.
     #[test]
     fn snapped_angles_are_documented_on_the_type() {
         let dir = std::env::temp_dir().join(format!("tvdyn-derive-snap-{}", std::process::id()));
@@ -696,8 +697,13 @@ mod tests {
             out.contains("within 0.0001 rad of (`snap_angles`)"),
             "{out}"
         );
+        assert!(!out.contains("kept as written"), "{out}");
         let plain = expand(quote! { #[tvdyn(urdf = "arm.urdf")] struct Arm; }, &dir).to_string();
-        assert!(!plain.contains("snap_angles"), "{plain}");
+        assert!(!plain.contains("moved 3.7e-6"), "{plain}");
+        let hint = "# [doc = \" 1 angle near a quarter turn is kept as written (as Pinocchio reads them), \
+                    joint \\\"j\\\" (line 6) rpy roll 1.5708, 3.7e-6 rad from π/2: if they mean quarter \
+                    turns, `snap_angles = 1e-5`";
+        assert!(plain.contains(hint), "{hint} not in {plain}");
         assert!(plain.contains("impl Arm"), "{plain}");
         std::fs::remove_dir_all(&dir).unwrap();
     }

@@ -48,6 +48,7 @@ pub fn load(file: &str, text: &str, options: &Options) -> Result<SymbolicModel, 
     let mut chain = chain::build(&checked);
     chain.locked = locked;
     chain.snapped = snapped;
+    chain.near_turns = snap::near_quarter_turns(&urdf);
     chain.snap_tolerance = options.snap_angles;
     Ok(derive_weighing_slides(&chain, options))
 }
@@ -167,7 +168,7 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
          // Robot \"{}\": {} joints, φ0 {} constant parameters, φ1 {} time-varying; the type is `{type_name}`.\n\
          // Operations: {}.\n\
          // Frames ({} links), each set together: {}.{}\n\
-         {locked}{}{}{}{no_mass}{}\
+         {locked}{}{}{}{}{no_mass}{}\
          // Each term in the exact form with the fewest operations (the other forms' counts in parentheses):\n\
          {forms}\n",
         env!("CARGO_PKG_VERSION"),
@@ -181,6 +182,7 @@ pub fn header(file: &str, model: &SymbolicModel, type_name: &str) -> String {
         op_counts(&model.frame_op_counts()),
         frames_slid_note(model),
         snapped_lines(model),
+        near_turns_line(model),
         accepted_lines(model),
         slid_line(model),
         no_avx512_line(model),
@@ -240,6 +242,24 @@ fn snapped_lines(model: &SymbolicModel) -> String {
         model.chain.snap_tolerance
     );
     statement_lines(&title, &model.chain.snapped)
+}
+
+/// The header's line of the angles kept as written near quarter turns, if any: the hint of
+/// [`snap::NearTurns`].
+fn near_turns_line(model: &SymbolicModel) -> String {
+    match &model.chain.near_turns {
+        None => String::new(),
+        Some(near) => format!("// {}.\n", near_turns_text(near)),
+    }
+}
+
+/// What the header and the type's rustdoc say of the angles kept near quarter turns.
+pub(crate) fn near_turns_text(near: &snap::NearTurns) -> String {
+    let tolerance = near.tolerance();
+    format!(
+        "{near}: if they mean quarter turns, `snap_angles = {tolerance}` (`--snap-angles {tolerance}`) takes \
+         them so, with fewer operations (a rotation through quarter turns permutes axes)"
+    )
 }
 
 /// The header's lines of the inertial data `accept_inertia` took as written, if any.

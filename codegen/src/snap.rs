@@ -53,10 +53,10 @@ impl Snapped {
     }
 }
 
-impl fmt::Display for Snapped {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let name = ["roll", "pitch", "yaw"][self.axis];
-        let turn = match self.quarters {
+impl Snapped {
+    /// The quarter turn it is taken as, named: `π/2`, `-π`, `3π/2`.
+    fn turn(&self) -> String {
+        match self.quarters {
             0 => "0".to_string(),
             1 => "π/2".to_string(),
             -1 => "-π/2".to_string(),
@@ -64,16 +64,118 @@ impl fmt::Display for Snapped {
             -2 => "-π".to_string(),
             k if k % 2 == 0 => format!("{}π", k / 2),
             k => format!("{k}π/2"),
-        };
+        }
+    }
+
+    /// The element, line and angle: `joint "j" (line 6) rpy yaw 3.1416`.
+    fn angle(&self) -> String {
+        let name = ["roll", "pitch", "yaw"][self.axis];
+        format!(
+            "{} (line {}) rpy {name} {}",
+            self.element, self.pos.line, self.written
+        )
+    }
+}
+
+impl fmt::Display for Snapped {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "{} (line {}) rpy {name} {} as {turn}, moved {:.1e} rad",
-            self.element,
-            self.pos.line,
-            self.written,
+            "{} as {}, moved {:.1e} rad",
+            self.angle(),
+            self.turn(),
             self.moved()
         )
     }
+}
+
+/// The angles a file writes near quarter turns that the generator keeps as written: past [`DEFAULT`] and
+/// within [`MAX`], not taken by `snap_angles` (its tolerance too small, or no option). Each makes the
+/// rotations through it dense, where a quarter turn permutes axes: the Kinova Gen3's `1.5708` gives its
+/// terms 1.3–1.9 × the operations of the same arm with its quarter turns exact. The `@generated` header and
+/// the type's rustdoc name them and the tolerance that would take them, so that a user whose file rounds
+/// π/2 learns of the option; whether the digits meant π/2 is the user's to say, so nothing is taken.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NearTurns {
+    /// How many angles, the joints' and the inertials'.
+    pub count: usize,
+    /// The one furthest from its quarter turn (the first such in file order).
+    pub furthest: Snapped,
+}
+
+impl NearTurns {
+    /// The smallest power of ten that takes them all, as `snap_angles` would be written: `1e-5` for the
+    /// Gen3's 7.3e-6 rad.
+    pub fn tolerance(&self) -> String {
+        let exponent = self.furthest.moved().log10().ceil() as i32;
+        format!(
+            "1e{}",
+            exponent.clamp(DEFAULT.log10() as i32, MAX.log10() as i32)
+        )
+    }
+}
+
+impl fmt::Display for NearTurns {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (kept, which) = match self.count {
+            1 => ("1 angle near a quarter turn is".to_string(), ""),
+            n => (
+                format!("{n} angles near quarter turns are"),
+                "the furthest ",
+            ),
+        };
+        write!(
+            f,
+            "{kept} kept as written (as Pinocchio reads them), {which}{}, {:.1e} rad from {}",
+            self.furthest.angle(),
+            self.furthest.moved(),
+            self.furthest.turn()
+        )
+    }
+}
+
+/// The angles of `urdf` kept near quarter turns ([`NearTurns`]), if any: call it after [`snap_angles`],
+/// whose angles are then exact.
+pub fn near_quarter_turns(urdf: &Urdf) -> Option<NearTurns> {
+    let mut near = Vec::new();
+    for joint in &urdf.joints {
+        let element = || format!("joint \"{}\"", joint.name);
+        near_in(&joint.origin, element, &mut near);
+    }
+    for link in &urdf.links {
+        if let Some(inertial) = &link.inertial {
+            let element = || format!("the <inertial> of link \"{}\"", link.name);
+            near_in(&inertial.origin, element, &mut near);
+        }
+    }
+    let count = near.len();
+    // The first of the furthest: `max_by` would keep the last of equals.
+    let furthest = near
+        .into_iter()
+        .reduce(|a, b| if b.moved() > a.moved() { b } else { a })?;
+    Some(NearTurns { count, furthest })
+}
+
+fn near_in(origin: &Origin, element: impl Fn() -> String, out: &mut Vec<Snapped>) {
+    for (axis, &angle) in origin.rpy.iter().enumerate() {
+        if let Some(quarters) = quarter_turn_within(angle, MAX) {
+            out.push(Snapped {
+                element: element(),
+                pos: origin.pos,
+                axis,
+                written: angle,
+                quarters,
+            });
+        }
+    }
+}
+
+/// The multiple of π/2 that `angle` is within `tolerance` of but not within [`DEFAULT`] (which the chain
+/// takes exactly on its own), if any.
+fn quarter_turn_within(angle: f64, tolerance: f64) -> Option<i64> {
+    let (quarters, moved) = nearest_quarter_turn(angle);
+    // Beyond i64 there is no rounding to speak of; NaN fails every comparison and is left to the checks.
+    ((DEFAULT..=tolerance).contains(&moved) && quarters.abs() <= 1e15).then_some(quarters as i64)
 }
 
 /// The multiple of π/2 nearest `angle`, and how far `angle` is from it, rad (NaN for a non-finite angle).
@@ -123,19 +225,17 @@ pub fn snap_angles(urdf: &mut Urdf, tolerance: f64) -> Vec<Snapped> {
 
 fn snap_origin(origin: &mut Origin, element: &str, tolerance: f64, out: &mut Vec<Snapped>) {
     for (axis, angle) in origin.rpy.iter_mut().enumerate() {
-        let (quarters, moved) = nearest_quarter_turn(*angle);
-        // Beyond i64 there is no rounding to speak of; NaN fails every comparison and is left to the checks.
-        if !(DEFAULT..=tolerance).contains(&moved) || quarters.abs() > 1e15 {
+        let Some(quarters) = quarter_turn_within(*angle, tolerance) else {
             continue;
-        }
+        };
         out.push(Snapped {
             element: element.to_string(),
             pos: origin.pos,
             axis,
             written: *angle,
-            quarters: quarters as i64,
+            quarters,
         });
-        *angle = quarters * FRAC_PI_2;
+        *angle = quarters as f64 * FRAC_PI_2;
     }
 }
 
@@ -235,6 +335,125 @@ mod tests {
         );
         let e = crate::load("r.urdf", text, &options(1e-4)).err().unwrap();
         assert!(e.to_string().contains("rpy=[1.5708, 0.0, 0.0]"), "{e}");
+    }
+
+    /// Angles kept near quarter turns are counted, the furthest named with the tolerance that takes them
+    /// all; once taken by `snap_angles` they are exact and no longer near, and angles within [`DEFAULT`],
+    /// past [`MAX`] or no quarter turn are not counted.
+    #[test]
+    fn angles_kept_near_quarter_turns_are_named_with_the_tolerance_that_takes_them() {
+        let u = urdf("1.5708 -1.5708 3.1416");
+        let near = near_quarter_turns(&u).unwrap();
+        assert_eq!(near.count, 6);
+        assert_eq!(near.tolerance(), "1e-5");
+        assert_eq!(
+            near.to_string(),
+            "6 angles near quarter turns are kept as written (as Pinocchio reads them), the furthest \
+             joint \"j\" (line 6) rpy yaw 3.1416, 7.3e-6 rad from π"
+        );
+        let mut snapped = u.clone();
+        snap_angles(&mut snapped, 1e-4);
+        assert_eq!(near_quarter_turns(&snapped), None);
+        // 3.7e-6 taken, 7.3e-6 kept.
+        let mut partly = u.clone();
+        snap_angles(&mut partly, 5e-6);
+        let near = near_quarter_turns(&partly).unwrap();
+        assert_eq!((near.count, near.furthest.axis), (2, 2));
+        assert_eq!(
+            near_quarter_turns(&urdf("1.57079632679 0.3 0")),
+            None,
+            "within 1e-11, or no quarter turn"
+        );
+        assert_eq!(near_quarter_turns(&urdf("1.5908 0 0")), None, "past 1e-2");
+        let one = near_quarter_turns(&urdf("0 1.57 0")).unwrap();
+        assert_eq!(one.count, 2, "the joint's and the inertial's");
+        assert_eq!(one.tolerance(), "1e-3");
+        let ten_digits = near_quarter_turns(&urdf("3.141592654 0 0")).unwrap();
+        assert_eq!(ten_digits.tolerance(), "1e-9");
+        assert!(
+            ten_digits.to_string().ends_with("4.1e-10 rad from π"),
+            "{ten_digits}"
+        );
+    }
+
+    /// The header says which angles were kept near quarter turns and what would take them; with the
+    /// option, it lists what was taken instead.
+    #[test]
+    fn the_header_names_the_angles_kept_near_quarter_turns() {
+        let text = r#"<robot name="r"><link name="a"/>
+  <link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="2" iyz="0" izz="3"/></inertial></link>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <origin xyz="0 0 0.1" rpy="1.5708 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>"#;
+        let header = |snap_angles| {
+            let options = crate::Options {
+                snap_angles,
+                ..Default::default()
+            };
+            let model = crate::load("r.urdf", text, &options).unwrap();
+            crate::header("r.urdf", &model, "R")
+        };
+        let kept = header(DEFAULT);
+        assert!(
+            kept.contains(
+                "// 1 angle near a quarter turn is kept as written (as Pinocchio reads them), joint \"j\" \
+                 (line 4) rpy roll 1.5708, 3.7e-6 rad from π/2: if they mean quarter turns, \
+                 `snap_angles = 1e-5` (`--snap-angles 1e-5`) takes them so"
+            ),
+            "{kept}"
+        );
+        let taken = header(1e-4);
+        assert!(!taken.contains("kept as written"), "{taken}");
+        assert!(
+            taken.contains("rpy roll 1.5708 as π/2, moved 3.7e-6 rad"),
+            "{taken}"
+        );
+    }
+
+    /// The tolerance the hint names takes every angle it counts, and the code then has fewer operations:
+    /// three joints turned by `1.5708` about alternate axes, as the Gen3's are.
+    #[test]
+    fn the_tolerance_named_takes_every_angle_and_saves_operations() {
+        let link = |name: &str| {
+            format!(
+                r#"<link name="{name}"><inertial><origin xyz="0.01 0.02 0.1"/><mass value="1"/>
+    <inertia ixx="0.2" ixy="0.01" ixz="0.02" iyy="0.25" iyz="0.03" izz="0.3"/></inertial></link>"#
+            )
+        };
+        let joint = |name: &str, parent: &str, child: &str, roll: &str| {
+            format!(
+                r#"<joint name="{name}" type="revolute"><parent link="{parent}"/><child link="{child}"/>
+    <origin xyz="0 0.005 0.2" rpy="{roll} 0 0"/><axis xyz="0 0 1"/><limit effort="1" velocity="1"/></joint>"#
+            )
+        };
+        let text = format!(
+            "<robot name=\"r\"><link name=\"base\"/>{}{}{}{}{}{}</robot>",
+            link("a"),
+            link("b"),
+            link("c"),
+            joint("j1", "base", "a", "0"),
+            joint("j2", "a", "b", "1.5708"),
+            joint("j3", "b", "c", "-1.5708"),
+        );
+        let model = |snap_angles| {
+            let options = crate::Options {
+                snap_angles,
+                ..Default::default()
+            };
+            crate::load("r.urdf", &text, &options).unwrap()
+        };
+        let written = model(DEFAULT);
+        let near = written.chain.near_turns.clone().unwrap();
+        assert_eq!(near.count, 2);
+        let snapped = model(near.tolerance().parse().unwrap());
+        assert_eq!(snapped.chain.snapped.len(), near.count);
+        assert_eq!(snapped.chain.near_turns, None);
+        assert!(
+            snapped.code_ops() < written.code_ops(),
+            "{} against {}",
+            snapped.code_ops(),
+            written.code_ops()
+        );
     }
 
     #[test]

@@ -130,9 +130,10 @@ pub fn emit_impl(model: &SymbolicModel, type_name: &str) -> Result<String, EmitE
 /// The doc of the inherent impl where `lock` held joints still, `snap_angles` took angles as quarter
 /// turns or `accept_inertia` took inertial data as written: the lists the `@generated` header prints, in
 /// the one place a derive's user sees them (rustdoc of the type), since the derive's expansion has no
-/// comments; the joints that move no mass, alone or together ([`SymbolicModel::no_mass_lines`]), are named
-/// there too. Empty where nothing was locked, snapped or accepted and every motion moves mass, so that the
-/// code is the same to the byte.
+/// comments; the angles kept near quarter turns ([`crate::snap::NearTurns`]) and the joints that move no
+/// mass, alone or together ([`SymbolicModel::no_mass_lines`]), are named there too. Empty where nothing was
+/// locked, snapped, kept near a quarter turn or accepted and every motion moves mass, so that the code is
+/// the same to the byte.
 fn snapped_doc(model: &SymbolicModel) -> String {
     let chain = &model.chain;
     let mut sections: Vec<Vec<String>> = Vec::new();
@@ -157,6 +158,9 @@ fn snapped_doc(model: &SymbolicModel) -> String {
         ];
         lines.extend(chain.snapped.iter().map(|s| format!("- {s}")));
         sections.push(lines);
+    }
+    if let Some(near) = &chain.near_turns {
+        sections.push(vec![format!("{}.", crate::near_turns_text(near))]);
     }
     if !chain.accepted_inertia.is_empty() {
         let mut lines = vec![
