@@ -30,28 +30,34 @@ fn main() {
         && !(has("avx2") && has("fma"))
     {
         println!("cargo::rustc-cfg=dispatch_x86");
-        if feature("DISPATCH_AVX512") && compiles_avx512() {
-            println!("cargo::rustc-cfg=dispatch_avx512");
+        if feature("DISPATCH_AVX512") {
+            match compiles_avx512() {
+                Ok(()) => println!("cargo::rustc-cfg=dispatch_avx512"),
+                // Said, not silent: a CPU with AVX-512 then runs the AVX2 copy (BENCHMARKS.md §1: 1.04 × the
+                // time of the AVX-512 copy by the median, up to 1.7 on the one pass).
+                Err(why) => println!(
+                    "cargo::warning=no AVX-512 copy of `tvdyn::dispatch` in this build: the probe \
+                     compiling `#[target_feature(enable = \"avx512f\")]` (Rust 1.89 or later) {why}"
+                ),
+            }
         }
     }
 }
 
 /// Whether the compiler cargo builds with takes an AVX-512 target feature: it compiles a probe to metadata
-/// for the target (a few tens of milliseconds). `false` if it cannot be run, and then no AVX-512 copy is
-/// compiled.
-fn compiles_avx512() -> bool {
+/// for the target (a few tens of milliseconds). An error, the build script's warning, if it cannot be run
+/// or fails, and then no AVX-512 copy is compiled.
+fn compiles_avx512() -> Result<(), String> {
     let (Some(rustc), Some(out_dir)) = (std::env::var_os("RUSTC"), std::env::var_os("OUT_DIR"))
     else {
-        return false;
+        return Err("could not run: cargo set no RUSTC or OUT_DIR".into());
     };
     let dir = PathBuf::from(out_dir);
     let probe = dir.join("avx512_probe.rs");
     let source =
         "#[target_feature(enable = \"avx512f,avx512vl,avx512dq,avx512bw,avx512cd,avx2,fma\")]\n\
                   pub unsafe fn probe() {}\n";
-    if std::fs::write(&probe, source).is_err() {
-        return false;
-    }
+    std::fs::write(&probe, source).map_err(|e| format!("could not be written: {e}"))?;
     let mut command = Command::new(rustc);
     command
         .args([
@@ -68,5 +74,17 @@ fn compiles_avx512() -> bool {
     if let Some(target) = std::env::var_os("TARGET") {
         command.arg("--target").arg(target);
     }
-    command.output().is_ok_and(|out| out.status.success())
+    let out = command
+        .output()
+        .map_err(|e| format!("could not run: {e}"))?;
+    if out.status.success() {
+        return Ok(());
+    }
+    // rustc's first error line says what it refused.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let first = stderr
+        .lines()
+        .find(|l| l.starts_with("error"))
+        .unwrap_or("(no message)");
+    Err(format!("failed: {first}"))
 }
