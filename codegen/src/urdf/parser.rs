@@ -754,7 +754,7 @@ impl<'a, 'input> Parser<'a, 'input> {
                 self.errors.error(
                     p,
                     format!(
-                        "{what} has type \"{other}\", expected revolute, continuous, prismatic, fixed, floating or planar"
+                        "{what} has type \"{other}\", expected revolute, continuous, prismatic or fixed (URDF's floating and planar are refused too: they have more than one coordinate)"
                     ),
                 );
                 return None;
