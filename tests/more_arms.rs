@@ -1,12 +1,13 @@
-//! Seven more real arms with fixed frames and rpy offsets against Pinocchio 4.1 (issue 14, point 1): the
+//! Eight more real arms with fixed frames and rpy offsets against Pinocchio 4.1 (issue 14, point 1): the
 //! Kinova Jaco2 j2s6s200 (three continuous joints, five fixed links on the hand), the Unitree Z1 (with its
 //! jaw, on a fixed stator), the UR10, the KUKA LBR iiwa 14, the Kinova Gen3 7-DoF (its rpy written
 //! 1.5708 and 3.1416, so its joint axes are 4·10⁻⁶ rad from perpendicular: the general rotations) and the
 //! Kinova Jaco2 j2s7s300 7-DoF (Drake's, without its hand; added after the generator's tuning, its first
 //! check an arm it had never seen) and the Kinova Gen3 lite (6 joints, its last link without `<inertial>`,
 //! so joint J5 moves no mass and M is singular: aba has no solution, and forward dynamics says so),
-//! unmodified but for visuals (tests/fixtures/reference/README.md); and a six-joint arm written for these
-//! tests whose half and quarter turns are written to 10 digits (`ten_digit_arm`).
+//! unmodified but for visuals (tests/fixtures/reference/README.md); the UFACTORY xArm 7 (its rpy written
+//! 1.5708, as the Gen3's; from an outside check of six arms the project had not seen); and a six-joint arm
+//! written for these tests whose half and quarter turns are written to 10 digits (`ten_digit_arm`).
 //! Each agrees with Pinocchio on M, C, g, M q̈ + C q̇ + g, every standard regressor column and φ0, on every
 //! frame's pose, Jacobian and J̇ q̇, the centre of mass, the energies and aba; its base parameters reproduce
 //! Y0 φ0; and it passes the property checks of chapter 2.
@@ -161,6 +162,15 @@ arm!(
         "END_EFFECTOR",
     ],
     still = 5
+);
+
+// From an outside check of arms the project had not seen (2026-12-25): rpy written `1.5708`, as the Gen3's.
+arm!(
+    xarm7,
+    "fixtures/reference/xarm7.urdf",
+    "xarm7",
+    50,
+    ["link1", "link2", "link3", "link4", "link5", "link6", "link7"]
 );
 
 // Written for these tests: π and π/2 to 10 significant digits, kept as written (`ten_digit_angles` below).

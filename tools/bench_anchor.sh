@@ -59,8 +59,9 @@ declare -A URDF=(
   [gen3_snapped]=tests/fixtures/reference/gen3.urdf
   [jaco7]=tests/fixtures/reference/jaco7.urdf
   [gen3_lite]=tests/fixtures/reference/gen3_lite.urdf
+  [xarm7]=tests/fixtures/reference/xarm7.urdf
 )
-ROBOTS=${ROBOTS:-"nsk ur5 panda kinova z1 ur10 iiwa14 gen3 gen3_snapped jaco7 gen3_lite"}
+ROBOTS=${ROBOTS:-"nsk ur5 panda kinova z1 ur10 iiwa14 gen3 gen3_snapped jaco7 gen3_lite xarm7"}
 PIN_CPU=${PIN_CPU-0}
 ON_CPU=()
 WHERE="any CPU (unpinned)"

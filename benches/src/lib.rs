@@ -59,6 +59,13 @@ pub struct Jaco7;
 #[tvdyn(urdf = "../tests/fixtures/reference/gen3_lite.urdf")]
 pub struct Gen3Lite;
 
+/// The UFACTORY xArm 7 of the reference set (rpy written `1.5708`, as the Gen3's, so its rotations are
+/// dense; no fixed frames): added in the twenty-sixth session from an outside check of arms the project
+/// had not seen.
+#[derive(Debug, Clone, Copy, Default, tvdyn::Model)]
+#[tvdyn(urdf = "../tests/fixtures/reference/xarm7.urdf")]
+pub struct Xarm7;
+
 /// States cycled through.
 pub const K: usize = 256;
 

@@ -2,7 +2,7 @@
 //! anchor tools that `tools/bench_anchor.sh` builds and runs, so that the script can alternate the two in
 //! one run and compare like with like.
 //!
-//! `cargo run --release -p tvdyn-benches --bin anchor_timing -- [--robot nsk|ur5|panda|kinova|z1|ur10|iiwa14|gen3|gen3_snapped|jaco7|gen3_lite|all] [--set dynamics|kinematics|f32|pairs]
+//! `cargo run --release -p tvdyn-benches --bin anchor_timing -- [--robot nsk|ur5|panda|kinova|z1|ur10|iiwa14|gen3|gen3_snapped|jaco7|gen3_lite|xarm7|all] [--set dynamics|kinematics|f32|pairs]
 //! [--calls N] [--batch B] [--warmup W]`
 //!
 //! Method (the harness's): 256 random states (θ = π·U(−1, 1), q̇ = 2·U, q̈ = 5·U, and for the NSK arm's
@@ -35,7 +35,7 @@ use std::hint::black_box;
 use std::time::Instant;
 use tvdyn::{Kinematics, Model};
 use tvdyn_benches::{
-    states, Gen3, Gen3Lite, Gen3Snapped, Iiwa14, Jaco7, Kinova, Panda, State, Ur10, Ur5, K, Z1,
+    states, Gen3, Gen3Lite, Gen3Snapped, Iiwa14, Jaco7, Kinova, Panda, State, Ur10, Ur5, Xarm7, K, Z1,
 };
 use tvdyn_tests::properties::Rng;
 
@@ -409,6 +409,9 @@ fn main() {
             }
             if wants("gen3_lite") {
                 run(&Gen3Lite, "gen3_lite", &o, &mut rng);
+            }
+            if wants("xarm7") {
+                run(&Xarm7, "xarm7", &o, &mut rng);
             }
         }
         "kinematics" => {
