@@ -10,7 +10,7 @@
 set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
 REV=${1:?usage: tools/instructions_before_after.sh REV}
-ROBOTS=${ROBOTS:-"nsk ur5 panda kinova z1 ur10 iiwa14 gen3 jaco7 gen3_lite xarm7"}
+ROBOTS=${ROBOTS:-"nsk ur5 panda kinova z1 ur10 iiwa14 gen3 jaco7 gen3_lite"}
 CALLS=${CALLS:-20000}
 TARGET=${CARGO_TARGET_DIR:-$REPO/target}
 OUT=${OUT:-$TARGET/instructions_before_after}
