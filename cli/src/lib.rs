@@ -126,7 +126,7 @@ fn accept_inertia() -> Arg {
         .long("accept-inertia")
         .value_name("LINK")
         .action(clap::ArgAction::Append)
-        .help("Take LINK's inertial data as written where no body has them though they cannot make M indefinite (a tensor past the triangle inequality, a massless body's inertia; opt-in, repeatable, listed in generate's header)")
+        .help("Take LINK's inertial data as written although no real body has them: a tensor past the triangle inequality, or an inertia on a massless link (data that cannot make M indefinite; a negative moment is always refused). Repeatable; each LINK must have such data; listed in generate's header")
 }
 
 /// `--snap-angles RAD`, both commands: the derive's `snap_angles`.
