@@ -35,7 +35,8 @@ use std::hint::black_box;
 use std::time::Instant;
 use tvdyn::{Kinematics, Model};
 use tvdyn_benches::{
-    states, Gen3, Gen3Lite, Gen3Snapped, Iiwa14, Jaco7, Kinova, Panda, State, Ur10, Ur5, Xarm7, K, Z1,
+    states, Gen3, Gen3Lite, Gen3Snapped, Iiwa14, Jaco7, Kinova, Panda, State, Ur10, Ur5, Xarm7, K,
+    Z1,
 };
 use tvdyn_tests::properties::Rng;
 
