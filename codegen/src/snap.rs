@@ -9,8 +9,10 @@
 //! taken as that multiple, and the `@generated` header lists every angle so taken, with how far it moved.
 //!
 //! Without the option the tolerance is [`DEFAULT`], 1e-11 rad, and nothing here changes or is listed:
-//! [`crate::chain::rpy_matrix`] takes the angles within it exactly, as it always does. The derive's
-//! expansion carries no comments: the same list is the doc of the type's inherent impl, which rustdoc shows.
+//! [`crate::chain::rpy_matrix`] takes the angles within it exactly, as it always does. The angles kept near
+//! quarter turns ([`NearTurns`]) are named instead, with the tolerance that would take them, so that the user
+//! learns of the option. The derive's expansion carries no comments: the same lists are the doc of the type's
+//! inherent impl, which rustdoc shows.
 
 use std::f64::consts::FRAC_PI_2;
 use std::fmt;
@@ -107,11 +109,17 @@ impl NearTurns {
     /// The smallest power of ten that takes them all, as `snap_angles` would be written: `1e-5` for the
     /// Gen3's 7.3e-6 rad.
     pub fn tolerance(&self) -> String {
-        let exponent = self.furthest.moved().log10().ceil() as i32;
-        format!(
-            "1e{}",
-            exponent.clamp(DEFAULT.log10() as i32, MAX.log10() as i32)
-        )
+        let moved = self.furthest.moved();
+        let power = |exponent: i32| {
+            let exponent = exponent.clamp(DEFAULT.log10() as i32, MAX.log10() as i32);
+            (exponent, format!("1e{exponent}"))
+        };
+        let (exponent, written) = power(moved.log10().ceil() as i32);
+        // `log10` may round a distance just past a power of ten down onto it.
+        match written.parse::<f64>() {
+            Ok(t) if t < moved => power(exponent + 1).1,
+            _ => written,
+        }
     }
 }
 
@@ -368,6 +376,10 @@ mod tests {
         let one = near_quarter_turns(&urdf("0 1.57 0")).unwrap();
         assert_eq!(one.count, 2, "the joint's and the inertial's");
         assert_eq!(one.tolerance(), "1e-3");
+        // Just past a power of ten, the next one.
+        let just_past =
+            near_quarter_turns(&urdf(&format!("{} 0 0", FRAC_PI_2 + 1.000_000_1e-5))).unwrap();
+        assert_eq!(just_past.tolerance(), "1e-4");
         let ten_digits = near_quarter_turns(&urdf("3.141592654 0 0")).unwrap();
         assert_eq!(ten_digits.tolerance(), "1e-9");
         assert!(
