@@ -76,7 +76,181 @@ pub fn sin_cos_f64_fused<const N: usize>(
     x: [f64; N],
     scalar: impl Fn(f64) -> (f64, f64),
 ) -> ([f64; N], [f64; N]) {
+    // A build for a CPU with AVX2 and FMA (`-C target-cpu=native` on one): the lanes in vector registers.
+    #[cfg(all(
+        target_arch = "x86_64",
+        target_feature = "avx2",
+        target_feature = "fma",
+        feature = "std"
+    ))]
+    #[allow(unsafe_code)]
+    // SAFETY: the crate is compiled for a CPU with AVX2 and FMA.
+    return unsafe { lanes::sin_cos_avx2(x, scalar) };
+    #[allow(unreachable_code)]
     sin_cos_with(x, scalar, <f64 as crate::Real>::fused_mul_add)
+}
+
+/// [`sin_cos_f64_fused`] with its lanes in AVX2 registers, four angles a register: the same operations in
+/// the same order, so the same bits (`tests::the_lanes_in_registers_give_the_same_bits`).
+///
+/// [`sin_cos_with`] writes its lanes as a loop over arrays, which LLVM vectorises through memory: the angles
+/// stored one by one, loaded as a vector (a load that no store can forward to, so it waits for them to
+/// reach the cache), and the results stored and loaded back one by one. In a generated function that runs
+/// first, before anything else can: the Kinova Gen3's g took 64–71 ns with it and 40–43 ns with the lanes
+/// built and read in registers here (M 124–136 against 97–108; the same results to the bit). Used by the
+/// AVX2 and AVX-512 copies of `tvdyn::dispatch` and by a build for a CPU with AVX2 and FMA.
+#[cfg(all(target_arch = "x86_64", feature = "std"))]
+#[allow(unsafe_code)]
+pub(crate) mod lanes {
+    use super::*;
+    use core::arch::x86_64::*;
+
+    /// Lane `j` of the angles, 0 past their end.
+    #[inline(always)]
+    fn lane<const N: usize>(x: &[f64; N], j: usize) -> f64 {
+        if j < N {
+            x[j]
+        } else {
+            0.0
+        }
+    }
+
+    /// [`sin_cos_f64_fused`] of the angles, four a register, up to 24 (the joints a model has at most;
+    /// more take [`sin_cos_with`]).
+    ///
+    /// `#[inline(always)]` and not `#[target_feature]` (which may not be both), so that it is inlined into
+    /// its caller, compiled with AVX2 and FMA, where its intrinsics are then inlined too: a call would pass
+    /// the angles and the results through memory again.
+    ///
+    /// # Safety
+    ///
+    /// The CPU has AVX2 and FMA.
+    #[inline(always)]
+    pub(crate) unsafe fn sin_cos_avx2<const N: usize>(
+        x: [f64; N],
+        scalar: impl Fn(f64) -> (f64, f64),
+    ) -> ([f64; N], [f64; N]) {
+        if N > 24 {
+            return sin_cos_with(x, scalar, f64::mul_add);
+        }
+        let mut chunks = [([0.0; 4], [0.0; 4]); 6];
+        // Constant bounds, so that every lane is a register value once unrolled.
+        for (k, chunk) in chunks.iter_mut().enumerate() {
+            let base = 4 * k;
+            if base < N {
+                let v = _mm256_set_pd(
+                    lane(&x, base + 3),
+                    lane(&x, base + 2),
+                    lane(&x, base + 1),
+                    lane(&x, base),
+                );
+                // SAFETY: this function's own precondition.
+                let (s, c) = unsafe { reduced4(v) };
+                // SAFETY: `__m256d` is four f64s.
+                *chunk = unsafe {
+                    (
+                        core::mem::transmute::<__m256d, [f64; 4]>(s),
+                        core::mem::transmute::<__m256d, [f64; 4]>(c),
+                    )
+                };
+            }
+        }
+        let mut s: [f64; N] = core::array::from_fn(|i| chunks[i / 4].0[i % 4]);
+        let mut c: [f64; N] = core::array::from_fn(|i| chunks[i / 4].1[i % 4]);
+        // As in `sin_cos_with`.
+        let out = |v: f64| !(-REDUCED_MAX..=REDUCED_MAX).contains(&v);
+        if x.iter().any(|&v| out(v)) {
+            for i in 0..N {
+                if out(x[i]) {
+                    (s[i], c[i]) = scalar(x[i]);
+                }
+            }
+        }
+        (s, c)
+    }
+
+    /// `reduced` with `mad` fused, on four lanes: each line the operation of the line it follows there.
+    /// Inlined into [`sin_cos_avx2`], as it is into its caller.
+    ///
+    /// # Safety
+    ///
+    /// The CPU has AVX2 and FMA.
+    #[inline(always)]
+    unsafe fn reduced4(x: __m256d) -> (__m256d, __m256d) {
+        let all = |v: f64| _mm256_set1_pd(v);
+        let shifted = _mm256_add_pd(_mm256_mul_pd(x, all(FRAC_2_PI)), all(SHIFTER));
+        let quadrant = _mm256_castpd_si256(shifted);
+        let k = _mm256_sub_pd(shifted, all(SHIFTER));
+        // mad(−k, PIO2_1, x) − k · PIO2_2
+        let t = _mm256_sub_pd(
+            _mm256_fnmadd_pd(k, all(PIO2_1), x),
+            _mm256_mul_pd(k, all(PIO2_2)),
+        );
+        let w = _mm256_mul_pd(k, all(PIO2_3));
+        let r0 = _mm256_sub_pd(t, w);
+        let w = _mm256_sub_pd(
+            _mm256_mul_pd(k, all(PIO2_3T)),
+            _mm256_sub_pd(_mm256_sub_pd(t, r0), w),
+        );
+        let r = _mm256_sub_pd(r0, w);
+        let y = _mm256_sub_pd(_mm256_sub_pd(r0, r), w);
+        let z = _mm256_mul_pd(r, r);
+        // kernel_sin(r, y)
+        let v = _mm256_mul_pd(z, r);
+        let p = _mm256_fmadd_pd(
+            z,
+            _mm256_fmadd_pd(
+                z,
+                _mm256_fmadd_pd(z, _mm256_fmadd_pd(z, all(S6), all(S5)), all(S4)),
+                all(S3),
+            ),
+            all(S2),
+        );
+        // r − mad(−v, S1, mad(z, mad(−v, p, 0.5 · y), −y))
+        let inner = _mm256_fmsub_pd(z, _mm256_fnmadd_pd(v, p, _mm256_mul_pd(all(0.5), y)), y);
+        let sin_r = _mm256_sub_pd(r, _mm256_fnmadd_pd(v, all(S1), inner));
+        // kernel_cos(r, y)
+        let q = _mm256_mul_pd(
+            z,
+            _mm256_fmadd_pd(
+                z,
+                _mm256_fmadd_pd(
+                    z,
+                    _mm256_fmadd_pd(
+                        z,
+                        _mm256_fmadd_pd(z, _mm256_fmadd_pd(z, all(C6), all(C5)), all(C4)),
+                        all(C3),
+                    ),
+                    all(C2),
+                ),
+                all(C1),
+            ),
+        );
+        let hz = _mm256_mul_pd(all(0.5), z);
+        let wc = _mm256_sub_pd(all(1.0), hz);
+        // w + (((1 − w) − hz) + mad(z, q, −(r · y)))
+        let cos_r = _mm256_add_pd(
+            wc,
+            _mm256_add_pd(
+                _mm256_sub_pd(_mm256_sub_pd(all(1.0), wc), hz),
+                _mm256_fmsub_pd(z, q, _mm256_mul_pd(r, y)),
+            ),
+        );
+        // An odd quadrant swaps them; bit 1 of the quadrant, and of the quadrant + 1, sign them.
+        let odd = _mm256_castsi256_pd(_mm256_slli_epi64(quadrant, 63));
+        let a = _mm256_blendv_pd(sin_r, cos_r, odd);
+        let b = _mm256_blendv_pd(cos_r, sin_r, odd);
+        let two = _mm256_set1_epi64x(2);
+        let sin_sign = _mm256_slli_epi64(_mm256_and_si256(quadrant, two), 62);
+        let cos_sign = _mm256_slli_epi64(
+            _mm256_and_si256(_mm256_add_epi64(quadrant, _mm256_set1_epi64x(1)), two),
+            62,
+        );
+        (
+            _mm256_castsi256_pd(_mm256_xor_si256(_mm256_castpd_si256(a), sin_sign)),
+            _mm256_castsi256_pd(_mm256_xor_si256(_mm256_castpd_si256(b), cos_sign)),
+        )
+    }
 }
 
 /// [`sin_cos_f64`] with `mad(a, b, c)` for `a · b + c`.
@@ -202,6 +376,92 @@ pub fn sin_cos_f32(x: f32) -> (f32, f32) {
 #[cfg(all(test, feature = "std"))]
 mod tests {
     use super::{sin_cos_f32, sin_cos_f64, sin_cos_f64_fused, REDUCED_MAX, REDUCED_MAX_F32};
+
+    /// The lanes in AVX2 registers (`lanes`, what the x86 copies of `tvdyn::dispatch` and a build for such a
+    /// CPU run) give the loop's results to the bit, for every count of angles a model can have and past it:
+    /// random angles of every binade to 1e5, the multiples of π/4 and their neighbours, signed zeros,
+    /// and angles out of range, infinite or NaN among them.
+    #[cfg(all(target_arch = "x86_64", feature = "std"))]
+    #[test]
+    fn the_lanes_in_registers_give_the_same_bits() {
+        if !(std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")) {
+            eprintln!("no AVX2 and FMA on this CPU: nothing to compare");
+            return;
+        }
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let mut angles: Vec<f64> = (0..20_000)
+            .map(|_| {
+                let bits = next();
+                // |x| from 1e-300 to 1e5: a random binade, a random mantissa.
+                let e = (bits % 1017) as f64 - 1000.0;
+                let x = (1.0 + (bits >> 11) as f64 / (1u64 << 53) as f64) * 2f64.powf(e.min(16.0));
+                if bits & 1 == 1 {
+                    -x
+                } else {
+                    x
+                }
+            })
+            .collect();
+        for k in -200i64..200 {
+            let x = k as f64 * core::f64::consts::FRAC_PI_4;
+            angles.extend([
+                x,
+                f64::from_bits(x.to_bits() + 1),
+                f64::from_bits(x.to_bits().max(1) - 1),
+            ]);
+        }
+        angles.extend([
+            0.0,
+            -0.0,
+            REDUCED_MAX,
+            -REDUCED_MAX,
+            1e5 + 1.0,
+            -3e7,
+            1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ]);
+        fn compare<const N: usize>(angles: &[f64]) -> usize {
+            let mut compared = 0;
+            for chunk in angles.windows(N).step_by(N.max(3) / 2) {
+                let x: [f64; N] = core::array::from_fn(|i| chunk[i]);
+                let want = super::sin_cos_with(x, f64::sin_cos, f64::mul_add);
+                // SAFETY: the CPU has AVX2 and FMA (checked above).
+                #[allow(unsafe_code)]
+                let got = unsafe { super::lanes::sin_cos_avx2(x, f64::sin_cos) };
+                for i in 0..N {
+                    assert_eq!(
+                        (got.0[i].to_bits(), got.1[i].to_bits()),
+                        (want.0[i].to_bits(), want.1[i].to_bits()),
+                        "N = {N}, x = {:e}",
+                        x[i]
+                    );
+                }
+                compared += N;
+            }
+            compared
+        }
+        let compared = compare::<1>(&angles)
+            + compare::<2>(&angles)
+            + compare::<3>(&angles)
+            + compare::<4>(&angles)
+            + compare::<5>(&angles)
+            + compare::<6>(&angles)
+            + compare::<7>(&angles)
+            + compare::<8>(&angles)
+            + compare::<12>(&angles)
+            + compare::<13>(&angles)
+            + compare::<24>(&angles)
+            + compare::<25>(&angles);
+        assert!(compared > 200_000, "{compared}");
+    }
 
     /// Against f64's sine and cosine of the same f32 angle, in f32 ulps of 1 (2⁻²³): a sample of every
     /// binade of [−8192, 8192] by the angles' bits, and the f32 angles nearest the multiples of π/4, where
