@@ -155,10 +155,13 @@ pub(crate) mod lanes {
                 };
             }
         }
-        // Read back as scalars now, through memory (a whole vector stored, then loads within it, which
+        // Read back as scalars now, through memory (each vector stored whole, then loads within it, which
         // the store forwards): left to LLVM, a large function keeps the vectors live and takes a lane out
-        // at each use (the Gen3's regressor in the AVX-512 copy: 465 ns against 303 in the AVX2 one).
-        let chunks = core::hint::black_box(chunks);
+        // at each use (the Gen3's regressor in the AVX-512 copy: 465 ns against 303 in the AVX2 one). By
+        // reference: `black_box(chunks)` copied the array, in the AVX-512 copy with 64-byte loads that
+        // span two of the 32-byte stores, which no store forwards (the UR10's `control_step` 760 ns
+        // against 310 in the AVX2 copy).
+        core::hint::black_box(&mut chunks);
         let mut s: [f64; N] = core::array::from_fn(|i| chunks[i / 4].0[i % 4]);
         let mut c: [f64; N] = core::array::from_fn(|i| chunks[i / 4].1[i % 4]);
         // As in `sin_cos_with`.
