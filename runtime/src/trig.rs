@@ -133,9 +133,10 @@ pub(crate) mod lanes {
         if N > 24 {
             return sin_cos_with(x, scalar, f64::mul_add);
         }
-        let mut chunks = [([0.0; 4], [0.0; 4]); 6];
+        let mut s = [0.0; N];
+        let mut c = [0.0; N];
         // Constant bounds, so that every lane is a register value once unrolled.
-        for (k, chunk) in chunks.iter_mut().enumerate() {
+        for k in 0..6 {
             let base = 4 * k;
             if base < N {
                 let v = _mm256_set_pd(
@@ -145,25 +146,16 @@ pub(crate) mod lanes {
                     lane(&x, base),
                 );
                 // SAFETY: this function's own precondition.
-                let (s, c) = unsafe { reduced4(v) };
-                // SAFETY: `__m256d` is four f64s.
-                *chunk = unsafe {
-                    (
-                        core::mem::transmute::<__m256d, [f64; 4]>(s),
-                        core::mem::transmute::<__m256d, [f64; 4]>(c),
-                    )
-                };
+                let (sv, cv) = unsafe { reduced4(v) };
+                for (i, (sin, cos)) in
+                    unsafe { scalars(sv).into_iter().zip(scalars(cv)) }.enumerate()
+                {
+                    if base + i < N {
+                        (s[base + i], c[base + i]) = (sin, cos);
+                    }
+                }
             }
         }
-        // Read back as scalars now, through memory (each vector stored whole, then loads within it, which
-        // the store forwards): left to LLVM, a large function keeps the vectors live and takes a lane out
-        // at each use (the Gen3's regressor in the AVX-512 copy: 465 ns against 303 in the AVX2 one). By
-        // reference: `black_box(chunks)` copied the array, in the AVX-512 copy with 64-byte loads that
-        // span two of the 32-byte stores, which no store forwards (the UR10's `control_step` 760 ns
-        // against 310 in the AVX2 copy).
-        core::hint::black_box(&mut chunks);
-        let mut s: [f64; N] = core::array::from_fn(|i| chunks[i / 4].0[i % 4]);
-        let mut c: [f64; N] = core::array::from_fn(|i| chunks[i / 4].1[i % 4]);
         // As in `sin_cos_with`.
         let out = |v: f64| !(-REDUCED_MAX..=REDUCED_MAX).contains(&v);
         if x.iter().any(|&v| out(v)) {
@@ -174,6 +166,39 @@ pub(crate) mod lanes {
             }
         }
         (s, c)
+    }
+
+    /// The four lanes of `v` as scalars, each taken out now and held in a register: left to LLVM, a
+    /// large function keeps the vector live and takes a lane out at each use (the Gen3's regressor in
+    /// the AVX-512 copy: 465 ns against 303 in the AVX2 copy), and read back through memory, the lanes
+    /// met loads that no store forwards (64 bytes across two 32-byte stores: the UR10's `control_step`
+    /// in the AVX-512 copy 760 ns against 310; the Gen3 lite's regressor in a native build 520 against
+    /// 190). An empty `asm!` that takes each lane in an xmm register and gives it back is the barrier.
+    ///
+    /// # Safety
+    ///
+    /// The CPU has AVX.
+    #[inline(always)]
+    unsafe fn scalars(v: __m256d) -> [f64; 4] {
+        let low = _mm256_castpd256_pd128(v);
+        let high = _mm256_extractf128_pd::<1>(v);
+        let mut out = [
+            _mm_cvtsd_f64(low),
+            _mm_cvtsd_f64(_mm_unpackhi_pd(low, low)),
+            _mm_cvtsd_f64(high),
+            _mm_cvtsd_f64(_mm_unpackhi_pd(high, high)),
+        ];
+        for x in &mut out {
+            // SAFETY: an empty instruction string: the value goes in and out of the register unchanged.
+            unsafe {
+                core::arch::asm!(
+                    "/* {0} */",
+                    inout(xmm_reg) * x,
+                    options(pure, nomem, nostack, preserves_flags)
+                );
+            }
+        }
+        out
     }
 
     /// `reduced` with `mad` fused, on four lanes: each line the operation of the line it follows there.
