@@ -333,27 +333,7 @@ mod x86 {
     #[allow(unsafe_code)]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn avx2_fma<K: Kernel>(kernel: K) -> K::Output {
-        kernel.run::<FusedAvx2>()
-    }
-
-    /// [`super::Fused`] with the sines and cosines of `f64` in AVX2 registers
-    /// ([`crate::Real::sin_cos_all_avx2_fma`]): the same bits, without the trip through memory that the
-    /// vectorised loop makes (`crate::trig`'s `lanes`). What the two x86 copies run; a type of this
-    /// module alone, so that nothing else can run a kernel with it.
-    enum FusedAvx2 {}
-
-    impl super::MulAdd for FusedAvx2 {
-        #[inline(always)]
-        fn mul_add<T: crate::Real>(a: T, b: T, c: T) -> T {
-            a.fused_mul_add(b, c)
-        }
-        #[inline(always)]
-        #[allow(unsafe_code)]
-        fn sin_cos_all<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]) {
-            // SAFETY: only `avx2_fma` and `avx512` run a kernel with this type, and they run only on a CPU
-            // with AVX2 and FMA (their callers' precondition); that CPU is the process's for its lifetime.
-            unsafe { T::sin_cos_all_avx2_fma(x) }
-        }
+        kernel.run::<super::Fused>()
     }
 
     /// `kernel` in the copy compiled for AVX-512.
@@ -374,6 +354,6 @@ mod x86 {
     #[allow(unsafe_code)]
     #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx512cd,avx2,fma")]
     unsafe fn avx512<K: Kernel>(kernel: K) -> K::Output {
-        kernel.run::<FusedAvx2>()
+        kernel.run::<super::Fused>()
     }
 }

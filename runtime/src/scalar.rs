@@ -60,19 +60,6 @@ pub trait Real:
     fn sin_cos_all_fused<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
         Self::sin_cos_all(x)
     }
-    /// [`Real::sin_cos_all_fused`] in the copies of `tvdyn::dispatch` compiled with AVX2 and FMA, where
-    /// `f64`'s keeps its lanes in vector registers ([`crate::trig::sin_cos_f64_fused`]): the same bits. By
-    /// default [`Real::sin_cos_all_fused`].
-    ///
-    /// # Safety
-    ///
-    /// The CPU has AVX2 and FMA.
-    #[doc(hidden)]
-    #[inline(always)]
-    #[allow(unsafe_code)]
-    unsafe fn sin_cos_all_avx2_fma<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
-        Self::sin_cos_all_fused(x)
-    }
     /// `self · a + b` with one rounding, where the generated code runs in a copy compiled for a CPU with
     /// fused multiply-adds ([`crate::dispatch::MulAdd`] calls it only there: elsewhere `f64::mul_add` is a
     /// library call). By default `self * a + b`; the dual numbers round their value once, as `f64` does.
@@ -169,13 +156,6 @@ float!(
     #[inline(always)]
     fn sin_cos_all_fused<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         crate::trig::sin_cos_f64_fused(x, <f64 as Real>::sin_cos)
-    },
-    #[cfg(all(target_arch = "x86_64", feature = "std"))]
-    #[inline(always)]
-    #[allow(unsafe_code)]
-    unsafe fn sin_cos_all_avx2_fma<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-        // SAFETY: the caller's precondition, that the CPU has AVX2 and FMA.
-        unsafe { crate::trig::lanes::sin_cos_avx2(x, <f64 as Real>::sin_cos) }
     }
 );
 // f32's trigonometry without std in f32 arithmetic alone (libm's `sincosf` computes in f64: software on a
