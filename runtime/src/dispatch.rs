@@ -68,6 +68,18 @@ pub trait MulAdd {
     fn sin_cos_all<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]) {
         T::sin_cos_all(x)
     }
+    /// [`MulAdd::sin_cos_all`], the same values, for the functions whose every sum starts from the sines
+    /// and cosines (M and g: the generator's `packed_trig`), so that nothing else can run while they are
+    /// computed. [`Fused512`] packs them eight to a vector, the last padded, which LLVM builds from the
+    /// angles in registers: an array of seven is stored lane by lane and loaded as one masked vector, a load
+    /// no store forwards (BENCHMARKS.md §1, twenty-seventh session: the Gen3's g 62 → 44 ns, its M 121 →
+    /// 102). Only there: in the longest functions LLVM then keeps the vectors and takes a lane out at each
+    /// use (the Gen3's `control_step`, 1,355 → 1,620 ns native, in a crate of its own with every method
+    /// packed), and AVX2's four lanes gain nothing. By default [`MulAdd::sin_cos_all`].
+    #[inline(always)]
+    fn sin_cos_all_packed<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]) {
+        Self::sin_cos_all(x)
+    }
 }
 
 /// `a · b + c` rounded once ([`crate::Real::fused_mul_add`]).
@@ -86,6 +98,37 @@ impl MulAdd for Fused {
     #[inline(always)]
     fn sin_cos_all<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]) {
         T::sin_cos_all_fused(x)
+    }
+    /// Packed as [`Fused512`] packs them in a build for a CPU with AVX-512 (`-C target-cpu=native` on
+    /// one), where this is the only copy.
+    #[inline(always)]
+    fn sin_cos_all_packed<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]) {
+        if cfg!(target_feature = "avx512f") {
+            T::sin_cos_all_fused_packed(x)
+        } else {
+            T::sin_cos_all_fused(x)
+        }
+    }
+}
+
+/// [`Fused`], with the sines and cosines of [`MulAdd::sin_cos_all_packed`] packed eight to a 512-bit vector
+/// ([`crate::Real::sin_cos_all_fused_packed`]): the AVX-512 copy's. The same operations as [`Fused`]: the
+/// two agree to the bit.
+#[derive(Debug)]
+pub enum Fused512 {}
+
+impl MulAdd for Fused512 {
+    #[inline(always)]
+    fn mul_add<T: crate::Real>(a: T, b: T, c: T) -> T {
+        <Fused as MulAdd>::mul_add(a, b, c)
+    }
+    #[inline(always)]
+    fn sin_cos_all<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]) {
+        <Fused as MulAdd>::sin_cos_all(x)
+    }
+    #[inline(always)]
+    fn sin_cos_all_packed<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]) {
+        T::sin_cos_all_fused_packed(x)
     }
 }
 
@@ -116,6 +159,13 @@ pub fn mul_add<T: crate::Real>(a: T, b: T, c: T) -> T {
 #[inline(always)]
 pub fn sin_cos_all<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]) {
     <CompiledMulAdd as MulAdd>::sin_cos_all(x)
+}
+
+/// [`sin_cos_all`] as [`CompiledMulAdd`] packs it ([`MulAdd::sin_cos_all_packed`]): what M and g call
+/// where they are not dispatched.
+#[inline(always)]
+pub fn sin_cos_all_packed<T: crate::Real, const N: usize>(x: [T; N]) -> ([T; N], [T; N]) {
+    <CompiledMulAdd as MulAdd>::sin_cos_all_packed(x)
 }
 
 /// A copy of the generated functions: the instruction set [`run`] uses on this CPU, ordered from the
@@ -354,6 +404,6 @@ mod x86 {
     #[allow(unsafe_code)]
     #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx512cd,avx2,fma")]
     unsafe fn avx512<K: Kernel>(kernel: K) -> K::Output {
-        kernel.run::<super::Fused>()
+        kernel.run::<super::Fused512>()
     }
 }

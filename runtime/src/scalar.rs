@@ -60,6 +60,13 @@ pub trait Real:
     fn sin_cos_all_fused<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
         Self::sin_cos_all(x)
     }
+    /// [`Real::sin_cos_all_fused`], the same values, packed for 512-bit vectors
+    /// ([`crate::dispatch::Fused512`]): `f64`'s computes them eight to a vector
+    /// ([`crate::trig::sin_cos_f64_fused_packed`]). By default [`Real::sin_cos_all_fused`].
+    #[inline(always)]
+    fn sin_cos_all_fused_packed<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
+        Self::sin_cos_all_fused(x)
+    }
     /// `self · a + b` with one rounding, where the generated code runs in a copy compiled for a CPU with
     /// fused multiply-adds ([`crate::dispatch::MulAdd`] calls it only there: elsewhere `f64::mul_add` is a
     /// library call). By default `self * a + b`; the dual numbers round their value once, as `f64` does.
@@ -156,6 +163,10 @@ float!(
     #[inline(always)]
     fn sin_cos_all_fused<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         crate::trig::sin_cos_f64_fused(x, <f64 as Real>::sin_cos)
+    },
+    #[inline(always)]
+    fn sin_cos_all_fused_packed<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+        crate::trig::sin_cos_f64_fused_packed(x, <f64 as Real>::sin_cos)
     }
 );
 // f32's trigonometry without std in f32 arithmetic alone (libm's `sincosf` computes in f64: software on a

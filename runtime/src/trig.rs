@@ -79,6 +79,34 @@ pub fn sin_cos_f64_fused<const N: usize>(
     sin_cos_with(x, scalar, <f64 as crate::Real>::fused_mul_add)
 }
 
+/// [`sin_cos_f64_fused`] in arrays of eight lanes, the last padded with zeros: the same results (each lane's
+/// operations are the same), which LLVM evaluates in 512-bit vectors built from the angles in registers
+/// ([`crate::dispatch::MulAdd::sin_cos_all_packed`]).
+#[inline(always)]
+pub fn sin_cos_f64_fused_packed<const N: usize>(
+    x: [f64; N],
+    scalar: impl Fn(f64) -> (f64, f64),
+) -> ([f64; N], [f64; N]) {
+    let mut s = [0.0; N];
+    let mut c = [0.0; N];
+    let mut at = 0;
+    while at < N {
+        let lanes: [f64; PACK] = core::array::from_fn(|l| if at + l < N { x[at + l] } else { 0.0 });
+        let (ls, lc) = sin_cos_with(lanes, &scalar, <f64 as crate::Real>::fused_mul_add);
+        // Lane by lane, as measured (a slice copy is a `memcpy` of the array to LLVM).
+        #[allow(clippy::manual_memcpy)]
+        for l in 0..PACK.min(N - at) {
+            s[at + l] = ls[l];
+            c[at + l] = lc[l];
+        }
+        at += PACK;
+    }
+    (s, c)
+}
+
+/// The lanes of a 512-bit vector of `f64`.
+const PACK: usize = 8;
+
 /// [`sin_cos_f64`] with `mad(a, b, c)` for `a · b + c`.
 #[inline(always)]
 fn sin_cos_with<const N: usize>(
@@ -201,7 +229,10 @@ pub fn sin_cos_f32(x: f32) -> (f32, f32) {
 
 #[cfg(all(test, feature = "std"))]
 mod tests {
-    use super::{sin_cos_f32, sin_cos_f64, sin_cos_f64_fused, REDUCED_MAX, REDUCED_MAX_F32};
+    use super::{
+        sin_cos_f32, sin_cos_f64, sin_cos_f64_fused, sin_cos_f64_fused_packed, REDUCED_MAX,
+        REDUCED_MAX_F32,
+    };
 
     /// Against f64's sine and cosine of the same f32 angle, in f32 ulps of 1 (2⁻²³): a sample of every
     /// binade of [−8192, 8192] by the angles' bits, and the f32 angles nearest the multiples of π/4, where
@@ -243,7 +274,8 @@ mod tests {
         }
     }
 
-    type SinCos = fn([f64; 7], fn(f64) -> (f64, f64)) -> ([f64; 7], [f64; 7]);
+    /// A variant of the sines and cosines of `N` angles, given libm's for the angles out of range.
+    type SinCos<const N: usize = 7> = fn([f64; N], fn(f64) -> (f64, f64)) -> ([f64; N], [f64; N]);
 
     /// Both variants, separate and fused multiply-adds.
     const VARIANTS: [(&str, SinCos); 2] = [
@@ -362,5 +394,42 @@ mod tests {
         let (s, c) = sin_cos_f64([1.0, f64::NAN, f64::INFINITY], f64::sin_cos);
         assert!(s[1].is_nan() && c[1].is_nan() && s[2].is_nan() && c[2].is_nan());
         assert_eq!((s[0], c[0]), 1.0f64.sin_cos());
+    }
+
+    /// `packed` against `plain` on `x`, bit for bit.
+    fn same_bits<const N: usize>(x: [f64; N], plain: SinCos<N>, packed: SinCos<N>) {
+        let (ps, pc) = plain(x, f64::sin_cos);
+        let (ks, kc) = packed(x, f64::sin_cos);
+        for i in 0..N {
+            assert_eq!(
+                (ks[i].to_bits(), kc[i].to_bits()),
+                (ps[i].to_bits(), pc[i].to_bits()),
+                "lane {i} of {N}, at {}",
+                x[i]
+            );
+        }
+    }
+
+    /// The packed variant is the fused one's lanes in other arrays: the same bits for every count of angles
+    /// (one vector, several, the last partly padding), random angles of every span, the edges (signed
+    /// zeros, past the fast path, infinities, NaN) among them. Fails if a lane's operations differ.
+    #[test]
+    fn the_packed_variant_gives_the_fused_bits() {
+        let mut xs = angles(4, std::f64::consts::PI, 60_000);
+        xs.extend(angles(5, REDUCED_MAX, 20_000));
+        xs.extend(angles(6, 1.0e9, 2_000));
+        let edges = [-0.0, 0.0, 3.0e7, f64::INFINITY, f64::NEG_INFINITY, f64::NAN];
+        for (k, e) in edges.into_iter().enumerate() {
+            xs[k * 997] = e;
+        }
+        macro_rules! each_count {
+            ($($n:literal)*) => {$(
+                for chunk in xs.chunks_exact($n) {
+                    let x: [f64; $n] = chunk.try_into().unwrap();
+                    same_bits(x, sin_cos_f64_fused::<$n>, sin_cos_f64_fused_packed::<$n>);
+                }
+            )*};
+        }
+        each_count!(1 2 3 5 6 7 8 9 12 16 17 24 25);
     }
 }
