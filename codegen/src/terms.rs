@@ -227,6 +227,12 @@ pub struct Spec {
     pub emit: Emit,
     /// The trait whose method it is.
     pub owner: Owner,
+    /// Whether its sines and cosines are packed for 512-bit vectors (`tvdyn::dispatch::MulAdd::
+    /// sin_cos_all_packed`, the same values): M and g, whose every sum starts from them, so that nothing
+    /// else runs while they are computed (the Gen3's g 62 → 44 ns, its M 121 → 102 on a CPU with AVX-512;
+    /// BENCHMARKS.md §1, twenty-seventh session). Not the longer methods, in which LLVM then keeps the
+    /// vectors and takes a lane out at each use.
+    pub packed_trig: bool,
 }
 
 /// The runtime trait a term's method belongs to.
@@ -275,6 +281,7 @@ const fn method(
         returns: Returns::Block,
         emit: Emit::Method,
         owner: Owner::Model,
+        packed_trig: false,
     }
 }
 
@@ -288,14 +295,17 @@ pub const JOINT_TORQUES_MAX_OPS: usize = 3_000;
 
 /// The table, in the order the generated impl writes the methods.
 pub const TERMS: [Spec; 13] = [
-    method(
-        Term::MassMatrix,
-        "mass_matrix",
-        "M",
-        "M(q, φ1) (2.22).",
-        &[Input::Q, Input::Phi1],
-        &[block("M", "mass_matrix", NN)],
-    ),
+    Spec {
+        packed_trig: true,
+        ..method(
+            Term::MassMatrix,
+            "mass_matrix",
+            "M",
+            "M(q, φ1) (2.22).",
+            &[Input::Q, Input::Phi1],
+            &[block("M", "mass_matrix", NN)],
+        )
+    },
     method(
         Term::Coriolis,
         "coriolis",
@@ -312,14 +322,17 @@ pub const TERMS: [Spec; 13] = [
         &[Input::Q, Input::Phi2],
         &[block("F", "mass_rate_term", NN)],
     ),
-    method(
-        Term::Gravity,
-        "gravity",
-        "g",
-        "g(q, φ1) = ∂V/∂q.",
-        &[Input::Q, Input::Phi1],
-        &[block("g", "gravity", Shape::Vector(Dim::N))],
-    ),
+    Spec {
+        packed_trig: true,
+        ..method(
+            Term::Gravity,
+            "gravity",
+            "g",
+            "g(q, φ1) = ∂V/∂q.",
+            &[Input::Q, Input::Phi1],
+            &[block("g", "gravity", Shape::Vector(Dim::N))],
+        )
+    },
     Spec {
         returns: Returns::Struct {
             path: "::tvdyn::Regressor",

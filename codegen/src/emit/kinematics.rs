@@ -123,6 +123,7 @@ impl Emitter<'_> {
             &blocks,
             &ret,
             None,
+            false,
             |values, _, _| {
                 let each: Vec<String> = values.chunks(width).map(q.value).collect();
                 format!("[{}]", each.join(", "))

@@ -324,6 +324,7 @@ impl<'m> Emitter<'m> {
             &ret,
             spec.returns,
             &fields,
+            spec.packed_trig,
         )?;
         // The form kept, which a derive's user sees here and not in the header.
         let form = match self.model.forms.iter().find(|c| c.term == spec.term) {
@@ -353,6 +354,7 @@ impl<'m> Emitter<'m> {
             &blocks,
             &ret,
             places.as_ref(),
+            false,
             |values, parts, in_place| {
                 // A member's blocks become fields, each as its own method returns it; in place, only an
                 // `Option` is left to fill in.
@@ -403,6 +405,7 @@ impl<'m> Emitter<'m> {
         ret: &str,
         returns: Returns,
         fields: &[&str],
+        packed_trig: bool,
     ) -> Result<String, EmitError> {
         let slots: Vec<Slot<'_>> = blocks
             .iter()
@@ -436,6 +439,7 @@ impl<'m> Emitter<'m> {
             blocks,
             ret,
             places.as_ref(),
+            packed_trig,
             |values, parts, in_place| match returns {
                 _ if in_place => OUT.to_string(),
                 Returns::Block => values[0].clone(),
@@ -585,9 +589,11 @@ impl<'m> Emitter<'m> {
         blocks: &[(Shape, &[Expr])],
         ret: &str,
         places: Option<&Places>,
+        packed_trig: bool,
         assemble: impl Fn(&[String], &[String], bool) -> String,
     ) -> Result<(String, bool), EmitError> {
-        let plan = self.plan(blocks);
+        let mut plan = self.plan(blocks);
+        plan.packed_trig = packed_trig;
         let vars = self.input_vars(inputs);
         let args = self.args(inputs, &vars, scalar);
         let shapes: Vec<Shape> = blocks.iter().map(|(s, _)| *s).collect();

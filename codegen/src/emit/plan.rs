@@ -97,6 +97,9 @@ pub struct Plan {
     /// Whether, dispatched, it keeps `tvdyn::dispatch`'s AVX-512 copy (`Kernel::AVX512`): true unless the
     /// emitter says the model is too large for a third copy ([`AVX512_MAX_OPERATIONS`]).
     pub avx512: bool,
+    /// Whether its sines and cosines are packed for 512-bit vectors (`sin_cos_all_packed`): its term's
+    /// row says so (`crate::terms::Spec::packed_trig`); false unless the emitter says so.
+    pub packed_trig: bool,
 }
 
 /// The arithmetic of a model's methods together (`SymbolicModel::code_ops`) up to which its dispatched
@@ -250,6 +253,7 @@ impl Plan {
             fusion,
             contract_dispatched: false,
             avx512: true,
+            packed_trig: false,
         }
     }
 }

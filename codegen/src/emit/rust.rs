@@ -211,7 +211,8 @@ pub const OUT: &str = "__out";
 
 /// `let` bindings of the sines and cosines `plan` needs: by one `Real::sin_cos_all` of all its angles,
 /// which `f64` evaluates together, vectorised (`tvdyn::trig`), on a chain of three or more joints (an
-/// output the function does not read bound to `_`); else by `sin_cos`, `sin` or `cos` of each angle.
+/// output the function does not read bound to `_`), or `sin_cos_all_packed`, the same values, where the
+/// plan says so (`Plan::packed_trig`); else by `sin_cos`, `sin` or `cos` of each angle.
 pub(super) fn trigonometry(
     body: &mut String,
     bound: &mut Bindings,
@@ -232,13 +233,15 @@ pub(super) fn trigonometry(
             ss.push(if t.sin.is_some() { s_name } else { "_".into() });
             cs.push(if t.cos.is_some() { c_name } else { "_".into() });
         }
-        // The kernel's `MulAdd` (or the compiled copy's) evaluates them, so that they round as the sums do.
+        // The kernel's `MulAdd` (or the compiled copy's) evaluates them, so that they round as the sums do;
+        // packed for 512-bit vectors where the plan says so (`Plan::packed_trig`), the same values.
         let _ = writeln!(
             body,
-            "let ([{}], [{}]) = {}::sin_cos_all([{}]);",
+            "let ([{}], [{}]) = {}::sin_cos_all{}([{}]);",
             ss.join(", "),
             cs.join(", "),
             printer.evaluator,
+            if plan.packed_trig { "_packed" } else { "" },
             qs.join(", ")
         );
     } else {
@@ -942,6 +945,32 @@ mod tests {
             "the zero (1, 0): {printed}"
         );
         assert_eq!(lines[input + 1], "__out", "{printed}");
+    }
+
+    /// The sines and cosines of M and g are packed (their rows' `packed_trig`), the other methods' are
+    /// not: each method of the pouring arm (three joints, trigonometry together) by the call it makes.
+    #[test]
+    fn only_the_rows_that_say_so_pack_their_trigonometry() {
+        let urdf = include_str!("../../../robots/pouring_arm.urdf");
+        let code = crate::generate("pouring_arm.urdf", urdf, "Arm", &Default::default()).unwrap();
+        let mut packed = Vec::new();
+        let mut plain = 0;
+        for method in code.split("\n    fn ").skip(1) {
+            let name = method.split(['<', '(']).next().unwrap_or_default();
+            if method.contains("sin_cos_all_packed(") {
+                packed.push(name.to_string());
+            } else if method.contains("sin_cos_all(") {
+                plain += 1;
+            }
+        }
+        assert_eq!(packed, ["mass_matrix", "gravity"]);
+        assert!(plain >= 5, "{plain} methods with plain sines and cosines");
+        let rows: Vec<&str> = crate::terms::TERMS
+            .iter()
+            .filter(|t| t.packed_trig)
+            .map(|t| t.method)
+            .collect();
+        assert_eq!(rows, ["mass_matrix", "gravity"]);
     }
 
     #[test]
