@@ -229,7 +229,7 @@ pub struct Spec {
     pub owner: Owner,
     /// Whether its sines and cosines are packed for 512-bit vectors (`tvdyn::dispatch::MulAdd::
     /// sin_cos_all_packed`, the same values): M and g, whose every sum starts from them, so that nothing
-    /// else runs while they are computed (the Gen3's g 62 → 44 ns, its M 121 → 102 on a CPU with AVX-512;
+    /// else runs while they are computed (the Gen3's g 61 → 44 ns, its M 121 → 107 on a CPU with AVX-512;
     /// BENCHMARKS.md §1, twenty-seventh session). Not the longer methods, in which LLVM then keeps the
     /// vectors and takes a lane out at each use.
     pub packed_trig: bool,

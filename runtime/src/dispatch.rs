@@ -72,8 +72,8 @@ pub trait MulAdd {
     /// and cosines (M and g: the generator's `packed_trig`), so that nothing else can run while they are
     /// computed. [`Fused512`] packs them eight to a vector, the last padded, which LLVM builds from the
     /// angles in registers: an array of seven is stored lane by lane and loaded as one masked vector, a load
-    /// no store forwards (BENCHMARKS.md §1, twenty-seventh session: the Gen3's g 62 → 44 ns, its M 121 →
-    /// 102). Only there: in the longest functions LLVM then keeps the vectors and takes a lane out at each
+    /// no store forwards (BENCHMARKS.md §1, twenty-seventh session: the Gen3's g 61 → 44 ns, its M 121 →
+    /// 107). Only there: in the longest functions LLVM then keeps the vectors and takes a lane out at each
     /// use (the Gen3's `control_step`, 1,355 → 1,620 ns native, in a crate of its own with every method
     /// packed), and AVX2's four lanes gain nothing. By default [`MulAdd::sin_cos_all`].
     #[inline(always)]
