@@ -54,10 +54,11 @@ pub fn load(file: &str, text: &str, options: &Options) -> Result<SymbolicModel, 
 }
 
 /// The model of `chain` with its frames as written, or with its dynamics in frames slid along the joints'
-/// axes ([`slide`]) where the generated code then has fewer operations in all and no more in
+/// axes ([`slide`]) where the generated code then has fewer operations in all and at most 2 % more in
 /// `control_step` (which shares less when the regressor is in other frames than the dynamics: the synthetic
-/// chains' grows 2–3 %), and the same parameters (a column is kept where it is not identically zero, which
-/// rounding in either derivation could tip).
+/// chains' grows 2–3 %; the Gen3's, slid, 0.4 % against M 7 % and C 3 % fewer operations), and the same
+/// parameters (a column is kept where it is not identically zero, which rounding in either derivation
+/// could tip).
 fn derive_weighing_slides(chain: &chain::Chain, options: &Options) -> SymbolicModel {
     let written = dynamics::derive(chain, options);
     let Some(slid) = slide::slid(chain) else {
@@ -76,7 +77,12 @@ fn derive_weighing_slides(chain: &chain::Chain, options: &Options) -> SymbolicMo
             .find(|(method, _)| *method == "control_step")
             .map(|(_, c)| *c)
     };
-    if same && ops.0 < ops.1 && one_pass(&other) <= one_pass(&written) {
+    let one_pass_within = match (one_pass(&other), one_pass(&written)) {
+        // 2 %: within the spread of the one pass's time (BENCHMARKS.md §1).
+        (Some(slid), Some(written)) => slid * 50 <= written * 51,
+        (slid, written) => slid <= written,
+    };
+    if same && ops.0 < ops.1 && one_pass_within {
         other.chain.slide_weighed = Some(ops);
         other
     } else {

@@ -15,24 +15,21 @@
 //! one pairing of two twists with two forces, where the recursion sums a projection over every body.
 
 use super::recursive::Link;
-use super::spatial::{BodyParams, Builder, Mat3, Twist, Vec3};
+use super::spatial::{BodyParams, Builder, Twist, Vec3};
 use crate::sym::Expr;
 
-/// The Christoffel C(q, q̇) by composite bodies, row-major n×n; `local_r`, `local_p` are the links' poses
-/// in their parents' frames (the same as `links`).
+/// The Christoffel C(q, q̇) by composite bodies, row-major n×n.
 pub(super) fn coriolis(
     b: &mut Builder,
     links: &[Link],
     params: &[BodyParams],
-    local_r: &[Mat3],
-    local_p: &[Vec3],
     qd: &[Expr],
 ) -> Vec<Expr> {
     let n = links.len();
     let axis: Vec<Twist> = links.iter().map(|l| l.axis).collect();
     let Carried { twists, jac, rate } = carried(b, links, qd);
     // Backward: the composites of the bodies each joint carries, in its own frame.
-    let composites = composites(b, params, &twists, local_r, local_p);
+    let composites = composites(b, params, &twists, links);
     let mut c = vec![b.g.zero(); n * n];
     for (i, comp) in composites.iter().enumerate() {
         let s = axis[i];
@@ -114,8 +111,7 @@ fn composites(
     b: &mut Builder,
     params: &[BodyParams],
     twists: &[Twist],
-    local_r: &[Mat3],
-    local_p: &[Vec3],
+    links: &[Link],
 ) -> Vec<Composite> {
     let n = params.len();
     let mut out: Vec<Composite> = Vec::with_capacity(n);
@@ -130,10 +126,10 @@ fn composites(
                 momentum: own_momentum.sealed(b),
             },
             Some(child) => {
-                let (r, p) = (&local_r[k + 1], &local_p[k + 1]);
-                let inertia = child.inertia.transformed(b, r, p).sealed(b);
-                let rate = child.rate.transformed(b, r, p).sealed(b);
-                let momentum = child.momentum.force_to_parent(b, r, p);
+                let link = &links[k + 1];
+                let inertia = link.inertia_to_parent(b, &child.inertia).sealed(b);
+                let rate = link.inertia_to_parent(b, &child.rate).sealed(b);
+                let momentum = link.force_to_parent(b, &child.momentum);
                 Composite {
                     inertia: own.add(b, &inertia),
                     rate: own_rate.add(b, &rate),

@@ -369,11 +369,11 @@ fn unfolded(b: &mut Builder, s: &Setting<'_>, forms: &mut Vec<Choice>) -> Unfold
 /// M by Jacobians, by composite rigid bodies, and by composite rigid bodies sealed, in the dynamics' frames.
 fn mass_matrix_forms(b: &mut Builder, s: &Setting<'_>) -> Vec<Vec<Expr>> {
     let (dchain, dparams, dkin) = s.dynamics();
-    let (r, p) = (&dkin.local_r, &dkin.local_p);
+    let links = recursive::links(b, dchain, &s.state.q_e);
     vec![
         mass_matrix::jacobians(b, &dparams.bodies, dkin),
-        mass_matrix::composite(b, dchain, &dparams.bodies, r, p, false),
-        mass_matrix::composite(b, dchain, &dparams.bodies, r, p, true),
+        mass_matrix::composite(b, &links, &dparams.bodies, false),
+        mass_matrix::composite(b, &links, &dparams.bodies, true),
     ]
 }
 
@@ -406,7 +406,7 @@ fn mass_rate_term(
     m_forms: &[Vec<Expr>],
     forms: &mut Vec<Choice>,
 ) -> (Vec<Expr>, Vec<(Form, Vec<Expr>)>) {
-    let (dchain, dparams, dkin) = s.dynamics();
+    let (dchain, dparams, _) = s.dynamics();
     let (at_rest1, at_rest2) = s.params.at_rest_pairs();
     let mut candidates: Vec<Candidate> = MassForm::ALL
         .iter()
@@ -419,7 +419,8 @@ fn mass_rate_term(
     // F = Σ_b J_bᵀ İ_b J_b is M of the bodies' rates: one composite recursion, where ∂M/∂φ1ᵢ φ2ᵢ repeats
     // M's for every φ1ᵢ.
     let rates = dparams.rates(b);
-    let exprs = mass_matrix::composite(b, dchain, &rates, &dkin.local_r, &dkin.local_p, true);
+    let links = recursive::links(b, dchain, &s.state.q_e);
+    let exprs = mass_matrix::composite(b, &links, &rates, true);
     candidates.push(Candidate::new(Form::RatesComposite, exprs));
     let weighed = candidates
         .iter()
@@ -915,7 +916,7 @@ fn candidates_of_c_and_tau(
         let columns = Columns::of(b, &tau_ne, params);
         candidates.columns.push((Form::NewtonEuler, columns));
     }
-    recursions(b, &mut candidates, (chain, params, kin), &rates, s);
+    recursions(b, &mut candidates, (chain, params), &rates, s);
     let christoffel = match formulation {
         Formulation::NewtonEuler | Formulation::Recursive => false,
         Formulation::Auto => n <= CHRISTOFFEL_MAX_DOF,
@@ -931,7 +932,7 @@ fn candidates_of_c_and_tau(
 fn recursions(
     b: &mut Builder,
     candidates: &mut Candidates,
-    (chain, params, kin): (&Chain, &Parameters, &Kinematics),
+    (chain, params): (&Chain, &Parameters),
     rates: &[spatial::BodyParams],
     s: &Setting<'_>,
 ) {
@@ -951,8 +952,7 @@ fn recursions(
         let c_rec = recursive::coriolis(b, &links, bodies, qd);
         candidates.coriolis.push((Form::Recursion, c_rec));
     }
-    let (r, p) = (&kin.local_r, &kin.local_p);
-    let c_comp = composite_coriolis::coriolis(b, &links, bodies, r, p, qd);
+    let c_comp = composite_coriolis::coriolis(b, &links, bodies, qd);
     candidates.coriolis.push((Form::CompositeBodies, c_comp));
 }
 

@@ -4,8 +4,8 @@
 
 use super::kinematics::Kinematics;
 use super::params::Parameter;
-use super::spatial::{BodyParams, Builder, Mat3, Twist, Vec3};
-use crate::chain::{Chain, Motion};
+use super::recursive::Link;
+use super::spatial::{BodyParams, Builder, Twist};
 use crate::sym::Expr;
 
 /// M = Σ_b [m J_oᵀJ_o + (first-moment cross terms) + J_ωᵀ I J_ω] (2.22) from the body-frame Jacobians, upper
@@ -45,25 +45,13 @@ pub(super) fn jacobians(b: &mut Builder, params: &[BodyParams], kin: &Kinematics
 /// gives M_jk = S_jᵀ F for j < k.
 pub(super) fn composite(
     b: &mut Builder,
-    chain: &Chain,
+    links: &[Link],
     params: &[BodyParams],
-    local_r: &[Mat3],
-    local_p: &[Vec3],
     seal: bool,
 ) -> Vec<Expr> {
-    let n = chain.joints.len();
+    let n = links.len();
     let zero = b.g.zero();
-    let axis: Vec<Twist> = chain
-        .joints
-        .iter()
-        .map(|j| {
-            let a = b.cvec(j.axis);
-            match j.motion {
-                Motion::Revolute => Twist { w: a, v: [zero; 3] },
-                Motion::Prismatic => Twist { w: [zero; 3], v: a },
-            }
-        })
-        .collect();
+    let axis: Vec<Twist> = links.iter().map(|l| l.axis).collect();
     let mut m = vec![zero; n * n];
     let mut composite: Option<BodyParams> = None;
     for k in (0..n).rev() {
@@ -72,8 +60,14 @@ pub(super) fn composite(
         let c = match composite.take() {
             None => *own,
             Some(child) => {
-                let moved = child.transformed(b, &local_r[k + 1], &local_p[k + 1]);
-                let moved = if seal { moved.sealed(b) } else { moved };
+                let link = &links[k + 1];
+                let moved = if seal {
+                    link.inertia_to_parent(b, &child).sealed(b)
+                } else {
+                    // Unsealed, only the entries M asks for are computed: in one rotation.
+                    let r = link.rotation_in_parent(b);
+                    child.transformed(b, &r, link.offset())
+                };
                 own.add(b, &moved)
             }
         };
@@ -81,10 +75,13 @@ pub(super) fn composite(
         m[k * n + k] = axis[k].dot(b, &force);
         for j in (0..k).rev() {
             // The force in frame j + 1 expressed in frame j.
-            force = force.force_to_parent(b, &local_r[j + 1], &local_p[j + 1]);
-            if seal {
-                force = force.sealed(b);
-            }
+            let link = &links[j + 1];
+            force = if seal {
+                link.force_to_parent(b, &force).sealed(b)
+            } else {
+                let r = link.rotation_in_parent(b);
+                force.force_to_parent(b, &r, link.offset())
+            };
             let e = axis[j].dot(b, &force);
             m[j * n + k] = e;
             m[k * n + j] = e;

@@ -32,6 +32,11 @@ pub(super) struct Link {
     offset: Vec3,
     /// The joint's motion subspace S_k, in frame k.
     pub(super) axis: Twist,
+    /// Whether inertias and forces go to the parent's frame through the joint's rotation and then the
+    /// constant one, sealed between, or through their product ([`two_rotations_are_shorter`]).
+    two_rotations: TwoRotations,
+    /// The coordinate axis the joint's axis lies along (either way), if it does.
+    coordinate_axis: Option<usize>,
 }
 
 /// The links of a chain, with `q` the joint coordinates.
@@ -51,6 +56,8 @@ pub(super) fn links(b: &mut Builder, chain: &Chain, q: &[Expr]) -> Vec<Link> {
                     rotation: Some(b.rotation(joint.axis, qk)),
                     offset: po,
                     axis: Twist { w: axis, v: zero },
+                    two_rotations: two_rotations_are_shorter(joint),
+                    coordinate_axis: coordinate_axis(joint.axis),
                 },
                 Motion::Prismatic => {
                     let in_parent = crate::chain::mat_vec(&joint.origin.r, &joint.axis);
@@ -60,6 +67,12 @@ pub(super) fn links(b: &mut Builder, chain: &Chain, q: &[Expr]) -> Vec<Link> {
                         rotation: None,
                         offset: b.add3(&po, &shift),
                         axis: Twist { w: zero, v: axis },
+                        // No rotation of its own: the origin's alone, the force sealed after it.
+                        two_rotations: TwoRotations {
+                            inertia: false,
+                            force: true,
+                        },
+                        coordinate_axis: None,
                     }
                 }
             }
@@ -67,16 +80,122 @@ pub(super) fn links(b: &mut Builder, chain: &Chain, q: &[Expr]) -> Vec<Link> {
         .collect()
 }
 
+/// Whether a revolute joint's inertias and forces cost fewer operations carried to the parent's frame in two
+/// rotations, the joint's and then its origin's, than in their product. Counted on a graph of their own,
+/// with bodies' parameters and forces as variables: the operations of a second inertia (force) beside a
+/// first, what each one more costs once the rotations' own entries are made (a column of M is carried
+/// across every link before it: one rotation's product, made once, serves them all; the 24-joint chain's
+/// M took 4 % more operations in two rotations weighed by a single force).
+///
+/// Where the origin turns by other than quarter turns (the Gen3's and the xArm 7's `1.5708`) every entry
+/// of the product is a sum where each factor has a single block of sines and cosines, and R I Rᵀ pays for
+/// it quadratically; where the origin permutes axes the product is as sparse as its factors; about a
+/// general axis the joint's own rotation is dense.
+fn two_rotations_are_shorter(joint: &crate::chain::ChainJoint) -> TwoRotations {
+    let mut b = Builder {
+        g: crate::sym::Graph::new(),
+    };
+    let q = b.g.var("q").1;
+    let bodies = [generic_body(&mut b, "a"), generic_body(&mut b, "b")];
+    let forces = [generic_force(&mut b, "a"), generic_force(&mut b, "b")];
+    let mut second = |two: bool, of_inertia: bool| {
+        let link = Link::revolute_alone(&mut b, joint, q, two);
+        let mut outputs = |k: usize| -> Vec<Expr> {
+            if of_inertia {
+                let moved = link.inertia_to_parent(&mut b, &bodies[k]);
+                let i = moved.i.into_iter().flatten();
+                [moved.m].into_iter().chain(moved.h).chain(i).collect()
+            } else {
+                let moved = link.force_to_parent(&mut b, &forces[k]);
+                moved.w.into_iter().chain(moved.v).collect()
+            }
+        };
+        let first = outputs(0);
+        let both = [first.clone(), outputs(1)].concat();
+        let ops = |e: &[Expr]| {
+            let count = b.g.op_count(e);
+            count.adds + count.muls
+        };
+        ops(&both) - ops(&first)
+    };
+    TwoRotations {
+        inertia: second(true, true) < second(false, true),
+        force: second(true, false) <= second(false, false),
+    }
+}
+
+/// A body's ten inertial parameters as variables named after `tag`.
+fn generic_body(b: &mut Builder, tag: &str) -> BodyParams {
+    let mut var = |name: &str| b.g.var(format!("{name}_{tag}")).1;
+    let d = ["xx", "yy", "zz", "xy", "xz", "yz"].map(&mut var);
+    BodyParams {
+        m: var("m"),
+        h: ["hx", "hy", "hz"].map(&mut var),
+        i: [[d[0], d[3], d[4]], [d[3], d[1], d[5]], [d[4], d[5], d[2]]],
+    }
+}
+
+/// A force as variables named after `tag`.
+fn generic_force(b: &mut Builder, tag: &str) -> Twist {
+    let mut var = |name: &str| b.g.var(format!("{name}_{tag}")).1;
+    Twist {
+        w: ["nx", "ny", "nz"].map(&mut var),
+        v: ["fx", "fy", "fz"].map(&mut var),
+    }
+}
+
+/// The coordinate axis `axis` lies along, either way.
+fn coordinate_axis(axis: [f64; 3]) -> Option<usize> {
+    (0..3).find(|&k| (0..3).all(|x| (x == k) == (axis[x] != 0.0)))
+}
+
+/// Which of a link's transforms to the parent's frame go in two rotations.
+#[derive(Clone, Copy)]
+struct TwoRotations {
+    inertia: bool,
+    force: bool,
+}
+
 impl Link {
+    /// A revolute joint's link at angle `q` with its transforms in two rotations or one, as the choice
+    /// weighs it ([`two_rotations_are_shorter`]).
+    fn revolute_alone(
+        b: &mut Builder,
+        joint: &crate::chain::ChainJoint,
+        q: Expr,
+        two: bool,
+    ) -> Link {
+        Link {
+            origin: b.cmat(joint.origin.r),
+            rotation: Some(b.rotation(joint.axis, q)),
+            offset: b.cvec(joint.origin.p),
+            axis: Twist::zero(b),
+            two_rotations: TwoRotations {
+                inertia: two,
+                force: two,
+            },
+            coordinate_axis: coordinate_axis(joint.axis),
+        }
+    }
+
     /// The joint's rotation (revolute joints), the constant rotation of its origin, and the offset of frame
     /// k in frame k−1: x_{k−1} = R_origin R_joint x_k + offset.
     pub(super) fn parts(&self) -> (Option<Mat3>, Mat3, Vec3) {
         (self.rotation, self.origin, self.offset)
     }
 
-    /// X_kᵀ f: a force of frame k in frame k−1, n' = R n + offset × R f, f' = R f (the joint's rotation
-    /// first, then the constant one, each step sealed).
+    /// The origin of frame k in frame k−1.
+    pub(super) fn offset(&self) -> &Vec3 {
+        &self.offset
+    }
+
+    /// X_kᵀ f: a force of frame k in frame k−1, n' = R n + offset × R f, f' = R f with R = R_origin R_joint,
+    /// in two rotations (the joint's first, each step sealed) or one ([`two_rotations_are_shorter`]).
     pub(super) fn force_to_parent(&self, b: &mut Builder, f: &Twist) -> Twist {
+        if !self.two_rotations.force {
+            let r = self.rotation_in_parent(b);
+            return f.force_to_parent(b, &r, &self.offset);
+        }
         let mut f = *f;
         if let Some(r) = &self.rotation {
             let n = b.mat_vec(r, &f.w);
@@ -90,6 +209,38 @@ impl Link {
         Twist {
             w: b.add3(&f.w, &moment),
             v: f.v,
+        }
+    }
+
+    /// The inertial parameters of a mass distribution given in frame k, in frame k−1, in two rotations or
+    /// one ([`two_rotations_are_shorter`]).
+    pub(super) fn inertia_to_parent(&self, b: &mut Builder, p: &BodyParams) -> BodyParams {
+        match (&self.rotation, self.two_rotations.inertia) {
+            (Some(r), true) => {
+                let p = match self.coordinate_axis {
+                    Some(k) => {
+                        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+                        p.turned(b, k, r[i][i], r[j][i])
+                    }
+                    None => {
+                        let zero = [b.g.zero(); 3];
+                        p.transformed(b, r, &zero)
+                    }
+                };
+                p.sealed(b).transformed(b, &self.origin, &self.offset)
+            }
+            _ => {
+                let r = self.rotation_in_parent(b);
+                p.transformed(b, &r, &self.offset)
+            }
+        }
+    }
+
+    /// R = R_origin R_joint, frame k's rotation in frame k−1.
+    pub(super) fn rotation_in_parent(&self, b: &mut Builder) -> Mat3 {
+        match &self.rotation {
+            Some(r) => b.mat_mul(&self.origin, r),
+            None => self.origin,
         }
     }
 
@@ -365,4 +516,116 @@ pub(super) fn kinetic_energy(
         t = b.g.add_scaled(t, 0.5, e);
     }
     t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::chain::{rpy_matrix, ChainJoint, JointLimit, Pose};
+
+    fn joint(rpy: [f64; 3], xyz: [f64; 3], axis: [f64; 3]) -> ChainJoint {
+        ChainJoint {
+            name: "j".into(),
+            motion: Motion::Revolute,
+            origin: Pose {
+                r: rpy_matrix(rpy),
+                p: xyz,
+            },
+            axis,
+            limit: JointLimit {
+                lower: -1.0,
+                upper: 1.0,
+                velocity: 1.0,
+                effort: 1.0,
+            },
+        }
+    }
+
+    /// A link of `joint` on a graph of its own, its transforms in two rotations or one, with a body's
+    /// parameters and a force as variables; the values of every output at seeded values of the variables.
+    fn carried(joint: &ChainJoint, two: bool) -> Vec<Vec<f64>> {
+        let mut b = Builder {
+            g: crate::sym::Graph::new(),
+        };
+        let q = b.g.var("q").1;
+        let v: Vec<Expr> = (0..16).map(|k| b.g.var(format!("x{k}")).1).collect();
+        let body = BodyParams {
+            m: v[0],
+            h: [v[1], v[2], v[3]],
+            i: [[v[4], v[7], v[8]], [v[7], v[5], v[9]], [v[8], v[9], v[6]]],
+        };
+        let force = Twist {
+            w: [v[10], v[11], v[12]],
+            v: [v[13], v[14], v[15]],
+        };
+        let link = Link::revolute_alone(&mut b, joint, q, two);
+        let moved = link.inertia_to_parent(&mut b, &body);
+        let f = link.force_to_parent(&mut b, &force);
+        let mut outputs = vec![moved.m];
+        outputs.extend(moved.h);
+        outputs.extend(moved.i.into_iter().flatten());
+        outputs.extend(f.w.into_iter().chain(f.v));
+        let tape = b.g.tape(&outputs);
+        let mut rng = crate::SplitMix64::new(0x2207);
+        (0..20)
+            .map(|_| {
+                let vars: Vec<f64> = (0..b.g.var_count())
+                    .map(|_| rng.uniform(-2.0, 2.0))
+                    .collect();
+                tape.eval(&vars)
+            })
+            .collect()
+    }
+
+    /// In two rotations (the double-angle turn of the inertia about a coordinate axis among them) and in
+    /// one, a link carries the same inertia and force, about each coordinate axis either way and about a
+    /// general one, from an origin that permutes axes, one that turns by `1.5708` and a general one.
+    #[test]
+    #[allow(clippy::approx_constant)] // the Gen3's `1.5708` is the point
+    fn two_rotations_carry_what_one_does() {
+        let axes = [
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, -1.0, 0.0],
+            [0.0, 0.0, -1.0],
+            [0.0, 0.6, 0.8],
+        ];
+        let origins = [[0.0, 0.0, 0.0], [1.5708, 0.0, 0.0], [0.4, -0.3, 0.2]];
+        for axis in axes {
+            for rpy in origins {
+                let j = joint(rpy, [0.1, -0.2, 0.3], axis);
+                let (two, one) = (carried(&j, true), carried(&j, false));
+                for (x, y) in two.iter().zip(&one) {
+                    for (k, (a, b)) in x.iter().zip(y).enumerate() {
+                        assert!(
+                            (a - b).abs() < 1e-12 * (1.0 + b.abs()),
+                            "axis {axis:?}, rpy {rpy:?}, output {k}: {a} vs {b}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    /// The measured choice: two rotations where the joint turns about a coordinate axis behind an origin
+    /// of `1.5708` (the Gen3's), one for the inertia where both the axis and the origin are general (the
+    /// lift leaker's hip).
+    #[test]
+    #[allow(clippy::approx_constant)] // the Gen3's `1.5708` is the point
+    fn two_rotations_where_they_are_shorter() {
+        let gen3 = two_rotations_are_shorter(&joint(
+            [1.5708, 0.0, 0.0],
+            [0.0, 0.005, -0.12],
+            [0.0, 0.0, 1.0],
+        ));
+        assert!(gen3.inertia && gen3.force);
+        let general = two_rotations_are_shorter(&joint(
+            [0.4, -0.3, 0.2],
+            [0.0, 0.0, 0.1],
+            [0.188144, -0.282216, 0.940721],
+        ));
+        assert!(!general.inertia);
+    }
 }

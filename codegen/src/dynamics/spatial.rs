@@ -120,6 +120,58 @@ impl BodyParams {
         }
     }
 
+    /// The parameters in a frame turned about coordinate axis `k` by the rotation whose block on the other
+    /// two axes (i, j) = (k+1, k+2) mod 3 is [[c, −s], [s, c]]: R I Rᵀ with I's block on (i, j) turned by
+    /// the double angle, a' = ½(a + d) + ½(a − d) cos 2θ − b sin 2θ, b' = ½(a − d) sin 2θ + b cos 2θ, d' =
+    /// a + d − a' (12 operations where the product R I Rᵀ takes 21), its column on axis k and the first
+    /// moment turned as vectors, I_kk and the mass as they are.
+    pub(super) fn turned(&self, b: &mut Builder, k: usize, c: Expr, s: Expr) -> BodyParams {
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let cc = b.g.mul(c, c);
+        let ss = b.g.mul(s, s);
+        let cos2 = b.g.sub(cc, ss);
+        let cs = b.g.mul(c, s);
+        let sin2 = b.g.scale(2.0, cs);
+        let turn = |b: &mut Builder, x: Expr, y: Expr| {
+            let (cx, sy) = (b.g.mul(c, x), b.g.mul(s, y));
+            let (sx, cy) = (b.g.mul(s, x), b.g.mul(c, y));
+            (b.g.sub(cx, sy), b.g.add(sx, cy))
+        };
+        let (a, bb, d) = (self.i[i][i], self.i[i][j], self.i[j][j]);
+        let sum = b.g.add(a, d);
+        let mean = b.g.scale(0.5, sum);
+        let diff = b.g.sub(a, d);
+        let half_diff = b.g.scale(0.5, diff);
+        let u_c = b.g.mul(half_diff, cos2);
+        let b_s = b.g.mul(bb, sin2);
+        let t = b.g.sub(u_c, b_s);
+        let t = b.g.seal(t);
+        let a2 = b.g.add(mean, t);
+        let d2 = b.g.sub(mean, t);
+        let u_s = b.g.mul(half_diff, sin2);
+        let b_c = b.g.mul(bb, cos2);
+        let b2 = b.g.add(u_s, b_c);
+        let (ik, jk) = turn(b, self.i[i][k], self.i[j][k]);
+        let (hi, hj) = turn(b, self.h[i], self.h[j]);
+        let mut inertia = self.i;
+        inertia[i][i] = a2;
+        inertia[j][j] = d2;
+        inertia[i][j] = b2;
+        inertia[j][i] = b2;
+        inertia[i][k] = ik;
+        inertia[k][i] = ik;
+        inertia[j][k] = jk;
+        inertia[k][j] = jk;
+        let mut h = self.h;
+        h[i] = hi;
+        h[j] = hj;
+        BodyParams {
+            m: self.m,
+            h,
+            i: inertia,
+        }
+    }
+
     /// The parameters of the same mass distribution in a parent frame, where this frame sits at rotation
     /// `r`, origin `p`: m' = m, h' = R h + m p, I' = R I Rᵀ + m(|p|² 1 − p pᵀ) + 2 (p·Rh) 1 − p (Rh)ᵀ − (Rh) pᵀ.
     pub(super) fn transformed(&self, b: &mut Builder, r: &Mat3, p: &Vec3) -> BodyParams {

@@ -528,7 +528,7 @@ mod tests {
     /// Which methods are printed in segments, for `tests/scale_chains.rs`, which compiles the 12-joint
     /// chain in the dev profile (debug info on) and compares it with the evaluation: its regressor (2,033
     /// temporaries) is, in three, each declaring its temporaries in groups of 256 and assigning each once,
-    /// the last building the result; its Coriolis matrix (1,832) is whole and keeps the array.
+    /// the last building the result; its Coriolis matrix (1,808) is whole and keeps the array.
     #[test]
     fn the_twelve_joint_chain_has_its_regressor_in_segments() {
         let urdf = include_str!("../../../tests/fixtures/chains/chain12.urdf");
@@ -552,7 +552,7 @@ mod tests {
         assert!(regressor.contains("\n                t0 = ") && !regressor.contains("t[0]"));
         let coriolis = body("coriolis");
         assert!(!coriolis.contains("run_outlined"));
-        assert!(coriolis.contains("let mut t = [T::from_f64(0.0); 1832];"));
+        assert!(coriolis.contains("let mut t = [T::from_f64(0.0); 1808];"));
         assert!(coriolis.contains("::tvdyn::dispatch::run(Kernel"));
     }
 }
