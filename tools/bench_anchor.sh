@@ -19,12 +19,19 @@
 #                   Pinocchio's ran the same on both (2722 / 2725 ns): FMA-dense code suffers most from a
 #                   tenant on the same host core. Pinning keeps a run on one vCPU; which one the tenant
 #                   shares moves over time, so the rounds still spread (BENCHMARKS.md section 1 says by how much).
+#        PAGES      "fresh" (default): before each run, each side's executable (and Pinocchio's own shared
+#                   libraries) is dropped from the page cache, so that the kernel reads its code into other
+#                   physical pages for every run. Where a binary's code sits in physical memory moved single
+#                   cells by up to 2.5x with the same file (BENCHMARKS.md section 1, twenty-eighth session); with
+#                   fresh pages each round samples another placement, which the medians over rounds average.
+#                   "kept": every run from the pages the files happen to occupy.
 set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
 PIN_TOOLS=${PIN_TOOLS:-$REPO/../shared/tools/pinocchio}
 export PIN_ANCHOR=${PIN_ANCHOR:-$HOME/.cache/pinocchio-anchor}
 ROUNDS=${ROUNDS:-5}
 CALLS=${CALLS:-100000}
+PAGES=${PAGES:-fresh}
 TARGET=${CARGO_TARGET_DIR:-$REPO/target}
 OUT=${OUT:-$TARGET/bench_anchor}
 . "$REPO/tools/require.sh"
@@ -38,6 +45,8 @@ mkdir -p "$OUT"
 [ -x "$PIN_ANCHOR/venv/bin/python" ] || bash "$PIN_TOOLS/setup.sh"
 [ -x "$PIN_ANCHOR/bench/bench_native" ] || bash "$PIN_TOOLS/build_bench.sh" native
 PIN=$PIN_ANCHOR/bench/bench_native
+# Pinocchio's code: the harness (its algorithms are templates, instantiated there) and its own libraries.
+mapfile -t PIN_LIBS < <(ldd "$PIN" | awk '$3 ~ /libpinocchio/ {print $3}')
 
 (cd "$REPO" && CARGO_TARGET_DIR=$TARGET/anchor-native RUSTFLAGS="-C target-cpu=native" \
   cargo build --release -p tvdyn-benches --bin anchor_timing)
@@ -70,6 +79,17 @@ if [ -n "$PIN_CPU" ]; then
   require_cmd taskset "to run both sides on CPU $PIN_CPU (PIN_CPU= runs them unpinned)"
   ON_CPU=(taskset -c "$PIN_CPU")
 fi
+# Drops the files' pages from the page cache (PAGES=fresh): the next run reads them into new pages.
+fresh_pages() {
+  [ "$PAGES" = fresh ] || return 0
+  python3 - "$@" <<'PY'
+import os, sys
+for path in sys.argv[1:]:
+    fd = os.open(path, os.O_RDONLY)
+    os.posix_fadvise(fd, 0, 0, os.POSIX_FADV_DONTNEED)
+    os.close(fd)
+PY
+}
 RAW=$OUT/results.txt
 : > "$RAW"
 for round in $(seq 1 "$ROUNDS"); do
@@ -77,6 +97,7 @@ for round in $(seq 1 "$ROUNDS"); do
     # alternate which side goes first, so that drifts of the machine do not favour one
     if [ $((round % 2)) -eq 1 ]; then order="pinocchio tvdyn default portable"; else order="portable default tvdyn pinocchio"; fi
     for side in $order; do
+      if [ "$side" = pinocchio ]; then fresh_pages "$PIN" "${PIN_LIBS[@]}"; elif [ "$side" = tvdyn ]; then fresh_pages "$OURS"; else fresh_pages "$DEFAULT"; fi
       if [ "$side" = pinocchio ]; then
         "${ON_CPU[@]}" "$PIN" "$REPO/${URDF[$robot]}" --label "$robot" --calls "$CALLS"
       elif [ "$side" = tvdyn ]; then
@@ -93,7 +114,7 @@ done
 {
   echo "Measured $(date -u +%Y-%m-%d) at commit $(git -C "$REPO" rev-parse --short HEAD) by \`tools/bench_anchor.sh\` (ROUNDS=$ROUNDS, CALLS=$CALLS per function and round; batches of 1000 calls)."
   echo
-  echo "- machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(grep -m1 flags /proc/cpuinfo | grep -o 'avx512f' | head -1 | sed 's/avx512f/AVX-512/') $(free -g | awk '/Mem/ {print $2 " GB"}'), load average at the start of the run: $(cut -d' ' -f1-3 /proc/loadavg); both sides on $WHERE"
+  echo "- machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(grep -m1 flags /proc/cpuinfo | grep -o 'avx512f' | head -1 | sed 's/avx512f/AVX-512/') $(free -g | awk '/Mem/ {print $2 " GB"}'), load average at the start of the run: $(cut -d' ' -f1-3 /proc/loadavg); both sides on $WHERE; each run from $([ "$PAGES" = fresh ] && echo "pages read afresh (PAGES=fresh)" || echo "the pages the files occupied (PAGES=kept)")"
   echo "- tvdyn: $(rustc --version), profile release (opt-level 3, the workspace's settings), RUSTFLAGS=\"-C target-cpu=native\""
   echo "- Pinocchio: pin 4.1.0 wheel, harness \`$(cat "$PIN_ANCHOR/bench/bench_native.flags" 2>/dev/null || echo 'g++ -O3 -march=native')\`"
   python3 "$REPO/tools/benchmarks_md.py" anchor "$RAW"
