@@ -56,9 +56,11 @@ pub fn load(file: &str, text: &str, options: &Options) -> Result<SymbolicModel, 
 /// The model of `chain` with its frames as written, or with its dynamics in frames slid along the joints'
 /// axes ([`slide`]) where the generated code then has fewer operations in all and at most 2 % more in
 /// `control_step` (which shares less when the regressor is in other frames than the dynamics: the synthetic
-/// chains' grows 2–3 %; the Gen3's, slid, 0.4 % against M 7 % and C 3 % fewer operations), and the same
+/// chains' grows 2–3 %; the Gen3's, slid, 0.4 % against M 10 % and C 3 % fewer operations), and the same
 /// parameters (a column is kept where it is not identically zero, which rounding in either derivation
-/// could tip).
+/// could tip). The one pass's time follows the frames more than its count: the Gen3's, slid, ran 1.11–1.20 ×
+/// its time in the file's frames, where its M and C ran 0.93 and 0.88 × (BENCHMARKS.md §1, twenty-eighth
+/// session). Without the 2 % the Kinova's M would take 342 operations instead of 330.
 fn derive_weighing_slides(chain: &chain::Chain, options: &Options) -> SymbolicModel {
     let written = dynamics::derive(chain, options);
     let Some(slid) = slide::slid(chain) else {
