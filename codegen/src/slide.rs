@@ -22,9 +22,9 @@
 //! becomes `0 0 -0.12838`), the one that leaves the fewest nonzero components, none where nothing is gained.
 //! Fewer offsets is not always less code, and the one pass shares less between dynamics and regressor in
 //! different frames, so [`crate::load`] derives the robot both ways and keeps the slid frames only where the
-//! generated code has fewer operations in all and no more in `control_step` (BENCHMARKS.md §1, tenth
-//! session: the Gen3, the iiwa 14, the Kinova Jaco2, the UR5 and the UR10 slid; M 3–21 % fewer operations,
-//! C 2–9 %, the forward dynamics 1–12 %).
+//! generated code has fewer operations in all and at most 2 % more in `control_step` (BENCHMARKS.md §1,
+//! tenth session: the Gen3, the iiwa 14, the Kinova Jaco2, the UR5 and the UR10 slid; M 3–21 % fewer
+//! operations, C 2–9 %, the forward dynamics 1–12 %; twenty-eighth session: the 2 %).
 
 use std::fmt;
 
