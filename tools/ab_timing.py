@@ -10,7 +10,13 @@ the new build's time over the old one's by the medians over rounds and by the fa
 (what the tenants leave alone). Read a moved cell together with `tools/same_machine_code.py`: where the
 machine code is the same, it is not the change.
 
-usage: tools/ab_timing.py OLD_BIN NEW_BIN [--rounds N] [--calls N] [--robots a,b,...] [--raw FILE]
+A third thing moves a cell: where the linker put each function (the same machine code of the Gen3's
+`control_step` ran 1.13x slower in one build than in another, twelve rounds from fresh pages, twenty-ninth
+session). So each side may be several links of one build, its sections in other orders
+(`tools/link_layouts.sh`): give them comma-separated, and round k runs the k-th of each side (cycling).
+
+usage: tools/ab_timing.py OLD_BIN[,OLD_BIN2,...] NEW_BIN[,NEW_BIN2,...] [--rounds N] [--calls N]
+                          [--robots a,b,...] [--raw FILE]
   e.g. OLD_BIN a copy of target/anchor-native/release/anchor_timing built at the revision before
 """
 
@@ -55,7 +61,8 @@ def main():
     parser.add_argument("--robots", default=ROBOTS)
     parser.add_argument("--raw", help="also write every RESULT line here")
     args = parser.parse_args()
-    for path in (args.old, args.new):
+    olds, news = args.old.split(","), args.new.split(",")
+    for path in olds + news:
         if not os.access(path, os.X_OK):
             sys.exit(f"ab_timing: {path} is not an executable file")
     robots = args.robots.split(",")
@@ -64,7 +71,7 @@ def main():
     raw = open(args.raw, "w") if args.raw else None
     for round_ in range(1, args.rounds + 1):
         for robot in robots:
-            sides = [("old", args.old), ("new", args.new)]
+            sides = [("old", olds[(round_ - 1) % len(olds)]), ("new", news[(round_ - 1) % len(news)])]
             for side, binary in sides if round_ % 2 else sides[::-1]:
                 for r in run(binary, robot, args.calls):
                     key = (side, robot, r["fn"])
@@ -72,7 +79,8 @@ def main():
                     fastest[key] = min(fastest[key], float(r["min_ns"]))
                     if raw:
                         raw.write(f"side={side} round={round_} " + " ".join(f"{k}={v}" for k, v in r.items()) + "\n")
-    print(f"new / old, {args.rounds} rounds alternated, each run from fresh pages: medians over rounds; fastest batches")
+    layouts = f", {len(olds)} and {len(news)} layouts" if len(olds) + len(news) > 2 else ""
+    print(f"new / old, {args.rounds} rounds alternated{layouts}, each run from fresh pages: medians over rounds; fastest batches")
     print("| arm | " + " | ".join(TERMS) + " | M+C+g+Y |")
     print("|---|" + "---|" * (len(TERMS) + 1))
     for robot in robots:

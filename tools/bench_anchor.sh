@@ -25,6 +25,11 @@
 #                   cells by up to 2.5x with the same file (BENCHMARKS.md section 1, twenty-eighth session); with
 #                   fresh pages each round samples another placement, which the medians over rounds average.
 #                   "kept": every run from the pages the files happen to occupy.
+#        LAYOUTS    how many more links of each of our binaries (default ROUNDS - 1), each with its functions
+#                   in another order (tools/layout_linker.sh); round k runs the k-th (cycling). The same
+#                   machine code of a large function ran up to 1.6x faster or slower by where the linker put
+#                   it (BENCHMARKS.md section 1, twenty-ninth session), in every run of that binary: one link
+#                   is one draw, which no number of rounds averages. 0: one link, as before.
 set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
 PIN_TOOLS=${PIN_TOOLS:-$REPO/../shared/tools/pinocchio}
@@ -32,6 +37,7 @@ export PIN_ANCHOR=${PIN_ANCHOR:-$HOME/.cache/pinocchio-anchor}
 ROUNDS=${ROUNDS:-5}
 CALLS=${CALLS:-100000}
 PAGES=${PAGES:-fresh}
+LAYOUTS=${LAYOUTS:-$((ROUNDS - 1))}
 TARGET=${CARGO_TARGET_DIR:-$REPO/target}
 OUT=${OUT:-$TARGET/bench_anchor}
 . "$REPO/tools/require.sh"
@@ -48,13 +54,13 @@ PIN=$PIN_ANCHOR/bench/bench_native
 # Pinocchio's code: the harness (its algorithms are templates, instantiated there) and its own libraries.
 mapfile -t PIN_LIBS < <(ldd "$PIN" | awk '$3 ~ /libpinocchio/ {print $3}')
 
-(cd "$REPO" && CARGO_TARGET_DIR=$TARGET/anchor-native RUSTFLAGS="-C target-cpu=native" \
-  cargo build --release -p tvdyn-benches --bin anchor_timing)
-OURS=$TARGET/anchor-native/release/anchor_timing
-# The default build (issue 14, point 3): what a user's `cargo build --release` makes, no RUSTFLAGS at all.
-(cd "$REPO" && CARGO_TARGET_DIR=$TARGET/anchor-default RUSTFLAGS= \
-  cargo build --release -p tvdyn-benches --bin anchor_timing)
-DEFAULT=$TARGET/anchor-default/release/anchor_timing
+. "$REPO/tools/layouts.sh"
+build_layouts "$TARGET/anchor-native" "-C target-cpu=native" "$LAYOUTS"
+OURS_ALL=("${LAYOUT_BINS[@]}")
+# The default build (issue 14, point 3): what a user's `cargo build --release` makes, no flags but the
+# linker (which links as rustc's default does, then the layouts).
+build_layouts "$TARGET/anchor-default" "" "$LAYOUTS"
+DEFAULT_ALL=("${LAYOUT_BINS[@]}")
 
 declare -A URDF=(
   [nsk]=robots/nsk_two_link.urdf
@@ -93,6 +99,8 @@ PY
 RAW=$OUT/results.txt
 : > "$RAW"
 for round in $(seq 1 "$ROUNDS"); do
+  OURS=${OURS_ALL[$(((round - 1) % ${#OURS_ALL[@]}))]}
+  DEFAULT=${DEFAULT_ALL[$(((round - 1) % ${#DEFAULT_ALL[@]}))]}
   for robot in $ROBOTS; do
     # alternate which side goes first, so that drifts of the machine do not favour one
     if [ $((round % 2)) -eq 1 ]; then order="pinocchio tvdyn default portable"; else order="portable default tvdyn pinocchio"; fi
@@ -114,7 +122,7 @@ done
 {
   echo "Measured $(date -u +%Y-%m-%d) at commit $(git -C "$REPO" rev-parse --short HEAD) by \`tools/bench_anchor.sh\` (ROUNDS=$ROUNDS, CALLS=$CALLS per function and round; batches of 1000 calls)."
   echo
-  echo "- machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(grep -m1 flags /proc/cpuinfo | grep -o 'avx512f' | head -1 | sed 's/avx512f/AVX-512/') $(free -g | awk '/Mem/ {print $2 " GB"}'), load average at the start of the run: $(cut -d' ' -f1-3 /proc/loadavg); both sides on $WHERE; each run from $([ "$PAGES" = fresh ] && echo "pages read afresh (PAGES=fresh)" || echo "the pages the files occupied (PAGES=kept)")"
+  echo "- machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(grep -m1 flags /proc/cpuinfo | grep -o 'avx512f' | head -1 | sed 's/avx512f/AVX-512/') $(free -g | awk '/Mem/ {print $2 " GB"}'), load average at the start of the run: $(cut -d' ' -f1-3 /proc/loadavg); both sides on $WHERE; each run from $([ "$PAGES" = fresh ] && echo "pages read afresh (PAGES=fresh)" || echo "the pages the files occupied (PAGES=kept)"); each of our binaries in $((LAYOUTS + 1)) link$([ "$LAYOUTS" -gt 0 ] && echo "s, their functions in other orders (LAYOUTS=$LAYOUTS), one a round")"
   echo "- tvdyn: $(rustc --version), profile release (opt-level 3, the workspace's settings), RUSTFLAGS=\"-C target-cpu=native\""
   echo "- Pinocchio: pin 4.1.0 wheel, harness \`$(cat "$PIN_ANCHOR/bench/bench_native.flags" 2>/dev/null || echo 'g++ -O3 -march=native')\`"
   python3 "$REPO/tools/benchmarks_md.py" anchor "$RAW"
