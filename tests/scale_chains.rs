@@ -35,7 +35,7 @@ chains!(
 );
 
 /// The 12-joint chain, compiled in the dev profile, equals the library's evaluation of the symbolic model:
-/// its regressor (2,033 temporaries) declares its temporaries up front in groups, its other large terms
+/// its regressor (2,035 temporaries) declares its temporaries up front in groups, its other large terms
 /// keep them in an array (`tvdyn-codegen`'s `Storage`; the unit test
 /// `the_twelve_joint_chain_has_its_regressor_in_segments` pins which is which).
 #[test]

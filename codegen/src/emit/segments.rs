@@ -526,7 +526,7 @@ mod tests {
     }
 
     /// Which methods are printed in segments, for `tests/scale_chains.rs`, which compiles the 12-joint
-    /// chain in the dev profile (debug info on) and compares it with the evaluation: its regressor (2,033
+    /// chain in the dev profile (debug info on) and compares it with the evaluation: its regressor (2,035
     /// temporaries) is, in three, each declaring its temporaries in groups of 256 and assigning each once,
     /// the last building the result; its Coriolis matrix (1,808) is whole and keeps the array.
     #[test]
@@ -547,7 +547,7 @@ mod tests {
         let groups = regressor.matches(": [T; 256];").count();
         assert!(
             (5..=8).contains(&groups),
-            "2,033 in three segments, each in groups of 256 and one fewer: {groups}"
+            "2,035 in three segments, each in groups of 256 and one fewer: {groups}"
         );
         assert!(regressor.contains("\n                t0 = ") && !regressor.contains("t[0]"));
         let coriolis = body("coriolis");
