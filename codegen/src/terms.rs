@@ -495,7 +495,9 @@ pub struct Bundle {
     /// trait's default (the separate calls) serves. A bundle is compiled again on top of its members, and
     /// the compile time of a straight-line function grows faster than its length: with both bundles the
     /// release build of chain16 took 188 s and 5504 MB, without them 82 s and 1438 MB (BENCHMARKS.md §4).
-    /// The limits keep both bundles on every arm of six or seven joints and on chains up to 8 joints.
+    /// The limits keep both bundles on every arm of six or seven joints and on chains up to 10 joints; a
+    /// bundle whose function would be printed in segments is left to the default as well (the Gen3's and the
+    /// 7- to 10-joint chains' `control_step`: `emit::Emitter::would_be_segmented`).
     pub max_ops: usize,
 }
 

@@ -236,7 +236,9 @@ pub trait Model<const N: usize, const P0: usize, const P1: usize> {
 
     /// One pass for a control step: M, C, F, g, Q, the regressor at (q, q̇, v, a) and q̈ at τ. Generated
     /// models compute them in one function, sharing the trigonometry and the link transforms that the
-    /// separate methods each recompute; this default makes the separate calls.
+    /// separate methods each recompute; this default makes the separate calls, and serves the models whose
+    /// one function would be too long to gain from the sharing (the generator leaves it out where it would
+    /// be cut into segments, as the Kinova Gen3's, or past a bundle's operation limit).
     #[allow(clippy::too_many_arguments)]
     fn control_step<T: Real>(
         &self,

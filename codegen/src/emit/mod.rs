@@ -334,12 +334,16 @@ impl<'m> Emitter<'m> {
         Ok(format!("/// {}\n{form}{code}", spec.doc))
     }
 
-    /// The method of a bundle, if its members are small enough to share one function.
+    /// The method of a bundle, if its members are small enough to share one function and that function
+    /// would be whole ([`Emitter::would_be_segmented`]).
     fn bundle(&self, bundle: &Bundle) -> Result<String, EmitError> {
         if !is_emitted(self.model, bundle) {
             return Ok(String::new());
         }
         let blocks = self.bundle_blocks(bundle);
+        if self.would_be_segmented(bundle, &blocks) {
+            return Ok(String::new());
+        }
         let scalar = Scalar::Generic;
         let ret = self.return_type(bundle.returns, blocks[0].0, scalar);
         let Returns::Struct { path, .. } = bundle.returns else {
@@ -514,6 +518,25 @@ impl<'m> Emitter<'m> {
             init: format!("{{ let zero = {zero}; {value} }}"),
             blocks,
         })
+    }
+
+    /// Whether a bundle's one function would be printed in segments (`segments`: 2,000 temporaries or more,
+    /// its values handed from kernel to kernel through memory). Then the trait's default, the members'
+    /// separate calls, serves: the Gen3's `control_step` in three segments (2,132 temporaries) took
+    /// 1,664–1,712 ns by its fastest batch, its separate calls 1,518–1,572, and the trait's default in its
+    /// place 1,502, 0.90 × the segmented one's (`tools/ab_timing.py`, 14 rounds over seven link layouts a
+    /// side, twice, twenty-ninth session; the medians of `tools/bench_anchor.sh` had put it at 1.05–1.31 ×
+    /// the separate calls in three runs). The contract of fusion still counts the bundle, so that its
+    /// members' code is what it is where the bundle is emitted.
+    fn would_be_segmented(&self, bundle: &Bundle, blocks: &[(Shape, &[Expr])]) -> bool {
+        let inputs = bundle.inputs();
+        let vars = self.input_vars(&inputs);
+        let plan = self.plan(blocks);
+        segmented(
+            &plan,
+            Role::Method,
+            dispatches(&plan, &self.args(&inputs, &vars, Scalar::Generic)),
+        )
     }
 
     /// Whether a method computing `blocks` from `inputs` would run through `tvdyn::dispatch` ([`dispatches`]).

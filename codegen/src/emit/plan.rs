@@ -15,14 +15,15 @@ use crate::sym::{Expr, Graph, Node, Var};
 const MAX_LETS: usize = 400;
 
 /// Temporaries from which a function declares them up front rather than keeping them in an array (see
-/// [`Storage::Declared`]), in [`depth_first`] order: above every six- and seven-joint arm's functions but
-/// one, the Gen3's `control_step` (2,132 since its body frames are slid; 1,930 before); the 12-joint
-/// chain's regressor (2,035) and every large function of longer chains are declared, and those that are
-/// methods are printed in segments (`super::segments`), each segment's temporaries declared. The Gen3's
-/// `control_step` kept in an array (this limit at 3,000) ran 1.04 × its three segments' time by the
-/// medians and 0.92 by the fastest batches (`tools/ab_timing.py`, 14 rounds over seven link layouts a side,
-/// twenty-ninth session): no difference the VM resolves, so the limit stays where the 12-joint chain's
-/// regressor, which `tests/scale_chains.rs` compiles and compares, is in segments.
+/// [`Storage::Declared`]), in [`depth_first`] order: above every function the six- and seven-joint arms
+/// generate; the 12-joint chain's regressor (2,035) and every large function of longer chains are
+/// declared, and those that are methods are printed in segments (`super::segments`), each segment's
+/// temporaries declared. A bundle that would be segmented is not generated (`Emitter::would_be_segmented`):
+/// the Gen3's `control_step`, 2,132 temporaries since its body frames are slid. Kept in one array instead
+/// (this limit at 3,000) it ran 0.92 × its three segments' time by the fastest batches, as the separate
+/// calls do (`tools/ab_timing.py`, 14 rounds over seven link layouts a side, twenty-ninth session), so the
+/// limit stays where the 12-joint chain's regressor, which `tests/scale_chains.rs` compiles and compares,
+/// is in segments.
 const DECLARED_FROM: usize = 2000;
 
 /// Where a function of `temporaries` temporaries, `shared` of them nodes read twice or more, keeps them.

@@ -525,6 +525,24 @@ mod tests {
         assert!(!code.contains("T::"));
     }
 
+    /// A bundle whose one function would be printed in segments is not generated, so that the trait's
+    /// default, the separate calls, serves (`Emitter::would_be_segmented`): the 8-joint chain's
+    /// `control_step` (2,608 temporaries) is left out and its `terms` kept; the 6-joint chain keeps both.
+    #[test]
+    fn a_bundle_that_would_be_segmented_is_left_to_the_default() {
+        let methods = |name: &str, urdf: &str| {
+            let code = crate::generate(name, urdf, "Chain", &Default::default()).unwrap();
+            (
+                code.contains("fn control_step<"),
+                code.contains("fn terms<"),
+            )
+        };
+        let chain8 = include_str!("../../../tests/fixtures/chains/chain8.urdf");
+        let chain6 = include_str!("../../../tests/fixtures/chains/chain6.urdf");
+        assert_eq!(methods("chain8.urdf", chain8), (false, true));
+        assert_eq!(methods("chain6.urdf", chain6), (true, true));
+    }
+
     /// Which methods are printed in segments, for `tests/scale_chains.rs`, which compiles the 12-joint
     /// chain in the dev profile (debug info on) and compares it with the evaluation: its regressor (2,035
     /// temporaries) is, in three, each declaring its temporaries in groups of 256 and assigning each once,
