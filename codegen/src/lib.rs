@@ -58,9 +58,11 @@ pub fn load(file: &str, text: &str, options: &Options) -> Result<SymbolicModel, 
 /// `control_step` (which shares less when the regressor is in other frames than the dynamics: the synthetic
 /// chains' grows 2–3 %; the Gen3's, slid, 0.4 % against M 10 % and C 3 % fewer operations), and the same
 /// parameters (a column is kept where it is not identically zero, which rounding in either derivation
-/// could tip). The one pass's time follows the frames more than its count: the Gen3's, slid, ran 1.11–1.20 ×
-/// its time in the file's frames, where its M and C ran 0.93 and 0.88 × (BENCHMARKS.md §1, twenty-eighth
-/// session). Without the 2 % the Kinova's M would take 342 operations instead of 330.
+/// could tip). The Gen3's one pass, slid, ran 1.11–1.20 × its time in the file's frames, where its M and C
+/// ran 0.93 and 0.88 × (BENCHMARKS.md §1, twenty-eighth session); slid it has 2,132 temporaries and was
+/// printed in segments, which since the twenty-ninth session leaves `control_step` to the separate calls
+/// (`emit`'s `would_be_segmented`), so the count weighed here is of a function it no longer generates.
+/// Without the 2 % the Kinova's M would take 342 operations instead of 330.
 fn derive_weighing_slides(chain: &chain::Chain, options: &Options) -> SymbolicModel {
     let written = dynamics::derive(chain, options);
     let Some(slid) = slide::slid(chain) else {
